@@ -1,0 +1,90 @@
+#pragma once
+// DataObject: the base of everything a Scene holds. Type-specific data
+// (meshes, point clouds...) lives in subclasses registered through the
+// TypeRegistry; the core knows only this interface.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "openflipper/core/update_type.h"
+
+namespace of {
+
+using ObjectId = int;
+constexpr ObjectId kNoObject = -1;
+
+struct BoundingBox {
+    std::array<double, 3> min{0, 0, 0};
+    std::array<double, 3> max{0, 0, 0};
+    bool valid = false;
+    void extend(const double* p);
+    void extend(const BoundingBox& b);
+};
+
+class DataObject {
+public:
+    explicit DataObject(std::string type_name);
+    virtual ~DataObject() = default;
+    DataObject(const DataObject&) = delete;
+    DataObject& operator=(const DataObject&) = delete;
+
+    ObjectId id() const { return id_; }
+    const std::string& type_name() const { return type_name_; }  // as registered
+
+    const std::string& name() const { return name_; }
+    void set_name(std::string n) { name_ = std::move(n); }
+    const std::string& source_path() const { return source_path_; }
+    void set_source_path(std::string p) { source_path_ = std::move(p); }
+
+    bool visible() const { return visible_; }
+    void set_visible(bool v) { visible_ = v; }
+    bool target() const { return target_; }
+    void set_target(bool v) { target_ = v; }
+    bool source() const { return source_; }
+    void set_source(bool v) { source_ = v; }
+
+    // Column-major 4x4 model transform (OpenGL convention), identity by default.
+    const std::array<double, 16>& transform() const { return transform_; }
+    void set_transform(const std::array<double, 16>& t) { transform_ = t; }
+
+    ObjectId parent() const { return parent_; }  // a Group, or kNoObject
+
+    // Object-space bounding box of the data (not transformed).
+    virtual BoundingBox bounding_box() const { return {}; }
+    // A deep copy of the data (used by undo and "new object from selection").
+    virtual std::unique_ptr<DataObject> clone() const = 0;
+
+    // Monotonic counters bumped by Scene::updated(); caches compare them.
+    uint64_t version(UpdateType t) const;
+    void bump_versions(UpdateType t);
+
+    bool deleted() const { return deleted_; }
+
+protected:
+    void copy_base_into(DataObject& other) const;  // name, flags, transform
+
+private:
+    friend class Scene;
+    ObjectId id_ = kNoObject;
+    std::string type_name_;
+    std::string name_;
+    std::string source_path_;
+    bool visible_ = true;
+    bool target_ = true;
+    bool source_ = false;
+    std::array<double, 16> transform_{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    ObjectId parent_ = kNoObject;
+    std::array<uint64_t, 9> versions_{};
+    std::atomic<bool> deleted_{false};
+};
+
+// A Group holds no data of its own; children point at it through parent().
+class GroupObject : public DataObject {
+public:
+    GroupObject() : DataObject("Group") {}
+    std::unique_ptr<DataObject> clone() const override;
+};
+
+}  // namespace of

@@ -1,0 +1,16 @@
+#include "openflipper/core/errors.h"
+
+namespace of {
+
+static std::string format_file_error(const std::string& path, const std::string& where,
+                                     const std::string& what) {
+    std::string msg = path;
+    if (!where.empty()) msg += ":" + where;
+    return msg + ": " + what;
+}
+
+FileFormatError::FileFormatError(const std::string& path, const std::string& where,
+                                 const std::string& what)
+    : std::runtime_error(format_file_error(path, where, what)), path_(path) {}
+
+}  // namespace of

@@ -1,0 +1,94 @@
+#include "openflipper/core/file_format_registry.h"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <set>
+
+#include "openflipper/core/errors.h"
+
+namespace of {
+
+namespace fs = std::filesystem;
+
+FileFormatRegistry& FileFormatRegistry::instance() {
+    static FileFormatRegistry registry;
+    return registry;
+}
+
+void FileFormatRegistry::add(FileFormat format) { formats_.push_back(std::move(format)); }
+
+void FileFormatRegistry::remove_plugin(const std::string& plugin) {
+    std::erase_if(formats_, [&](const FileFormat& f) { return f.plugin == plugin; });
+}
+
+std::vector<const FileFormat*> FileFormatRegistry::for_extension(const std::string& ext) const {
+    std::vector<const FileFormat*> out;
+    for (auto& f : formats_) {
+        if (std::find(f.extensions.begin(), f.extensions.end(), ext) != f.extensions.end()) out.push_back(&f);
+    }
+    return out;
+}
+
+std::vector<std::string> FileFormatRegistry::extensions() const {
+    std::set<std::string> all;
+    for (auto& f : formats_) all.insert(f.extensions.begin(), f.extensions.end());
+    return {all.begin(), all.end()};
+}
+
+static std::string known_extensions_text(const FileFormatRegistry& r) {
+    std::string s;
+    for (auto& e : r.extensions()) s += (s.empty() ? "" : ", ") + e;
+    return s.empty() ? "none (no file plug-in loaded)" : s;
+}
+
+std::unique_ptr<DataObject> FileFormatRegistry::read(const std::string& path, const FileOptions& opts) const {
+    std::string ext = file_extension(path);
+    auto formats = for_extension(ext);
+    std::erase_if(formats, [](const FileFormat* f) { return !f->read; });
+    if (formats.empty())
+        throw FileFormatError(path, "", "no reader for extension '." + ext + "' (known: " + known_extensions_text(*this) + ")");
+    std::error_code ec;
+    if (!fs::exists(path, ec)) throw FileFormatError(path, "", "file does not exist");
+    if (fs::is_directory(path, ec)) throw FileFormatError(path, "", "is a directory, not a file");
+    auto obj = formats.front()->read(path, opts);
+    if (!obj) throw FileFormatError(path, "", "reader returned nothing");
+    obj->set_source_path(fs::absolute(path).string());
+    if (obj->name().empty()) obj->set_name(fs::path(path).filename().string());
+    return obj;
+}
+
+void FileFormatRegistry::write(const DataObject& obj, const std::string& path, const FileOptions& opts) const {
+    std::string ext = file_extension(path);
+    const FileFormat* format = nullptr;
+    for (auto* f : for_extension(ext)) {
+        if (!f->write) continue;
+        if (std::find(f->write_types.begin(), f->write_types.end(), obj.type_name()) != f->write_types.end()) {
+            format = f;
+            break;
+        }
+    }
+    if (!format)
+        throw InvalidInput("cannot write a " + obj.type_name() + " as '." + ext + "' (" + path +
+                           "); writable extensions: " + known_extensions_text(*this));
+    fs::path target(path);
+    fs::path tmp = target;
+    tmp += ".of-tmp";
+    try {
+        format->write(obj, tmp.string(), opts);
+        fs::rename(tmp, target);
+    } catch (...) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw;
+    }
+}
+
+std::string file_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    if (!ext.empty() && ext[0] == '.') ext.erase(0, 1);
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+}  // namespace of

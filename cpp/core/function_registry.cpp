@@ -1,0 +1,209 @@
+#include "openflipper/core/function_registry.h"
+
+#include <cmath>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/core/progress.h"
+#include "openflipper/core/scene.h"
+
+namespace of {
+
+FunctionRegistry& FunctionRegistry::instance() {
+    static FunctionRegistry registry;
+    return registry;
+}
+
+void FunctionRegistry::add(FunctionSpec spec) {
+    std::lock_guard lock(mutex_);
+    std::string key = spec.qualified_name();
+    if (functions_.count(key)) throw PluginError("function '" + key + "' is already registered");
+    functions_.emplace(std::move(key), std::move(spec));
+}
+
+void FunctionRegistry::remove_plugin(const std::string& plugin) {
+    std::lock_guard lock(mutex_);
+    std::erase_if(functions_, [&](auto& kv) { return kv.second.plugin == plugin; });
+}
+
+bool FunctionRegistry::has(const std::string& plugin, const std::string& name) const {
+    std::lock_guard lock(mutex_);
+    return functions_.count(plugin + "." + name) != 0;
+}
+
+const FunctionSpec& FunctionRegistry::get(const std::string& plugin, const std::string& name) const {
+    std::lock_guard lock(mutex_);
+    auto it = functions_.find(plugin + "." + name);
+    if (it == functions_.end()) {
+        std::string known;
+        for (auto& [k, f] : functions_)
+            if (f.plugin == plugin) known += (known.empty() ? "" : ", ") + f.name;
+        throw InvalidInput("no function '" + name + "' in plug-in '" + plugin + "'" +
+                           (known.empty() ? std::string(" (no such plug-in loaded)") : " (has: " + known + ")"));
+    }
+    return it->second;
+}
+
+std::vector<const FunctionSpec*> FunctionRegistry::functions(const std::string& plugin) const {
+    std::lock_guard lock(mutex_);
+    std::vector<const FunctionSpec*> out;
+    for (auto& [_, f] : functions_)
+        if (plugin.empty() || f.plugin == plugin) out.push_back(&f);
+    return out;
+}
+
+std::vector<std::string> FunctionRegistry::plugins() const {
+    std::lock_guard lock(mutex_);
+    std::vector<std::string> out;
+    for (auto& [_, f] : functions_)
+        if (out.empty() || out.back() != f.plugin) out.push_back(f.plugin);
+    return out;
+}
+
+// Converts v to the parameter's type where that is lossless (int -> float,
+// int list -> float list); throws otherwise.
+static Value coerce(const FunctionSpec& spec, const ParamSpec& p, const Value& v) {
+    std::string where = spec.qualified_name() + "(" + p.name + "=...)";
+    ValueType t = type_of(v);
+    if (t == ValueType::None) {
+        if (p.required) throw InvalidInput(where + ": parameter '" + p.name + "' is required");
+        return v;
+    }
+    if (t == p.type) return v;
+    if (p.type == ValueType::Double && t == ValueType::Int) return double(std::get<int64_t>(v));
+    if (p.type == ValueType::Int && t == ValueType::Double) {
+        double d = std::get<double>(v);
+        if (std::floor(d) == d) return int64_t(d);
+    }
+    if (p.type == ValueType::DoubleList && t == ValueType::IntList) {
+        auto& l = std::get<std::vector<int64_t>>(v);
+        return std::vector<double>(l.begin(), l.end());
+    }
+    if (p.type == ValueType::IntList && t == ValueType::DoubleList && std::get<std::vector<double>>(v).empty())
+        return std::vector<int64_t>{};
+    throw InvalidInput(where + ": expected " + value_type_name(p.type) + ", got " + value_type_name(t));
+}
+
+static void check_range(const FunctionSpec& spec, const ParamSpec& p, const Value& v) {
+    std::string where = spec.qualified_name() + ": parameter '" + p.name + "'";
+    double x = 0;
+    if (auto* i = std::get_if<int64_t>(&v)) x = double(*i);
+    else if (auto* d = std::get_if<double>(&v)) x = *d;
+    else if (auto* s = std::get_if<std::string>(&v)) {
+        if (!p.choices.empty()) {
+            for (auto& c : p.choices)
+                if (c == *s) return;
+            std::string list;
+            for (auto& c : p.choices) list += (list.empty() ? "" : ", ") + c;
+            throw InvalidInput(where + " is '" + *s + "', must be one of: " + list);
+        }
+        return;
+    } else {
+        return;
+    }
+    if (std::isnan(x)) throw InvalidInput(where + " is NaN");
+    if (p.min && x < *p.min) throw InvalidInput(where + " = " + python_literal(v) + " is below its minimum " + std::to_string(*p.min));
+    if (p.max && x > *p.max) throw InvalidInput(where + " = " + python_literal(v) + " is above its maximum " + std::to_string(*p.max));
+}
+
+Args FunctionRegistry::bind(const FunctionSpec& spec, const std::vector<Value>& positional, const Args& keywords) const {
+    if (positional.size() > spec.params.size())
+        throw InvalidInput(spec.qualified_name() + " takes " + std::to_string(spec.params.size()) + " arguments, got " +
+                           std::to_string(positional.size()));
+    Args given;
+    for (size_t i = 0; i < positional.size(); ++i) given[spec.params[i].name] = positional[i];
+    for (auto& [k, v] : keywords) {
+        bool known = false;
+        for (auto& p : spec.params) known = known || p.name == k;
+        if (!known) {
+            std::string names;
+            for (auto& p : spec.params) names += (names.empty() ? "" : ", ") + p.name;
+            throw InvalidInput(spec.qualified_name() + " has no parameter '" + k + "' (parameters: " + names + ")");
+        }
+        if (given.count(k)) throw InvalidInput(spec.qualified_name() + ": parameter '" + k + "' given twice");
+        given[k] = v;
+    }
+    Args bound;
+    for (auto& p : spec.params) {
+        auto it = given.find(p.name);
+        Value v = it != given.end() ? it->second : p.default_value;
+        v = coerce(spec, p, v);
+        check_range(spec, p, v);
+        bound[p.name] = v;
+    }
+    return bound;
+}
+
+Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std::string& name,
+                             const std::vector<Value>& positional, const Args& keywords, Progress* progress) const {
+    const FunctionSpec& spec = get(plugin, name);
+    Args bound = bind(spec, positional, keywords);
+    for (auto& p : spec.params) {
+        auto* ref = std::get_if<ObjectRef>(&bound[p.name]);
+        if (!ref) continue;
+        DataObject& obj = scene.object(ref->id);  // throws for unknown / deleted ids
+        if (!p.object_type.empty() && obj.type_name() != p.object_type)
+            throw InvalidInput(spec.qualified_name() + ": parameter '" + p.name + "' needs a " + p.object_type +
+                               ", got a " + obj.type_name());
+    }
+    NullProgress null_progress;
+    FunctionCall call{scene, bound, progress ? *progress : null_progress};
+    Value result = spec.fn(call);
+    if (spec.changes_scene) scene.script_log().append(script_line(spec, bound));
+    return result;
+}
+
+std::string FunctionRegistry::script_line(const FunctionSpec& spec, const Args& bound) {
+    std::string line = "scene.plugins." + spec.plugin + "." + spec.name + "(";
+    bool first = true;
+    for (auto& p : spec.params) {
+        auto it = bound.find(p.name);
+        if (it == bound.end()) continue;
+        line += (first ? "" : ", ") + p.name + "=" + python_literal(it->second);
+        first = false;
+    }
+    return line + ")";
+}
+
+static const Value& arg(const FunctionCall& c, const std::string& name) {
+    auto it = c.args.find(name);
+    if (it == c.args.end()) throw InvalidInput("no argument '" + name + "'");
+    return it->second;
+}
+
+int64_t FunctionCall::get_int(const std::string& name) const {
+    auto& v = arg(*this, name);
+    if (auto* i = std::get_if<int64_t>(&v)) return *i;
+    throw InvalidInput("argument '" + name + "' is not an int");
+}
+
+double FunctionCall::get_double(const std::string& name) const {
+    auto& v = arg(*this, name);
+    if (auto* d = std::get_if<double>(&v)) return *d;
+    if (auto* i = std::get_if<int64_t>(&v)) return double(*i);
+    throw InvalidInput("argument '" + name + "' is not a number");
+}
+
+bool FunctionCall::get_bool(const std::string& name) const {
+    auto& v = arg(*this, name);
+    if (auto* b = std::get_if<bool>(&v)) return *b;
+    throw InvalidInput("argument '" + name + "' is not a bool");
+}
+
+const std::string& FunctionCall::get_string(const std::string& name) const {
+    auto& v = arg(*this, name);
+    if (auto* s = std::get_if<std::string>(&v)) return *s;
+    throw InvalidInput("argument '" + name + "' is not a string");
+}
+
+DataObject& FunctionCall::get_object(const std::string& name) const {
+    auto& v = arg(*this, name);
+    if (auto* r = std::get_if<ObjectRef>(&v)) return scene.object(r->id);
+    throw InvalidInput("argument '" + name + "' is not an object");
+}
+
+bool FunctionCall::has(const std::string& name) const {
+    auto it = args.find(name);
+    return it != args.end() && !std::holds_alternative<std::monostate>(it->second);
+}
+
+}  // namespace of

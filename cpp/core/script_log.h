@@ -1,0 +1,42 @@
+#pragma once
+// ScriptLog: the Python lines that reproduce every scene-changing call, in
+// order. Replaying them on a fresh scene gives the same result.
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace of {
+
+class ScriptLog {
+public:
+    void append(const std::string& line);
+    std::vector<std::string> lines() const;
+    void clear();
+    // While suspended (e.g. inside a function that itself is logged), appends are dropped.
+    void suspend() { ++suspended_; }
+    void resume() { --suspended_; }
+    bool suspended() const { return suspended_ > 0; }
+    // Called after each append (the scene publishes a ScriptCommand event).
+    void set_listener(std::function<void(const std::string&)> fn) { listener_ = std::move(fn); }
+
+private:
+    mutable std::mutex mutex_;
+    std::vector<std::string> lines_;
+    int suspended_ = 0;
+    std::function<void(const std::string&)> listener_;
+};
+
+// Suspends a log for a scope.
+class ScriptLogPause {
+public:
+    explicit ScriptLogPause(ScriptLog& log) : log_(log) { log_.suspend(); }
+    ~ScriptLogPause() { log_.resume(); }
+    ScriptLogPause(const ScriptLogPause&) = delete;
+    ScriptLogPause& operator=(const ScriptLogPause&) = delete;
+
+private:
+    ScriptLog& log_;
+};
+
+}  // namespace of

@@ -1,0 +1,13 @@
+// type_pointcloud: registers the PointCloud data type (positions, normals,
+// colors, radii). Interfaces: Type. Batch: yes.
+#include "openflipper/core/plugin_api.h"
+#include "openflipper/types/point_cloud.h"
+
+static void init(of::PluginContext& ctx) {
+    ctx.info().description = "Point clouds with optional normals, colors and radii";
+    ctx.info().interfaces = {"Type"};
+    ctx.add_type({"PointCloud", "points with optional normals, colors and radii",
+                  [] { return std::make_unique<of::PointCloudObject>(); }});
+}
+
+OF_PLUGIN(init)

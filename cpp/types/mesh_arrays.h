@@ -1,0 +1,29 @@
+#pragma once
+// MeshArrays: a mesh as flat arrays (structure of arrays), the common
+// currency of fast file readers, writers, numpy and mesh_info.
+#include <cstdint>
+#include <vector>
+
+namespace of {
+
+struct MeshArrays {
+    std::vector<double> points;          // 3 per vertex
+    std::vector<uint32_t> face_offsets;  // CSR: face f uses face_indices[face_offsets[f] .. face_offsets[f+1])
+    std::vector<uint32_t> face_indices;  // face_offsets has n_faces + 1 entries (or is empty for no faces)
+    std::vector<double> vertex_normals;  // empty or 3 per vertex
+    std::vector<float> vertex_colors;    // empty or 4 (RGBA, 0..1) per vertex
+    std::vector<float> face_colors;      // empty or 4 per face
+    std::vector<float> vertex_texcoords; // empty or 2 per vertex
+
+    size_t n_vertices() const { return points.size() / 3; }
+    size_t n_faces() const { return face_offsets.empty() ? 0 : face_offsets.size() - 1; }
+    bool all_triangles() const;
+};
+
+inline bool MeshArrays::all_triangles() const {
+    for (size_t f = 0; f + 1 < face_offsets.size(); ++f)
+        if (face_offsets[f + 1] - face_offsets[f] != 3) return false;
+    return true;
+}
+
+}  // namespace of

@@ -1,0 +1,31 @@
+#pragma once
+// Conversions between MeshArrays (flat arrays from readers and numpy) and
+// the OpenMesh-backed mesh objects.
+#include <memory>
+
+#include "openflipper/types/mesh_arrays.h"
+#include "openflipper/types/mesh_object.h"
+
+namespace of {
+
+struct BuildReport {
+    size_t duplicated_vertices = 0;  // added to keep the mesh manifold (non-manifold input)
+    size_t skipped_faces = 0;        // degenerate: fewer than 3 distinct vertices
+};
+
+// A TriangleMesh when every face is a triangle or force_triangles is set
+// (polygons are fan-triangulated), else a PolyMesh. Indices must be valid
+// (< n_vertices): throws InvalidInput otherwise.
+std::unique_ptr<DataObject> build_mesh(const MeshArrays& a, bool force_triangles = false, BuildReport* report = nullptr);
+std::unique_ptr<TriangleMeshObject> build_triangle_mesh(const MeshArrays& a, BuildReport* report = nullptr);
+std::unique_ptr<PolyMeshObject> build_poly_mesh(const MeshArrays& a, BuildReport* report = nullptr);
+
+// The object's mesh as arrays (positions, faces, and the attributes it has).
+MeshArrays to_arrays(const TriangleMeshObject& m);
+MeshArrays to_arrays(const PolyMeshObject& m);
+// Faces with vertices mapped to their source-file index (undoing splits of
+// non-manifold vertices), for topology statistics that match the file.
+MeshArrays to_source_arrays(const TriangleMeshObject& m);
+MeshArrays to_source_arrays(const PolyMeshObject& m);
+
+}  // namespace of

@@ -1,0 +1,55 @@
+#include "openflipper/types/mesh_object.h"
+
+namespace of {
+
+template <>
+const char* MeshObject<TriMesh>::kTypeName = "TriangleMesh";
+template <>
+const char* MeshObject<PolyMesh>::kTypeName = "PolyMesh";
+
+template <class M>
+MeshObject<M>::MeshObject() : DataObject(kTypeName) {
+    add_properties();
+}
+
+template <class M>
+void MeshObject<M>::add_properties() {
+    mesh_.request_vertex_normals();
+    mesh_.request_face_normals();
+    mesh_.add_property(v_selected_, "v:selected");
+    mesh_.add_property(e_selected_, "e:selected");
+    mesh_.add_property(h_selected_, "h:selected");
+    mesh_.add_property(f_selected_, "f:selected");
+    mesh_.add_property(v_feature_, "v:feature");
+    mesh_.add_property(e_feature_, "e:feature");
+    mesh_.add_property(v_source_, "v:source_index");
+}
+
+template <class M>
+BoundingBox MeshObject<M>::bounding_box() const {
+    BoundingBox b;
+    for (auto vh : mesh_.vertices()) b.extend(mesh_.point(vh).data());
+    return b;
+}
+
+template <class M>
+std::unique_ptr<DataObject> MeshObject<M>::clone() const {
+    auto copy = std::make_unique<MeshObject<M>>();
+    copy_base_into(*copy);
+    // OpenMesh's assignment copies connectivity and every property; the
+    // property handles are the same because they were added in the same order.
+    copy->mesh_ = mesh_;
+    return copy;
+}
+
+template class MeshObject<TriMesh>;
+template class MeshObject<PolyMesh>;
+
+TriangleMeshObject* as_triangle_mesh(DataObject* obj) { return dynamic_cast<TriangleMeshObject*>(obj); }
+PolyMeshObject* as_poly_mesh(DataObject* obj) { return dynamic_cast<PolyMeshObject*>(obj); }
+const TriangleMeshObject* as_triangle_mesh(const DataObject* obj) {
+    return dynamic_cast<const TriangleMeshObject*>(obj);
+}
+const PolyMeshObject* as_poly_mesh(const DataObject* obj) { return dynamic_cast<const PolyMeshObject*>(obj); }
+
+}  // namespace of

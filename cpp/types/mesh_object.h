@@ -1,0 +1,78 @@
+#pragma once
+// MeshObject<M>: a DataObject holding an OpenMesh mesh (TriMesh or PolyMesh)
+// plus the per-element properties the framework needs: selection and
+// feature masks stored as uint8 (so numpy can view them as bool without a
+// copy), and a per-vertex source index where a reader had to duplicate
+// vertices to keep the mesh manifold.
+#include <memory>
+#include <string>
+
+#include "openflipper/core/data_object.h"
+#include "openflipper/types/mesh_traits.h"
+
+namespace of {
+
+template <class M>
+class MeshObject : public DataObject {
+public:
+    using Mesh = M;
+    static const char* kTypeName;  // "TriangleMesh" / "PolyMesh"
+
+    MeshObject();
+
+    Mesh& mesh() { return mesh_; }
+    const Mesh& mesh() const { return mesh_; }
+
+    BoundingBox bounding_box() const override;
+    std::unique_ptr<DataObject> clone() const override;
+
+    // Selection masks, one byte per element (0 or 1).
+    OpenMesh::VPropHandleT<uint8_t> vertex_selection() const { return v_selected_; }
+    OpenMesh::EPropHandleT<uint8_t> edge_selection() const { return e_selected_; }
+    OpenMesh::HPropHandleT<uint8_t> halfedge_selection() const { return h_selected_; }
+    OpenMesh::FPropHandleT<uint8_t> face_selection() const { return f_selected_; }
+    // Feature tags (sharp edges, corner vertices) used by smoothers and renderers.
+    OpenMesh::VPropHandleT<uint8_t> vertex_feature() const { return v_feature_; }
+    OpenMesh::EPropHandleT<uint8_t> edge_feature() const { return e_feature_; }
+    // Index of the vertex in the source file (differs only where a reader
+    // split a non-manifold vertex). -1 when unknown.
+    OpenMesh::VPropHandleT<int> vertex_source_index() const { return v_source_; }
+
+    // Raw pointers to the uint8 masks (for numpy views); valid until the next topology change.
+    uint8_t* vertex_selection_data() { return mask_data(v_selected_, mesh_.n_vertices()); }
+    uint8_t* edge_selection_data() { return mask_data(e_selected_, mesh_.n_edges()); }
+    uint8_t* halfedge_selection_data() { return mask_data(h_selected_, mesh_.n_halfedges()); }
+    uint8_t* face_selection_data() { return mask_data(f_selected_, mesh_.n_faces()); }
+
+    // Whether vertex colors / face colors / normals carry data.
+    bool has_vertex_colors() const { return mesh_.has_vertex_colors(); }
+    bool has_face_colors() const { return mesh_.has_face_colors(); }
+
+private:
+    template <class H>
+    uint8_t* mask_data(H h, size_t n) {
+        return n == 0 ? nullptr : mesh_.property(h).data_vector().data();
+    }
+    void add_properties();
+
+    Mesh mesh_;
+    OpenMesh::VPropHandleT<uint8_t> v_selected_, v_feature_;
+    OpenMesh::EPropHandleT<uint8_t> e_selected_, e_feature_;
+    OpenMesh::HPropHandleT<uint8_t> h_selected_;
+    OpenMesh::FPropHandleT<uint8_t> f_selected_;
+    OpenMesh::VPropHandleT<int> v_source_;
+};
+
+using TriangleMeshObject = MeshObject<TriMesh>;
+using PolyMeshObject = MeshObject<PolyMesh>;
+
+extern template class MeshObject<TriMesh>;
+extern template class MeshObject<PolyMesh>;
+
+// The mesh inside obj if it is a TriangleMesh or PolyMesh, else nullptr.
+TriangleMeshObject* as_triangle_mesh(DataObject* obj);
+PolyMeshObject* as_poly_mesh(DataObject* obj);
+const TriangleMeshObject* as_triangle_mesh(const DataObject* obj);
+const PolyMeshObject* as_poly_mesh(const DataObject* obj);
+
+}  // namespace of

@@ -1,0 +1,179 @@
+// Core: scene, updates, event bus, logger, function registry, script log, plug-in manager.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/core/event_bus.h"
+#include "openflipper/core/function_registry.h"
+#include "openflipper/core/logger.h"
+#include "openflipper/core/plugin_manager.h"
+#include "openflipper/core/scene.h"
+
+using namespace of;
+
+TEST(Scene, IdsAreSequentialPerScene) {
+    Scene a, b;
+    EXPECT_EQ(a.add(std::make_unique<GroupObject>()), 1);
+    EXPECT_EQ(a.add(std::make_unique<GroupObject>()), 2);
+    EXPECT_EQ(b.add(std::make_unique<GroupObject>()), 1);
+    EXPECT_EQ(a.ids().size(), 2u);
+    EXPECT_EQ(b.ids().size(), 1u);
+}
+
+TEST(Scene, RemovedObjectsRaiseAndSharedHandlesSurvive) {
+    Scene s;
+    ObjectId id = s.add(std::make_unique<GroupObject>());
+    auto keep = s.shared(id);
+    s.remove(id);
+    EXPECT_TRUE(keep->deleted());
+    EXPECT_THROW(s.object(id), ObjectDeletedError);
+    EXPECT_THROW(s.object(99), InvalidInput);
+    EXPECT_THROW(s.remove(id), ObjectDeletedError);
+}
+
+TEST(Scene, RemovingAGroupRemovesItsChildren) {
+    Scene s;
+    ObjectId g = s.add(std::make_unique<GroupObject>());
+    ObjectId c = s.add(std::make_unique<GroupObject>(), g);
+    ObjectId other = s.add(std::make_unique<GroupObject>());
+    EXPECT_EQ(s.children(g), std::vector<ObjectId>{c});
+    EXPECT_THROW(s.set_parent(g, c), InvalidInput);  // cycle
+    s.remove(g);
+    EXPECT_FALSE(s.contains(c));
+    EXPECT_TRUE(s.contains(other));
+}
+
+TEST(Scene, UpdatedBumpsVersionsAndNotifies) {
+    Scene s;
+    ObjectId id = s.add(std::make_unique<GroupObject>());
+    std::vector<std::pair<ObjectId, UpdateType>> seen;
+    s.events().subscribe<ObjectUpdated>([&](const ObjectUpdated& e) { seen.push_back({e.id, e.type}); });
+    auto& obj = s.object(id);
+    uint64_t geo = obj.version(UpdateType::Geometry), sel = obj.version(UpdateType::Selection);
+    s.updated(id, UpdateType::Selection);
+    EXPECT_EQ(obj.version(UpdateType::Geometry), geo);
+    EXPECT_GT(obj.version(UpdateType::Selection), sel);
+    s.updated(id, UpdateType::Topology);
+    EXPECT_GT(obj.version(UpdateType::Geometry), geo);  // topology implies geometry
+    ASSERT_EQ(seen.size(), 2u);
+    EXPECT_EQ(seen[0].second, UpdateType::Selection);
+    EXPECT_EQ(update_type_names(UpdateType::Geometry | UpdateType::Selection), "GEOMETRY|SELECTION");
+}
+
+TEST(EventBus, QueuedEventsArriveInOrderFromManyThreads) {
+    EventBus bus;
+    std::vector<int> got;
+    bus.subscribe<JobProgressEvent>([&](const JobProgressEvent& e) { got.push_back(e.job_id); });
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t)
+        threads.emplace_back([&bus, t] {
+            for (int i = 0; i < 250; ++i) bus.post(JobProgressEvent{t * 1000 + i, 0.0, ""});
+        });
+    for (auto& th : threads) th.join();
+    EXPECT_TRUE(got.empty());  // nothing before draining
+    EXPECT_EQ(bus.pending(), 1000u);
+    EXPECT_EQ(bus.process_events(), 1000u);
+    ASSERT_EQ(got.size(), 1000u);
+    // Per thread, order is preserved.
+    for (int t = 0; t < 4; ++t) {
+        int last = -1;
+        for (int id : got)
+            if (id / 1000 == t) {
+                EXPECT_GT(id, last);
+                last = id;
+            }
+    }
+}
+
+TEST(EventBus, FailingHandlerDoesNotStopOthersAndUnsubscribeWorks) {
+    EventBus bus;
+    int calls = 0;
+    bus.subscribe<ObjectAdded>([](const ObjectAdded&) { throw std::runtime_error("boom"); });
+    auto id = bus.subscribe<ObjectAdded>([&](const ObjectAdded&) { ++calls; });
+    bus.publish(ObjectAdded{1});
+    EXPECT_EQ(calls, 1);
+    bus.unsubscribe(id);
+    bus.publish(ObjectAdded{2});
+    EXPECT_EQ(calls, 1);
+}
+
+TEST(Logger, SinksReceiveRecordsAtOrAboveLevel) {
+    std::vector<LogRecord> got;
+    int sink = log().add_sink([&](const LogRecord& r) { got.push_back(r); });
+    log().set_level(LogLevel::Info);
+    log().debug("t", "hidden");
+    log().warning("t", "shown");
+    log().remove_sink(sink);
+    log().warning("t", "after removal");
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_EQ(got[0].message, "shown");
+    EXPECT_EQ(got[0].level, LogLevel::Warning);
+}
+
+static FunctionSpec scale_spec() {
+    FunctionSpec f;
+    f.plugin = "testing_core";
+    f.name = "scale";
+    f.doc = "multiplies";
+    f.params = {required_param("x", ValueType::Double, "value"),
+                param("factor", ValueType::Double, "factor", 2.0).range(0, 10),
+                param("mode", ValueType::String, "mode", std::string("fast")).one_of({"fast", "exact"})};
+    f.fn = [](FunctionCall& c) -> Value { return c.get_double("x") * c.get_double("factor"); };
+    return f;
+}
+
+TEST(FunctionRegistry, BindsDefaultsChecksRangesAndChoices) {
+    auto& reg = FunctionRegistry::instance();
+    reg.remove_plugin("testing_core");
+    reg.add(scale_spec());
+    EXPECT_THROW(reg.add(scale_spec()), PluginError);
+    Scene s;
+    EXPECT_EQ(std::get<double>(reg.call(s, "testing_core", "scale", {int64_t(3)}, {})), 6.0);
+    EXPECT_EQ(std::get<double>(reg.call(s, "testing_core", "scale", {3.0}, {{"factor", 0.5}})), 1.5);
+    EXPECT_THROW(reg.call(s, "testing_core", "scale", {3.0}, {{"factor", 11.0}}), InvalidInput);
+    EXPECT_THROW(reg.call(s, "testing_core", "scale", {3.0}, {{"mode", std::string("slow")}}), InvalidInput);
+    EXPECT_THROW(reg.call(s, "testing_core", "scale", {}, {}), InvalidInput);  // x required
+    EXPECT_THROW(reg.call(s, "testing_core", "scale", {3.0}, {{"nope", 1.0}}), InvalidInput);
+    EXPECT_THROW(reg.call(s, "testing_core", "scale", {std::string("a")}, {}), InvalidInput);
+    EXPECT_THROW(reg.get("testing_core", "missing"), InvalidInput);
+    // Each successful call was logged, exactly reproducible.
+    auto lines = s.script_log().lines();
+    ASSERT_EQ(lines.size(), 2u);
+    EXPECT_EQ(lines[1], "scene.plugins.testing_core.scale(x=3.0, factor=0.5, mode='fast')");
+    reg.remove_plugin("testing_core");
+}
+
+TEST(Value, PythonLiteralsRoundTripDoubles) {
+    EXPECT_EQ(python_literal(Value(0.1)), "0.1");
+    EXPECT_EQ(python_literal(Value(1.0 / 3.0)), "0.3333333333333333");
+    EXPECT_EQ(python_literal(Value(std::string("it's"))), "'it\\'s'");
+    EXPECT_EQ(python_literal(Value(ObjectRef{4})), "scene.object(4)");
+    EXPECT_EQ(python_literal(Value(std::vector<int64_t>{1, 2})), "[1, 2]");
+}
+
+TEST(PluginManager, LoadsGoodPluginsAndRecordsEachFailure) {
+    auto& pm = PluginManager::instance();
+    EXPECT_EQ(pm.load_directory(std::string(OF_TEST_PLUGIN_DIR) + "/good"), 1);
+    EXPECT_TRUE(pm.is_loaded("echo"));
+    Scene s;
+    EXPECT_EQ(std::get<double>(FunctionRegistry::instance().call(s, "echo", "add", {1.0, 2.5}, {})), 3.5);
+
+    size_t errors_before = log().count(LogLevel::Error);
+    EXPECT_EQ(pm.load_directory(std::string(OF_TEST_PLUGIN_DIR) + "/broken"), 0);
+    EXPECT_EQ(pm.load_directory(std::string(OF_TEST_PLUGIN_DIR) + "/dup"), 0);
+    EXPECT_EQ(log().count(LogLevel::Error), errors_before + 5);
+
+    std::map<std::string, std::string> reasons;
+    for (auto& r : pm.records())
+        if (r.status == PluginStatus::Failed) reasons[r.info.name] = r.reason;
+    EXPECT_NE(reasons["bad_abi"].find("ABI version"), std::string::npos);
+    EXPECT_NE(reasons["throws"].find("deliberate failure"), std::string::npos);
+    EXPECT_NE(reasons["no_init"].find("openflipper_plugin_init"), std::string::npos);
+    EXPECT_NE(reasons["unresolved"].find("openflipper_symbol_that_does_not_exist"), std::string::npos);
+    EXPECT_NE(reasons["echo"].find("already loaded"), std::string::npos);
+    // The throwing plug-in's registration was rolled back; the good one still works.
+    EXPECT_FALSE(FunctionRegistry::instance().has("throws", "never"));
+    EXPECT_EQ(std::get<double>(FunctionRegistry::instance().call(s, "echo", "add", {1.0}, {})), 2.0);
+}
