@@ -1,0 +1,22 @@
+#pragma once
+// The last step of every mesh reader: arrays -> the object the caller asked
+// for (TriangleMesh / PolyMesh through build_mesh, or a PointCloud of the
+// vertices when FileOptions::prefer_type is "PointCloud"). Vertex splits and
+// skipped degenerate faces are logged as warnings under the plug-in's name.
+#include <memory>
+#include <string>
+
+#include "openflipper/core/file_format_registry.h"
+#include "openflipper/types/mesh_arrays.h"
+#include "openflipper/types/point_cloud.h"
+
+namespace of::io {
+
+// Throws FileFormatError when the arrays have no vertices or bad indices.
+std::unique_ptr<DataObject> make_mesh_object(MeshArrays&& a, const FileOptions& opts, const std::string& path,
+                                             const std::string& plugin);
+
+// The vertices (with normals and colors) of a as a point cloud.
+std::unique_ptr<PointCloudObject> point_cloud_from_arrays(MeshArrays&& a);
+
+}  // namespace of::io
