@@ -1,0 +1,43 @@
+#pragma once
+// PLY header: format, elements and their properties, as declared before
+// end_header. Shared by the ASCII and binary element readers.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace of::io {
+
+enum class PlyType : uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+enum class PlyFormat : uint8_t { Ascii, BinaryLittleEndian, BinaryBigEndian };
+
+struct PlyProperty {
+    std::string name;
+    PlyType type = PlyType::Float32;        // the value type (of the items, for a list)
+    bool is_list = false;
+    PlyType count_type = PlyType::UInt8;    // lists only
+};
+
+struct PlyElement {
+    std::string name;
+    uint64_t count = 0;
+    std::vector<PlyProperty> properties;
+
+    int find(const std::string& prop) const;  // index or -1
+    bool fixed_size() const;                  // no list properties
+    size_t row_size() const;                  // bytes per row (fixed_size only)
+};
+
+struct PlyHeader {
+    PlyFormat format = PlyFormat::Ascii;
+    std::vector<PlyElement> elements;
+    size_t data_offset = 0;  // first byte after "end_header\n"
+
+    const PlyElement* find(const std::string& element) const;
+};
+
+size_t ply_type_size(PlyType t);
+
+// Parses the header of data[0, size). Throws FileFormatError naming the line.
+PlyHeader parse_ply_header(const std::string& path, const char* data, size_t size);
+
+}  // namespace of::io
