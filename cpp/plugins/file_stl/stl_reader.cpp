@@ -1,0 +1,123 @@
+#include <cstring>
+#include <string_view>
+
+#include "openflipper/plugins/file_common/binary_reader.h"
+#include "openflipper/plugins/file_common/location.h"
+#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/mesh_result.h"
+#include "openflipper/plugins/file_common/number_parse.h"
+#include "openflipper/plugins/file_common/text_encoding.h"
+#include "openflipper/plugins/file_stl/stl_io.h"
+#include "openflipper/plugins/file_stl/stl_weld.h"
+
+namespace of::io {
+
+namespace {
+
+constexpr size_t kHeader = 84, kFacet = 50;
+
+void read_binary(const MappedFile& f, MeshArrays& a) {
+    const uint32_t n = load_value<uint32_t>(f.data() + 80, false);
+    if (uint64_t(n) * kFacet > f.size() - kHeader)
+        fail_at_byte(f.path(), 80, "header declares " + std::to_string(n) + " triangles (" +
+                                       std::to_string(kHeader + uint64_t(n) * kFacet) + " bytes) but the file has " +
+                                       std::to_string(f.size()) + " bytes");
+    std::vector<float> corners(9 * size_t(n));
+    const char* p = f.data() + kHeader;
+    for (size_t t = 0; t < n; ++t, p += kFacet)
+        for (int k = 0; k < 9; ++k) corners[9 * t + size_t(k)] = load_value<float>(p + 12 + 4 * k, false);
+    weld_corners(corners.data(), 3 * size_t(n), a.points, a.face_indices);
+}
+
+class AsciiStl {
+public:
+    explicit AsciiStl(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
+
+    void parse(MeshArrays& a) {
+        p_ = begin_ + check_text_encoding(path_, begin_, size_t(end_ - begin_));
+        std::vector<double> corners;
+        corners.reserve(size_t(end_ - p_) / 25);  // a vertex line is at least "vertex 0 0 0\n"
+        const char* facet = nullptr;
+        size_t in_facet = 0;
+        for (;;) {
+            const std::string_view w = word();
+            if (w.empty()) break;
+            if (w == "vertex") {
+                if (!facet) fail(w.data(), "vertex outside a facet");
+                double v[3];
+                for (double& c : v) {
+                    p_ = skip_space(p_, end_);
+                    const char* q = p_ < end_ ? parse_real(p_, end_, c) : nullptr;
+                    if (!q) fail(p_, "invalid vertex coordinate " + quote_token(p_, end_));
+                    p_ = q;
+                }
+                if (in_facet < 3) corners.insert(corners.end(), v, v + 3);  // extra corners (not STL) are ignored
+                ++in_facet;
+            } else if (w == "facet") {
+                if (facet) fail(w.data(), "facet inside a facet (missing endfacet)");
+                facet = w.data();
+                in_facet = 0;
+                rest_of_line();  // "normal nx ny nz" is recomputed
+            } else if (w == "endfacet") {
+                if (!facet) fail(w.data(), "endfacet without facet");
+                if (in_facet < 3) fail(facet, "facet with " + std::to_string(in_facet) + " vertices");
+                facet = nullptr;
+            } else if (w == "solid" || w == "endsolid") {
+                if (facet) fail(w.data(), std::string(w) + " inside a facet");
+                rest_of_line();  // the solid's name
+            } else if (w == "outer" || w == "loop" || w == "endloop") {
+            } else {
+                fail(w.data(), "unexpected " + quote_token(w.data(), end_));
+            }
+        }
+        if (facet) fail(end_, "unexpected end of file inside a facet");
+        weld_corners(corners.data(), corners.size() / 3, a.points, a.face_indices);
+    }
+
+private:
+    [[noreturn]] void fail(const char* at, const std::string& what) const { fail_at_line(path_, begin_, at, what); }
+    std::string_view word() {
+        p_ = skip_space(p_, end_);
+        const char* s = p_;
+        while (p_ < end_ && !is_space(*p_)) ++p_;
+        return {s, size_t(p_ - s)};
+    }
+    void rest_of_line() {
+        const void* nl = std::memchr(p_, '\n', size_t(end_ - p_));
+        p_ = nl ? static_cast<const char*>(nl) + 1 : end_;
+    }
+
+    const std::string& path_;
+    const char* begin_;
+    const char* end_;
+    const char* p_ = nullptr;
+};
+
+bool looks_ascii(const MappedFile& f) {
+    const char* p = skip_space(f.data(), f.end());
+    if (size_t(f.end() - p) < 5 || std::memcmp(p, "solid", 5) != 0) return false;
+    // Binary files may start with "solid" too: trust the size when it matches the count.
+    if (f.size() >= kHeader && kHeader + uint64_t(load_value<uint32_t>(f.data() + 80, false)) * kFacet == f.size()) return false;
+    return true;
+}
+
+}  // namespace
+
+std::unique_ptr<DataObject> read_stl(const std::string& path, const FileOptions& opts) {
+    MappedFile file(path);
+    MeshArrays a;
+    if (looks_ascii(file)) {
+        AsciiStl(file).parse(a);
+    } else {
+        if (file.size() < kHeader)
+            fail_at_byte(path, file.size(), "too short for a binary STL (" + std::to_string(file.size()) +
+                                                " bytes, the header alone is 84) and not ASCII STL");
+        read_binary(file, a);
+    }
+    if (a.face_indices.empty()) fail_file(path, "no triangles");
+    a.face_offsets.resize(a.face_indices.size() / 3 + 1);
+    for (size_t f = 0; f < a.face_offsets.size(); ++f) a.face_offsets[f] = uint32_t(3 * f);
+    return make_mesh_object(std::move(a), opts, path, "file_stl");
+}
+
+}  // namespace of::io
