@@ -2,6 +2,7 @@
 // Welds triangle-soup corners with exactly equal coordinates (as STL
 // readers need): an open-addressing hash table over the coordinates, in
 // one pass, keeping first-seen order.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
