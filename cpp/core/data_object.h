@@ -12,6 +12,7 @@
 
 namespace of {
 
+class Scene;
 using ObjectId = int;
 constexpr ObjectId kNoObject = -1;
 
@@ -61,6 +62,8 @@ public:
     void bump_versions(UpdateType t);
 
     bool deleted() const { return deleted_; }
+    // The scene holding this object, or nullptr (built but not yet added, or removed).
+    Scene* scene() const { return scene_; }
 
 protected:
     void copy_base_into(DataObject& other) const;  // name, flags, transform
@@ -78,6 +81,7 @@ private:
     ObjectId parent_ = kNoObject;
     std::array<uint64_t, 9> versions_{};
     std::atomic<bool> deleted_{false};
+    Scene* scene_ = nullptr;
 };
 
 // A Group holds no data of its own; children point at it through parent().

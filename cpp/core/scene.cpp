@@ -9,19 +9,28 @@ Scene::Scene() {
 }
 
 Scene::~Scene() {
-    for (auto& [_, obj] : objects_) obj->deleted_ = true;
+    for (auto& [_, obj] : objects_) {
+        obj->deleted_ = true;
+        obj->scene_ = nullptr;
+    }
 }
 
 ObjectId Scene::add(std::unique_ptr<DataObject> obj, ObjectId parent) {
+    return add_shared(std::shared_ptr<DataObject>(std::move(obj)), parent);
+}
+
+ObjectId Scene::add_shared(std::shared_ptr<DataObject> obj, ObjectId parent) {
     if (!obj) throw InvalidInput("Scene::add: null object");
+    if (obj->scene_) throw InvalidInput("object '" + obj->name() + "' is already in a scene");
+    if (obj->deleted_) throw ObjectDeletedError("object '" + obj->name() + "' was removed from its scene");
     ObjectId id;
     {
         std::lock_guard lock(mutex_);
         id = next_id_++;
         obj->id_ = id;
-        obj->deleted_ = false;
+        obj->scene_ = this;
         obj->bump_versions(UpdateType::All);
-        objects_.emplace(id, std::shared_ptr<DataObject>(std::move(obj)));
+        objects_.emplace(id, std::move(obj));
     }
     if (parent != kNoObject) set_parent(id, parent);
     events_.publish(ObjectAdded{id});
@@ -39,6 +48,7 @@ void Scene::remove(ObjectId id) {
                 if (c->parent_ == doomed[i]) doomed.push_back(cid);
         for (ObjectId d : doomed) {
             objects_[d]->deleted_ = true;
+            objects_[d]->scene_ = nullptr;
             objects_.erase(d);
         }
     }

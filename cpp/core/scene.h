@@ -24,6 +24,8 @@ public:
 
     // Takes ownership, assigns the next id, publishes ObjectAdded.
     ObjectId add(std::unique_ptr<DataObject> obj, ObjectId parent = kNoObject);
+    // Adds an object that Python (or another owner) also holds; it must not be in a scene.
+    ObjectId add_shared(std::shared_ptr<DataObject> obj, ObjectId parent = kNoObject);
     // Removes an object (and a group's children); handles to it become invalid.
     void remove(ObjectId id);
     void clear();

@@ -42,6 +42,25 @@ std::unique_ptr<DataObject> MeshObject<M>::clone() const {
     return copy;
 }
 
+template <class M>
+std::shared_ptr<const FaceIndexArrays> MeshObject<M>::face_index_arrays() const {
+    std::lock_guard lock(cache_mutex_);
+    uint64_t v = version(UpdateType::Topology);
+    if (face_cache_ && face_cache_->topology_version == v) return face_cache_;
+    auto c = std::make_shared<FaceIndexArrays>();
+    c->topology_version = v;
+    c->offsets.reserve(mesh_.n_faces() + 1);
+    c->indices.reserve(mesh_.n_faces() * 3);
+    c->offsets.push_back(0);
+    for (auto fh : mesh_.faces()) {
+        for (auto vh : mesh_.fv_range(fh)) c->indices.push_back(vh.idx());
+        c->offsets.push_back(int32_t(c->indices.size()));
+        c->all_triangles = c->all_triangles && c->offsets.back() - c->offsets[c->offsets.size() - 2] == 3;
+    }
+    face_cache_ = c;
+    return c;
+}
+
 template class MeshObject<TriMesh>;
 template class MeshObject<PolyMesh>;
 

@@ -5,12 +5,23 @@
 // copy), and a per-vertex source index where a reader had to duplicate
 // vertices to keep the mesh manifold.
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "openflipper/core/data_object.h"
 #include "openflipper/types/mesh_traits.h"
 
 namespace of {
+
+// Face-vertex index arrays in CSR form, built on demand and cached per
+// topology version (for numpy, renderers, BVHs).
+struct FaceIndexArrays {
+    uint64_t topology_version = 0;
+    std::vector<int32_t> offsets;  // n_faces + 1
+    std::vector<int32_t> indices;
+    bool all_triangles = true;
+};
 
 template <class M>
 class MeshObject : public DataObject {
@@ -48,6 +59,9 @@ public:
     bool has_vertex_colors() const { return mesh_.has_vertex_colors(); }
     bool has_face_colors() const { return mesh_.has_face_colors(); }
 
+    // The cached face index arrays, rebuilt if the topology changed since.
+    std::shared_ptr<const FaceIndexArrays> face_index_arrays() const;
+
 private:
     template <class H>
     uint8_t* mask_data(H h, size_t n) {
@@ -61,6 +75,8 @@ private:
     OpenMesh::HPropHandleT<uint8_t> h_selected_;
     OpenMesh::FPropHandleT<uint8_t> f_selected_;
     OpenMesh::VPropHandleT<int> v_source_;
+    mutable std::mutex cache_mutex_;
+    mutable std::shared_ptr<const FaceIndexArrays> face_cache_;
 };
 
 using TriangleMeshObject = MeshObject<TriMesh>;

@@ -1,0 +1,18 @@
+# The pybind11 module openflipper._core: one file per C++ module.
+find_package(Python REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+file(GLOB binding_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+pybind11_add_module(_core MODULE ${binding_sources})
+target_link_libraries(_core PRIVATE of_types of_warnings)
+foreach(module scenegraph render selection)
+  if(TARGET of_${module})
+    target_link_libraries(_core PRIVATE of_${module})
+    target_compile_definitions(_core PRIVATE OF_HAVE_${module})
+  endif()
+endforeach()
+set_target_properties(_core PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${OF_BUILD_PKG}
+  BUILD_RPATH "$ORIGIN/lib"
+  INSTALL_RPATH "$ORIGIN/lib")
+install(TARGETS _core LIBRARY DESTINATION ${OF_PKG_DIR})

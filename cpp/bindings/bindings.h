@@ -1,0 +1,53 @@
+#pragma once
+// Shared declarations of the pybind11 module: one bind_<module> per C++ module.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "openflipper/core/data_object.h"
+#include "openflipper/core/errors.h"
+#include "openflipper/core/value.h"
+
+namespace of::py_bind {
+
+namespace py = pybind11;
+
+void bind_core(py::module_& m);
+void bind_plugins(py::module_& m);
+void bind_types(py::module_& m);
+void bind_point_cloud(py::module_& m);
+
+// Value <-> Python object. Objects become ObjectRefs (their id) and back.
+Value to_value(const py::handle& h);
+py::object from_value(const Value& v, class Scene* scene);
+
+// Raises ObjectDeletedError for a handle whose object was removed.
+template <class T>
+T& alive(T& obj) {
+    if (obj.deleted()) throw ObjectDeletedError("object '" + obj.name() + "' (id " + std::to_string(obj.id()) + ") was removed from its scene");
+    return obj;
+}
+
+// A numpy array viewing `data` (no copy) that keeps `owner` alive.
+template <class T>
+py::array_t<T> view(T* data, std::vector<py::ssize_t> shape, py::handle owner, bool writable = true) {
+    std::vector<py::ssize_t> strides(shape.size());
+    py::ssize_t s = sizeof(T);
+    for (size_t i = shape.size(); i-- > 0;) {
+        strides[i] = s;
+        s *= shape[i];
+    }
+    static T dummy{};
+    py::array_t<T> a(shape, strides, data ? data : &dummy, owner);
+    if (!writable) py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    return a;
+}
+
+// A (shape) array of dtype bool viewing uint8 storage.
+py::array bool_view(uint8_t* data, py::ssize_t n, py::handle owner);
+
+// Appends a line to the object's scene's script log (if it is in a scene).
+void log_line(const DataObject& obj, const std::string& line);
+std::string object_expr(const DataObject& obj);  // "scene.object(3)"
+
+}  // namespace of::py_bind

@@ -1,0 +1,331 @@
+// Bindings of cpp/core: errors, UpdateType, DataObject, Group, Scene,
+// function registry, logger bridge, events.
+#include <pybind11/functional.h>
+
+#include "openflipper/bindings/bindings.h"
+#include "openflipper/core/function_registry.h"
+#include "openflipper/core/logger.h"
+#include "openflipper/core/scene.h"
+#include "openflipper/core/type_registry.h"
+
+namespace of::py_bind {
+
+namespace {
+
+// A Python callable that may be destroyed from any thread.
+std::shared_ptr<py::object> hold(py::object fn) {
+    return std::shared_ptr<py::object>(new py::object(std::move(fn)), [](py::object* o) {
+        if (!Py_IsInitialized()) return;  // interpreter gone: leak rather than crash
+        py::gil_scoped_acquire gil;
+        delete o;
+    });
+}
+
+py::object event_to_python(const std::string& name, const std::any& e) {
+    py::dict d;
+    d["type"] = name;
+    if (auto* a = std::any_cast<ObjectAdded>(&e)) d["id"] = a->id;
+    else if (auto* r = std::any_cast<ObjectRemoved>(&e)) d["id"] = r->id;
+    else if (auto* u = std::any_cast<ObjectUpdated>(&e)) {
+        d["id"] = u->id;
+        d["update"] = uint32_t(u->type);
+    } else if (auto* s = std::any_cast<ScriptCommand>(&e)) d["line"] = s->line;
+    else if (auto* j = std::any_cast<JobProgressEvent>(&e)) {
+        d["job"] = j->job_id;
+        d["progress"] = j->fraction;
+        d["stage"] = j->stage;
+    } else if (auto* p = std::any_cast<std::shared_ptr<py::object>>(&e)) d["payload"] = **p;
+    return d;
+}
+
+py::dict param_to_dict(const ParamSpec& p) {
+    py::dict d;
+    d["name"] = p.name;
+    d["type"] = value_type_name(p.type);
+    d["doc"] = p.doc;
+    d["default"] = from_value(p.default_value, nullptr);
+    d["required"] = p.required;
+    d["min"] = p.min ? py::object(py::float_(*p.min)) : py::none();
+    d["max"] = p.max ? py::object(py::float_(*p.max)) : py::none();
+    d["choices"] = p.choices;
+    d["object_type"] = p.object_type;
+    return d;
+}
+
+py::dict function_to_dict(const FunctionSpec& f) {
+    py::dict d;
+    d["plugin"] = f.plugin;
+    d["name"] = f.name;
+    d["doc"] = f.doc;
+    d["changes_scene"] = f.changes_scene;
+    d["long_running"] = f.long_running;
+    py::list params;
+    for (auto& p : f.params) params.append(param_to_dict(p));
+    d["params"] = params;
+    return d;
+}
+
+ValueType value_type_from_name(const std::string& n) {
+    for (int t = 0; t <= int(ValueType::Dict); ++t)
+        if (n == value_type_name(ValueType(t))) return ValueType(t);
+    throw InvalidInput("unknown parameter type '" + n + "'");
+}
+
+}  // namespace
+
+void bind_core(py::module_& m) {
+    // InvalidInput and IndexOutOfRange derive from std::invalid_argument and
+    // std::out_of_range, which pybind11 already maps to ValueError / IndexError.
+    py::register_exception<FileFormatError>(m, "FileFormatError", PyExc_ValueError);
+    py::register_exception<ObjectDeletedError>(m, "ObjectDeletedError", PyExc_RuntimeError);
+    py::register_exception<PluginError>(m, "PluginError", PyExc_RuntimeError);
+    py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
+
+    py::enum_<UpdateType>(m, "Update", py::arithmetic(), "What changed on an object (a bitmask).")
+        .value("NONE", UpdateType::None)
+        .value("GEOMETRY", UpdateType::Geometry)
+        .value("TOPOLOGY", UpdateType::Topology)
+        .value("SELECTION", UpdateType::Selection)
+        .value("COLOR", UpdateType::Color)
+        .value("TEXTURE", UpdateType::Texture)
+        .value("VISIBILITY", UpdateType::Visibility)
+        .value("TRANSFORM", UpdateType::Transform)
+        .value("NAME", UpdateType::Name)
+        .value("NORMALS", UpdateType::Normals)
+        .value("ALL", UpdateType::All);
+    m.def("update_type_names", [](uint32_t t) { return update_type_names(UpdateType(t)); },
+          "'GEOMETRY|SELECTION' style name of an update bitmask.");
+
+    py::class_<DataObject, std::shared_ptr<DataObject>>(m, "DataObject", "Base of every object a Scene holds.")
+        .def_property_readonly("id", [](DataObject& o) { return alive(o).id(); }, "Id in its scene (-1 before it is added).")
+        .def_property_readonly("type_name", [](DataObject& o) { return alive(o).type_name(); }, "Registered type name.")
+        .def_property(
+            "name", [](DataObject& o) { return alive(o).name(); },
+            [](DataObject& o, const std::string& n) {
+                alive(o).set_name(n);
+                log_line(o, object_expr(o) + ".name = " + python_string_literal(n));
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Name);
+            })
+        .def_property_readonly("source_path", [](DataObject& o) { return alive(o).source_path(); }, "File it was loaded from.")
+        .def_property(
+            "visible", [](DataObject& o) { return alive(o).visible(); },
+            [](DataObject& o, bool v) {
+                alive(o).set_visible(v);
+                log_line(o, object_expr(o) + ".visible = " + (v ? "True" : "False"));
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Visibility);
+            })
+        .def_property(
+            "target", [](DataObject& o) { return alive(o).target(); },
+            [](DataObject& o, bool v) {
+                alive(o).set_target(v);
+                log_line(o, object_expr(o) + ".target = " + (v ? "True" : "False"));
+            })
+        .def_property(
+            "source", [](DataObject& o) { return alive(o).source(); },
+            [](DataObject& o, bool v) {
+                alive(o).set_source(v);
+                log_line(o, object_expr(o) + ".source = " + (v ? "True" : "False"));
+            })
+        .def_property(
+            "transform",
+            [](DataObject& o) {
+                auto& t = alive(o).transform();
+                py::array_t<double> a({4, 4});
+                for (int r = 0; r < 4; ++r)
+                    for (int c = 0; c < 4; ++c) a.mutable_at(r, c) = t[size_t(c * 4 + r)];
+                return a;
+            },
+            [](DataObject& o, py::array_t<double, py::array::c_style | py::array::forcecast> a) {
+                if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
+                    throw py::value_error("transform must be a 4x4 matrix");
+                std::array<double, 16> t;
+                std::string rows;
+                for (int r = 0; r < 4; ++r) {
+                    rows += r ? ", [" : "[";
+                    for (int c = 0; c < 4; ++c) {
+                        t[size_t(c * 4 + r)] = a.at(r, c);
+                        rows += (c ? ", " : "") + python_literal(Value(a.at(r, c)));
+                    }
+                    rows += "]";
+                }
+                alive(o).set_transform(t);
+                log_line(o, object_expr(o) + ".transform = [" + rows + "]");
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Transform);
+            },
+            "4x4 model matrix (row-major numpy copy; OpenGL conventions).")
+        .def_property_readonly("parent_id", [](DataObject& o) { return alive(o).parent(); }, "Id of the parent Group or -1.")
+        .def_property_readonly("deleted", &DataObject::deleted, "True once removed from its scene.")
+        .def_property_readonly("in_scene", [](DataObject& o) { return o.scene() != nullptr; })
+        .def("bounding_box",
+             [](DataObject& o) -> py::object {
+                 auto b = alive(o).bounding_box();
+                 if (!b.valid) return py::none();
+                 return py::make_tuple(b.min, b.max);
+             },
+             "(min, max) corners in object space, or None when empty.")
+        .def("update",
+             [](DataObject& o, uint32_t t) {
+                 if (alive(o).scene()) o.scene()->updated(o.id(), UpdateType(t));
+                 else o.bump_versions(UpdateType(t));
+             },
+             py::arg("what"), "Announces a change made through a numpy view (Update.GEOMETRY, ...).")
+        .def("_log", [](DataObject& o, const std::string& line) { log_line(alive(o), line); },
+             "Appends a line to the script log of the object's scene.")
+        .def("__repr__", [](DataObject& o) {
+            if (o.deleted()) return std::string("<deleted object>");
+            return "<" + o.type_name() + " '" + o.name() + "' id=" + std::to_string(o.id()) + ">";
+        });
+
+    py::class_<GroupObject, DataObject, std::shared_ptr<GroupObject>>(m, "Group", "A named group of objects.")
+        .def(py::init<>());
+
+    py::class_<Scene, std::shared_ptr<Scene>>(m, "_Scene", "C++ scene; use openflipper.Scene.")
+        .def(py::init<>())
+        .def("_add", [](Scene& s, std::shared_ptr<DataObject> o, ObjectId parent) { return s.add_shared(std::move(o), parent); },
+             py::arg("obj"), py::arg("parent") = kNoObject)
+        .def("_remove", &Scene::remove)
+        .def("_clear", &Scene::clear)
+        .def("object", [](Scene& s, ObjectId id) { return s.shared(id); }, py::arg("id"),
+             "The object with this id; raises ObjectDeletedError if it was removed.")
+        .def("contains", &Scene::contains)
+        .def("ids", &Scene::ids)
+        .def("children", &Scene::children)
+        .def("_set_parent", &Scene::set_parent)
+        .def("_load",
+             [](Scene& s, const std::string& path, bool force_triangles, const std::string& prefer) {
+                 FileOptions opts;
+                 opts.force_triangles = force_triangles;
+                 opts.prefer_type = prefer;
+                 ObjectId id;
+                 {
+                     py::gil_scoped_release nogil;
+                     id = s.load(path, opts);
+                 }
+                 return s.shared(id);
+             },
+             py::arg("path"), py::arg("force_triangles") = false, py::arg("prefer_type") = "")
+        .def("_save",
+             [](Scene& s, ObjectId id, const std::string& path, bool binary) {
+                 FileOptions opts;
+                 opts.binary = binary;
+                 py::gil_scoped_release nogil;
+                 s.save(id, path, opts);
+             },
+             py::arg("id"), py::arg("path"), py::arg("binary") = true)
+        .def("_updated", [](Scene& s, ObjectId id, uint32_t t) { s.updated(id, UpdateType(t)); })
+        .def("_bounding_box",
+             [](Scene& s) -> py::object {
+                 auto b = s.bounding_box();
+                 if (!b.valid) return py::none();
+                 return py::make_tuple(b.min, b.max);
+             })
+        .def("script_log", [](Scene& s) { return s.script_log().lines(); },
+             "The Python lines that reproduce every scene-changing call so far.")
+        .def("_log_command", [](Scene& s, const std::string& line) { s.script_log().append(line); })
+        .def("_suspend_log", [](Scene& s) { s.script_log().suspend(); })
+        .def("_resume_log", [](Scene& s) { s.script_log().resume(); })
+        .def("clear_script_log", [](Scene& s) { s.script_log().clear(); })
+        .def("_call",
+             [](Scene& s, const std::string& plugin, const std::string& name, py::args args, py::kwargs kwargs) {
+                 std::vector<Value> positional;
+                 for (auto a : args) positional.push_back(to_value(a));
+                 Args keywords;
+                 for (auto [k, v] : kwargs) keywords[py::str(k)] = to_value(v);
+                 Value result;
+                 {
+                     py::gil_scoped_release nogil;
+                     result = FunctionRegistry::instance().call(s, plugin, name, positional, keywords);
+                 }
+                 return from_value(result, &s);
+             })
+        .def("subscribe",
+             [](Scene& s, const std::string& name, py::function fn) {
+                 auto held = hold(fn);
+                 return s.events().subscribe_raw(name, [held](const std::string& n, const std::any& e) {
+                     py::gil_scoped_acquire gil;
+                     (*held)(event_to_python(n, e));
+                 });
+             },
+             py::arg("event"), py::arg("callback"),
+             "Calls callback(dict) for each event of this name ('ObjectUpdated', '*' for all). Returns an id.")
+        .def("unsubscribe", [](Scene& s, int id) { s.events().unsubscribe(id); })
+        .def("publish",
+             [](Scene& s, const std::string& name, py::object payload) { s.events().publish_custom(name, hold(payload)); },
+             "Dispatches a custom event now.")
+        .def("post",
+             [](Scene& s, const std::string& name, py::object payload) { s.events().post_custom(name, hold(payload)); },
+             "Queues a custom event (thread-safe); delivered by process_events().")
+        .def("process_events",
+             [](Scene& s) {
+                 py::gil_scoped_release nogil;
+                 return s.events().process_events();
+             },
+             "Delivers queued events; returns how many.");
+
+    // Function registry: the Python side wraps these in scene.plugins.<p>.<f>.
+    m.def("functions",
+          [](const std::string& plugin) {
+              py::list out;
+              for (auto* f : FunctionRegistry::instance().functions(plugin)) out.append(function_to_dict(*f));
+              return out;
+          },
+          py::arg("plugin") = "", "Registered functions (all, or one plug-in's) with their parameter specs.");
+    m.def("register_function",
+          [](const std::string& plugin, const std::string& name, const std::string& doc, py::list params, bool changes_scene,
+             bool long_running, py::function fn) {
+              FunctionSpec spec;
+              spec.plugin = plugin;
+              spec.name = name;
+              spec.doc = doc;
+              spec.changes_scene = changes_scene;
+              spec.long_running = long_running;
+              for (auto item : params) {
+                  auto d = item.cast<py::dict>();
+                  ParamSpec p = param(d["name"].cast<std::string>(), value_type_from_name(d["type"].cast<std::string>()),
+                                      d.contains("doc") ? d["doc"].cast<std::string>() : "",
+                                      d.contains("default") ? to_value(d["default"]) : Value{});
+                  if (d.contains("required")) p.required = d["required"].cast<bool>();
+                  if (d.contains("min") && !d["min"].is_none()) p.min = d["min"].cast<double>();
+                  if (d.contains("max") && !d["max"].is_none()) p.max = d["max"].cast<double>();
+                  if (d.contains("choices")) p.choices = d["choices"].cast<std::vector<std::string>>();
+                  if (d.contains("object_type")) p.object_type = d["object_type"].cast<std::string>();
+                  spec.params.push_back(p);
+              }
+              auto held = hold(fn);
+              spec.fn = [held](FunctionCall& call) -> Value {
+                  py::gil_scoped_acquire gil;
+                  py::dict kwargs;
+                  for (auto& [k, v] : call.args) kwargs[py::str(k)] = from_value(v, &call.scene);
+                  py::object scene = py::cast(&call.scene, py::return_value_policy::reference);
+                  return to_value((*held)(scene, **kwargs));
+              };
+              FunctionRegistry::instance().add(std::move(spec));
+          },
+          py::arg("plugin"), py::arg("name"), py::arg("doc"), py::arg("params"), py::arg("changes_scene"),
+          py::arg("long_running"), py::arg("fn"), "Registers a Python function in the C++ function registry.");
+    m.def("unregister_plugin_functions", [](const std::string& plugin) { FunctionRegistry::instance().remove_plugin(plugin); });
+
+    // Logger bridge: C++ records go to Python's logging through a sink.
+    m.def("add_log_sink",
+          [](py::function fn) {
+              auto held = hold(fn);
+              return Logger::instance().add_sink([held](const LogRecord& r) {
+                  if (!Py_IsInitialized()) return;
+                  py::gil_scoped_acquire gil;
+                  try {
+                      (*held)(int(r.level), r.source, r.message);
+                  } catch (py::error_already_set& e) {
+                      e.discard_as_unraisable("openflipper log sink");
+                  }
+              });
+          },
+          "Installs fn(level, source, message) as a log sink; returns its id.");
+    m.def("remove_log_sink", [](int id) { Logger::instance().remove_sink(id); });
+    m.def("log", [](int level, const std::string& src, const std::string& msg) { Logger::instance().log(LogLevel(level), src, msg); });
+    m.def("set_log_level", [](int level) { Logger::instance().set_level(LogLevel(level)); });
+    m.def("log_count", [](int at_least) { return Logger::instance().count(LogLevel(at_least)); },
+          "How many records at or above this level were logged since start.");
+    m.def("type_names", [] { return TypeRegistry::instance().names(); }, "Registered data type names.");
+}
+
+}  // namespace of::py_bind

@@ -1,0 +1,12 @@
+// openflipper._core: the C++ core as a Python extension. Classes are
+// declared before they are used in signatures (core, then types).
+#include "openflipper/bindings/bindings.h"
+
+PYBIND11_MODULE(_core, m) {
+    using namespace of::py_bind;
+    m.doc() = "openflipper's C++ core (use the openflipper package, not this module)";
+    bind_core(m);
+    bind_plugins(m);
+    bind_types(m);
+    bind_point_cloud(m);
+}

@@ -1,0 +1,95 @@
+// Bindings of PointCloud: numpy views of positions, normals, colors, radii
+// and the selection mask.
+#include "openflipper/bindings/bindings.h"
+#include "openflipper/core/scene.h"
+#include "openflipper/types/point_cloud.h"
+
+namespace of::py_bind {
+
+namespace {
+
+using FloatArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+template <class T>
+void assign_rows(std::vector<T>& dst, py::array src, size_t n, size_t width, std::initializer_list<size_t> allowed, const char* what) {
+    py::array_t<T, py::array::c_style | py::array::forcecast> a = src;
+    size_t w = a.ndim() == 1 ? 1 : size_t(a.shape(1));
+    bool shape_ok = (a.ndim() == 1 && width == 1) || a.ndim() == 2;
+    bool width_ok = std::find(allowed.begin(), allowed.end(), w) != allowed.end();
+    if (!shape_ok || !width_ok || size_t(a.shape(0)) != n)
+        throw py::value_error(std::string(what) + " must have " + std::to_string(n) + " rows of width " + std::to_string(width));
+    dst.assign(n * width, T(1));
+    for (size_t i = 0; i < n; ++i)
+        for (size_t k = 0; k < w; ++k) dst[i * width + k] = a.data()[i * w + k];
+}
+
+}  // namespace
+
+void bind_point_cloud(py::module_& m) {
+    using PC = PointCloudObject;
+    py::class_<PC, DataObject, std::shared_ptr<PC>>(m, "PointCloud", "Points with optional normals, colors and radii.")
+        .def(py::init<>())
+        .def_static(
+            "from_arrays",
+            [](py::array P, py::object normals, py::object colors, py::object radii) {
+                if (P.ndim() != 2 || P.shape(1) != 3) throw py::value_error("points must have shape (n, 3)");
+                char kind = P.dtype().kind();
+                if (kind != 'f' && kind != 'i' && kind != 'u') throw py::type_error("points must be a float array");
+                auto pc = std::make_shared<PC>();
+                FloatArray p = P;
+                pc->positions.assign(p.data(), p.data() + p.size());
+                size_t n = pc->size();
+                pc->selection.assign(n, 0);
+                if (!normals.is_none()) assign_rows(pc->normals, normals, n, 3, {3}, "normals");
+                if (!colors.is_none()) assign_rows(pc->colors, colors, n, 4, {3, 4}, "colors");
+                if (!radii.is_none()) assign_rows(pc->radii, radii, n, 1, {1}, "radii");
+                return pc;
+            },
+            py::arg("points"), py::arg("normals") = py::none(), py::arg("colors") = py::none(), py::arg("radii") = py::none(),
+            "Builds a point cloud (copies the data).")
+        .def_property_readonly("n_points", [](PC& o) { return alive(o).size(); })
+        .def_property_readonly("points", [](std::shared_ptr<PC> s) {
+            auto& o = alive(*s);
+            return view(o.positions.data(), {py::ssize_t(o.size()), 3}, py::cast(s));
+        }, "Writable (n, 3) float64 view (no copy).")
+        .def_property_readonly("normals", [](std::shared_ptr<PC> s) -> py::object {
+            auto& o = alive(*s);
+            if (!o.has_normals()) return py::none();
+            return view(o.normals.data(), {py::ssize_t(o.size()), 3}, py::cast(s));
+        }, "Writable (n, 3) view or None.")
+        .def_property_readonly("colors", [](std::shared_ptr<PC> s) -> py::object {
+            auto& o = alive(*s);
+            if (!o.has_colors()) return py::none();
+            return view(o.colors.data(), {py::ssize_t(o.size()), 4}, py::cast(s));
+        }, "Writable (n, 4) float32 RGBA view or None.")
+        .def_property_readonly("radii", [](std::shared_ptr<PC> s) -> py::object {
+            auto& o = alive(*s);
+            if (!o.has_radii()) return py::none();
+            return view(o.radii.data(), {py::ssize_t(o.size())}, py::cast(s));
+        }, "Writable (n,) float32 view or None.")
+        .def_property_readonly("selection_mask", [](std::shared_ptr<PC> s) {
+            auto& o = alive(*s);
+            o.selection.resize(o.size());
+            return bool_view(o.selection.data(), py::ssize_t(o.size()), py::cast(s));
+        }, "Writable (n,) bool view of the point selection.")
+        .def("set_points", [](PC& o, py::array P) {
+            alive(o);
+            assign_rows(o.positions, P, o.size(), 3, {3}, "points");
+            if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
+        }, py::arg("points"), "Copies (n, 3) positions in.")
+        .def("info", [](PC& o) {
+            alive(o);
+            py::dict d;
+            d["vertices"] = o.size();
+            auto b = o.bounding_box();
+            d["bbox"] = py::make_tuple(py::make_tuple(b.min[0], b.min[1], b.min[2]), py::make_tuple(b.max[0], b.max[1], b.max[2]));
+            py::list attrs;
+            if (o.has_normals()) attrs.append("normals");
+            if (o.has_colors()) attrs.append("colors");
+            if (o.has_radii()) attrs.append("radii");
+            d["attributes"] = attrs;
+            return d;
+        }, "Point count, bbox and which attributes the cloud carries.");
+}
+
+}  // namespace of::py_bind

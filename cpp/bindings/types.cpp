@@ -1,0 +1,323 @@
+// Bindings of cpp/types meshes: TriangleMesh and PolyMesh with numpy views
+// of their own storage (no copies) and cached index arrays.
+#include "openflipper/bindings/bindings.h"
+#include "openflipper/core/scene.h"
+#include "openflipper/types/mesh_build.h"
+#include "openflipper/types/mesh_info.h"
+#include "openflipper/types/mesh_object.h"
+
+namespace of::py_bind {
+
+namespace {
+
+using IndexArray = py::array_t<int64_t, py::array::c_style | py::array::forcecast>;
+using PointArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+void check_points(const py::array& a, const char* what) {
+    if (a.ndim() != 2 || a.shape(1) != 3)
+        throw py::value_error(std::string(what) + " must have shape (n, 3), got " + std::string(py::str(a.attr("shape"))));
+}
+
+void check_numeric(const py::array& a, const char* what, bool integer) {
+    char kind = a.dtype().kind();
+    bool ok = integer ? (kind == 'i' || kind == 'u') : (kind == 'f' || kind == 'i' || kind == 'u');
+    if (!ok)
+        throw py::type_error(std::string(what) + " must be " + (integer ? "an integer" : "a float") + " array, got dtype " +
+                             std::string(py::str(a.dtype())));
+}
+
+// Builds MeshArrays from V (n,3) and either F (f,k) or CSR offsets + indices.
+MeshArrays arrays_from_python(py::array V, py::object F, py::object offsets) {
+    check_numeric(V, "vertices", false);
+    check_points(V, "vertices");
+    PointArray v = V;
+    MeshArrays a;
+    a.points.assign(v.data(), v.data() + v.size());
+    auto append_index = [&](int64_t i) {
+        if (i < 0 || i >= int64_t(a.n_vertices()))
+            throw IndexOutOfRange("face index " + std::to_string(i) + " out of range [0, " + std::to_string(a.n_vertices()) + ")");
+        a.face_indices.push_back(uint32_t(i));
+    };
+    if (!offsets.is_none()) {
+        py::array fi = py::array::ensure(F);
+        py::array fo = py::array::ensure(offsets);
+        if (!fi || !fo) throw py::type_error("face_indices and face_offsets must be arrays");
+        check_numeric(fi, "face_indices", true);
+        check_numeric(fo, "face_offsets", true);
+        IndexArray idx = fi, off = fo;
+        if (off.ndim() != 1 || off.size() < 1 || off.at(0) != 0 || off.at(off.size() - 1) != idx.size())
+            throw py::value_error("face_offsets must be 1-D, start at 0 and end at len(face_indices)");
+        for (py::ssize_t k = 0; k < idx.size(); ++k) append_index(idx.data()[k]);
+        for (py::ssize_t k = 0; k < off.size(); ++k) {
+            if (k && off.data()[k] < off.data()[k - 1] + 3) throw py::value_error("every face needs at least 3 vertices (face_offsets)");
+            a.face_offsets.push_back(uint32_t(off.data()[k]));
+        }
+        return a;
+    }
+    py::array fa = py::array::ensure(F);
+    if (!fa) throw py::type_error("faces must be an (f, k) integer array");
+    check_numeric(fa, "faces", true);
+    if (fa.ndim() != 2 || fa.shape(1) < 3)
+        throw py::value_error("faces must have shape (f, k) with k >= 3, got " + std::string(py::str(fa.attr("shape"))));
+    IndexArray f = fa;
+    const py::ssize_t k = f.shape(1);
+    a.face_offsets.push_back(0);
+    for (py::ssize_t r = 0; r < f.shape(0); ++r) {
+        for (py::ssize_t c = 0; c < k; ++c) append_index(f.at(r, c));
+        a.face_offsets.push_back(uint32_t(a.face_indices.size()));
+    }
+    if (f.shape(0) == 0) a.face_offsets.clear();
+    return a;
+}
+
+py::dict info_dict(const MeshInfo& i) {
+    py::dict d;
+    d["vertices"] = i.vertices;
+    d["edges"] = i.edges;
+    d["faces"] = i.faces;
+    d["bbox"] = py::make_tuple(py::make_tuple(i.bbox_min[0], i.bbox_min[1], i.bbox_min[2]),
+                               py::make_tuple(i.bbox_max[0], i.bbox_max[1], i.bbox_max[2]));
+    d["area"] = i.area;
+    d["volume"] = i.volume ? py::object(py::float_(*i.volume)) : py::none();
+    d["components"] = i.components;
+    d["boundary_loops"] = i.boundary_loops;
+    d["genus"] = i.genus ? py::object(py::int_(*i.genus)) : py::none();
+    d["non_manifold_edges"] = i.non_manifold_edges;
+    d["non_manifold_vertices"] = i.non_manifold_vertices;
+    d["unreferenced_vertices"] = i.unreferenced_vertices;
+    return d;
+}
+
+template <class Obj>
+struct SelectionView {
+    std::shared_ptr<Obj> obj;
+};
+
+template <class Obj>
+py::array cached_indices(std::shared_ptr<Obj> self, bool offsets) {
+    auto cache = alive(*self).face_index_arrays();
+    auto& vec = offsets ? cache->offsets : cache->indices;
+    py::capsule owner(new std::shared_ptr<const FaceIndexArrays>(cache),
+                      [](void* p) { delete static_cast<std::shared_ptr<const FaceIndexArrays>*>(p); });
+    return view(const_cast<int32_t*>(vec.data()), {py::ssize_t(vec.size())}, owner, false);
+}
+
+template <class Obj>
+void set_mask(Obj& o, uint8_t* dst, size_t n, py::array values, const char* what) {
+    py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
+    if (b.ndim() != 1 || size_t(b.shape(0)) != n)
+        throw py::value_error(std::string(what) + " mask must have shape (" + std::to_string(n) + ",)");
+    for (size_t i = 0; i < n; ++i) dst[i] = b.data()[i] ? 1 : 0;
+    if (o.scene()) o.scene()->updated(o.id(), UpdateType::Selection);
+}
+
+template <class Obj>
+void bind_mesh(py::module_& m, const char* name, const char* doc) {
+    using Sel = SelectionView<Obj>;
+    std::string sel_name = std::string(name) + "Selection";
+    py::class_<Sel>(m, sel_name.c_str(), "Selection masks as writable numpy bool views of the mesh's own storage.")
+        .def_property(
+            "vertices", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.vertex_selection_data(), py::ssize_t(o.mesh().n_vertices()), py::cast(s.obj)); },
+            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.vertex_selection_data(), o.mesh().n_vertices(), v, "vertex"); })
+        .def_property(
+            "edges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.edge_selection_data(), py::ssize_t(o.mesh().n_edges()), py::cast(s.obj)); },
+            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.edge_selection_data(), o.mesh().n_edges(), v, "edge"); })
+        .def_property(
+            "halfedges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.halfedge_selection_data(), py::ssize_t(o.mesh().n_halfedges()), py::cast(s.obj)); },
+            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.halfedge_selection_data(), o.mesh().n_halfedges(), v, "halfedge"); })
+        .def_property(
+            "faces", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.face_selection_data(), py::ssize_t(o.mesh().n_faces()), py::cast(s.obj)); },
+            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.face_selection_data(), o.mesh().n_faces(), v, "face"); });
+
+    py::class_<Obj, DataObject, std::shared_ptr<Obj>> cls(m, name, doc);
+    cls.def(py::init<>(), "An empty mesh.")
+        .def_static(
+            "from_arrays",
+            [](py::array V, py::object F) {
+                MeshArrays a = arrays_from_python(V, F, py::none());
+                if constexpr (std::is_same_v<Obj, TriangleMeshObject>) {
+                    if (!a.all_triangles()) throw py::value_error("TriangleMesh.from_arrays needs faces of shape (f, 3)");
+                    return std::shared_ptr<Obj>(build_triangle_mesh(a));
+                } else {
+                    return std::shared_ptr<Obj>(build_poly_mesh(a));
+                }
+            },
+            py::arg("vertices"), py::arg("faces"),
+            "Builds a mesh from vertices (n, 3) float and faces (f, k) int. Copies the data.")
+        .def_static(
+            "from_csr",
+            [](py::array V, py::object indices, py::object offsets) {
+                MeshArrays a = arrays_from_python(V, indices, offsets);
+                if constexpr (std::is_same_v<Obj, TriangleMeshObject>) {
+                    if (!a.all_triangles()) throw py::value_error("TriangleMesh.from_csr needs triangles (every offset step 3)");
+                    return std::shared_ptr<Obj>(build_triangle_mesh(a));
+                } else {
+                    return std::shared_ptr<Obj>(build_poly_mesh(a));
+                }
+            },
+            py::arg("vertices"), py::arg("face_indices"), py::arg("face_offsets"),
+            "Builds a mesh from vertices and faces in CSR form (mixed valences). Copies the data.")
+        .def_property_readonly("n_vertices", [](Obj& o) { return alive(o).mesh().n_vertices(); })
+        .def_property_readonly("n_edges", [](Obj& o) { return alive(o).mesh().n_edges(); })
+        .def_property_readonly("n_faces", [](Obj& o) { return alive(o).mesh().n_faces(); })
+        .def_property_readonly(
+            "points",
+            [](std::shared_ptr<Obj> self) {
+                auto& mesh = alive(*self).mesh();
+                double* p = mesh.n_vertices() ? const_cast<double*>(mesh.points()[0].data()) : nullptr;
+                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, py::cast(self));
+            },
+            "Writable (n, 3) float64 view of the vertex positions (no copy). Call update(Update.GEOMETRY) after writing. "
+            "Valid until the next topology change.")
+        .def_property_readonly(
+            "vertex_normals",
+            [](std::shared_ptr<Obj> self) {
+                auto& mesh = alive(*self).mesh();
+                double* p = mesh.n_vertices() ? const_cast<double*>(mesh.vertex_normals()[0].data()) : nullptr;
+                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, py::cast(self));
+            },
+            "Writable (n, 3) float64 view of the vertex normals.")
+        .def_property_readonly(
+            "face_normals",
+            [](std::shared_ptr<Obj> self) {
+                auto& mesh = alive(*self).mesh();
+                auto& vec = mesh.property(mesh.face_normals_pph()).data_vector();
+                double* p = vec.empty() ? nullptr : vec[0].data();
+                return view(p, {py::ssize_t(mesh.n_faces()), 3}, py::cast(self));
+            },
+            "Writable (f, 3) float64 view of the face normals.")
+        .def_property_readonly(
+            "vertex_colors",
+            [](std::shared_ptr<Obj> self) -> py::object {
+                auto& mesh = alive(*self).mesh();
+                if (!mesh.has_vertex_colors()) return py::none();
+                float* p = mesh.n_vertices() ? const_cast<float*>(mesh.vertex_colors()[0].data()) : nullptr;
+                return view(p, {py::ssize_t(mesh.n_vertices()), 4}, py::cast(self));
+            },
+            "Writable (n, 4) float32 RGBA view, or None when the mesh has no vertex colors.")
+        .def_property_readonly(
+            "face_colors",
+            [](std::shared_ptr<Obj> self) -> py::object {
+                auto& mesh = alive(*self).mesh();
+                if (!mesh.has_face_colors()) return py::none();
+                auto& vec = mesh.property(mesh.face_colors_pph()).data_vector();
+                float* p = vec.empty() ? nullptr : vec[0].data();
+                return view(p, {py::ssize_t(mesh.n_faces()), 4}, py::cast(self));
+            },
+            "Writable (f, 4) float32 RGBA view, or None when the mesh has no face colors.")
+        .def(
+            "set_vertex_colors",
+            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {
+                auto& mesh = alive(o).mesh();
+                if (c.ndim() != 2 || size_t(c.shape(0)) != mesh.n_vertices() || (c.shape(1) != 3 && c.shape(1) != 4))
+                    throw py::value_error("vertex colors must have shape (" + std::to_string(mesh.n_vertices()) + ", 3) or (n, 4)");
+                mesh.request_vertex_colors();
+                for (size_t v = 0; v < mesh.n_vertices(); ++v)
+                    mesh.set_color(OpenMesh::VertexHandle(int(v)), {c.at(v, 0), c.at(v, 1), c.at(v, 2), c.shape(1) == 4 ? c.at(v, 3) : 1.0f});
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
+            },
+            py::arg("colors"), "Copies (n, 3) or (n, 4) colors in 0..1 into the mesh.")
+        .def(
+            "set_face_colors",
+            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {
+                auto& mesh = alive(o).mesh();
+                if (c.ndim() != 2 || size_t(c.shape(0)) != mesh.n_faces() || (c.shape(1) != 3 && c.shape(1) != 4))
+                    throw py::value_error("face colors must have shape (" + std::to_string(mesh.n_faces()) + ", 3) or (f, 4)");
+                mesh.request_face_colors();
+                for (size_t f = 0; f < mesh.n_faces(); ++f)
+                    mesh.set_color(OpenMesh::FaceHandle(int(f)), {c.at(f, 0), c.at(f, 1), c.at(f, 2), c.shape(1) == 4 ? c.at(f, 3) : 1.0f});
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
+            },
+            py::arg("colors"), "Copies (f, 3) or (f, 4) colors in 0..1 into the mesh.")
+        .def(
+            "set_points",
+            [](Obj& o, py::array P) {
+                auto& mesh = alive(o).mesh();
+                check_numeric(P, "points", false);
+                check_points(P, "points");
+                if (size_t(P.shape(0)) != mesh.n_vertices())
+                    throw py::value_error("points must have shape (" + std::to_string(mesh.n_vertices()) + ", 3)");
+                PointArray p = P;
+                if (mesh.n_vertices()) std::copy_n(p.data(), p.size(), const_cast<double*>(mesh.points()[0].data()));
+                mesh.update_normals();
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
+            },
+            py::arg("points"), "Copies (n, 3) positions into the mesh, recomputes normals and announces GEOMETRY.")
+        .def(
+            "update_normals",
+            [](Obj& o) {
+                alive(o).mesh().update_normals();
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Normals);
+            },
+            "Recomputes face and vertex normals from the positions.")
+        .def_property_readonly(
+            "face_offsets", [](std::shared_ptr<Obj> self) { return cached_indices(self, true); },
+            "CSR offsets (f + 1,) int32 into face_indices; read-only, cached per topology version.")
+        .def_property_readonly(
+            "face_indices", [](std::shared_ptr<Obj> self) { return cached_indices(self, false); },
+            "CSR vertex indices of all faces, int32; read-only, cached per topology version.")
+        .def(
+            "faces_padded",
+            [](std::shared_ptr<Obj> self, int fill) {
+                auto cache = alive(*self).face_index_arrays();
+                size_t nf = cache->offsets.size() - 1, width = 0;
+                for (size_t f = 0; f < nf; ++f) width = std::max(width, size_t(cache->offsets[f + 1] - cache->offsets[f]));
+                py::array_t<int32_t> out({py::ssize_t(nf), py::ssize_t(width)});
+                auto r = out.mutable_unchecked<2>();
+                for (size_t f = 0; f < nf; ++f)
+                    for (size_t k = 0; k < width; ++k) {
+                        int32_t b = cache->offsets[f], e = cache->offsets[f + 1];
+                        r(f, k) = int32_t(k) < e - b ? cache->indices[size_t(b) + k] : fill;
+                    }
+                return out;
+            },
+            py::arg("fill") = -1, "(f, max_valence) int32 copy, short faces padded with fill.")
+        .def_property_readonly("selection", [](std::shared_ptr<Obj> self) { alive(*self); return Sel{self}; },
+                               "Vertex, edge, halfedge and face selection masks (writable bool views).")
+        .def(
+            "info",
+            [](std::shared_ptr<Obj> self) {
+                MeshArrays a = to_source_arrays(alive(*self));
+                MeshInfo info;
+                {
+                    py::gil_scoped_release nogil;
+                    info = compute_mesh_info(a);
+                }
+                return info_dict(info);
+            },
+            "Counts, bbox, area, volume (closed meshes), components, boundary loops, genus, non-manifold counts. "
+            "Vertices split by the reader to keep the mesh manifold are counted as in the file.");
+
+    if constexpr (std::is_same_v<Obj, TriangleMeshObject>) {
+        cls.def_property_readonly(
+            "faces",
+            [](std::shared_ptr<Obj> self) {
+                auto cache = alive(*self).face_index_arrays();
+                py::capsule owner(new std::shared_ptr<const FaceIndexArrays>(cache),
+                                  [](void* p) { delete static_cast<std::shared_ptr<const FaceIndexArrays>*>(p); });
+                return view(const_cast<int32_t*>(cache->indices.data()), {py::ssize_t(cache->indices.size() / 3), 3}, owner, false);
+            },
+            "(f, 3) int32 vertex indices, read-only, cached per topology version.");
+    }
+}
+
+}  // namespace
+
+void bind_types(py::module_& m) {
+    bind_mesh<TriangleMeshObject>(m, "TriangleMesh", "Triangle mesh (OpenMesh TriMesh, double-precision points).");
+    bind_mesh<PolyMeshObject>(m, "PolyMesh", "Polygon mesh (OpenMesh PolyMesh, double-precision points).");
+    m.def("mesh_info_from_arrays",
+          [](py::array V, py::object F, py::object offsets) {
+              MeshArrays a = arrays_from_python(V, F, offsets);
+              MeshInfo info;
+              {
+                  py::gil_scoped_release nogil;
+                  info = compute_mesh_info(a);
+              }
+              return info_dict(info);
+          },
+          py::arg("vertices"), py::arg("faces"), py::arg("face_offsets") = py::none(),
+          "mesh info of raw arrays (faces (f,k), or CSR indices + offsets).");
+}
+
+}  // namespace of::py_bind

@@ -1,0 +1,62 @@
+"""openflipper: a modular framework for processing and visualizing geometric models.
+
+    import openflipper as of
+    scene = of.Scene()
+    mesh = scene.load("bunny.off")
+    mesh.points            # (n, 3) float64 view of the mesh's own storage
+    mesh.info()            # counts, area, volume, genus, ...
+
+Importing the package loads neither OpenGL nor Qt; plug-ins load on first use.
+"""
+from __future__ import annotations
+
+from . import _core
+from ._core import (
+    Cancelled,
+    DataObject,
+    FileFormatError,
+    Group,
+    ObjectDeletedError,
+    PluginError,
+    PointCloud,
+    PolyMesh,
+    TriangleMesh,
+    Update,
+)
+from . import object_logging as _object_logging
+from .logging_bridge import install_log_bridge as _install_log_bridge
+from .object_logging import mask as _mask
+from .plugin import Param, Plugin, function
+from .plugins import plugins
+from .scene import Scene, default_scene, load, reset_default_scene
+from .serialize import decode_array, decode_object
+from .sample import sample_path
+
+__all__ = [
+    "Cancelled",
+    "DataObject",
+    "FileFormatError",
+    "Group",
+    "ObjectDeletedError",
+    "Param",
+    "Plugin",
+    "PluginError",
+    "PointCloud",
+    "PolyMesh",
+    "Scene",
+    "TriangleMesh",
+    "Update",
+    "decode_array",
+    "decode_object",
+    "default_scene",
+    "function",
+    "load",
+    "plugins",
+    "reset_default_scene",
+    "sample_path",
+]
+
+__version__ = "0.1.0"
+
+_install_log_bridge()
+_object_logging.install()

@@ -1,0 +1,74 @@
+"""Script-log lines for changes made to objects from Python.
+
+Writes through numpy views are announced with ``obj.update(...)``; that call
+logs the new data (exactly, as encoded arrays), so replaying the script log
+reproduces the change bit for bit. The setters log themselves the same way.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+from .serialize import encode_array
+
+_GEOMETRY = int(_core.Update.GEOMETRY)
+_COLOR = int(_core.Update.COLOR)
+_SELECTION = int(_core.Update.SELECTION)
+
+
+def _expr(obj: _core.DataObject) -> str:
+    return f"scene.object({obj.id})"
+
+
+def _wrap_update(cls: type) -> None:
+    raw = cls.update
+
+    def update(self, what=_core.Update.ALL):
+        """Announces a change made through a numpy view (Update.GEOMETRY, ...) and logs it for replay."""
+        what = int(what)
+        if self.in_scene:
+            if what & _GEOMETRY and hasattr(self, "set_points"):
+                self._log(f"{_expr(self)}.set_points({encode_array(np.asarray(self.points))})")
+            if what & _COLOR and getattr(self, "vertex_colors", None) is not None:
+                self._log(f"{_expr(self)}.set_vertex_colors({encode_array(np.asarray(self.vertex_colors))})")
+            if what & _SELECTION and hasattr(self, "selection") and not isinstance(self, _core.PointCloud):
+                sel = self.selection
+                for part in ("vertices", "edges", "faces"):
+                    idx = np.flatnonzero(getattr(sel, part)).tolist()
+                    self._log(f"{_expr(self)}.selection.{part} = of._mask({getattr(self, 'n_' + part)}, {idx})")
+            rest = what & ~(_GEOMETRY | _COLOR | _SELECTION)
+            if rest:
+                self._log(f"{_expr(self)}.update({rest})")
+        raw(self, what)
+
+    cls.update = update
+
+
+def _wrap_setter(cls: type, name: str) -> None:
+    raw = getattr(cls, name)
+    setattr(cls, f"_{name}_raw", raw)
+
+    def setter(self, values):
+        values = np.asarray(values)
+        if self.in_scene:
+            self._log(f"{_expr(self)}.{name}({encode_array(values)})")
+        raw(self, values)
+
+    setter.__doc__ = raw.__doc__
+    setter.__name__ = name
+    setattr(cls, name, setter)
+
+
+def mask(n: int, indices: list[int]) -> np.ndarray:
+    """A bool mask of length n with the given indices set (script-log helper)."""
+    m = np.zeros(n, dtype=bool)
+    m[indices] = True
+    return m
+
+
+def install() -> None:
+    _wrap_update(_core.DataObject)
+    for cls in (_core.TriangleMesh, _core.PolyMesh):
+        for name in ("set_points", "set_vertex_colors", "set_face_colors"):
+            _wrap_setter(cls, name)
+    _wrap_setter(_core.PointCloud, "set_points")
