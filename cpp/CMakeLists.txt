@@ -6,7 +6,7 @@ foreach(module core types scenegraph render selection)
 endforeach()
 
 # Every folder under plugins/ with a CMakeLists.txt is one C++ plug-in.
-file(GLOB plugin_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*)
+file(GLOB plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*)
 foreach(dir ${plugin_dirs})
   if(EXISTS ${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

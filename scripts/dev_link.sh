@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
-# Development shortcut: links the build tree's compiled parts (_core, lib/,
-# plugins/) into python/openflipper so `PYTHONPATH=python` uses them without
-# reinstalling. The real install path is `pip install .` (scripts/install.sh).
+# Development shortcut: builds a runnable package in <build>/pydev/openflipper
+# from the Python sources (symlinked) and the build tree's compiled parts,
+# so `PYTHONPATH=<build>/pydev` runs without reinstalling. Each developer
+# build dir gets its own copy. The real install is `pip install .`.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
-pkg=$root/python/openflipper
-for item in "$build"/pkg/openflipper/_core*.so "$build/pkg/openflipper/lib" "$build/pkg/openflipper/plugins"; do
-  ln -sfn "$item" "$pkg/$(basename "$item")"
+build=$(cd "${1:-$root/build}" && pwd)
+dst=$build/pydev/openflipper
+mkdir -p "$dst"
+find "$dst" -maxdepth 1 -type l -delete
+for item in "$root"/python/openflipper/*; do
+  name=$(basename "$item")
+  case "$name" in _core*.so|lib|plugins|plugins_py|__pycache__) continue ;; esac
+  ln -sfn "$item" "$dst/$name"
 done
-ln -sfn "$root/plugins_py" "$pkg/plugins_py"
-echo "linked $build into $pkg"
+for item in "$build"/pkg/openflipper/_core*.so "$build/pkg/openflipper/lib" "$build/pkg/openflipper/plugins"; do
+  [ -e "$item" ] && ln -sfn "$item" "$dst/$(basename "$item")"
+done
+ln -sfn "$root/plugins_py" "$dst/plugins_py"
+echo "PYTHONPATH=$build/pydev"

@@ -1,6 +1,6 @@
 # One GoogleTest file per module (<module>_test.cpp), each its own executable;
 # ctest runs them in parallel.
-file(GLOB test_sources ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 set(OF_TEST_LIBS of_types)
 foreach(module scenegraph render selection)
   if(TARGET of_${module})

@@ -2,7 +2,7 @@
 find_package(Python REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 
-file(GLOB binding_sources ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(_core MODULE ${binding_sources})
 target_link_libraries(_core PRIVATE of_types of_warnings)
 foreach(module scenegraph render selection)

@@ -9,4 +9,14 @@ PYBIND11_MODULE(_core, m) {
     bind_plugins(m);
     bind_types(m);
     bind_point_cloud(m);
+    bind_jobs(m);
+#ifdef OF_HAVE_scenegraph
+    bind_scenegraph(m);
+#endif
+#ifdef OF_HAVE_render
+    bind_render(m);
+#endif
+#ifdef OF_HAVE_selection
+    bind_selection(m);
+#endif
 }

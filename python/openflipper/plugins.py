@@ -23,7 +23,7 @@ from . import _core
 from .plugin import Plugin, register_plugin_functions
 
 _log = logging.getLogger("openflipper.plugins")
-_PACKAGE_DIR = Path(__file__).resolve().parent
+_PACKAGE_DIR = Path(os.path.abspath(__file__)).parent  # not resolve(): dev builds symlink the sources
 
 
 def _search_dirs() -> list[Path]:

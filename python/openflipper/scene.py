@@ -12,7 +12,10 @@ from typing import Iterable
 import numpy as np
 
 from . import _core
+from .history import HistoryMixin
 from .plugins import plugins as _plugin_manager
+from .rendering import RenderingMixin
+from .selection import SelectionMixin
 from .serialize import encode_object
 
 
@@ -77,7 +80,7 @@ def _docstring(spec: dict) -> str:
     return "\n".join(lines)
 
 
-class Scene(_core._Scene):
+class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
     """A set of objects with its own events and script log.
 
     Several scenes may live in one process; ``openflipper.default_scene()``
