@@ -14,8 +14,12 @@ namespace of::io {
 
 namespace {
 
+struct Counts {
+    uint64_t vertices, faces;
+};
+
 // magic "OM", mesh kind T/Q/P, version, then vertex, face, edge counts (uint32 LE).
-void check_header(const MappedFile& f) {
+Counts check_header(const MappedFile& f) {
     const char* d = f.data();
     if (f.size() < 16) fail_at_byte(f.path(), f.size(), "too short for an OM file (" + std::to_string(f.size()) + " bytes)");
     if (d[0] != 'O' || d[1] != 'M') fail_at_byte(f.path(), 0, "not an OM file (no 'OM' magic)");
@@ -27,14 +31,16 @@ void check_header(const MappedFile& f) {
         fail_at_byte(f.path(), 4, "header declares " + std::to_string(nv) + " vertices, " + std::to_string(nf) + " faces and " +
                                       std::to_string(ne) + " edges, more than a " + std::to_string(f.size()) +
                                       "-byte file can hold");
+    return {nv, nf};
 }
 
 }  // namespace
 
 std::unique_ptr<DataObject> read_om(const std::string& path, const FileOptions& opts) {
+    Counts declared{};
     {
         MappedFile file(path);
-        check_header(file);
+        declared = check_header(file);
     }
     PolyMesh mesh;
     mesh.request_vertex_normals();
@@ -45,12 +51,18 @@ std::unique_ptr<DataObject> read_om(const std::string& path, const FileOptions& 
                               OpenMesh::IO::Options::VertexColor | OpenMesh::IO::Options::FaceColor |
                               OpenMesh::IO::Options::VertexTexCoord;
     std::ifstream in(path, std::ios::binary);
+    const bool err_on = ::omerr().is_enabled(), log_on = ::omlog().is_enabled();
     ::omerr().disable();
     ::omlog().disable();
     const bool ok = in && OpenMesh::IO::read_mesh(mesh, in, ".om", o);
-    ::omerr().enable();
-    ::omlog().enable();
+    if (err_on) ::omerr().enable();
+    if (log_on) ::omlog().enable();
     if (!ok) fail_file(path, "OpenMesh's OM reader could not read the file (damaged or truncated)");
+    // OpenMesh stops quietly at the end of a truncated file: compare with the header.
+    if (mesh.n_vertices() != declared.vertices || mesh.n_faces() != declared.faces)
+        fail_file(path, "truncated or damaged: the header declares " + std::to_string(declared.vertices) + " vertices and " +
+                            std::to_string(declared.faces) + " faces, the data holds " + std::to_string(mesh.n_vertices()) +
+                            " and " + std::to_string(mesh.n_faces()));
 
     MeshArrays a;
     const size_t nv = mesh.n_vertices();

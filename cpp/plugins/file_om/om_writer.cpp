@@ -1,4 +1,5 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/System/omstream.hh>
 
 #include <fstream>
 
@@ -19,7 +20,11 @@ void write(const Obj& obj, const std::string& path) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw FileFormatError(path, "", "cannot create the file");
     // The file is written to a temporary name, so the format is named explicitly.
-    if (!OpenMesh::IO::write_mesh(mesh, out, ".om", o) || !out.flush())
+    const bool log_on = ::omlog().is_enabled();
+    ::omlog().disable();  // the writer reports its byte count there
+    const bool ok = OpenMesh::IO::write_mesh(mesh, out, ".om", o);
+    if (log_on) ::omlog().enable();
+    if (!ok || !out.flush())
         throw FileFormatError(path, "", "OpenMesh's OM writer failed");
 }
 

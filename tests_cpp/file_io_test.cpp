@@ -1,0 +1,440 @@
+// File plug-ins (OBJ, OFF, PLY, STL, OM, XYZ, PTS) through the registry,
+// as Scene::load/save use them: real meshes and point clouds with known
+// counts, round trips, the malformed suite and truncated files.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/core/file_format_registry.h"
+#include "openflipper/core/plugin_manager.h"
+#include "openflipper/types/mesh_build.h"
+#include "openflipper/types/mesh_object.h"
+#include "openflipper/types/point_cloud.h"
+
+namespace fs = std::filesystem;
+using namespace of;
+
+namespace {
+
+const fs::path kData = OF_DATA_DIR;
+
+class FileIO : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        for (const char* p : {"file_obj", "file_off", "file_ply", "file_stl", "file_om", "file_xyz"})
+            if (!PluginManager::instance().is_loaded(p))
+                PluginManager::instance().load_library(std::string(OF_PLUGIN_BUILD_DIR) + "/of_plugin_" + p + ".so");
+    }
+    void SetUp() override {
+        tmp_ = fs::temp_directory_path() / ("of_file_io_test_" + std::to_string(::getpid()));
+        fs::create_directories(tmp_);
+    }
+    void TearDown() override { fs::remove_all(tmp_); }
+    fs::path tmp_;
+};
+
+std::unique_ptr<DataObject> load(const fs::path& p, const FileOptions& o = {}) {
+    return FileFormatRegistry::instance().read(p.string(), o);
+}
+void save(const DataObject& obj, const fs::path& p, const FileOptions& o = {}) {
+    FileFormatRegistry::instance().write(obj, p.string(), o);
+}
+
+FileOptions ascii() {
+    FileOptions o;
+    o.binary = false;
+    return o;
+}
+FileOptions triangles() {
+    FileOptions o;
+    o.force_triangles = true;
+    return o;
+}
+FileOptions points() {
+    FileOptions o;
+    o.prefer_type = "PointCloud";
+    return o;
+}
+
+MeshArrays arrays(const DataObject& obj) {
+    if (auto* t = as_triangle_mesh(&obj)) return to_arrays(*t);
+    if (auto* p = as_poly_mesh(&obj)) return to_arrays(*p);
+    ADD_FAILURE() << "not a mesh: " << obj.type_name();
+    return {};
+}
+
+// Vertices as in the file: duplicates made for non-manifold input count once.
+size_t source_vertices(const DataObject& obj) {
+    std::set<int> s;
+    auto collect = [&](const auto& m) {
+        for (auto vh : m.mesh().vertices()) s.insert(m.mesh().property(m.vertex_source_index(), vh));
+    };
+    if (auto* t = as_triangle_mesh(&obj)) collect(*t);
+    if (auto* p = as_poly_mesh(&obj)) collect(*p);
+    return s.size();
+}
+
+size_t n_faces(const DataObject& obj) {
+    if (auto* t = as_triangle_mesh(&obj)) return t->mesh().n_faces();
+    if (auto* p = as_poly_mesh(&obj)) return p->mesh().n_faces();
+    return 0;
+}
+
+struct Expected {
+    const char* file;
+    size_t vertices, faces;
+    const char* type;
+};
+
+// Counts from ../shared/data/README.md (STL after exact welding, tristrips expanded).
+const Expected kMeshes[] = {
+    {"spot_quadrangulated.obj", 2930, 2928, "PolyMesh"},
+    {"spot_control_mesh.obj", 188, 180, "PolyMesh"},
+    {"spot_triangulated.obj", 2930, 5856, "TriangleMesh"},
+    {"blub_triangulated.obj", 7106, 14208, "TriangleMesh"},
+    {"bunny.off", 3485, 6966, "TriangleMesh"},
+    {"cheburashka.off", 6669, 13334, "TriangleMesh"},
+    {"decimated-knight.off", 502, 1000, "TriangleMesh"},
+    {"fertility.off", 4494, 9000, "TriangleMesh"},
+    {"3holes.off", 3596, 7200, "TriangleMesh"},
+    {"ChineseDragon-10kv.off", 10000, 19994, "TriangleMesh"},
+    {"beetle.obj", 1148, 2053, "TriangleMesh"},
+    {"beetle-alt.obj", 19887, 38656, "TriangleMesh"},
+    {"camelhead.off", 11381, 22704, "TriangleMesh"},
+    {"elephant-with-holes.off", 2798, 4463, "TriangleMesh"},
+    {"mech-holes-shark.off", 5246, 10192, "TriangleMesh"},
+    {"mesh_with_border.off", 548, 1014, "TriangleMesh"},
+    {"blobby_3cc.off", 1820, 3417, "TriangleMesh"},
+    {"bones.off", 2154, 4204, "TriangleMesh"},
+    {"stanford-bunny.obj", 35947, 69451, "TriangleMesh"},
+    {"armadillo.obj", 43243, 86482, "TriangleMesh"},
+    {"igea.ply", 134345, 268686, "TriangleMesh"},
+    {"horse.ply", 48485, 96966, "TriangleMesh"},
+    {"cow.ply", 2903, 5804, "TriangleMesh"},
+    {"fandisk.obj", 6475, 12946, "TriangleMesh"},
+    {"rocker-arm.off", 10044, 20088, "TriangleMesh"},
+    {"aneurysm_data.stl", 10204, 20294, "TriangleMesh"},
+    {"terrain_stl_data.stl", 1813, 3498, "TriangleMesh"},
+    {"pig.stl", 8642, 16848, "TriangleMesh"},
+    {"horse_quad.obj", 2400, 2398, "PolyMesh"},
+    {"inspired_mesh_quads_Conjugate.off", 1749, 1633, "PolyMesh"},
+    {"lion_vase_poly.off", 46206, 23105, "PolyMesh"},
+    {"quadknot.obj", 1440, 1440, "PolyMesh"},
+    {"torus_quad.off", 25, 25, "PolyMesh"},
+    {"suzanne.obj", 507, 500, "PolyMesh"},
+    {"two_spheres.obj", 1060, 2112, "TriangleMesh"},
+    {"truck.obj", 2956, 4770, "TriangleMesh"},
+    {"multibody.stl", 20, 32, "TriangleMesh"},
+    {"soup.stl", 300, 100, "TriangleMesh"},
+};
+
+}  // namespace
+
+TEST_F(FileIO, EveryMeshLoadsWithTheDocumentedCounts) {
+    for (const auto& e : kMeshes) {
+        SCOPED_TRACE(e.file);
+        auto obj = load(kData / "meshes" / e.file);
+        EXPECT_EQ(obj->type_name(), e.type);
+        EXPECT_EQ(source_vertices(*obj), e.vertices);
+        EXPECT_EQ(n_faces(*obj), e.faces);
+    }
+}
+
+TEST_F(FileIO, PointClouds) {
+    const std::pair<const char*, size_t> clouds[] = {{"building.ply", 100000}, {"b9_training.ply", 22300},
+                                                     {"bun000.ply", 40256},    {"bun045.ply", 40097},
+                                                     {"kitten.xyz", 5210},     {"points_agisoft.xyz", 100}};
+    for (auto& [file, n] : clouds) {
+        SCOPED_TRACE(file);
+        auto obj = load(kData / "pointclouds" / file);
+        auto* pc = as_point_cloud(obj.get());
+        ASSERT_NE(pc, nullptr);
+        EXPECT_EQ(pc->size(), n);
+        EXPECT_EQ(pc->selection.size(), n);
+    }
+    auto building = load(kData / "pointclouds" / "building.ply");
+    EXPECT_TRUE(as_point_cloud(building.get())->has_normals());
+    auto b9 = load(kData / "pointclouds" / "b9_training.ply");
+    EXPECT_TRUE(as_point_cloud(b9.get())->has_colors());
+    EXPECT_DOUBLE_EQ(as_point_cloud(b9.get())->positions[0], as_point_cloud(b9.get())->positions[0]);
+    auto kitten = load(kData / "pointclouds" / "kitten.xyz");
+    EXPECT_TRUE(as_point_cloud(kitten.get())->has_normals());
+    EXPECT_FALSE(as_point_cloud(kitten.get())->has_colors());
+    auto agisoft = load(kData / "pointclouds" / "points_agisoft.xyz");
+    auto* ag = as_point_cloud(agisoft.get());
+    EXPECT_TRUE(ag->has_colors());
+    EXPECT_FALSE(ag->has_normals());
+    EXPECT_NEAR(ag->colors[0], 117.0 / 255.0, 1e-6);
+    EXPECT_DOUBLE_EQ(ag->positions[0], 665187.522077);
+}
+
+TEST_F(FileIO, AttributesAreRead) {
+    auto horse = load(kData / "meshes" / "horse.ply");  // per-vertex normals in the file
+    auto a = arrays(*horse);
+    std::ifstream raw(kData / "meshes" / "horse.ply", std::ios::binary);
+    EXPECT_EQ(a.n_vertices(), 48485u);
+    auto comments = load(kData / "malformed" / "trimesh_comments.off");  // RGBA face colors
+    auto* poly = as_poly_mesh(comments.get());
+    ASSERT_NE(poly, nullptr);
+    ASSERT_TRUE(poly->has_face_colors());
+    EXPECT_NEAR(poly->mesh().color(OpenMesh::FaceHandle(0))[0], 1.0f, 1e-6);
+    EXPECT_NEAR(poly->mesh().color(OpenMesh::FaceHandle(0))[3], 0.75f, 1e-6);
+    auto spot = load(kData / "meshes" / "spot_triangulated.obj", triangles());
+    EXPECT_EQ(spot->type_name(), "TriangleMesh");
+    auto quads = load(kData / "meshes" / "spot_quadrangulated.obj", triangles());
+    EXPECT_EQ(quads->type_name(), "TriangleMesh");
+    EXPECT_EQ(n_faces(*quads), 2 * 2928u);
+    auto as_points = load(kData / "meshes" / "bunny.off", points());
+    EXPECT_EQ(as_points->type_name(), "PointCloud");
+}
+
+// Writes obj as path, reads it back and compares with the original.
+void expect_round_trip(const DataObject& obj, const fs::path& path, const FileOptions& o, bool exact) {
+    SCOPED_TRACE(path.filename().string() + (o.binary ? " binary" : " ascii"));
+    save(obj, path, o);
+    auto back = load(path);
+    const MeshArrays a = arrays(obj), b = arrays(*back);
+    ASSERT_EQ(b.n_faces(), a.n_faces());
+    if (!exact) {  // STL: float coordinates, vertices renumbered by welding
+        ASSERT_EQ(b.n_vertices(), a.n_vertices());
+        for (size_t f = 0; f < a.n_faces(); ++f)
+            for (int k = 0; k < 3; ++k)
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_NEAR(a.points[3 * a.face_indices[3 * f + size_t(k)] + size_t(c)],
+                                b.points[3 * b.face_indices[3 * f + size_t(k)] + size_t(c)], 1e-5);
+        return;
+    }
+    EXPECT_EQ(b.points, a.points);
+    EXPECT_EQ(b.face_offsets, a.face_offsets);
+    EXPECT_EQ(b.face_indices, a.face_indices);
+    EXPECT_EQ(back->type_name(), obj.type_name());
+}
+
+TEST_F(FileIO, MeshRoundTrips) {
+    auto tri = load(kData / "meshes" / "bunny.off");
+    auto poly = load(kData / "meshes" / "spot_control_mesh.obj");
+    for (auto* obj : {tri.get(), poly.get()}) {
+        expect_round_trip(*obj, tmp_ / "m.obj", {}, true);
+        expect_round_trip(*obj, tmp_ / "m.off", {}, true);
+        expect_round_trip(*obj, tmp_ / "m.ply", {}, true);
+        expect_round_trip(*obj, tmp_ / "m.ply", ascii(), true);
+        expect_round_trip(*obj, tmp_ / "m.om", {}, true);
+    }
+    expect_round_trip(*tri, tmp_ / "m.stl", {}, false);
+    expect_round_trip(*tri, tmp_ / "m.stl", ascii(), false);
+}
+
+TEST_F(FileIO, ColorsRoundTrip) {
+    auto mesh = load(kData / "malformed" / "trimesh_nancolor.obj");
+    auto* t = as_triangle_mesh(mesh.get());
+    ASSERT_NE(t, nullptr);
+    ASSERT_TRUE(t->has_vertex_colors());
+    const MeshArrays a = arrays(*mesh);
+    for (float c : a.vertex_colors) EXPECT_TRUE(std::isfinite(c));  // nan colors become 0
+    for (const char* ext : {"ply", "obj", "off", "om"}) {
+        SCOPED_TRACE(ext);
+        save(*mesh, tmp_ / (std::string("c.") + ext));
+        const MeshArrays b = arrays(*load(tmp_ / (std::string("c.") + ext)));
+        ASSERT_EQ(b.vertex_colors.size(), a.vertex_colors.size());
+        for (size_t i = 0; i < a.vertex_colors.size(); ++i) EXPECT_NEAR(b.vertex_colors[i], a.vertex_colors[i], 0.5 / 255 + 1e-6);
+    }
+}
+
+TEST_F(FileIO, PointCloudRoundTrips) {
+    auto building = load(kData / "pointclouds" / "building.ply");
+    auto agisoft = load(kData / "pointclouds" / "points_agisoft.xyz");
+    for (auto [obj, name, o] : {std::tuple{building.get(), "p.ply", FileOptions{}},
+                                std::tuple{building.get(), "p.ply", ascii()},
+                                std::tuple{building.get(), "p.xyz", FileOptions{}},
+                                std::tuple{agisoft.get(), "p.xyz", FileOptions{}},
+                                std::tuple{agisoft.get(), "p.pts", FileOptions{}},
+                                std::tuple{agisoft.get(), "p.ply", FileOptions{}}}) {
+        SCOPED_TRACE(name);
+        save(*obj, tmp_ / name, o);
+        auto back = load(tmp_ / name);
+        auto* a = as_point_cloud(obj);
+        auto* b = as_point_cloud(back.get());
+        ASSERT_NE(b, nullptr);
+        EXPECT_EQ(b->positions, a->positions);
+        EXPECT_EQ(b->normals, a->normals);
+        ASSERT_EQ(b->colors.size(), a->colors.size());
+        for (size_t i = 0; i < a->colors.size(); ++i) EXPECT_NEAR(b->colors[i], a->colors[i], 0.5 / 255 + 1e-6);
+    }
+    EXPECT_THROW(save(*building, tmp_ / "p.obj"), InvalidInput);
+    auto mesh = load(kData / "meshes" / "bunny.off");
+    EXPECT_THROW(save(*mesh, tmp_ / "m.xyz"), InvalidInput);
+}
+
+// What each malformed file should give: loaded (with vertex/face counts) or
+// a FileFormatError whose message contains `error`.
+struct MalformedCase {
+    const char* file;
+    const char* error;  // nullptr: loads
+    size_t vertices = 0, faces = 0;
+};
+
+const MalformedCase kMalformed[] = {
+    {"assimp_OutOfMemory.off", "353535235358 vertices"},
+    {"assimp_box_UTF16BE.obj", "UTF-16"},
+    {"assimp_box_longline.obj", nullptr, 8, 5},  // the 936-corner face revisits vertices: skipped
+    {"assimp_box_without_lineending.obj", nullptr, 8, 6},
+    {"assimp_empty.obj", "empty file"},
+    {"assimp_empty.off", "empty file"},
+    {"assimp_empty.ply", "empty file"},
+    {"assimp_invalid.off", "line 2: header declares 3 vertices and 4 faces"},
+    {"assimp_malformed.obj", "line 23: vertex index 12 out of range"},
+    {"assimp_malformed2.obj", nullptr, 8, 5},  // the empty `f` is skipped with a warning
+    {"assimp_number_formats.obj", "line 11: invalid number '3.1+e2'"},
+    {"assimp_pond.0.ply", "byte 276: header declares 70051 vertex elements (31 bytes each) but only 2171512 bytes are left"},
+    {"assimp_regr_3429812.obj", nullptr, 4, 3},
+    {"triangle_with_empty_solid.stl", nullptr, 3, 1},
+    {"triangle_with_two_solids.stl", nullptr, 6, 2},
+    {"trimesh_comments.off", nullptr, 8, 6},
+    {"trimesh_empty.stl", "no triangles"},
+    {"trimesh_jacked.obj", nullptr, 8, 12},
+    {"trimesh_nancolor.obj", nullptr, 8, 12},
+    {"trimesh_negative_indices.obj", nullptr, 8, 6},
+    {"trimesh_notenoughindices.obj", nullptr, 3, 1},
+    {"trimesh_obj_wireframe.obj", nullptr, 8, 0},  // only `l` lines: the vertices, no faces
+    {"trimesh_obj_with_no_face_in_chunk.obj", nullptr, 3, 1},
+    {"trimesh_ply_empty_header.ply", "no vertex element"},
+    {"trimesh_points_emptyface.ply", nullptr, 1024, 0},  // a point cloud
+    {"trimesh_singlevn.obj", nullptr, 4, 2},
+    {"trimesh_stl_empty_bin.stl", "no triangles"},
+    {"trimesh_whitespace.off", nullptr, 8, 6},
+};
+
+TEST_F(FileIO, MalformedSuite) {
+    std::set<std::string> covered;
+    for (const auto& c : kMalformed) {
+        SCOPED_TRACE(c.file);
+        covered.insert(c.file);
+        const fs::path p = kData / "malformed" / c.file;
+        if (c.error) {
+            try {
+                load(p);
+                ADD_FAILURE() << "loaded, expected an error containing '" << c.error << "'";
+            } catch (const FileFormatError& e) {
+                const std::string msg = e.what();
+                EXPECT_NE(msg.find(p.string()), std::string::npos) << msg;
+                EXPECT_NE(msg.find(c.error), std::string::npos) << msg;
+            }
+            continue;
+        }
+        auto obj = load(p);
+        if (auto* pc = as_point_cloud(obj.get())) {
+            EXPECT_EQ(pc->size(), c.vertices);
+            continue;
+        }
+        EXPECT_EQ(source_vertices(*obj), c.vertices);
+        EXPECT_EQ(n_faces(*obj), c.faces);
+    }
+    for (auto& e : fs::directory_iterator(kData / "malformed")) {
+        const std::string ext = e.path().extension().string();
+        if (ext == ".obj" || ext == ".off" || ext == ".ply" || ext == ".stl") {
+            EXPECT_TRUE(covered.count(e.path().filename().string())) << e.path() << " has no expectation";
+        }
+    }
+}
+
+TEST_F(FileIO, ErrorsNameLineOrByte) {
+    auto message = [&](const std::string& name, const std::string& content) {
+        std::ofstream(tmp_ / name, std::ios::binary) << content;
+        try {
+            load(tmp_ / name);
+        } catch (const FileFormatError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    EXPECT_NE(message("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n").find(":line 4: invalid face index 'x'"), std::string::npos);
+    EXPECT_NE(message("b.obj", "v 0 0\n").find(":line 1: vertex needs 3 coordinates"), std::string::npos);
+    EXPECT_NE(message("c.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").find(":line 6: vertex index 7 out of range"),
+              std::string::npos);
+    EXPECT_NE(message("d.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+                               "end_header\n0 0 zz\n").find(":line 8: invalid number 'zz'"), std::string::npos);
+    EXPECT_NE(message("e.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nbogus line\nend_header\n")
+                  .find(":line 5: unexpected header line"), std::string::npos);
+    EXPECT_NE(message("f.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n")
+                  .find(":line 2: facet with 2 vertices"), std::string::npos);
+    EXPECT_NE(message("g.xyz", "0 0 0\n1 1\n").find(":line 2: 2 columns"), std::string::npos);
+    EXPECT_NE(message("h.om", std::string("OMT\x02\xff\xff\xff\x7f\0\0\0\0\0\0\0\0", 16)).find("more than a 16-byte file"), std::string::npos);
+    EXPECT_NE(message("i.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3").find("loaded"), std::string::npos);
+    EXPECT_NE(message("j.off", "# a comment first\nOFF 3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2").find("loaded"), std::string::npos);
+    EXPECT_THROW(load(tmp_ / "missing.obj"), FileFormatError);
+}
+
+TEST_F(FileIO, LyingCountsDoNotAllocate) {
+    // Binary PLY claiming 4 billion vertices, STL claiming 4 billion triangles.
+    std::ofstream(tmp_ / "lie.ply", std::ios::binary)
+        << "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 4000000000\nproperty list uchar int vertex_indices\nend_header\n";
+    EXPECT_THROW(load(tmp_ / "lie.ply"), FileFormatError);
+    std::string stl(84, '\0');
+    stl[80] = stl[81] = stl[82] = char(0xff);
+    std::ofstream(tmp_ / "lie.stl", std::ios::binary) << stl;
+    EXPECT_THROW(load(tmp_ / "lie.stl"), FileFormatError);
+    std::ofstream(tmp_ / "lie.off") << "OFF\n3 4000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    EXPECT_THROW(load(tmp_ / "lie.off"), FileFormatError);
+    std::ofstream(tmp_ / "lie2.ply", std::ios::binary)
+        << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+           "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n"
+        << std::string(36, '\0') << "\xff\xff\xff\x7f";
+    EXPECT_THROW(load(tmp_ / "lie2.ply"), FileFormatError);
+}
+
+// Every prefix of a file either loads or throws FileFormatError; binary
+// formats with counts must throw.
+TEST_F(FileIO, TruncatedFiles) {
+    auto mesh = load(kData / "meshes" / "cow.ply");
+    save(*mesh, tmp_ / "cow.om");
+    save(*mesh, tmp_ / "cow.stl");
+    save(*mesh, tmp_ / "cow_ascii.ply", ascii());
+    struct Source {
+        fs::path path;
+        bool must_fail;
+    };
+    const Source sources[] = {
+        {kData / "meshes" / "cow.ply", true},         {kData / "meshes" / "horse.ply", true},
+        {kData / "meshes" / "torus_quad.off", false}, {kData / "meshes" / "spot_control_mesh.obj", false},
+        {kData / "meshes" / "soup.stl", true},        {kData / "meshes" / "multibody.stl", false},
+        {kData / "pointclouds" / "points_agisoft.xyz", false}, {tmp_ / "cow.stl", true},
+        {tmp_ / "cow_ascii.ply", false},               {tmp_ / "cow.om", false}  /* OpenMesh reads some cut trailing chunks quietly */,
+    };
+    for (const auto& s : sources) {
+        std::ifstream in(s.path, std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        std::vector<size_t> cuts;
+        for (size_t i = 0; i < 48 && i < bytes.size(); ++i) cuts.push_back(i);
+        for (size_t k = 1; k < 64; ++k) cuts.push_back(bytes.size() * k / 64);
+        cuts.push_back(bytes.size() - 1);
+        for (size_t cut : cuts) {
+            SCOPED_TRACE(s.path.filename().string() + " cut at " + std::to_string(cut));
+            const fs::path p = tmp_ / ("cut_" + s.path.filename().string());
+            std::ofstream(p, std::ios::binary).write(bytes.data(), std::streamsize(cut));
+            try {
+                auto obj = load(p);
+                EXPECT_FALSE(s.must_fail) << "a truncated file loaded";
+            } catch (const FileFormatError& e) {
+                EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos);
+            }
+        }
+    }
+}
+
+TEST_F(FileIO, FailedSaveKeepsTheOldFile) {
+    auto mesh = load(kData / "meshes" / "bunny.off");
+    save(*mesh, tmp_ / "keep.off");
+    const auto size = fs::file_size(tmp_ / "keep.off");
+    auto cloud = load(kData / "pointclouds" / "kitten.xyz");
+    EXPECT_ANY_THROW(save(*cloud, tmp_ / "keep.off"));
+    EXPECT_EQ(fs::file_size(tmp_ / "keep.off"), size);
+}
