@@ -62,6 +62,10 @@ include(cmake/openflipper_plugin.cmake)
 
 add_subdirectory(cpp)
 
+# Python plug-ins and the package's data ship inside the package.
+install(DIRECTORY plugins_py/ DESTINATION ${OF_PKG_DIR}/plugins_py
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
+
 if(OF_BUILD_TESTS)
   find_package(GTest REQUIRED)
   enable_testing()

@@ -1,6 +1,8 @@
 # Module libraries, in dependency order: core <- types <- scenegraph <- render, types <- selection.
+# OF_SKIP_MODULES (a ;-list, for development builds) leaves modules out.
+set(OF_SKIP_MODULES "" CACHE STRING "modules and plug-ins to leave out of this build")
 foreach(module core types scenegraph render selection)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST OF_SKIP_MODULES)
     add_subdirectory(${module})
   endif()
 endforeach()
@@ -8,7 +10,8 @@ endforeach()
 # Every folder under plugins/ with a CMakeLists.txt is one C++ plug-in.
 file(GLOB plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugins/*)
 foreach(dir ${plugin_dirs})
-  if(EXISTS ${dir}/CMakeLists.txt)
+  get_filename_component(plugin_name ${dir} NAME)
+  if(EXISTS ${dir}/CMakeLists.txt AND NOT plugin_name IN_LIST OF_SKIP_MODULES)
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -1,0 +1,18 @@
+"""Every example in examples/ runs (the tour is the README's main job)."""
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+
+
+def test_tour_runs_and_replays_exactly(tmp_path):
+    r = subprocess.run([sys.executable, str(EXAMPLES / "tour.py"), str(tmp_path)], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "loaded spot_triangulated.obj: 2930 vertices, 5856 faces" in r.stdout
+    assert "replayed scene matches bit for bit: True" in r.stdout
+    for ext in ("ply", "obj", "off", "stl", "om"):
+        assert (tmp_path / f"spot.{ext}").stat().st_size > 0
