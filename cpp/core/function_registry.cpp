@@ -147,7 +147,13 @@ Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std:
     }
     NullProgress null_progress;
     FunctionCall call{scene, bound, progress ? *progress : null_progress};
-    Value result = spec.fn(call);
+    Value result;
+    {
+        // The call's own line reproduces everything it does: changes made
+        // inside it are not logged a second time.
+        ScriptLogPause pause(scene.script_log());
+        result = spec.fn(call);
+    }
     if (spec.changes_scene) scene.script_log().append(script_line(spec, bound));
     return result;
 }

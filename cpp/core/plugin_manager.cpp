@@ -133,7 +133,7 @@ void PluginManager::unload(const std::string& name) {
 
 void PluginManager::record(PluginRecord rec) {
     std::lock_guard lock(mutex_);
-    forget(rec.info.name);
+    if (rec.status == PluginStatus::Loaded) forget(rec.info.name);  // a reload replaces the old record
     records_.push_back(std::move(rec));
 }
 
