@@ -71,15 +71,16 @@ MeshArrays arrays(const DataObject& obj) {
     return {};
 }
 
-// Vertices as in the file: duplicates made for non-manifold input count once.
+// Vertices as in the file: copies made for non-manifold input (source
+// index > 0) are not counted.
 size_t source_vertices(const DataObject& obj) {
-    std::set<int> s;
-    auto collect = [&](const auto& m) {
-        for (auto vh : m.mesh().vertices()) s.insert(m.mesh().property(m.vertex_source_index(), vh));
+    size_t n = 0;
+    auto count = [&](const auto& m) {
+        for (auto vh : m.mesh().vertices()) n += m.mesh().property(m.vertex_source_index(), vh) == 0;
     };
-    if (auto* t = as_triangle_mesh(&obj)) collect(*t);
-    if (auto* p = as_poly_mesh(&obj)) collect(*p);
-    return s.size();
+    if (auto* t = as_triangle_mesh(&obj)) count(*t);
+    if (auto* p = as_poly_mesh(&obj)) count(*p);
+    return n;
 }
 
 size_t n_faces(const DataObject& obj) {
