@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <bit>
 
+#include "openflipper/core/errors.h"
+
 namespace of {
 
 void BoundingBox::extend(const double* p) {
@@ -52,6 +54,10 @@ std::unique_ptr<DataObject> GroupObject::clone() const {
     auto g = std::make_unique<GroupObject>();
     copy_base_into(*g);
     return g;
+}
+
+void DataObject::assign_data(const DataObject&) {
+    throw InvalidInput("objects of type " + type_name_ + " do not support undo");
 }
 
 }  // namespace of

@@ -56,6 +56,12 @@ public:
     virtual BoundingBox bounding_box() const { return {}; }
     // A deep copy of the data (used by undo and "new object from selection").
     virtual std::unique_ptr<DataObject> clone() const = 0;
+    // Replaces this object's data by a copy of src's (same type; id, name,
+    // scene and flags stay). Used by undo/redo so handles stay valid.
+    // The default throws InvalidInput (type without undo support).
+    virtual void assign_data(const DataObject& src);
+    // Approximate bytes held by the data (bounds the undo history).
+    virtual size_t data_bytes() const { return sizeof(*this); }
 
     // Monotonic counters bumped by Scene::updated(); caches compare them.
     uint64_t version(UpdateType t) const;

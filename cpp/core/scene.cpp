@@ -52,6 +52,7 @@ void Scene::remove(ObjectId id) {
             objects_.erase(d);
         }
     }
+    for (ObjectId d : doomed) backups_.forget(d);
     for (ObjectId d : doomed) events_.publish(ObjectRemoved{d});
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "openflipper/core/backup.h"
 #include "openflipper/core/data_object.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/file_format_registry.h"
@@ -49,6 +50,7 @@ public:
 
     EventBus& events() { return events_; }
     ScriptLog& script_log() { return script_log_; }
+    BackupStore& backups() { return backups_; }  // per-object undo/redo history
     const ScriptLog& script_log() const { return script_log_; }
 
     ObjectId next_id() const { return next_id_; }
@@ -59,6 +61,7 @@ private:
     ObjectId next_id_ = 1;
     EventBus events_;
     ScriptLog script_log_;
+    BackupStore backups_;
 };
 
 }  // namespace of

@@ -1,5 +1,7 @@
 #include "openflipper/types/mesh_object.h"
 
+#include "openflipper/core/errors.h"
+
 namespace of {
 
 template <>
@@ -40,6 +42,21 @@ std::unique_ptr<DataObject> MeshObject<M>::clone() const {
     // property handles are the same because they were added in the same order.
     copy->mesh_ = mesh_;
     return copy;
+}
+
+template <class M>
+void MeshObject<M>::assign_data(const DataObject& src) {
+    auto* other = dynamic_cast<const MeshObject<M>*>(&src);
+    if (!other) throw InvalidInput("assign_data: cannot assign a " + src.type_name() + " to a " + type_name());
+    if (other == this) return;
+    mesh_ = other->mesh_;
+}
+
+template <class M>
+size_t MeshObject<M>::data_bytes() const {
+    // points + normals + status + masks per vertex; connectivity + props per halfedge, edge, face.
+    return sizeof(*this) + mesh_.n_vertices() * (2 * sizeof(typename M::Point) + 16) + mesh_.n_halfedges() * 20 +
+           mesh_.n_edges() * 4 + mesh_.n_faces() * (sizeof(typename M::Normal) + 8);
 }
 
 template <class M>

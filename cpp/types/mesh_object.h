@@ -36,6 +36,8 @@ public:
 
     BoundingBox bounding_box() const override;
     std::unique_ptr<DataObject> clone() const override;
+    void assign_data(const DataObject& src) override;  // src must be the same mesh type
+    size_t data_bytes() const override;
 
     // Selection masks, one byte per element (0 or 1).
     OpenMesh::VPropHandleT<uint8_t> vertex_selection() const { return v_selected_; }

@@ -25,7 +25,12 @@ class _PluginFunction:
         self.__doc__ = _docstring(spec)
         self.__name__ = spec["name"]
 
-    def __call__(self, *args, **kwargs):
+    def __call__(self, *args, background: bool = False, progress: bool | None = None, **kwargs):
+        # long_running functions go through the job system: background=True
+        # returns a Job at once; otherwise block with a progress bar.
+        if background or (self._spec.get("long_running") and progress is not False):
+            job = self._scene.start_job(self._plugin, self._spec["name"], *args, **kwargs)
+            return job if background else self._scene._job_result(job, progress)
         return self._scene._call(self._plugin, self._spec["name"], *args, **kwargs)
 
     def __repr__(self) -> str:

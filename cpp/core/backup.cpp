@@ -1,0 +1,138 @@
+#include "openflipper/core/backup.h"
+
+#include "openflipper/core/errors.h"
+#include "openflipper/core/scene.h"
+
+namespace of {
+
+namespace {
+
+BackupStore::Entry make_entry(const DataObject& obj, const std::string& description, uint64_t seq) {
+    BackupStore::Entry e;
+    e.description = description;
+    e.state = obj.clone();
+    e.bytes = obj.data_bytes();
+    e.seq = seq;
+    return e;
+}
+
+}  // namespace
+
+void BackupStore::snapshot(const DataObject& obj, const std::string& description) {
+    if (obj.id() == kNoObject) return;  // not in a scene: nothing to undo into
+    Entry e = make_entry(obj, description, 0);
+    std::lock_guard lock(mutex_);
+    e.seq = ++clock_;
+    History& h = histories_[obj.id()];
+    h.redo.clear();
+    h.undo.push_back(std::move(e));
+    enforce_limits();
+}
+
+void BackupStore::apply(DataObject& obj, const std::string& description, UpdateType update,
+                        const std::function<void(DataObject& work)>& fn) {
+    std::unique_ptr<DataObject> work = obj.clone();
+    fn(*work);  // may throw: obj untouched
+    snapshot(obj, description);
+    obj.assign_data(*work);
+    if (Scene* s = obj.scene()) s->updated(obj.id(), update);
+}
+
+void BackupStore::restore(DataObject& obj, bool is_undo) {
+    Entry target;
+    {
+        std::lock_guard lock(mutex_);
+        auto it = histories_.find(obj.id());
+        std::deque<Entry>* src = nullptr;
+        if (it != histories_.end()) src = is_undo ? &it->second.undo : &it->second.redo;
+        if (!src || src->empty())
+            throw InvalidInput(std::string("nothing to ") + (is_undo ? "undo" : "redo") + " for object " +
+                               std::to_string(obj.id()) + " ('" + obj.name() + "')");
+        target = std::move(src->back());
+        src->pop_back();
+    }
+    Entry current = make_entry(obj, target.description, 0);
+    obj.assign_data(*target.state);
+    {
+        std::lock_guard lock(mutex_);
+        current.seq = ++clock_;
+        History& h = histories_[obj.id()];
+        (is_undo ? h.redo : h.undo).push_back(std::move(current));
+        enforce_limits();
+    }
+    if (Scene* s = obj.scene()) {
+        s->updated(obj.id(), UpdateType::All);
+        s->script_log().append(std::string("scene.") + (is_undo ? "undo" : "redo") + "(scene.object(" +
+                               std::to_string(obj.id()) + "))");
+    }
+}
+
+void BackupStore::undo(DataObject& obj) { restore(obj, true); }
+void BackupStore::redo(DataObject& obj) { restore(obj, false); }
+
+size_t BackupStore::undo_count(ObjectId id) const {
+    std::lock_guard lock(mutex_);
+    auto it = histories_.find(id);
+    return it == histories_.end() ? 0 : it->second.undo.size();
+}
+
+size_t BackupStore::redo_count(ObjectId id) const {
+    std::lock_guard lock(mutex_);
+    auto it = histories_.find(id);
+    return it == histories_.end() ? 0 : it->second.redo.size();
+}
+
+std::string BackupStore::undo_description(ObjectId id) const {
+    std::lock_guard lock(mutex_);
+    auto it = histories_.find(id);
+    return it == histories_.end() || it->second.undo.empty() ? std::string() : it->second.undo.back().description;
+}
+
+void BackupStore::forget(ObjectId id) {
+    std::lock_guard lock(mutex_);
+    histories_.erase(id);
+}
+
+void BackupStore::clear() {
+    std::lock_guard lock(mutex_);
+    histories_.clear();
+}
+
+void BackupStore::set_limits(size_t max_bytes, size_t max_steps) {
+    std::lock_guard lock(mutex_);
+    max_bytes_ = max_bytes;
+    max_steps_ = max_steps;
+    enforce_limits();
+}
+
+size_t BackupStore::bytes() const {
+    std::lock_guard lock(mutex_);
+    size_t total = 0;
+    for (auto& [_, h] : histories_) {
+        for (auto& e : h.undo) total += e.bytes;
+        for (auto& e : h.redo) total += e.bytes;
+    }
+    return total;
+}
+
+void BackupStore::enforce_limits() {
+    size_t total = 0;
+    for (auto& [_, h] : histories_) {
+        while (h.undo.size() > max_steps_) h.undo.pop_front();
+        while (h.redo.size() > max_steps_) h.redo.pop_front();
+        for (auto& e : h.undo) total += e.bytes;
+        for (auto& e : h.redo) total += e.bytes;
+    }
+    while (total > max_bytes_) {
+        // The oldest entry of any object: the front of an undo stack, else of a redo stack.
+        std::deque<Entry>* oldest = nullptr;
+        for (auto& [_, h] : histories_)
+            for (auto* q : {&h.undo, &h.redo})
+                if (!q->empty() && (!oldest || q->front().seq < oldest->front().seq)) oldest = q;
+        if (!oldest) break;
+        total -= oldest->front().bytes;
+        oldest->pop_front();
+    }
+}
+
+}  // namespace of

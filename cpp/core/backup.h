@@ -1,0 +1,71 @@
+#pragma once
+// BackupStore: per-object undo/redo history of DataObject snapshots
+// (deep copies from clone()), bounded in memory. Restoring copies the
+// snapshot's data into the existing object (assign_data), so its id and
+// every Python handle stay valid. Each Scene owns one (Scene::backups()).
+#include <cstddef>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "openflipper/core/data_object.h"
+#include "openflipper/core/update_type.h"
+
+namespace of {
+
+class BackupStore {
+public:
+    struct Entry {
+        std::string description;            // "decimater.decimate", "selection"...
+        std::unique_ptr<DataObject> state;  // the object's data before the change
+        size_t bytes = 0;
+        uint64_t seq = 0;                   // age, for eviction across objects
+    };
+
+    // Records obj's current state before a change; clears its redo history.
+    // Evicts the oldest entries (of any object) beyond the bounds.
+    void snapshot(const DataObject& obj, const std::string& description);
+
+    // Runs fn on a clone of obj; when fn returns, snapshots obj, copies the
+    // result in and announces `update` on the scene. If fn throws (bad
+    // input, Cancelled...), obj is left exactly as it was.
+    void apply(DataObject& obj, const std::string& description, UpdateType update,
+               const std::function<void(DataObject& work)>& fn);
+
+    // Restores the state before the last change (undo) or re-applies an
+    // undone one (redo), announces UpdateType::All and logs
+    // "scene.undo(scene.object(N))". Throws InvalidInput when there is nothing to do.
+    void undo(DataObject& obj);
+    void redo(DataObject& obj);
+
+    size_t undo_count(ObjectId id) const;
+    size_t redo_count(ObjectId id) const;
+    std::string undo_description(ObjectId id) const;  // of the next undo, or ""
+    void forget(ObjectId id);                           // drops an object's history
+    void clear();
+
+    // Bounds: total bytes over all objects and steps per object.
+    void set_limits(size_t max_bytes, size_t max_steps);
+    size_t max_bytes() const { return max_bytes_; }
+    size_t max_steps() const { return max_steps_; }
+    size_t bytes() const;
+
+private:
+    struct History {
+        std::deque<Entry> undo, redo;
+    };
+    void enforce_limits();  // mutex_ held
+    void restore(DataObject& obj, bool is_undo);
+
+    mutable std::mutex mutex_;
+    std::map<ObjectId, History> histories_;
+    uint64_t clock_ = 0;
+    size_t max_bytes_ = size_t(1) << 30;  // 1 GiB
+    size_t max_steps_ = 32;
+};
+
+}  // namespace of

@@ -1,0 +1,53 @@
+#pragma once
+// Helpers shared by the algorithm plug-ins (decimater, smoother, ...):
+// argument checks with clear messages and the undoable "work on a clone,
+// swap in at the end" pattern. Header-only: each plug-in is its own library.
+#include <string>
+
+#include "openflipper/core/backup.h"
+#include "openflipper/core/errors.h"
+#include "openflipper/core/function_registry.h"
+#include "openflipper/core/scene.h"
+#include "openflipper/types/mesh_object.h"
+
+namespace of::algo {
+
+// The triangle mesh passed as `param`; throws InvalidInput for other types.
+inline TriangleMeshObject& triangle_mesh_arg(FunctionCall& c, const std::string& fn, const std::string& param = "obj") {
+    DataObject& o = c.get_object(param);
+    auto* m = as_triangle_mesh(&o);
+    if (!m)
+        throw InvalidInput(fn + ": '" + param + "' must be a TriangleMesh, got a " + o.type_name() +
+                           (o.type_name() == "PolyMesh" ? " (triangulate it first)" : ""));
+    return *m;
+}
+
+// Runs fn(work_mesh_object) on a clone of obj; on success records obj for
+// undo, copies the result in and announces `update`. On an exception
+// (InvalidInput, Cancelled...) obj is untouched.
+template <class MeshObj, class F>
+void modify(FunctionCall& c, MeshObj& obj, const std::string& description, UpdateType update, F&& fn) {
+    c.scene.backups().apply(obj, description, update, [&](DataObject& work) { fn(static_cast<MeshObj&>(work)); });
+}
+
+// Number of selected vertices (uint8 selection mask).
+template <class MeshObj>
+size_t selected_vertex_count(const MeshObj& obj) {
+    size_t n = 0;
+    for (auto vh : obj.mesh().vertices()) n += obj.mesh().property(obj.vertex_selection(), vh) != 0;
+    return n;
+}
+
+// Updates normals after a change; after topology changes garbage-collects
+// and resets the per-vertex source index (each vertex is its own source).
+template <class MeshObj>
+void finish(MeshObj& obj, bool topology_changed) {
+    auto& mesh = obj.mesh();
+    if (topology_changed) {
+        mesh.garbage_collection();
+        for (auto vh : mesh.vertices()) mesh.property(obj.vertex_source_index(), vh) = -1;
+    }
+    mesh.update_normals();
+}
+
+}  // namespace of::algo

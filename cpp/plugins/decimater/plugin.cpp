@@ -1,0 +1,166 @@
+// decimater: incremental decimation by halfedge collapses with OpenMesh's
+// Decimater (quadric error priority, Garland & Heckbert 1997) plus optional
+// binary modules. Interfaces: Algorithm. Batch: yes.
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
+#include <OpenMesh/Tools/Decimater/ModEdgeLengthT.hh>
+#include <OpenMesh/Tools/Decimater/ModHausdorffT.hh>
+#include <OpenMesh/Tools/Decimater/ModIndependentSetsT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalDeviationT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#include <OpenMesh/Tools/Decimater/ModRoundnessT.hh>
+#include <OpenMesh/Tools/Decimater/Observer.hh>
+#include <vector>
+
+#include "openflipper/core/plugin_api.h"
+#include "openflipper/core/progress.h"
+#include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
+
+namespace {
+
+using namespace of;
+namespace D = OpenMesh::Decimater;
+
+// Forwards the decimater's notifications to the job and aborts on cancel.
+class ProgressObserver : public D::Observer {
+public:
+    ProgressObserver(Progress& p, size_t total) : D::Observer(std::max<size_t>(1, total / 100)), p_(p), total_(total) {}
+    void notify(size_t step) override { p_.report(total_ ? double(step) / double(total_) : 0.0, "collapsing"); }
+    bool abort() const override { return p_.cancel_requested(); }
+
+private:
+    Progress& p_;
+    size_t total_;
+};
+
+Value decimate(FunctionCall& c) {
+    const std::string fn = "decimater.decimate";
+    auto& obj = algo::triangle_mesh_arg(c, fn);
+    const auto& m0 = obj.mesh();
+    bool by_vertices = c.has("vertices"), by_faces = c.has("faces"), by_error = c.has("max_error");
+    if (!by_vertices && !by_faces && !by_error)
+        throw InvalidInput(fn + ": give at least one target: vertices, faces or max_error");
+    if (by_vertices && size_t(c.get_int("vertices")) > m0.n_vertices())
+        throw InvalidInput(fn + ": target vertices=" + std::to_string(c.get_int("vertices")) + " is above the current count " +
+                           std::to_string(m0.n_vertices()));
+    if (by_faces && size_t(c.get_int("faces")) > m0.n_faces())
+        throw InvalidInput(fn + ": target faces=" + std::to_string(c.get_int("faces")) + " is above the current count " +
+                           std::to_string(m0.n_faces()));
+    bool lock = c.get_bool("lock_selected");
+    if (lock && algo::selected_vertex_count(obj) == 0)
+        throw InvalidInput(fn + ": lock_selected=True but no vertex is selected");
+
+    NumberDict out;
+    algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
+        TriMesh& mesh = work.mesh();
+        mesh.update_face_normals();
+        std::vector<TriMesh::VertexHandle> locked;
+        if (lock)
+            for (auto vh : mesh.vertices())
+                if (mesh.property(work.vertex_selection(), vh) && !mesh.status(vh).locked()) {
+                    mesh.status(vh).set_locked(true);
+                    locked.push_back(vh);
+                }
+
+        D::DecimaterT<TriMesh> dec(mesh);
+        D::ModQuadricT<TriMesh>::Handle hq;
+        dec.add(hq);
+        // The quadric is a sum of squared distances: bound it by max_error^2.
+        if (by_error) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"), true);
+        else dec.module(hq).unset_max_err();
+        if (c.get_bool("prevent_flips")) {
+            D::ModNormalFlippingT<TriMesh>::Handle h;
+            dec.add(h);
+        }
+        if (c.has("normal_deviation")) {
+            D::ModNormalDeviationT<TriMesh>::Handle h;
+            dec.add(h);
+            dec.module(h).set_normal_deviation(c.get_double("normal_deviation"));
+        }
+        if (c.has("edge_length")) {
+            D::ModEdgeLengthT<TriMesh>::Handle h;
+            dec.add(h);
+            dec.module(h).set_edge_length(c.get_double("edge_length"));
+            dec.module(h).set_binary(true);
+        }
+        if (c.has("aspect_ratio")) {
+            D::ModAspectRatioT<TriMesh>::Handle h;
+            dec.add(h);
+            dec.module(h).set_aspect_ratio(c.get_double("aspect_ratio"));
+            dec.module(h).set_binary(true);
+        }
+        if (c.has("roundness")) {
+            D::ModRoundnessT<TriMesh>::Handle h;
+            dec.add(h);
+            dec.module(h).set_min_angle(c.get_double("roundness"), true);
+        }
+        if (c.has("hausdorff")) {
+            D::ModHausdorffT<TriMesh>::Handle h;
+            dec.add(h);
+            dec.module(h).set_tolerance(c.get_double("hausdorff"));
+        }
+        if (c.get_bool("independent_sets")) {
+            D::ModIndependentSetsT<TriMesh>::Handle h;
+            dec.add(h);
+        }
+        if (!dec.initialize()) throw InvalidInput(fn + ": the decimater could not be initialized");
+
+        size_t nv = mesh.n_vertices(), nf = mesh.n_faces();
+        size_t tv = by_vertices ? size_t(c.get_int("vertices")) : 0;
+        size_t tf = by_faces ? size_t(c.get_int("faces")) : 0;
+        size_t expected = nv - std::min(nv, std::max(tv, by_faces ? (nv * tf) / std::max<size_t>(nf, 1) : 0));
+        ProgressObserver observer(c.progress, std::max<size_t>(expected, 1));
+        dec.set_observer(&observer);
+        c.progress.report(0.0, "collapsing");
+        size_t collapses = 0;
+        if (by_faces) collapses = dec.decimate_to_faces(tv, tf);
+        else if (by_vertices) collapses = dec.decimate_to(tv);
+        else collapses = dec.decimate(0);
+        dec.set_observer(nullptr);
+        c.progress.check_cancel();
+
+        for (auto vh : locked) mesh.status(vh).set_locked(false);
+        algo::finish(work, true);
+        out["vertices"] = double(mesh.n_vertices());
+        out["faces"] = double(mesh.n_faces());
+        out["collapses"] = double(collapses);
+    });
+    return out;
+}
+
+void init(PluginContext& ctx) {
+    ctx.info().description = "Mesh decimation (OpenMesh Decimater: quadric error + optional modules)";
+    ctx.info().interfaces = {"Algorithm"};
+    ctx.info().batch_ok = true;
+    FunctionSpec f;
+    f.plugin = "decimater";
+    f.name = "decimate";
+    f.doc = "Collapses halfedges in order of quadric error until a target is met: vertices, faces and/or max_error "
+            "(at least one). Optional binary modules constrain which collapses are legal. Returns a dict with the new "
+            "'vertices' and 'faces' counts and the number of 'collapses'. Undoable.";
+    f.long_running = true;
+    f.params = {
+        required_param("obj", ValueType::Object, "triangle mesh to decimate").of_type("TriangleMesh"),
+        param("vertices", ValueType::Int, "target vertex count (at most the current count)").at_least(0),
+        param("faces", ValueType::Int, "target face count (at most the current count)").at_least(0),
+        param("max_error", ValueType::Double, "largest quadric error allowed, as a distance (its square bounds the quadric)")
+            .at_least(0),
+        param("normal_deviation", ValueType::Double, "largest normal change of a face in degrees (ModNormalDeviation)")
+            .range(0, 180),
+        param("edge_length", ValueType::Double, "forbid collapses creating edges longer than this (ModEdgeLength)")
+            .at_least(0),
+        param("aspect_ratio", ValueType::Double, "smallest allowed triangle aspect ratio (ModAspectRatio)").at_least(1),
+        param("roundness", ValueType::Double, "smallest allowed triangle angle in degrees (ModRoundness)").range(0, 60),
+        param("hausdorff", ValueType::Double, "largest Hausdorff distance to the input (ModHausdorff)").at_least(0),
+        param("independent_sets", ValueType::Bool, "collapse independent sets only (ModIndependentSets)", false),
+        param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
+        param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),
+    };
+    f.fn = decimate;
+    ctx.add_function(std::move(f));
+}
+
+}  // namespace
+
+OF_PLUGIN(init)

@@ -1,0 +1,1 @@
+openflipper_add_plugin(smoother SOURCES plugin.cpp LIBS of_types)

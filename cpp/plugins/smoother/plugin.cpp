@@ -1,0 +1,84 @@
+// smoother: Jacobi-Laplace smoothing with OpenMesh's Smoother (tangential,
+// normal or both; C0/C1/C2 continuity), optionally restricted to the
+// vertex selection and keeping feature vertices and edges fixed.
+// Interfaces: Algorithm. Batch: yes.
+
+#include "openflipper/core/plugin_api.h"
+#include "openflipper/core/progress.h"
+#include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
+
+#include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
+
+namespace {
+
+using namespace of;
+using Smoother = OpenMesh::Smoother::JacobiLaplaceSmootherT<TriMesh>;
+
+Value smooth(FunctionCall& c) {
+    const std::string fn = "smoother.smooth";
+    auto& obj = algo::triangle_mesh_arg(c, fn);
+    int iterations = int(c.get_int("iterations"));
+    const std::string comp = c.get_string("component"), cont = c.get_string("continuity");
+    bool selection_only = c.get_bool("selection_only"), keep_features = c.get_bool("preserve_features");
+    if (selection_only && algo::selected_vertex_count(obj) == 0)
+        throw InvalidInput(fn + ": selection_only=True but no vertex is selected");
+    auto component = comp == "tangential" ? Smoother::Tangential
+                     : comp == "normal"   ? Smoother::Normal
+                                          : Smoother::Tangential_and_Normal;
+    auto continuity = cont == "C0" ? Smoother::C0 : cont == "C1" ? Smoother::C1 : Smoother::C2;
+
+    algo::modify(c, obj, fn, UpdateType::Geometry, [&](TriangleMeshObject& work) {
+        TriMesh& mesh = work.mesh();
+        mesh.update_normals();
+        // The smoother reads OpenMesh status flags; set them from our masks on the copy only.
+        for (auto vh : mesh.vertices()) {
+            mesh.status(vh).set_selected(selection_only && mesh.property(work.vertex_selection(), vh));
+            mesh.status(vh).set_feature(keep_features && mesh.property(work.vertex_feature(), vh));
+        }
+        for (auto eh : mesh.edges()) mesh.status(eh).set_feature(keep_features && mesh.property(work.edge_feature(), eh));
+        Smoother smoother(mesh);
+        smoother.skip_features(keep_features);
+        smoother.initialize(component, continuity);
+        for (int i = 0; i < iterations; ++i) {
+            c.progress.check_cancel();
+            c.progress.report(double(i) / iterations, "smoothing");
+            smoother.smooth(1);
+        }
+        for (auto vh : mesh.vertices()) {
+            mesh.status(vh).set_selected(false);
+            mesh.status(vh).set_feature(false);
+        }
+        for (auto eh : mesh.edges()) mesh.status(eh).set_feature(false);
+        algo::finish(work, false);
+    });
+    return ObjectRef{obj.id()};
+}
+
+void init(PluginContext& ctx) {
+    ctx.info().description = "Laplacian smoothing (OpenMesh Jacobi-Laplace smoother)";
+    ctx.info().interfaces = {"Algorithm"};
+    ctx.info().batch_ok = true;
+    FunctionSpec f;
+    f.plugin = "smoother";
+    f.name = "smooth";
+    f.doc = "Moves vertices towards the (umbrella) Laplacian of their neighbours, `iterations` times, in the tangent "
+            "plane, along the normal or both; C1/C2 use the squared/cubed Laplacian. Boundary vertices stay. "
+            "Returns the object. Undoable.";
+    f.long_running = true;
+    f.params = {
+        required_param("obj", ValueType::Object, "triangle mesh to smooth").of_type("TriangleMesh"),
+        param("iterations", ValueType::Int, "number of smoothing iterations", int64_t(10)).range(0, 100000),
+        param("component", ValueType::String, "which displacement component to apply", std::string("tangential_normal"))
+            .one_of({"tangential", "normal", "tangential_normal"}),
+        param("continuity", ValueType::String, "C0: Laplacian, C1: bi-Laplacian, C2: tri-Laplacian", std::string("C0"))
+            .one_of({"C0", "C1", "C2"}),
+        param("selection_only", ValueType::Bool, "move only the selected vertices", false),
+        param("preserve_features", ValueType::Bool, "keep feature vertices and edges fixed", false),
+    };
+    f.fn = smooth;
+    ctx.add_function(std::move(f));
+}
+
+}  // namespace
+
+OF_PLUGIN(init)

@@ -1,0 +1,276 @@
+"""Algorithm plug-ins against independent references (hand-computed Loop
+positions, brute-force Hausdorff distances, OpenMesh's command-line tools)."""
+from __future__ import annotations
+
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import openflipper as of
+from test_algorithms_reference import hausdorff, loop_reference, match_sets
+
+MESHES = "meshes"
+
+
+def arrays(m):
+    return np.array(m.points, copy=True), np.array(m.faces, copy=True)
+
+
+def tetrahedron(scene):
+    V = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1]], float)
+    F = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]], np.int32)
+    return scene.add(of.TriangleMesh.from_arrays(V, F))
+
+
+def cube(scene):
+    V = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    Q = [[0, 1, 3, 2], [4, 6, 7, 5], [0, 4, 5, 1], [2, 3, 7, 6], [0, 2, 6, 4], [1, 5, 7, 3]]
+    F = np.array([t for a, b, c, d in Q for t in ([a, b, c], [a, c, d])], np.int32)
+    return scene.add(of.TriangleMesh.from_arrays(V, F))
+
+
+# -- decimater ---------------------------------------------------------------
+
+def test_decimate_reaches_exact_vertex_count_within_hausdorff_bound(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    V0, F0 = arrays(m)
+    bound = 0.0015  # about 1% of the bounding box
+    r = scene.plugins.decimater.decimate(m, vertices=1200, hausdorff=bound)
+    assert m.n_vertices == 1200 and r["vertices"] == 1200
+    V1, F1 = arrays(m)
+    assert m.info()["boundary_loops"] == 0 and m.info()["non_manifold_edges"] == 0
+    assert hausdorff(V0, F0, V1, F1) <= bound * 1.001
+
+
+def test_decimate_exact_face_count(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    scene.plugins.decimater.decimate(m, faces=2000)
+    assert m.n_faces == 2000
+
+
+def test_decimate_max_error_only(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    n0 = m.n_vertices
+    scene.plugins.decimater.decimate(m, max_error=0.0005)
+    assert 0 < m.n_vertices < n0
+
+
+def test_decimate_locks_selected_vertices(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    V0 = np.array(m.points, copy=True)
+    m.selection.vertices[:200] = True
+    scene.plugins.decimater.decimate(m, vertices=500, lock_selected=True)
+    V1 = np.array(m.points)
+    # every locked vertex survives at its position
+    d = np.linalg.norm(V0[:200, None] - V1[None], axis=-1).min(1)
+    assert d.max() == 0
+
+
+def test_decimate_agrees_with_openmesh_commandline(scene, data_dir, tmp_path):
+    exe = shutil.which("OpenMesh-commandlineDecimater") or shutil.which("commandlineDecimater")
+    if exe is None:
+        pytest.skip("OpenMesh command-line decimater not installed")
+    src = data_dir / MESHES / "bunny.off"
+    out = tmp_path / "ref.off"
+    subprocess.run([exe, "-M", "Q", "-n", "-1000", "-i", str(src), "-o", str(out)], check=True, capture_output=True)
+    ref = scene.load(out)
+    m = scene.load(src)
+    scene.plugins.decimater.decimate(m, vertices=1000, prevent_flips=False)
+    assert m.n_vertices == ref.n_vertices == 1000
+    diag = np.linalg.norm(np.subtract(*m.bounding_box()))
+    assert hausdorff(*arrays(m), *arrays(ref)) < 0.01 * diag
+
+
+@pytest.mark.parametrize("kwargs, needs", [
+    ({}, "at least one target"),
+    ({"vertices": -5}, "vertices"),
+    ({"vertices": 10**6}, "above the current count"),
+    ({"faces": 10**6}, "above the current count"),
+    ({"vertices": 100, "lock_selected": True}, "no vertex is selected"),
+    ({"vertices": 100, "roundness": 75.0}, "roundness"),
+])
+def test_decimate_bad_parameters_raise_and_change_nothing(scene, data_dir, kwargs, needs):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    V0, F0 = arrays(m)
+    with pytest.raises(ValueError, match=needs):
+        scene.plugins.decimater.decimate(m, **kwargs)
+    V1, F1 = arrays(m)
+    assert np.array_equal(V0, V1) and np.array_equal(F0, F1)
+    assert scene.undo_count(m) == 0
+
+
+def test_decimate_rejects_poly_mesh(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "torus_quad.off")
+    assert m.type_name == "PolyMesh"
+    with pytest.raises(ValueError, match="TriangleMesh"):
+        scene.plugins.decimater.decimate(m, vertices=10)
+
+
+# -- subdivider --------------------------------------------------------------
+
+@pytest.mark.parametrize("build", [tetrahedron, cube])
+def test_loop_matches_hand_computed_positions(scene, build):
+    m = build(scene)
+    V, F = arrays(m)
+    expected = loop_reference(V, F)
+    scene.plugins.subdivider.subdivide(m, algorithm="loop", steps=1)
+    assert m.n_vertices == len(expected) and m.n_faces == 4 * len(F)
+    assert match_sets(np.array(m.points), expected) < 1e-12
+
+
+@pytest.mark.parametrize("algorithm, factor", [("sqrt3", 3), ("interpolating_sqrt3", 3),
+                                               ("modified_butterfly", 4), ("loop", 4)])
+def test_subdivision_face_counts(scene, algorithm, factor):
+    m = cube(scene)
+    scene.plugins.subdivider.subdivide(m, algorithm=algorithm, steps=2)
+    assert m.n_faces == 12 * factor**2
+    assert m.info()["boundary_loops"] == 0
+
+
+def test_midpoint_keeps_mesh_closed(scene):
+    m = cube(scene)
+    scene.plugins.subdivider.subdivide(m, algorithm="midpoint")
+    assert m.n_faces > 12 and m.info()["boundary_loops"] == 0
+
+
+def test_interpolating_schemes_keep_old_vertices(scene):
+    m = cube(scene)
+    V0 = np.array(m.points, copy=True)
+    scene.plugins.subdivider.subdivide(m, algorithm="modified_butterfly")
+    assert np.array_equal(np.array(m.points)[:8], V0)
+
+
+def test_catmull_clark_needs_poly_and_quadruples_quads(scene, data_dir):
+    tri = cube(scene)
+    with pytest.raises(ValueError, match="PolyMesh"):
+        scene.plugins.subdivider.subdivide(tri, algorithm="catmull_clark")
+    m = scene.load(data_dir / MESHES / "torus_quad.off")
+    nf = m.n_faces
+    scene.plugins.subdivider.subdivide(m, algorithm="catmull_clark")
+    assert m.n_faces == 4 * nf
+
+
+def test_longest_edge_splits_until_short(scene):
+    m = cube(scene)
+    scene.plugins.subdivider.subdivide(m, algorithm="longest_edge", max_edge_length=0.5, steps=10)
+    V, F = arrays(m)
+    e = np.linalg.norm(V[F] - V[np.roll(F, 1, axis=1)], axis=-1)
+    assert e.max() <= 0.5 + 1e-12
+
+
+def test_loop_agrees_with_openmesh_commandline(scene, data_dir, tmp_path):
+    exe = shutil.which("OpenMesh-commandlineSubdivider") or shutil.which("commandlineSubdivider")
+    if exe is None:
+        pytest.skip("OpenMesh command-line subdivider not installed")
+    src = data_dir / MESHES / "bunny.off"
+    out = tmp_path / "ref.obj"
+    subprocess.run([exe, "-l", "1", str(src), str(out)], check=True, capture_output=True)
+    ref = scene.load(out)
+    m = scene.load(src)
+    scene.plugins.subdivider.subdivide(m, algorithm="loop")
+    assert (m.n_vertices, m.n_faces) == (ref.n_vertices, ref.n_faces)
+    diag = np.linalg.norm(np.subtract(*m.bounding_box()))
+    # same algorithm, same vertex order; the tool works in float
+    assert np.abs(np.array(m.points) - np.array(ref.points)).max() < 1e-5 * diag
+
+
+# -- smoother ----------------------------------------------------------------
+
+def noisy_sphere(scene, seed=1):
+    m = cube(scene)
+    scene.plugins.subdivider.subdivide(m, algorithm="loop", steps=4, update_points=False)
+    V, F = arrays(m)
+    V = V - 0.5
+    V /= np.linalg.norm(V, axis=1, keepdims=True)
+    V += np.random.default_rng(seed).normal(scale=0.01, size=V.shape)
+    s = of.TriangleMesh.from_arrays(V, F)
+    return scene.add(s)
+
+
+def radial_noise(m):
+    """Mean |r_i - mean of r over the neighbours of i|: high-frequency radial noise."""
+    V, F = arrays(m)
+    r = np.linalg.norm(V, axis=1)
+    E = np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]])
+    total, count = np.zeros(len(V)), np.zeros(len(V))
+    np.add.at(total, E[:, 0], r[E[:, 1]])
+    np.add.at(count, E[:, 0], 1)
+    return np.abs(r - total / count).mean()
+
+
+@pytest.mark.parametrize("component", ["tangential_normal", "normal"])
+def test_smoothing_reduces_noise_keeps_volume(scene, component):
+    m = noisy_sphere(scene)
+    noise0, vol0 = radial_noise(m), m.info()["volume"]
+    scene.plugins.smoother.smooth(m, iterations=5, component=component)
+    assert radial_noise(m) < 0.5 * noise0
+    assert abs(m.info()["volume"] - vol0) < 0.05 * vol0
+
+
+def test_smoothing_selection_only_moves_selected(scene):
+    m = noisy_sphere(scene)
+    V0 = np.array(m.points, copy=True)
+    m.selection.vertices[:100] = True
+    scene.plugins.smoother.smooth(m, iterations=3, selection_only=True)
+    V1 = np.array(m.points)
+    assert np.array_equal(V0[100:], V1[100:]) and not np.array_equal(V0[:100], V1[:100])
+
+
+def test_smoothing_bad_parameters(scene):
+    m = noisy_sphere(scene)
+    with pytest.raises(ValueError):
+        scene.plugins.smoother.smooth(m, iterations=-1)
+    with pytest.raises(ValueError):
+        scene.plugins.smoother.smooth(m, continuity="C7")
+    with pytest.raises(ValueError, match="no vertex is selected"):
+        scene.plugins.smoother.smooth(m, selection_only=True)
+    assert scene.undo_count(m) == 0
+
+
+# -- undo / redo ----------------------------------------------------------------
+
+def test_undo_restores_bit_identical_arrays_and_redo_reapplies(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    oid = m.id
+    V0, F0 = arrays(m)
+    scene.plugins.decimater.decimate(m, vertices=800)
+    V1, F1 = arrays(m)
+    scene.plugins.smoother.smooth(m, iterations=3)
+    V2, F2 = arrays(m)
+    assert scene.undo_count(m) == 2
+    scene.undo(m)
+    assert np.array_equal(np.array(m.points), V1) and np.array_equal(np.array(m.faces), F1)
+    scene.undo(m)
+    assert np.array_equal(np.array(m.points), V0) and np.array_equal(np.array(m.faces), F0)
+    assert m.id == oid and scene.object(oid).n_vertices == len(V0)
+    with pytest.raises(ValueError, match="nothing to undo"):
+        scene.undo(m)
+    scene.redo(m)
+    scene.redo(m)
+    assert np.array_equal(np.array(m.points), V2) and np.array_equal(np.array(m.faces), F2)
+    with pytest.raises(ValueError, match="nothing to redo"):
+        scene.redo(m)
+    log = scene.script_log()
+    assert f"scene.undo(scene.object({oid}))" in log and f"scene.redo(scene.object({oid}))" in log
+
+
+def test_undo_history_is_memory_bounded(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    scene.set_undo_limits(10**9, 2)
+    for _ in range(4):
+        scene.plugins.smoother.smooth(m, iterations=1)
+    assert scene.undo_count(m) == 2
+    scene.set_undo_limits(1, 32)
+    assert scene.undo_count(m) == 0 and scene.undo_memory() == 0
+
+
+def test_replaying_the_log_with_undo_reproduces_the_result(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    scene.plugins.decimater.decimate(m, vertices=900)
+    scene.plugins.subdivider.subdivide(m)
+    scene.undo(m)
+    other = of.Scene()
+    other.replay(scene.script_log())
+    assert np.array_equal(np.array(other.object(m.id).points), np.array(m.points))
