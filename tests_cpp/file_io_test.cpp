@@ -439,3 +439,42 @@ TEST_F(FileIO, FailedSaveKeepsTheOldFile) {
     EXPECT_ANY_THROW(save(*cloud, tmp_ / "keep.off"));
     EXPECT_EQ(fs::file_size(tmp_ / "keep.off"), size);
 }
+
+// build_mesh writes manifold connectivity directly; it must equal what
+// OpenMesh's add_face builds, halfedge for halfedge.
+template <class Obj>
+void expect_same_as_add_face(const Obj& obj, const MeshArrays& a) {
+    typename Obj::Mesh ref;
+    for (size_t v = 0; v < a.n_vertices(); ++v) ref.add_vertex({a.points[3 * v], a.points[3 * v + 1], a.points[3 * v + 2]});
+    for (size_t f = 0; f < a.n_faces(); ++f) {
+        std::vector<OpenMesh::VertexHandle> hs;
+        for (uint32_t i = a.face_offsets[f]; i < a.face_offsets[f + 1]; ++i) hs.emplace_back(int(a.face_indices[i]));
+        ASSERT_TRUE(ref.add_face(hs).is_valid());
+    }
+    const auto& m = obj.mesh();
+    ASSERT_EQ(m.n_edges(), ref.n_edges());
+    ASSERT_EQ(m.n_faces(), ref.n_faces());
+    for (auto h : ref.halfedges()) {
+        const OpenMesh::HalfedgeHandle g(h.idx());
+        ASSERT_EQ(m.to_vertex_handle(g).idx(), ref.to_vertex_handle(h).idx());
+        ASSERT_EQ(m.face_handle(g).idx(), ref.face_handle(h).idx());
+        ASSERT_EQ(m.next_halfedge_handle(g).idx(), ref.next_halfedge_handle(h).idx());
+        ASSERT_EQ(m.prev_halfedge_handle(g).idx(), ref.prev_halfedge_handle(h).idx());
+    }
+    for (auto v : ref.vertices()) {
+        const OpenMesh::VertexHandle w(v.idx());
+        ASSERT_EQ(m.is_boundary(w), ref.is_boundary(v));
+        ASSERT_EQ(m.valence(w), ref.valence(v));
+    }
+    for (auto f : ref.faces()) ASSERT_EQ(m.halfedge_handle(OpenMesh::FaceHandle(f.idx())).idx(), ref.halfedge_handle(f).idx());
+}
+
+TEST_F(FileIO, DirectBuildMatchesAddFace) {
+    for (const char* file : {"bunny.off", "camelhead.off", "elephant-with-holes.off", "spot_quadrangulated.obj", "suzanne.obj"}) {
+        SCOPED_TRACE(file);
+        auto obj = load(kData / "meshes" / file);
+        const MeshArrays a = arrays(*obj);
+        if (auto* t = as_triangle_mesh(obj.get())) expect_same_as_add_face(*t, a);
+        if (auto* p = as_poly_mesh(obj.get())) expect_same_as_add_face(*p, a);
+    }
+}

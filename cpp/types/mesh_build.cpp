@@ -89,18 +89,21 @@ struct Connectivity {
             std::vector<uint32_t> fillpos(out_start.begin(), out_start.end() - 1);
             for (uint32_t k = 0; k < nh; ++k) out[fillpos[c.corners[k]]++] = k;
         }
-        // Opposite corner of each corner halfedge, or none (boundary).
+        // Opposite corner of each corner halfedge, or none (boundary). A
+        // second u->v halfedge shows up as a partner conflict here or as a
+        // second boundary halfedge at v below.
         constexpr uint32_t kNone = UINT32_MAX;
         std::vector<uint32_t> partner(nh, kNone);
         for (uint32_t k = 0; k < nh; ++k) {
+            if (partner[k] != kNone) continue;  // found from its partner
             const uint32_t u = c.corners[k], v = c.corners[succ[k]];
-            for (uint32_t i = out_start[u]; i < out_start[u + 1]; ++i)
-                if (out[i] != k && c.corners[succ[out[i]]] == v) return false;  // u->v twice
-            for (uint32_t i = out_start[v]; i < out_start[v + 1]; ++i)
-                if (c.corners[succ[out[i]]] == u) {
-                    if (partner[k] != kNone) return false;  // more than two faces at the edge
-                    partner[k] = out[i];
-                }
+            for (uint32_t i = out_start[v]; i < out_start[v + 1]; ++i) {
+                const uint32_t p = out[i];
+                if (c.corners[succ[p]] != u) continue;
+                if (partner[k] != kNone || partner[p] != kNone) return false;  // more than two faces at the edge
+                partner[k] = p;
+                partner[p] = k;
+            }
         }
         // Edges in creation order; corner k becomes halfedge he[k].
         std::vector<int> he(nh);
