@@ -274,3 +274,28 @@ def test_replaying_the_log_with_undo_reproduces_the_result(scene, data_dir):
     other = of.Scene()
     other.replay(scene.script_log())
     assert np.array_equal(np.array(other.object(m.id).points), np.array(m.points))
+
+
+# -- primitives ----------------------------------------------------------------
+
+@pytest.mark.parametrize("fn, kwargs, volume, genus", [
+    ("cube", {"size": 2.0}, 8.0, 0),
+    ("sphere", {"radius": 1.0, "subdivisions": 4}, 4 / 3 * np.pi, 0),
+    ("sphere", {"kind": "uv", "segments": 64, "rings": 32}, 4 / 3 * np.pi, 0),
+    ("torus", {"major_radius": 1.0, "minor_radius": 0.25, "segments": 96, "tube_segments": 48}, 2 * np.pi**2 * 0.0625, 1),
+    ("cylinder", {"radius": 0.5, "height": 1.0, "segments": 128}, np.pi * 0.25, 0),
+    ("cone", {"radius": 0.5, "height": 1.0, "segments": 128}, np.pi * 0.25 / 3, 0),
+])
+def test_primitives_are_closed_with_expected_volume(scene, fn, kwargs, volume, genus):
+    m = getattr(scene.plugins.primitives, fn)(**kwargs)
+    assert scene.contains(m.id)
+    info = m.info()
+    assert info["boundary_loops"] == 0 and info["non_manifold_edges"] == 0 and info["genus"] == genus
+    assert info["volume"] == pytest.approx(volume, rel=0.01)
+
+
+def test_plane_grid(scene):
+    m = scene.plugins.primitives.plane(width=2.0, height=1.0, x_segments=4, y_segments=2)
+    assert (m.n_vertices, m.n_faces) == (15, 16) and m.info()["area"] == pytest.approx(2.0)
+    with pytest.raises(ValueError):
+        scene.plugins.primitives.plane(x_segments=0)
