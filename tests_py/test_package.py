@@ -136,3 +136,14 @@ def test_point_cloud_arrays_and_info(scene):
 def test_unknown_plugin_function_is_a_clear_error(scene):
     with pytest.raises(AttributeError, match="no plug-in 'nope'"):
         scene.plugins.nope
+
+
+def test_package_ships_type_information():
+    from pathlib import Path
+
+    pkg = Path(of.__file__).parent
+    assert (pkg / "py.typed").exists()
+    stub = (pkg / "_core.pyi").read_text()
+    public = [n for n in dir(of._core) if not n.startswith("_")]
+    missing = [n for n in public if n not in stub]
+    assert not missing, f"_core.pyi lacks {missing}"

@@ -21,3 +21,16 @@ set_target_properties(_core PROPERTIES
   BUILD_RPATH "$ORIGIN/lib"
   INSTALL_RPATH "$ORIGIN/lib")
 install(TARGETS _core LIBRARY DESTINATION ${OF_PKG_DIR})
+
+# Type stubs (_core.pyi) generated from the built module by pybind11-stubgen
+# when it is installed in the build environment (it is in the dev venv).
+execute_process(COMMAND ${Python_EXECUTABLE} -c "import pybind11_stubgen"
+                RESULT_VARIABLE OF_NO_STUBGEN OUTPUT_QUIET ERROR_QUIET)
+if(OF_NO_STUBGEN EQUAL 0)
+  add_custom_command(TARGET _core POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${OF_BUILD_PKG}
+            ${Python_EXECUTABLE} -m pybind11_stubgen _core -o ${CMAKE_CURRENT_BINARY_DIR}/stubs --ignore-all-errors
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_BINARY_DIR}/stubs/_core.pyi ${OF_BUILD_PKG}/_core.pyi
+    COMMENT "Generating _core.pyi" VERBATIM)
+  install(FILES ${OF_BUILD_PKG}/_core.pyi DESTINATION ${OF_PKG_DIR})
+endif()
