@@ -5,6 +5,7 @@ import json
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import openflipper as of
 
@@ -70,8 +71,8 @@ def test_plugins_lists_status():
 
 
 def test_console_script_is_installed():
-    exe = shutil.which("openflipper")
-    assert exe, "the openflipper console script is not on PATH"
+    exe = shutil.which("openflipper", path=str(Path(sys.executable).parent))
+    assert exe, f"the openflipper console script is not installed beside {sys.executable}"
     r = subprocess.run([exe, "plugins", "--json"], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0 and json.loads(r.stdout)
 
