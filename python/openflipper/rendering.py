@@ -4,3 +4,27 @@ from __future__ import annotations
 
 class RenderingMixin:
     """Scene methods from the rendering module (view, snapshot, _repr_png_)."""
+
+    def view(self, width: int = 800, height: int = 600, *, layout: str = "single", samples: int = 0):
+        """A headless view with its own camera(s), framing the scene. See openflipper.view.View."""
+        from .view import View
+
+        return View(self, width, height, layout=layout, samples=samples)
+
+    def snapshot(self, width: int = 800, height: int = 600, *, renderer: str = "shaded", draw_mode: str = "smooth",
+                 post_processors=(), samples: int = 0, depth: bool = False, background=None):
+        """Renders through a temporary view (view_all); (H, W, 4) uint8, plus (H, W) float32 depth if depth=True."""
+        v = self.view(width, height, samples=samples)
+        v.renderer = renderer
+        v.draw_mode = draw_mode
+        if post_processors:
+            v.post_processors = list(post_processors)
+        if background is not None:
+            v.background = background
+        v.view_all()
+        return v.snapshot(depth=depth)
+
+    def _repr_png_(self) -> bytes:
+        from .view import _png_bytes
+
+        return _png_bytes(self.snapshot(640, 480))

@@ -1,0 +1,57 @@
+// Bindings of the scene graph module: cameras, draw modes, layouts.
+#include "openflipper/bindings/bindings.h"
+#include "openflipper/scenegraph/camera.h"
+#include "openflipper/scenegraph/draw_mode.h"
+#include "openflipper/scenegraph/viewport.h"
+
+namespace of::py_bind {
+
+namespace {
+py::array_t<double> mat(const Mat4& m) {
+    py::array_t<double> a({4, 4});
+    auto r = a.mutable_unchecked<2>();
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row) r(row, c) = m[c * 4 + row];
+    return a;
+}
+Vec3 vec3(const py::handle& h) {
+    auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(h);
+    if (!a || a.size() != 3) throw InvalidInput("expected 3 numbers (x, y, z)");
+    return {a.at(0), a.at(1), a.at(2)};
+}
+}  // namespace
+
+py::array_t<double> mat4_to_numpy(const Mat4& m) { return mat(m); }
+
+void bind_scenegraph(py::module_& m) {
+    py::class_<Camera, std::shared_ptr<Camera>> cam(m, "Camera", "Perspective or orthographic camera (OpenGL conventions).");
+    cam.def(py::init<>())
+        .def("look_at", [](Camera& c, py::object eye, py::object center, py::object up) {
+            c.look_at(vec3(eye), vec3(center), vec3(up));
+        }, py::arg("eye"), py::arg("center"), py::arg("up") = py::make_tuple(0, 1, 0), "Places the camera; refits near/far to the scene.")
+        .def("perspective", &Camera::perspective, py::arg("fovy_deg") = 45.0, "Switches to a perspective projection.")
+        .def("orthographic", &Camera::orthographic, "Switches to an orthographic projection of the same size at the center.")
+        .def("view_all", [](Camera& c) { c.view_all(); }, "Frames the scene bounds (the view sets them), keeping the direction.")
+        .def("orbit", &Camera::orbit, py::arg("yaw_deg"), py::arg("pitch_deg") = 0.0, "Rotates the eye about the center.")
+        .def("pan", &Camera::pan, py::arg("dx_px"), py::arg("dy_px"), "Moves eye and center by pixels.")
+        .def("zoom", &Camera::zoom, py::arg("factor"), "factor > 1 moves closer (magnifies).")
+        .def("set_near_far", &Camera::set_near_far, py::arg("near"), py::arg("far"))
+        .def("project", [](const Camera& c, py::object p) { auto r = c.project(vec3(p)); return py::make_tuple(r[0], r[1], r[2]); },
+             py::arg("point"), "World point -> (x_px, y_px, window depth); (0,0) top-left, y down.")
+        .def("unproject", [](const Camera& c, double x, double y, double z) { auto r = c.unproject({x, y, z}); return py::make_tuple(r[0], r[1], r[2]); },
+             py::arg("x"), py::arg("y"), py::arg("depth"), "Pixel (top-left origin) + window depth -> world point.")
+        .def_property_readonly("view_matrix", [](const Camera& c) { return mat(c.view_matrix()); }, "4x4 float64 (copy).")
+        .def_property_readonly("projection_matrix", [](const Camera& c) { return mat(c.projection_matrix()); }, "4x4 float64 (copy).")
+        .def_property_readonly("eye", [](const Camera& c) { return py::make_tuple(c.eye()[0], c.eye()[1], c.eye()[2]); })
+        .def_property_readonly("center", [](const Camera& c) { return py::make_tuple(c.center()[0], c.center()[1], c.center()[2]); })
+        .def_property_readonly("up", [](const Camera& c) { return py::make_tuple(c.up()[0], c.up()[1], c.up()[2]); })
+        .def_property_readonly("fovy_deg", &Camera::fovy_deg)
+        .def_property_readonly("near", &Camera::near_plane)
+        .def_property_readonly("far", &Camera::far_plane)
+        .def_property_readonly("width", &Camera::width)
+        .def_property_readonly("height", &Camera::height)
+        .def_property_readonly("is_orthographic", [](const Camera& c) { return c.projection() == Camera::Projection::Orthographic; });
+    m.def("draw_mode_names", &draw_mode_names, "The valid draw mode names (combine with '+').");
+}
+
+}  // namespace of::py_bind

@@ -1,0 +1,1 @@
+openflipper_add_plugin(postproc_sobel SOURCES plugin.cpp LIBS of_render)

@@ -1,0 +1,1 @@
+openflipper_add_plugin(render_normals SOURCES plugin.cpp LIBS of_render)

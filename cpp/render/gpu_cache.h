@@ -1,0 +1,42 @@
+#pragma once
+// GpuCache: GPU buffers built from the data types, one entry per object,
+// updated by what changed (compared through DataObject::version):
+//   topology  -> everything (indices re-optimized with meshoptimizer)
+//   geometry  -> positions + normals
+//   selection -> the per-triangle selection bytes only
+//   color     -> vertex colors + face colors
+// Counts bytes uploaded per update so tests and the benchmark can see it.
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "openflipper/render/backend.h"
+#include "openflipper/scenegraph/node.h"
+
+namespace of {
+
+struct IndexStats {
+    double acmr_before = 0, acmr_after = 0;  // average cache miss ratio (32-entry FIFO)
+    double overdraw_before = 0, overdraw_after = 0;
+};
+
+class GpuCache {
+public:
+    explicit GpuCache(Backend& b);
+    ~GpuCache();
+    GpuGeometry geometry(const DataObject& obj);
+    GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version);
+    // Bytes the last update of obj uploaded (0 if nothing was stale).
+    uint64_t last_upload_bytes(const DataObject& obj) const;
+    IndexStats index_stats(const DataObject& obj) const;
+    void forget(const DataObject& obj);
+    void set_optimize(bool on) { optimize_ = on; }  // meshoptimizer index reordering (default on)
+
+private:
+    struct Entry;
+    Backend& backend_;
+    std::map<const void*, std::unique_ptr<Entry>> entries_;
+    bool optimize_ = true;
+};
+
+}  // namespace of

@@ -1,0 +1,232 @@
+#include "openflipper/render/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/render/shader_gen.h"
+#include "openflipper/render/sort_key.h"
+
+namespace of {
+
+std::vector<Light> default_lights() {
+    return {{{0.0f, 0.0f, 1.0f, 0}, {0.55f, 0.55f, 0.55f, 1}},
+            {{0.6f, 0.7f, 0.4f, 0}, {0.30f, 0.30f, 0.30f, 1}},
+            {{-0.7f, -0.2f, 0.5f, 0}, {0.20f, 0.20f, 0.22f, 1}}};
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+Mat4f to_float(const Mat4& m) {
+    Mat4f r;
+    for (int i = 0; i < 16; ++i) r[i] = float(m[i]);
+    return r;
+}
+
+// Upper 3x3 inverse transpose of a column-major 4x4 (float).
+std::array<float, 9> normal_matrix(const Mat4f& mv) {
+    double a[9] = {mv[0], mv[1], mv[2], mv[4], mv[5], mv[6], mv[8], mv[9], mv[10]};  // column-major 3x3
+    auto at = [&](int r, int c) { return a[c * 3 + r]; };
+    double det = at(0, 0) * (at(1, 1) * at(2, 2) - at(1, 2) * at(2, 1)) - at(0, 1) * (at(1, 0) * at(2, 2) - at(1, 2) * at(2, 0)) +
+                 at(0, 2) * (at(1, 0) * at(2, 1) - at(1, 1) * at(2, 0));
+    if (std::abs(det) < 1e-30) det = 1;
+    // inverse transpose = cofactor matrix / det
+    std::array<float, 9> r{};
+    for (int row = 0; row < 3; ++row)
+        for (int col = 0; col < 3; ++col) {
+            int r0 = (row + 1) % 3, r1 = (row + 2) % 3, c0 = (col + 1) % 3, c1 = (col + 2) % 3;
+            double cof = at(r0, c0) * at(r1, c1) - at(r0, c1) * at(r1, c0);
+            r[col * 3 + row] = float(cof / det);
+        }
+    return r;
+}
+
+Mat4f mul(const Mat4f& a, const Mat4f& b) {
+    Mat4f r{};
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row) {
+            float s = 0;
+            for (int k = 0; k < 4; ++k) s += a[k * 4 + row] * b[c * 4 + k];
+            r[c * 4 + row] = s;
+        }
+    return r;
+}
+
+class Collector : public GeometrySink {
+public:
+    Collector(Frame& f, Renderer& r, bool immediate, std::vector<RenderObject>& out) : f_(f), r_(r), immediate_(immediate), out_(out) {}
+    GpuGeometry geometry(const DataObject& obj) override { return f_.buffers.geometry(obj); }
+    GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version) override { return f_.buffers.lines(key, xyz, version); }
+    void add(RenderObject ro) override {
+        if (immediate_) {
+            std::vector<RenderObject> one{std::move(ro)};
+            one[0].view = to_float(f_.camera.view_matrix());
+            one[0].projection = to_float(f_.camera.projection_matrix());
+            one[0].program = f_.shaders.get(one[0].shader);
+            r_.submit(f_, one);
+        } else {
+            out_.push_back(std::move(ro));
+        }
+    }
+
+private:
+    Frame& f_;
+    Renderer& r_;
+    bool immediate_;
+    std::vector<RenderObject>& out_;
+};
+
+struct Registry {
+    std::mutex mutex;
+    std::map<std::string, RendererFactory> renderers;
+    std::map<std::string, PostProcessorFactory> post;
+};
+Registry& registry() {
+    static Registry r;
+    return r;
+}
+
+template <class M>
+std::string names_of(const M& m) {
+    std::string s;
+    for (auto& [k, v] : m) s += (s.empty() ? "" : ", ") + k;
+    return s.empty() ? "none loaded" : s;
+}
+
+}  // namespace
+
+std::vector<RenderObject> Renderer::collect(Frame& f, bool classic) {
+    std::vector<RenderObject> out;
+    Collector sink(f, *this, classic, out);
+    Mat4f view = to_float(f.camera.view_matrix()), proj = to_float(f.camera.projection_matrix());
+    TraversalState root_state;
+    f.root.traverse(root_state, [&](const BaseNode& node, const TraversalState& st) {
+        if (classic)
+            node.draw(sink, st, f.modes);
+        else
+            node.emit(sink, st, f.modes);
+    });
+    double range = std::max(f.camera.far_plane() - f.camera.near_plane(), 1e-12);
+    for (RenderObject& ro : out) {
+        ro.view = view;
+        ro.projection = proj;
+        customize(ro);
+        ro.program = f.shaders.get(ro.shader);
+        Mat4f mv = mul(view, ro.model);
+        ro.view_depth = float(std::clamp((-mv[14] - f.camera.near_plane()) / range, 0.0, 1.0));
+        ro.sort_key = sort_key::make(ro, ro.view_depth);
+    }
+    return out;
+}
+
+void Renderer::sort(std::vector<RenderObject>& objects, SortMode mode) {
+    if (mode == SortMode::Sorted)
+        std::stable_sort(objects.begin(), objects.end(), [](const RenderObject& a, const RenderObject& b) { return a.sort_key < b.sort_key; });
+}
+
+void Renderer::submit(Frame& f, const std::vector<RenderObject>& objects) {
+    Backend& b = f.backend;
+    uint32_t current = ~0u;
+    for (const RenderObject& ro : objects) {
+        if (!ro.program.valid()) continue;
+        if (ro.program.id != current) {
+            b.use_program(ro.program);
+            current = ro.program.id;
+            b.set_uniform("u_view", ro.view.data(), 16);
+            b.set_uniform("u_projection", ro.projection.data(), 16);
+            int n = int(std::min<size_t>(f.lights.size(), kMaxLights));
+            std::vector<float> dirs, cols;
+            for (int i = 0; i < n; ++i) {
+                dirs.insert(dirs.end(), f.lights[i].direction.begin(), f.lights[i].direction.end());
+                cols.insert(cols.end(), f.lights[i].color.begin(), f.lights[i].color.end());
+            }
+            b.set_uniform_int("u_num_lights", n);
+            if (n) {
+                b.set_uniform("u_light_dir[0]", dirs.data(), 4, n);
+                b.set_uniform("u_light_color[0]", cols.data(), 4, n);
+            }
+        }
+        b.set_uniform("u_model", ro.model.data(), 16);
+        auto nm = normal_matrix(mul(ro.view, ro.model));
+        b.set_uniform("u_normal_matrix", nm.data(), 9);
+        b.set_uniform("u_base_color", ro.material.base_color.data(), 4);
+        b.set_uniform("u_specular", ro.material.specular.data(), 4);
+        b.set_uniform("u_selection_color", ro.material.selection_color.data(), 4);
+        b.set_uniform("u_ambient", &ro.material.ambient, 1);
+        b.set_uniform("u_shininess", &ro.material.shininess, 1);
+        b.set_uniform("u_point_size", &ro.state.point_size, 1);
+        for (auto& [name, v] : ro.uniforms) b.set_uniform(name.c_str(), v.data(), 4);
+        b.apply_state(ro.state);
+        b.draw(ro);
+    }
+}
+
+void Renderer::render(Frame& f) {
+    BackendStats before = f.backend.stats();
+    auto t0 = Clock::now();
+    std::vector<RenderObject> objects = collect(f);
+    f.stats.collect_ms = ms_since(t0);
+    auto t1 = Clock::now();
+    sort(objects, f.sort);
+    f.stats.sort_ms = ms_since(t1);
+    auto t2 = Clock::now();
+    f.backend.save_state();
+    submit(f, objects);
+    f.backend.restore_state();
+    f.stats.submit_ms = ms_since(t2);
+    f.stats.objects = objects.size();
+    f.stats.draw_calls = f.backend.stats().draw_calls - before.draw_calls;
+    f.stats.program_switches = f.backend.stats().program_binds - before.program_binds;
+    f.stats.state_changes = f.backend.stats().state_changes - before.state_changes;
+}
+
+void register_renderer(const std::string& name, RendererFactory fn) {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    registry().renderers[name] = std::move(fn);
+}
+void register_post_processor(const std::string& name, PostProcessorFactory fn) {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    registry().post[name] = std::move(fn);
+}
+void unregister_renderer(const std::string& name) {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    registry().renderers.erase(name);
+}
+void unregister_post_processor(const std::string& name) {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    registry().post.erase(name);
+}
+std::vector<std::string> renderer_names() {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    std::vector<std::string> v;
+    for (auto& [k, x] : registry().renderers) v.push_back(k);
+    return v;
+}
+std::vector<std::string> post_processor_names() {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    std::vector<std::string> v;
+    for (auto& [k, x] : registry().post) v.push_back(k);
+    return v;
+}
+std::unique_ptr<Renderer> create_renderer(const std::string& name) {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    auto it = registry().renderers.find(name);
+    if (it == registry().renderers.end())
+        throw InvalidInput("unknown renderer '" + name + "' (valid: " + names_of(registry().renderers) + ")");
+    return it->second();
+}
+std::unique_ptr<PostProcessor> create_post_processor(const std::string& name) {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    auto it = registry().post.find(name);
+    if (it == registry().post.end())
+        throw InvalidInput("unknown post-processor '" + name + "' (valid: " + names_of(registry().post) + ")");
+    return it->second();
+}
+
+}  // namespace of

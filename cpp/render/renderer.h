@@ -1,0 +1,94 @@
+#pragma once
+// Renderer base class, renderer and post-processor registries.
+//
+// Lifecycle of a renderer plug-in: init registers a factory under a name
+// (register_renderer); per frame the view calls render(frame); the base
+// class collects render objects from the scene graph, resolves programs
+// through the shader cache, sorts by the 64-bit key, submits them and
+// restores every GL state it touched. A standard renderer overrides only
+// customize() (and maybe required_gl_version()).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "openflipper/render/backend.h"
+#include "openflipper/render/gpu_cache.h"
+#include "openflipper/render/shader_cache.h"
+#include "openflipper/scenegraph/camera.h"
+#include "openflipper/scenegraph/node.h"
+
+namespace of {
+
+struct Light {
+    Vec4f direction{0, 0, 1, 0};  // eye space, towards the light
+    Vec4f color{1, 1, 1, 1};
+};
+std::vector<Light> default_lights();  // three lights fixed to the camera
+
+enum class SortMode { Sorted, Unsorted };
+
+struct FrameStats {
+    uint64_t objects = 0, draw_calls = 0, program_switches = 0, state_changes = 0;
+    double collect_ms = 0, sort_ms = 0, submit_ms = 0;
+};
+
+struct Frame {
+    Backend& backend;
+    ShaderCache& shaders;
+    GpuCache& buffers;
+    const BaseNode& root;
+    const Camera& camera;
+    DrawMode modes = DrawMode::Smooth;
+    std::vector<Light> lights = default_lights();
+    SortMode sort = SortMode::Sorted;
+    FrameStats stats;
+};
+
+class Renderer {
+public:
+    virtual ~Renderer() = default;
+    virtual std::string name() const = 0;
+    virtual int required_gl_version() const { return 43; }  // storage buffers for per-face data
+    virtual void render(Frame& frame);
+
+    // The steps, for renderers that rearrange them.
+    std::vector<RenderObject> collect(Frame& frame, bool classic = false);
+    static void sort(std::vector<RenderObject>& objects, SortMode mode);
+    void submit(Frame& frame, const std::vector<RenderObject>& objects);
+
+protected:
+    virtual void customize(RenderObject&) {}  // e.g. replace the shading
+};
+
+// Post-processor: reads color + depth of one viewport, writes the output.
+struct PostContext {
+    Backend& backend;
+    ShaderCache& shaders;
+    TextureHandle color, depth;  // inputs (copies of the rendered viewport)
+    TargetHandle target;          // output, bound with the viewport set
+    int x, y, width, height;      // viewport in pixels (top-left origin)
+    int gl_y;                     // the viewport's bottom row in GL coordinates (bottom-left origin)
+    const Camera& camera;
+};
+
+class PostProcessor {
+public:
+    virtual ~PostProcessor() = default;
+    virtual std::string name() const = 0;
+    virtual void process(PostContext& ctx) = 0;
+};
+
+using RendererFactory = std::function<std::unique_ptr<Renderer>()>;
+using PostProcessorFactory = std::function<std::unique_ptr<PostProcessor>()>;
+void register_renderer(const std::string& name, RendererFactory f);
+void register_post_processor(const std::string& name, PostProcessorFactory f);
+void unregister_renderer(const std::string& name);
+void unregister_post_processor(const std::string& name);
+std::vector<std::string> renderer_names();
+std::vector<std::string> post_processor_names();
+// Throw InvalidInput listing the valid names.
+std::unique_ptr<Renderer> create_renderer(const std::string& name);
+std::unique_ptr<PostProcessor> create_post_processor(const std::string& name);
+
+}  // namespace of

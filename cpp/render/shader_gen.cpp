@@ -1,0 +1,176 @@
+#include "openflipper/render/shader_gen.h"
+
+#include <map>
+#include <mutex>
+
+#include "openflipper/core/errors.h"
+
+namespace of {
+namespace {
+
+const char* kVertexTemplate = R"(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec4 a_color;
+uniform mat4 u_model;
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform mat3 u_normal_matrix;
+uniform vec4 u_base_color;
+uniform float u_point_size;
+out vec3 v_pos_eye;
+out vec3 v_normal_eye;
+out vec4 v_color;
+//@DECLARATIONS
+void main() {
+    vec4 pos = vec4(a_position, 1.0);
+    vec3 normal = a_normal;
+    //@VERTEX_BEGIN
+    vec4 eye = u_view * (u_model * pos);
+    v_pos_eye = eye.xyz;
+    v_normal_eye = u_normal_matrix * normal;
+    v_color = HAVE_VERTEX_COLORS ? a_color : u_base_color;
+    gl_Position = u_projection * eye;
+    gl_PointSize = u_point_size;
+    //@VERTEX_END
+}
+)";
+
+const char* kFragmentTemplate = R"(
+in vec3 v_pos_eye;
+in vec3 v_normal_eye;
+in vec4 v_color;
+out vec4 frag_color;
+uniform vec4 u_specular;
+uniform vec4 u_selection_color;
+uniform float u_ambient;
+uniform float u_shininess;
+uniform int u_num_lights;
+uniform vec4 u_light_dir[8];
+uniform vec4 u_light_color[8];
+#if HAVE_FACE_DATA
+layout(std430, binding = 0) readonly buffer FaceColors { uint face_color[]; };
+layout(std430, binding = 1) readonly buffer FaceSelection { uint face_selected[]; };
+#endif
+//@DECLARATIONS
+void main() {
+    vec4 color = v_color;
+#if HAVE_POINTS
+    vec2 pc = gl_PointCoord * 2.0 - 1.0;
+    if (dot(pc, pc) > 1.0) discard;
+#endif
+#if HAVE_FACE_COLORS
+    color = unpackUnorm4x8(face_color[gl_PrimitiveID]);
+#endif
+    vec3 n = SHADING_FLAT ? normalize(cross(dFdx(v_pos_eye), dFdy(v_pos_eye))) : normalize(v_normal_eye);
+    if (!SHADING_FLAT && !gl_FrontFacing) n = -n;
+    vec3 view_dir = normalize(-v_pos_eye);
+    //@FRAGMENT_BEGIN
+    vec3 lit = color.rgb * u_ambient;
+    //@LIGHTING
+#if HAVE_SELECTION
+    uint sel = (face_selected[gl_PrimitiveID >> 2] >> (uint(gl_PrimitiveID & 3) * 8u)) & 0xffu;
+    if (sel != 0u) lit = mix(lit, u_selection_color.rgb, 0.75);
+#endif
+    frag_color = vec4(lit, color.a);
+    //@FRAGMENT_END
+}
+)";
+
+const char* kBlinnPhong = R"(
+    for (int i = 0; i < u_num_lights; ++i) {
+        vec3 l = normalize(u_light_dir[i].xyz);
+        float diffuse = max(dot(n, l), 0.0);
+        vec3 h = normalize(l + view_dir);
+        float spec = diffuse > 0.0 ? pow(max(dot(n, h), 0.0), u_shininess) : 0.0;
+        lit += u_light_color[i].rgb * (color.rgb * diffuse + u_specular.rgb * spec);
+    }
+)";
+
+const std::map<std::string, std::string>& shading_lighting() {
+    static const std::map<std::string, std::string> m = {
+        {"blinn_phong", kBlinnPhong},
+        {"flat", kBlinnPhong},
+        {"unlit", "    lit = color.rgb;\n"},
+        {"normals", "    lit = n * 0.5 + 0.5;\n"},
+        {"depth", "    lit = vec3(gl_FragCoord.z);\n"},
+    };
+    return m;
+}
+
+std::mutex& registry_mutex() {
+    static std::mutex m;
+    return m;
+}
+std::map<std::string, ShaderModifier>& registry() {
+    static std::map<std::string, ShaderModifier> r;
+    return r;
+}
+
+void replace_marker(std::string& src, const std::string& marker, const std::string& code, bool replace_next_block = false) {
+    size_t at = src.find(marker);
+    if (at == std::string::npos) return;
+    size_t end = at + marker.size();
+    if (replace_next_block) {  // the lighting marker is followed by the default code; insert instead of it
+        src.insert(end, "\n" + code);
+        return;
+    }
+    src.insert(end, "\n" + code);
+}
+
+}  // namespace
+
+void register_shader_modifier(ShaderModifier m) {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    registry()[m.name] = std::move(m);
+}
+
+const ShaderModifier* find_shader_modifier(const std::string& name) {
+    std::lock_guard<std::mutex> lock(registry_mutex());
+    auto it = registry().find(name);
+    return it == registry().end() ? nullptr : &it->second;
+}
+
+const std::vector<std::string>& shading_names() {
+    static const std::vector<std::string> n = [] {
+        std::vector<std::string> v;
+        for (auto& [k, x] : shading_lighting()) v.push_back(k);
+        return v;
+    }();
+    return n;
+}
+
+ShaderSources generate_shader(const ShaderDesc& d) {
+    auto it = shading_lighting().find(d.shading);
+    if (it == shading_lighting().end()) {
+        std::string valid;
+        for (auto& n : shading_names()) valid += (valid.empty() ? "" : ", ") + n;
+        throw InvalidInput("unknown shading '" + d.shading + "' (valid: " + valid + ")");
+    }
+    bool face_data = d.face_data && (d.face_colors || d.selection);
+    std::string version = face_data ? "#version 430 core\n" : "#version 330 core\n";
+    std::string defs;
+    defs += std::string("#define HAVE_VERTEX_COLORS ") + (d.vertex_colors ? "true" : "false") + "\n";
+    defs += std::string("#define HAVE_FACE_DATA ") + (face_data ? "1" : "0") + "\n";
+    defs += std::string("#define HAVE_FACE_COLORS ") + (face_data && d.face_colors ? "1" : "0") + "\n";
+    defs += std::string("#define HAVE_SELECTION ") + (face_data && d.selection ? "1" : "0") + "\n";
+    defs += std::string("#define HAVE_POINTS ") + (d.points ? "1" : "0") + "\n";
+    defs += std::string("#define SHADING_FLAT ") + (d.shading == "flat" ? "true" : "false") + "\n";
+    ShaderSources s{version + defs + kVertexTemplate, version + defs + kFragmentTemplate};
+    std::string lighting = it->second;
+    for (const std::string& name : d.modifiers) {
+        const ShaderModifier* m = find_shader_modifier(name);
+        if (!m) throw InvalidInput("unknown shader modifier '" + name + "'");
+        replace_marker(s.vertex, "//@DECLARATIONS", m->vertex_declarations);
+        replace_marker(s.vertex, "//@VERTEX_BEGIN", m->vertex_begin);
+        replace_marker(s.vertex, "//@VERTEX_END", m->vertex_end);
+        replace_marker(s.fragment, "//@DECLARATIONS", m->fragment_declarations);
+        replace_marker(s.fragment, "//@FRAGMENT_BEGIN", m->fragment_begin);
+        replace_marker(s.fragment, "//@FRAGMENT_END", m->fragment_end);
+        if (!m->lighting.empty()) lighting = m->lighting;
+    }
+    replace_marker(s.fragment, "//@LIGHTING", lighting, true);
+    return s;
+}
+
+}  // namespace of

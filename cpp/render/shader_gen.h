@@ -1,0 +1,40 @@
+#pragma once
+// Shader generator: GLSL templates with markers, filled from a ShaderDesc
+// and named shader modifiers. Markers, in both stages:
+//   //@DECLARATIONS   extra inputs, outputs, uniforms
+//   //@VERTEX_BEGIN   //@VERTEX_END      (vertex stage: pos in object space / after gl_Position)
+//   //@FRAGMENT_BEGIN //@FRAGMENT_END    (fragment stage: before lighting / on frag_color)
+//   //@LIGHTING       replaces the Blinn-Phong loop when a modifier sets it
+// Standard uniforms, declared here and set by the renderer base:
+//   u_model u_view u_projection u_normal_matrix, u_base_color u_specular
+//   u_line_color u_selection_color u_ambient u_shininess u_point_size,
+//   u_num_lights u_light_dir[8] u_light_color[8] (eye space, towards the light).
+#include <string>
+#include <vector>
+
+#include "openflipper/scenegraph/render_object.h"
+
+namespace of {
+
+constexpr int kMaxLights = 8;
+
+struct ShaderModifier {
+    std::string name;
+    std::string vertex_declarations, vertex_begin, vertex_end;
+    std::string fragment_declarations, fragment_begin, fragment_end;
+    std::string lighting;  // non-empty: replaces the default lighting code
+};
+
+// Registers (or replaces) a modifier; ShaderDesc::modifiers name them.
+void register_shader_modifier(ShaderModifier m);
+const ShaderModifier* find_shader_modifier(const std::string& name);
+
+struct ShaderSources {
+    std::string vertex, fragment;
+};
+
+// Throws InvalidInput for an unknown shading or modifier name.
+ShaderSources generate_shader(const ShaderDesc& desc);
+const std::vector<std::string>& shading_names();
+
+}  // namespace of

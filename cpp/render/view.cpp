@@ -1,0 +1,147 @@
+#include "openflipper/render/view.h"
+
+#include <algorithm>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/core/logger.h"
+#include "openflipper/render/context.h"
+
+namespace of {
+
+namespace {
+void check_size(int w, int h) {
+    if (w <= 0 || h <= 0) throw InvalidInput("view size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
+}
+}  // namespace
+
+View::View(Scene& scene, int width, int height, Layout layout) : scene_(scene), width_(width), height_(height), layout_(layout) {
+    check_size(width, height);
+    set_layout(layout);
+    view_all();
+}
+
+View::~View() {
+    if (target_.valid() && render_context_exists()) render_context().backend.destroy_target(target_);
+}
+
+void View::resize(int w, int h) {
+    check_size(w, h);
+    width_ = w;
+    height_ = h;
+    update_rects();
+}
+
+void View::set_layout(Layout layout) {
+    layout_ = layout;
+    size_t n = layout_viewports(layout, width_, height_).size();
+    while (viewports_.size() < n) {
+        Viewport v;
+        if (!viewports_.empty()) {
+            v = viewports_.back();
+            v.camera = std::make_shared<Camera>(*viewports_.back().camera);
+        }
+        viewports_.push_back(v);
+    }
+    viewports_.resize(n);
+    update_rects();
+}
+
+void View::update_rects() {
+    auto rects = layout_viewports(layout_, width_, height_);
+    for (size_t i = 0; i < viewports_.size(); ++i) {
+        viewports_[i].rect = rects[i];
+        viewports_[i].camera->set_viewport(std::max(rects[i].width, 1), std::max(rects[i].height, 1));
+        viewports_[i].camera->set_scene_bounds(scene_.bounding_box());
+    }
+}
+
+void View::set_samples(int s) {
+    if (s < 0 || s > 16) throw InvalidInput("samples must lie in [0, 16]");
+    samples_ = s;
+}
+
+Viewport& View::viewport(size_t i) {
+    if (i >= viewports_.size()) throw IndexOutOfRange("viewport " + std::to_string(i) + " of " + std::to_string(viewports_.size()));
+    return viewports_[i];
+}
+
+void View::view_all() {
+    BoundingBox b = scene_.bounding_box();
+    for (auto& v : viewports_) {
+        v.camera->set_scene_bounds(b);
+        v.camera->view_all(b);
+    }
+}
+
+void View::set_renderer(size_t vp, const std::string& name) {
+    create_renderer(name);  // validates (lists the valid names)
+    viewport(vp).renderer = name;
+}
+
+void View::set_post_processors(size_t vp, const std::vector<std::string>& names) {
+    for (auto& n : names) create_post_processor(n);
+    viewport(vp).post_processors = names;
+}
+
+void View::render() {
+    RenderContext& ctx = render_context();
+    Backend& b = ctx.backend;
+    int limit = b.max_viewport_dim();
+    if (width_ > limit || height_ > limit)
+        throw InvalidInput("view size " + std::to_string(width_) + "x" + std::to_string(height_) + " exceeds the context's limit of " +
+                           std::to_string(limit) + " pixels per side");
+    if (!target_.valid() || target_w_ != width_ || target_h_ != height_ || target_samples_ != samples_) {
+        if (target_.valid()) b.destroy_target(target_);
+        target_ = b.create_target(width_, height_, samples_);
+        target_w_ = width_;
+        target_h_ = height_;
+        target_samples_ = samples_;
+    }
+    std::unique_ptr<BaseNode> root = build_scene_graph(scene_);
+    BoundingBox bounds = scene_.bounding_box();
+    stats_ = {};
+    for (auto& v : viewports_) {
+        if (v.rect.width <= 0 || v.rect.height <= 0) continue;
+        auto renderer = create_renderer(v.renderer);
+        if (renderer->required_gl_version() > b.gl_version()) {
+            std::string msg = "renderer '" + v.renderer + "' needs OpenGL " + std::to_string(renderer->required_gl_version() / 10) + "." +
+                              std::to_string(renderer->required_gl_version() % 10) + ", the context has " + std::to_string(b.gl_version() / 10) +
+                              "." + std::to_string(b.gl_version() % 10);
+            log().error("render", msg);
+            throw InvalidInput(msg);
+        }
+        v.camera->set_viewport(v.rect.width, v.rect.height);
+        b.bind_target(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
+        b.clear(v.background);
+        Frame frame{b, ctx.shaders, ctx.buffers, *root, *v.camera, v.draw_mode, default_lights(), sort_mode, {}};
+        frame.sort = sort_mode;
+        renderer->render(frame);
+        stats_.objects += frame.stats.objects;
+        stats_.draw_calls += frame.stats.draw_calls;
+        stats_.program_switches += frame.stats.program_switches;
+        stats_.state_changes += frame.stats.state_changes;
+        stats_.collect_ms += frame.stats.collect_ms;
+        stats_.sort_ms += frame.stats.sort_ms;
+        stats_.submit_ms += frame.stats.submit_ms;
+        if (!v.post_processors.empty()) {
+            b.resolve(target_);
+            for (auto& name : v.post_processors) {
+                auto pp = create_post_processor(name);
+                b.save_state();
+                PostContext pc{b, ctx.shaders, {}, {}, target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height,
+                               height_ - v.rect.y - v.rect.height, *v.camera};
+                b.begin_post(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height, pc.color, pc.depth);
+                pp->process(pc);
+                b.restore_state();
+            }
+            // Post-processed pixels live in the resolved target; later viewports render there directly too.
+        }
+    }
+    b.resolve(target_);
+    (void)bounds;
+}
+
+std::vector<uint8_t> View::read_color() { return render_context().backend.read_color(target_); }
+std::vector<float> View::read_depth() { return render_context().backend.read_depth(target_); }
+
+}  // namespace of

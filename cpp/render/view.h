@@ -1,0 +1,63 @@
+#pragma once
+// View: a headless image of a Scene split into 1, 2 or 4 viewports, each
+// with its own camera, renderer, draw modes and post-processors.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "openflipper/core/scene.h"
+#include "openflipper/render/renderer.h"
+#include "openflipper/scenegraph/viewport.h"
+
+namespace of {
+
+struct Viewport {
+    std::shared_ptr<Camera> camera = std::make_shared<Camera>();
+    std::string renderer = "shaded";
+    DrawMode draw_mode = DrawMode::Smooth;
+    std::vector<std::string> post_processors;
+    Vec4f background{1, 1, 1, 1};
+    ViewportRect rect;
+};
+
+class View {
+public:
+    // Throws InvalidInput for a size <= 0 (the GL limit is checked on render).
+    View(Scene& scene, int width, int height, Layout layout = Layout::Single);
+    ~View();
+
+    void resize(int width, int height);
+    void set_layout(Layout layout);
+    Layout layout() const { return layout_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+    void set_samples(int samples);  // MSAA samples (0 = off)
+    int samples() const { return samples_; }
+    std::vector<Viewport>& viewports() { return viewports_; }
+    Viewport& viewport(size_t i);  // throws IndexOutOfRange
+
+    void view_all();             // every viewport's camera frames the scene
+    void set_renderer(size_t vp, const std::string& name);  // throws InvalidInput listing valid names
+    void set_post_processors(size_t vp, const std::vector<std::string>& names);
+    SortMode sort_mode = SortMode::Sorted;
+
+    // Renders all viewports; throws InvalidInput when the size exceeds the context limit.
+    void render();
+    std::vector<uint8_t> read_color();  // (H, W, 4) rows top first
+    std::vector<float> read_depth();    // (H, W) window depth, 1 = background
+    const FrameStats& last_stats() const { return stats_; }
+    Scene& scene() { return scene_; }
+
+private:
+    void update_rects();
+    Scene& scene_;
+    int width_, height_;
+    int samples_ = 0;
+    Layout layout_;
+    std::vector<Viewport> viewports_;
+    TargetHandle target_;
+    int target_w_ = 0, target_h_ = 0, target_samples_ = 0;
+    FrameStats stats_;
+};
+
+}  // namespace of

@@ -1,0 +1,155 @@
+#include "openflipper/scenegraph/camera.h"
+
+#include <algorithm>
+#include <cmath>
+#define GLM_FORCE_DEPTH_ZERO_TO_ONE_OFF
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "openflipper/core/errors.h"
+
+namespace of {
+namespace {
+
+glm::dvec3 g(const Vec3& v) { return {v[0], v[1], v[2]}; }
+Vec3 a(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+Mat4 to_array(const glm::dmat4& m) {
+    Mat4 r;
+    const double* p = glm::value_ptr(m);
+    std::copy(p, p + 16, r.begin());
+    return r;
+}
+glm::dmat4 to_glm(const Mat4& m) { return glm::make_mat4(m.data()); }
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+void Camera::look_at(const Vec3& eye, const Vec3& center, const Vec3& up) {
+    glm::dvec3 d = g(center) - g(eye);
+    if (glm::length(d) <= 0) throw InvalidInput("look_at: eye and center coincide");
+    if (glm::length(glm::cross(d, g(up))) <= 1e-12 * glm::length(d) * glm::length(g(up)))
+        throw InvalidInput("look_at: up is parallel to the view direction (or zero)");
+    double old = glm::length(g(center_) - g(eye_));
+    eye_ = eye;
+    center_ = center;
+    up_ = a(glm::normalize(g(up)));
+    if (projection_ == Projection::Orthographic && old > 0) ortho_half_height_ *= glm::length(d) / old;
+    fit_near_far();
+}
+
+void Camera::perspective(double fovy_deg) {
+    if (!(fovy_deg > 0 && fovy_deg < 180)) throw InvalidInput("perspective: fovy_deg must lie in (0, 180), got " + std::to_string(fovy_deg));
+    fovy_deg_ = fovy_deg;
+    projection_ = Projection::Perspective;
+}
+
+void Camera::orthographic() {
+    if (projection_ == Projection::Perspective)
+        ortho_half_height_ = glm::length(g(center_) - g(eye_)) * std::tan(fovy_deg_ * kPi / 360.0);
+    projection_ = Projection::Orthographic;
+}
+
+void Camera::view_all(const BoundingBox& bbox) {
+    if (!bbox.valid) return;
+    bounds_ = bbox;
+    glm::dvec3 lo = g(bbox.min), hi = g(bbox.max);
+    glm::dvec3 c = 0.5 * (lo + hi);
+    double r = std::max(0.5 * glm::length(hi - lo), 1e-9);
+    glm::dvec3 dir = glm::normalize(g(center_) - g(eye_));
+    double half = fovy_deg_ * kPi / 360.0;
+    double aspect = double(width_) / double(height_);
+    double half_min = aspect < 1 ? std::atan(std::tan(half) * aspect) : half;
+    double dist = r / std::sin(half_min);
+    center_ = a(c);
+    eye_ = a(c - dir * dist);
+    ortho_half_height_ = aspect < 1 ? r / aspect : r;
+    fit_near_far();
+}
+
+void Camera::orbit(double yaw_deg, double pitch_deg) {
+    glm::dvec3 c = g(center_), e = g(eye_), u = g(up_);
+    glm::dvec3 off = e - c;
+    glm::dmat4 ry = glm::rotate(glm::dmat4(1), -yaw_deg * kPi / 180.0, u);
+    off = glm::dvec3(ry * glm::dvec4(off, 0));
+    glm::dvec3 right = glm::normalize(glm::cross(-off, u));
+    glm::dmat4 rx = glm::rotate(glm::dmat4(1), -pitch_deg * kPi / 180.0, right);
+    off = glm::dvec3(rx * glm::dvec4(off, 0));
+    u = glm::normalize(glm::dvec3(rx * glm::dvec4(u, 0)));
+    eye_ = a(c + off);
+    up_ = a(u);
+    fit_near_far();
+}
+
+void Camera::pan(double dx_px, double dy_px) {
+    glm::dvec3 c = g(center_), e = g(eye_);
+    glm::dvec3 f = glm::normalize(c - e);
+    glm::dvec3 right = glm::normalize(glm::cross(f, g(up_)));
+    glm::dvec3 u = glm::cross(right, f);
+    double half_h = projection_ == Projection::Orthographic ? ortho_half_height_
+                                                            : glm::length(c - e) * std::tan(fovy_deg_ * kPi / 360.0);
+    double per_px = 2 * half_h / height_;
+    glm::dvec3 t = -right * dx_px * per_px + u * dy_px * per_px;  // drag right: scene follows the cursor
+    eye_ = a(e + t);
+    center_ = a(c + t);
+    fit_near_far();
+}
+
+void Camera::zoom(double factor) {
+    if (!(factor > 0)) throw InvalidInput("zoom: factor must be > 0");
+    if (projection_ == Projection::Orthographic) {
+        ortho_half_height_ /= factor;
+    } else {
+        glm::dvec3 c = g(center_);
+        eye_ = a(c + (g(eye_) - c) / factor);
+    }
+    fit_near_far();
+}
+
+void Camera::set_near_far(double n, double f) {
+    if (!(n > 0 && f > n)) throw InvalidInput("set_near_far: need 0 < near < far");
+    near_ = n;
+    far_ = f;
+}
+
+void Camera::set_viewport(int width, int height) {
+    if (width <= 0 || height <= 0) throw InvalidInput("viewport size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
+    width_ = width;
+    height_ = height;
+}
+
+void Camera::fit_near_far() {
+    if (!bounds_.valid) return;
+    glm::dvec3 lo = g(bounds_.min), hi = g(bounds_.max);
+    glm::dvec3 c = 0.5 * (lo + hi);
+    double r = std::max(0.5 * glm::length(hi - lo), 1e-9) * 1.05;
+    glm::dvec3 f = glm::normalize(g(center_) - g(eye_));
+    double d = glm::dot(c - g(eye_), f);  // depth of the bounds' center
+    far_ = std::max(d + r, r * 1e-3);
+    near_ = std::max(d - r, far_ * 1e-4);
+}
+
+Mat4 Camera::view_matrix() const { return to_array(glm::lookAt(g(eye_), g(center_), g(up_))); }
+
+Mat4 Camera::projection_matrix() const {
+    double aspect = double(width_) / double(height_);
+    if (projection_ == Projection::Orthographic) {
+        double h = ortho_half_height_, w = h * aspect;
+        return to_array(glm::ortho(-w, w, -h, h, near_, far_));
+    }
+    return to_array(glm::perspective(fovy_deg_ * kPi / 180.0, aspect, near_, far_));
+}
+
+Vec3 Camera::project(const Vec3& world) const {
+    glm::dvec4 p = to_glm(projection_matrix()) * to_glm(view_matrix()) * glm::dvec4(g(world), 1);
+    glm::dvec3 ndc = glm::dvec3(p) / p.w;
+    return {(ndc.x * 0.5 + 0.5) * width_, (0.5 - ndc.y * 0.5) * height_, ndc.z * 0.5 + 0.5};
+}
+
+Vec3 Camera::unproject(const Vec3& w) const {
+    glm::dvec4 ndc(w[0] / width_ * 2 - 1, 1 - w[1] / height_ * 2, w[2] * 2 - 1, 1);
+    glm::dvec4 p = glm::inverse(to_glm(projection_matrix()) * to_glm(view_matrix())) * ndc;
+    return a(glm::dvec3(p) / p.w);
+}
+
+}  // namespace of

@@ -1,0 +1,61 @@
+#pragma once
+// Camera: perspective or orthographic, OpenGL conventions (right-handed eye
+// space looking down -z, clip depth [-1, 1], window depth [0, 1]).
+// Pixel coordinates: (0, 0) is the top-left corner, y points down, pixel
+// centers lie at +0.5.
+#include <array>
+
+#include "openflipper/core/data_object.h"
+
+namespace of {
+
+using Mat4 = std::array<double, 16>;  // column-major
+using Vec3 = std::array<double, 3>;
+
+class Camera {
+public:
+    enum class Projection { Perspective, Orthographic };
+
+    void look_at(const Vec3& eye, const Vec3& center, const Vec3& up);  // keeps projection, refits near/far
+    void perspective(double fovy_deg = 45.0);                           // throws InvalidInput outside (0, 180)
+    void orthographic();                                                // half height = distance * tan(fovy/2)
+    // Frames bbox (whole sphere around it visible), keeping the view direction.
+    void view_all(const BoundingBox& bbox);
+    void view_all() { view_all(bounds_); }  // frames the scene bounds last set
+    void orbit(double yaw_deg, double pitch_deg);  // about center, around up then right
+    void pan(double dx_px, double dy_px);          // moves eye and center by pixels at the center's depth
+    void zoom(double factor);                      // factor > 1 moves closer / magnifies
+    void set_near_far(double near_plane, double far_plane);  // throws InvalidInput unless 0 < near < far
+    void set_viewport(int width, int height);      // for aspect and pixel mapping
+    // Scene bounds used to refit near/far on look_at / orbit / zoom.
+    void set_scene_bounds(const BoundingBox& bbox) { bounds_ = bbox; }
+
+    Mat4 view_matrix() const;
+    Mat4 projection_matrix() const;
+    // World -> (x_px, y_px, window depth); and back.
+    Vec3 project(const Vec3& world) const;
+    Vec3 unproject(const Vec3& window) const;
+
+    const Vec3& eye() const { return eye_; }
+    const Vec3& center() const { return center_; }
+    const Vec3& up() const { return up_; }
+    double fovy_deg() const { return fovy_deg_; }
+    double near_plane() const { return near_; }
+    double far_plane() const { return far_; }
+    double ortho_half_height() const { return ortho_half_height_; }
+    Projection projection() const { return projection_; }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    void fit_near_far();
+    Vec3 eye_{0, 0, 3}, center_{0, 0, 0}, up_{0, 1, 0};
+    double fovy_deg_ = 45.0;
+    double near_ = 0.01, far_ = 100.0;
+    double ortho_half_height_ = 1.0;
+    Projection projection_ = Projection::Perspective;
+    int width_ = 1, height_ = 1;
+    BoundingBox bounds_;
+};
+
+}  // namespace of

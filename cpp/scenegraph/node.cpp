@@ -1,0 +1,245 @@
+#include "openflipper/scenegraph/node.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "openflipper/core/scene.h"
+#include "openflipper/types/point_cloud.h"
+
+namespace of {
+
+std::string ShaderDesc::key() const {
+    std::string k = shading;
+    k += vertex_colors ? "|vc" : "|-";
+    k += face_data ? "|fd" : "|-";
+    k += face_colors ? "|fc" : "|-";
+    k += selection ? "|sel" : "|-";
+    k += points ? "|pt" : "|-";
+    for (auto& m : modifiers) k += "|m:" + m;
+    return k;
+}
+
+Mat4 multiply(const Mat4& a, const Mat4& b) {
+    Mat4 r{};
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row) {
+            double s = 0;
+            for (int k = 0; k < 4; ++k) s += a[k * 4 + row] * b[c * 4 + k];
+            r[c * 4 + row] = s;
+        }
+    return r;
+}
+
+BoundingBox transform_box(const BoundingBox& b, const Mat4& m) {
+    BoundingBox r;
+    if (!b.valid) return r;
+    for (int i = 0; i < 8; ++i) {
+        double p[3] = {(i & 1) ? b.max[0] : b.min[0], (i & 2) ? b.max[1] : b.min[1], (i & 4) ? b.max[2] : b.min[2]};
+        double q[3];
+        for (int k = 0; k < 3; ++k) q[k] = m[k] * p[0] + m[4 + k] * p[1] + m[8 + k] * p[2] + m[12 + k];
+        r.extend(q);
+    }
+    return r;
+}
+
+BoundingBox BaseNode::bounding_box() const {
+    BoundingBox b = own_bounding_box();
+    for (auto& c : children_)
+        if (c->visible()) b.extend(c->bounding_box());
+    return transform_box(b, local_transform());
+}
+
+void TransformNode::enter(TraversalState& st) const { st.model = multiply(st.model, matrix_); }
+
+namespace {
+
+Mat4f to_float(const Mat4& m) {
+    Mat4f r;
+    for (int i = 0; i < 16; ++i) r[i] = float(m[i]);
+    return r;
+}
+
+RenderObject base_object(const std::string& name, const TraversalState& st) {
+    RenderObject ro;
+    ro.debug_name = name;
+    ro.model = to_float(st.model);
+    ro.material = st.material;
+    ro.state = st.state;
+    return ro;
+}
+
+}  // namespace
+
+ObjectNode::ObjectNode(std::shared_ptr<const DataObject> obj)
+    : BaseNode(obj->name()), object_(std::move(obj)), is_point_cloud_(as_point_cloud(object_.get()) != nullptr) {}
+
+void ObjectNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode modes) const {
+    GpuGeometry g = sink.geometry(*object_);
+    if (g.n_vertices == 0) return;
+    VertexAttrib pos{0, g.positions, 3, false};
+    if (is_point_cloud_ || g.n_triangle_indices == 0 || has(modes, DrawMode::Points)) {
+        RenderObject ro = base_object(object_->name() + ":points", st);
+        ro.primitive = Primitive::Points;
+        ro.attribs = {pos};
+        ro.count = g.n_vertices;
+        ro.shader.shading = "unlit";
+        ro.shader.points = true;
+        if (g.has_vertex_colors && (is_point_cloud_ || has(modes, DrawMode::VertexColors))) {
+            ro.attribs.push_back({2, g.colors, 4, true});
+            ro.shader.vertex_colors = true;
+        }
+        if (!is_point_cloud_ && g.n_triangle_indices != 0) ro.material.base_color = st.material.line_color;
+        sink.add(std::move(ro));
+        if (is_point_cloud_ || g.n_triangle_indices == 0) return;
+    }
+    bool lines = has(modes, DrawMode::Wireframe) || has(modes, DrawMode::HiddenLine);
+    bool fill = has(modes, DrawMode::Flat) || has(modes, DrawMode::Smooth) || has(modes, DrawMode::VertexColors) ||
+                has(modes, DrawMode::FaceColors) || has(modes, DrawMode::Textured);
+    if (fill || has(modes, DrawMode::HiddenLine)) {
+        RenderObject ro = base_object(object_->name() + ":faces", st);
+        ro.primitive = Primitive::Triangles;
+        ro.attribs = {pos, {1, g.normals, 3, false}};
+        ro.index_buffer = g.triangles;
+        ro.count = g.n_triangle_indices;
+        bool flat = has(modes, DrawMode::Flat) || has(modes, DrawMode::FaceColors);
+        ro.shader.shading = flat ? "flat" : "blinn_phong";
+        if (has(modes, DrawMode::VertexColors) && g.has_vertex_colors) {
+            ro.attribs.push_back({2, g.colors, 4, true});
+            ro.shader.vertex_colors = true;
+        }
+        bool face_colors = has(modes, DrawMode::FaceColors) && g.has_face_colors;
+        if (face_colors || g.has_selection) {
+            ro.face_data = g.face_data;
+            ro.face_selection = g.face_selection;
+            ro.shader.face_data = true;
+            ro.shader.face_colors = face_colors;
+            ro.shader.selection = g.has_selection;
+        }
+        if (!fill) {  // hidden line: depth only
+            ro.shader = ShaderDesc{};
+            ro.shader.shading = "unlit";
+            ro.state.color_write = false;
+        }
+        if (lines) {
+            ro.state.polygon_offset = true;
+            ro.state.offset_factor = 1.0f;
+            ro.state.offset_units = 1.0f;
+        }
+        sink.add(std::move(ro));
+    }
+    if (lines && g.n_edge_indices) {
+        RenderObject ro = base_object(object_->name() + ":edges", st);
+        ro.primitive = Primitive::Lines;
+        ro.attribs = {pos};
+        ro.index_buffer = g.edges;
+        ro.count = g.n_edge_indices;
+        ro.shader.shading = "unlit";
+        ro.material.base_color = st.material.line_color;
+        if (!fill && !has(modes, DrawMode::HiddenLine)) ro.material.base_color = st.material.base_color;
+        ro.state.depth_func = DepthFunc::LessEqual;
+        ro.priority = 1;
+        sink.add(std::move(ro));
+    }
+}
+
+LinesNode::LinesNode(std::vector<float> xyz, Vec4f color, std::string name)
+    : BaseNode(std::move(name)), xyz_(std::move(xyz)), color_(color) {}
+
+BoundingBox LinesNode::own_bounding_box() const {
+    BoundingBox b;
+    for (size_t i = 0; i + 2 < xyz_.size(); i += 3) {
+        double p[3] = {xyz_[i], xyz_[i + 1], xyz_[i + 2]};
+        b.extend(p);
+    }
+    return b;
+}
+
+void LinesNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode) const {
+    if (xyz_.size() < 6) return;
+    GpuGeometry g = sink.lines(this, xyz_, version_);
+    RenderObject ro = base_object(name(), st);
+    ro.primitive = Primitive::Lines;
+    ro.attribs = {{0, g.positions, 3, false}};
+    ro.count = g.n_vertices;
+    ro.shader.shading = "unlit";
+    ro.material.base_color = color_;
+    ro.layer = Layer::Overlay;
+    sink.add(std::move(ro));
+}
+
+namespace {
+std::vector<float> box_lines(const BoundingBox& b) {
+    std::vector<float> v;
+    if (!b.valid) return v;
+    auto corner = [&](int i) {
+        v.push_back(float((i & 1) ? b.max[0] : b.min[0]));
+        v.push_back(float((i & 2) ? b.max[1] : b.min[1]));
+        v.push_back(float((i & 4) ? b.max[2] : b.min[2]));
+    };
+    for (int i = 0; i < 8; ++i)
+        for (int bit = 1; bit < 8; bit <<= 1)
+            if (!(i & bit)) {
+                corner(i);
+                corner(i | bit);
+            }
+    return v;
+}
+}  // namespace
+
+BoundingBoxNode::BoundingBoxNode(const BoundingBox& b, Vec4f color) : LinesNode(box_lines(b), color, "bounding_box") {}
+
+CoordsysNode::CoordsysNode(double size) : BaseNode("coordsys") {
+    float s = float(size);
+    add_child<LinesNode>(std::vector<float>{0, 0, 0, s, 0, 0}, Vec4f{1, 0, 0, 1}, "x_axis");
+    add_child<LinesNode>(std::vector<float>{0, 0, 0, 0, s, 0}, Vec4f{0, 1, 0, 1}, "y_axis");
+    add_child<LinesNode>(std::vector<float>{0, 0, 0, 0, 0, s}, Vec4f{0, 0, 1, 1}, "z_axis");
+}
+
+namespace {
+std::vector<float> frustum_lines(const Camera& cam) {
+    Vec3 c[8];
+    for (int i = 0; i < 8; ++i)
+        c[i] = cam.unproject({(i & 1) ? double(cam.width()) : 0.0, (i & 2) ? double(cam.height()) : 0.0, (i & 4) ? 1.0 : 0.0});
+    std::vector<float> v;
+    auto seg = [&](int a, int b) {
+        for (int k = 0; k < 3; ++k) v.push_back(float(c[a][k]));
+        for (int k = 0; k < 3; ++k) v.push_back(float(c[b][k]));
+    };
+    for (int i = 0; i < 8; ++i)
+        for (int bit = 1; bit < 8; bit <<= 1)
+            if (!(i & bit)) seg(i, i | bit);
+    return v;
+}
+std::vector<float> cross_lines(const Vec3& p, double s) {
+    std::vector<float> v;
+    for (int axis = 0; axis < 3; ++axis)
+        for (int sign = -1; sign <= 1; sign += 2)
+            for (int k = 0; k < 3; ++k) v.push_back(float(p[k] + (k == axis ? sign * s : 0.0)));
+    return v;
+}
+}  // namespace
+
+FrustumNode::FrustumNode(const Camera& cam, Vec4f color) : LinesNode(frustum_lines(cam), color, "frustum") {}
+
+PointerNode::PointerNode(const Vec3& p, double size, Vec4f color) : LinesNode(cross_lines(p, size), color, "pointer"), size_(size) {}
+void PointerNode::set_position(const Vec3& p) { set_lines(cross_lines(p, size_)); }
+
+std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
+    auto root = std::make_unique<BaseNode>("root");
+    for (ObjectId id : scene.ids()) {
+        auto obj = scene.shared(id);
+        if (!obj || !obj->visible() || obj->type_name() == "Group") continue;
+        // Hidden groups hide their children.
+        bool hidden = false;
+        for (ObjectId p = obj->parent(); p != kNoObject && scene.contains(p); p = scene.object(p).parent())
+            if (!scene.object(p).visible()) hidden = true;
+        if (hidden) continue;
+        auto& t = root->add_child<TransformNode>(obj->transform(), obj->name() + ":transform");
+        auto& m = t.add_child<MaterialNode>(Material{}, obj->name() + ":material");
+        m.add_child<ObjectNode>(std::shared_ptr<const DataObject>(obj));
+    }
+    return root;
+}
+
+}  // namespace of

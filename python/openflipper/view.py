@@ -1,0 +1,265 @@
+"""View: a headless image of a scene, split into 1, 2 or 4 viewports.
+
+    view = scene.view(width=800, height=600)
+    view.camera.look_at((0, 0, 5), (0, 0, 0), (0, 1, 0))
+    view.renderer = "shaded"; view.draw_mode = "smooth"
+    img = view.snapshot()          # (H, W, 4) uint8, row 0 is the top
+    depth = view.snapshot_depth()  # (H, W) float32 window depth, 1 = background
+
+Matrices follow OpenGL conventions (column vectors, clip depth [-1, 1]);
+pixel (0, 0) is the top-left corner, y points down, centers at +0.5.
+The GL context is created on the first snapshot.
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+from . import _core
+from .plugins import plugins as _plugin_manager
+from .view_selection import ViewSelectionMixin
+
+
+class Camera:
+    """A viewport's camera (perspective or orthographic)."""
+
+    def __init__(self, view: "View", index: int):
+        self._view, self._index = view, index
+
+    @property
+    def _cam(self):
+        return self._view._v.camera(self._index)
+
+    def look_at(self, eye: Sequence[float], center: Sequence[float], up: Sequence[float] = (0, 1, 0)) -> "Camera":
+        self._view._v.refresh_bounds()
+        self._cam.look_at(eye, center, up)
+        return self
+
+    def view_all(self) -> "Camera":
+        """Frames the whole scene, keeping the view direction."""
+        self._view._v.refresh_bounds()
+        self._cam.view_all()
+        return self
+
+    def perspective(self, fovy_deg: float = 45.0) -> "Camera":
+        self._cam.perspective(fovy_deg)
+        return self
+
+    def orthographic(self) -> "Camera":
+        self._cam.orthographic()
+        return self
+
+    def orbit(self, yaw_deg: float, pitch_deg: float = 0.0) -> "Camera":
+        self._view._v.refresh_bounds()
+        self._cam.orbit(yaw_deg, pitch_deg)
+        return self
+
+    def pan(self, dx_px: float, dy_px: float) -> "Camera":
+        self._view._v.refresh_bounds()
+        self._cam.pan(dx_px, dy_px)
+        return self
+
+    def zoom(self, factor: float) -> "Camera":
+        self._view._v.refresh_bounds()
+        self._cam.zoom(factor)
+        return self
+
+    def set_near_far(self, near: float, far: float) -> "Camera":
+        self._cam.set_near_far(near, far)
+        return self
+
+    def project(self, point: Sequence[float]) -> tuple[float, float, float]:
+        """World point -> (x_px, y_px, window depth), pixel (0, 0) top-left."""
+        return self._cam.project(point)
+
+    def unproject(self, x: float, y: float, depth: float) -> tuple[float, float, float]:
+        return self._cam.unproject(x, y, depth)
+
+    view_matrix = property(lambda self: self._cam.view_matrix, doc="4x4 float64 (a copy).")
+    projection_matrix = property(lambda self: self._cam.projection_matrix, doc="4x4 float64 (a copy).")
+    eye = property(lambda self: self._cam.eye)
+    center = property(lambda self: self._cam.center)
+    up = property(lambda self: self._cam.up)
+    fovy_deg = property(lambda self: self._cam.fovy_deg)
+    near = property(lambda self: self._cam.near)
+    far = property(lambda self: self._cam.far)
+    is_orthographic = property(lambda self: self._cam.is_orthographic)
+    width = property(lambda self: self._cam.width)
+    height = property(lambda self: self._cam.height)
+
+
+class Viewport:
+    """One viewport of a View: its camera, renderer, draw mode, post-processors."""
+
+    def __init__(self, view: "View", index: int):
+        self._view, self._index = view, index
+        self.camera = Camera(view, index)
+
+    @property
+    def rect(self) -> tuple[int, int, int, int]:
+        """(x, y, width, height) in pixels of the view's image, top-left origin."""
+        return self._view._v.rect(self._index)
+
+    @property
+    def renderer(self) -> str:
+        return self._view._v.renderer(self._index)
+
+    @renderer.setter
+    def renderer(self, name: str) -> None:
+        _plugin_manager.ensure_loaded()
+        self._view._v.set_renderer(self._index, name)
+
+    @property
+    def draw_mode(self) -> str:
+        return self._view._v.draw_mode(self._index)
+
+    @draw_mode.setter
+    def draw_mode(self, mode: str) -> None:
+        self._view._v.set_draw_mode(self._index, mode)
+
+    @property
+    def post_processors(self) -> list[str]:
+        return self._view._v.post_processors(self._index)
+
+    @post_processors.setter
+    def post_processors(self, names: Sequence[str]) -> None:
+        _plugin_manager.ensure_loaded()
+        self._view._v.set_post_processors(self._index, list(names))
+
+    @property
+    def background(self) -> tuple[float, float, float, float]:
+        return self._view._v.background(self._index)
+
+    @background.setter
+    def background(self, rgba: Sequence[float]) -> None:
+        c = [float(x) for x in rgba]
+        if len(c) == 3:
+            c.append(1.0)
+        if len(c) != 4:
+            raise ValueError("background must be (r, g, b) or (r, g, b, a) in [0, 1]")
+        self._view._v.set_background(self._index, c)
+
+    @property
+    def view_matrix(self) -> np.ndarray:
+        return self.camera.view_matrix
+
+    @property
+    def projection_matrix(self) -> np.ndarray:
+        return self.camera.projection_matrix
+
+
+class View(ViewSelectionMixin):
+    """A headless view of a scene; properties without a viewport act on viewport 0."""
+
+    def __init__(self, scene, width: int = 800, height: int = 600, layout: str = "single", samples: int = 0):
+        _check_size(width, height)
+        _plugin_manager.ensure_loaded()
+        self.scene = scene
+        self._v = _core._View(scene, int(width), int(height), layout)
+        self._v.samples = samples
+        self._viewports = [Viewport(self, i) for i in range(self._v.n_viewports())]
+
+    # -- layout -------------------------------------------------------------
+    @property
+    def layout(self) -> str:
+        """"single", "horizontal" (left | right), "vertical" (top / bottom) or "quad"."""
+        return self._v.layout
+
+    @layout.setter
+    def layout(self, name: str) -> None:
+        self._v.layout = name
+        self._viewports = [Viewport(self, i) for i in range(self._v.n_viewports())]
+
+    @property
+    def viewports(self) -> list[Viewport]:
+        return list(self._viewports)
+
+    @property
+    def samples(self) -> int:
+        """MSAA samples (0: off, exact pixel coverage)."""
+        return self._v.samples
+
+    @samples.setter
+    def samples(self, n: int) -> None:
+        self._v.samples = n
+
+    @property
+    def width(self) -> int:
+        return self._v.width
+
+    @property
+    def height(self) -> int:
+        return self._v.height
+
+    def resize(self, width: int, height: int) -> None:
+        _check_size(width, height)
+        self._v.resize(int(width), int(height))
+
+    # -- viewport 0 shortcuts -----------------------------------------------
+    camera = property(lambda self: self._viewports[0].camera)
+    view_matrix = property(lambda self: self._viewports[0].camera.view_matrix, doc="4x4 float64, OpenGL conventions.")
+    projection_matrix = property(lambda self: self._viewports[0].camera.projection_matrix, doc="4x4 float64, OpenGL conventions.")
+
+    def _all(self, attr: str, value) -> None:
+        for vp in self._viewports:
+            setattr(vp, attr, value)
+
+    renderer = property(lambda self: self._viewports[0].renderer, lambda self, v: self._all("renderer", v),
+                        doc="Renderer of every viewport (set one through view.viewports[i]).")
+    draw_mode = property(lambda self: self._viewports[0].draw_mode, lambda self, v: self._all("draw_mode", v),
+                         doc="Draw mode(s), e.g. 'smooth' or 'flat+wireframe'.")
+    post_processors = property(lambda self: self._viewports[0].post_processors, lambda self, v: self._all("post_processors", v))
+    background = property(lambda self: self._viewports[0].background, lambda self, v: self._all("background", v))
+
+    def view_all(self) -> "View":
+        self._v.refresh_bounds()
+        self._v.view_all()
+        return self
+
+    # -- images -------------------------------------------------------------
+    def render(self) -> None:
+        self._v.refresh_bounds()
+        self._v.render()
+
+    def snapshot(self, depth: bool = False):
+        """Renders; returns (H, W, 4) uint8 (row 0 at the top), and depth too when depth=True."""
+        self.render()
+        img = self._v.read_color()
+        return (img, self._v.read_depth()) if depth else img
+
+    def snapshot_depth(self) -> np.ndarray:
+        """Renders; returns (H, W) float32 window depth in [0, 1], 1 = background."""
+        self.render()
+        return self._v.read_depth()
+
+    def stats(self) -> dict:
+        """Counters of the last render: objects, draw calls, program switches, collect/sort/submit ms."""
+        return self._v.stats()
+
+    def _repr_png_(self) -> bytes:
+        return _png_bytes(self.snapshot())
+
+    def __repr__(self) -> str:
+        return f"<openflipper.View {self.width}x{self.height} {self.layout} renderer={self.renderer!r} draw_mode={self.draw_mode!r}>"
+
+
+def _check_size(width, height) -> None:
+    if int(width) != width or int(height) != height:
+        raise ValueError(f"view size must be integers, got {width}x{height}")
+    if width <= 0 or height <= 0:
+        raise ValueError(f"view size must be positive, got {width}x{height}")
+
+
+def _png_bytes(img: np.ndarray) -> bytes:
+    import os
+    import tempfile
+
+    fd, path = tempfile.mkstemp(suffix=".png")
+    os.close(fd)
+    try:
+        _core.write_png(path, np.ascontiguousarray(img))
+        with open(path, "rb") as f:
+            return f.read()
+    finally:
+        os.unlink(path)
