@@ -108,6 +108,12 @@ void set_mask(Obj& o, uint8_t* dst, size_t n, py::array values, const char* what
     if (b.ndim() != 1 || size_t(b.shape(0)) != n)
         throw py::value_error(std::string(what) + " mask must have shape (" + std::to_string(n) + ",)");
     for (size_t i = 0; i < n; ++i) dst[i] = b.data()[i] ? 1 : 0;
+    // Logged as the explicit index list, so a replay reproduces the mask.
+    std::string idx;
+    for (size_t i = 0; i < n; ++i)
+        if (dst[i]) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
+    std::string part = std::string(what) == "vertex" ? "vertices" : std::string(what) + "s";
+    log_line(o, object_expr(o) + ".selection." + part + " = of._mask(" + std::to_string(n) + ", [" + idx + "])");
     if (o.scene()) o.scene()->updated(o.id(), UpdateType::Selection);
 }
 

@@ -1,6 +1,121 @@
-"""Scene-level selection (see selection issue)."""
+"""Scene-level selection: ``scene.select(obj, metaphor, primitive, ...)``.
+
+The metaphor kernels run in C++ (openflipper._core); the result is applied
+through the selection plug-in's registry functions (``select_vertices(obj,
+indices)``, ``deselect_faces``, ``toggle_edges``...), so the script log holds
+the explicit index list, never the lasso, and replays exactly.
+
+Window coordinates (polygons, points): (0, 0) is the top-left corner of the
+view, y points down, pixel (i, j) has its center at (i + 0.5, j + 0.5).
+Lasso polygons use the even-odd rule (self-intersecting outlines are fine:
+a point is inside where a ray from it crosses the outline an odd number of
+times). A primitive counts as inside by its representative point: a
+vertex's position, an edge's (and its halfedges') midpoint, a face's
+centroid; the surface lasso keeps only those visible from the view.
+"""
 from __future__ import annotations
+
+from typing import NamedTuple, Sequence
+
+import numpy as np
+
+from . import _core
+
+METAPHORS = ("toggle", "surface_lasso", "volume_lasso", "sphere", "flood_fill", "boundary", "component")
+PRIMITIVES = ("vertex", "edge", "halfedge", "face", "point")
+MODES = ("select", "deselect", "toggle")
+_PLURAL = {"vertex": "vertices", "edge": "edges", "halfedge": "halfedges", "face": "faces", "point": "points"}
+
+
+class PickResult(NamedTuple):
+    """What lies under a window point: the object, the hit face, the nearest
+    vertex and edge of that face (-1 where the type has none; point clouds
+    give the point as ``vertex``), the world-space hit point and its
+    barycentric coordinates in the hit triangle (polygons: the fan triangle)."""
+
+    object: _core.DataObject
+    face: int
+    vertex: int
+    edge: int
+    point: tuple
+    barycentric: tuple
+    halfedge: int = -1
+    t: float = 0.0
+
+
+class MatrixView:
+    """A view from explicit matrices: 4x4 view and projection matrices
+    (numpy, OpenGL conventions) and a size in pixels. Scripts without the
+    rendering module (and tests) pick and lasso through it."""
+
+    def __init__(self, scene, view_matrix, projection_matrix, width: int, height: int):
+        self.scene = scene
+        self.view_matrix = np.asarray(view_matrix, dtype=np.float64)
+        self.projection_matrix = np.asarray(projection_matrix, dtype=np.float64)
+        self.width, self.height = int(width), int(height)
+
+    def pick(self, x: float, y: float) -> PickResult | None:
+        from .view_selection import pick
+
+        return pick(self, x, y)
+
+
+def _view_args(view) -> tuple:
+    if view is None:
+        raise ValueError("this selection needs view= (a View or openflipper.selection.MatrixView)")
+    for attr in ("view_matrix", "projection_matrix", "width", "height"):
+        if not hasattr(view, attr):
+            raise TypeError(f"view has no attribute '{attr}' (pass a View or openflipper.selection.MatrixView)")
+    return (np.asarray(view.view_matrix, dtype=np.float64), np.asarray(view.projection_matrix, dtype=np.float64),
+            int(view.width), int(view.height))
 
 
 class SelectionMixin:
-    """Scene methods from the selection module (select, ...)."""
+    """Scene methods from the selection module (select, selectors)."""
+
+    def select(self, obj: _core.DataObject, metaphor: str, primitive: str, *, view=None,
+               polygon: Sequence[tuple[float, float]] | None = None, point: tuple[float, float] | None = None,
+               radius: float | None = None, max_angle: float | None = None, mode: str = "select") -> np.ndarray:
+        """Selects with a metaphor and returns the chosen indices.
+
+        metaphor: toggle, surface_lasso, volume_lasso, sphere, flood_fill,
+        boundary, component. primitive: vertex, edge, halfedge, face (meshes)
+        or point (point clouds). mode: select, deselect or toggle. Lassos need
+        ``polygon`` (>= 3 window points); the other metaphors ``point``
+        (window point of the pick); sphere needs ``radius`` (object units),
+        flood fill takes ``max_angle`` (degrees between neighbouring face
+        normals, default 30). The change is logged as the explicit
+        ``scene.plugins.selection.<mode>_<primitives>(obj, [indices])`` call.
+        Bad input raises ValueError / IndexError and leaves the selection unchanged.
+        """
+        from .plugins import plugins as _plugin_manager
+
+        _plugin_manager.ensure_loaded()
+        self._check_mine(obj)
+        if mode not in MODES:
+            raise ValueError(f"mode must be one of {', '.join(MODES)}; got {mode!r}")
+        if metaphor not in METAPHORS and not isinstance(metaphor, str):
+            raise TypeError("metaphor must be a string")
+        if primitive not in _PLURAL:
+            raise ValueError(f"primitive must be one of {', '.join(PRIMITIVES)}; got {primitive!r}")
+        vm, pm, w, h = _view_args(view)
+        if polygon is not None:
+            polygon = np.asarray(polygon, dtype=np.float64)
+            if polygon.ndim != 2 or polygon.shape[1] != 2:
+                if polygon.size < 6:
+                    raise ValueError(f"a lasso polygon needs at least 3 (x, y) points, got {polygon.reshape(-1).size // 2}")
+                raise ValueError(f"polygon must have shape (n, 2), got {polygon.shape}")
+        idx = _core._compute_selection(obj, metaphor, primitive, vm, pm, w, h, polygon,
+                                       None if point is None else tuple(float(c) for c in point),
+                                       radius, max_angle)
+        if len(idx):
+            getattr(self.plugins.selection, f"{mode}_{_PLURAL[primitive]}")(obj, idx)
+        return idx
+
+    @staticmethod
+    def selectors() -> dict:
+        """{type name: {primitive: [metaphors]}} of the registered type selectors."""
+        from .plugins import plugins as _plugin_manager
+
+        _plugin_manager.ensure_loaded()
+        return _core._selectors()

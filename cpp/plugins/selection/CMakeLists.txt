@@ -1,0 +1,1 @@
+openflipper_add_plugin(selection SOURCES plugin.cpp LIBS of_selection)

@@ -1,0 +1,141 @@
+#include "openflipper/selection/lasso.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+#include "openflipper/core/errors.h"
+
+namespace of::sel {
+
+void check_polygon(const double* xy, size_t count) {
+    if (count < 3)
+        throw InvalidInput("a lasso polygon needs at least 3 points, got " + std::to_string(count));
+    double area2 = 0, minx = xy[0], maxx = xy[0], miny = xy[1], maxy = xy[1];
+    for (size_t i = 0; i < count; ++i) {
+        double ax = xy[2 * i], ay = xy[2 * i + 1];
+        if (!std::isfinite(ax) || !std::isfinite(ay))
+            throw InvalidInput("lasso polygon point " + std::to_string(i) + " is not finite");
+        size_t j = (i + 1) % count;
+        area2 += ax * xy[2 * j + 1] - xy[2 * j] * ay;
+        minx = std::min(minx, ax), maxx = std::max(maxx, ax);
+        miny = std::min(miny, ay), maxy = std::max(maxy, ay);
+    }
+    double scale = std::max(maxx - minx, maxy - miny);
+    // Self-intersecting outlines can have a zero signed area and still enclose
+    // regions; reject only outlines whose points are (nearly) collinear.
+    bool collinear = true;
+    for (size_t i = 1; i + 1 < count && collinear; ++i)
+        for (size_t j = i + 1; j < count; ++j) {
+            double c = (xy[2 * i] - xy[0]) * (xy[2 * j + 1] - xy[1]) - (xy[2 * i + 1] - xy[1]) * (xy[2 * j] - xy[0]);
+            if (std::fabs(c) > 1e-12 * scale * scale) {
+                collinear = false;
+                break;
+            }
+        }
+    if (!(scale > 0) || collinear || (std::fabs(area2) == 0 && count == 3))
+        throw InvalidInput("lasso polygon is degenerate (zero area: all points coincide or are collinear)");
+}
+
+PolygonTester::PolygonTester(const double* xy, size_t count) {
+    x0_ = x1_ = xy[0];
+    y0_ = y1_ = xy[1];
+    for (size_t i = 1; i < count; ++i) {
+        x0_ = std::min(x0_, xy[2 * i]), x1_ = std::max(x1_, xy[2 * i]);
+        y0_ = std::min(y0_, xy[2 * i + 1]), y1_ = std::max(y1_, xy[2 * i + 1]);
+    }
+    bands_ = int(std::clamp<size_t>(count * 2, 1, 4096));
+    double h = y1_ - y0_;
+    inv_band_ = h > 0 ? bands_ / h : 0;
+    auto band_of = [&](double y) { return std::clamp(int((y - y0_) * inv_band_), 0, bands_ - 1); };
+    std::vector<uint32_t> counts(size_t(bands_) + 1, 0);
+    for (int pass = 0; pass < 2; ++pass) {
+        for (size_t i = 0; i < count; ++i) {
+            size_t j = (i + 1) % count;
+            double ay = xy[2 * i + 1], by = xy[2 * j + 1];
+            if (ay == by) continue;  // horizontal edges never cross a horizontal ray
+            int b0 = band_of(std::min(ay, by)), b1 = band_of(std::max(ay, by));
+            for (int b = b0; b <= b1; ++b) {
+                if (pass == 0) {
+                    ++counts[size_t(b) + 1];
+                } else {
+                    double* e = &edges_[4 * size_t(counts[size_t(b)]++)];
+                    e[0] = xy[2 * i], e[1] = ay, e[2] = xy[2 * j], e[3] = by;
+                }
+            }
+        }
+        if (pass == 0) {
+            for (int b = 0; b < bands_; ++b) counts[size_t(b) + 1] += counts[size_t(b)];
+            band_offsets_ = counts;
+            edges_.resize(4 * size_t(counts[size_t(bands_)]));
+        }
+    }
+}
+
+bool PolygonTester::inside(double x, double y) const {
+    if (!(x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_)) return false;
+    int b = std::clamp(int((y - y0_) * inv_band_), 0, bands_ - 1);
+    bool in = false;
+    const double* e = edges_.data() + 4 * size_t(band_offsets_[size_t(b)]);
+    const double* end = edges_.data() + 4 * size_t(band_offsets_[size_t(b) + 1]);
+    for (; e != end; e += 4)
+        if ((e[1] > y) != (e[3] > y) && x < (e[2] - e[0]) * (y - e[1]) / (e[3] - e[1]) + e[0]) in = !in;
+    return in;
+}
+
+void parallel_ranges(size_t n, size_t grain, void (*body)(size_t, size_t, void*), void* ctx) {
+    if (n <= grain) {
+        if (n) body(0, n, ctx);
+        return;
+    }
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, grain),
+                      [&](const tbb::blocked_range<size_t>& r) { body(r.begin(), r.end(), ctx); });
+}
+
+namespace {
+inline bool project(const Mat4& m, const double* p, double w_half, double h_half, double& x, double& y, double& w) {
+    double cx = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
+    double cy = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
+    w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+    if (!(w > 0)) return false;
+    x = (cx / w + 1.0) * w_half;
+    y = (1.0 - cy / w) * h_half;
+    return true;
+}
+}  // namespace
+
+size_t project_points(double* out_xy, double* out_w, const double* points, size_t count, size_t stride,
+                      const Mat4& mvp, int width, int height) {
+    double wh = 0.5 * width, hh = 0.5 * height;
+    parallel_for_ranges(count, 16384, [&](size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            double x = 0, y = 0, w = 0;
+            project(mvp, points + i * stride, wh, hh, x, y, w);
+            out_xy[2 * i] = x, out_xy[2 * i + 1] = y, out_w[i] = w;
+        }
+    });
+    return count;
+}
+
+size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
+                    int width, int height, const double* polygon, size_t polygon_count) {
+    PolygonTester tester(polygon, polygon_count);
+    double wh = 0.5 * width, hh = 0.5 * height;
+    std::atomic<size_t> total{0};
+    parallel_for_ranges(count, 16384, [&](size_t b, size_t e) {
+        size_t n = 0;
+        for (size_t i = b; i < e; ++i) {
+            double x, y, w;
+            uint8_t in = project(mvp, points + i * stride, wh, hh, x, y, w) && tester.inside(x, y);
+            out[i] = in;
+            n += in;
+        }
+        total += n;
+    });
+    return total;
+}
+
+}  // namespace of::sel

@@ -1,0 +1,217 @@
+// Selection module: lasso kernels, camera math, the Embree BVH and the mesh
+// selector against brute-force references on real meshes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <random>
+#include <set>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/core/file_format_registry.h"
+#include "openflipper/core/plugin_manager.h"
+#include "openflipper/core/scene.h"
+#include "openflipper/selection/lasso.h"
+#include "openflipper/selection/mesh_bvh.h"
+#include "openflipper/selection/selector.h"
+#include "openflipper/selection/selectors.h"
+#include "openflipper/types/mesh_object.h"
+
+namespace fs = std::filesystem;
+using namespace of;
+using namespace of::sel;
+
+namespace {
+
+const fs::path kData = OF_DATA_DIR;
+
+class Selection : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        for (const char* p : {"file_off", "file_obj"})
+            if (!PluginManager::instance().is_loaded(p))
+                PluginManager::instance().load_library(std::string(OF_PLUGIN_BUILD_DIR) + "/of_plugin_" + p + ".so");
+        register_mesh_selectors();
+        register_point_cloud_selector();
+    }
+    TriangleMeshObject& load(const char* name) {
+        FileOptions o;
+        o.force_triangles = true;
+        ObjectId id = scene_.load((kData / "meshes" / name).string(), o);
+        auto* m = as_triangle_mesh(&scene_.object(id));
+        EXPECT_NE(m, nullptr);
+        return *m;
+    }
+    Scene scene_;
+};
+
+// A camera looking at the mesh from +z (perspective, OpenGL conventions).
+ViewParams camera_for(const TriangleMeshObject& m, int w = 200, int h = 150) {
+    auto bb = m.bounding_box();
+    double c[3], d = 0;
+    for (int i = 0; i < 3; ++i) c[i] = 0.5 * (bb.min[size_t(i)] + bb.max[size_t(i)]), d += std::pow(bb.max[size_t(i)] - bb.min[size_t(i)], 2);
+    d = std::sqrt(d);
+    ViewParams v;
+    v.width = w, v.height = h;
+    v.view = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -c[0], -c[1], -c[2] - 1.5 * d, 1};
+    double n = 0.05 * d, f = 5 * d, t = 1.0 / std::tan(0.4), a = double(w) / h;
+    v.projection = {t / a, 0, 0, 0, 0, t, 0, 0, 0, 0, (f + n) / (n - f), -1, 0, 0, 2 * f * n / (n - f), 0};
+    return v;
+}
+
+bool brute_inside(const std::vector<double>& poly, double x, double y) {
+    bool in = false;
+    size_t n = poly.size() / 2;
+    for (size_t i = 0, j = n - 1; i < n; j = i++) {
+        double ax = poly[2 * i], ay = poly[2 * i + 1], bx = poly[2 * j], by = poly[2 * j + 1];
+        if ((ay > y) != (by > y) && x < (bx - ax) * (y - ay) / (by - ay) + ax) in = !in;
+    }
+    return in;
+}
+
+double ray_tri(const Vec3& o, const Vec3& d, const OpenMesh::Vec3d& a, const OpenMesh::Vec3d& b, const OpenMesh::Vec3d& c) {
+    OpenMesh::Vec3d O(o[0], o[1], o[2]), D(d[0], d[1], d[2]);
+    auto e1 = b - a, e2 = c - a, p = OpenMesh::cross(D, e2);
+    double det = OpenMesh::dot(e1, p);
+    if (std::fabs(det) < 1e-300) return INFINITY;
+    double inv = 1 / det;
+    auto s = O - a;
+    double u = OpenMesh::dot(s, p) * inv;
+    auto q = OpenMesh::cross(s, e1);
+    double v = OpenMesh::dot(D, q) * inv, t = OpenMesh::dot(e2, q) * inv;
+    return (u >= 0 && v >= 0 && u + v <= 1) ? t : INFINITY;
+}
+
+}  // namespace
+
+TEST(SelectionKernels, PolygonTesterMatchesBruteForceOnSelfIntersectingPolygon) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> U(0, 100);
+    std::vector<double> poly;
+    for (int i = 0; i < 40; ++i) poly.push_back(U(rng)), poly.push_back(U(rng));  // random, self-intersecting
+    check_polygon(poly.data(), poly.size() / 2);
+    PolygonTester t(poly.data(), poly.size() / 2);
+    int inside = 0;
+    for (int i = 0; i < 20000; ++i) {
+        double x = U(rng) * 1.1 - 5, y = U(rng) * 1.1 - 5;
+        ASSERT_EQ(t.inside(x, y), brute_inside(poly, x, y)) << x << "," << y;
+        inside += t.inside(x, y);
+    }
+    EXPECT_GT(inside, 1000);
+}
+
+TEST(SelectionKernels, BadPolygonsThrow) {
+    std::vector<double> two{0, 0, 1, 1};
+    EXPECT_THROW(check_polygon(two.data(), 2), InvalidInput);
+    std::vector<double> line{0, 0, 1, 1, 2, 2, 3, 3};
+    EXPECT_THROW(check_polygon(line.data(), 4), InvalidInput);
+    std::vector<double> same{1, 1, 1, 1, 1, 1};
+    EXPECT_THROW(check_polygon(same.data(), 3), InvalidInput);
+    std::vector<double> nan{0, 0, 1, 0, std::nan(""), 1};
+    EXPECT_THROW(check_polygon(nan.data(), 3), InvalidInput);
+    std::vector<double> ok{0, 0, 1, 0, 0, 1};
+    EXPECT_NO_THROW(check_polygon(ok.data(), 3));
+}
+
+TEST(SelectionKernels, InvertAndEmptyView) {
+    Mat4 m{2, 0, 0, 0, 0, 3, 0, 0, 0, 0, 4, 0, 1, 2, 3, 1}, inv;
+    ASSERT_TRUE(invert(m, inv));
+    Mat4 id = mul(m, inv);
+    for (int i = 0; i < 16; ++i) EXPECT_NEAR(id[size_t(i)], (i % 5 == 0) ? 1.0 : 0.0, 1e-12);
+    ViewParams v;
+    EXPECT_THROW(check_view(v), InvalidInput);
+}
+
+TEST_F(Selection, VolumeLassoMatchesProjectionAndBruteForce) {
+    auto& m = load("bunny.off");
+    ViewParams v = camera_for(m);
+    std::vector<double> poly{30, 20, 170, 30, 60, 140, 100, 5, 150, 130};  // pentagram-like
+    size_t n = m.mesh().n_vertices();
+    std::vector<uint8_t> out(n);
+    Mat4 mvp = mul(v.projection, v.view);
+    size_t count = volume_lasso(out.data(), m.mesh().points()[0].data(), n, 3, mvp, v.width, v.height, poly.data(), 5);
+    std::vector<double> xy(2 * n), w(n);
+    project_points(xy.data(), w.data(), m.mesh().points()[0].data(), n, 3, mvp, v.width, v.height);
+    size_t ref = 0;
+    for (size_t i = 0; i < n; ++i) {
+        bool in = w[i] > 0 && brute_inside(poly, xy[2 * i], xy[2 * i + 1]);
+        EXPECT_EQ(bool(out[i]), in);
+        ref += in;
+    }
+    EXPECT_EQ(count, ref);
+    EXPECT_GT(count, 100u);
+}
+
+TEST_F(Selection, BvhPickMatchesBruteForceRayTriangle) {
+    auto& m = load("bunny.off");
+    ViewParams v = camera_for(m);
+    const auto& mesh = m.mesh();
+    int hits = 0;
+    for (double x = 50.5; x < 150; x += 7)
+        for (double y = 40.5; y < 110; y += 7) {
+            Ray r = window_ray(v, x, y);
+            double best = INFINITY;
+            int bf = -1;
+            for (auto f : mesh.faces()) {
+                auto it = mesh.cfv_begin(f);
+                auto a = mesh.point(*it++), b = mesh.point(*it++), c = mesh.point(*it);
+                double t = ray_tri(r.origin, r.direction, a, b, c);
+                if (t >= 0 && t <= 1 && t < best) best = t, bf = f.idx();
+            }
+            auto hit = pick_object(m, v, x, y);
+            ASSERT_EQ(hit.has_value(), bf >= 0);
+            if (!hit) continue;
+            ++hits;
+            EXPECT_NEAR(hit->t, best, 1e-5);
+            if (hit->face != bf) {
+                EXPECT_LT(std::fabs(hit->t - best), 1e-6);
+            }
+        }
+    EXPECT_GT(hits, 10);
+}
+
+TEST_F(Selection, BvhCacheRebuildsOnGeometryUpdate) {
+    auto& m = load("bunny.off");
+    auto a = mesh_bvh(m);
+    EXPECT_EQ(a, mesh_bvh(m));
+    scene_.updated(m.id(), UpdateType::Geometry);
+    EXPECT_NE(a, mesh_bvh(m));
+}
+
+TEST_F(Selection, ApplySelectionChecksAllIndicesFirst) {
+    auto& m = load("bunny.off");
+    std::vector<int64_t> good{1, 2, 3}, bad{4, int64_t(m.mesh().n_vertices())};
+    apply_selection(m, "vertex", good, Mode::Select);
+    EXPECT_THROW(apply_selection(m, "vertex", bad, Mode::Select), IndexOutOfRange);
+    EXPECT_EQ(m.vertex_selection_data()[4], 0);
+    apply_selection(m, "vertex", std::vector<int64_t>{2, 5}, Mode::Toggle);
+    std::vector<int> sel;
+    for (size_t i = 0; i < m.mesh().n_vertices(); ++i)
+        if (m.vertex_selection_data()[i]) sel.push_back(int(i));
+    EXPECT_EQ(sel, (std::vector<int>{1, 3, 5}));
+    EXPECT_THROW(apply_selection(m, "point", good, Mode::Select), InvalidInput);
+}
+
+TEST_F(Selection, ComponentAndBoundaryOnElephant) {
+    auto& m = load("elephant-with-holes.off");
+    ViewParams v = camera_for(m);
+    SelectionRequest r;
+    r.view = &v;
+    r.point = std::array<double, 2>{100.25, 75.25};
+    r.primitive = "face";
+    r.metaphor = "component";
+    auto comp = compute_selection(m, r);
+    EXPECT_FALSE(comp.empty());
+    r.metaphor = "boundary";
+    r.primitive = "halfedge";
+    auto loop = compute_selection(m, r);
+    ASSERT_FALSE(loop.empty());
+    const auto& mesh = m.mesh();
+    std::set<int64_t> in(loop.begin(), loop.end());
+    for (int64_t h : loop) {  // a closed loop of boundary halfedges
+        OpenMesh::HalfedgeHandle hh{int(h)};
+        EXPECT_TRUE(mesh.is_boundary(hh));
+        EXPECT_TRUE(in.count(mesh.next_halfedge_handle(hh).idx()));
+    }
+}
