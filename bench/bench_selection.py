@@ -1,0 +1,133 @@
+"""Selection benchmark (not a test): ~1M-vertex real mesh (igea.ply,
+subdivided), volume lasso vs a vectorized numpy baseline, surface lasso,
+BVH build, one pick, flood fill over ~1M+ faces. Prints times and ratios.
+
+    PYTHONPATH=build/pydev python bench/bench_selection.py [--vertices N]
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+import numpy as np
+import trimesh
+
+import openflipper as of
+from openflipper import _core
+from openflipper.selection import MatrixView
+
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "data", "meshes")
+W, H = 1280, 960
+TARGETS = {"volume_lasso": 0.020, "surface_lasso": 0.060, "bvh_build": 0.5, "pick": 50e-6, "flood_fill": 0.200}
+
+
+def look_at(eye, target, up=(0.0, 1.0, 0.0)):
+    eye, target, up = (np.asarray(a, float) for a in (eye, target, up))
+    f = (target - eye) / np.linalg.norm(target - eye)
+    r = np.cross(f, up)
+    r /= np.linalg.norm(r)
+    u = np.cross(r, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = r, u, -f
+    m[:3, 3] = -m[:3, :3] @ eye
+    return m
+
+
+def perspective(fovy, aspect, near, far):
+    t = 1.0 / np.tan(np.radians(fovy) / 2)
+    p = np.zeros((4, 4))
+    p[0, 0], p[1, 1] = t / aspect, t
+    p[2, 2], p[2, 3], p[3, 2] = (far + near) / (near - far), 2 * far * near / (near - far), -1.0
+    return p
+
+
+def numpy_volume_lasso(pts, view, poly):
+    """The same kernel, vectorized numpy: project, then even-odd crossings per edge."""
+    mvp = view.projection_matrix @ view.view_matrix
+    h = pts @ mvp[:3, :3].T + mvp[:3, 3]
+    w = pts @ mvp[3, :3] + mvp[3, 3]
+    x = (h[:, 0] / w + 1) * 0.5 * W
+    y = (1 - h[:, 1] / w) * 0.5 * H
+    inside = np.zeros(len(pts), bool)
+    for (ax, ay), (bx, by) in zip(poly, np.roll(poly, -1, axis=0)):
+        if ay == by:
+            continue
+        inside ^= ((ay > y) != (by > y)) & (x < (bx - ax) * (y - ay) / (by - ay) + ax)
+    return np.flatnonzero(inside & (w > 0))
+
+
+def timed(fn, repeat=5):
+    times = []
+    out = None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), out
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--vertices", type=int, default=1_000_000)
+    args = ap.parse_args()
+    src = of.Scene().load(os.path.join(DATA, "igea.ply"), force_triangles=True)  # tristrips: our PLY reader
+    v, f = np.asarray(src.points, float), np.asarray(src.faces)
+    while len(v) < args.vertices:
+        # subdivide just enough faces (each split adds ~1.5 vertices per face)
+        need = int((args.vertices - len(v)) / 1.5) + 1
+        idx = None if need >= len(f) else np.arange(need)
+        v, f = trimesh.remesh.subdivide(v, f, face_index=idx)
+    s = of.Scene()
+    m = s.add(of.TriangleMesh.from_arrays(v, f))
+    print(f"mesh: igea.ply subdivided, {m.n_vertices} vertices, {m.n_faces} faces")
+    lo, hi = v.min(0), v.max(0)
+    c, d = (lo + hi) / 2, np.linalg.norm(hi - lo)
+    view = MatrixView(s, look_at(c + np.array([0.2, 0.1, 1.0]) * 1.1 * d, c), perspective(45, W / H, 0.05 * d, 5 * d), W, H)
+    vm, pm = view.view_matrix, view.projection_matrix
+    ang = np.linspace(0, 2 * np.pi, 64, endpoint=False)
+    rad = 300 + 120 * np.sin(5 * ang)
+    poly = np.c_[W / 2 + rad * np.cos(ang), H / 2 + rad * np.sin(ang)]
+
+    results = {}
+    # BVH build: a geometry update invalidates it; the next pick rebuilds.
+    pick_t, _ = timed(lambda: view.pick(W / 2 + 0.5, H / 2 + 0.5), repeat=50)
+    builds = []
+    for _ in range(3):
+        s.updated(m, _core.Update.GEOMETRY)
+        t0 = time.perf_counter()
+        view.pick(W / 2 + 0.5, H / 2 + 0.5)
+        builds.append(time.perf_counter() - t0 - pick_t)
+    results["bvh_build"] = statistics.median(builds)
+    # one pick, through the C++ entry point (Python wrapper overhead shown separately)
+    n = 2000
+    t0 = time.perf_counter()
+    for i in range(n):
+        _core._pick(s, vm, pm, W, H, W / 2 + (i % 7), H / 2 + (i % 5))
+    results["pick"] = (time.perf_counter() - t0) / n
+    print(f"  (view.pick incl. Python wrapper: {pick_t * 1e6:.1f} us)")
+
+    t_np, ref = timed(lambda: numpy_volume_lasso(v, view, poly))
+    t_vl, got = timed(lambda: _core._compute_selection(m, "volume_lasso", "vertex", vm, pm, W, H, poly))
+    assert len(np.setxor1d(ref, got)) <= 2, "volume lasso disagrees with numpy"
+    results["volume_lasso"] = t_vl
+    t_sl, vis = timed(lambda: _core._compute_selection(m, "surface_lasso", "vertex", vm, pm, W, H, poly))
+    results["surface_lasso"] = t_sl
+    t_ff, ff = timed(lambda: _core._compute_selection(m, "flood_fill", "face", vm, pm, W, H, None,
+                                                      (W / 2 + 0.5, H / 2 + 0.5), None, 90.0), repeat=3)
+    results["flood_fill"] = t_ff
+
+    print(f"volume lasso: {t_vl * 1e3:8.2f} ms ({len(got)} vertices), numpy {t_np * 1e3:.1f} ms, "
+          f"ratio {t_np / t_vl:.1f}x (target <= 20 ms, >= 10x)")
+    print(f"surface lasso: {t_sl * 1e3:7.2f} ms ({len(vis)} visible)   (target <= 60 ms)")
+    print(f"BVH build:    {results['bvh_build'] * 1e3:8.2f} ms                 (target <= 500 ms)")
+    print(f"one pick:     {results['pick'] * 1e6:8.2f} us                 (target <= 50 us)")
+    print(f"flood fill:   {t_ff * 1e3:8.2f} ms ({len(ff)} faces)  (target <= 200 ms)")
+    for k, t in TARGETS.items():
+        print(f"  {k:14s} {'ok' if results[k] <= t else 'OVER'}  ({results[k] / t:.2f} of budget)")
+    print(f"cores: {os.cpu_count()}")
+
+
+if __name__ == "__main__":
+    main()
