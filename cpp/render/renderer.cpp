@@ -88,8 +88,8 @@ struct Registry {
     std::map<std::string, PostProcessorFactory> post;
 };
 Registry& registry() {
-    static Registry r;
-    return r;
+    static Registry* r = new Registry;  // leaked: plug-ins unregister from their shutdown hooks during exit
+    return *r;
 }
 
 template <class M>

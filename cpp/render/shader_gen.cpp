@@ -103,8 +103,8 @@ std::mutex& registry_mutex() {
     return m;
 }
 std::map<std::string, ShaderModifier>& registry() {
-    static std::map<std::string, ShaderModifier> r;
-    return r;
+    static auto* r = new std::map<std::string, ShaderModifier>;  // leaked: used until the last plug-in unloads
+    return *r;
 }
 
 void replace_marker(std::string& src, const std::string& marker, const std::string& code, bool replace_next_block = false) {
