@@ -443,7 +443,7 @@ TEST_F(FileIO, FailedSaveKeepsTheOldFile) {
 // build_mesh writes manifold connectivity directly; it must equal what
 // OpenMesh's add_face builds, halfedge for halfedge.
 template <class Obj>
-void expect_same_as_add_face(const Obj& obj, const MeshArrays& a) {
+void expect_same_as_add_face(const Obj& obj, const MeshArrays& a, bool file_normals) {
     typename Obj::Mesh ref;
     for (size_t v = 0; v < a.n_vertices(); ++v) ref.add_vertex({a.points[3 * v], a.points[3 * v + 1], a.points[3 * v + 2]});
     for (size_t f = 0; f < a.n_faces(); ++f) {
@@ -467,6 +467,14 @@ void expect_same_as_add_face(const Obj& obj, const MeshArrays& a) {
         ASSERT_EQ(m.valence(w), ref.valence(v));
     }
     for (auto f : ref.faces()) ASSERT_EQ(m.halfedge_handle(OpenMesh::FaceHandle(f.idx())).idx(), ref.halfedge_handle(f).idx());
+    ref.request_face_normals();
+    ref.request_vertex_normals();
+    ref.update_normals();
+    for (auto f : ref.faces())
+        for (int i = 0; i < 3; ++i) ASSERT_EQ(m.normal(OpenMesh::FaceHandle(f.idx()))[i], ref.normal(f)[i]);
+    if (file_normals) return;
+    for (auto v : ref.vertices())
+        for (int i = 0; i < 3; ++i) ASSERT_NEAR(m.normal(OpenMesh::VertexHandle(v.idx()))[i], ref.normal(v)[i], 1e-12);
 }
 
 TEST_F(FileIO, DirectBuildMatchesAddFace) {
@@ -474,7 +482,8 @@ TEST_F(FileIO, DirectBuildMatchesAddFace) {
         SCOPED_TRACE(file);
         auto obj = load(kData / "meshes" / file);
         const MeshArrays a = arrays(*obj);
-        if (auto* t = as_triangle_mesh(obj.get())) expect_same_as_add_face(*t, a);
-        if (auto* p = as_poly_mesh(obj.get())) expect_same_as_add_face(*p, a);
+        const bool file_normals = std::string(file) == "suzanne.obj";  // has vn lines
+        if (auto* t = as_triangle_mesh(obj.get())) expect_same_as_add_face(*t, a, file_normals);
+        if (auto* p = as_poly_mesh(obj.get())) expect_same_as_add_face(*p, a, file_normals);
     }
 }

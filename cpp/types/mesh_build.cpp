@@ -11,12 +11,19 @@ namespace of {
 namespace {
 
 // Faces after cleaning: consecutive repeats removed, degenerate faces
-// dropped, polygons fan-triangulated when asked. source[f] is the input face.
+// dropped, polygons fan-triangulated when asked. A view on the input
+// arrays when nothing needed cleaning (the common case), else owned copies.
+// source(f) is the input face of face f.
 struct CleanFaces {
-    std::vector<uint32_t> offsets{0};
-    std::vector<uint32_t> corners;
-    std::vector<uint32_t> source;
-    size_t size() const { return offsets.size() - 1; }
+    const uint32_t* offsets = nullptr;
+    const uint32_t* corners = nullptr;
+    size_t n = 0;
+    bool triangles = true;  // every face has 3 corners
+    std::vector<uint32_t> own_offsets{0}, own_corners, own_source;
+
+    size_t size() const { return n; }
+    size_t n_corners() const { return offsets[n]; }
+    uint32_t source(size_t f) const { return own_source.empty() ? uint32_t(f) : own_source[f]; }
 };
 
 bool has_repeats(std::vector<uint32_t> v) {
@@ -24,24 +31,35 @@ bool has_repeats(std::vector<uint32_t> v) {
     return std::adjacent_find(v.begin(), v.end()) != v.end();
 }
 
-CleanFaces clean_faces(const MeshArrays& a, bool triangulate, BuildReport* report) {
-    CleanFaces c;
-    c.offsets.reserve(a.n_faces() + 1);
-    c.corners.reserve(a.face_indices.size());
-    c.source.reserve(a.n_faces());
+bool clean_triangles(const MeshArrays& a) {
+    if (a.face_indices.size() != 3 * a.n_faces()) return false;
+    for (size_t f = 0; f < a.n_faces(); ++f) {
+        const uint32_t* t = &a.face_indices[3 * f];
+        if (a.face_offsets[f] != 3 * f || t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return false;
+    }
+    return true;
+}
+
+void clean_faces(const MeshArrays& a, bool triangulate, BuildReport* report, CleanFaces& c) {
+    if (a.n_faces() > 0 && clean_triangles(a)) {
+        c.offsets = a.face_offsets.data();
+        c.corners = a.face_indices.data();
+        c.n = a.n_faces();
+        return;
+    }
+    c.own_offsets.reserve(a.n_faces() + 1);
+    c.own_corners.reserve(a.face_indices.size());
+    c.own_source.reserve(a.n_faces());
     std::vector<uint32_t> poly;
     auto push = [&](const uint32_t* idx, size_t n, size_t f) {
-        c.corners.insert(c.corners.end(), idx, idx + n);
-        c.offsets.push_back(uint32_t(c.corners.size()));
-        c.source.push_back(uint32_t(f));
+        c.own_corners.insert(c.own_corners.end(), idx, idx + n);
+        c.own_offsets.push_back(uint32_t(c.own_corners.size()));
+        c.own_source.push_back(uint32_t(f));
+        c.triangles &= n == 3;
     };
     for (size_t f = 0; f < a.n_faces(); ++f) {
         const uint32_t* idx = &a.face_indices[a.face_offsets[f]];
         const size_t n = a.face_offsets[f + 1] - a.face_offsets[f];
-        if (n == 3 && idx[0] != idx[1] && idx[1] != idx[2] && idx[0] != idx[2]) {  // the common case
-            push(idx, 3, f);
-            continue;
-        }
         poly.clear();
         for (size_t i = 0; i < n; ++i)
             if (poly.empty() || poly.back() != idx[i]) poly.push_back(idx[i]);
@@ -59,100 +77,10 @@ CleanFaces clean_faces(const MeshArrays& a, bool triangulate, BuildReport* repor
         }
         push(poly.data(), poly.size(), f);
     }
-    return c;
+    c.offsets = c.own_offsets.data();
+    c.corners = c.own_corners.data();
+    c.n = c.own_offsets.size() - 1;
 }
-
-// Halfedge connectivity computed in plain arrays, with OpenMesh's numbering
-// (edge e has halfedges 2e and 2e+1, edges in the order add_face would
-// create them). Fails, leaving the mesh untouched, on anything add_face
-// would reject or patch: edges with more than two faces, inconsistently
-// oriented neighbours, vertices whose faces form more than one fan.
-struct Connectivity {
-    std::vector<int> to, next, face;  // per halfedge
-    std::vector<int> vertex_out;      // per vertex (boundary halfedge first), -1 if isolated
-    std::vector<int> face_he;         // per face
-
-    bool build(const CleanFaces& c, size_t nv) {
-        const size_t nh = c.corners.size(), nf = c.size();
-        // Corner k is the halfedge corners[k] -> corners[succ(k)] of its face.
-        std::vector<uint32_t> succ(nh), face_of(nh);
-        for (size_t f = 0; f < nf; ++f)
-            for (uint32_t k = c.offsets[f]; k < c.offsets[f + 1]; ++k) {
-                succ[k] = k + 1 < c.offsets[f + 1] ? k + 1 : c.offsets[f];
-                face_of[k] = uint32_t(f);
-            }
-        // Outgoing corner halfedges per vertex (counting sort).
-        std::vector<uint32_t> out_start(nv + 1, 0), out(nh);
-        for (uint32_t v : c.corners) ++out_start[v + 1];
-        for (size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
-        {
-            std::vector<uint32_t> fillpos(out_start.begin(), out_start.end() - 1);
-            for (uint32_t k = 0; k < nh; ++k) out[fillpos[c.corners[k]]++] = k;
-        }
-        // Opposite corner of each corner halfedge, or none (boundary). A
-        // second u->v halfedge shows up as a partner conflict here or as a
-        // second boundary halfedge at v below.
-        constexpr uint32_t kNone = UINT32_MAX;
-        std::vector<uint32_t> partner(nh, kNone);
-        for (uint32_t k = 0; k < nh; ++k) {
-            if (partner[k] != kNone) continue;  // found from its partner
-            const uint32_t u = c.corners[k], v = c.corners[succ[k]];
-            for (uint32_t i = out_start[v]; i < out_start[v + 1]; ++i) {
-                const uint32_t p = out[i];
-                if (c.corners[succ[p]] != u) continue;
-                if (partner[k] != kNone || partner[p] != kNone) return false;  // more than two faces at the edge
-                partner[k] = p;
-                partner[p] = k;
-            }
-        }
-        // Edges in creation order; corner k becomes halfedge he[k].
-        std::vector<int> he(nh);
-        size_t ne = 0;
-        for (uint32_t k = 0; k < nh; ++k) he[k] = (partner[k] != kNone && partner[k] < k) ? he[partner[k]] ^ 1 : int(2 * ne++);
-        to.assign(2 * ne, -1);
-        next.assign(2 * ne, -1);
-        face.assign(2 * ne, -1);
-        for (uint32_t k = 0; k < nh; ++k) {
-            to[size_t(he[k])] = int(c.corners[succ[k]]);
-            next[size_t(he[k])] = he[succ[k]];
-            face[size_t(he[k])] = int(face_of[k]);
-        }
-        // Boundary halfedges: a vertex may start at most one (else it joins several fans).
-        std::vector<int> boundary_out(nv, -1);
-        for (uint32_t k = 0; k < nh; ++k) {
-            if (partner[k] != kNone) continue;
-            const size_t b = size_t(he[k] ^ 1);
-            to[b] = int(c.corners[k]);
-            int& slot = boundary_out[c.corners[succ[k]]];
-            if (slot >= 0) return false;
-            slot = int(b);
-        }
-        for (size_t h = 0; h < 2 * ne; ++h)
-            if (face[h] < 0) {
-                next[h] = boundary_out[size_t(to[h])];
-                if (next[h] < 0) return false;
-            }
-        vertex_out.assign(nv, -1);
-        for (size_t v = 0; v < nv; ++v) {
-            const uint32_t deg = out_start[v + 1] - out_start[v];
-            if (deg == 0) continue;
-            const int start = boundary_out[v] >= 0 ? boundary_out[v] : he[out[out_start[v]]];
-            vertex_out[v] = start;
-            // One fan: rotating around v visits every outgoing halfedge.
-            const uint32_t expected = deg + (boundary_out[v] >= 0 ? 1 : 0);
-            uint32_t seen = 0;
-            int h = start;
-            do {
-                ++seen;
-                h = next[size_t(h ^ 1)];
-            } while (h != start && seen <= expected);
-            if (seen != expected) return false;
-        }
-        face_he.resize(nf);
-        for (size_t f = 0; f < nf; ++f) face_he[f] = he[c.offsets[f + 1] - 1];  // as add_face: fv starts at corner 0
-        return true;
-    }
-};
 
 template <class Obj>
 void copy_vertex_attributes(Obj& obj, const MeshArrays& a) {
@@ -179,28 +107,120 @@ void copy_vertex_attributes(Obj& obj, const MeshArrays& a) {
     }
 }
 
-// Manifold input: connectivity written straight into OpenMesh's arrays.
 template <class Obj>
-void build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, const Connectivity& k) {
-    auto& mesh = obj.mesh();
-    mesh.resize(a.n_vertices(), k.to.size() / 2, c.size());
-    copy_vertex_attributes(obj, a);
-    for (size_t h = 0; h < k.to.size(); ++h) {
-        const OpenMesh::HalfedgeHandle hh{int(h)};
-        mesh.set_vertex_handle(hh, OpenMesh::VertexHandle(k.to[h]));
-        mesh.set_face_handle(hh, OpenMesh::FaceHandle(k.face[h]));
-        mesh.set_next_halfedge_handle(hh, OpenMesh::HalfedgeHandle(k.next[h]));
+void copy_face_colors(Obj& obj, const MeshArrays& a, const CleanFaces& c, size_t f, OpenMesh::FaceHandle fh) {
+    const float* col = &a.face_colors[4 * size_t(c.source(f))];
+    obj.mesh().set_color(fh, {col[0], col[1], col[2], col[3]});
+}
+
+// Manifold input: the halfedge structure written straight into OpenMesh's
+// arrays, with the numbering add_face would give (edge e has halfedges 2e
+// and 2e+1, edges created in face-corner order, a face's halfedge ends at
+// its first corner). Returns false, with the mesh emptied, on anything
+// add_face would reject or patch: edges with more than two faces,
+// inconsistently oriented neighbours, vertices whose faces form several fans.
+template <class Obj>
+bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
+    using HH = OpenMesh::HalfedgeHandle;
+    const size_t nv = a.n_vertices(), nh = c.n_corners(), nf = c.size();
+    const uint32_t* corner = c.corners;
+    // Corner k is the halfedge corner[k] -> corner[succ(k)] of face face_of(k).
+    std::vector<uint32_t> succ_v, face_v;
+    if (!c.triangles) {
+        succ_v.resize(nh);
+        face_v.resize(nh);
+        for (size_t f = 0; f < nf; ++f)
+            for (uint32_t k = c.offsets[f]; k < c.offsets[f + 1]; ++k) {
+                succ_v[k] = k + 1 < c.offsets[f + 1] ? k + 1 : c.offsets[f];
+                face_v[k] = uint32_t(f);
+            }
     }
-    for (size_t v = 0; v < k.vertex_out.size(); ++v)
-        mesh.set_halfedge_handle(OpenMesh::VertexHandle(int(v)), OpenMesh::HalfedgeHandle(k.vertex_out[v]));
-    for (size_t f = 0; f < c.size(); ++f) mesh.set_halfedge_handle(OpenMesh::FaceHandle(int(f)), OpenMesh::HalfedgeHandle(k.face_he[f]));
-    if (!a.face_colors.empty()) {
-        mesh.request_face_colors();
-        for (size_t f = 0; f < c.size(); ++f) {
-            const float* col = &a.face_colors[4 * size_t(c.source[f])];
-            mesh.set_color(OpenMesh::FaceHandle(int(f)), {col[0], col[1], col[2], col[3]});
+    const bool tri = c.triangles;
+    auto succ = [&](uint32_t k) { return tri ? (k % 3 == 2 ? k - 2 : k + 1) : succ_v[k]; };
+    auto face_of = [&](uint32_t k) { return tri ? k / 3 : face_v[k]; };
+
+    // Outgoing corners per vertex (counting sort), then each corner's partner.
+    std::vector<uint32_t> out_start(nv + 1, 0);
+    for (size_t k = 0; k < nh; ++k) ++out_start[corner[k] + 1];
+    for (size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
+    constexpr uint32_t kNone = UINT32_MAX;
+    std::vector<uint32_t> he(nh, kNone);  // first the partner corner, then the halfedge index
+    {
+        std::vector<uint32_t> out(nh), fillpos(out_start.begin(), out_start.end() - 1);
+        for (uint32_t k = 0; k < nh; ++k) out[fillpos[corner[k]]++] = k;
+        // A second u->v corner shows up as a partner conflict here or as a
+        // second boundary halfedge at v below.
+        for (uint32_t k = 0; k < nh; ++k) {
+            if (he[k] != kNone) continue;  // found from its partner
+            const uint32_t u = corner[k], v = corner[succ(k)];
+            for (uint32_t i = out_start[v]; i < out_start[v + 1]; ++i) {
+                const uint32_t p = out[i];
+                if (corner[succ(p)] != u) continue;
+                if (he[k] != kNone || he[p] != kNone) return false;  // more than two faces at the edge
+                he[k] = p;
+                he[p] = k;
+            }
         }
     }
+    size_t ne = 0;
+    for (uint32_t k = 0; k < nh; ++k) {
+        const uint32_t p = he[k];  // he[p] already holds p's halfedge when p < k
+        he[k] = (p != kNone && p < k) ? he[p] ^ 1u : uint32_t(2 * ne++);
+    }
+
+    auto& mesh = obj.mesh();
+    mesh.resize(nv, ne, nf);
+    for (uint32_t k = 0; k < nh; ++k) {
+        const HH h{int(he[k])};
+        mesh.set_vertex_handle(h, OpenMesh::VertexHandle(int(corner[succ(k)])));
+        mesh.set_face_handle(h, OpenMesh::FaceHandle(int(face_of(k))));
+        mesh.set_next_halfedge_handle(h, HH(int(he[succ(k)])));
+    }
+    // Boundary halfedges: a vertex may start at most one (else it joins several fans).
+    std::vector<int> boundary_out(nv, -1), any_out(nv, -1);
+    bool ok = true;
+    for (uint32_t k = 0; k < nh && ok; ++k) {
+        any_out[corner[k]] = int(he[k]);
+        const HH b{int(he[k] ^ 1u)};
+        if (mesh.face_handle(b).is_valid()) continue;
+        mesh.set_vertex_handle(b, OpenMesh::VertexHandle(int(corner[k])));
+        int& slot = boundary_out[corner[succ(k)]];
+        ok = slot < 0;
+        slot = b.idx();
+    }
+    for (size_t h = 0; h < 2 * ne && ok; ++h) {
+        const HH b{int(h)};
+        if (mesh.face_handle(b).is_valid()) continue;
+        const int n = boundary_out[size_t(mesh.to_vertex_handle(b).idx())];
+        ok = n >= 0;
+        if (ok) mesh.set_next_halfedge_handle(b, HH(n));
+    }
+    for (size_t v = 0; v < nv && ok; ++v) {
+        const uint32_t deg = out_start[v + 1] - out_start[v];
+        if (deg == 0) continue;
+        const HH start(boundary_out[v] >= 0 ? boundary_out[v] : any_out[v]);
+        mesh.set_halfedge_handle(OpenMesh::VertexHandle(int(v)), start);
+        // One fan: rotating around v visits every outgoing halfedge.
+        const uint32_t expected = deg + (boundary_out[v] >= 0 ? 1 : 0);
+        uint32_t seen = 0;
+        HH h = start;
+        do {
+            ++seen;
+            h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
+        } while (h != start && seen <= expected);
+        ok = seen == expected;
+    }
+    if (!ok) {
+        mesh.clean();
+        return false;
+    }
+    for (size_t f = 0; f < nf; ++f) mesh.set_halfedge_handle(OpenMesh::FaceHandle(int(f)), HH(int(he[c.offsets[f + 1] - 1])));
+    copy_vertex_attributes(obj, a);
+    if (!a.face_colors.empty()) {
+        mesh.request_face_colors();
+        for (size_t f = 0; f < nf; ++f) copy_face_colors(obj, a, c, f, OpenMesh::FaceHandle(int(f)));
+    }
+    return true;
 }
 
 // Any input: face by face through add_face; a face add_face rejects
@@ -209,7 +229,7 @@ void build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, const Conn
 template <class Obj>
 void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* report) {
     auto& mesh = obj.mesh();
-    mesh.reserve(a.n_vertices(), c.corners.size(), c.size());
+    mesh.reserve(a.n_vertices(), c.n_corners(), c.size());
     mesh.resize(a.n_vertices(), 0, 0);
     copy_vertex_attributes(obj, a);
     const bool face_colors = !a.face_colors.empty();
@@ -234,22 +254,38 @@ void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, Build
             if (report) report->duplicated_vertices += copies.size();
             fh = mesh.add_face(copies);
         }
-        if (fh.is_valid() && face_colors) {
-            const float* col = &a.face_colors[4 * size_t(c.source[f])];
-            mesh.set_color(fh, {col[0], col[1], col[2], col[3]});
-        }
+        if (fh.is_valid() && face_colors) copy_face_colors(obj, a, c, f, fh);
     }
     omerr().enable();
 }
 
-// Vertex normals as OpenMesh's update_vertex_normals computes them (the
-// normalised sum of the adjacent face normals), accumulated over the faces.
+// OpenMesh's PolyMeshT::calc_face_normal(p0, p1, p2), operation for operation.
+OpenMesh::Vec3d triangle_normal(const OpenMesh::Vec3d& p0, const OpenMesh::Vec3d& p1, const OpenMesh::Vec3d& p2) {
+    OpenMesh::Vec3d p1p0 = p0;
+    p1p0 -= p1;
+    OpenMesh::Vec3d p1p2 = p2;
+    p1p2 -= p1;
+    OpenMesh::Vec3d n = cross(p1p2, p1p0);
+    const double length = norm(n);
+    return length != 0.0 ? (n *= (1.0 / length), n) : OpenMesh::Vec3d(0, 0, 0);
+}
+
+// Face normals (as OpenMesh's calc_face_normal) and vertex normals (as its
+// update_vertex_normals: the normalised sum of the adjacent face normals)
+// computed over the face arrays; valid when build_direct numbered the mesh.
 template <class Mesh>
-void update_vertex_normals_from_faces(Mesh& mesh, const CleanFaces& c) {
-    std::vector<OpenMesh::Vec3d> sum(mesh.n_vertices(), OpenMesh::Vec3d(0, 0, 0));
+void update_normals_from_faces(Mesh& mesh, const CleanFaces& c, bool vertex_normals) {
+    std::vector<OpenMesh::Vec3d> sum(vertex_normals ? mesh.n_vertices() : 0, OpenMesh::Vec3d(0, 0, 0));
     for (size_t f = 0; f < c.size(); ++f) {
-        const auto n = mesh.normal(OpenMesh::FaceHandle(int(f)));
-        for (uint32_t i = c.offsets[f]; i < c.offsets[f + 1]; ++i) sum[c.corners[i]] += n;
+        const OpenMesh::FaceHandle fh{int(f)};
+        const uint32_t* k = c.corners + c.offsets[f];
+        const auto n = Mesh::IsTriMesh  // PolyMesh uses Newell's method for triangles too
+                           ? triangle_normal(mesh.point(OpenMesh::VertexHandle(int(k[0]))), mesh.point(OpenMesh::VertexHandle(int(k[1]))),
+                                             mesh.point(OpenMesh::VertexHandle(int(k[2]))))
+                           : mesh.calc_face_normal(fh);
+        mesh.set_normal(fh, n);
+        if (vertex_normals)
+            for (uint32_t i = c.offsets[f]; i < c.offsets[f + 1]; ++i) sum[c.corners[i]] += n;
     }
     for (size_t v = 0; v < sum.size(); ++v) {
         const double l = sum[v].norm();
@@ -263,20 +299,16 @@ void fill(Obj& obj, const MeshArrays& a, bool triangulate, BuildReport* report) 
     for (uint32_t i : a.face_indices)
         if (i >= nv)
             throw InvalidInput("face index " + std::to_string(i) + " out of range (the mesh has " + std::to_string(nv) + " vertices)");
-    const CleanFaces c = clean_faces(a, triangulate, report);
-    Connectivity k;
-    const bool direct = k.build(c, nv);
-    if (direct)
-        build_direct(obj, a, c, k);
-    else
-        build_incremental(obj, a, c, report);
+    CleanFaces c;
+    clean_faces(a, triangulate, report, c);
     auto& mesh = obj.mesh();
+    if (build_direct(obj, a, c)) {
+        update_normals_from_faces(mesh, c, a.vertex_normals.empty());
+        return;
+    }
+    build_incremental(obj, a, c, report);
     mesh.update_face_normals();
-    if (!a.vertex_normals.empty()) return;
-    if (direct)
-        update_vertex_normals_from_faces(mesh, c);
-    else
-        mesh.update_vertex_normals();
+    if (a.vertex_normals.empty()) mesh.update_vertex_normals();
 }
 
 template <class Obj>

@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""Mesh loading at about 1M triangles: openflipper against OpenMesh's
+read_mesh (C++), trimesh, Open3D and a raw read of the file's bytes.
+
+The mesh is ../shared/data/meshes/igea.ply after one Loop subdivision
+(about 1.07M triangles), saved as binary PLY, ASCII OBJ, binary STL and OFF.
+Each measurement runs in its own subprocess (fresh heap, warmed up on a
+small file first); the time is the fastest of --repeat loads, the memory
+is the growth of the process's peak RSS (VmHWM) during the loads, per
+triangle. Targets (issue 2): at least 2x faster than the fastest peer and
+within 3x of the raw read, for every format.
+
+    PYTHONPATH=<build>/pydev python bench/bench_io.py [--repeat 5] [--dir DIR]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT.parent / "shared" / "data"
+FORMATS = ["ply", "obj", "stl", "off"]
+READERS = ["openflipper", "openmesh", "open3d", "trimesh", "raw"]
+
+# Runs in a subprocess: python -c MEASURE reader path repeat warmup
+MEASURE = r"""
+import json, sys, time
+reader, path, repeat, warm = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+if reader == "openflipper":
+    import openflipper as of
+    scene = of.Scene()
+    def load(p):
+        m = scene.load(p)
+        n = m.n_faces
+        scene.remove(m)
+        return n
+elif reader == "trimesh":
+    import trimesh
+    def load(p):
+        return len(trimesh.load(p, process=False, force="mesh").faces)
+elif reader == "open3d":
+    import open3d as o3d
+    o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+    def load(p):
+        return len(o3d.io.read_triangle_mesh(p).triangles)
+elif reader == "raw":
+    from pathlib import Path
+    def load(p):
+        return len(Path(p).read_bytes())
+def status(key):
+    for line in open("/proc/self/status"):
+        if line.startswith(key):
+            return int(line.split()[1]) * 1024
+load(warm)
+# The peak RSS survives fork+exec (it would be the parent's): reset it.
+with open("/proc/self/clear_refs", "w") as f:
+    f.write("5")
+base = status("VmRSS:")
+best, n = float("inf"), 0
+for _ in range(repeat):
+    t = time.perf_counter()
+    n = load(path)
+    best = min(best, time.perf_counter() - t)
+print(json.dumps({"seconds": best, "peak_bytes": status("VmHWM:") - base, "faces": n}))
+"""
+
+
+def available(module: str) -> bool:
+    return subprocess.run([sys.executable, "-c", f"import {module}"], capture_output=True).returncode == 0
+
+
+def build_openmesh_bench(workdir: Path) -> Path | None:
+    exe = workdir / "openmesh_read_bench"
+    if exe.exists():
+        return exe
+    cxx = shutil.which("c++") or shutil.which("g++")
+    if not cxx:
+        return None
+    src = ROOT / "bench" / "openmesh_read_bench.cpp"
+    r = subprocess.run([cxx, "-O2", "-std=c++17", str(src), "-lOpenMeshCore", "-o", str(exe)], capture_output=True, text=True)
+    if r.returncode != 0:
+        print("note: could not build the OpenMesh bench:", r.stderr.strip()[:300])
+        return None
+    return exe
+
+
+def make_meshes(workdir: Path) -> dict[str, Path]:
+    files = {f: workdir / f"igea_loop.{f}" for f in FORMATS}
+    if all(p.exists() for p in files.values()):
+        return files
+    import numpy as np
+    import trimesh
+
+    import openflipper as of
+
+    m = of.Scene().load(str(DATA / "meshes" / "igea.ply"))  # tristrips: trimesh cannot read it
+    v, f = trimesh.remesh.subdivide_loop(np.asarray(m.points), np.asarray(m.faces), iterations=1)
+    mesh = trimesh.Trimesh(v, f, process=False)
+    files["ply"].write_bytes(trimesh.exchange.ply.export_ply(mesh, encoding="binary"))
+    files["stl"].write_bytes(trimesh.exchange.stl.export_stl(mesh))
+    files["off"].write_text(trimesh.exchange.off.export_off(mesh))
+    files["obj"].write_text(trimesh.exchange.obj.export_obj(mesh, include_normals=False, include_color=False, include_texture=False))
+    return files
+
+
+def ply_face_count(path: Path) -> int:
+    head = path.read_bytes()[:1000].split(b"end_header")[0].decode()
+    return next(int(line.split()[2]) for line in head.splitlines() if line.startswith("element face"))
+
+
+def measure(reader: str, path: Path, repeat: int, warm: Path, om_exe: Path | None) -> dict | None:
+    if reader == "openmesh":
+        if om_exe is None:
+            return None
+        cmd = [str(om_exe), str(path), str(repeat)]
+    else:
+        cmd = [sys.executable, "-c", MEASURE, reader, str(path), str(repeat), str(warm)]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        print(f"note: {reader} failed on {path.name}: {r.stderr.strip()[-300:]}")
+        return None
+    return json.loads(r.stdout.strip().splitlines()[-1])
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--repeat", type=int, default=5, help="loads per measurement (the fastest counts)")
+    ap.add_argument("--dir", type=Path, help="where the test meshes are made and kept (default: a temporary folder)")
+    args = ap.parse_args()
+    workdir = args.dir or Path(tempfile.mkdtemp(prefix="of_bench_io_"))
+    workdir.mkdir(parents=True, exist_ok=True)
+
+    readers = [r for r in READERS if r in ("openflipper", "openmesh", "raw") or available(r)]
+    for r in set(READERS) - set(readers):
+        print(f"note: {r} is not installed (pip install {r}); skipped")
+    om_exe = build_openmesh_bench(workdir)
+    files = make_meshes(workdir)
+
+    results: dict[str, dict[str, dict]] = {}
+    for fmt, path in files.items():
+        warm = workdir / f"warm.{fmt}"
+        if not warm.exists():
+            subprocess.run([sys.executable, "-c", "import trimesh; trimesh.creation.icosphere(2).export(%r)" % str(warm)], check=True)
+        results[fmt] = {}
+        for reader in readers:
+            res = measure(reader, path, args.repeat, warm, om_exe)
+            if res:
+                results[fmt][reader] = res
+
+    tris = ply_face_count(files["ply"])
+    print(f"\nLoad time at {tris:,} triangles (fastest of {args.repeat}; memory = peak RSS growth per triangle)\n")
+    print(f"{'format':6} {'reader':12} {'MB':>7} {'ms':>9} {'x ours':>8} {'B/tri':>7}")
+    summary = []
+    for fmt, res in results.items():
+        size = files[fmt].stat().st_size / 1e6
+        ours = res.get("openflipper", {}).get("seconds")
+        for reader, r in res.items():
+            ratio = r["seconds"] / ours if ours else float("nan")
+            per_tri = r["peak_bytes"] / tris
+            print(f"{fmt:6} {reader:12} {size:7.1f} {1000 * r['seconds']:9.1f} {ratio:8.2f} {per_tri:7.0f}")
+        peers = {k: v["seconds"] for k, v in res.items() if k not in ("openflipper", "raw")}
+        if ours and peers:
+            fastest = min(peers, key=peers.get)
+            summary.append((fmt, fastest, peers[fastest] / ours, ours / res["raw"]["seconds"] if "raw" in res else float("nan")))
+        print()
+    print(f"{'format':6} {'fastest peer':12} {'speedup':>8} {'target':>7} {'x raw':>7} {'target':>7}")
+    for fmt, peer, speedup, vs_raw in summary:
+        print(f"{fmt:6} {peer:12} {speedup:8.2f} {'>=2':>7} {vs_raw:7.2f} {'<=3':>7}")
+    if not args.dir:
+        shutil.rmtree(workdir, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
