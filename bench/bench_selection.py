@@ -74,6 +74,8 @@ def main():
     args = ap.parse_args()
     src = of.Scene().load(os.path.join(DATA, "igea.ply"), force_triangles=True)  # tristrips: our PLY reader
     v, f = np.asarray(src.points, float), np.asarray(src.faces)
+    # Flood fill needs a crack-free mesh: one full subdivision (~1.07M faces).
+    v1, f1 = trimesh.remesh.subdivide(v, f)
     while len(v) < args.vertices:
         # subdivide just enough faces (each split adds ~1.5 vertices per face)
         need = int((args.vertices - len(v)) / 1.5) + 1
@@ -114,8 +116,11 @@ def main():
     results["volume_lasso"] = t_vl
     t_sl, vis = timed(lambda: _core._compute_selection(m, "surface_lasso", "vertex", vm, pm, W, H, poly))
     results["surface_lasso"] = t_sl
-    t_ff, ff = timed(lambda: _core._compute_selection(m, "flood_fill", "face", vm, pm, W, H, None,
+    m1 = s.add(of.TriangleMesh.from_arrays(v1, f1))
+    m.visible = False
+    t_ff, ff = timed(lambda: _core._compute_selection(m1, "flood_fill", "face", vm, pm, W, H, None,
                                                       (W / 2 + 0.5, H / 2 + 0.5), None, 90.0), repeat=3)
+    print(f"  (flood fill mesh: {m1.n_faces} faces, crack-free)")
     results["flood_fill"] = t_ff
 
     print(f"volume lasso: {t_vl * 1e3:8.2f} ms ({len(got)} vertices), numpy {t_np * 1e3:.1f} ms, "

@@ -38,7 +38,7 @@ void fill_ray(RTCRay& ray, const Ray& r, double tnear, double tfar) {
 TriangleBvh::TriangleBvh(const double* points, size_t n_points, const uint32_t* tris, size_t n_tris) : n_tris_(n_tris) {
     RTCScene scene = rtcNewScene(device());
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_LOW);  // Morton build: fast rebuilds after edits
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
     if (n_tris > 0) {
         RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
