@@ -222,3 +222,20 @@ def test_camera_math():
     assert np.allclose(Vm @ np.array([1, 2, 5, 1.0]), (0, 0, 0, 1))
     cam.orthographic()
     assert v.projection_matrix[3, 3] == 1.0
+
+
+def test_cli_render(data_dir, tmp_path):
+    import argparse
+
+    from openflipper import cli_render
+
+    parser = argparse.ArgumentParser()
+    cli_render.add_parser(parser.add_subparsers())
+    out = tmp_path / "o.png"
+    args = parser.parse_args(["render", str(data_dir / "meshes" / "bunny.off"), "-o", str(out), "--size", "40x30",
+                              "--renderer", "shaded", "--draw-mode", "flat+wireframe", "--view", "iso"])
+    assert cli_render.run(args) == 0
+    img = _core.read_png(str(out))
+    assert img.shape == (30, 40, 4) and mask(img).sum() > 20
+    bad = parser.parse_args(["render", str(data_dir / "meshes" / "bunny.off"), "-o", str(out), "--renderer", "nope"])
+    assert cli_render.run(bad) == 2

@@ -1,0 +1,122 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "openflipper/render/mock_backend.h"
+#include "openflipper/render/renderer.h"
+#include "openflipper/render/shader_cache.h"
+#include "openflipper/render/shader_gen.h"
+#include "openflipper/render/sort_key.h"
+
+using namespace of;
+
+namespace {
+
+// A node emitting n render objects cycling through the given shadings.
+class ManyNode : public BaseNode {
+public:
+    ManyNode(int n, std::vector<std::string> shadings) : n_(n), shadings_(std::move(shadings)) {}
+    void emit(GeometrySink& sink, const TraversalState& st, DrawMode) const override {
+        for (int i = 0; i < n_; ++i) {
+            RenderObject ro;
+            ro.debug_name = "obj" + std::to_string(i);
+            ro.shader.shading = shadings_[size_t(i) % shadings_.size()];
+            ro.count = 3;
+            ro.state = st.state;
+            ro.state.line_width = float(1 + i % 2);
+            if (i == 0) ro.layer = Layer::Overlay;
+            sink.add(std::move(ro));
+        }
+    }
+
+private:
+    int n_;
+    std::vector<std::string> shadings_;
+};
+
+class Plain : public Renderer {
+public:
+    std::string name() const override { return "plain"; }
+};
+
+}  // namespace
+
+TEST(ShaderCache, CompilesEachDistinctDescriptionOnce) {
+    MockBackend b;
+    ShaderCache cache(b);
+    GpuCache buffers(b);
+    BaseNode root;
+    root.add_child<ManyNode>(300, std::vector<std::string>{"blinn_phong", "flat", "unlit"});
+    Camera cam;
+    Plain r;
+    Frame f{b, cache, buffers, root, cam, DrawMode::Smooth, default_lights(), SortMode::Sorted, {}};
+    r.render(f);
+    r.render(f);
+    EXPECT_EQ(cache.compiled(), 3u);
+    EXPECT_EQ(b.stats().programs_compiled, 3u);
+    EXPECT_EQ(f.stats.draw_calls, 300u);
+}
+
+TEST(Renderer, SortingMinimizesSwitchesAndOverlayLast) {
+    MockBackend b;
+    ShaderCache cache(b);
+    GpuCache buffers(b);
+    BaseNode root;
+    root.add_child<ManyNode>(90, std::vector<std::string>{"blinn_phong", "flat", "unlit"});
+    Camera cam;
+    Plain r;
+    Frame sorted{b, cache, buffers, root, cam, DrawMode::Smooth, default_lights(), SortMode::Sorted, {}};
+    r.render(sorted);
+    EXPECT_EQ(b.draw_log.back(), "obj0");  // overlay layer drawn last
+    Frame unsorted{b, cache, buffers, root, cam, DrawMode::Smooth, default_lights(), SortMode::Unsorted, {}};
+    r.render(unsorted);
+    EXPECT_LE(sorted.stats.program_switches, 4u);
+    EXPECT_GT(unsorted.stats.program_switches, 80u);
+}
+
+TEST(Renderer, RestoresState) {
+    MockBackend b;
+    ShaderCache cache(b);
+    GpuCache buffers(b);
+    BaseNode root;
+    root.add_child<ManyNode>(10, std::vector<std::string>{"unlit"});
+    b.current_.blend = true;
+    b.current_.line_width = 3;
+    StateSnapshot before = b.query_state();
+    Camera cam;
+    Plain r;
+    Frame f{b, cache, buffers, root, cam, DrawMode::Smooth, default_lights(), SortMode::Sorted, {}};
+    r.render(f);
+    StateSnapshot after = b.query_state();
+    EXPECT_TRUE(before == after) << before.diff(after);
+}
+
+TEST(SortKey, LayersAndTranslucency) {
+    RenderObject a, c;
+    a.layer = Layer::Scene;
+    c.layer = Layer::Overlay;
+    a.program = {5};
+    c.program = {1};
+    EXPECT_LT(sort_key::make(a, 0.9f), sort_key::make(c, 0.1f));
+    RenderObject near_t, far_t;
+    near_t.translucent = far_t.translucent = true;
+    EXPECT_LT(sort_key::make(far_t, 0.9f), sort_key::make(near_t, 0.1f));  // back to front
+    RenderObject opaque;
+    EXPECT_LT(sort_key::make(opaque, 0.9f), sort_key::make(near_t, 0.0f));
+}
+
+TEST(ShaderGen, ModifiersInjectAtMarkers) {
+    register_shader_modifier({"tint", "", "", "", "uniform vec4 u_tint;", "", "frag_color *= u_tint;", ""});
+    ShaderDesc d;
+    d.modifiers = {"tint"};
+    ShaderSources s = generate_shader(d);
+    auto at = s.fragment.find("frag_color *= u_tint;");
+    ASSERT_NE(at, std::string::npos);
+    EXPECT_GT(at, s.fragment.find("//@FRAGMENT_END"));
+    EXPECT_NE(s.fragment.find("uniform vec4 u_tint;"), std::string::npos);
+    d.modifiers = {"missing"};
+    EXPECT_THROW(generate_shader(d), std::invalid_argument);
+    d = ShaderDesc{};
+    d.shading = "glossy";
+    EXPECT_THROW(generate_shader(d), std::invalid_argument);
+}
