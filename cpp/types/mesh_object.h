@@ -47,8 +47,8 @@ public:
     // Feature tags (sharp edges, corner vertices) used by smoothers and renderers.
     OpenMesh::VPropHandleT<uint8_t> vertex_feature() const { return v_feature_; }
     OpenMesh::EPropHandleT<uint8_t> edge_feature() const { return e_feature_; }
-    // Index of the vertex in the source file (differs only where a reader
-    // split a non-manifold vertex). -1 when unknown.
+    // For a vertex a reader split off to keep the mesh manifold: 1 + the
+    // index of the original vertex; 0 for every other vertex.
     OpenMesh::VPropHandleT<int> vertex_source_index() const { return v_source_; }
 
     // Raw pointers to the uint8 masks (for numpy views); valid until the next topology change.
