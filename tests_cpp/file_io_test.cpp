@@ -487,3 +487,20 @@ TEST_F(FileIO, DirectBuildMatchesAddFace) {
         if (auto* p = as_poly_mesh(obj.get())) expect_same_as_add_face(*p, a, file_normals);
     }
 }
+
+// Two closed tetrahedra sharing only vertex 0: two fans at one vertex, no
+// boundary. add_face cannot represent it: the direct build must notice and
+// fall back to splitting.
+TEST_F(FileIO, TwoClosedFansAtOneVertexAreSplit) {
+    std::ofstream(tmp_ / "bowtie.off") << "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                                          "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
+                                          "3 0 5 4\n3 0 4 6\n3 0 6 5\n3 4 5 6\n";
+    auto obj = load(tmp_ / "bowtie.off");
+    auto* t = as_triangle_mesh(obj.get());
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(t->mesh().n_faces(), 8u);
+    EXPECT_EQ(source_vertices(*obj), 7u);
+    EXPECT_GT(t->mesh().n_vertices(), 7u);
+    // (The fallback gives each rejected face its own vertex copies, so the
+    // second tetrahedron is cut open; splitting per fan would keep it closed.)
+}
