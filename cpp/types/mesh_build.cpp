@@ -125,18 +125,21 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
     const size_t nv = a.n_vertices(), nh = c.n_corners(), nf = c.size();
     const uint32_t* corner = c.corners;
     // Corner k is the halfedge corner[k] -> corner[succ(k)] of face face_of(k).
-    std::vector<uint32_t> succ_v, face_v;
+    std::vector<uint32_t> succ_v, pred_v, face_v;
     if (!c.triangles) {
         succ_v.resize(nh);
+        pred_v.resize(nh);
         face_v.resize(nh);
         for (size_t f = 0; f < nf; ++f)
             for (uint32_t k = c.offsets[f]; k < c.offsets[f + 1]; ++k) {
                 succ_v[k] = k + 1 < c.offsets[f + 1] ? k + 1 : c.offsets[f];
+                pred_v[succ_v[k]] = k;
                 face_v[k] = uint32_t(f);
             }
     }
     const bool tri = c.triangles;
     auto succ = [&](uint32_t k) { return tri ? (k % 3 == 2 ? k - 2 : k + 1) : succ_v[k]; };
+    auto pred = [&](uint32_t k) { return tri ? (k % 3 == 0 ? k + 2 : k - 1) : pred_v[k]; };
     auto face_of = [&](uint32_t k) { return tri ? k / 3 : face_v[k]; };
 
     // Outgoing corners per vertex (counting sort), then each corner's partner.
@@ -160,6 +163,27 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
                 he[k] = p;
                 he[p] = k;
             }
+        }
+        // One fan per vertex: rotating around u (corner k -> succ(partner(k)))
+        // from its first corner visits all of u's corners; a boundary ends
+        // the rotation, and more than one boundary gap means several fans.
+        for (size_t u = 0; u < nv; ++u) {
+            const uint32_t b = out_start[u], deg = out_start[u + 1] - b;
+            if (deg == 0) continue;
+            uint32_t start = out[b], ends = 0;
+            for (uint32_t i = b; i < b + deg; ++i) {
+                ends += he[out[i]] == kNone;
+                if (he[pred(out[i])] == kNone) start = out[i];  // its face's previous edge is on the boundary
+            }
+            if (ends > 1) return false;
+            uint32_t seen = 0;
+            for (uint32_t k = start;;) {
+                ++seen;
+                if (he[k] == kNone) break;
+                k = succ(he[k]);
+                if (k == start || seen > deg) break;
+            }
+            if (seen != deg) return false;
         }
     }
     size_t ne = 0;
@@ -195,21 +219,8 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
         ok = n >= 0;
         if (ok) mesh.set_next_halfedge_handle(b, HH(n));
     }
-    for (size_t v = 0; v < nv && ok; ++v) {
-        const uint32_t deg = out_start[v + 1] - out_start[v];
-        if (deg == 0) continue;
-        const HH start(boundary_out[v] >= 0 ? boundary_out[v] : any_out[v]);
-        mesh.set_halfedge_handle(OpenMesh::VertexHandle(int(v)), start);
-        // One fan: rotating around v visits every outgoing halfedge.
-        const uint32_t expected = deg + (boundary_out[v] >= 0 ? 1 : 0);
-        uint32_t seen = 0;
-        HH h = start;
-        do {
-            ++seen;
-            h = mesh.next_halfedge_handle(mesh.opposite_halfedge_handle(h));
-        } while (h != start && seen <= expected);
-        ok = seen == expected;
-    }
+    for (size_t v = 0; v < nv && ok; ++v)
+        if (any_out[v] >= 0) mesh.set_halfedge_handle(OpenMesh::VertexHandle(int(v)), HH(boundary_out[v] >= 0 ? boundary_out[v] : any_out[v]));
     if (!ok) {
         mesh.clean();
         return false;
