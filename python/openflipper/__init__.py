@@ -22,6 +22,8 @@ from ._core import (
     PolyMesh,
     TriangleMesh,
     Update,
+    read_png,
+    write_png,
 )
 from . import object_logging as _object_logging
 from .logging_bridge import install_log_bridge as _install_log_bridge
@@ -30,6 +32,7 @@ from .plugin import Param, Plugin, function
 from .plugins import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
 from .serialize import decode_array, decode_object
+from .view import View
 from .sample import sample_path
 
 __all__ = [
@@ -52,8 +55,11 @@ __all__ = [
     "function",
     "load",
     "plugins",
+    "read_png",
     "reset_default_scene",
     "sample_path",
+    "View",
+    "write_png",
 ]
 
 __version__ = "0.1.0"
