@@ -116,7 +116,7 @@ void copy_face_colors(Obj& obj, const MeshArrays& a, const CleanFaces& c, size_t
 // Manifold input: the halfedge structure written straight into OpenMesh's
 // arrays, with the numbering add_face would give (edge e has halfedges 2e
 // and 2e+1, edges created in face-corner order, a face's halfedge ends at
-// its first corner). Returns false, with the mesh emptied, on anything
+// its first corner). Returns false, before touching the mesh, on anything
 // add_face would reject or patch: edges with more than two faces,
 // inconsistently oriented neighbours, vertices whose faces form several fans.
 template <class Obj>
@@ -149,16 +149,21 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
     constexpr uint32_t kNone = UINT32_MAX;
     std::vector<uint32_t> he(nh, kNone);  // first the partner corner, then the halfedge index
     {
-        std::vector<uint32_t> out(nh), fillpos(out_start.begin(), out_start.end() - 1);
-        for (uint32_t k = 0; k < nh; ++k) out[fillpos[corner[k]]++] = k;
+        // out[i]: a corner leaving u; out_to[i]: where it goes (kept beside it for the search).
+        std::vector<uint32_t> out(nh), out_to(nh), fillpos(out_start.begin(), out_start.end() - 1);
+        for (uint32_t k = 0; k < nh; ++k) {
+            const uint32_t i = fillpos[corner[k]]++;
+            out[i] = k;
+            out_to[i] = corner[succ(k)];
+        }
         // A second u->v corner shows up as a partner conflict here or as a
-        // second boundary halfedge at v below.
+        // second boundary gap at u below.
         for (uint32_t k = 0; k < nh; ++k) {
             if (he[k] != kNone) continue;  // found from its partner
             const uint32_t u = corner[k], v = corner[succ(k)];
             for (uint32_t i = out_start[v]; i < out_start[v + 1]; ++i) {
+                if (out_to[i] != u) continue;
                 const uint32_t p = out[i];
-                if (corner[succ(p)] != u) continue;
                 if (he[k] != kNone || he[p] != kNone) return false;  // more than two faces at the edge
                 he[k] = p;
                 he[p] = k;
@@ -187,44 +192,36 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
         }
     }
     size_t ne = 0;
+    std::vector<uint32_t> boundary;  // corners without a partner
     for (uint32_t k = 0; k < nh; ++k) {
         const uint32_t p = he[k];  // he[p] already holds p's halfedge when p < k
+        if (p == kNone) boundary.push_back(k);
         he[k] = (p != kNone && p < k) ? he[p] ^ 1u : uint32_t(2 * ne++);
     }
 
     auto& mesh = obj.mesh();
     mesh.resize(nv, ne, nf);
+    std::vector<int> out_he(nv, -1);  // each vertex's outgoing halfedge: a boundary one if it has one
     for (uint32_t k = 0; k < nh; ++k) {
         const HH h{int(he[k])};
         mesh.set_vertex_handle(h, OpenMesh::VertexHandle(int(corner[succ(k)])));
         mesh.set_face_handle(h, OpenMesh::FaceHandle(int(face_of(k))));
         mesh.set_next_halfedge_handle(h, HH(int(he[succ(k)])));
+        out_he[corner[k]] = h.idx();
     }
-    // Boundary halfedges: a vertex may start at most one (else it joins several fans).
-    std::vector<int> boundary_out(nv, -1), any_out(nv, -1);
-    bool ok = true;
-    for (uint32_t k = 0; k < nh && ok; ++k) {
-        any_out[corner[k]] = int(he[k]);
+    // Boundary halfedge of corner k (u -> v) runs v -> u; its next leaves u
+    // along u's only boundary gap (the fan check guarantees one).
+    for (uint32_t k : boundary) {
         const HH b{int(he[k] ^ 1u)};
-        if (mesh.face_handle(b).is_valid()) continue;
         mesh.set_vertex_handle(b, OpenMesh::VertexHandle(int(corner[k])));
-        int& slot = boundary_out[corner[succ(k)]];
-        ok = slot < 0;
-        slot = b.idx();
+        out_he[corner[succ(k)]] = b.idx();
     }
-    for (size_t h = 0; h < 2 * ne && ok; ++h) {
-        const HH b{int(h)};
-        if (mesh.face_handle(b).is_valid()) continue;
-        const int n = boundary_out[size_t(mesh.to_vertex_handle(b).idx())];
-        ok = n >= 0;
-        if (ok) mesh.set_next_halfedge_handle(b, HH(n));
+    for (uint32_t k : boundary) {
+        const HH b{int(he[k] ^ 1u)};
+        mesh.set_next_halfedge_handle(b, HH(out_he[corner[k]]));
     }
-    for (size_t v = 0; v < nv && ok; ++v)
-        if (any_out[v] >= 0) mesh.set_halfedge_handle(OpenMesh::VertexHandle(int(v)), HH(boundary_out[v] >= 0 ? boundary_out[v] : any_out[v]));
-    if (!ok) {
-        mesh.clean();
-        return false;
-    }
+    for (size_t v = 0; v < nv; ++v)
+        if (out_he[v] >= 0) mesh.set_halfedge_handle(OpenMesh::VertexHandle(int(v)), HH(out_he[v]));
     for (size_t f = 0; f < nf; ++f) mesh.set_halfedge_handle(OpenMesh::FaceHandle(int(f)), HH(int(he[c.offsets[f + 1] - 1])));
     copy_vertex_attributes(obj, a);
     if (!a.face_colors.empty()) {
