@@ -280,24 +280,27 @@ OpenMesh::Vec3d triangle_normal(const OpenMesh::Vec3d& p0, const OpenMesh::Vec3d
 
 // Face normals (as OpenMesh's calc_face_normal) and vertex normals (as its
 // update_vertex_normals: the normalised sum of the adjacent face normals)
-// computed over the face arrays; valid when build_direct numbered the mesh.
+// computed over the face arrays, straight into the normal properties;
+// valid when build_direct numbered the mesh.
 template <class Mesh>
 void update_normals_from_faces(Mesh& mesh, const CleanFaces& c, bool vertex_normals) {
-    std::vector<OpenMesh::Vec3d> sum(vertex_normals ? mesh.n_vertices() : 0, OpenMesh::Vec3d(0, 0, 0));
+    auto& fn = mesh.property(mesh.face_normals_pph()).data_vector();
+    auto& vn = mesh.property(mesh.vertex_normals_pph()).data_vector();
+    const auto& pts = mesh.property(mesh.points_pph()).data_vector();
+    if (vertex_normals) std::fill(vn.begin(), vn.end(), OpenMesh::Vec3d(0, 0, 0));
     for (size_t f = 0; f < c.size(); ++f) {
-        const OpenMesh::FaceHandle fh{int(f)};
         const uint32_t* k = c.corners + c.offsets[f];
         const auto n = Mesh::IsTriMesh  // PolyMesh uses Newell's method for triangles too
-                           ? triangle_normal(mesh.point(OpenMesh::VertexHandle(int(k[0]))), mesh.point(OpenMesh::VertexHandle(int(k[1]))),
-                                             mesh.point(OpenMesh::VertexHandle(int(k[2]))))
-                           : mesh.calc_face_normal(fh);
-        mesh.set_normal(fh, n);
+                           ? triangle_normal(pts[k[0]], pts[k[1]], pts[k[2]])
+                           : mesh.calc_face_normal(OpenMesh::FaceHandle(int(f)));
+        fn[f] = n;
         if (vertex_normals)
-            for (uint32_t i = c.offsets[f]; i < c.offsets[f + 1]; ++i) sum[c.corners[i]] += n;
+            for (uint32_t i = c.offsets[f]; i < c.offsets[f + 1]; ++i) vn[c.corners[i]] += n;
     }
-    for (size_t v = 0; v < sum.size(); ++v) {
-        const double l = sum[v].norm();
-        mesh.set_normal(OpenMesh::VertexHandle(int(v)), l != 0.0 ? sum[v] / l : sum[v]);
+    if (!vertex_normals) return;
+    for (auto& n : vn) {
+        const double l = n.norm();
+        if (l != 0.0) n /= l;
     }
 }
 
