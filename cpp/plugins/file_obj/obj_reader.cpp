@@ -22,6 +22,7 @@ public:
 
     MeshArrays parse() {
         const char* p = begin_ + check_text_encoding(path_, begin_, f_size());
+        reserve(p);
         while (p < end_) {
             const char* eol = static_cast<const char*>(std::memchr(p, '\n', size_t(end_ - p)));
             if (!eol) eol = end_;
@@ -33,6 +34,16 @@ public:
     }
 
 private:
+    // Each line holds at most one vertex or face: reserving by the line
+    // count avoids regrowing (the unused part is never touched).
+    void reserve(const char* p) {
+        size_t lines = 1;
+        while ((p = static_cast<const char*>(std::memchr(p, '\n', size_t(end_ - p))))) ++lines, ++p;
+        a_.points.reserve(3 * lines);
+        a_.face_offsets.reserve(lines + 1);
+        a_.face_indices.reserve(3 * lines);
+    }
+
     size_t f_size() const { return size_t(end_ - begin_); }
     [[noreturn]] void fail(const char* at, const std::string& what) const { fail_at_line(path_, begin_, at, what); }
 
@@ -206,8 +217,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_obj(const std::string& path, const FileOptions& opts) {
-    MappedFile file(path);
-    MeshArrays a = ObjParser(file).parse();
+    MeshArrays a = ObjParser(MappedFile(path)).parse();  // the file is unmapped before the mesh is built
     return make_mesh_object(std::move(a), opts, path, "file_obj");
 }
 

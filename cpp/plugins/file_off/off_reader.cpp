@@ -178,8 +178,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_off(const std::string& path, const FileOptions& opts) {
-    MappedFile file(path);
-    MeshArrays a = OffParser(file).parse();
+    MeshArrays a = OffParser(MappedFile(path)).parse();  // the file is unmapped before the mesh is built
     return make_mesh_object(std::move(a), opts, path, "file_off");
 }
 

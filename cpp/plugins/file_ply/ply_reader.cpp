@@ -7,29 +7,44 @@
 
 namespace of::io {
 
-std::unique_ptr<DataObject> read_ply(const std::string& path, const FileOptions& opts) {
+namespace {
+
+struct Parsed {
+    PlyData data;
+    bool has_faces = false;
+};
+
+Parsed parse(const std::string& path) {
     MappedFile file(path);
     const PlyHeader h = parse_ply_header(path, file.data(), file.size());
     const PlyElement* v = h.find("vertex");
     if (!v) fail_file(path, "no vertex element in the PLY header");
     if (v->find("x") < 0 || v->find("y") < 0 || v->find("z") < 0) fail_file(path, "vertex element lacks x, y or z");
     if (v->count > UINT32_MAX) fail_file(path, "too many vertices (" + std::to_string(v->count) + ")");
-    PlyData data;
+    Parsed r;
     if (h.format == PlyFormat::Ascii)
-        read_ply_ascii(path, file.data(), file.end(), h, data);
+        read_ply_ascii(path, file.data(), file.end(), h, r.data);
     else
-        read_ply_binary(path, file.data(), file.end(), h, data);
+        read_ply_binary(path, file.data(), file.end(), h, r.data);
+    if (v->count == 0) fail_file(path, "no vertices");
+    const PlyElement* f = h.find("face");
+    const PlyElement* s = h.find("tristrips");
+    r.has_faces = (f && f->count > 0) || (s && s->count > 0);
+    return r;
+}
+
+}  // namespace
+
+std::unique_ptr<DataObject> read_ply(const std::string& path, const FileOptions& opts) {
+    Parsed r = parse(path);  // the file is unmapped before the mesh is built
+    PlyData& data = r.data;
     if (data.short_faces)
         Logger::instance().warning("file_ply", path + ": " + std::to_string(data.short_faces) +
                                                    " face(s) with fewer than 3 vertices skipped");
-    const PlyElement* f = h.find("face");
-    const PlyElement* s = h.find("tristrips");
-    const bool has_faces = (f && f->count > 0) || (s && s->count > 0);
-    if (has_faces && opts.prefer_type != "PointCloud") {
+    if (r.has_faces && opts.prefer_type != "PointCloud") {
         if (data.mesh.face_offsets.size() == 1) data.mesh.face_offsets.clear();
         return make_mesh_object(std::move(data.mesh), opts, path, "file_ply");
     }
-    if (v->count == 0) fail_file(path, "no vertices");
     auto pc = point_cloud_from_arrays(std::move(data.mesh));
     pc->radii = std::move(data.radii);
     return pc;

@@ -101,9 +101,7 @@ bool looks_ascii(const MappedFile& f) {
     return true;
 }
 
-}  // namespace
-
-std::unique_ptr<DataObject> read_stl(const std::string& path, const FileOptions& opts) {
+MeshArrays parse(const std::string& path) {
     MappedFile file(path);
     MeshArrays a;
     if (looks_ascii(file)) {
@@ -114,6 +112,13 @@ std::unique_ptr<DataObject> read_stl(const std::string& path, const FileOptions&
                                                 " bytes, the header alone is 84) and not ASCII STL");
         read_binary(file, a);
     }
+    return a;
+}
+
+}  // namespace
+
+std::unique_ptr<DataObject> read_stl(const std::string& path, const FileOptions& opts) {
+    MeshArrays a = parse(path);  // the file is unmapped before the mesh is built
     if (a.face_indices.empty()) fail_file(path, "no triangles");
     a.face_offsets.resize(a.face_indices.size() / 3 + 1);
     for (size_t f = 0; f < a.face_offsets.size(); ++f) a.face_offsets[f] = uint32_t(3 * f);
