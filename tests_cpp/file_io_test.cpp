@@ -504,3 +504,47 @@ TEST_F(FileIO, TwoClosedFansAtOneVertexAreSplit) {
     // (The fallback gives each rejected face its own vertex copies, so the
     // second tetrahedron is cut open; splitting per fan would keep it closed.)
 }
+
+// Deterministic mutation fuzzing: flipped, inserted and deleted bytes in
+// small real files of every format must load or raise FileFormatError.
+// (Not OM: OpenMesh's own OM reader asserts on corrupted chunk headers;
+// truncated OM files are covered by TruncatedFiles.)
+TEST_F(FileIO, MutatedFilesNeverCrash) {
+    auto mesh = load(kData / "meshes" / "torus_quad.off");
+    save(*mesh, tmp_ / "seed_bin.ply");
+    save(*mesh, tmp_ / "seed_ascii.ply", ascii());
+    save(*mesh, tmp_ / "seed.obj");
+    save(*mesh, tmp_ / "seed_bin.stl");
+    save(*mesh, tmp_ / "seed_ascii.stl", ascii());
+    const fs::path seeds[] = {kData / "meshes" / "torus_quad.off", tmp_ / "seed_bin.ply", tmp_ / "seed_ascii.ply",
+                              tmp_ / "seed.obj", tmp_ / "seed_bin.stl", tmp_ / "seed_ascii.stl",
+                              kData / "malformed" / "trimesh_comments.off", kData / "pointclouds" / "points_agisoft.xyz"};
+    uint64_t state = 0x9E3779B97F4A7C15ull;
+    auto rnd = [&](uint64_t n) {
+        state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+        return size_t(state % n);
+    };
+    const char interesting[] = {'0', '9', '-', '.', 'e', ' ', '\n', '\0', '\xff', '/', '#', 'f', 'v'};
+    for (const auto& seed : seeds) {
+        std::ifstream in(seed, std::ios::binary);
+        const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        for (int round = 0; round < 150; ++round) {
+            std::string bytes = original;
+            for (int m = 0, n = 1 + int(rnd(4)); m < n && !bytes.empty(); ++m) {
+                const size_t at = rnd(bytes.size());
+                switch (rnd(3)) {
+                    case 0: bytes[at] = rnd(2) ? interesting[rnd(sizeof interesting)] : char(rnd(256)); break;
+                    case 1: bytes.insert(at, 1, interesting[rnd(sizeof interesting)]); break;
+                    default: bytes.erase(at, 1 + rnd(8)); break;
+                }
+            }
+            const fs::path p = tmp_ / ("fuzz" + seed.extension().string());
+            std::ofstream(p, std::ios::binary) << bytes;
+            SCOPED_TRACE(seed.filename().string() + " round " + std::to_string(round));
+            try {
+                load(p);
+            } catch (const FileFormatError&) {
+            }
+        }
+    }
+}
