@@ -548,3 +548,17 @@ TEST_F(FileIO, MutatedFilesNeverCrash) {
         }
     }
 }
+
+// Binary STL whose header starts with "solid" and that has bytes after the
+// triangles: not ASCII, read as binary.
+TEST_F(FileIO, BinaryStlStartingWithSolid) {
+    auto mesh = load(kData / "meshes" / "soup.stl");
+    save(*mesh, tmp_ / "b.stl");
+    std::ifstream in(tmp_ / "b.stl", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    bytes.replace(0, 5, "solid");
+    bytes += "trailing garbage";
+    std::ofstream(tmp_ / "solid_binary.stl", std::ios::binary) << bytes;
+    auto back = load(tmp_ / "solid_binary.stl");
+    EXPECT_EQ(n_faces(*back), 100u);
+}

@@ -1,6 +1,7 @@
 #include <cstring>
 #include <string_view>
 
+#include "openflipper/core/errors.h"
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/location.h"
 #include "openflipper/plugins/file_common/mapped_file.h"
@@ -93,6 +94,17 @@ private:
     const char* p_ = nullptr;
 };
 
+// A binary STL: a non-zero triangle count that fits the file, and
+// triangle data that is not text.
+bool binary_fits(const MappedFile& f) {
+    if (f.size() < kHeader) return false;
+    const uint64_t n = load_value<uint32_t>(f.data() + 80, false);
+    if (n == 0 || kHeader + n * kFacet > f.size()) return false;
+    for (const char* p = f.data() + kHeader; p < f.data() + kHeader + n * kFacet; ++p)
+        if ((unsigned char)*p < 9 || (unsigned char)*p > 126) return true;
+    return false;
+}
+
 bool looks_ascii(const MappedFile& f) {
     const char* p = skip_space(f.data(), f.end());
     if (size_t(f.end() - p) < 5 || std::memcmp(p, "solid", 5) != 0) return false;
@@ -105,8 +117,17 @@ MeshArrays parse(const std::string& path) {
     MappedFile file(path);
     MeshArrays a;
     if (looks_ascii(file)) {
-        AsciiStl(file).parse(a);
-    } else {
+        try {
+            AsciiStl(file).parse(a);
+            return a;
+        } catch (const FileFormatError&) {
+            // Some binary writers start the 80-byte header with "solid" and
+            // append bytes after the triangles: read those as binary.
+            if (!binary_fits(file)) throw;
+            a = MeshArrays{};
+        }
+    }
+    {
         if (file.size() < kHeader)
             fail_at_byte(path, file.size(), "too short for a binary STL (" + std::to_string(file.size()) +
                                                 " bytes, the header alone is 84) and not ASCII STL");
