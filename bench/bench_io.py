@@ -70,8 +70,10 @@ print(json.dumps({"seconds": best, "peak_bytes": status("VmHWM:") - base, "faces
 """
 
 
-def available(module: str) -> bool:
-    return subprocess.run([sys.executable, "-c", f"import {module}"], capture_output=True).returncode == 0
+def import_error(module: str) -> str:
+    """Why module cannot be imported ("" when it can)."""
+    r = subprocess.run([sys.executable, "-c", f"import {module}"], capture_output=True, text=True)
+    return "" if r.returncode == 0 else (r.stderr.strip().splitlines() or ["import failed"])[-1]
 
 
 def build_openmesh_bench(workdir: Path) -> Path | None:
@@ -135,9 +137,13 @@ def main() -> int:
     workdir = args.dir or Path(tempfile.mkdtemp(prefix="of_bench_io_"))
     workdir.mkdir(parents=True, exist_ok=True)
 
-    readers = [r for r in READERS if r in ("openflipper", "openmesh", "raw") or available(r)]
-    for r in set(READERS) - set(readers):
-        print(f"note: {r} is not installed (pip install {r}); skipped")
+    readers = []
+    for r in READERS:
+        err = "" if r in ("openflipper", "openmesh", "raw") else import_error(r)
+        if err:
+            print(f"note: {r} skipped, it cannot be imported (pip install {r}): {err}")
+        else:
+            readers.append(r)
     om_exe = build_openmesh_bench(workdir)
     files = make_meshes(workdir)
 
