@@ -252,7 +252,8 @@ void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, Build
         if (!fh.is_valid()) {
             std::vector<OpenMesh::VertexHandle> copies;
             for (auto vh : hs) {
-                auto cv = mesh.add_vertex(mesh.point(vh));
+                const auto p = mesh.point(vh);  // a copy: add_vertex may reallocate the points
+                auto cv = mesh.add_vertex(p);
                 mesh.property(obj.vertex_source_index(), cv) = vh.idx() + 1;  // a copy of vh
                 if (mesh.has_vertex_colors()) mesh.set_color(cv, mesh.color(vh));
                 if (normals) mesh.set_normal(cv, mesh.normal(vh));
