@@ -489,8 +489,8 @@ TEST_F(FileIO, DirectBuildMatchesAddFace) {
 }
 
 // Two closed tetrahedra sharing only vertex 0: two fans at one vertex, no
-// boundary. add_face cannot represent it: the direct build must notice and
-// fall back to splitting.
+// boundary. add_face cannot represent it: the shared vertex is split, one
+// copy per fan, and both tetrahedra stay closed.
 TEST_F(FileIO, TwoClosedFansAtOneVertexAreSplit) {
     std::ofstream(tmp_ / "bowtie.off") << "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
                                           "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"
@@ -498,11 +498,26 @@ TEST_F(FileIO, TwoClosedFansAtOneVertexAreSplit) {
     auto obj = load(tmp_ / "bowtie.off");
     auto* t = as_triangle_mesh(obj.get());
     ASSERT_NE(t, nullptr);
-    EXPECT_EQ(t->mesh().n_faces(), 8u);
+    const auto& m = t->mesh();
+    EXPECT_EQ(m.n_faces(), 8u);
     EXPECT_EQ(source_vertices(*obj), 7u);
-    EXPECT_GT(t->mesh().n_vertices(), 7u);
-    // (The fallback gives each rejected face its own vertex copies, so the
-    // second tetrahedron is cut open; splitting per fan would keep it closed.)
+    ASSERT_EQ(m.n_vertices(), 8u);
+    EXPECT_EQ(m.property(t->vertex_source_index(), OpenMesh::VertexHandle(7)), 1);  // a copy of vertex 0
+    EXPECT_EQ(m.point(OpenMesh::VertexHandle(7)), m.point(OpenMesh::VertexHandle(0)));
+    for (auto v : m.vertices()) EXPECT_FALSE(m.is_boundary(v));
+    for (auto v : m.vertices()) EXPECT_EQ(m.valence(v), 3u);
+}
+
+// Two triangles touching at one vertex: two open fans, which OpenMesh
+// represents as they are (no split).
+TEST_F(FileIO, TouchingTrianglesShareTheirVertex) {
+    std::ofstream(tmp_ / "touch.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv -1 0 0\nv 0 -1 0\nf 1 2 3\nf 1 4 5\n";
+    auto obj = load(tmp_ / "touch.obj");
+    auto* t = as_triangle_mesh(obj.get());
+    ASSERT_NE(t, nullptr);
+    EXPECT_EQ(t->mesh().n_vertices(), 5u);
+    EXPECT_EQ(t->mesh().n_faces(), 2u);
+    for (auto v : t->mesh().vertices()) EXPECT_TRUE(t->mesh().is_boundary(v));
 }
 
 // Deterministic mutation fuzzing: flipped, inserted and deleted bytes in

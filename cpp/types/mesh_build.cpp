@@ -113,14 +113,92 @@ void copy_face_colors(Obj& obj, const MeshArrays& a, const CleanFaces& c, size_t
     obj.mesh().set_color(fh, {col[0], col[1], col[2], col[3]});
 }
 
+enum class Built { Ok, Split, Fallback };
+
+// Vertices to split: corner k moves to vertex n_vertices + new_vertex[k]
+// (when set), a copy of vertex_of[new_vertex[k]].
+struct FanSplits {
+    std::vector<uint32_t> vertex_of;
+    std::vector<std::pair<uint32_t, uint32_t>> moves;  // (corner, new vertex number)
+};
+
+// The fans of vertex u (its deg outgoing corners, partner-or-none in he):
+// open ones (ending at a boundary) and closed ones. OpenMesh represents
+// several open fans at a vertex but not a closed fan beside another, so
+// closed fans beside others get their own vertex (a copy of u). Sets
+// *open_fans; false when the corners do not form fans.
+template <class Succ, class Pred>
+bool split_fans(uint32_t u, const uint32_t* corners, uint32_t deg, const std::vector<uint32_t>& he, Succ succ, Pred pred,
+                FanSplits& splits, uint32_t* open_fans) {
+    constexpr uint32_t kNone = UINT32_MAX;
+    std::vector<uint32_t> fan_of(deg, kNone);
+    auto slot = [&](uint32_t k) {
+        for (uint32_t i = 0; i < deg; ++i)
+            if (corners[i] == k) return i;
+        return kNone;
+    };
+    uint32_t fans = 0;
+    auto walk = [&](uint32_t start) {
+        uint32_t k = start;
+        for (uint32_t steps = 0; steps <= deg; ++steps) {
+            const uint32_t i = slot(k);
+            if (i == kNone || fan_of[i] != kNone) return i != kNone && k == start && steps > 0;
+            fan_of[i] = fans;
+            if (he[k] == kNone) return true;
+            k = succ(he[k]);
+        }
+        return false;
+    };
+    for (int pass = 0; pass < 2; ++pass) {
+        for (uint32_t i = 0; i < deg; ++i) {
+            if (fan_of[i] != kNone || (pass == 0 && he[pred(corners[i])] != kNone)) continue;
+            if (!walk(corners[i])) return false;
+            ++fans;
+        }
+        if (pass == 0) *open_fans = fans;
+    }
+    // Fans 0 .. open-1 are open, the rest closed; u keeps the open ones (or the first closed one).
+    const uint32_t keep = *open_fans > 0 ? *open_fans : 1;
+    const uint32_t first_new = uint32_t(splits.vertex_of.size());
+    for (uint32_t f = keep; f < fans; ++f) splits.vertex_of.push_back(u);
+    for (uint32_t i = 0; i < deg; ++i)
+        if (fan_of[i] >= keep) splits.moves.emplace_back(corners[i], first_new + fan_of[i] - keep);
+    return true;
+}
+
+// a with the split vertices appended (copies of their attributes) and the
+// cleaned faces re-pointed at them.
+MeshArrays apply_splits(const MeshArrays& a, const CleanFaces& c, const FanSplits& s) {
+    MeshArrays b;
+    const size_t nv = a.n_vertices();
+    auto extend = [&](const auto& src, auto& dst, size_t dim) {
+        if (src.empty()) return;
+        dst = src;
+        for (uint32_t v : s.vertex_of) dst.insert(dst.end(), src.begin() + ptrdiff_t(dim * v), src.begin() + ptrdiff_t(dim * (v + 1)));
+    };
+    extend(a.points, b.points, 3);
+    extend(a.vertex_normals, b.vertex_normals, 3);
+    extend(a.vertex_colors, b.vertex_colors, 4);
+    extend(a.vertex_texcoords, b.vertex_texcoords, 2);
+    b.face_offsets.assign(c.offsets, c.offsets + c.size() + 1);
+    b.face_indices.assign(c.corners, c.corners + c.n_corners());
+    for (auto [k, v] : s.moves) b.face_indices[k] = uint32_t(nv + v);
+    if (!a.face_colors.empty())
+        for (size_t f = 0; f < c.size(); ++f)
+            b.face_colors.insert(b.face_colors.end(), a.face_colors.begin() + ptrdiff_t(4 * c.source(f)),
+                                 a.face_colors.begin() + ptrdiff_t(4 * c.source(f) + 4));
+    return b;
+}
+
 // Manifold input: the halfedge structure written straight into OpenMesh's
 // arrays, with the numbering add_face would give (edge e has halfedges 2e
 // and 2e+1, edges created in face-corner order, a face's halfedge ends at
-// its first corner). Returns false, before touching the mesh, on anything
-// add_face would reject or patch: edges with more than two faces,
-// inconsistently oriented neighbours, vertices whose faces form several fans.
+// its first corner). Returns Split, with the mesh untouched, when vertices
+// whose faces form several fans must be split first, and Fallback on what
+// add_face would reject: edges with more than two faces, inconsistently
+// oriented neighbours.
 template <class Obj>
-bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
+Built build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, FanSplits& splits) {
     using HH = OpenMesh::HalfedgeHandle;
     const size_t nv = a.n_vertices(), nh = c.n_corners(), nf = c.size();
     const uint32_t* corner = c.corners;
@@ -148,6 +226,7 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
     for (size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
     constexpr uint32_t kNone = UINT32_MAX;
     std::vector<uint32_t> he(nh, kNone);  // first the partner corner, then the halfedge index
+    bool several_open = false;
     {
         // out[i]: a corner leaving u; out_to[i]: where it goes (kept beside it for the search).
         std::vector<uint32_t> out(nh), out_to(nh), fillpos(out_start.begin(), out_start.end() - 1);
@@ -164,14 +243,15 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
             for (uint32_t i = out_start[v]; i < out_start[v + 1]; ++i) {
                 if (out_to[i] != u) continue;
                 const uint32_t p = out[i];
-                if (he[k] != kNone || he[p] != kNone) return false;  // more than two faces at the edge
+                if (he[k] != kNone || he[p] != kNone) return Built::Fallback;  // more than two faces at the edge
                 he[k] = p;
                 he[p] = k;
             }
         }
         // One fan per vertex: rotating around u (corner k -> succ(partner(k)))
         // from its first corner visits all of u's corners; a boundary ends
-        // the rotation, and more than one boundary gap means several fans.
+        // the rotation. Vertices with several fans are split (closed fans)
+        // or left to add_face (several open fans).
         for (size_t u = 0; u < nv; ++u) {
             const uint32_t b = out_start[u], deg = out_start[u + 1] - b;
             if (deg == 0) continue;
@@ -180,7 +260,6 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
                 ends += he[out[i]] == kNone;
                 if (he[pred(out[i])] == kNone) start = out[i];  // its face's previous edge is on the boundary
             }
-            if (ends > 1) return false;
             uint32_t seen = 0;
             for (uint32_t k = start;;) {
                 ++seen;
@@ -188,9 +267,14 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
                 k = succ(he[k]);
                 if (k == start || seen > deg) break;
             }
-            if (seen != deg) return false;
+            if (seen == deg && ends <= 1) continue;
+            uint32_t open = 0;
+            if (!split_fans(uint32_t(u), &out[b], deg, he, succ, pred, splits, &open)) return Built::Fallback;
+            several_open |= open > 1;
         }
     }
+    if (!splits.vertex_of.empty()) return Built::Split;
+    if (several_open) return Built::Fallback;  // add_face links several open fans at a vertex
     size_t ne = 0;
     std::vector<uint32_t> boundary;  // corners without a partner
     for (uint32_t k = 0; k < nh; ++k) {
@@ -228,7 +312,7 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c) {
         mesh.request_face_colors();
         for (size_t f = 0; f < nf; ++f) copy_face_colors(obj, a, c, f, OpenMesh::FaceHandle(int(f)));
     }
-    return true;
+    return Built::Ok;
 }
 
 // Any input: face by face through add_face; a face add_face rejects
@@ -314,8 +398,31 @@ void fill(Obj& obj, const MeshArrays& a, bool triangulate, BuildReport* report) 
     CleanFaces c;
     clean_faces(a, triangulate, report, c);
     auto& mesh = obj.mesh();
-    if (build_direct(obj, a, c)) {
+    FanSplits splits;
+    if (build_direct(obj, a, c, splits) == Built::Ok) {
         update_normals_from_faces(mesh, c, a.vertex_normals.empty());
+        return;
+    }
+    if (!splits.vertex_of.empty()) {
+        // Closed fans beside other fans: build from arrays with those split off.
+        const MeshArrays b = apply_splits(a, c, splits);
+        CleanFaces cb;
+        clean_faces(b, false, nullptr, cb);
+        FanSplits again;
+        if (build_direct(obj, b, cb, again) == Built::Ok) {
+            update_normals_from_faces(mesh, cb, b.vertex_normals.empty());
+        } else {
+            build_incremental(obj, b, cb, report);
+            mesh.update_face_normals();
+            if (b.vertex_normals.empty()) mesh.update_vertex_normals();
+        }
+        // Split vertices (and add_face's copies of them) point at the file's vertex.
+        for (size_t v = nv; v < mesh.n_vertices(); ++v) {
+            int& src = mesh.property(obj.vertex_source_index(), OpenMesh::VertexHandle(int(v)));
+            if (v < nv + splits.vertex_of.size()) src = int(splits.vertex_of[v - nv]) + 1;
+            else if (src > int(nv)) src = int(splits.vertex_of[size_t(src - 1) - nv]) + 1;
+        }
+        if (report) report->duplicated_vertices += splits.vertex_of.size();
         return;
     }
     build_incremental(obj, a, c, report);
