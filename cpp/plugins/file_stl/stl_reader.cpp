@@ -23,11 +23,7 @@ void read_binary(const MappedFile& f, MeshArrays& a) {
         fail_at_byte(f.path(), 80, "header declares " + std::to_string(n) + " triangles (" +
                                        std::to_string(kHeader + uint64_t(n) * kFacet) + " bytes) but the file has " +
                                        std::to_string(f.size()) + " bytes");
-    std::vector<float> corners(9 * size_t(n));
-    const char* p = f.data() + kHeader;
-    for (size_t t = 0; t < n; ++t, p += kFacet)
-        for (int k = 0; k < 9; ++k) corners[9 * t + size_t(k)] = load_value<float>(p + 12 + 4 * k, false);
-    weld_corners(corners.data(), 3 * size_t(n), a.points, a.face_indices);
+    weld_binary_facets(f.data() + kHeader, n, a.points, a.face_indices);
 }
 
 class AsciiStl {

@@ -1,7 +1,7 @@
 #pragma once
 // Welds triangle-soup corners with exactly equal coordinates (as STL
 // readers need): an open-addressing hash table over the coordinates, in
-// one pass, keeping first-seen order.
+// one pass, keeping first-seen order; -0 and +0 are the same coordinate.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -10,7 +10,9 @@ namespace of::io {
 
 // corners: 3 values per corner, n corners. Appends the distinct points to
 // `points` and one index per corner to `indices`.
-void weld_corners(const float* corners, size_t n, std::vector<double>& points, std::vector<uint32_t>& indices);
 void weld_corners(const double* corners, size_t n, std::vector<double>& points, std::vector<uint32_t>& indices);
+// The corners of n binary STL facets (50 bytes each: normal, 3 corners of
+// 3 little-endian floats, attribute), read in place.
+void weld_binary_facets(const char* facets, size_t n, std::vector<double>& points, std::vector<uint32_t>& indices);
 
 }  // namespace of::io
