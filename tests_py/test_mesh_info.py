@@ -2,7 +2,7 @@
 the counts published in ../shared/data/README.md."""
 from __future__ import annotations
 
-from collections import Counter, defaultdict
+from collections import defaultdict
 
 import numpy as np
 import pytest
@@ -61,8 +61,6 @@ def test_info_matches_reference(data_dir, name):
     m = of.Scene().load(data_dir / "meshes" / name)
     info = m.info()
     # The reference works on the file's own connectivity, read independently.
-    import trimesh
-
     V, faces = _read_faces(data_dir / "meshes" / name)
     ref = reference_info(V, faces)
     for key in ("vertices", "edges", "faces", "components", "boundary_loops", "non_manifold_edges"):
@@ -70,7 +68,6 @@ def test_info_matches_reference(data_dir, name):
     assert info["area"] == pytest.approx(ref["area"], rel=1e-9)
     if info["genus"] is not None:
         assert 2 * ref["components"] - ref["chi"] - ref["boundary_loops"] == 2 * info["genus"]
-    assert trimesh  # the independent reader below uses no openflipper code
 
 
 def _read_faces(path):
@@ -146,4 +143,3 @@ def test_vertex_count_of_truck_counts_file_vertices(data_dir):
     m = of.Scene().load(data_dir / "meshes" / "truck.obj")
     assert m.info()["vertices"] == 2956
     assert m.n_vertices >= 2956
-    assert Counter(["x"])  # keep collections import honest

@@ -93,13 +93,19 @@ struct SelectionView {
     std::shared_ptr<Obj> obj;
 };
 
+// A read-only view of one of the cached index arrays, keeping the cache alive.
+py::array index_view(std::shared_ptr<const FaceIndexArrays> cache, const std::vector<int32_t>& vec,
+                     std::vector<py::ssize_t> shape) {
+    py::capsule owner(new std::shared_ptr<const FaceIndexArrays>(std::move(cache)),
+                      [](void* p) { delete static_cast<std::shared_ptr<const FaceIndexArrays>*>(p); });
+    return view(const_cast<int32_t*>(vec.data()), std::move(shape), owner, false);
+}
+
 template <class Obj>
 py::array cached_indices(std::shared_ptr<Obj> self, bool offsets) {
     auto cache = alive(*self).face_index_arrays();
     auto& vec = offsets ? cache->offsets : cache->indices;
-    py::capsule owner(new std::shared_ptr<const FaceIndexArrays>(cache),
-                      [](void* p) { delete static_cast<std::shared_ptr<const FaceIndexArrays>*>(p); });
-    return view(const_cast<int32_t*>(vec.data()), {py::ssize_t(vec.size())}, owner, false);
+    return index_view(cache, vec, {py::ssize_t(vec.size())});
 }
 
 template <class Obj>
@@ -299,9 +305,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             "faces",
             [](std::shared_ptr<Obj> self) {
                 auto cache = alive(*self).face_index_arrays();
-                py::capsule owner(new std::shared_ptr<const FaceIndexArrays>(cache),
-                                  [](void* p) { delete static_cast<std::shared_ptr<const FaceIndexArrays>*>(p); });
-                return view(const_cast<int32_t*>(cache->indices.data()), {py::ssize_t(cache->indices.size() / 3), 3}, owner, false);
+                return index_view(cache, cache->indices, {py::ssize_t(cache->indices.size() / 3), 3});
             },
             "(f, 3) int32 vertex indices, read-only, cached per topology version.");
     }

@@ -45,6 +45,13 @@ static std::string plugin_name_from_path(const std::string& path) {
     return stem.rfind(prefix, 0) == 0 ? stem.substr(prefix.size()) : stem;
 }
 
+// Removes everything a plug-in registered that can be removed (its types
+// stay: objects of them may exist).
+static void unregister(const std::string& name) {
+    FunctionRegistry::instance().remove_plugin(name);
+    FileFormatRegistry::instance().remove_plugin(name);
+}
+
 bool PluginManager::fail(const std::string& path, const std::string& name, const std::string& reason, PluginStatus s) {
     PluginRecord rec;
     rec.info.name = name.empty() ? plugin_name_from_path(path) : name;
@@ -97,17 +104,13 @@ bool PluginManager::load_library(const std::string& path, bool batch_mode) {
     try {
         init(ctx.get());
     } catch (const std::exception& e) {
-        FunctionRegistry::instance().remove_plugin(name);
-        FileFormatRegistry::instance().remove_plugin(name);
+        unregister(name);
         // Keep the library mapped: it may have registered types we cannot unregister.
         return fail(path, name, std::string("exception in init: ") + e.what());
     }
     ctx->info().name = name;  // the file name is authoritative
-    if (!batch_mode) {
-        // nothing GUI-specific to do in the core
-    } else if (!ctx->info().batch_ok) {
-        FunctionRegistry::instance().remove_plugin(name);
-        FileFormatRegistry::instance().remove_plugin(name);
+    if (batch_mode && !ctx->info().batch_ok) {
+        unregister(name);
         return fail(path, name, "needs a GUI (batch mode)", PluginStatus::Skipped);
     }
     PluginRecord rec;
@@ -125,8 +128,7 @@ void PluginManager::unload(const std::string& name) {
     auto it = libraries_.find(name);
     if (it == libraries_.end()) throw PluginError("no C++ plug-in named '" + name + "' is loaded");
     if (it->second.ctx->shutdown_hook()) it->second.ctx->shutdown_hook()();
-    FunctionRegistry::instance().remove_plugin(name);
-    FileFormatRegistry::instance().remove_plugin(name);
+    unregister(name);
     libraries_.erase(it);
     forget(name);
 }

@@ -14,7 +14,7 @@ import json
 import sys
 from typing import Sequence
 
-EXIT_OK, EXIT_ERROR, EXIT_USAGE = 0, 1, 2
+EXIT_OK, EXIT_ERROR = 0, 1
 
 
 def _fail(message: str) -> int:

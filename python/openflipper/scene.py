@@ -179,7 +179,7 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
     def _check_mine(self, obj: _core.DataObject) -> _core.DataObject:
         if obj.deleted:
             raise _core.ObjectDeletedError(f"{obj!r} was removed from its scene")
-        if not self.contains(obj.id) or self.object(obj.id) is not obj and self.object(obj.id).id != obj.id:
+        if not self.contains(obj.id) or self.object(obj.id) is not obj:
             raise ValueError(f"{obj!r} is not in this scene")
         return obj
 

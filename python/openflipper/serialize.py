@@ -73,8 +73,6 @@ def decode_object(text: str) -> _core.DataObject:
             obj.set_vertex_colors(data["vertex_colors"])
         if "face_colors" in data:
             obj.set_face_colors(data["face_colors"])
-        # from_arrays recomputes normals; restore the exact points too.
-        obj.points[:] = data["points"]
     obj.name = str(data["name"])
     return obj
 
