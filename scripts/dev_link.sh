@@ -11,10 +11,10 @@ mkdir -p "$dst"
 find "$dst" -maxdepth 1 -type l -delete
 for item in "$root"/python/openflipper/*; do
   name=$(basename "$item")
-  case "$name" in _core*.so|lib|plugins|plugins_py|__pycache__) continue ;; esac
+  case "$name" in _core*|lib|plugins|plugins_py|__pycache__) continue ;; esac
   ln -sfn "$item" "$dst/$name"
 done
-for item in "$build"/pkg/openflipper/_core*.so "$build/pkg/openflipper/lib" "$build/pkg/openflipper/plugins"; do
+for item in "$build"/pkg/openflipper/_core*.so "$build"/pkg/openflipper/_core.pyi "$build/pkg/openflipper/lib" "$build/pkg/openflipper/plugins"; do
   [ -e "$item" ] && ln -sfn "$item" "$dst/$(basename "$item")"
 done
 ln -sfn "$root/plugins_py" "$dst/plugins_py"
