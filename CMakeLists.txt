@@ -44,6 +44,10 @@ if(OF_WERROR)
 endif()
 if(OF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # With sanitizers GCC reports false -Wmaybe-uninitialized inside OpenMesh's headers.
+    target_compile_options(of_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
