@@ -18,4 +18,15 @@ for item in "$build"/pkg/openflipper/_core*.so "$build"/pkg/openflipper/_core.py
   [ -e "$item" ] && ln -sfn "$item" "$dst/$(basename "$item")"
 done
 ln -sfn "$root/plugins_py" "$dst/plugins_py"
+# Entry points (the pytest plug-in) as an installed package would have them.
+meta=$build/pydev/openflipper-0.0.dev0.dist-info
+mkdir -p "$meta"
+printf 'Metadata-Version: 2.1\nName: openflipper\nVersion: 0.0.dev0\n' >"$meta/METADATA"
+python3 - "$root/pyproject.toml" "$meta/entry_points.txt" <<'PY'
+import sys, tomllib
+eps = tomllib.load(open(sys.argv[1], "rb"))["project"].get("entry-points", {})
+with open(sys.argv[2], "w") as out:
+    for group, items in eps.items():
+        out.write(f"[{group}]\n" + "".join(f"{k} = {v}\n" for k, v in items.items()) + "\n")
+PY
 echo "PYTHONPATH=$build/pydev"

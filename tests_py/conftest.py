@@ -1,17 +1,18 @@
-"""Shared fixtures: the data folder beside the repository, fresh scenes."""
+"""Shared fixtures: the data folder beside the repository, fresh scenes.
+
+The data folder comes from the openflipper pytest plug-in (ini key
+of_data_dir = ../shared/data in pyproject.toml; --of-data-dir overrides it).
+"""
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
 
-DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
-
 
 @pytest.fixture(scope="session")
-def data_dir() -> Path:
-    assert DATA.is_dir(), f"test data not found at {DATA} (../shared/data beside the repository)"
-    return DATA
+def data_dir(of_data_dir) -> Path:
+    return of_data_dir
 
 
 @pytest.fixture
