@@ -60,10 +60,11 @@ def _cmd_convert(args: argparse.Namespace) -> int:
 def _cmd_run(args: argparse.Namespace) -> int:
     import openflipper as of
 
-    of.plugins.configure(batch_mode=True)
+    of.plugins.configure(only=_names(args.plugins), disabled=_names(args.disable) or set(), batch_mode=True)
     scene = of.default_scene()
+    sys.argv = [args.script, *args.args]  # as `python SCRIPT ARGS` would set it
     try:
-        scene.run_script(args.script, [args.script, *args.args])
+        scene.run_script(args.script, sys.argv)
     except FileNotFoundError as exc:
         return _fail(f"cannot open script: {exc.filename}")
     except SystemExit as exc:
@@ -74,6 +75,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
         traceback.print_exc()
         return EXIT_ERROR
     return EXIT_OK
+
+
+def _names(text: str | None) -> set[str] | None:
+    """A comma-separated plug-in list; "none" is the empty set, None (option absent) means all."""
+    if text is None:
+        return None
+    return set() if text.strip() == "none" else {n.strip() for n in text.split(",") if n.strip()}
 
 
 def _cmd_plugins(args: argparse.Namespace) -> int:
@@ -111,6 +119,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_convert)
 
     p = sub.add_parser("run", help="run a Python script in batch mode (no GUI)")
+    p.add_argument("--plugins", metavar="NAMES",
+                   help="load only these plug-ins (comma-separated; 'none' for none; the data types always load)")
+    p.add_argument("--disable", metavar="NAMES", help="do not load these plug-ins (comma-separated)")
     p.add_argument("script")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_run)
