@@ -84,6 +84,13 @@ private:
 using TriangleMeshObject = MeshObject<TriMesh>;
 using PolyMeshObject = MeshObject<PolyMesh>;
 
+// Specialized in mesh_object.cpp; declared before the instantiations below
+// (clang rejects a specialization that follows them).
+template <>
+const char* MeshObject<TriMesh>::kTypeName;
+template <>
+const char* MeshObject<PolyMesh>::kTypeName;
+
 extern template class MeshObject<TriMesh>;
 extern template class MeshObject<PolyMesh>;
 

@@ -1,5 +1,7 @@
 // ASCII PLY bodies: whitespace-separated numbers, one row after another
 // (rows are usually lines, but line breaks are not required).
+#include <cmath>
+
 #include "openflipper/plugins/file_common/location.h"
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/plausible_count.h"
@@ -46,7 +48,9 @@ private:
         const char* q = p_ < end_ ? parse_int_token(p_, end_, v) : nullptr;
         if (!q) {  // integers written as reals ("3.0") are accepted
             double d = real(e, r);
-            if (d != double(int64_t(d))) fail(p_, "expected an integer in " + what(e, r));
+            // Range first: casting a double outside int64 (or NaN) is undefined.
+            constexpr double two63 = 9223372036854775808.0;
+            if (!(d >= -two63 && d < two63) || d != std::trunc(d)) fail(p_, "expected an integer in " + what(e, r));
             return int64_t(d);
         }
         p_ = q;

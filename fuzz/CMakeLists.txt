@@ -1,0 +1,21 @@
+# libFuzzer targets, one per file reader, and the seed-corpus builder
+# (OF_BUILD_FUZZERS; clang). The whole build is compiled with
+# -fsanitize=fuzzer-no-link (top-level CMakeLists.txt) so the readers carry
+# coverage instrumentation; only these executables link libFuzzer's main.
+# scripts/run_checks.sh builds the corpora and runs each target.
+foreach(reader obj off ply stl om xyz pts)
+  set(lib of_file_${reader}_io)
+  if(reader STREQUAL "pts")
+    set(lib of_file_xyz_io)
+  endif()
+  if(TARGET ${lib})
+    add_executable(fuzz_${reader} fuzz_${reader}.cpp)
+    target_link_libraries(fuzz_${reader} PRIVATE ${lib} of_warnings)
+    target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(fuzz_${reader} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+  endif()
+endforeach()
+
+add_executable(of_make_seeds make_seeds.cpp)
+target_link_libraries(of_make_seeds PRIVATE of_file_io of_warnings)
+set_target_properties(of_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

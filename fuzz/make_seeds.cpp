@@ -1,0 +1,99 @@
+// of_make_seeds OUT MAX_BYTES FILE...: builds the fuzzers' seed corpora at
+// run time from real files (../shared/data), so no data is copied into the
+// repository. Each FILE is copied to OUT/<its extension>/ as it is (malformed
+// files too), then, when it loads, written by our writers in every format
+// its type has (OBJ, OFF, PLY binary and ASCII, STL binary and ASCII, OM;
+// XYZ, PTS and PLY for point clouds) into OUT/<format>/. Seeds larger than
+// MAX_BYTES are left out: small inputs make fast fuzzing.
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <span>
+#include <string>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/plugins/file_obj/obj_io.h"
+#include "openflipper/plugins/file_off/off_io.h"
+#include "openflipper/plugins/file_om/om_io.h"
+#include "openflipper/plugins/file_ply/ply_io.h"
+#include "openflipper/plugins/file_stl/stl_io.h"
+#include "openflipper/plugins/file_xyz/xyz_io.h"
+#include "openflipper/types/point_cloud.h"
+
+namespace fs = std::filesystem;
+using namespace of;
+
+namespace {
+
+using Reader = std::unique_ptr<DataObject> (*)(const std::string&, const FileOptions&);
+using Writer = void (*)(const DataObject&, const std::string&, const FileOptions&);
+
+const std::map<std::string, Reader> kReaders = {{"obj", io::read_obj}, {"off", io::read_off}, {"ply", io::read_ply},
+                                                {"stl", io::read_stl}, {"om", io::read_om},   {"xyz", io::read_xyz},
+                                                {"pts", io::read_pts}};
+
+struct Output {
+    const char* ext;
+    Writer write;
+    bool binary;
+};
+const Output kMeshOutputs[] = {{"obj", io::write_obj, true},  {"off", io::write_off, true},  {"ply", io::write_ply, true},
+                               {"ply", io::write_ply, false}, {"stl", io::write_stl, true},  {"stl", io::write_stl, false},
+                               {"om", io::write_om, true}};
+const Output kCloudOutputs[] = {{"ply", io::write_ply, true}, {"ply", io::write_ply, false}, {"xyz", io::write_xyz, true},
+                                {"pts", io::write_pts, true}};
+
+// Keeps file in the corpus when it is small enough; true when kept.
+bool keep(const fs::path& file, uintmax_t max_bytes) {
+    if (fs::file_size(file) <= max_bytes) return true;
+    fs::remove(file);
+    return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 3) {
+        std::fprintf(stderr, "usage: %s OUT MAX_BYTES FILE...\n", argv[0]);
+        return 2;
+    }
+    const fs::path out = argv[1];
+    const uintmax_t max_bytes = std::stoull(argv[2]);
+    int seeds = 0;
+    for (int i = 3; i < argc; ++i) {
+        const fs::path in = argv[i];
+        const std::string ext = in.extension().string().substr(in.extension().empty() ? 0 : 1);
+        const auto reader = kReaders.find(ext);
+        if (reader == kReaders.end()) continue;
+        const std::string stem = in.stem().string();
+        fs::create_directories(out / ext);
+        const fs::path raw = out / ext / in.filename();
+        fs::copy_file(in, raw, fs::copy_options::overwrite_existing);
+        seeds += keep(raw, max_bytes);
+        std::unique_ptr<DataObject> obj;
+        try {
+            obj = reader->second(in.string(), {});
+        } catch (const FileFormatError&) {
+            continue;  // a malformed seed: kept as it is
+        }
+        const bool cloud = as_point_cloud(obj.get()) != nullptr;
+        for (const Output& o : cloud ? std::span<const Output>(kCloudOutputs) : std::span<const Output>(kMeshOutputs)) {
+            FileOptions opts;
+            opts.binary = o.binary;
+            fs::create_directories(out / o.ext);
+            const fs::path file = out / o.ext / (stem + "_from_" + ext + (o.binary ? "" : "_ascii") + "." + o.ext);
+            try {
+                o.write(*obj, file.string(), opts);
+            } catch (const std::exception& e) {
+                std::fprintf(stderr, "%s: %s\n", file.c_str(), e.what());
+                return 1;
+            }
+            seeds += keep(file, max_bytes);
+        }
+    }
+    std::printf("%d seeds in %s\n", seeds, out.c_str());
+    return 0;
+}
