@@ -22,6 +22,16 @@ inline TriangleMeshObject& triangle_mesh_arg(FunctionCall& c, const std::string&
     return *m;
 }
 
+// Calls fn(TriangleMeshObject&) or fn(PolyMeshObject&) for the mesh passed
+// as `param`; throws InvalidInput for other types.
+template <class F>
+decltype(auto) visit_mesh_arg(FunctionCall& c, const std::string& fn_name, const std::string& param, F&& fn) {
+    DataObject& o = c.get_object(param);
+    if (auto* t = as_triangle_mesh(&o)) return fn(*t);
+    if (auto* p = as_poly_mesh(&o)) return fn(*p);
+    throw InvalidInput(fn_name + ": '" + param + "' must be a TriangleMesh or PolyMesh, got a " + o.type_name());
+}
+
 // Runs fn(work_mesh_object) on a clone of obj; on success records obj for
 // undo, copies the result in and announces `update`. On an exception
 // (InvalidInput, Cancelled...) obj is untouched.
@@ -39,13 +49,13 @@ size_t selected_vertex_count(const MeshObj& obj) {
 }
 
 // Updates normals after a change; after topology changes garbage-collects
-// and resets the per-vertex source index (each vertex is its own source).
+// and resets the per-vertex source index (0: each vertex is its own source).
 template <class MeshObj>
 void finish(MeshObj& obj, bool topology_changed) {
     auto& mesh = obj.mesh();
     if (topology_changed) {
         mesh.garbage_collection();
-        for (auto vh : mesh.vertices()) mesh.property(obj.vertex_source_index(), vh) = -1;
+        for (auto vh : mesh.vertices()) mesh.property(obj.vertex_source_index(), vh) = 0;
     }
     mesh.update_normals();
 }

@@ -27,7 +27,7 @@ struct Builder {
     void tri(int a, int b, int c) { obj->mesh().add_face(v[size_t(a)], v[size_t(b)], v[size_t(c)]); }
     void quad(int a, int b, int c, int d) { tri(a, b, c), tri(a, c, d); }
     Value finish(FunctionCall& c, const std::string& name) {
-        for (auto vh : obj->mesh().vertices()) obj->mesh().property(obj->vertex_source_index(), vh) = -1;
+        for (auto vh : obj->mesh().vertices()) obj->mesh().property(obj->vertex_source_index(), vh) = 0;
         obj->mesh().update_normals();
         obj->set_name(name);
         return ObjectRef{c.scene.add(std::move(obj))};
