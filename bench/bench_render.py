@@ -10,7 +10,9 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -18,16 +20,49 @@ import openflipper as of
 from openflipper import _core
 
 
-def grid_mesh(n_tris: int):
-    k = max(2, int(np.sqrt(n_tris / 2)))
-    u, v = np.meshgrid(np.linspace(0, 2 * np.pi, k + 1), np.linspace(0.2, np.pi - 0.2, k + 1))
-    V = np.stack([np.cos(u) * np.sin(v), np.sin(u) * np.sin(v), np.cos(v)], -1).reshape(-1, 3)
-    i = np.arange(k)[None, :] + (k + 1) * np.arange(k)[:, None]
-    a, b, c, d = i, i + 1, i + k + 1, i + k + 2
-    F = np.concatenate([np.stack([a, b, d], -1).reshape(-1, 3), np.stack([a, d, c], -1).reshape(-1, 3)])
-    rng = np.random.default_rng(1)
-    F = F[rng.permutation(len(F))]  # scramble so the optimizer has work to do
-    return of.TriangleMesh.from_arrays(V, F.astype(np.int64))
+DATA = Path(__file__).resolve().parents[2] / "shared" / "data"
+
+
+def real_mesh(scene, n_tris: int):
+    """igea (134k triangles) Loop-subdivided by our subdivider until it has about n_tris triangles."""
+    mesh = scene.load(str(DATA / "meshes" / "igea.ply"))
+    while len(mesh.faces) * 4 <= n_tris * 1.5:
+        scene.plugins.subdivider.subdivide(mesh, algorithm="loop", steps=1)
+    return mesh
+
+
+def vertex_normals(P, F):
+    N = np.zeros_like(P)
+    fn = np.cross(P[F[:, 1]] - P[F[:, 0]], P[F[:, 2]] - P[F[:, 0]])
+    for k in range(3):
+        np.add.at(N, F[:, k], fn)
+    return N / (np.linalg.norm(N, axis=1, keepdims=True) + 1e-30)
+
+
+# The baseline's shader is the shaded renderer's smooth Blinn-Phong: the same three default lights, ambient,
+# specular and shininess (cpp/render/renderer.cpp default_lights, shader_gen.cpp), nothing else.
+BASELINE_VS = """#version 330 core
+in vec3 p; in vec3 n; uniform mat4 mvp; uniform mat4 mv; out vec3 vn; out vec3 ve;
+void main() { vec4 e = mv * vec4(p, 1); ve = e.xyz; vn = mat3(mv) * n; gl_Position = mvp * vec4(p, 1); }"""
+BASELINE_FS = """#version 330 core
+in vec3 vn; in vec3 ve; out vec4 c;
+uniform vec3 light_dir[3]; uniform vec3 light_color[3]; uniform vec3 base; uniform vec3 specular;
+uniform float ambient; uniform float shininess;
+void main() {
+  vec3 n = normalize(vn); if (!gl_FrontFacing) n = -n; vec3 v = normalize(-ve); vec3 lit = base * ambient;
+  for (int i = 0; i < 3; ++i) {
+    vec3 l = normalize(light_dir[i]); float d = max(dot(n, l), 0.0); vec3 h = normalize(l + v);
+    float s = d > 0.0 ? pow(max(dot(n, h), 0.0), shininess) : 0.0;
+    lit += light_color[i] * (base * d + specular * s);
+  }
+  c = vec4(lit, 1);
+}"""
+
+
+def once(fn) -> float:
+    t = time.perf_counter()
+    fn()
+    return time.perf_counter() - t
 
 
 def timed(fn, reps):
@@ -42,43 +77,40 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--tris", type=int, default=1_000_000)
     ap.add_argument("--objects", type=int, default=10_000)
-    ap.add_argument("--reps", type=int, default=3)
+    ap.add_argument("--reps", type=int, default=7)
     args = ap.parse_args()
 
     scene = of.Scene()
-    mesh = scene.add(grid_mesh(args.tris))
+    mesh = real_mesh(scene, args.tris)
     view = scene.view(1920, 1080)
     view.draw_mode = "smooth"
+    view.view_all()
     info = _core.render_context_info()
     print(f"context: {info['description']}")
-    # note: view.render() issues the frame without glFinish; the baseline calls ctx.finish()
-    ours = timed(lambda: view.render(), args.reps)
+    # Both sides are timed render + read back of the 1920x1080 color image: the read-back waits for the GPU,
+    # so each frame is measured to completion, and both copy the same 8 MB.
 
-    # (1) minimal moderngl baseline: same vertex/index data, equivalent Blinn-Phong-ish shader
+    # (1) minimal moderngl baseline: the same vertex/index data and an equivalent shader
     import moderngl
-    import sys
-    sys.path.insert(0, str(__import__("pathlib").Path(of.__file__).parent / "plugins_py"))
-    from postproc_grayscale import _EglLoader
+
+    # On our (current) context, as a Python plug-in would: one context, so neither side pays for switches.
+    view.snapshot()
+    sys.path.insert(0, str(Path(of.__file__).parent / "plugins_py"))
+    from postproc_grayscale import _EglLoader  # resolves GL functions through EGL for the current context
+
     moderngl.init_context(_EglLoader())
     ctx = moderngl.get_context()
-    P = mesh.points.astype("f4")
+    P = np.asarray(mesh.points, dtype="f4")
     F = np.asarray(mesh.faces, dtype="u4")
-    N = np.zeros_like(P)
-    fn = np.cross(P[F[:, 1]] - P[F[:, 0]], P[F[:, 2]] - P[F[:, 0]])
-    for k in range(3):
-        np.add.at(N, F[:, k], fn)
-    N /= np.linalg.norm(N, axis=1, keepdims=True) + 1e-30
-    prog = ctx.program(vertex_shader="""#version 330 core
-in vec3 p; in vec3 n; uniform mat4 mvp; uniform mat4 mv; out vec3 vn; out vec3 ve;
-void main(){ vec4 e = mv*vec4(p,1); ve=e.xyz; vn=mat3(mv)*n; gl_Position = mvp*vec4(p,1);} """,
-                       fragment_shader="""#version 330 core
-in vec3 vn; in vec3 ve; out vec4 c;
-void main(){ vec3 n=normalize(vn); if(!gl_FrontFacing) n=-n; vec3 v=normalize(-ve); vec3 lit=vec3(0.11);
- for(int i=0;i<3;++i){ vec3 l=normalize(vec3(0.0,0.0,1.0)); float d=max(dot(n,l),0.0);
- lit+=0.5*(vec3(0.75)*d+vec3(0.3)*pow(max(dot(n,normalize(l+v)),0.0),32.0)); } c=vec4(lit,1);} """)
-    vao = ctx.vertex_array(prog, [(ctx.buffer(P.tobytes()), "3f", "p"), (ctx.buffer(N.tobytes()), "3f", "n")], ctx.buffer(F.tobytes()))
-    mv = view.view_matrix.astype("f4")
-    prog["mv"].write(mv.T.copy().tobytes())
+    N = vertex_normals(P.astype(np.float64), F.astype(np.int64)).astype("f4")
+    prog = ctx.program(vertex_shader=BASELINE_VS, fragment_shader=BASELINE_FS)
+    prog["light_dir"].write(np.array([[0, 0, 1], [0.6, 0.7, 0.4], [-0.7, -0.2, 0.5]], "f4").tobytes())
+    prog["light_color"].write(np.array([[0.55] * 3, [0.3] * 3, [0.2, 0.2, 0.22]], "f4").tobytes())
+    prog["base"].value, prog["specular"].value = (0.75, 0.75, 0.78), (0.3, 0.3, 0.3)
+    prog["ambient"].value, prog["shininess"].value = 0.15, 32.0
+    vao = ctx.vertex_array(prog, [(ctx.buffer(P.tobytes()), "3f", "p"), (ctx.buffer(N.tobytes()), "3f", "n")],
+                           ctx.buffer(F.tobytes()))
+    prog["mv"].write(view.view_matrix.astype("f4").T.copy().tobytes())
     prog["mvp"].write((view.projection_matrix @ view.view_matrix).astype("f4").T.copy().tobytes())
     fbo = ctx.simple_framebuffer((1920, 1080))
 
@@ -87,9 +119,18 @@ void main(){ vec3 n=normalize(vn); if(!gl_FrontFacing) n=-n; vec3 v=normalize(-v
         ctx.enable(moderngl.DEPTH_TEST)
         fbo.clear(1, 1, 1, 1)
         vao.render()
-        ctx.finish()
-    base = timed(baseline, args.reps)
-    print(f"(1) {len(F)} triangles 1920x1080: shaded {ours*1e3:.1f} ms, moderngl {base*1e3:.1f} ms, ratio {ours/base:.3f} (target <= 1.15)")
+        img = np.frombuffer(fbo.read(components=4), np.uint8).reshape(1080, 1920, 4)
+        return img[::-1].copy()
+    # Interleaved, best of reps: the machine is shared, and the minimum is the least disturbed frame of each.
+    ours_t, base_t = [], []
+    view.snapshot(), baseline()
+    for _ in range(args.reps):
+        ours_t.append(once(view.snapshot))
+        base_t.append(once(baseline))
+    ours, base = min(ours_t), min(base_t)
+    print(f"(1) {len(F)} triangles of igea (Loop-subdivided), 1920x1080, render + read back: shaded {ours*1e3:.1f} ms,"
+          f" moderngl {base*1e3:.1f} ms, ratio {ours/base:.3f} (target <= 1.15)")
+    print(f"    {ctx.info['GL_RENDERER']} (moderngl) / {info['description']} (ours)")
 
     # (3) selection vs full upload
     full = _core.gpu_upload_bytes(mesh)

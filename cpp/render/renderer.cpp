@@ -126,8 +126,15 @@ std::vector<RenderObject> Renderer::collect(Frame& f, bool classic) {
 }
 
 void Renderer::sort(std::vector<RenderObject>& objects, SortMode mode) {
-    if (mode == SortMode::Sorted)
-        std::stable_sort(objects.begin(), objects.end(), [](const RenderObject& a, const RenderObject& b) { return a.sort_key < b.sort_key; });
+    if (mode != SortMode::Sorted) return;
+    // Sort (key, index) pairs, then move each object once: render objects are large, their keys are not.
+    std::vector<std::pair<uint64_t, uint32_t>> order(objects.size());
+    for (size_t i = 0; i < objects.size(); ++i) order[i] = {objects[i].sort_key, uint32_t(i)};
+    std::sort(order.begin(), order.end());  // ties keep emission order: the index is part of the pair
+    std::vector<RenderObject> sorted;
+    sorted.reserve(objects.size());
+    for (auto& [key, i] : order) sorted.push_back(std::move(objects[i]));
+    objects = std::move(sorted);
 }
 
 void Renderer::submit(Frame& f, const std::vector<RenderObject>& objects) {
@@ -153,7 +160,9 @@ void Renderer::submit(Frame& f, const std::vector<RenderObject>& objects) {
             }
         }
         b.set_uniform("u_model", ro.model.data(), 16);
-        auto nm = normal_matrix(mul(ro.view, ro.model));
+        Mat4f modelview = mul(ro.view, ro.model);
+        b.set_uniform("u_modelview", modelview.data(), 16);
+        auto nm = normal_matrix(modelview);
         b.set_uniform("u_normal_matrix", nm.data(), 9);
         b.set_uniform("u_base_color", ro.material.base_color.data(), 4);
         b.set_uniform("u_specular", ro.material.specular.data(), 4);

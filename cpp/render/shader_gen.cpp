@@ -14,22 +14,27 @@ layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
 uniform mat4 u_model;
 uniform mat4 u_view;
+uniform mat4 u_modelview;  // u_view * u_model, once per object on the CPU instead of per vertex
 uniform mat4 u_projection;
 uniform mat3 u_normal_matrix;
 uniform vec4 u_base_color;
 uniform float u_point_size;
 out vec3 v_pos_eye;
 out vec3 v_normal_eye;
-out vec4 v_color;
+#if HAVE_VERTEX_COLORS
+out vec4 v_color;  // only when colors vary: every varying costs interpolation per fragment
+#endif
 //@DECLARATIONS
 void main() {
     vec4 pos = vec4(a_position, 1.0);
     vec3 normal = a_normal;
     //@VERTEX_BEGIN
-    vec4 eye = u_view * (u_model * pos);
+    vec4 eye = u_modelview * pos;
     v_pos_eye = eye.xyz;
     v_normal_eye = u_normal_matrix * normal;
-    v_color = HAVE_VERTEX_COLORS ? a_color : u_base_color;
+#if HAVE_VERTEX_COLORS
+    v_color = a_color;
+#endif
     gl_Position = u_projection * eye;
     gl_PointSize = u_point_size;
     //@VERTEX_END
@@ -39,8 +44,11 @@ void main() {
 const char* kFragmentTemplate = R"(
 in vec3 v_pos_eye;
 in vec3 v_normal_eye;
+#if HAVE_VERTEX_COLORS
 in vec4 v_color;
+#endif
 out vec4 frag_color;
+uniform vec4 u_base_color;
 uniform vec4 u_specular;
 uniform vec4 u_selection_color;
 uniform float u_ambient;
@@ -54,7 +62,11 @@ layout(std430, binding = 1) readonly buffer FaceSelection { uint face_selected[]
 #endif
 //@DECLARATIONS
 void main() {
+#if HAVE_VERTEX_COLORS
     vec4 color = v_color;
+#else
+    vec4 color = u_base_color;
+#endif
 #if HAVE_POINTS
     vec2 pc = gl_PointCoord * 2.0 - 1.0;
     if (dot(pc, pc) > 1.0) discard;
@@ -150,7 +162,7 @@ ShaderSources generate_shader(const ShaderDesc& d) {
     bool face_data = d.face_data && (d.face_colors || d.selection);
     std::string version = face_data ? "#version 430 core\n" : "#version 330 core\n";
     std::string defs;
-    defs += std::string("#define HAVE_VERTEX_COLORS ") + (d.vertex_colors ? "true" : "false") + "\n";
+    defs += std::string("#define HAVE_VERTEX_COLORS ") + (d.vertex_colors ? "1" : "0") + "\n";
     defs += std::string("#define HAVE_FACE_DATA ") + (face_data ? "1" : "0") + "\n";
     defs += std::string("#define HAVE_FACE_COLORS ") + (face_data && d.face_colors ? "1" : "0") + "\n";
     defs += std::string("#define HAVE_SELECTION ") + (face_data && d.selection ? "1" : "0") + "\n";

@@ -6,7 +6,7 @@
 //   //@FRAGMENT_BEGIN //@FRAGMENT_END    (fragment stage: before lighting / on frag_color)
 //   //@LIGHTING       replaces the Blinn-Phong loop when a modifier sets it
 // Standard uniforms, declared here and set by the renderer base:
-//   u_model u_view u_projection u_normal_matrix, u_base_color u_specular
+//   u_model u_view u_modelview u_projection u_normal_matrix, u_base_color u_specular
 //   u_line_color u_selection_color u_ambient u_shininess u_point_size,
 //   u_num_lights u_light_dir[8] u_light_color[8] (eye space, towards the light).
 #include <string>
