@@ -10,7 +10,6 @@
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
@@ -95,11 +94,7 @@ def main() -> None:
 
     # On our (current) context, as a Python plug-in would: one context, so neither side pays for switches.
     view.snapshot()
-    sys.path.insert(0, str(Path(of.__file__).parent / "plugins_py"))
-    from postproc_grayscale import _EglLoader  # resolves GL functions through EGL for the current context
-
-    moderngl.init_context(_EglLoader())
-    ctx = moderngl.get_context()
+    ctx = moderngl.create_context()
     P = np.asarray(mesh.points, dtype="f4")
     F = np.asarray(mesh.faces, dtype="u4")
     N = vertex_normals(P.astype(np.float64), F.astype(np.int64)).astype("f4")

@@ -26,23 +26,6 @@ void main() {
 """
 
 
-class _EglLoader:
-    """moderngl loader resolving GL functions through EGL (the renderer's context is current)."""
-
-    def __init__(self) -> None:
-        import ctypes
-
-        self._egl = ctypes.CDLL("libEGL.so.1")
-        self._egl.eglGetProcAddress.restype = ctypes.c_void_p
-        self._egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
-
-    def load_opengl_function(self, name: str) -> int:
-        return self._egl.eglGetProcAddress(name.encode()) or 0
-
-    def release(self) -> None:
-        pass
-
-
 class GrayscalePostProcessor(of.Plugin):
     name = "postproc_grayscale"
     description = "Grayscale post-processor (moderngl)"
@@ -63,8 +46,7 @@ class GrayscalePostProcessor(of.Plugin):
         import moderngl
 
         if self._ctx is None:
-            moderngl.init_context(_EglLoader())
-            self._ctx = moderngl.get_context()
+            self._ctx = moderngl.create_context()  # attaches to the renderer's current context (EGL or GLX)
             self._prog = self._ctx.program(vertex_shader=_VS, fragment_shader=_FS)
             self._vao = self._ctx.vertex_array(self._prog, [])
         ctx = self._ctx
