@@ -1,6 +1,8 @@
 // The OpenGL backend and the headless EGL context (libof_render_gl, loaded
 // lazily by context.cpp so that importing openflipper loads no GL).
-// GL functions come through libepoxy, so the same code runs in Qt contexts.
+// GL functions come through libepoxy, so the same code runs in Qt contexts:
+// openflipper_create_gl_backend_on_current() adopts the context current on
+// the calling thread instead of creating one.
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
@@ -50,7 +52,22 @@ EGLDisplay open_display() {
 
 class GlBackend : public Backend {
 public:
-    GlBackend() {
+    // own_context: create a headless EGL context; otherwise use the one current now (the app's).
+    explicit GlBackend(bool own_context) {
+        if (own_context) create_egl_context();
+        version_ = epoxy_gl_version();
+        if (version_ < 33) throw std::runtime_error("the current OpenGL context is version " + std::to_string(version_) + ", 3.3 core is needed");
+        description_ = std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION))) + " / " +
+                       reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+        GLint dims[2] = {0, 0};
+        glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
+        GLint tex = 0;
+        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &tex);
+        max_dim_ = std::min(dims[0], std::min(dims[1], tex));
+        glGenVertexArrays(1, &vao_);
+    }
+
+    void create_egl_context() {
         display_ = open_display();
         if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error(egl_error("eglBindAPI(OpenGL) failed (Debian: libegl-mesa0)"));
         EGLint cfg_attr[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
@@ -70,21 +87,13 @@ public:
         }
         if (context_ == EGL_NO_CONTEXT) throw std::runtime_error(egl_error("cannot create an OpenGL 3.3 core context through EGL"));
         make_current();
-        version_ = epoxy_gl_version();
-        description_ = std::string(reinterpret_cast<const char*>(glGetString(GL_VERSION))) + " / " +
-                       reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-        GLint dims[2] = {0, 0};
-        glGetIntegerv(GL_MAX_VIEWPORT_DIMS, dims);
-        GLint tex = 0;
-        glGetIntegerv(GL_MAX_TEXTURE_SIZE, &tex);
-        max_dim_ = std::min(dims[0], std::min(dims[1], tex));
-        glGenVertexArrays(1, &vao_);
     }
 
     std::string description() const override { return description_; }
     int gl_version() const override { return version_; }
     int max_viewport_dim() const override { return max_dim_; }
     void make_current() override {
+        if (context_ == EGL_NO_CONTEXT) return;  // an external context: its owner makes it current
         if (eglGetCurrentContext() != context_ && !eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
             throw std::runtime_error(egl_error("eglMakeCurrent failed (surfaceless contexts need EGL_KHR_surfaceless_context)"));
     }
@@ -477,11 +486,23 @@ private:
 }  // namespace
 }  // namespace of
 
-extern "C" __attribute__((visibility("default"))) of::Backend* openflipper_create_gl_backend(char* error, int error_size) {
+namespace {
+of::Backend* create_backend(bool own_context, char* error, int error_size) {
     try {
-        return new of::GlBackend();
+        return new of::GlBackend(own_context);
     } catch (const std::exception& e) {
         std::snprintf(error, size_t(error_size), "%s", e.what());
         return nullptr;
     }
+}
+}  // namespace
+
+// A backend on its own headless EGL context.
+extern "C" __attribute__((visibility("default"))) of::Backend* openflipper_create_gl_backend(char* error, int error_size) {
+    return create_backend(true, error, error_size);
+}
+
+// A backend on the context current on this thread (the app's, e.g. Qt's GLX or EGL context).
+extern "C" __attribute__((visibility("default"))) of::Backend* openflipper_create_gl_backend_on_current(char* error, int error_size) {
+    return create_backend(false, error, error_size);
 }

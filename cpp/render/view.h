@@ -46,6 +46,7 @@ public:
     std::vector<uint8_t> read_color();  // (H, W, 4) rows top first
     std::vector<float> read_depth();    // (H, W) window depth, 1 = background
     const FrameStats& last_stats() const { return stats_; }
+    TargetHandle target() const { return target_; }  // what the last render drew into (the app blits it)
     Scene& scene() { return scene_; }
 
 private:

@@ -1,0 +1,109 @@
+#include "log_widget.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QListWidget>
+#include <QMenu>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace ofapp {
+
+namespace {
+QString level_name(int level) {
+    if (level >= 40) return "error";
+    if (level >= 30) return "warning";
+    if (level == LogWidget::kScript) return "script";
+    if (level >= 20) return "info";
+    return "debug";
+}
+QColor level_color(int level) {
+    if (level >= 40) return QColor(190, 0, 0);
+    if (level >= 30) return QColor(170, 100, 0);
+    if (level == LogWidget::kScript) return QColor(0, 90, 170);
+    if (level >= 20) return QColor(30, 30, 30);
+    return QColor(120, 120, 120);
+}
+constexpr int kRoleLevel = Qt::UserRole, kRoleText = Qt::UserRole + 1;
+}  // namespace
+
+LogWidget::LogWidget(QWidget* parent) : QWidget(parent) {
+    auto* lay = new QVBoxLayout(this);
+    lay->setContentsMargins(2, 2, 2, 2);
+    auto* bar = new QHBoxLayout;
+    level_ = new QComboBox(this);
+    level_->addItem("debug and above", 10);
+    level_->addItem("info and above", 20);
+    level_->addItem("script commands, warnings, errors", kScript);
+    level_->addItem("warnings and errors", 30);
+    level_->addItem("errors", 40);
+    level_->setCurrentIndex(1);
+    auto* copy = new QPushButton("Copy commands", this);
+    auto* to_editor = new QPushButton("Commands to editor", this);
+    auto* clear = new QPushButton("Clear", this);
+    bar->addWidget(level_);
+    bar->addStretch(1);
+    bar->addWidget(copy);
+    bar->addWidget(to_editor);
+    bar->addWidget(clear);
+    lay->addLayout(bar);
+    list_ = new QListWidget(this);
+    list_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    list_->setFont(QFont("monospace"));
+    list_->setContextMenuPolicy(Qt::CustomContextMenu);
+    lay->addWidget(list_);
+
+    connect(level_, &QComboBox::currentIndexChanged, this, &LogWidget::refilter);
+    connect(copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(selected_script_lines().join("\n")); });
+    connect(to_editor, &QPushButton::clicked, this, [this] { Q_EMIT send_to_editor(selected_script_lines().join("\n")); });
+    connect(clear, &QPushButton::clicked, this, [this] {
+        entries_.clear();
+        list_->clear();
+    });
+    connect(list_, &QListWidget::customContextMenuRequested, this, [this](const QPoint& pos) {
+        QMenu menu;
+        menu.addAction("Copy", [this] {
+            QStringList out;
+            for (auto* item : list_->selectedItems()) out << item->data(kRoleText).toString();
+            QApplication::clipboard()->setText(out.join("\n"));
+        });
+        menu.addAction("Send script commands to editor", [this] { Q_EMIT send_to_editor(selected_script_lines().join("\n")); });
+        menu.exec(list_->viewport()->mapToGlobal(pos));
+    });
+}
+
+void LogWidget::add(int level, const QString& source, const QString& message) {
+    entries_.push_back({level, source, message});
+    QString text = level == kScript ? message : QString("[%1] %2: %3").arg(level_name(level), source, message);
+    auto* item = new QListWidgetItem(text, list_);
+    item->setData(kRoleLevel, level);
+    item->setData(kRoleText, level == kScript ? message : text);
+    item->setForeground(level_color(level));
+    item->setHidden(level < level_->currentData().toInt());
+    if (!item->isHidden()) list_->scrollToBottom();
+}
+
+void LogWidget::refilter() {
+    int min = level_->currentData().toInt();
+    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setHidden(list_->item(i)->data(kRoleLevel).toInt() < min);
+}
+
+int LogWidget::count_at_least(int level) const {
+    int n = 0;
+    for (auto& e : entries_) n += e.level >= level && e.level != kScript;
+    return n;
+}
+
+QStringList LogWidget::selected_script_lines() const {
+    QStringList out;
+    auto items = list_->selectedItems();
+    if (items.isEmpty())
+        for (int i = 0; i < list_->count(); ++i) items << list_->item(i);
+    for (auto* item : items)
+        if (item->data(kRoleLevel).toInt() == kScript) out << item->data(kRoleText).toString();
+    return out;
+}
+
+}  // namespace ofapp

@@ -1,0 +1,167 @@
+#include "object_list.h"
+
+#include <QHeaderView>
+#include <QKeyEvent>
+#include <QMenu>
+#include <map>
+#include <sstream>
+
+#include "python_env.h"
+
+namespace ofapp {
+
+namespace {
+constexpr int kRoleId = Qt::UserRole;
+}
+
+ObjectList::ObjectList(of::Scene& scene, py::object py_scene, QWidget* parent)
+    : QTreeWidget(parent), scene_(scene), py_scene_(std::move(py_scene)) {
+    setColumnCount(4);
+    setHeaderLabels({"Object", "Vis", "Tgt", "Src"});
+    headerItem()->setToolTip(kVisible, "visible");
+    headerItem()->setToolTip(kTarget, "target: selections and algorithms act on it");
+    headerItem()->setToolTip(kSource, "source: the input of two-object algorithms");
+    header()->setStretchLastSection(false);
+    header()->setSectionResizeMode(kName, QHeaderView::Stretch);
+    for (int c = kVisible; c <= kSource; ++c) header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    setSelectionMode(QAbstractItemView::ExtendedSelection);
+    setContextMenuPolicy(Qt::CustomContextMenu);
+    setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
+    connect(this, &QTreeWidget::itemChanged, this, &ObjectList::on_item_changed);
+    connect(this, &QWidget::customContextMenuRequested, this, &ObjectList::context_menu);
+    refresh(true);
+}
+
+ObjectList::~ObjectList() {
+    py::gil_scoped_acquire gil;
+    py_scene_ = py::object();
+}
+
+std::string ObjectList::signature() const {
+    std::ostringstream s;
+    for (of::ObjectId id : scene_.ids()) {
+        if (!scene_.contains(id)) continue;
+        const of::DataObject& o = scene_.object(id);
+        s << id << ':' << o.name() << ':' << o.type_name() << ':' << o.parent() << ':' << o.visible() << o.target() << o.source() << ';';
+    }
+    return s.str();
+}
+
+void ObjectList::refresh(bool force) {
+    std::string sig = signature();
+    if (!force && sig == shown_) return;
+    shown_ = sig;
+    std::vector<int> keep = selected_ids();
+    filling_ = true;
+    clear();
+    std::map<int, QTreeWidgetItem*> items;
+    auto ids = scene_.ids();
+    for (of::ObjectId id : ids) {  // ids grow, but a group may come after its children: two passes
+        const of::DataObject& o = scene_.object(id);
+        auto* item = new QTreeWidgetItem;
+        item->setData(kName, kRoleId, id);
+        item->setText(kName, QString::fromStdString(o.name()));
+        item->setToolTip(kName, QString("%1, id %2\n%3").arg(QString::fromStdString(o.type_name())).arg(id).arg(QString::fromStdString(o.source_path())));
+        item->setFlags(item->flags() | Qt::ItemIsEditable);
+        item->setCheckState(kVisible, o.visible() ? Qt::Checked : Qt::Unchecked);
+        item->setCheckState(kTarget, o.target() ? Qt::Checked : Qt::Unchecked);
+        item->setCheckState(kSource, o.source() ? Qt::Checked : Qt::Unchecked);
+        items[id] = item;
+    }
+    for (of::ObjectId id : ids) {
+        of::ObjectId parent = scene_.object(id).parent();
+        if (parent != of::kNoObject && items.count(parent)) items[parent]->addChild(items[id]);
+        else addTopLevelItem(items[id]);
+    }
+    expandAll();
+    for (int id : keep)
+        if (items.count(id)) items[id]->setSelected(true);
+    filling_ = false;
+}
+
+std::vector<int> ObjectList::selected_ids() const {
+    std::vector<int> out;
+    for (auto* item : selectedItems()) out.push_back(item->data(kName, kRoleId).toInt());
+    return out;
+}
+
+QTreeWidgetItem* ObjectList::item_of(int id) const {
+    QTreeWidgetItemIterator it(const_cast<ObjectList*>(this));
+    for (; *it; ++it)
+        if ((*it)->data(kName, kRoleId).toInt() == id) return *it;
+    return nullptr;
+}
+
+void ObjectList::rename(int id, const QString& name) {
+    with_python("rename", [&] { py_scene_.attr("object")(id).attr("name") = name.toStdString(); });
+    refresh();
+}
+
+void ObjectList::set_flag(int id, Column column, bool on) {
+    const char* attr = column == kVisible ? "visible" : column == kTarget ? "target" : "source";
+    with_python(std::string("set ") + attr, [&] { py_scene_.attr("object")(id).attr(attr) = on; });
+    refresh();
+    Q_EMIT changed_by_user();
+}
+
+void ObjectList::remove_selected() {
+    for (int id : selected_ids())
+        with_python("delete", [&] {
+            if (scene_.contains(id)) py_scene_.attr("remove")(py_scene_.attr("object")(id));
+        });
+    refresh();
+    Q_EMIT changed_by_user();
+}
+
+void ObjectList::group_selected(const QString& name) {
+    auto ids = selected_ids();
+    if (ids.empty()) return;
+    with_python("group", [&] {
+        py::object g = py_scene_.attr("add_group")(name.toStdString());
+        for (int id : ids) py_scene_.attr("set_parent")(py_scene_.attr("object")(id), g);
+    });
+    refresh();
+}
+
+void ObjectList::ungroup_selected() {
+    for (int id : selected_ids())
+        with_python("ungroup", [&] {
+            if (scene_.object(id).parent() != of::kNoObject) py_scene_.attr("set_parent")(py_scene_.attr("object")(id), py::none());
+        });
+    refresh();
+}
+
+void ObjectList::on_item_changed(QTreeWidgetItem* item, int column) {
+    if (filling_) return;
+    int id = item->data(kName, kRoleId).toInt();
+    if (!scene_.contains(id)) return;
+    if (column == kName) {
+        if (item->text(kName).toStdString() != scene_.object(id).name()) rename(id, item->text(kName));
+    } else if (column >= kVisible) {
+        set_flag(id, Column(column), item->checkState(column) == Qt::Checked);
+    }
+}
+
+void ObjectList::keyPressEvent(QKeyEvent* e) {
+    if (e->key() == Qt::Key_Delete) return remove_selected();
+    QTreeWidget::keyPressEvent(e);
+}
+
+void ObjectList::context_menu(const QPoint& pos) {
+    QTreeWidgetItem* item = itemAt(pos);
+    QMenu menu;
+    if (item) {
+        int id = item->data(kName, kRoleId).toInt();
+        menu.addAction("Rename", [this, item] { editItem(item, kName); });
+        menu.addAction("Save", [this, id] { Q_EMIT save_requested(id); });
+        menu.addAction("Save as...", [this, id] { Q_EMIT save_as_requested(id); });
+        menu.addSeparator();
+    }
+    menu.addAction("Group selected", [this] { group_selected(); });
+    menu.addAction("Ungroup selected", [this] { ungroup_selected(); });
+    menu.addSeparator();
+    menu.addAction("Delete selected", [this] { remove_selected(); });
+    menu.exec(viewport()->mapToGlobal(pos));
+}
+
+}  // namespace ofapp

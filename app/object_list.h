@@ -1,0 +1,53 @@
+#pragma once
+// ObjectList: the scene's objects as a tree (groups hold their children)
+// with check boxes for visible / target / source, inline rename, delete,
+// group and ungroup. Every change goes through the Python Scene API, so it
+// lands in the script log exactly as a script would have done it.
+#include <QTreeWidget>
+#include <pybind11/pybind11.h>
+#include <string>
+
+#include "openflipper/core/scene.h"
+
+namespace ofapp {
+
+namespace py = pybind11;
+
+class ObjectList : public QTreeWidget {
+    Q_OBJECT
+public:
+    enum Column { kName, kVisible, kTarget, kSource };
+    ObjectList(of::Scene& scene, py::object py_scene, QWidget* parent = nullptr);
+    ~ObjectList() override;
+
+    void refresh(bool force = false);  // rebuilds when the scene's structure changed
+    std::vector<int> selected_ids() const;
+    QTreeWidgetItem* item_of(int id) const;
+
+    // The actions (menu, keys, tests): through the Python Scene API.
+    void rename(int id, const QString& name);
+    void set_flag(int id, Column column, bool on);
+    void remove_selected();
+    void group_selected(const QString& name = "group");
+    void ungroup_selected();
+
+Q_SIGNALS:
+    void save_requested(int id);
+    void save_as_requested(int id);
+    void changed_by_user();  // the view may need a repaint
+
+protected:
+    void keyPressEvent(QKeyEvent* e) override;
+
+private:
+    std::string signature() const;
+    void on_item_changed(QTreeWidgetItem* item, int column);
+    void context_menu(const QPoint& pos);
+
+    of::Scene& scene_;
+    py::object py_scene_;
+    std::string shown_;
+    bool filling_ = false;
+};
+
+}  // namespace ofapp

@@ -1,0 +1,32 @@
+#include "python_env.h"
+
+#include "openflipper/core/logger.h"
+
+namespace ofapp {
+
+std::string format_exception(py::error_already_set& e) {
+    try {
+        py::object tb = py::module_::import("traceback");
+        py::object lines = tb.attr("format_exception")(e.type(), e.value(), e.trace());
+        return py::str("").attr("join")(lines).cast<std::string>();
+    } catch (...) {
+        return e.what();
+    }
+}
+
+bool with_python(const std::string& what, const std::function<void()>& fn) {
+    py::gil_scoped_acquire gil;
+    try {
+        fn();
+        return true;
+    } catch (py::error_already_set& e) {
+        std::string text = format_exception(e);
+        while (!text.empty() && text.back() == '\n') text.pop_back();
+        of::log().error("app", what + ": " + text);
+    } catch (const std::exception& e) {
+        of::log().error("app", what + ": " + e.what());
+    }
+    return false;
+}
+
+}  // namespace ofapp

@@ -1,0 +1,175 @@
+// of.app.test: input as a user gives it, through QTest events on the real
+// widgets (mouse on the viewports, keys in the console, clicks on toolbox
+// buttons), so tests exercise the same paths as people.
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QTest>
+#include <pybind11/stl.h>
+
+#include "app_bindings.h"
+#include "application.h"
+#include "job_tracker.h"
+#include "main_window.h"
+#include "object_list.h"
+#include "openflipper/core/errors.h"
+#include "param_widget.h"
+#include "python_console.h"
+#include "toolbox.h"
+#include "viewport_widget.h"
+
+namespace ofapp {
+
+namespace py = pybind11;
+
+namespace {
+
+Qt::KeyboardModifiers modifiers(const std::string& s) {
+    Qt::KeyboardModifiers m;
+    if (s.find("ctrl") != std::string::npos) m |= Qt::ControlModifier;
+    if (s.find("shift") != std::string::npos) m |= Qt::ShiftModifier;
+    if (s.find("alt") != std::string::npos) m |= Qt::AltModifier;
+    return m;
+}
+
+Qt::MouseButton button(const std::string& b) {
+    if (b == "left") return Qt::LeftButton;
+    if (b == "middle") return Qt::MiddleButton;
+    if (b == "right") return Qt::RightButton;
+    throw of::InvalidInput("button must be left, middle or right, got '" + b + "'");
+}
+
+// Viewport pixel -> widget point (the widget's logical coordinates).
+QPoint to_widget(ViewportWidget& w, size_t view, double x, double y) {
+    if (view >= w.count()) throw of::IndexOutOfRange("view " + std::to_string(view) + " of " + std::to_string(w.count()));
+    QRectF r = w.viewport_rect(view);
+    double dpr = w.devicePixelRatioF();
+    return QPoint(int(std::lround(r.x() + x / dpr)), int(std::lround(r.y() + y / dpr)));
+}
+
+void drag(Application& app, size_t view, const std::vector<std::pair<double, double>>& pts, Qt::MouseButton b, Qt::KeyboardModifiers m) {
+    if (pts.empty()) throw of::InvalidInput("a drag needs at least one point");
+    ViewportWidget& w = app.window().viewports();
+    QTest::mousePress(&w, b, m, to_widget(w, view, pts[0].first, pts[0].second));
+    for (size_t i = 1; i < pts.size(); ++i) QTest::mouseMove(&w, to_widget(w, view, pts[i].first, pts[i].second));
+    QTest::mouseRelease(&w, b, m, to_widget(w, view, pts.back().first, pts.back().second));
+    app.process_events(0);
+}
+
+}  // namespace
+
+void bind_test_hooks(py::module_& m) {
+    py::class_<TestHooks>(m, "TestHooks", "QTest-driven input for tests (of.app.test).")
+        .def("drag", [](const TestHooks& t, size_t view, std::vector<std::pair<double, double>> pts, const std::string& b,
+                        const std::string& mods) { drag(*t.app, view, pts, button(b), modifiers(mods)); },
+             py::arg("view"), py::arg("points"), py::arg("button") = "left", py::arg("modifiers") = "",
+             "Press at points[0], move through the others, release at the last (viewport pixels).")
+        .def("lasso", [](const TestHooks& t, size_t view, std::vector<std::pair<double, double>> pts, const std::string& mods) {
+            if (pts.size() < 3) throw py::value_error("a lasso needs at least 3 points");
+            drag(*t.app, view, pts, Qt::LeftButton, modifiers(mods));
+        }, py::arg("view"), py::arg("points"), py::arg("modifiers") = "",
+           "Draws a lasso with the left button through points (viewport pixels); the toolbar's lasso tool must be chosen.")
+        .def("click", [](const TestHooks& t, size_t view, double x, double y, const std::string& b, const std::string& mods) {
+            ViewportWidget& w = t.app->window().viewports();
+            QTest::mouseClick(&w, button(b), modifiers(mods), to_widget(w, view, x, y));
+            t.app->process_events(0);
+        }, py::arg("view"), py::arg("x"), py::arg("y"), py::arg("button") = "left", py::arg("modifiers") = "")
+        .def("wheel", [](const TestHooks& t, size_t view, double x, double y, double steps) {
+            ViewportWidget& w = t.app->window().viewports();
+            QPoint p = to_widget(w, view, x, y);
+            QWheelEvent e(QPointF(p), QPointF(w.mapToGlobal(p)), QPoint(), QPoint(0, int(std::lround(steps * 120))), Qt::NoButton,
+                          Qt::NoModifier, Qt::NoScrollPhase, false);
+            QApplication::sendEvent(&w, &e);
+            t.app->process_events(0);
+        }, py::arg("view"), py::arg("x"), py::arg("y"), py::arg("steps") = 1.0, "Mouse wheel steps (positive: away from the user).")
+        .def("key", [](const TestHooks& t, const std::string& key, const std::string& mods) {
+            ViewportWidget& w = t.app->window().viewports();
+            w.setFocus();
+            QKeySequence seq(QString::fromStdString(key));
+            if (seq.isEmpty()) throw py::value_error("unknown key '" + key + "'");
+            QTest::keyClick(&w, Qt::Key(seq[0].key()), modifiers(mods) | seq[0].keyboardModifiers());
+            t.app->process_events(0);
+        }, py::arg("key"), py::arg("modifiers") = "", "A key press in the viewports ('A', 'Left', '+', ...).")
+        .def("console_type", [](const TestHooks& t, const std::string& text) {
+            ConsoleInput* in = t.app->window().console().input();
+            in->setFocus();
+            for (const QString& line : QString::fromStdString(text).split('\n')) {
+                QTest::keyClicks(in, line);
+                QTest::keyClick(in, Qt::Key_Return);
+            }
+            t.app->process_events(0);
+        }, "Types text into the console (each line followed by Return).")
+        .def("console_complete", [](const TestHooks& t, const std::string& text) {
+            ConsoleInput* in = t.app->window().console().input();
+            in->setFocus();
+            in->clear();
+            QTest::keyClicks(in, QString::fromStdString(text));
+            QTest::keyClick(in, Qt::Key_Tab);
+            std::string out = in->text().toStdString();
+            in->clear();
+            return out;
+        }, "Types text and Tab into the console input; returns the completed input line.")
+        .def("run_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn, std::map<std::string, std::string> values,
+                               double timeout) {
+            MainWindow& w = t.app->window();
+            FunctionForm* form = w.toolboxes().form(plugin, fn);
+            if (!form) throw py::value_error("no toolbox form for " + plugin + "." + fn);
+            w.toolboxes().show_form(form);
+            for (auto& [k, v] : values) {
+                ParamWidget* p = form->param(k);
+                if (!p) throw py::value_error(plugin + "." + fn + " has no parameter '" + k + "'");
+                p->set_text(QString::fromStdString(v));
+            }
+            QTest::mouseClick(form->run_button(), Qt::LeftButton);
+            QElapsedTimer timer;
+            timer.start();
+            int polls = 0;  // event-loop turns while the job ran: the window stays responsive
+            do {
+                t.app->process_events(0.005);
+                ++polls;
+            } while (form->busy() && timer.elapsed() < timeout * 1000);
+            py::dict d;
+            d["state"] = form->busy() ? std::string("running") : form->last_state().toStdString();
+            d["message"] = form->last_message().toStdString();
+            d["event_loop_turns"] = polls;
+            return d;
+        }, py::arg("plugin"), py::arg("function"), py::arg("values") = std::map<std::string, std::string>{}, py::arg("timeout") = 60.0,
+           "Fills a toolbox form (values as typed text), clicks Run and waits; returns state, message, event_loop_turns.")
+        .def("cancel_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
+            FunctionForm* form = t.app->window().toolboxes().form(plugin, fn);
+            if (!form) throw py::value_error("no toolbox form for " + plugin + "." + fn);
+            QTest::mouseClick(form->cancel_button(), Qt::LeftButton);
+        })
+        .def("select_objects", [](const TestHooks& t, std::vector<int> ids) {
+            ObjectList& l = t.app->window().objects();
+            l.refresh(true);
+            l.clearSelection();
+            for (int id : ids)
+                if (auto* item = l.item_of(id)) item->setSelected(true);
+        }, "Selects rows of the object list (by object id).")
+        .def("object_list_action", [](const TestHooks& t, const std::string& action, const std::string& arg) {
+            ObjectList& l = t.app->window().objects();
+            if (action == "delete") l.remove_selected();
+            else if (action == "group") l.group_selected(QString::fromStdString(arg.empty() ? "group" : arg));
+            else if (action == "ungroup") l.ungroup_selected();
+            else throw py::value_error("action must be delete, group or ungroup");
+            t.app->process_events(0);
+        }, py::arg("action"), py::arg("arg") = "")
+        .def("object_list_check", [](const TestHooks& t, int id, const std::string& column, bool on) {
+            ObjectList& l = t.app->window().objects();
+            QTreeWidgetItem* item = l.item_of(id);
+            if (!item) throw py::value_error("object " + std::to_string(id) + " is not in the list");
+            int col = column == "visible" ? ObjectList::kVisible : column == "target" ? ObjectList::kTarget : column == "source" ? ObjectList::kSource : -1;
+            if (col < 0) throw py::value_error("column must be visible, target or source");
+            item->setCheckState(col, on ? Qt::Checked : Qt::Unchecked);  // as a click on the box does
+            t.app->process_events(0);
+        })
+        .def("object_list_rename", [](const TestHooks& t, int id, const std::string& name) {
+            ObjectList& l = t.app->window().objects();
+            QTreeWidgetItem* item = l.item_of(id);
+            if (!item) throw py::value_error("object " + std::to_string(id) + " is not in the list");
+            item->setText(ObjectList::kName, QString::fromStdString(name));  // as inline editing commits
+            t.app->process_events(0);
+        });
+}
+
+}  // namespace ofapp

@@ -1,0 +1,315 @@
+"""The desktop app under Xvfb: start it with a mesh and a script that drives
+it through of.app and QTest input, then check what it wrote.
+
+One app run (module fixture) covers the viewport image (against a stored
+reference and a headless render of the same camera), the presentation in
+the window, mouse navigation, lasso and sphere selection by QTest mouse
+events (against numpy and the selection kernel), a toolbox job, the console
+and a clean exit. Nothing here is skipped: without Xvfb or the app the
+tests fail, CI has both.
+"""
+from __future__ import annotations
+
+import json
+import os
+import select
+import shutil
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import openflipper as of
+from openflipper.testing import assert_image_matches
+
+REFERENCES = Path(__file__).parent / "references" / "app"
+VIEW_SIZE = (480, 360)
+LASSO = [(150, 110), (330, 95), (360, 250), (240, 300), (120, 240)]  # viewport pixels, a pentagon
+SURFACE_LASSO = [(200, 140), (300, 140), (300, 230), (200, 230)]
+
+
+def app_executable() -> Path:
+    """openflipper-app beside the interpreter (pip install .) or in the dev build (build-X/bin beside build-X/pydev)."""
+    candidates = [Path(sys.executable).parent / "openflipper-app",
+                  Path(of.__file__).parent.parent.parent / "bin" / "openflipper-app"]
+    for c in candidates:
+        if c.is_file() and os.access(c, os.X_OK):
+            return c
+    found = shutil.which("openflipper-app")
+    if found:
+        return Path(found)
+    pytest.fail(f"openflipper-app not found (looked at {', '.join(map(str, candidates))} and PATH); is Qt 6 installed "
+                "(Debian: qt6-base-dev) and the package built?")
+
+
+@pytest.fixture(scope="module")
+def display():
+    """A private X server (Xvfb -displayfd picks a free display number)."""
+    xvfb = shutil.which("Xvfb")
+    if xvfb is None:
+        pytest.fail("Xvfb is not installed (Debian: xvfb); the app tests need it")
+    r, w = os.pipe()
+    proc = subprocess.Popen([xvfb, "-displayfd", str(w), "-screen", "0", "1600x1200x24", "-nolisten", "tcp"],
+                            pass_fds=(w,), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    os.close(w)
+    number = b""
+    while not number.endswith(b"\n"):
+        ready, _, _ = select.select([r], [], [], 20)
+        if not ready:
+            proc.kill()
+            pytest.fail("Xvfb did not report its display within 20 s")
+        chunk = os.read(r, 16)
+        if not chunk:
+            pytest.fail(f"Xvfb exited (code {proc.wait()})")
+        number += chunk
+    os.close(r)
+    yield ":" + number.decode().strip()
+    proc.terminate()
+    proc.wait(10)
+
+
+def run_app(display, tmp_path, files, script, *extra, timeout=180):
+    env = dict(os.environ, DISPLAY=display, QT_QPA_PLATFORM="xcb", XDG_CONFIG_HOME=str(tmp_path / "config"),
+               XDG_RUNTIME_DIR=str(tmp_path / "runtime"), OPENFLIPPER_PROGRESS="0")
+    (tmp_path / "runtime").mkdir(mode=0o700, exist_ok=True)
+    script_path = tmp_path / "drive.py"
+    script_path.write_text(textwrap.dedent(script))
+    out = tmp_path / "result.json"
+    cmd = [str(app_executable()), *map(str, files), "--size", "1100x800", "--script", str(script_path), "--quit", *extra,
+           "--", str(out)]
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=timeout)
+    result = json.loads(out.read_text()) if out.exists() else None
+    return proc, result
+
+
+# The script the app runs: everything it learns goes to the JSON file argv[1].
+DRIVE = r"""
+import json, sys, traceback
+import numpy as np
+import openflipper as of
+
+app = of.app
+out = {}
+try:
+    scene = app.scene
+    mesh = scene.objects[0]
+    out["objects"] = [o.name for o in scene.objects]
+    out["app_scene_is_default"] = app.scene is of.default_scene()
+    app.window.view_size = VIEW_SIZE
+    app.process_events(0.2)
+    v = app.views[0]
+    out["view_size"] = [v.width, v.height]
+
+    # -- the viewport image, with a camera the test can reproduce headless
+    v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
+    v.view_all()
+    out["view_matrix"] = v.view_matrix.tolist()
+    out["projection_matrix"] = v.projection_matrix.tolist()
+    np.save(OUT_DIR + "/view.npy", v.snapshot())
+    app.process_events(0.2)
+    win = app.window.snapshot(OUT_DIR + "/window.png")
+    np.save(OUT_DIR + "/window.npy", win)
+    out["view_origin"] = list(app.window.view_origin)
+
+    # -- navigation by mouse: orbit drag, wheel zoom, A = view all
+    eye0 = np.array(v.camera.eye)
+    app.test.drag(0, [(240, 180), (260, 180), (300, 190)], "left")
+    out["orbit_moved_eye"] = float(np.linalg.norm(np.array(v.camera.eye) - eye0))
+    d0 = np.linalg.norm(np.array(v.camera.eye) - np.array(v.camera.center))
+    app.test.wheel(0, 240, 180, 2)
+    d1 = np.linalg.norm(np.array(v.camera.eye) - np.array(v.camera.center))
+    out["wheel_distance_ratio"] = float(d1 / d0)
+    app.test.key("A")
+    v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
+    v.view_all()
+
+    # -- volume lasso on faces by QTest mouse events
+    out["primitives"] = app.window.selection_primitives
+    app.window.set_selection_tool("face", "volume_lasso")
+    out["metaphors"] = app.window.selection_metaphors
+    app.test.lasso(0, LASSO)
+    out["lasso_faces"] = np.flatnonzero(mesh.selection.faces).tolist()
+    out["log_after_lasso"] = scene.script_log()[-1]
+
+    # -- surface lasso on vertices, compared with the selection kernel in the app
+    app.window.set_selection_tool("vertex", "surface_lasso")
+    app.test.lasso(0, SURFACE_LASSO)
+    got = np.flatnonzero(mesh.selection.vertices)
+    kernel = of._core._compute_selection(mesh, "surface_lasso", "vertex", v.view_matrix, v.projection_matrix,
+                                         v.width, v.height, np.array(SURFACE_LASSO, float))
+    out["surface_lasso"] = {"got": got.tolist(), "kernel": np.asarray(kernel).tolist()}
+
+    # -- sphere: the wheel sets the radius, a click selects around the hit
+    app.window.set_selection_tool("vertex", "sphere", radius=0.01)
+    app.test.wheel(0, 240, 180, 2)
+    out["sphere_radius"] = app.window.selection_tool["radius"]
+    scene.plugins.selection.clear_selection(mesh, primitive="vertex")
+    app.test.click(0, 240, 180)
+    kernel = of._core._compute_selection(mesh, "sphere", "vertex", v.view_matrix, v.projection_matrix, v.width, v.height,
+                                         None, (240.0, 180.0), out["sphere_radius"])
+    out["sphere"] = {"got": np.flatnonzero(mesh.selection.vertices).tolist(), "kernel": np.asarray(kernel).tolist()}
+    out["log_after_sphere"] = scene.script_log()[-1]
+    app.window.set_selection_tool("face", "")
+
+    # -- a toolbox job: decimate to 2000 vertices through the generated form
+    out["toolbox_functions"] = app.window.toolbox_functions
+    r = app.test.run_toolbox("decimater", "decimate", {"vertices": "2000"})
+    out["toolbox"] = r
+    out["vertices_after_toolbox"] = mesh.n_vertices
+    out["commands"] = app.window.script_commands()
+
+    # -- the console: statements, a block, output capture, an exception, completion
+    app.test.console_type("scene.objects[0].name = 'renamed in console'")
+    app.test.console_type("for o in scene.objects:\n    o.visible = True\n")
+    app.test.console_type("print('count', len(scene.objects))")
+    app.test.console_type("1/0")
+    out["completion"] = app.test.console_complete("scene.objec")
+    out["name_after_console"] = mesh.name
+    out["console_output"] = app.window.console_output
+    app.process_events(0.1)
+    out["object_list"] = app.window.object_list()
+
+    out["errors"] = app.window.log_records(40)
+except Exception:
+    out["exception"] = traceback.format_exc()
+finally:
+    with open(sys.argv[1], "w") as f:
+        json.dump(out, f)
+    app.quit(0)
+"""
+
+
+@pytest.fixture(scope="module")
+def bunny_run(display, tmp_path_factory, data_dir):
+    tmp = tmp_path_factory.mktemp("app")
+    script = (DRIVE.replace("VIEW_SIZE", repr(VIEW_SIZE)).replace("SURFACE_LASSO", repr(SURFACE_LASSO))
+              .replace("LASSO", repr(LASSO)).replace("OUT_DIR", repr(str(tmp))))
+    proc, result = run_app(display, tmp, [data_dir / "meshes" / "bunny.off"], script)
+    assert result is not None, f"the app wrote no result (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
+    assert "exception" not in result, result["exception"] + "\n" + proc.stderr
+    return proc, result, tmp
+
+
+def headless_view(path, size):
+    scene = of.Scene()
+    mesh = scene.load(path)
+    v = scene.view(*size)
+    v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
+    v.view_all()
+    return scene, mesh, v
+
+
+def test_app_starts_with_the_file_in_the_default_scene(bunny_run):
+    _, result, _ = bunny_run
+    assert result["objects"] == ["bunny.off"]
+    assert result["app_scene_is_default"] is True
+    assert result["view_size"] == list(VIEW_SIZE)
+
+
+def test_viewport_image_matches_reference_and_headless_render(bunny_run, data_dir):
+    _, result, tmp = bunny_run
+    img = np.load(tmp / "view.npy")
+    assert img.shape == (VIEW_SIZE[1], VIEW_SIZE[0], 4)
+    _, _, v = headless_view(data_dir / "meshes" / "bunny.off", VIEW_SIZE)
+    np.testing.assert_allclose(np.array(result["view_matrix"]), v.view_matrix, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(np.array(result["projection_matrix"]), v.projection_matrix, rtol=0, atol=1e-12)
+    headless = v.snapshot()
+    covered = np.any(img[..., :3] != 255, axis=-1)
+    assert 0.15 < covered.mean() < 0.8  # the bunny fills a good part of the view
+    # Same renderer, same camera, another context (Qt's GLX vs our EGL): at most rounding differences.
+    assert np.abs(img.astype(int) - headless.astype(int)).max() <= 2
+    assert_image_matches(img, REFERENCES / "bunny_view.png")
+
+
+def test_window_shows_the_rendered_viewport(bunny_run):
+    _, result, tmp = bunny_run
+    view = np.load(tmp / "view.npy")
+    win = np.load(tmp / "window.npy")
+    assert (tmp / "window.png").stat().st_size > 1000
+    np.testing.assert_array_equal(of.read_png(str(tmp / "window.png")), win)
+    x, y = result["view_origin"]
+    h, w = view.shape[:2]
+    shown = win[y:y + h, x:x + w]
+    # The widget blits the render target: orientation and pixels as rendered.
+    np.testing.assert_array_equal(shown[..., :3], view[..., :3])
+
+
+def test_mouse_navigation_moves_the_camera(bunny_run):
+    _, result, _ = bunny_run
+    assert result["orbit_moved_eye"] > 1e-3
+    assert result["wheel_distance_ratio"] == pytest.approx(1 / 1.15 ** 2, rel=1e-9)
+
+
+def point_in_polygon(pts, poly):
+    """Even-odd rule, vectorized (independent of the C++ kernel)."""
+    x, y = pts[:, 0][:, None], pts[:, 1][:, None]
+    x0, y0 = poly[:, 0][None, :], poly[:, 1][None, :]
+    x1, y1 = np.roll(poly[:, 0], -1)[None, :], np.roll(poly[:, 1], -1)[None, :]
+    crosses = ((y0 > y) != (y1 > y)) & (x < (x1 - x0) * (y - y0) / np.where(y1 == y0, 1, y1 - y0) + x0)
+    return crosses.sum(axis=1) % 2 == 1
+
+
+def test_lasso_by_mouse_selects_the_faces_inside(bunny_run, data_dir):
+    _, result, _ = bunny_run
+    assert "face" in result["primitives"] and "vertex" in result["primitives"]
+    assert {"volume_lasso", "surface_lasso", "sphere", "toggle"} <= set(result["metaphors"])
+    scene = of.Scene()
+    mesh = scene.load(data_dir / "meshes" / "bunny.off")
+    centroids = mesh.points[mesh.faces].mean(axis=1)
+    vm, pm = np.array(result["view_matrix"]), np.array(result["projection_matrix"])
+    clip = np.c_[centroids, np.ones(len(centroids))] @ (pm @ vm).T
+    ndc = clip[:, :3] / clip[:, 3:4]
+    w, h = VIEW_SIZE
+    px = np.c_[(ndc[:, 0] + 1) * 0.5 * w, (1 - ndc[:, 1]) * 0.5 * h]
+    expected = np.flatnonzero(point_in_polygon(px, np.array(LASSO, float)))
+    assert len(expected) > 200
+    assert result["lasso_faces"] == expected.tolist()
+    # Logged as the explicit, replayable index list.
+    assert result["log_after_lasso"] == f"scene.plugins.selection.select_faces(obj=scene.object(1), indices={expected.tolist()})"
+
+
+def test_surface_lasso_by_mouse_equals_the_kernel(bunny_run):
+    _, result, _ = bunny_run
+    got, kernel = result["surface_lasso"]["got"], result["surface_lasso"]["kernel"]
+    assert len(kernel) > 20
+    assert got == kernel
+
+
+def test_sphere_radius_by_wheel_and_click(bunny_run):
+    _, result, _ = bunny_run
+    assert result["sphere_radius"] == pytest.approx(0.01 * 1.1 ** 2)
+    got, kernel = result["sphere"]["got"], result["sphere"]["kernel"]
+    assert len(kernel) > 3
+    assert got == kernel
+    assert result["log_after_sphere"].startswith("scene.plugins.selection.select_vertices(obj=scene.object(1), indices=[")
+
+
+def test_toolbox_runs_a_job_and_logs_it(bunny_run):
+    _, result, _ = bunny_run
+    assert "decimater.decimate" in result["toolbox_functions"]
+    assert result["toolbox"]["state"] == "finished", result["toolbox"]
+    assert result["vertices_after_toolbox"] == 2000
+    line = "scene.plugins.decimater.decimate(obj=scene.object(1), vertices=2000"
+    assert any(c.startswith(line) for c in result["commands"]), result["commands"]
+
+
+def test_console_changes_the_scene_and_captures_output(bunny_run):
+    _, result, _ = bunny_run
+    assert result["name_after_console"] == "renamed in console"
+    out = result["console_output"]
+    assert ">>> for o in scene.objects:" in out and "...     o.visible = True" in out
+    assert "count 1" in out
+    assert "ZeroDivisionError" in out
+    assert result["completion"] in ("scene.object", "scene.objects")
+    assert result["object_list"][0][0] == "renamed in console"
+
+
+def test_app_closes_cleanly_without_errors(bunny_run):
+    proc, result, _ = bunny_run
+    assert result["errors"] == []
+    assert proc.returncode == 0, proc.stderr
+    assert "error(s) were logged" not in proc.stderr
+    assert "Traceback" not in proc.stderr
