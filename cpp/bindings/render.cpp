@@ -134,6 +134,12 @@ void bind_render(py::module_& m) {
         d["acmr_after"] = s.acmr_after;
         return d;
     }, py::arg("obj"));
+    m.def("gpu_triangle_faces", [](DataObject& obj) {
+        std::vector<uint32_t> t = render_context().buffers.triangle_faces(obj);
+        py::array_t<uint32_t> a(py::ssize_t(t.size()));
+        std::copy(t.begin(), t.end(), a.mutable_data());
+        return a;
+    }, py::arg("obj"), "Drawn triangle -> face of obj in the uploaded order (empty before its first render).");
     m.def("gpu_update", [](DataObject& obj) {
         auto& c = render_context();
         c.backend.make_current();

@@ -171,6 +171,17 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             "Builds a mesh from vertices and faces in CSR form (mixed valences). Copies the data.")
         .def_property_readonly("n_vertices", [](Obj& o) { return alive(o).mesh().n_vertices(); })
         .def_property_readonly("n_edges", [](Obj& o) { return alive(o).mesh().n_edges(); })
+        .def(
+            "edge_index",
+            [](Obj& o, int64_t a, int64_t b) -> int64_t {
+                auto& mesh = alive(o).mesh();
+                int64_t n = int64_t(mesh.n_vertices());
+                for (int64_t v : {a, b})
+                    if (v < 0 || v >= n) throw py::index_error("vertex " + std::to_string(v) + " out of range [0, " + std::to_string(n) + ")");
+                auto h = mesh.find_halfedge(OpenMesh::VertexHandle(int(a)), OpenMesh::VertexHandle(int(b)));
+                return h.is_valid() ? int64_t(mesh.edge_handle(h).idx()) : -1;
+            },
+            py::arg("a"), py::arg("b"), "Index of the edge between vertices a and b, or -1 when they are not adjacent.")
         .def_property_readonly("n_faces", [](Obj& o) { return alive(o).mesh().n_faces(); })
         .def_property_readonly(
             "points",

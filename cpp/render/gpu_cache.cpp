@@ -220,6 +220,11 @@ IndexStats GpuCache::index_stats(const DataObject& obj) const {
     return it == entries_.end() ? IndexStats{} : it->second->stats;
 }
 
+std::vector<uint32_t> GpuCache::triangle_faces(const DataObject& obj) const {
+    auto it = entries_.find(&obj);
+    return it == entries_.end() ? std::vector<uint32_t>{} : it->second->tri_face;
+}
+
 void GpuCache::forget(const DataObject& obj) {
     auto it = entries_.find(&obj);
     if (it == entries_.end()) return;

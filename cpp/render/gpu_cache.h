@@ -29,6 +29,8 @@ public:
     // Bytes the last update of obj uploaded (0 if nothing was stale).
     uint64_t last_upload_bytes(const DataObject& obj) const;
     IndexStats index_stats(const DataObject& obj) const;
+    // Drawn triangle -> face of obj, in the uploaded (optimized) order: decodes gl_PrimitiveID (GPU picking).
+    std::vector<uint32_t> triangle_faces(const DataObject& obj) const;
     void forget(const DataObject& obj);
     void set_optimize(bool on) { optimize_ = on; }  // meshoptimizer index reordering (default on)
 

@@ -80,6 +80,7 @@ void ObjectNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode mod
     VertexAttrib pos{0, g.positions, 3, false};
     if (is_point_cloud_ || g.n_triangle_indices == 0 || has(modes, DrawMode::Points)) {
         RenderObject ro = base_object(object_->name() + ":points", st);
+        ro.object_id = object_->id();
         ro.primitive = Primitive::Points;
         ro.attribs = {pos};
         ro.count = g.n_vertices;
@@ -98,6 +99,7 @@ void ObjectNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode mod
                 has(modes, DrawMode::FaceColors) || has(modes, DrawMode::Textured);
     if (fill || has(modes, DrawMode::HiddenLine)) {
         RenderObject ro = base_object(object_->name() + ":faces", st);
+        ro.object_id = object_->id();
         ro.primitive = Primitive::Triangles;
         ro.attribs = {pos, {1, g.normals, 3, false}};
         ro.index_buffer = g.triangles;

@@ -77,6 +77,7 @@ enum class Layer : uint8_t { Background = 0, Scene = 1, Overlay = 2 };
 
 struct RenderObject {
     std::string debug_name;
+    int64_t object_id = -1;        // id of the DataObject drawn (picking); -1 for helpers such as boxes and axes
     Primitive primitive = Primitive::Triangles;
     std::vector<VertexAttrib> attribs;
     BufferHandle index_buffer;     // uint32 indices; invalid: draw arrays

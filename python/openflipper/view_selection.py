@@ -29,6 +29,12 @@ class ViewSelectionMixin:
         """The object and primitive under window point (x, y), or None (CPU ray cast against a BVH per object)."""
         return pick(self, x, y)
 
+    def pick_gpu(self, x: float, y: float) -> PickResult | None:
+        """The same as pick(x, y), answered by GPU id buffers (object and primitive ids rendered as colors)."""
+        from .gpu_pick import pick_gpu
+
+        return pick_gpu(self, x, y)
+
     def select(self, obj, metaphor: str, primitive: str, **kwargs):
         """``scene.select(obj, metaphor, primitive, view=self, ...)``."""
         return self.scene.select(obj, metaphor, primitive, view=self, **kwargs)

@@ -1,0 +1,1 @@
+openflipper_add_plugin(render_picking SOURCES plugin.cpp LIBS of_render)

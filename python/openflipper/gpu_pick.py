@@ -1,0 +1,115 @@
+"""GPU picking through id buffers: the same answer as the CPU ray cast, from the rasterizer.
+
+Two renders of the view with the "pick_objects" and "pick_faces" renderers
+(plug-in render_picking) write object id + 1 and drawn primitive + 1 as
+RGBA8 colors; the drawn triangle maps back to its face through the GPU
+cache. The hit point comes from the depth buffer, the nearest vertex and
+edge and the barycentrics from that point in the hit triangle.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+from .selection import PickResult
+
+
+def _decode(img: np.ndarray) -> np.ndarray:
+    """(H, W, 4) uint8 -> (H, W) int64 id (0 = nothing)."""
+    c = img.astype(np.int64)
+    return c[..., 0] | (c[..., 1] << 8) | (c[..., 2] << 16) | (c[..., 3] << 24)
+
+
+def id_buffers(view) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(object ids, primitive ids, depth) of the whole view: (H, W) int64, -1 where nothing, and float32 depth."""
+    saved = [(vp, vp.renderer, vp.draw_mode, vp.post_processors, vp.background) for vp in view.viewports]
+    samples = view.samples
+    try:
+        view.samples = 0  # ids must not be blended across pixels
+        for vp, *_ in saved:
+            vp.post_processors = []
+            vp.background = (0.0, 0.0, 0.0, 0.0)
+            vp.draw_mode = "points" if vp.draw_mode == "points" else "flat"
+            vp.renderer = "pick_objects"
+        objects = _decode(view.snapshot()) - 1
+        for vp, *_ in saved:
+            vp.renderer = "pick_faces"
+        img, depth = view.snapshot(depth=True)
+        primitives = _decode(img) - 1
+    finally:
+        view.samples = samples
+        for vp, renderer, mode, post, background in saved:
+            vp.renderer, vp.draw_mode, vp.post_processors, vp.background = renderer, mode, post, background
+    return objects, primitives, depth
+
+
+def pick_gpu(view, x: float, y: float) -> PickResult | None:
+    """``view.pick(x, y)`` answered by the GPU id buffers (needs a GL context)."""
+    return pick_gpu_many(view, [(x, y)])[0]
+
+
+def pick_gpu_many(view, points) -> list[PickResult | None]:
+    """GPU picks of many window points from one pair of id renders."""
+    objects, primitives, depth = id_buffers(view)
+    out = []
+    for x, y in points:
+        i, j = int(np.floor(y)), int(np.floor(x))
+        if not (0 <= i < view.height and 0 <= j < view.width) or objects[i, j] < 0:
+            out.append(None)
+            continue
+        obj = view.scene.object(int(objects[i, j]))
+        point = _unproject(view, x, y, float(depth[i, j]))
+        out.append(_result(obj, int(primitives[i, j]), point))
+    return out
+
+
+def _unproject(view, x: float, y: float, d: float) -> np.ndarray:
+    ndc = np.array([2 * x / view.width - 1, 1 - 2 * y / view.height, 2 * d - 1, 1.0])
+    p = np.linalg.solve(view.projection_matrix @ view.view_matrix, ndc)
+    return p[:3] / p[3]
+
+
+def _result(obj, primitive: int, point: np.ndarray) -> PickResult:
+    if obj.type_name == "PointCloud":
+        return PickResult(obj, -1, primitive, -1, tuple(point), (1.0, 0.0, 0.0))
+    face = int(_core.gpu_triangle_faces(obj)[primitive])
+    corners = _triangle_of(obj, face, point)
+    P = np.asarray(obj.points)[corners]
+    bary = _barycentric(P, point)
+    vertex = int(corners[int(np.argmax(bary))])
+    edge = _nearest_edge(obj, face, point)
+    return PickResult(obj, face, vertex, edge, tuple(point), tuple(float(b) for b in bary))
+
+
+def _face_vertices(obj, face: int) -> np.ndarray:
+    if hasattr(obj, "face_offsets"):
+        off = np.asarray(obj.face_offsets)
+        return np.asarray(obj.face_indices)[off[face]:off[face + 1]]
+    return np.asarray(obj.faces)[face]
+
+
+def _triangle_of(obj, face: int, point: np.ndarray) -> np.ndarray:
+    """The face's triangle (its fan triangle for polygons) containing the point best."""
+    v = _face_vertices(obj, face)
+    if len(v) == 3:
+        return v
+    fans = [np.array([v[0], v[k], v[k + 1]]) for k in range(1, len(v) - 1)]
+    P = np.asarray(obj.points)
+    return min(fans, key=lambda t: -min(_barycentric(P[t], point)))
+
+
+def _barycentric(P: np.ndarray, q: np.ndarray) -> np.ndarray:
+    e0, e1, d = P[1] - P[0], P[2] - P[0], q - P[0]
+    m = np.array([[e0 @ e0, e0 @ e1], [e0 @ e1, e1 @ e1]])
+    b = np.linalg.lstsq(m, np.array([d @ e0, d @ e1]), rcond=None)[0]
+    return np.array([1 - b.sum(), b[0], b[1]])
+
+
+def _nearest_edge(obj, face: int, point: np.ndarray) -> int:
+    """The face's boundary edge closest to the point (for polygons never a fan diagonal)."""
+    v = _face_vertices(obj, face)
+    P = np.asarray(obj.points)
+    a, b = P[v], P[np.roll(v, -1)]
+    t = np.clip(np.einsum("ij,ij->i", point - a, b - a) / np.maximum(np.einsum("ij,ij->i", b - a, b - a), 1e-300), 0, 1)
+    k = int(np.argmin(np.linalg.norm(a + t[:, None] * (b - a) - point, axis=1)))
+    return obj.edge_index(int(v[k]), int(v[(k + 1) % len(v)]))

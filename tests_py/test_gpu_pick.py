@@ -1,0 +1,94 @@
+"""GPU id-buffer picking agrees with the CPU ray cast (BVH) on real meshes."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import openflipper as of
+from openflipper.gpu_pick import pick_gpu_many
+
+MESHES = ["bunny.off", "armadillo.obj", "elephant-with-holes.off", "bones.off", "spot_quadrangulated.obj"]
+W, H = 240, 180
+GRID = [(x + 0.5, y + 0.5) for y in range(0, H, 4) for x in range(0, W, 4)]
+
+
+def _adjacent(mesh, f, g) -> bool:
+    def verts(face):
+        if hasattr(mesh, "face_offsets"):
+            off = np.asarray(mesh.face_offsets)
+            return set(np.asarray(mesh.face_indices)[off[face]:off[face + 1]].tolist())
+        return set(np.asarray(mesh.faces)[face].tolist())
+
+    return bool(verts(f) & verts(g))
+
+
+def _compare(scene, view):
+    gpu = pick_gpu_many(view, GRID)
+    hits = agree = 0
+    for (x, y), g in zip(GRID, gpu):
+        c = view.pick(x, y)
+        assert (c is None) == (g is None) or _near_silhouette(view, x, y), f"hit/miss differ at {(x, y)}"
+        if c is None or g is None:
+            continue
+        hits += 1
+        assert g.object is c.object or _near_silhouette(view, x, y)
+        if g.object is c.object and g.face == c.face:
+            agree += 1
+            assert g.vertex in _face_set(c.object, c.face) and g.edge >= 0
+            diag = np.linalg.norm(np.ptp(np.asarray(c.object.points), axis=0))
+            assert np.linalg.norm(np.subtract(g.point, c.point)) < 2e-3 * diag
+        elif g.object is c.object:
+            assert _adjacent(c.object, g.face, c.face), f"faces {g.face} and {c.face} at {(x, y)} are not neighbours"
+    return hits, agree
+
+
+def _face_set(mesh, f):
+    if hasattr(mesh, "face_offsets"):
+        off = np.asarray(mesh.face_offsets)
+        return set(np.asarray(mesh.face_indices)[off[f]:off[f + 1]].tolist())
+    return set(np.asarray(mesh.faces)[f].tolist())
+
+
+def _near_silhouette(view, x, y):
+    """A pixel whose neighbours disagree about hit/miss or object: rasterization and ray casting may differ there."""
+    around = [view.pick(x + dx, y + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1)]
+    return len({None if a is None else id(a.object) for a in around}) > 1
+
+
+@pytest.mark.parametrize("name", MESHES)
+def test_gpu_pick_matches_cpu_pick(data_dir, name):
+    scene = of.Scene()
+    scene.load(str(data_dir / "meshes" / name))
+    view = scene.view(W, H)
+    view.view_all()
+    view.camera.orbit(30, 15)
+    hits, agree = _compare(scene, view)
+    assert hits > 200, "the mesh must cover a good part of the view"
+    assert agree >= 0.99 * hits, f"{agree} of {hits} picks agree"
+
+
+def test_gpu_pick_tells_objects_apart(data_dir):
+    scene = of.Scene()
+    a = scene.load(str(data_dir / "meshes" / "bunny.off"))
+    b = scene.load(str(data_dir / "meshes" / "bunny.off"))
+    b.points[:, 0] += 0.12
+    b.update(of.Update.GEOMETRY)
+    view = scene.view(W, H)
+    view.view_all()
+    hits, agree = _compare(scene, view)
+    seen = {id(g.object) for g in pick_gpu_many(view, GRID) if g is not None}
+    assert seen == {id(a), id(b)}
+    assert agree >= 0.99 * hits
+
+
+def test_gpu_pick_restores_the_view_and_misses_background(data_dir):
+    scene = of.Scene()
+    scene.load(str(data_dir / "meshes" / "bunny.off"))
+    view = scene.view(W, H)
+    view.view_all()
+    view.renderer, view.draw_mode, view.post_processors = "normals", "smooth+wireframe", ["sobel"]
+    settings = (view.renderer, view.draw_mode, view.post_processors)
+    before = view.snapshot()
+    assert view.pick_gpu(0.5, 0.5) is None and view.pick(0.5, 0.5) is None
+    assert (view.renderer, view.draw_mode, view.post_processors) == settings
+    assert np.array_equal(view.snapshot(), before)
