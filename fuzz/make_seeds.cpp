@@ -3,8 +3,9 @@
 // repository. Each FILE is copied to OUT/<its extension>/ as it is (malformed
 // files too), then, when it loads, written by our writers in every format
 // its type has (OBJ, OFF, PLY binary and ASCII, STL binary and ASCII, OM;
-// XYZ, PTS and PLY for point clouds) into OUT/<format>/. Seeds larger than
-// MAX_BYTES are left out: small inputs make fast fuzzing.
+// XYZ, PTS and PLY for point clouds, and for a mesh's vertices) into
+// OUT/<format>/. Seeds larger than MAX_BYTES are left out: small inputs
+// make fast fuzzing.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -13,6 +14,8 @@
 #include <map>
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/plugins/file_obj/obj_io.h"
@@ -80,13 +83,23 @@ int main(int argc, char** argv) {
             continue;  // a malformed seed: kept as it is
         }
         const bool cloud = as_point_cloud(obj.get()) != nullptr;
-        for (const Output& o : cloud ? std::span<const Output>(kCloudOutputs) : std::span<const Output>(kMeshOutputs)) {
+        std::vector<std::pair<const DataObject*, Output>> outputs;
+        for (const Output& o : cloud ? std::span<const Output>(kCloudOutputs) : std::span<const Output>(kMeshOutputs))
+            outputs.push_back({obj.get(), o});
+        // A mesh's vertices as a point cloud too: seeds for XYZ, PTS and point-cloud PLY.
+        FileOptions as_points;
+        as_points.prefer_type = "PointCloud";
+        const auto points = cloud ? nullptr : reader->second(in.string(), as_points);
+        if (points)
+            for (const Output& o : kCloudOutputs) outputs.push_back({points.get(), o});
+        for (const auto& [source, o] : outputs) {
             FileOptions opts;
             opts.binary = o.binary;
             fs::create_directories(out / o.ext);
-            const fs::path file = out / o.ext / (stem + "_from_" + ext + (o.binary ? "" : "_ascii") + "." + o.ext);
+            const std::string kind = source == points.get() ? "_points" : "";
+            const fs::path file = out / o.ext / (stem + "_from_" + ext + kind + (o.binary ? "" : "_ascii") + "." + o.ext);
             try {
-                o.write(*obj, file.string(), opts);
+                o.write(*source, file.string(), opts);
             } catch (const std::exception& e) {
                 std::fprintf(stderr, "%s: %s\n", file.c_str(), e.what());
                 return 1;

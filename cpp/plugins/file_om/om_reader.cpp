@@ -1,12 +1,14 @@
-#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 
-#include <fstream>
+#include <sstream>
 
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/location.h"
 #include "openflipper/plugins/file_common/mapped_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
+#include "openflipper/plugins/file_om/checked_importer.h"
+#include "openflipper/plugins/file_om/om_chunks.h"
 #include "openflipper/plugins/file_om/om_io.h"
 #include "openflipper/types/mesh_traits.h"
 
@@ -34,13 +36,39 @@ Counts check_header(const MappedFile& f) {
     return {nv, nf};
 }
 
+// Whether the halfedge structure read from the file can be walked: every
+// next, to-vertex and face index in range, and each face's cycle of next
+// halfedges closed and owned by that face (a damaged file could send
+// fv_range around forever).
+bool connectivity_ok(const PolyMesh& m) {
+    for (auto h : m.halfedges()) {
+        const auto f = m.face_handle(h);
+        if (!m.is_valid_handle(m.next_halfedge_handle(h)) || !m.is_valid_handle(m.to_vertex_handle(h)) ||
+            !(f.idx() == -1 || m.is_valid_handle(f)))
+            return false;
+    }
+    for (auto f : m.faces()) {
+        const auto h0 = m.halfedge_handle(f);
+        if (!m.is_valid_handle(h0)) return false;
+        size_t steps = 0;
+        for (auto h = h0;;) {
+            if (m.face_handle(h) != f || ++steps > m.n_halfedges()) return false;
+            h = m.next_halfedge_handle(h);
+            if (h == h0) break;
+        }
+    }
+    return true;
+}
+
 }  // namespace
 
 std::unique_ptr<DataObject> read_om(const std::string& path, const FileOptions& opts) {
     Counts declared{};
+    std::string chunks;
     {
         MappedFile file(path);
         declared = check_header(file);
+        chunks = om_chunks_to_read(file);
     }
     PolyMesh mesh;
     mesh.request_vertex_normals();
@@ -50,14 +78,23 @@ std::unique_ptr<DataObject> read_om(const std::string& path, const FileOptions& 
     OpenMesh::IO::Options o = OpenMesh::IO::Options::Binary | OpenMesh::IO::Options::VertexNormal |
                               OpenMesh::IO::Options::VertexColor | OpenMesh::IO::Options::FaceColor |
                               OpenMesh::IO::Options::VertexTexCoord;
-    std::ifstream in(path, std::ios::binary);
+    std::istringstream in(std::move(chunks), std::ios::binary);
     const bool err_on = ::omerr().is_enabled(), log_on = ::omlog().is_enabled();
     ::omerr().disable();
     ::omlog().disable();
-    const bool ok = in && OpenMesh::IO::read_mesh(mesh, in, ".om", o);
+    CheckedImporter<PolyMesh> importer(mesh);
+    bool ok = false;
+    std::string thrown;
+    try {
+        ok = in && OpenMesh::IO::IOManager().read(in, ".om", importer, o);
+    } catch (const std::exception& e) {  // bad_alloc, or OpenMesh's own
+        thrown = std::string(": ") + e.what();
+    }
     if (err_on) ::omerr().enable();
     if (log_on) ::omlog().enable();
-    if (!ok) fail_file(path, "OpenMesh's OM reader could not read the file (damaged or truncated)");
+    if (!ok) fail_file(path, "OpenMesh's OM reader could not read the file (damaged or truncated)" + thrown);
+    if (importer.bad() || !connectivity_ok(mesh))
+        fail_file(path, "damaged connectivity: an index is out of range or a face's halfedge cycle is broken");
     // OpenMesh stops quietly at the end of a truncated file: compare with the header.
     if (mesh.n_vertices() != declared.vertices || mesh.n_faces() != declared.faces)
         fail_file(path, "truncated or damaged: the header declares " + std::to_string(declared.vertices) + " vertices and " +
