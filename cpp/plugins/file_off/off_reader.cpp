@@ -109,7 +109,7 @@ private:
             if (normals_)
                 for (int k = 0; k < 3; ++k) a_.vertex_normals[3 * v + size_t(k)] = real("vertex normal");
             int n = trailing(extra);
-            if (texcoords_ && n >= 2) {
+            if (texcoords_ && n >= 2 && n <= 8) {  // the last two values, when trailing() kept them
                 if (a_.vertex_texcoords.empty()) a_.vertex_texcoords.resize(2 * nv_);
                 a_.vertex_texcoords[2 * v] = float(extra[n - 2]);
                 a_.vertex_texcoords[2 * v + 1] = float(extra[n - 1]);
