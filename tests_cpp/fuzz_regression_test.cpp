@@ -27,6 +27,8 @@ const fs::path kDir = fs::path(__FILE__).parent_path() / "fuzz_regressions";
 const std::map<std::string, std::string> kExpected = {
     // A face index written as a real far outside int64: the cast was UB.
     {"ply_ascii_index_4e24.ply", "expected an integer"},
+    // PLY: "element vertex 0" with x, y, z: the targets were offsets from null data.
+    {"ply_zero_vertices_with_faces.ply", "line 15: expected an integer in face 0 of 6"},
     // OFF: an ST vertex with 9 trailing values; the texture coordinates were read past the 8 kept.
     {"off_st_texcoords_after_9_values.off", ""},
     // OM: a next-halfedge index past the halfedges (OpenMesh wrote outside its array).

@@ -44,6 +44,7 @@ std::vector<PlyTarget> prepare_vertex_targets(const PlyElement& e, PlyData& data
     if (colors) m.vertex_colors.assign(4 * n, 1.0f);
     if (has({"u", "s", "texture_u", "texture_s"})) m.vertex_texcoords.assign(2 * n, 0.0f);
     if (has({"radius"})) data.radii.assign(n, 0.0f);
+    if (n == 0) return t;  // no rows to store (and offsets from the arrays' null data would be undefined)
     for (size_t i = 0; i < e.properties.size(); ++i) {
         const auto& p = e.properties[i];
         if (p.is_list) continue;
