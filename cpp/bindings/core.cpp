@@ -115,6 +115,73 @@ void bind_core(py::module_& m) {
                 if (o.scene()) o.scene()->updated(o.id(), UpdateType::Visibility);
             })
         .def_property(
+            "base_color",
+            [](DataObject& o) -> py::object {
+                auto& c = alive(o).appearance().base_color;
+                if (!c) return py::none();
+                return py::make_tuple((*c)[0], (*c)[1], (*c)[2], (*c)[3]);
+            },
+            [](DataObject& o, py::object value) {
+                Appearance look = alive(o).appearance();
+                std::string expr = "None";
+                if (value.is_none()) {
+                    look.base_color.reset();
+                } else {
+                    auto v = value.cast<std::vector<float>>();
+                    if (v.size() != 3 && v.size() != 4) throw py::value_error("base_color must be (r, g, b) or (r, g, b, a) in 0..1, or None");
+                    for (float x : v)
+                        if (!(x >= 0.0f && x <= 1.0f)) throw py::value_error("base_color components must lie in 0..1");
+                    look.base_color = std::array<float, 4>{v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0f};
+                    expr = "(";
+                    for (size_t i = 0; i < 4; ++i) expr += (i ? ", " : "") + python_literal(Value(double((*look.base_color)[i])));
+                    expr += ")";
+                }
+                o.set_appearance(std::move(look));
+                log_line(o, object_expr(o) + ".base_color = " + expr);
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
+            },
+            "RGBA surface color in 0..1 (None: the renderer's default).")
+        .def(
+            "set_texture",
+            [](DataObject& o, py::array_t<uint8_t, py::array::c_style | py::array::forcecast> img) {
+                if (img.ndim() != 3 || (img.shape(2) != 3 && img.shape(2) != 4) || img.shape(0) < 1 || img.shape(1) < 1)
+                    throw py::value_error("texture must be an (H, W, 3) or (H, W, 4) uint8 image");
+                auto tex = std::make_shared<TextureImage>();
+                tex->height = int(img.shape(0));
+                tex->width = int(img.shape(1));
+                tex->rgba.resize(size_t(tex->width) * size_t(tex->height) * 4);
+                const int c = int(img.shape(2));
+                const uint8_t* src = img.data();
+                for (size_t p = 0; p < size_t(tex->width) * size_t(tex->height); ++p)
+                    for (int k = 0; k < 4; ++k) tex->rgba[p * 4 + size_t(k)] = k < c ? src[p * size_t(c) + size_t(k)] : 255;
+                Appearance look = alive(o).appearance();
+                look.texture = std::move(tex);
+                o.set_appearance(std::move(look));
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
+            },
+            py::arg("image"),
+            "Textures the object with an (H, W, 3|4) uint8 image (row 0 at the top; uv (0, 0) is its bottom-left), "
+            "shown in the 'textured' draw mode with the mesh's texcoords. Not part of the script log.")
+        .def_property_readonly(
+            "texture",
+            [](DataObject& o) -> py::object {
+                auto& t = alive(o).appearance().texture;
+                if (!t) return py::none();
+                py::array_t<uint8_t> a({t->height, t->width, 4});
+                std::copy(t->rgba.begin(), t->rgba.end(), a.mutable_data());
+                return a;
+            },
+            "A copy of the texture image, (H, W, 4) uint8, or None.")
+        .def(
+            "clear_texture",
+            [](DataObject& o) {
+                Appearance look = alive(o).appearance();
+                look.texture.reset();
+                o.set_appearance(std::move(look));
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
+            },
+            "Removes the texture.")
+        .def_property(
             "target", [](DataObject& o) { return alive(o).target(); },
             [](DataObject& o, bool v) {
                 alive(o).set_target(v);

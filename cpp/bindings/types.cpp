@@ -228,6 +228,27 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 return view(p, {py::ssize_t(mesh.n_faces()), 4}, py::cast(self));
             },
             "Writable (f, 4) float32 RGBA view, or None when the mesh has no face colors.")
+        .def_property_readonly(
+            "texcoords",
+            [](std::shared_ptr<Obj> self) -> py::object {
+                auto& mesh = alive(*self).mesh();
+                if (!mesh.has_vertex_texcoords2D()) return py::none();
+                auto& vec = mesh.property(mesh.vertex_texcoords2D_pph()).data_vector();
+                float* p = vec.empty() ? nullptr : vec[0].data();
+                return view(p, {py::ssize_t(mesh.n_vertices()), 2}, py::cast(self));
+            },
+            "Writable (n, 2) float32 view of the vertex texture coordinates, or None when the mesh has none.")
+        .def(
+            "set_texcoords",
+            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> uv) {
+                auto& mesh = alive(o).mesh();
+                if (uv.ndim() != 2 || size_t(uv.shape(0)) != mesh.n_vertices() || uv.shape(1) != 2)
+                    throw py::value_error("texcoords must have shape (" + std::to_string(mesh.n_vertices()) + ", 2)");
+                mesh.request_vertex_texcoords2D();
+                for (size_t v = 0; v < mesh.n_vertices(); ++v) mesh.set_texcoord2D(OpenMesh::VertexHandle(int(v)), {uv.at(v, 0), uv.at(v, 1)});
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
+            },
+            py::arg("uv"), "Copies (n, 2) vertex texture coordinates into the mesh.")
         .def(
             "set_vertex_colors",
             [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {

@@ -48,6 +48,7 @@ void DataObject::copy_base_into(DataObject& other) const {
     other.target_ = target_;
     other.source_ = source_;
     other.transform_ = transform_;
+    other.appearance_ = appearance_;
 }
 
 std::unique_ptr<DataObject> GroupObject::clone() const {

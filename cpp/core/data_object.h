@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "openflipper/core/appearance.h"
 #include "openflipper/core/update_type.h"
 
 namespace of {
@@ -52,6 +53,9 @@ public:
 
     ObjectId parent() const { return parent_; }  // a Group, or kNoObject
 
+    const Appearance& appearance() const { return appearance_; }
+    void set_appearance(Appearance a) { appearance_ = std::move(a); }
+
     // Object-space bounding box of the data (not transformed).
     virtual BoundingBox bounding_box() const { return {}; }
     // A deep copy of the data (used by undo and "new object from selection").
@@ -72,7 +76,7 @@ public:
     Scene* scene() const { return scene_; }
 
 protected:
-    void copy_base_into(DataObject& other) const;  // name, flags, transform
+    void copy_base_into(DataObject& other) const;  // name, flags, transform, appearance
 
 private:
     friend class Scene;
@@ -84,6 +88,7 @@ private:
     bool target_ = true;
     bool source_ = false;
     std::array<double, 16> transform_{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    Appearance appearance_;
     ObjectId parent_ = kNoObject;
     std::array<uint64_t, 9> versions_{};
     std::atomic<bool> deleted_{false};

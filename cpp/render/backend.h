@@ -48,6 +48,11 @@ public:
     virtual void upload_sub(BufferHandle b, size_t offset, const void* data, size_t bytes) = 0;
     virtual void destroy_buffer(BufferHandle b) = 0;
 
+    // Textures: RGBA8 with rows top first; sampled with (0, 0) at the image's bottom-left
+    // (the OBJ/OpenGL convention), mipmapped, repeating.
+    virtual TextureHandle create_texture(int width, int height, const uint8_t* rgba) = 0;
+    virtual void destroy_texture(TextureHandle t) = 0;
+
     // Programs: throws std::runtime_error with the compiler log on failure.
     virtual ProgramHandle create_program(const std::string& vertex, const std::string& fragment) = 0;
     virtual void use_program(ProgramHandle p) = 0;

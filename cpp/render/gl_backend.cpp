@@ -119,6 +119,33 @@ public:
         GLuint id = b.id;
         glDeleteBuffers(1, &id);
     }
+    TextureHandle create_texture(int w, int h, const uint8_t* rgba) override {
+        // GL's first row is the bottom one: upload bottom-up so (0, 0) samples the image's bottom-left.
+        std::vector<uint8_t> flipped(size_t(w) * size_t(h) * 4);
+        size_t row = size_t(w) * 4;
+        for (int y = 0; y < h; ++y) std::memcpy(&flipped[size_t(y) * row], rgba + size_t(h - 1 - y) * row, row);
+        GLint bound = 0, alignment = 4;
+        glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
+        glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+        GLuint t = 0;
+        glGenTextures(1, &t);
+        glBindTexture(GL_TEXTURE_2D, t);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, flipped.data());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+        glBindTexture(GL_TEXTURE_2D, GLuint(bound));
+        stats_.bytes_uploaded += flipped.size();
+        return {t};
+    }
+    void destroy_texture(TextureHandle t) override {
+        GLuint id = t.id;
+        glDeleteTextures(1, &id);
+    }
 
     ProgramHandle create_program(const std::string& vs, const std::string& fs) override {
         GLuint v = compile(GL_VERTEX_SHADER, vs), f = compile(GL_FRAGMENT_SHADER, fs);
@@ -203,7 +230,7 @@ public:
 
     void draw(const RenderObject& ro) override {
         glBindVertexArray(vao_);
-        for (int i = 0; i < 3; ++i) glDisableVertexAttribArray(GLuint(i));
+        for (int i = 0; i < 4; ++i) glDisableVertexAttribArray(GLuint(i));
         for (const VertexAttrib& a : ro.attribs) {
             if (!a.buffer.valid()) continue;
             glBindBuffer(GL_ARRAY_BUFFER, a.buffer.id);
@@ -426,7 +453,7 @@ public:
         glDisable(GL_CULL_FACE);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glBindVertexArray(vao_);
-        for (int i = 0; i < 3; ++i) glDisableVertexAttribArray(GLuint(i));
+        for (int i = 0; i < 4; ++i) glDisableVertexAttribArray(GLuint(i));
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ++stats_.draw_calls;
         have_state_ = false;

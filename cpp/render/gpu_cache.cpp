@@ -2,6 +2,7 @@
 
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -25,9 +26,26 @@ GpuCache::GpuCache(Backend& b) : backend_(b) {}
 
 GpuCache::~GpuCache() {
     for (auto& [k, e] : entries_) {
-        for (BufferHandle b : {e->g.positions, e->g.normals, e->g.colors, e->g.triangles, e->g.edges, e->g.face_data, e->g.face_selection})
+        for (BufferHandle b : {e->g.positions, e->g.normals, e->g.colors, e->g.texcoords, e->g.triangles, e->g.edges, e->g.face_data,
+                               e->g.face_selection})
             if (b.valid()) backend_.destroy_buffer(b);
     }
+    for (auto& [serial, t] : textures_) backend_.destroy_texture(t.handle);
+}
+
+TextureHandle GpuCache::texture(const TextureImage& image) {
+    auto it = textures_.find(image.serial);
+    if (it == textures_.end()) {
+        if (textures_.size() >= kMaxTextures) {
+            auto oldest = std::min_element(textures_.begin(), textures_.end(),
+                                           [](auto& a, auto& b) { return a.second.last_use < b.second.last_use; });
+            backend_.destroy_texture(oldest->second.handle);
+            textures_.erase(oldest);
+        }
+        it = textures_.emplace(image.serial, CachedTexture{backend_.create_texture(image.width, image.height, image.rgba.data())}).first;
+    }
+    it->second.last_use = ++texture_uses_;
+    return it->second.handle;
 }
 
 namespace {
@@ -131,6 +149,13 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
         }
         put(b, g.positions, pos, bytes);
         put(b, g.normals, nrm, bytes);
+        g.has_texcoords = mesh.has_vertex_texcoords2D();
+        if (g.has_texcoords) {
+            std::vector<float> uv(nv * 2);
+            for (auto v : mesh.vertices())
+                for (int k = 0; k < 2; ++k) uv[size_t(v.idx()) * 2 + k] = mesh.texcoord2D(v)[k];
+            put(b, g.texcoords, uv, bytes);
+        }
     }
     if (sel) {
         auto& o = const_cast<MO&>(obj);
@@ -228,8 +253,8 @@ std::vector<uint32_t> GpuCache::triangle_faces(const DataObject& obj) const {
 void GpuCache::forget(const DataObject& obj) {
     auto it = entries_.find(&obj);
     if (it == entries_.end()) return;
-    for (BufferHandle b : {it->second->g.positions, it->second->g.normals, it->second->g.colors, it->second->g.triangles,
-                           it->second->g.edges, it->second->g.face_data, it->second->g.face_selection})
+    for (BufferHandle b : {it->second->g.positions, it->second->g.normals, it->second->g.colors, it->second->g.texcoords,
+                           it->second->g.triangles, it->second->g.edges, it->second->g.face_data, it->second->g.face_selection})
         if (b.valid()) backend_.destroy_buffer(b);
     entries_.erase(it);
 }

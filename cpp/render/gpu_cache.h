@@ -26,6 +26,10 @@ public:
     ~GpuCache();
     GpuGeometry geometry(const DataObject& obj);
     GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version);
+    // The GPU texture of an image, uploaded once per image serial; the least recently used beyond
+    // kMaxTextures are freed (objects replace their images, old serials never come back).
+    TextureHandle texture(const TextureImage& image);
+    static constexpr size_t kMaxTextures = 64;
     // Bytes the last update of obj uploaded (0 if nothing was stale).
     uint64_t last_upload_bytes(const DataObject& obj) const;
     IndexStats index_stats(const DataObject& obj) const;
@@ -38,6 +42,12 @@ private:
     struct Entry;
     Backend& backend_;
     std::map<const void*, std::unique_ptr<Entry>> entries_;
+    struct CachedTexture {
+        TextureHandle handle;
+        uint64_t last_use = 0;
+    };
+    std::map<uint64_t, CachedTexture> textures_;  // by image serial
+    uint64_t texture_uses_ = 0;
     bool optimize_ = true;
 };
 

@@ -18,6 +18,11 @@ public:
     void upload(BufferHandle, const void*, size_t bytes) override { stats_.bytes_uploaded += bytes; }
     void upload_sub(BufferHandle, size_t, const void*, size_t bytes) override { stats_.bytes_uploaded += bytes; }
     void destroy_buffer(BufferHandle) override {}
+    TextureHandle create_texture(int w, int h, const uint8_t*) override {
+        stats_.bytes_uploaded += uint64_t(w) * uint64_t(h) * 4;
+        return {++next_};
+    }
+    void destroy_texture(TextureHandle) override {}
     ProgramHandle create_program(const std::string& vs, const std::string& fs) override;
     void use_program(ProgramHandle p) override;
     void set_uniform(const char*, const float*, int, int) override {}

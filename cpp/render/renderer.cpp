@@ -63,6 +63,7 @@ public:
     Collector(Frame& f, Renderer& r, bool immediate, std::vector<RenderObject>& out) : f_(f), r_(r), immediate_(immediate), out_(out) {}
     GpuGeometry geometry(const DataObject& obj) override { return f_.buffers.geometry(obj); }
     GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version) override { return f_.buffers.lines(key, xyz, version); }
+    TextureHandle texture(const TextureImage& image) override { return f_.buffers.texture(image); }
     void add(RenderObject ro) override {
         if (immediate_) {
             std::vector<RenderObject> one{std::move(ro)};

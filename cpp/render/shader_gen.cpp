@@ -12,6 +12,10 @@ const char* kVertexTemplate = R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec4 a_color;
+#if HAVE_TEXTURE
+layout(location = 3) in vec2 a_texcoord;
+out vec2 v_texcoord;
+#endif
 uniform mat4 u_model;
 uniform mat4 u_view;
 uniform mat4 u_modelview;  // u_view * u_model, once per object on the CPU instead of per vertex
@@ -35,6 +39,9 @@ void main() {
 #if HAVE_VERTEX_COLORS
     v_color = a_color;
 #endif
+#if HAVE_TEXTURE
+    v_texcoord = a_texcoord;
+#endif
     gl_Position = u_projection * eye;
     gl_PointSize = u_point_size;
     //@VERTEX_END
@@ -49,6 +56,10 @@ in vec4 v_color;
 #endif
 out vec4 frag_color;
 uniform vec4 u_base_color;
+#if HAVE_TEXTURE
+in vec2 v_texcoord;
+uniform sampler2D u_texture0;  // unit 0
+#endif
 uniform vec4 u_specular;
 uniform vec4 u_selection_color;
 uniform float u_ambient;
@@ -66,6 +77,11 @@ void main() {
     vec4 color = v_color;
 #else
     vec4 color = u_base_color;
+#endif
+#if HAVE_TEXTURE && HAVE_VERTEX_COLORS
+    color *= texture(u_texture0, v_texcoord);
+#elif HAVE_TEXTURE
+    color = texture(u_texture0, v_texcoord);  // the texture replaces the base color
 #endif
 #if HAVE_POINTS
     vec2 pc = gl_PointCoord * 2.0 - 1.0;
@@ -167,6 +183,7 @@ ShaderSources generate_shader(const ShaderDesc& d) {
     defs += std::string("#define HAVE_FACE_COLORS ") + (face_data && d.face_colors ? "1" : "0") + "\n";
     defs += std::string("#define HAVE_SELECTION ") + (face_data && d.selection ? "1" : "0") + "\n";
     defs += std::string("#define HAVE_POINTS ") + (d.points ? "1" : "0") + "\n";
+    defs += std::string("#define HAVE_TEXTURE ") + (d.textured ? "1" : "0") + "\n";
     defs += std::string("#define SHADING_FLAT ") + (d.shading == "flat" ? "true" : "false") + "\n";
     ShaderSources s{version + defs + kVertexTemplate, version + defs + kFragmentTemplate};
     std::string lighting = it->second;

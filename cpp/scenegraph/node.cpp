@@ -16,6 +16,7 @@ std::string ShaderDesc::key() const {
     k += face_colors ? "|fc" : "|-";
     k += selection ? "|sel" : "|-";
     k += points ? "|pt" : "|-";
+    k += textured ? "|tex" : "|-";
     for (auto& m : modifiers) k += "|m:" + m;
     return k;
 }
@@ -109,6 +110,11 @@ void ObjectNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode mod
         if (has(modes, DrawMode::VertexColors) && g.has_vertex_colors) {
             ro.attribs.push_back({2, g.colors, 4, true});
             ro.shader.vertex_colors = true;
+        }
+        if (has(modes, DrawMode::Textured) && g.has_texcoords && st.texture) {
+            ro.attribs.push_back({3, g.texcoords, 2, false});
+            ro.textures = {sink.texture(*st.texture)};
+            ro.shader.textured = true;
         }
         bool face_colors = has(modes, DrawMode::FaceColors) && g.has_face_colors;
         if (face_colors || g.has_selection) {
@@ -238,8 +244,12 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
             if (!scene.object(p).visible()) hidden = true;
         if (hidden) continue;
         auto& t = root->add_child<TransformNode>(obj->transform(), obj->name() + ":transform");
-        auto& m = t.add_child<MaterialNode>(Material{}, obj->name() + ":material");
-        m.add_child<ObjectNode>(std::shared_ptr<const DataObject>(obj));
+        const Appearance& look = obj->appearance();
+        Material material;
+        if (look.base_color) material.base_color = *look.base_color;
+        BaseNode* parent = &t.add_child<MaterialNode>(material, obj->name() + ":material");
+        if (look.texture) parent = &parent->add_child<TextureNode>(look.texture, obj->name() + ":texture");
+        parent->add_child<ObjectNode>(std::shared_ptr<const DataObject>(obj));
     }
     return root;
 }

@@ -18,11 +18,12 @@ namespace of {
 // GPU geometry of one object, built and cached by the renderer.
 struct GpuGeometry {
     BufferHandle positions, normals, colors;  // float3, float3, ubyte4
+    BufferHandle texcoords;                   // float2 per vertex (when the mesh has them)
     BufferHandle triangles, edges;            // uint32 index buffers
     BufferHandle face_data;                   // per triangle uint32 RGBA8 face color
     BufferHandle face_selection;              // per triangle selection byte (4 per uint32)
     uint32_t n_vertices = 0, n_triangle_indices = 0, n_edge_indices = 0;
-    bool has_vertex_colors = false, has_face_colors = false, has_selection = false;
+    bool has_vertex_colors = false, has_face_colors = false, has_selection = false, has_texcoords = false;
 };
 
 // What nodes emit into; the renderer implements it.
@@ -31,6 +32,7 @@ public:
     virtual ~GeometrySink() = default;
     virtual GpuGeometry geometry(const DataObject& obj) = 0;                   // cached, updated by versions
     virtual GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version) = 0;  // pairs of points
+    virtual TextureHandle texture(const TextureImage& image) = 0;  // cached by image serial
     virtual void add(RenderObject ro) = 0;
 };
 
@@ -38,6 +40,7 @@ struct TraversalState {
     Mat4 model{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     Material material;
     RenderState state;
+    const TextureImage* texture = nullptr;  // set by a TextureNode for its subtree
 };
 
 class BaseNode {
@@ -125,13 +128,15 @@ private:
     RenderState state_;
 };
 
-class TextureNode : public BaseNode {
+class TextureNode : public BaseNode {  // its image textures the subtree in the "textured" draw mode
 public:
-    explicit TextureNode(TextureHandle t, std::string name = "texture") : BaseNode(std::move(name)), texture_(t) {}
-    TextureHandle texture() const { return texture_; }
+    explicit TextureNode(std::shared_ptr<const TextureImage> image, std::string name = "texture")
+        : BaseNode(std::move(name)), image_(std::move(image)) {}
+    void enter(TraversalState& st) const override { st.texture = image_.get(); }
+    const TextureImage& image() const { return *image_; }
 
 private:
-    TextureHandle texture_;
+    std::shared_ptr<const TextureImage> image_;
 };
 
 // Mesh (triangle or poly) or point cloud object; draws the modes it supports.

@@ -43,6 +43,7 @@ struct ShaderDesc {
     bool face_colors = false;
     bool selection = false;
     bool points = false;                  // round point sprites
+    bool textured = false;                // texture unit 0 at the vertex texture coordinates (attribute 3)
     std::vector<std::string> modifiers;   // registered ShaderModifier names
     std::string key() const;
     bool operator==(const ShaderDesc& o) const { return key() == o.key(); }

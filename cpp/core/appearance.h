@@ -1,0 +1,30 @@
+#pragma once
+// How an object looks, independent of its data: an optional base color and
+// an optional texture image (mapped through the mesh's vertex texture
+// coordinates). The scene graph turns it into material and texture nodes.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace of {
+
+struct TextureImage {
+    int width = 0, height = 0;
+    std::vector<uint8_t> rgba;  // rows top first, 4 bytes per texel
+    uint64_t serial = next_serial();  // identifies this image in GPU caches (addresses get reused)
+
+    static uint64_t next_serial() {
+        static std::atomic<uint64_t> n{0};
+        return ++n;
+    }
+};
+
+struct Appearance {
+    std::optional<std::array<float, 4>> base_color;  // RGBA in 0..1; the renderer's default when empty
+    std::shared_ptr<const TextureImage> texture;     // shown in the "textured" draw mode
+};
+
+}  // namespace of
