@@ -239,3 +239,17 @@ def test_cli_render(data_dir, tmp_path):
     assert img.shape == (30, 40, 4) and mask(img).sum() > 20
     bad = parser.parse_args(["render", str(data_dir / "meshes" / "bunny.off"), "-o", str(out), "--renderer", "nope"])
     assert cli_render.run(bad) == 2
+
+
+@pytest.mark.parametrize("samples", [0, 4])
+def test_post_processing_stays_in_its_viewport_with_and_without_msaa(samples):
+    scene = of.Scene()
+    mesh = scene.load(of.sample_path())
+    mesh.base_color = (1.0, 0.2, 0.2)
+    view = scene.view(200, 100, layout="horizontal", samples=samples)
+    view.view_all()
+    view.viewports[0].post_processors = ["grayscale"]
+    img = view.snapshot().astype(int)
+    left, right = img[:, :100, :3], img[:, 100:, :3]
+    assert np.ptp(left, axis=2).max() <= 1, "the left viewport is grayscale"
+    assert np.ptp(right, axis=2).max() > 100, "the right viewport keeps its red"

@@ -72,7 +72,7 @@ public:
     virtual void destroy_target(TargetHandle t) = 0;
     virtual void bind_target(TargetHandle t, int x, int y, int w, int h) = 0;  // viewport in top-left pixels
     virtual void clear(const Vec4f& color) = 0;                                 // inside the bound viewport
-    virtual void resolve(TargetHandle t) = 0;                                   // MSAA -> textures
+    virtual void resolve(TargetHandle t, int x, int y, int w, int h) = 0;       // MSAA -> textures, one viewport (top-left pixels)
     virtual std::vector<uint8_t> read_color(TargetHandle t) = 0;                // rows top first, RGBA
     virtual std::vector<float> read_depth(TargetHandle t) = 0;                  // rows top first
     // Post-processing: copies the resolved color/depth into input textures and binds the output for drawing.

@@ -400,13 +400,14 @@ public:
         glDisable(GL_SCISSOR_TEST);
         have_state_ = false;
     }
-    void resolve(TargetHandle h) override {
+    void resolve(TargetHandle h, int x, int y, int w, int hh) override {
         Target& t = targets_.at(h.id);
         if (!t.ms_fbo) return;
+        int x0 = x, y0 = t.h - y - hh, x1 = x + w, y1 = t.h - y;  // GL rows count from the bottom
         glBindFramebuffer(GL_READ_FRAMEBUFFER, t.ms_fbo);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, t.fbo);
-        glBlitFramebuffer(0, 0, t.w, t.h, 0, 0, t.w, t.h, GL_COLOR_BUFFER_BIT, GL_LINEAR);
-        glBlitFramebuffer(0, 0, t.w, t.h, 0, 0, t.w, t.h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
     }
     std::vector<uint8_t> read_color(TargetHandle h) override {

@@ -36,7 +36,7 @@ public:
     void destroy_target(TargetHandle) override {}
     void bind_target(TargetHandle, int, int, int, int) override {}
     void clear(const Vec4f&) override {}
-    void resolve(TargetHandle) override {}
+    void resolve(TargetHandle, int, int, int, int) override {}
     std::vector<uint8_t> read_color(TargetHandle) override { return {}; }
     std::vector<float> read_depth(TargetHandle) override { return {}; }
     void begin_post(TargetHandle, int, int, int, int, TextureHandle& c, TextureHandle& d) override { c = {1}; d = {2}; }

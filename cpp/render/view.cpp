@@ -123,8 +123,9 @@ void View::render() {
         stats_.collect_ms += frame.stats.collect_ms;
         stats_.sort_ms += frame.stats.sort_ms;
         stats_.submit_ms += frame.stats.submit_ms;
+        // Resolve each viewport on its own: a later viewport's resolve must not overwrite this one's post-processing.
+        b.resolve(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
         if (!v.post_processors.empty()) {
-            b.resolve(target_);
             for (auto& name : v.post_processors) {
                 auto pp = create_post_processor(name);
                 b.save_state();
@@ -134,10 +135,8 @@ void View::render() {
                 pp->process(pc);
                 b.restore_state();
             }
-            // Post-processed pixels live in the resolved target; later viewports render there directly too.
         }
     }
-    b.resolve(target_);
     (void)bounds;
 }
 
