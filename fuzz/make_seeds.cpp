@@ -92,7 +92,9 @@ int main(int argc, char** argv) {
         const auto points = cloud ? nullptr : reader->second(in.string(), as_points);
         if (points)
             for (const Output& o : kCloudOutputs) outputs.push_back({points.get(), o});
-        for (const auto& [source, o] : outputs) {
+        for (const auto& output : outputs) {
+            const DataObject* source = output.first;
+            const Output& o = output.second;
             FileOptions opts;
             opts.binary = o.binary;
             fs::create_directories(out / o.ext);

@@ -152,6 +152,7 @@ Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std:
         // The call's own line reproduces everything it does: changes made
         // inside it are not logged a second time.
         ScriptLogPause pause(scene.script_log());
+        // cppcheck-suppress danglingTemporaryLifetime ; call.progress binds an lvalue (*progress or null_progress), no temporary
         result = spec.fn(call);
     }
     if (spec.changes_scene) scene.script_log().append(script_line(spec, bound));

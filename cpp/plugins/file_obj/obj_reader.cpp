@@ -18,7 +18,7 @@ constexpr int32_t kConflict = -2;
 
 class ObjParser {
 public:
-    ObjParser(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
+    explicit ObjParser(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
 
     MeshArrays parse() {
         const char* p = begin_ + check_text_encoding(path_, begin_, f_size());

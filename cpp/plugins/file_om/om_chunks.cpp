@@ -81,27 +81,27 @@ private:
             case Chunk::Entity_Vertex:
                 switch (t) {
                     case Chunk::Type_Pos:
-                    case Chunk::Type_Normal: return reals3(nv_), true;
-                    case Chunk::Type_Texcoord: return vectors(nv_, 2, 4), true;
-                    case Chunk::Type_Color: return vectors(nv_, 3, 1), true;
-                    case Chunk::Type_Topology: return skip(nv_, int_bytes()), true;  // a halfedge per vertex
+                    case Chunk::Type_Normal: reals3(nv_); return true;
+                    case Chunk::Type_Texcoord: vectors(nv_, 2, 4); return true;
+                    case Chunk::Type_Color: vectors(nv_, 3, 1); return true;
+                    case Chunk::Type_Topology: skip(nv_, int_bytes()); return true;  // a halfedge per vertex
                     case Chunk::Type_Status: return status(nv_);
                     case Chunk::Type_Custom: return custom();
                 }
                 break;
             case Chunk::Entity_Face:
                 switch (t) {
-                    case Chunk::Type_Topology: return face_topology(), true;
-                    case Chunk::Type_Color: return vectors(nf_, 3, 1), true;
-                    case Chunk::Type_Normal: return reals3(nf_), false;
+                    case Chunk::Type_Topology: face_topology(); return true;
+                    case Chunk::Type_Color: vectors(nf_, 3, 1); return true;
+                    case Chunk::Type_Normal: reals3(nf_); return false;
                     case Chunk::Type_Status: return status(nf_);
                     case Chunk::Type_Custom: return custom();
                 }
                 break;
             case Chunk::Entity_Halfedge:
                 switch (t) {
-                    case Chunk::Type_Topology: return skip(ne_, 6 * int_bytes()), true;  // next, to-vertex, face per side
-                    case Chunk::Type_Texcoord: return vectors(nh, 2, 4), false;
+                    case Chunk::Type_Topology: skip(ne_, 6 * int_bytes()); return true;  // next, to-vertex, face per side
+                    case Chunk::Type_Texcoord: vectors(nh, 2, 4); return false;
                     case Chunk::Type_Status: return status(nh);
                     case Chunk::Type_Custom: return custom();
                 }
