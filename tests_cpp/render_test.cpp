@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "openflipper/core/errors.h"
+#include "openflipper/core/logger.h"
 #include "openflipper/render/mock_backend.h"
 #include "openflipper/render/renderer.h"
 #include "openflipper/render/shader_cache.h"
@@ -119,4 +121,25 @@ TEST(ShaderGen, ModifiersInjectAtMarkers) {
     d = ShaderDesc{};
     d.shading = "glossy";
     EXPECT_THROW(generate_shader(d), std::invalid_argument);
+}
+
+TEST(Renderer, RefusesAGlVersionTheContextCannotRun) {
+    MockBackend b;
+    Plain needs_43;
+    b.set_gl_version(45);
+    EXPECT_NO_THROW(check_gl_version(needs_43, b));
+    b.set_gl_version(33);
+    std::vector<std::string> errors;
+    int sink = log().add_sink([&](const LogRecord& r) {
+        if (r.level == LogLevel::Error) errors.push_back(r.message);
+    });
+    try {
+        check_gl_version(needs_43, b);
+        ADD_FAILURE() << "a 4.3 renderer ran on a 3.3 context";
+    } catch (const InvalidInput& e) {
+        EXPECT_EQ(std::string(e.what()), "renderer 'plain' needs OpenGL 4.3, the context has 3.3 (mock)");
+    }
+    log().remove_sink(sink);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_NE(errors[0].find("needs OpenGL 4.3"), std::string::npos);
 }

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/logger.h"
 #include "openflipper/render/shader_gen.h"
 #include "openflipper/render/sort_key.h"
 
@@ -237,6 +238,16 @@ std::unique_ptr<PostProcessor> create_post_processor(const std::string& name) {
     if (it == registry().post.end())
         throw InvalidInput("unknown post-processor '" + name + "' (valid: " + names_of(registry().post) + ")");
     return it->second();
+}
+
+void check_gl_version(const Renderer& r, const Backend& b) {
+    int need = r.required_gl_version(), have = b.gl_version();
+    if (need <= have) return;
+    auto dotted = [](int v) { return std::to_string(v / 10) + "." + std::to_string(v % 10); };
+    std::string msg = "renderer '" + r.name() + "' needs OpenGL " + dotted(need) + ", the context has " + dotted(have) + " (" +
+                      b.description() + ")";
+    log().error("render", msg);
+    throw InvalidInput(msg);
 }
 
 }  // namespace of

@@ -89,6 +89,8 @@ std::vector<std::string> renderer_names();
 std::vector<std::string> post_processor_names();
 // Throw InvalidInput listing the valid names.
 std::unique_ptr<Renderer> create_renderer(const std::string& name);
+// Refuses (InvalidInput, also logged as an error) a renderer the backend's GL version cannot run.
+void check_gl_version(const Renderer& r, const Backend& b);
 std::unique_ptr<PostProcessor> create_post_processor(const std::string& name);
 
 }  // namespace of

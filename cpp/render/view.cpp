@@ -103,13 +103,7 @@ void View::render() {
     for (auto& v : viewports_) {
         if (v.rect.width <= 0 || v.rect.height <= 0) continue;
         auto renderer = create_renderer(v.renderer);
-        if (renderer->required_gl_version() > b.gl_version()) {
-            std::string msg = "renderer '" + v.renderer + "' needs OpenGL " + std::to_string(renderer->required_gl_version() / 10) + "." +
-                              std::to_string(renderer->required_gl_version() % 10) + ", the context has " + std::to_string(b.gl_version() / 10) +
-                              "." + std::to_string(b.gl_version() % 10);
-            log().error("render", msg);
-            throw InvalidInput(msg);
-        }
+        check_gl_version(*renderer, b);
         v.camera->set_viewport(v.rect.width, v.rect.height);
         b.bind_target(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
         b.clear(v.background);
