@@ -85,6 +85,13 @@ public:
 
     // The closest point on any triangle to p, if closer than sqrt(max_dist2).
     Hit closest(const Vec3& p, double max_dist2 = std::numeric_limits<double>::infinity()) const {
+        return closest_if(p, [](int32_t) { return true; }, max_dist2);
+    }
+
+    // The closest point on a triangle t with accept(t) (t: the index given
+    // to the constructor), e.g. only triangles facing a given way.
+    template <class Accept>
+    Hit closest_if(const Vec3& p, Accept&& accept, double max_dist2 = std::numeric_limits<double>::infinity()) const {
         Hit best;
         best.dist2 = max_dist2;
         if (nodes_.empty()) return best;
@@ -96,6 +103,7 @@ public:
             if (box_dist2(nd, p) >= best.dist2) continue;
             if (nd.count) {
                 for (uint32_t i = nd.first; i < nd.first + nd.count; ++i) {
+                    if (!accept(order_[i])) continue;
                     double u, v;
                     const auto& t = corners_[i];
                     Vec3 q = closest_on_triangle(p, t[0], t[1], t[2], u, v);

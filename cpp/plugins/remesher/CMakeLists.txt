@@ -1,0 +1,1 @@
+openflipper_add_plugin(remesher SOURCES plugin.cpp isotropic.cpp LIBS of_types)
