@@ -44,14 +44,14 @@ struct Region {
 // Splits region edges longer than `high` at their midpoints, in at most 10
 // passes (as PMP does): beside a long edge that may not change, a fan of
 // ever new long edges could otherwise go on. Returns the number of splits.
-inline size_t split_long_edges(Region& r, double high, const Progress* p = nullptr) {
+inline size_t split_long_edges(Region& r, double high, const Progress* p = nullptr, size_t first_edge = 0) {
     TriMesh& m = r.mesh;
     size_t splits = 0;
     bool again = true;
     for (int pass = 0; pass < 10 && again; ++pass) {
         again = false;
         const size_t n = m.n_edges();
-        for (size_t i = 0; i < n; ++i) {
+        for (size_t i = first_edge; i < n; ++i) {
             if (p && i % 4096 == 0) p->check_cancel();
             const TriMesh::EdgeHandle e{int(i)};
             if (m.status(e).deleted() || !r.edge(e) || m.calc_edge_length(e) <= high) continue;
@@ -81,13 +81,15 @@ inline bool move_keeps_orientation(const TriMesh& m, TriMesh::VertexHandle v, co
 
 // Collapses region edges shorter than `low` into one of their ends when no
 // edge of the result is longer than `high` and nothing folds over.
-// Garbage-collects. Returns the number of collapses.
-inline size_t collapse_short_edges(Region& r, double low, double high, const Progress* p = nullptr) {
+// Garbage-collects unless told not to (handles held elsewhere stay valid,
+// deleted elements stay marked). Returns the number of collapses.
+inline size_t collapse_short_edges(Region& r, double low, double high, const Progress* p = nullptr,
+                                   bool collect_garbage = true, size_t first_edge = 0) {
     TriMesh& m = r.mesh;
     size_t collapses = 0;
     for (bool again = true; again;) {
         again = false;
-        for (size_t i = 0; i < m.n_edges(); ++i) {
+        for (size_t i = first_edge; i < m.n_edges(); ++i) {
             if (p && i % 4096 == 0) p->check_cancel();
             const TriMesh::EdgeHandle e{int(i)};
             if (m.status(e).deleted() || !r.interior_edge(e) || m.calc_edge_length(e) >= low) continue;
@@ -105,7 +107,7 @@ inline size_t collapse_short_edges(Region& r, double low, double high, const Pro
             }
         }
     }
-    m.garbage_collection();
+    if (collect_garbage) m.garbage_collection();
     return collapses;
 }
 
@@ -125,7 +127,7 @@ inline bool flip_is_sound(const TriMesh& m, TriMesh::EdgeHandle e) {
 
 // Flips region edges where that brings the four valences closer to 6
 // (4 on the boundary). Returns the number of flips.
-inline size_t equalize_valences(Region& r, const Progress* p = nullptr) {
+inline size_t equalize_valences(Region& r, const Progress* p = nullptr, size_t first_edge = 0) {
     TriMesh& m = r.mesh;
     auto target = [&](TriMesh::VertexHandle v) { return m.is_boundary(v) ? 4 : 6; };
     auto dev = [&](TriMesh::VertexHandle v, int delta) {
@@ -133,7 +135,7 @@ inline size_t equalize_valences(Region& r, const Progress* p = nullptr) {
         return d * d;
     };
     size_t flips = 0;
-    for (size_t i = 0; i < m.n_edges(); ++i) {
+    for (size_t i = first_edge; i < m.n_edges(); ++i) {
         if (p && i % 4096 == 0) p->check_cancel();
         const TriMesh::EdgeHandle e{int(i)};
         if (m.status(e).deleted() || !r.interior_edge(e)) continue;
@@ -149,7 +151,7 @@ inline size_t equalize_valences(Region& r, const Progress* p = nullptr) {
 
 // Flips region edges whose two opposite angles sum to more than pi
 // (towards the intrinsic Delaunay triangulation). Returns the number of flips.
-inline size_t delaunay_flips(Region& r, int max_rounds = 10) {
+inline size_t delaunay_flips(Region& r, int max_rounds = 10, size_t first_edge = 0) {
     TriMesh& m = r.mesh;
     auto angle = [&](TriMesh::HalfedgeHandle h) {  // the angle opposite h, in h's face
         auto p0 = m.point(m.from_vertex_handle(h)), p1 = m.point(m.to_vertex_handle(h));
@@ -160,8 +162,9 @@ inline size_t delaunay_flips(Region& r, int max_rounds = 10) {
     size_t flips = 0;
     for (int round = 0; round < max_rounds; ++round) {
         size_t now = 0;
-        for (auto e : m.edges()) {
-            if (!r.interior_edge(e)) continue;
+        for (size_t i = first_edge; i < m.n_edges(); ++i) {
+            const TriMesh::EdgeHandle e{int(i)};
+            if (m.status(e).deleted() || !r.interior_edge(e)) continue;
             if (angle(m.halfedge_handle(e, 0)) + angle(m.halfedge_handle(e, 1)) > std::numbers::pi + 1e-9 && m.is_flip_ok(e) &&
                 flip_is_sound(m, e))
                 m.flip(e), ++now;
@@ -172,28 +175,30 @@ inline size_t delaunay_flips(Region& r, int max_rounds = 10) {
     return flips;
 }
 
-// Moves every movable region vertex towards the centroid of its neighbours
-// within its tangent plane (Jacobi style: all from the old positions).
-inline void tangential_relaxation(Region& r, const Progress* p = nullptr) {
+// Moves every movable region vertex (from index first_vertex on) towards
+// the centroid of its neighbours within its tangent plane (Jacobi style:
+// all from the old positions; normals from the faces around each vertex).
+inline void tangential_relaxation(Region& r, const Progress* p = nullptr, size_t first_vertex = 0) {
     TriMesh& m = r.mesh;
-    m.update_face_normals();
-    m.update_vertex_normals();
-    std::vector<TriMesh::Point> target(m.n_vertices());
-    std::vector<uint8_t> moves(m.n_vertices(), 0);
-    for (auto v : m.vertices()) {
-        if (p && v.idx() % 4096 == 0) p->check_cancel();
-        if (!r.vertex(v)) continue;
-        TriMesh::Point q(0, 0, 0);
+    std::vector<std::pair<TriMesh::VertexHandle, TriMesh::Point>> moves;
+    for (size_t i = first_vertex; i < m.n_vertices(); ++i) {
+        if (p && i % 4096 == 0) p->check_cancel();
+        const TriMesh::VertexHandle v{int(i)};
+        if (m.status(v).deleted() || !r.vertex(v)) continue;
+        TriMesh::Point q(0, 0, 0), nv(0, 0, 0);
         int n = 0;
         for (auto w : m.vv_range(v)) q += m.point(w), ++n;
-        if (!n) continue;
+        for (auto h : m.voh_range(v)) {
+            auto a = m.point(m.to_vertex_handle(h)), b = m.point(m.to_vertex_handle(m.next_halfedge_handle(h)));
+            nv += OpenMesh::cross(a - m.point(v), b - m.point(v));  // area-weighted face normal
+        }
+        if (!n || nv.norm() == 0) continue;
         q /= double(n);
-        const auto nv = m.normal(v), pv = m.point(v);
-        target[size_t(v.idx())] = q + nv * OpenMesh::dot(nv, pv - q);
-        moves[size_t(v.idx())] = 1;
+        nv.normalize();
+        moves.push_back({v, q + nv * OpenMesh::dot(nv, m.point(v) - q)});
     }
-    for (auto v : m.vertices())
-        if (moves[size_t(v.idx())] && move_keeps_orientation(m, v, target[size_t(v.idx())])) m.set_point(v, target[size_t(v.idx())]);
+    for (const auto& [v, q] : moves)
+        if (move_keeps_orientation(m, v, q)) m.set_point(v, q);
 }
 
 }  // namespace of::algo
