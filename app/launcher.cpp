@@ -34,6 +34,15 @@ std::string program_name(const fs::path& exe) {
     return OF_CONFIGURED_PYTHON;
 }
 
+// The interpreter scripts in the app should start as sys.executable (subprocesses,
+// multiprocessing): the environment's python beside the launcher, else the configured one.
+std::string python_executable(const fs::path& exe) {
+    std::error_code ec;
+    for (const char* name : {"python3", "python"})
+        if (!exe.empty() && fs::exists(exe.parent_path() / name, ec)) return (exe.parent_path() / name).string();
+    return OF_CONFIGURED_PYTHON;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,6 +65,7 @@ int main(int argc, char** argv) {
             std::error_code ec;
             if (!std::getenv("PYTHONPATH") && fs::exists(dev / "openflipper", ec))
                 py::module_::import("sys").attr("path").attr("insert")(0, dev.string());
+            py::module_::import("sys").attr("executable") = python_executable(exe);
             py::object result = py::module_::import("openflipper.app").attr("main")();
             code = result.is_none() ? 0 : result.cast<int>();
         } catch (py::error_already_set& e) {

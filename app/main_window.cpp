@@ -153,6 +153,7 @@ void MainWindow::build_menus() {
     draw_mode_menu_ = view->addMenu("Draw modes");
     post_menu_ = view->addMenu("Post-processors");
     rebuild_view_menus();
+    connect(view, &QMenu::aboutToShow, this, &MainWindow::rebuild_view_menus);  // Python may have changed the viewport
 
     QMenu* windows = menuBar()->addMenu("&Windows");
     for (QDockWidget* d : findChildren<QDockWidget*>()) windows->addAction(d->toggleViewAction());

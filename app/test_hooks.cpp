@@ -1,7 +1,14 @@
 // of.app.test: input as a user gives it, through QTest events on the real
 // widgets (mouse on the viewports, keys in the console, clicks on toolbox
 // buttons), so tests exercise the same paths as people.
+#include <QApplication>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QElapsedTimer>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMimeData>
+#include <QUrl>
 #include <QPushButton>
 #include <QTest>
 #include <pybind11/stl.h>
@@ -53,6 +60,58 @@ void drag(Application& app, size_t view, const std::vector<std::pair<double, dou
     for (size_t i = 1; i < pts.size(); ++i) QTest::mouseMove(&w, to_widget(w, view, pts[i].first, pts[i].second));
     QTest::mouseRelease(&w, b, m, to_widget(w, view, pts.back().first, pts.back().second));
     app.process_events(0);
+}
+
+FunctionForm* form_of(Application& app, const std::string& plugin, const std::string& fn) {
+    FunctionForm* form = app.window().toolboxes().form(plugin, fn);
+    if (!form) throw py::value_error("no toolbox form for " + plugin + "." + fn);
+    return form;
+}
+
+FunctionForm* start_form(Application& app, const std::string& plugin, const std::string& fn, const std::map<std::string, std::string>& values) {
+    FunctionForm* form = form_of(app, plugin, fn);
+    app.window().toolboxes().show_form(form);
+    for (auto& [k, v] : values) {
+        ParamWidget* p = form->param(k);
+        if (!p) throw py::value_error(plugin + "." + fn + " has no parameter '" + k + "'");
+        p->set_text(QString::fromStdString(v));
+    }
+    QTest::mouseClick(form->run_button(), Qt::LeftButton);
+    return form;
+}
+
+py::dict status(const FunctionForm& form) {
+    py::dict d;
+    d["busy"] = form.busy();
+    d["progress"] = form.progress();
+    d["state"] = form.busy() ? std::string("running") : form.last_state().toStdString();
+    d["message"] = form.last_message().toStdString();
+    return d;
+}
+
+QString plain(QString title) {
+    title.remove('&');
+    int paren = int(title.indexOf(" ("));
+    return (paren > 0 ? title.left(paren) : title).trimmed();
+}
+
+void trigger_menu(MainWindow& w, const QString& path) {
+    QStringList parts = path.split('/');
+    QList<QAction*> actions = w.menuBar()->actions();
+    for (int i = 0; i < parts.size(); ++i) {
+        QAction* found = nullptr;
+        for (QAction* a : actions)
+            if (plain(a->text()) == parts[i]) found = a;
+        if (!found) throw py::value_error("no menu entry '" + parts[i].toStdString() + "' in '" + path.toStdString() + "'");
+        if (i + 1 == parts.size()) {
+            found->trigger();
+            return;
+        }
+        QMenu* menu = found->menu();
+        if (!menu) throw py::value_error("'" + parts[i].toStdString() + "' is not a menu");
+        Q_EMIT menu->aboutToShow();  // menus fill themselves when they open
+        actions = menu->actions();
+    }
 }
 
 }  // namespace
@@ -108,37 +167,44 @@ void bind_test_hooks(py::module_& m) {
             in->clear();
             return out;
         }, "Types text and Tab into the console input; returns the completed input line.")
+        .def("start_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn,
+                                 std::map<std::string, std::string> values) { start_form(*t.app, plugin, fn, values); },
+             py::arg("plugin"), py::arg("function"), py::arg("values") = std::map<std::string, std::string>{},
+             "Fills a toolbox form (values as typed text) and clicks Run; returns at once.")
+        .def("toolbox_status", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
+            return status(*form_of(*t.app, plugin, fn));
+        }, "busy, progress (the bar, 0..1), state and message of the last run.")
         .def("run_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn, std::map<std::string, std::string> values,
                                double timeout) {
-            MainWindow& w = t.app->window();
-            FunctionForm* form = w.toolboxes().form(plugin, fn);
-            if (!form) throw py::value_error("no toolbox form for " + plugin + "." + fn);
-            w.toolboxes().show_form(form);
-            for (auto& [k, v] : values) {
-                ParamWidget* p = form->param(k);
-                if (!p) throw py::value_error(plugin + "." + fn + " has no parameter '" + k + "'");
-                p->set_text(QString::fromStdString(v));
-            }
-            QTest::mouseClick(form->run_button(), Qt::LeftButton);
+            FunctionForm* form = start_form(*t.app, plugin, fn, values);
             QElapsedTimer timer;
             timer.start();
-            int polls = 0;  // event-loop turns while the job ran: the window stays responsive
-            do {
-                t.app->process_events(0.005);
-                ++polls;
-            } while (form->busy() && timer.elapsed() < timeout * 1000);
-            py::dict d;
-            d["state"] = form->busy() ? std::string("running") : form->last_state().toStdString();
-            d["message"] = form->last_message().toStdString();
-            d["event_loop_turns"] = polls;
-            return d;
+            while (form->busy() && timer.elapsed() < timeout * 1000) t.app->process_events(0.005);
+            return status(*form);
         }, py::arg("plugin"), py::arg("function"), py::arg("values") = std::map<std::string, std::string>{}, py::arg("timeout") = 60.0,
-           "Fills a toolbox form (values as typed text), clicks Run and waits; returns state, message, event_loop_turns.")
+           "start_toolbox, then runs the event loop until the job ends (or timeout); returns toolbox_status.")
         .def("cancel_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
-            FunctionForm* form = t.app->window().toolboxes().form(plugin, fn);
-            if (!form) throw py::value_error("no toolbox form for " + plugin + "." + fn);
-            QTest::mouseClick(form->cancel_button(), Qt::LeftButton);
-        })
+            QTest::mouseClick(form_of(*t.app, plugin, fn)->cancel_button(), Qt::LeftButton);
+        }, "Clicks the form's Cancel button.")
+        .def("menu", [](const TestHooks& t, const std::string& path) {
+            trigger_menu(t.app->window(), QString::fromStdString(path));
+            t.app->process_events(0);
+        }, "Triggers a menu action by its path, e.g. 'View/Draw modes/wireframe' (menu titles without their suffix).")
+        .def("drop_files", [](const TestHooks& t, std::vector<std::string> paths) {
+            MainWindow& w = t.app->window();
+            auto* mime = new QMimeData;
+            QList<QUrl> urls;
+            for (auto& p : paths) urls << QUrl::fromLocalFile(QString::fromStdString(p));
+            mime->setUrls(urls);
+            QPoint at = w.rect().center();
+            QDragEnterEvent enter(at, Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(&w, &enter);
+            if (!enter.isAccepted()) throw std::runtime_error("the window refused the drag");
+            QDropEvent drop(QPointF(at), Qt::CopyAction, mime, Qt::LeftButton, Qt::NoModifier);
+            QApplication::sendEvent(&w, &drop);
+            delete mime;
+            t.app->process_events(0);
+        }, "Drags files onto the window and drops them (as from a file manager).")
         .def("select_objects", [](const TestHooks& t, std::vector<int> ids) {
             ObjectList& l = t.app->window().objects();
             l.refresh(true);

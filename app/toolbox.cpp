@@ -63,6 +63,8 @@ ParamWidget* FunctionForm::param(const std::string& name) const {
     return nullptr;
 }
 
+double FunctionForm::progress() const { return bar_->value() / 1000.0; }
+
 void FunctionForm::refresh_objects() {
     for (auto* p : params_) p->refresh_objects();
 }

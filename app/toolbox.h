@@ -30,6 +30,7 @@ public:
     QPushButton* run_button() const { return run_; }
     QPushButton* cancel_button() const { return cancel_; }
     bool busy() const { return job_ >= 0; }
+    double progress() const;  // the progress bar, 0..1
     void run();  // what Run does: collect the values, start the job
     void refresh_objects();
     QString last_state() const { return last_state_; }   // of the last job: finished / failed / cancelled

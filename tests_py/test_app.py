@@ -33,8 +33,8 @@ SURFACE_LASSO = [(200, 140), (300, 140), (300, 230), (200, 230)]
 
 def app_executable() -> Path:
     """openflipper-app beside the interpreter (pip install .) or in the dev build (build-X/bin beside build-X/pydev)."""
-    candidates = [Path(sys.executable).parent / "openflipper-app",
-                  Path(of.__file__).parent.parent.parent / "bin" / "openflipper-app"]
+    candidates = [Path(of.__file__).parent.parent.parent / "bin" / "openflipper-app",  # dev: build-X/pydev/openflipper
+                  Path(sys.executable).parent / "openflipper-app"]
     for c in candidates:
         if c.is_file() and os.access(c, os.X_OK):
             return c
@@ -313,3 +313,212 @@ def test_app_closes_cleanly_without_errors(bunny_run):
     assert proc.returncode == 0, proc.stderr
     assert "error(s) were logged" not in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+# A second run: split views, menus, the object list, the editor, files, a cancelled job.
+FEATURES = r"""
+import json, os, sys, traceback
+import numpy as np
+import openflipper as of
+
+app = of.app
+out = {}
+tmp = OUT_DIR
+try:
+    scene = app.scene
+    mesh = scene.objects[0]
+    app.window.view_size = (480, 360)
+
+    # -- quad split: each viewport its own camera, renderer and draw mode
+    app.window.layout = "quad"
+    app.process_events(0.1)
+    views = app.views
+    out["quad_sizes"] = [[v.width, v.height] for v in views]
+    for v in views:
+        v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
+        v.view_all()
+    views[1].camera.orbit(60, 20)
+    views[2].renderer = "normals"
+    views[3].draw_mode = "flat+wireframe"
+    cams = []
+    for i, v in enumerate(views):
+        np.save(f"{tmp}/quad{i}.npy", v.snapshot())
+        c = v.camera
+        cams.append({"eye": c.eye, "center": c.center, "up": c.up, "fovy": c.fovy_deg, "near": c.near, "far": c.far,
+                     "renderer": v.renderer, "draw_mode": v.draw_mode})
+    out["quad_cameras"] = cams
+    app.process_events(0.1)
+    np.save(f"{tmp}/quad_window.npy", app.window.snapshot())
+    out["view_origin"] = list(app.window.view_origin)
+    out["quad_rects"] = [list(v._v.window_rect()) for v in views]
+
+    # -- menus act on the active viewport
+    app.window.active_view = 0
+    app.test.menu("View/Draw modes/wireframe")
+    out["menu_draw_mode"] = views[0].draw_mode
+    app.test.menu("View/Renderer/classic")
+    out["menu_renderer"] = views[0].renderer
+    app.test.menu("View/Projection/Orthographic")
+    out["menu_ortho"] = views[0].camera.is_orthographic
+    app.test.menu("View/Layout: single")
+    out["layout_after_menu"] = app.window.layout
+    out["views_after_single"] = len(app.views)
+    stale = views[3]
+    try:
+        stale.snapshot()
+        out["stale_view"] = "no error"
+    except IndexError as exc:
+        out["stale_view"] = str(exc)
+
+    # -- the object list: rename, hide, group, delete (all logged)
+    app.test.object_list_rename(mesh.id, "bunny renamed")
+    app.test.object_list_check(mesh.id, "visible", False)
+    out["hidden_image_max"] = int(255 - app.views[0].snapshot()[..., :3].min())
+    app.test.object_list_check(mesh.id, "visible", True)
+    app.test.drop_files([DROPPED])
+    out["after_drop"] = [o.name for o in scene.objects]
+    second = scene.objects[1]
+    app.test.select_objects([mesh.id, second.id])
+    app.test.object_list_action("group", "pair")
+    out["object_list_grouped"] = app.window.object_list()
+    app.test.select_objects([second.id])
+    app.test.object_list_action("delete")
+    out["after_delete"] = [o.name for o in scene.objects]
+
+    # -- save / save as, recent files
+    saved = f"{tmp}/saved.ply"
+    out["saved"] = app.window.save(mesh, saved)
+    out["recent"] = app.window.recent_files
+
+    # -- a long job, cancelled from its form; the progress bar moves meanwhile
+    points_before = mesh.points.copy()
+    app.test.start_toolbox("smoother", "smooth", {"iterations": "100000"})
+    seen = []
+    for _ in range(2000):
+        app.process_events(0.01)
+        st = app.test.toolbox_status("smoother", "smooth")
+        seen.append(st["progress"])
+        if st["progress"] > 0 and len(set(seen)) >= 3:
+            break
+    out["progress_seen"] = sorted(set(seen))
+    app.test.cancel_toolbox("smoother", "smooth")
+    for _ in range(3000):
+        if not app.test.toolbox_status("smoother", "smooth")["busy"]:
+            break
+        app.process_events(0.01)
+    out["cancelled"] = app.test.toolbox_status("smoother", "smooth")
+    out["points_unchanged"] = bool(np.array_equal(points_before, mesh.points))
+
+    # -- the script editor: commands from the log, save, reopen, run
+    app.window.editor_text = ""
+    app.window.log_to_editor()
+    out["editor_from_log"] = app.window.editor_text
+    app.window.editor_text = "scene.objects[0].name = 'set by the editor'\nprint('editor ran')\n"
+    script = f"{tmp}/edited.py"
+    out["editor_saved"] = app.window.save_script(script)
+    app.window.editor_text = ""
+    out["editor_opened"] = app.window.open_script(script)
+    out["editor_ran"] = app.window.run_editor()
+    out["name_after_editor"] = mesh.name
+    out["script_log"] = scene.script_log()
+    out["warnings"] = app.window.log_records(30)
+except Exception:
+    out["exception"] = traceback.format_exc()
+finally:
+    with open(sys.argv[1], "w") as f:
+        json.dump(out, f)
+    app.quit(0)
+"""
+
+
+@pytest.fixture(scope="module")
+def features_run(display, tmp_path_factory, data_dir):
+    tmp = tmp_path_factory.mktemp("app_features")
+    script = FEATURES.replace("OUT_DIR", repr(str(tmp))).replace("DROPPED", repr(str(data_dir / "meshes" / "3holes.off")))
+    proc, result = run_app(display, tmp, [data_dir / "meshes" / "bunny.off"], script)
+    assert result is not None, f"the app wrote no result (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
+    assert "exception" not in result, result["exception"] + "\n" + proc.stderr
+    return proc, result, tmp
+
+
+def test_quad_views_have_their_own_camera_renderer_and_draw_mode(features_run, data_dir):
+    _, result, tmp = features_run
+    assert result["quad_sizes"] == [[240, 180]] * 4
+    images = [np.load(tmp / f"quad{i}.npy") for i in range(4)]
+    for a in range(4):
+        for b in range(a + 1, 4):
+            assert np.abs(images[a].astype(int) - images[b].astype(int)).max() > 50, (a, b)
+    scene = of.Scene()
+    scene.load(data_dir / "meshes" / "bunny.off")
+    for img, cam in zip(images, result["quad_cameras"]):
+        v = scene.view(240, 180)
+        v.camera.perspective(cam["fovy"])
+        v.camera.look_at(cam["eye"], cam["center"], cam["up"])
+        v.camera.set_near_far(cam["near"], cam["far"])
+        v.renderer, v.draw_mode = cam["renderer"], cam["draw_mode"]
+        assert np.abs(img.astype(int) - v.snapshot().astype(int)).max() <= 2, cam
+
+
+def test_quad_window_shows_each_viewport(features_run):
+    _, result, tmp = features_run
+    win = np.load(tmp / "quad_window.npy")
+    ox, oy = result["view_origin"]
+    for i, (x, y, w, h) in enumerate(result["quad_rects"]):
+        shown = win[oy + y + 2:oy + y + h - 2, ox + x + 2:ox + x + w - 2, :3]  # inside the 1-2 px viewport frames
+        np.testing.assert_array_equal(shown, np.load(tmp / f"quad{i}.npy")[2:-2, 2:-2, :3])
+
+
+def test_view_menus_act_on_the_active_viewport(features_run):
+    _, result, _ = features_run
+    assert result["menu_draw_mode"] == "wireframe+smooth"  # the menu adds a mode to the viewport's
+    assert result["menu_renderer"] == "classic"
+    assert result["menu_ortho"] is True
+    assert result["layout_after_menu"] == "single" and result["views_after_single"] == 1
+    assert "no longer exists" in result["stale_view"]
+
+
+def test_object_list_edits_are_logged(features_run):
+    _, result, _ = features_run
+    assert result["hidden_image_max"] == 0  # hidden: only background
+    assert result["after_drop"] == ["bunny renamed", "3holes.off"]
+    rows = {name: (visible, target, parent) for name, visible, target, parent in result["object_list_grouped"]}
+    assert rows["bunny renamed"] == (True, True, "pair") and rows["3holes.off"][2] == "pair"
+    assert result["after_delete"] == ["bunny renamed", "pair"]
+    log = result["script_log"]
+    for line in ["scene.object(1).name = 'bunny renamed'", "scene.object(1).visible = False", "scene.object(1).visible = True",
+                 "scene.set_parent(scene.object(1), scene.object(3))", "scene.remove(scene.object(2))"]:
+        assert line in log, line
+    assert any(line.startswith("scene.load(") and line.endswith("3holes.off')") for line in log)
+
+
+def test_save_as_writes_the_object_and_records_recent_files(features_run, data_dir):
+    _, result, tmp = features_run
+    assert result["saved"] is True
+    saved = of.Scene().load(tmp / "saved.ply")
+    assert (saved.n_vertices, saved.n_faces) == (of.Scene().load(data_dir / "meshes" / "bunny.off").n_vertices, 6966)
+    assert result["recent"][0] == str(tmp / "saved.ply")
+    assert os.path.normpath(data_dir / "meshes" / "3holes.off") in result["recent"]
+
+
+def test_cancelled_job_kept_the_ui_responsive_and_the_mesh(features_run):
+    _, result, _ = features_run
+    seen = result["progress_seen"]
+    assert len([p for p in seen if 0 < p < 1]) >= 2, seen  # progress reached the bar while the job ran
+    assert result["cancelled"]["state"] == "cancelled", result["cancelled"]
+    assert result["points_unchanged"] is True
+    assert any("smoother.smooth cancelled" in w[2] for w in result["warnings"])
+    assert not any(line.startswith("scene.plugins.smoother") for line in result["script_log"])
+
+
+def test_editor_takes_log_commands_saves_opens_and_runs(features_run):
+    _, result, _ = features_run
+    assert "scene.object(1).name = 'bunny renamed'" in result["editor_from_log"].splitlines()
+    assert result["editor_saved"] and result["editor_opened"] and result["editor_ran"]
+    assert result["name_after_editor"] == "set by the editor"
+
+
+def test_features_run_closes_cleanly(features_run):
+    proc, result, _ = features_run
+    assert proc.returncode == 0, proc.stderr
+    assert "error(s) were logged" not in proc.stderr
+    assert [w for w in result["warnings"] if w[0] >= 40] == []
