@@ -9,13 +9,19 @@ import numpy as np
 import pytest
 
 import openflipper as of
-from test_algorithms_reference import hausdorff, loop_reference, match_sets
+from test_algorithms_reference import loop_reference, match_sets
 
 MESHES = "meshes"
 
 
 def arrays(m):
     return np.array(m.points, copy=True), np.array(m.faces, copy=True)
+
+
+def hausdorff(scene, a, b):
+    """Symmetric Hausdorff distance at the vertices of both meshes, by meshcompare with samples=0: the
+    measure test_meshcompare checks against the brute-force numpy reference (which takes ~20 s here)."""
+    return scene.plugins.meshcompare.compare(a, b, samples=0)["hausdorff"]
 
 
 def tetrahedron(scene):
@@ -35,13 +41,12 @@ def cube(scene):
 
 def test_decimate_reaches_exact_vertex_count_within_hausdorff_bound(scene, data_dir):
     m = scene.load(data_dir / MESHES / "bunny.off")
-    V0, F0 = arrays(m)
+    ref = scene.add(of.TriangleMesh.from_arrays(*arrays(m)))
     bound = 0.0015  # about 1% of the bounding box
     r = scene.plugins.decimater.decimate(m, vertices=1200, hausdorff=bound)
     assert m.n_vertices == 1200 and r["vertices"] == 1200
-    V1, F1 = arrays(m)
     assert m.info()["boundary_loops"] == 0 and m.info()["non_manifold_edges"] == 0
-    assert hausdorff(V0, F0, V1, F1) <= bound * 1.001
+    assert hausdorff(scene, m, ref) <= bound * 1.001
 
 
 def test_decimate_exact_face_count(scene, data_dir):
@@ -80,7 +85,49 @@ def test_decimate_agrees_with_openmesh_commandline(scene, data_dir, tmp_path):
     scene.plugins.decimater.decimate(m, vertices=1000, prevent_flips=False)
     assert m.n_vertices == ref.n_vertices == 1000
     diag = np.linalg.norm(np.subtract(*m.bounding_box()))
-    assert hausdorff(*arrays(m), *arrays(ref)) < 0.01 * diag
+    assert hausdorff(scene, m, ref) < 0.01 * diag
+
+
+def triangle_shape(m):
+    """Per face: the smallest angle (degrees) and longest edge^2 / (2 area), ModAspectRatio's measure."""
+    V, F = arrays(m)
+    P = V[F]
+    ang = []
+    for i in range(3):
+        a, b = P[:, (i + 1) % 3] - P[:, i], P[:, (i + 2) % 3] - P[:, i]
+        ang.append(np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=1), (a * b).sum(1))))
+    e2 = (np.linalg.norm(P - np.roll(P, -1, axis=1), axis=-1) ** 2).max(1)
+    return np.min(ang, axis=0), e2 / np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)
+
+
+def test_decimate_shape_modules_improve_triangles(scene, data_dir):
+    plain = scene.load(data_dir / MESHES / "bunny.off")
+    _, aspect0 = triangle_shape(plain)
+    scene.plugins.decimater.decimate(plain, vertices=500)
+    min_angle, aspect = triangle_shape(plain)
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    assert scene.plugins.decimater.decimate(m, vertices=500, aspect_ratio=3.0)["vertices"] == 500
+    assert (triangle_shape(m)[1] > 3).mean() <= min((aspect0 > 3).mean(), 0.2 * (aspect > 3).mean())
+    r = scene.load(data_dir / MESHES / "bunny.off")
+    res = scene.plugins.decimater.decimate(r, vertices=500, roundness=20.0)
+    assert res["vertices"] > 500  # slivers would be needed to go further
+    assert (triangle_shape(r)[0] < 20).mean() < 0.75 * (min_angle < 20).mean()
+
+
+def test_decimate_normal_deviation_and_edge_length_stop_early(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    assert scene.plugins.decimater.decimate(m, vertices=500, normal_deviation=15.0)["vertices"] > 1000
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    V, F = arrays(m)
+    shortest = np.linalg.norm(V[F] - V[np.roll(F, 1, axis=1)], axis=-1).min()
+    r = scene.plugins.decimater.decimate(m, vertices=500, edge_length=0.5 * shortest)  # no edge is short enough
+    assert r["collapses"] == 0 and m.n_vertices == len(V)
+
+
+def test_decimate_independent_sets_reaches_the_target_in_rounds(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    r = scene.plugins.decimater.decimate(m, vertices=700, independent_sets=True)
+    assert r["vertices"] == m.n_vertices == 700 and m.info()["non_manifold_edges"] == 0
 
 
 @pytest.mark.parametrize("kwargs, needs", [
@@ -200,13 +247,42 @@ def radial_noise(m):
     return np.abs(r - total / count).mean()
 
 
+@pytest.mark.parametrize("continuity", ["C0", "C1", "C2"])
 @pytest.mark.parametrize("component", ["tangential_normal", "normal"])
-def test_smoothing_reduces_noise_keeps_volume(scene, component):
+def test_smoothing_reduces_noise_keeps_volume(scene, component, continuity):
     m = noisy_sphere(scene)
     noise0, vol0 = radial_noise(m), m.info()["volume"]
-    scene.plugins.smoother.smooth(m, iterations=5, component=component)
+    scene.plugins.smoother.smooth(m, iterations=5, component=component, continuity=continuity)
     assert radial_noise(m) < 0.5 * noise0
     assert abs(m.info()["volume"] - vol0) < 0.05 * vol0
+
+
+@pytest.mark.parametrize("continuity", ["C0", "C1", "C2"])
+def test_tangential_smoothing_keeps_the_noise_and_the_shape(scene, continuity):
+    m = noisy_sphere(scene)
+    noise0, vol0 = radial_noise(m), m.info()["volume"]
+    V0 = np.array(m.points, copy=True)
+    scene.plugins.smoother.smooth(m, iterations=5, component="tangential", continuity=continuity)
+    assert 0.9 * noise0 < radial_noise(m) < 1.2 * noise0 and not np.array_equal(np.array(m.points), V0)
+    assert abs(m.info()["volume"] - vol0) < 0.01 * vol0
+
+
+def test_c2_selection_only_moves_selected(scene):
+    m = noisy_sphere(scene)
+    V0 = np.array(m.points, copy=True)
+    m.selection.vertices[:300] = True
+    scene.plugins.smoother.smooth(m, iterations=3, continuity="C2", selection_only=True)
+    V1 = np.array(m.points)
+    assert np.array_equal(V0[300:], V1[300:]) and not np.array_equal(V0[:300], V1[:300])
+
+
+def test_smoothing_max_distance_bounds_the_normal_motion(scene):
+    m = noisy_sphere(scene)
+    m.update_normals()  # the smoother measures along these (OpenMesh's own normals)
+    V0, N0 = np.array(m.points, copy=True), np.array(m.vertex_normals, copy=True)
+    scene.plugins.smoother.smooth(m, iterations=20, max_distance=1e-3)
+    moved = np.einsum("ij,ij->i", np.array(m.points) - V0, N0)
+    assert np.abs(moved).max() <= 1e-3 * (1 + 1e-9) and np.abs(moved).max() > 0.9e-3
 
 
 def test_smoothing_selection_only_moves_selected(scene):

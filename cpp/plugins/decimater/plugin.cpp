@@ -25,14 +25,60 @@ namespace D = OpenMesh::Decimater;
 // Forwards the decimater's notifications to the job and aborts on cancel.
 class ProgressObserver : public D::Observer {
 public:
-    ProgressObserver(Progress& p, size_t total) : D::Observer(std::max<size_t>(1, total / 100)), p_(p), total_(total) {}
-    void notify(size_t step) override { p_.report(total_ ? double(step) / double(total_) : 0.0, "collapsing"); }
+    // offset: collapses of earlier rounds.
+    ProgressObserver(Progress& p, size_t total, size_t offset)
+        : D::Observer(std::max<size_t>(1, total / 100)), p_(p), total_(total), offset_(offset) {}
+    void notify(size_t step) override { p_.report(std::min(1.0, double(offset_ + step) / double(total_)), "collapsing"); }
     bool abort() const override { return p_.cancel_requested(); }
 
 private:
     Progress& p_;
-    size_t total_;
+    size_t total_, offset_;
 };
+
+// The quadric module (priority) plus the optional binary modules asked for.
+void add_modules(D::DecimaterT<TriMesh>& dec, FunctionCall& c) {
+    D::ModQuadricT<TriMesh>::Handle hq;
+    dec.add(hq);
+    // The quadric is a sum of squared distances: bound it by max_error^2.
+    if (c.has("max_error")) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"), true);
+    else dec.module(hq).unset_max_err();
+    if (c.get_bool("prevent_flips")) {
+        D::ModNormalFlippingT<TriMesh>::Handle h;
+        dec.add(h);
+    }
+    if (c.has("normal_deviation")) {
+        D::ModNormalDeviationT<TriMesh>::Handle h;
+        dec.add(h);
+        dec.module(h).set_normal_deviation(c.get_double("normal_deviation"));
+    }
+    if (c.has("edge_length")) {
+        D::ModEdgeLengthT<TriMesh>::Handle h;
+        dec.add(h);
+        dec.module(h).set_edge_length(c.get_double("edge_length"));
+        dec.module(h).set_binary(true);
+    }
+    if (c.has("aspect_ratio")) {
+        D::ModAspectRatioT<TriMesh>::Handle h;
+        dec.add(h);
+        dec.module(h).set_aspect_ratio(c.get_double("aspect_ratio"));
+        dec.module(h).set_binary(true);
+    }
+    if (c.has("roundness")) {
+        D::ModRoundnessT<TriMesh>::Handle h;
+        dec.add(h);
+        dec.module(h).set_min_angle(c.get_double("roundness"), true);
+    }
+    if (c.has("hausdorff")) {
+        D::ModHausdorffT<TriMesh>::Handle h;
+        dec.add(h);
+        dec.module(h).set_tolerance(c.get_double("hausdorff"));
+    }
+    if (c.get_bool("independent_sets")) {
+        D::ModIndependentSetsT<TriMesh>::Handle h;
+        dec.add(h);
+    }
+}
 
 Value decimate(FunctionCall& c) {
     const std::string fn = "decimater.decimate";
@@ -54,73 +100,44 @@ Value decimate(FunctionCall& c) {
     NumberDict out;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
-        mesh.update_face_normals();
-        std::vector<TriMesh::VertexHandle> locked;
-        if (lock)
-            for (auto vh : mesh.vertices())
-                if (mesh.property(work.vertex_selection(), vh) && !mesh.status(vh).locked()) {
-                    mesh.status(vh).set_locked(true);
-                    locked.push_back(vh);
-                }
+        // Vertices the user locks (lock_selected), kept apart from the locks
+        // ModIndependentSets sets around every collapse.
+        OpenMesh::VPropHandleT<uint8_t> user_locked;
+        mesh.add_property(user_locked);
+        for (auto vh : mesh.vertices())
+            mesh.property(user_locked, vh) = mesh.status(vh).locked() || (lock && mesh.property(work.vertex_selection(), vh));
 
-        D::DecimaterT<TriMesh> dec(mesh);
-        D::ModQuadricT<TriMesh>::Handle hq;
-        dec.add(hq);
-        // The quadric is a sum of squared distances: bound it by max_error^2.
-        if (by_error) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"), true);
-        else dec.module(hq).unset_max_err();
-        if (c.get_bool("prevent_flips")) {
-            D::ModNormalFlippingT<TriMesh>::Handle h;
-            dec.add(h);
-        }
-        if (c.has("normal_deviation")) {
-            D::ModNormalDeviationT<TriMesh>::Handle h;
-            dec.add(h);
-            dec.module(h).set_normal_deviation(c.get_double("normal_deviation"));
-        }
-        if (c.has("edge_length")) {
-            D::ModEdgeLengthT<TriMesh>::Handle h;
-            dec.add(h);
-            dec.module(h).set_edge_length(c.get_double("edge_length"));
-            dec.module(h).set_binary(true);
-        }
-        if (c.has("aspect_ratio")) {
-            D::ModAspectRatioT<TriMesh>::Handle h;
-            dec.add(h);
-            dec.module(h).set_aspect_ratio(c.get_double("aspect_ratio"));
-            dec.module(h).set_binary(true);
-        }
-        if (c.has("roundness")) {
-            D::ModRoundnessT<TriMesh>::Handle h;
-            dec.add(h);
-            dec.module(h).set_min_angle(c.get_double("roundness"), true);
-        }
-        if (c.has("hausdorff")) {
-            D::ModHausdorffT<TriMesh>::Handle h;
-            dec.add(h);
-            dec.module(h).set_tolerance(c.get_double("hausdorff"));
-        }
-        if (c.get_bool("independent_sets")) {
-            D::ModIndependentSetsT<TriMesh>::Handle h;
-            dec.add(h);
-        }
-        if (!dec.initialize()) throw InvalidInput(fn + ": the decimater could not be initialized");
-
-        size_t nv = mesh.n_vertices(), nf = mesh.n_faces();
-        size_t tv = by_vertices ? size_t(c.get_int("vertices")) : 0;
-        size_t tf = by_faces ? size_t(c.get_int("faces")) : 0;
-        size_t expected = nv - std::min(nv, std::max(tv, by_faces ? (nv * tf) / std::max<size_t>(nf, 1) : 0));
-        ProgressObserver observer(c.progress, std::max<size_t>(expected, 1));
-        dec.set_observer(&observer);
+        const size_t nv = mesh.n_vertices(), nf = mesh.n_faces();
+        const size_t tv = by_vertices ? size_t(c.get_int("vertices")) : 0;
+        const size_t tf = by_faces ? size_t(c.get_int("faces")) : 0;
+        const size_t expected = nv - std::min(nv, std::max(tv, by_faces ? (nv * tf) / std::max<size_t>(nf, 1) : 0));
+        const bool independent = c.get_bool("independent_sets");
         c.progress.report(0.0, "collapsing");
         size_t collapses = 0;
-        if (by_faces) collapses = dec.decimate_to_faces(tv, tf);
-        else if (by_vertices) collapses = dec.decimate_to(tv);
-        else collapses = dec.decimate(0);
-        dec.set_observer(nullptr);
-        c.progress.check_cancel();
-
-        for (auto vh : locked) mesh.status(vh).set_locked(false);
+        // A round decimates until the target is met or no collapse is legal.
+        // With independent sets a round collapses one independent set, so
+        // rounds repeat, the module's locks lifted, until the target is met.
+        while (true) {
+            for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(mesh.property(user_locked, vh));
+            mesh.update_face_normals();
+            D::DecimaterT<TriMesh> dec(mesh);
+            add_modules(dec, c);
+            if (!dec.initialize()) throw InvalidInput(fn + ": the decimater could not be initialized");
+            ProgressObserver observer(c.progress, std::max<size_t>(expected, 1), collapses);
+            dec.set_observer(&observer);
+            size_t done = 0;
+            if (by_faces) done = dec.decimate_to_faces(tv, tf);
+            else if (by_vertices) done = dec.decimate_to(tv);
+            else done = dec.decimate(0);
+            dec.set_observer(nullptr);
+            c.progress.check_cancel();
+            mesh.garbage_collection();
+            collapses += done;
+            const bool reached = (by_vertices && mesh.n_vertices() <= tv) || (by_faces && mesh.n_faces() <= tf);
+            if (!independent || done == 0 || reached) break;
+        }
+        for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(false);
+        mesh.remove_property(user_locked);
         algo::finish(work, true);
         out["vertices"] = double(mesh.n_vertices());
         out["faces"] = double(mesh.n_faces());
@@ -148,12 +165,16 @@ void init(PluginContext& ctx) {
             .at_least(0),
         param("normal_deviation", ValueType::Double, "largest normal change of a face in degrees (ModNormalDeviation)")
             .range(0, 180),
-        param("edge_length", ValueType::Double, "forbid collapses creating edges longer than this (ModEdgeLength)")
+        param("edge_length", ValueType::Double, "collapse only edges shorter than this (ModEdgeLength)")
             .at_least(0),
         param("aspect_ratio", ValueType::Double, "smallest allowed triangle aspect ratio (ModAspectRatio)").at_least(1),
         param("roundness", ValueType::Double, "smallest allowed triangle angle in degrees (ModRoundness)").range(0, 60),
-        param("hausdorff", ValueType::Double, "largest Hausdorff distance to the input (ModHausdorff)").at_least(0),
-        param("independent_sets", ValueType::Bool, "collapse independent sets only (ModIndependentSets)", false),
+        param("hausdorff", ValueType::Double,
+              "largest distance of any input vertex from the result (ModHausdorff; measured at the input's "
+              "vertices, so the sampled surface distance may be somewhat larger)")
+            .at_least(0),
+        param("independent_sets", ValueType::Bool,
+              "collapse in rounds of independent sets (ModIndependentSets: no two collapses of a round touch)", false),
         param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
         param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),
     };

@@ -1,1 +1,1 @@
-openflipper_add_plugin(smoother SOURCES plugin.cpp LIBS of_types)
+openflipper_add_plugin(smoother SOURCES plugin.cpp tri_laplace.cpp LIBS of_types)

@@ -6,6 +6,7 @@
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
+#include "openflipper/plugins/smoother/tri_laplace.h"
 
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 
@@ -36,13 +37,26 @@ Value smooth(FunctionCall& c) {
             mesh.status(vh).set_feature(keep_features && mesh.property(work.vertex_feature(), vh));
         }
         for (auto eh : mesh.edges()) mesh.status(eh).set_feature(keep_features && mesh.property(work.edge_feature(), eh));
-        Smoother smoother(mesh);
-        smoother.skip_features(keep_features);
-        smoother.initialize(component, continuity);
-        for (int i = 0; i < iterations; ++i) {
-            c.progress.check_cancel();
-            c.progress.report(double(i) / iterations, "smoothing");
-            smoother.smooth(1);
+        if (continuity == Smoother::C2) {
+            // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
+            auto comp2 = comp == "tangential" ? smooth::Component::Tangential
+                         : comp == "normal"   ? smooth::Component::Normal
+                                              : smooth::Component::Both;
+            for (int i = 0; i < iterations; ++i) {
+                c.progress.check_cancel();
+                c.progress.report(double(i) / iterations, "smoothing");
+                smooth::tri_laplace_step(mesh, comp2, keep_features);
+            }
+        } else {
+            Smoother smoother(mesh);
+            smoother.skip_features(keep_features);
+            smoother.initialize(component, continuity);
+            if (c.has("max_distance")) smoother.set_absolute_local_error(c.get_double("max_distance"));
+            for (int i = 0; i < iterations; ++i) {
+                c.progress.check_cancel();
+                c.progress.report(double(i) / iterations, "smoothing");
+                smoother.smooth(1);
+            }
         }
         for (auto vh : mesh.vertices()) {
             mesh.status(vh).set_selected(false);
@@ -62,7 +76,8 @@ void init(PluginContext& ctx) {
     f.plugin = "smoother";
     f.name = "smooth";
     f.doc = "Moves vertices towards the (umbrella) Laplacian of their neighbours, `iterations` times, in the tangent "
-            "plane, along the normal or both; C1/C2 use the squared/cubed Laplacian. Boundary vertices stay. "
+            "plane, along the normal or both; C1/C2 use the squared/cubed Laplacian (C2: our own step, OpenMesh's "
+            "smoother has none). Boundary vertices stay (C1/C2: also the rings next to the boundary). "
             "Returns the object. Undoable.";
     f.long_running = true;
     f.params = {
@@ -74,6 +89,10 @@ void init(PluginContext& ctx) {
             .one_of({"C0", "C1", "C2"}),
         param("selection_only", ValueType::Bool, "move only the selected vertices", false),
         param("preserve_features", ValueType::Bool, "keep feature vertices and edges fixed", false),
+        param("max_distance", ValueType::Double,
+              "C0/C1, normal or both components: largest distance a vertex may move along its normal "
+              "from where it started (OpenMesh's local error check)")
+            .at_least(0),
     };
     f.fn = smooth;
     ctx.add_function(std::move(f));

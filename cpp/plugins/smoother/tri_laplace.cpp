@@ -1,0 +1,67 @@
+#include "openflipper/plugins/smoother/tri_laplace.h"
+
+#include <vector>
+
+namespace of::smooth {
+
+using V3 = TriMesh::Point;
+
+namespace {
+
+// Uniform umbrella of a per-vertex field: mean of the neighbours - self.
+std::vector<V3> umbrella(const TriMesh& m, const std::vector<V3>& x) {
+    std::vector<V3> out(x.size(), V3(0, 0, 0));
+    for (auto v : m.vertices()) {
+        V3 s(0, 0, 0);
+        int n = 0;
+        for (auto w : m.vv_range(v)) s += x[size_t(w.idx())], ++n;
+        if (n) out[size_t(v.idx())] = s / double(n) - x[size_t(v.idx())];
+    }
+    return out;
+}
+
+std::vector<uint8_t> active_vertices(TriMesh& m, bool skip_features) {
+    bool any_selected = false;
+    for (auto v : m.vertices()) any_selected = any_selected || m.status(v).selected();
+    std::vector<uint8_t> active(m.n_vertices(), 0), near_boundary(m.n_vertices(), 0);
+    for (auto v : m.vertices()) {
+        bool a = (!any_selected || m.status(v).selected()) && !m.is_boundary(v) && !m.status(v).locked();
+        if (skip_features) {
+            a = a && !m.status(v).feature();
+            for (auto e : m.ve_range(v)) a = a && !m.status(e).feature();
+        }
+        active[size_t(v.idx())] = a;
+        near_boundary[size_t(v.idx())] = m.is_boundary(v);
+    }
+    // Two rings next to the boundary stay, so L^3 sees a fixed border.
+    for (int ring = 0; ring < 2; ++ring) {
+        std::vector<uint8_t> next = near_boundary;
+        for (auto v : m.vertices())
+            if (near_boundary[size_t(v.idx())])
+                for (auto w : m.vv_range(v)) next[size_t(w.idx())] = 1;
+        near_boundary.swap(next);
+    }
+    for (size_t i = 0; i < active.size(); ++i) active[i] = active[i] && !near_boundary[i];
+    return active;
+}
+
+}  // namespace
+
+void tri_laplace_step(TriMesh& m, Component component, bool skip_features) {
+    m.update_face_normals();
+    m.update_vertex_normals();
+    std::vector<V3> p(m.n_vertices());
+    for (auto v : m.vertices()) p[size_t(v.idx())] = m.point(v);
+    const std::vector<V3> l3 = umbrella(m, umbrella(m, umbrella(m, p)));
+    const std::vector<uint8_t> active = active_vertices(m, skip_features);
+    for (auto v : m.vertices()) {
+        if (!active[size_t(v.idx())]) continue;
+        V3 d = 0.2 * l3[size_t(v.idx())];
+        const V3 n = m.normal(v);
+        if (component == Component::Tangential) d -= n * OpenMesh::dot(d, n);
+        else if (component == Component::Normal) d = n * OpenMesh::dot(d, n);
+        m.set_point(v, m.point(v) + d);
+    }
+}
+
+}  // namespace of::smooth
