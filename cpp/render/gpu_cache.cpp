@@ -59,9 +59,8 @@ template <class T>
 void put(Backend& b, BufferHandle& h, const std::vector<T>& v, uint64_t& bytes) {
     if (!h.valid()) h = b.create_buffer();
     size_t n = v.size() * sizeof(T);
-    std::vector<T> one;
     if (n == 0) {  // keep buffers non-empty so storage bindings are valid
-        one.resize(16 / sizeof(T) + 1);
+        const std::vector<T> one(16 / sizeof(T) + 1);
         b.upload(h, one.data(), one.size() * sizeof(T));
         bytes += one.size() * sizeof(T);
         return;
@@ -161,13 +160,13 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
         auto& o = const_cast<MO&>(obj);
         const uint8_t* fs = o.face_selection_data();
         std::vector<uint32_t> packed((tri_face.size() + 3) / 4, 0u);
-        bool any = false;
+        bool selected = false;
         for (size_t t = 0; t < tri_face.size(); ++t)
             if (fs && fs[tri_face[t]]) {
                 packed[t >> 2] |= 1u << ((t & 3) * 8);
-                any = true;
+                selected = true;
             }
-        g.has_selection = any;
+        g.has_selection = selected;
         put(b, g.face_selection, packed, bytes);
     }
     if (color) {

@@ -172,7 +172,7 @@ void Renderer::submit(Frame& f, const std::vector<RenderObject>& objects) {
         b.set_uniform("u_ambient", &ro.material.ambient, 1);
         b.set_uniform("u_shininess", &ro.material.shininess, 1);
         b.set_uniform("u_point_size", &ro.state.point_size, 1);
-        for (auto& [name, v] : ro.uniforms) b.set_uniform(name.c_str(), v.data(), 4);
+        for (auto& [uniform, v] : ro.uniforms) b.set_uniform(uniform.c_str(), v.data(), 4);
         b.apply_state(ro.state);
         b.draw(ro);
     }
