@@ -34,6 +34,15 @@ namespace {
 constexpr int kMaxRecent = 10;
 const char* kFileFilter = "Meshes and point clouds (*.off *.obj *.ply *.stl *.om *.xyz *.pts);;All files (*)";
 
+// Empties a menu whose action may be running right now: deleted on the next turn, not under it.
+void clear_later(QMenu* menu) {
+    for (QAction* a : menu->actions()) {
+        menu->removeAction(a);
+        if (a->parent() == menu || !a->parent()) a->deleteLater();
+    }
+    for (auto* g : menu->findChildren<QActionGroup*>(QString(), Qt::FindDirectChildrenOnly)) g->deleteLater();
+}
+
 QDockWidget* dock(QMainWindow* w, const QString& title, QWidget* content, Qt::DockWidgetArea area) {
     auto* d = new QDockWidget(title, w);
     d->setObjectName(title);
@@ -170,7 +179,7 @@ void MainWindow::rebuild_view_menus() {
     post_menu_->setTitle("Post-processors" + which);
     projection_menu_->setTitle("Projection" + which);
 
-    renderer_menu_->clear();
+    clear_later(renderer_menu_);
     auto* group = new QActionGroup(renderer_menu_);
     for (const std::string& name : of::renderer_names()) {
         QAction* a = renderer_menu_->addAction(QString::fromStdString(name), [this, name] {
@@ -185,7 +194,7 @@ void MainWindow::rebuild_view_menus() {
         a->setChecked(vp.renderer == name);
         group->addAction(a);
     }
-    draw_mode_menu_->clear();
+    clear_later(draw_mode_menu_);
     for (const std::string& name : of::draw_mode_names()) {
         of::DrawMode m = of::parse_draw_mode(name);
         QAction* a = draw_mode_menu_->addAction(QString::fromStdString(name), [this, m](bool on) {
@@ -193,13 +202,12 @@ void MainWindow::rebuild_view_menus() {
             auto bits = uint32_t(v.draw_mode);
             bits = on ? bits | uint32_t(m) : bits & ~uint32_t(m);
             if (bits != 0) v.draw_mode = of::DrawMode(bits);  // at least one mode stays
-            rebuild_view_menus();
             viewports_->update();
         });
         a->setCheckable(true);
         a->setChecked(of::has(vp.draw_mode, m));
     }
-    post_menu_->clear();
+    clear_later(post_menu_);
     for (const std::string& name : of::post_processor_names()) {
         QAction* a = post_menu_->addAction(QString::fromStdString(name), [this, name](bool on) {
             size_t k = size_t(viewports_->active());
@@ -216,7 +224,7 @@ void MainWindow::rebuild_view_menus() {
         a->setCheckable(true);
         a->setChecked(std::find(vp.post_processors.begin(), vp.post_processors.end(), name) != vp.post_processors.end());
     }
-    projection_menu_->clear();
+    clear_later(projection_menu_);
     auto* proj = new QActionGroup(projection_menu_);
     bool ortho = vp.camera->projection() == of::Camera::Projection::Orthographic;
     QAction* persp = projection_menu_->addAction("Perspective", [this] {
@@ -298,7 +306,7 @@ void MainWindow::add_recent(const QString& path) {
 }
 
 void MainWindow::rebuild_recent_menu() {
-    recent_menu_->clear();
+    clear_later(recent_menu_);  // a recent-file action may be what runs now
     for (const QString& p : recent_files()) recent_menu_->addAction(p, [this, p] { load({p}); });
     recent_menu_->setEnabled(!recent_menu_->isEmpty());
 }

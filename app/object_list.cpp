@@ -92,16 +92,19 @@ QTreeWidgetItem* ObjectList::item_of(int id) const {
     return nullptr;
 }
 
+// Both run from itemChanged: the rebuild waits until the item's own signal has returned.
 void ObjectList::rename(int id, const QString& name) {
     with_python("rename", [&] { py_scene_.attr("object")(id).attr("name") = name.toStdString(); });
-    refresh();
+    QMetaObject::invokeMethod(this, [this] { refresh(); }, Qt::QueuedConnection);
 }
 
 void ObjectList::set_flag(int id, Column column, bool on) {
     const char* attr = column == kVisible ? "visible" : column == kTarget ? "target" : "source";
     with_python(std::string("set ") + attr, [&] { py_scene_.attr("object")(id).attr(attr) = on; });
-    refresh();
-    Q_EMIT changed_by_user();
+    QMetaObject::invokeMethod(this, [this] {
+        refresh();
+        Q_EMIT changed_by_user();
+    }, Qt::QueuedConnection);
 }
 
 void ObjectList::remove_selected() {

@@ -25,7 +25,7 @@ public:
     QTreeWidgetItem* item_of(int id) const;
 
     // The actions (menu, keys, tests): through the Python Scene API.
-    void rename(int id, const QString& name);
+    void rename(int id, const QString& name);              // the list catches up on the next event-loop turn
     void set_flag(int id, Column column, bool on);
     void remove_selected();
     void group_selected(const QString& name = "group");

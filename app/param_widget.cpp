@@ -173,6 +173,8 @@ std::optional<of::Value> ParamWidget::value() const {
     return of::Value(t.toStdString());
 }
 
+bool ParamWidget::optional_unset() const { return given_ && !given_->isChecked(); }
+
 QString ParamWidget::text() const {
     if (auto* sb = qobject_cast<QSpinBox*>(input_)) return QString::number(sb->value());
     if (auto* ds = qobject_cast<QDoubleSpinBox*>(input_)) return QString::number(ds->value(), 'g', 17);

@@ -27,6 +27,8 @@ public:
     void set_text(const QString& text);
     QString text() const;
     void refresh_objects();  // the scene's objects changed
+    QWidget* input() const { return input_; }
+    bool optional_unset() const;  // an optional parameter whose box is unchecked
 
 private:
     of::ParamSpec spec_;

@@ -4,7 +4,10 @@
 #include <QApplication>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QSpinBox>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
@@ -157,6 +160,14 @@ void bind_test_hooks(py::module_& m) {
             }
             t.app->process_events(0);
         }, "Types text into the console (each line followed by Return).")
+        .def("console_key", [](const TestHooks& t, const std::string& key) {
+            ConsoleInput* in = t.app->window().console().input();
+            in->setFocus();
+            QKeySequence seq(QString::fromStdString(key));
+            if (seq.isEmpty()) throw py::value_error("unknown key '" + key + "'");
+            QTest::keyClick(in, Qt::Key(seq[0].key()), seq[0].keyboardModifiers());
+            return in->text().toStdString();
+        }, "A key in the console input (e.g. 'Up' for history); returns the input line.")
         .def("console_complete", [](const TestHooks& t, const std::string& text) {
             ConsoleInput* in = t.app->window().console().input();
             in->setFocus();
@@ -171,6 +182,26 @@ void bind_test_hooks(py::module_& m) {
                                  std::map<std::string, std::string> values) { start_form(*t.app, plugin, fn, values); },
              py::arg("plugin"), py::arg("function"), py::arg("values") = std::map<std::string, std::string>{},
              "Fills a toolbox form (values as typed text) and clicks Run; returns at once.")
+        .def("toolbox_form", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
+            py::list out;
+            for (ParamWidget* p : form_of(*t.app, plugin, fn)->params()) {
+                py::dict d;
+                QWidget* in = p->input();
+                d["name"] = p->spec().name;
+                d["widget"] = std::string(in->metaObject()->className());
+                d["text"] = p->text().toStdString();
+                d["given"] = !p->optional_unset();
+                if (auto* sb = qobject_cast<QSpinBox*>(in)) d["range"] = py::make_tuple(sb->minimum(), sb->maximum());
+                if (auto* ds = qobject_cast<QDoubleSpinBox*>(in)) d["range"] = py::make_tuple(ds->minimum(), ds->maximum());
+                if (auto* co = qobject_cast<QComboBox*>(in)) {
+                    std::vector<std::string> items;
+                    for (int i = 0; i < co->count(); ++i) items.push_back(co->itemText(i).toStdString());
+                    d["choices"] = items;
+                }
+                out.append(d);
+            }
+            return out;
+        }, "The generated widgets of a form: name, widget class, text, given, range, choices.")
         .def("toolbox_status", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
             return status(*form_of(*t.app, plugin, fn));
         }, "busy, progress (the bar, 0..1), state and message of the last run.")

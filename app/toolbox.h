@@ -27,6 +27,7 @@ public:
     const std::string& plugin() const { return plugin_; }
     const std::string& name() const { return name_; }
     ParamWidget* param(const std::string& name) const;  // nullptr when there is none
+    const std::vector<ParamWidget*>& params() const { return params_; }
     QPushButton* run_button() const { return run_; }
     QPushButton* cancel_button() const { return cancel_; }
     bool busy() const { return job_ >= 0; }

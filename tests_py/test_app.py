@@ -98,6 +98,7 @@ try:
     mesh = scene.objects[0]
     out["objects"] = [o.name for o in scene.objects]
     out["app_scene_is_default"] = app.scene is of.default_scene()
+    out["python"] = {"prefix": sys.prefix, "package": of.__file__, "executable": sys.executable}
     app.window.view_size = VIEW_SIZE
     app.process_events(0.2)
     v = app.views[0]
@@ -122,7 +123,12 @@ try:
     app.test.wheel(0, 240, 180, 2)
     d1 = np.linalg.norm(np.array(v.camera.eye) - np.array(v.camera.center))
     out["wheel_distance_ratio"] = float(d1 / d0)
+    c0 = np.array(v.camera.center)
+    app.test.drag(0, [(240, 180), (200, 160)], "middle")
+    out["pan_moved_center"] = float(np.linalg.norm(np.array(v.camera.center) - c0))
     app.test.key("A")
+    lo, hi = scene.bounding_box()
+    out["view_all_center_px"] = list(v.camera.project((np.array(lo) + np.array(hi)) / 2)[:2])
     v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
     v.view_all()
 
@@ -156,6 +162,9 @@ try:
 
     # -- a toolbox job: decimate to 2000 vertices through the generated form
     out["toolbox_functions"] = app.window.toolbox_functions
+    out["toolbox_forms"] = {f: app.test.toolbox_form(*f.split(".")) for f in ("decimater.decimate", "smoother.smooth")}
+    out["registry"] = {f"{s['plugin']}.{s['name']}": s for s in of._core.functions("")}
+    out["selectors"] = scene.selectors()
     r = app.test.run_toolbox("decimater", "decimate", {"vertices": "2000"})
     out["toolbox"] = r
     out["vertices_after_toolbox"] = mesh.n_vertices
@@ -167,10 +176,29 @@ try:
     app.test.console_type("print('count', len(scene.objects))")
     app.test.console_type("1/0")
     out["completion"] = app.test.console_complete("scene.objec")
+    out["history_up"] = [app.test.console_key("Up"), app.test.console_key("Up")]
     out["name_after_console"] = mesh.name
     out["console_output"] = app.window.console_output
     app.process_events(0.1)
     out["object_list"] = app.window.object_list()
+    app.test.object_list_check(mesh.id, "target", False)
+    out["primitives_without_target"] = app.window.selection_primitives
+    app.test.object_list_check(mesh.id, "target", True)
+    out["primitives_with_target"] = app.window.selection_primitives
+    # misuse from scripts: clear errors, nothing breaks
+    errors = {}
+    for name, fn in [("view index", lambda: app.views[7]), ("layout", lambda: setattr(app.window, "layout", "triple")),
+                     ("renderer", lambda: setattr(app.views[0], "renderer", "nope")),
+                     ("draw mode", lambda: setattr(app.views[0], "draw_mode", "glow")),
+                     ("resize", lambda: app.views[0].resize(10, 10)),
+                     ("tool", lambda: app.window.set_selection_tool("face", "lasso")),
+                     ("toolbox", lambda: app.test.run_toolbox("decimater", "decimate", {"vertices": "-5"}))]:
+        try:
+            fn()
+            errors[name] = None
+        except Exception as exc:
+            errors[name] = f"{type(exc).__name__}: {exc}"
+    out["misuse"] = errors
 
     out["errors"] = app.window.log_records(40)
 except Exception:
@@ -209,6 +237,14 @@ def test_app_starts_with_the_file_in_the_default_scene(bunny_run):
     assert result["view_size"] == list(VIEW_SIZE)
 
 
+def test_embedded_interpreter_uses_this_environment_and_package(bunny_run):
+    _, result, _ = bunny_run
+    py = result["python"]
+    assert py["prefix"] == sys.prefix  # the venv's site-packages
+    assert py["package"] == of.__file__  # the same openflipper this test imports
+    assert Path(py["executable"]).name.startswith("python")  # subprocesses get an interpreter, not the app
+
+
 def test_viewport_image_matches_reference_and_headless_render(bunny_run, data_dir):
     _, result, tmp = bunny_run
     img = np.load(tmp / "view.npy")
@@ -241,6 +277,9 @@ def test_mouse_navigation_moves_the_camera(bunny_run):
     _, result, _ = bunny_run
     assert result["orbit_moved_eye"] > 1e-3
     assert result["wheel_distance_ratio"] == pytest.approx(1 / 1.15 ** 2, rel=1e-9)
+    assert result["pan_moved_center"] > 1e-4
+    # A: view all centers the scene's bounding box in the viewport
+    np.testing.assert_allclose(result["view_all_center_px"], [VIEW_SIZE[0] / 2, VIEW_SIZE[1] / 2], atol=0.5)
 
 
 def point_in_polygon(pts, poly):
@@ -252,10 +291,17 @@ def point_in_polygon(pts, poly):
     return crosses.sum(axis=1) % 2 == 1
 
 
+def test_selection_toolbar_offers_what_the_selectors_registered_for_targets(bunny_run):
+    _, result, _ = bunny_run
+    mesh_selector = result["selectors"]["TriangleMesh"]
+    assert set(result["primitives"]) == set(mesh_selector)
+    assert set(result["metaphors"]) == set(mesh_selector["face"])
+    assert result["primitives_without_target"] == []  # nothing to select when no object is a target
+    assert set(result["primitives_with_target"]) == set(mesh_selector)
+
+
 def test_lasso_by_mouse_selects_the_faces_inside(bunny_run, data_dir):
     _, result, _ = bunny_run
-    assert "face" in result["primitives"] and "vertex" in result["primitives"]
-    assert {"volume_lasso", "surface_lasso", "sphere", "toggle"} <= set(result["metaphors"])
     scene = of.Scene()
     mesh = scene.load(data_dir / "meshes" / "bunny.off")
     centroids = mesh.points[mesh.faces].mean(axis=1)
@@ -287,6 +333,29 @@ def test_sphere_radius_by_wheel_and_click(bunny_run):
     assert result["log_after_sphere"].startswith("scene.plugins.selection.select_vertices(obj=scene.object(1), indices=[")
 
 
+def test_toolbox_widgets_follow_the_registry(bunny_run):
+    _, result, _ = bunny_run
+    for name, form in result["toolbox_forms"].items():
+        spec = result["registry"][name]
+        assert [p["name"] for p in form] == [p["name"] for p in spec["params"]]
+        for w, p in zip(form, spec["params"]):
+            expected = {"int": "QSpinBox", "float": "QDoubleSpinBox", "bool": "QCheckBox", "object": "QComboBox",
+                        "str": "QComboBox" if p["choices"] else "QLineEdit"}[p["type"]]
+            assert w["widget"] == expected, (name, p["name"])
+            if p["choices"]:
+                assert w["choices"] == p["choices"] and w["text"] == p["default"]
+            if p["type"] in ("int", "float"):
+                lo, hi = w["range"]
+                assert lo == (p["min"] if p["min"] is not None else lo) and hi == (p["max"] if p["max"] is not None else hi)
+                assert (p["min"] is None or lo == p["min"]) and (p["max"] is None or hi == p["max"])
+                assert w["given"] == (p["default"] is not None)
+                if p["default"] is not None:
+                    assert float(w["text"]) == p["default"]
+            if p["type"] == "bool":
+                assert w["text"] == ("true" if p["default"] else "false")
+    assert result["toolbox_forms"]["decimater.decimate"][0]["text"] == "bunny.off (TriangleMesh, id 1)"
+
+
 def test_toolbox_runs_a_job_and_logs_it(bunny_run):
     _, result, _ = bunny_run
     assert "decimater.decimate" in result["toolbox_functions"]
@@ -304,7 +373,20 @@ def test_console_changes_the_scene_and_captures_output(bunny_run):
     assert "count 1" in out
     assert "ZeroDivisionError" in out
     assert result["completion"] in ("scene.object", "scene.objects")
+    assert result["history_up"] == ["1/0", "print('count', len(scene.objects))"]
     assert result["object_list"][0][0] == "renamed in console"
+
+
+def test_misuse_from_scripts_raises_clear_errors(bunny_run):
+    _, result, _ = bunny_run
+    m = result["misuse"]
+    assert m["view index"].startswith("IndexError")
+    assert m["layout"].startswith("ValueError") and "quad" in m["layout"]
+    assert m["renderer"].startswith("ValueError") and "shaded" in m["renderer"]
+    assert m["draw mode"].startswith("ValueError") and "wireframe" in m["draw mode"]
+    assert m["resize"].startswith("AttributeError") and "window" in m["resize"]
+    assert m["tool"].startswith("ValueError") and "lasso" in m["tool"]
+    assert m["toolbox"].startswith("ValueError") and "outside" in m["toolbox"]
 
 
 def test_app_closes_cleanly_without_errors(bunny_run):
