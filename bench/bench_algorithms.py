@@ -1,0 +1,225 @@
+#!/usr/bin/env python3
+"""Geometry processing at about 1M triangles: openflipper's plug-ins against
+Open3D, fast-simplification, pymeshlab and trimesh, in one run.
+
+Input: ../shared/data/meshes/igea.ply after one Loop step (our subdivider),
+1.07M triangles. Tasks:
+  decimate  to 100k faces: decimater.decimate vs Open3D
+            simplify_quadric_decimation, fast_simplification.simplify,
+            pymeshlab meshing_decimation_quadric_edge_collapse
+  loop      one Loop step of igea (269k -> 1.07M triangles): subdivider vs
+            Open3D subdivide_loop, trimesh.remesh.subdivide_loop
+  smooth    10 Laplacian iterations, lambda 0.5 (uniform weights):
+            smoother.smooth (OpenMesh's Jacobi-Laplace, C0, both components)
+            vs Open3D filter_smooth_laplacian, trimesh.smoothing.filter_laplacian
+
+Times are the fastest of --repeat runs (our calls include the copy kept for
+undo). Quality is meshcompare.compare of each result against the task's
+input (hausdorff / mean, sampled both ways, relative to the bounding-box
+diagonal); for Loop, the result against ours. ratio = peer time / our time
+(> 1: we are faster). Not a test: needs the optional peers, none of which
+the test suite requires (pip install open3d fast-simplification pymeshlab;
+Open3D's wheel needs libusb-1.0-0 from apt).
+
+    PYTHONPATH=<build>/pydev python bench/bench_algorithms.py [--repeat 1] [--samples 200000]
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import importlib.metadata
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+DATA = ROOT.parent / "shared" / "data"
+os.environ.setdefault("OPENFLIPPER_PROGRESS", "0")
+
+import openflipper as of  # noqa: E402
+
+
+def try_import(name: str):
+    """(module, None) or (None, why it cannot be imported)."""
+    try:
+        return importlib.import_module(name), None
+    except Exception as exc:  # ImportError, OSError from a missing shared library...
+        return None, f"{type(exc).__name__}: {exc}".splitlines()[0]
+
+
+def best_of(repeat: int, fn):
+    """(fastest seconds, result of the last run)."""
+    best, out = float("inf"), None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        out = fn()
+        best = min(best, time.perf_counter() - t)
+    return best, out
+
+
+class Bench:
+    def __init__(self, repeat: int, samples: int):
+        self.repeat, self.samples = repeat, samples
+        self.scene = of.Scene()
+        self.rows: list[tuple] = []
+
+    def mesh(self, V, F, name="result"):
+        m = self.scene.add(of.TriangleMesh.from_arrays(np.ascontiguousarray(V, dtype=np.float64),
+                                                       np.ascontiguousarray(F, dtype=np.int32)))
+        m.name = name
+        return m
+
+    def quality(self, result, reference, diag):
+        c = self.scene.plugins.meshcompare.compare(result, reference, samples=self.samples, progress=False)
+        return c["hausdorff"] / diag, c["mean"] / diag
+
+    def row(self, task, who, seconds, faces, quality, ours_seconds=None, note=""):
+        ratio = "" if ours_seconds is None else f"{seconds / ours_seconds:.2f}"
+        h, mean = quality if quality else (float("nan"), float("nan"))
+        self.rows.append((task, who, f"{seconds:.3f}", ratio, str(faces), f"{h:.2e}", f"{mean:.2e}", note))
+        print(f"  {task:9s} {who:22s} {seconds:8.3f} s  faces {faces:>8}  hausdorff {h:.2e}  mean {mean:.2e}  {note}",
+              flush=True)
+
+    def skip(self, task, who, why):
+        self.rows.append((task, who, "-", "-", "-", "-", "-", f"skipped: {why}"))
+        print(f"  {task:9s} {who:22s} skipped: {why}", flush=True)
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=1)
+    ap.add_argument("--samples", type=int, default=200000, help="meshcompare samples per mesh")
+    ap.add_argument("--faces", type=int, default=100000, help="decimation target")
+    args = ap.parse_args()
+
+    o3d, o3d_err = try_import("open3d")
+    fs, fs_err = try_import("fast_simplification")
+    pml, pml_err = try_import("pymeshlab")
+    trimesh, tm_err = try_import("trimesh")
+    if o3d is not None:
+        o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
+    b = Bench(args.repeat, args.samples)
+    sc = b.scene
+    def version(module, dist, err):
+        if module is None:
+            return f"missing ({err})"
+        try:
+            return importlib.metadata.version(dist)
+        except importlib.metadata.PackageNotFoundError:
+            return "?"
+    print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f} (timings of one run share it); "
+          f"peers: open3d {version(o3d, 'open3d', o3d_err)}, fast-simplification {version(fs, 'fast-simplification', fs_err)}, "
+          f"pymeshlab {version(pml, 'pymeshlab', pml_err)}, trimesh {version(trimesh, 'trimesh', tm_err)}", flush=True)
+
+    igea = sc.load(str(DATA / "meshes" / "igea.ply"))
+    V0, F0 = np.array(igea.points), np.array(igea.faces)
+    diag0 = float(np.linalg.norm(V0.max(0) - V0.min(0)))
+
+    # -- Loop subdivision: igea -> ~1.07M triangles (also the input of the other tasks)
+    print("loop subdivision of igea", flush=True)
+    work = [None]
+
+    def ours_loop():
+        work[0] = b.mesh(V0, F0, "igea")
+        t = time.perf_counter()
+        sc.plugins.subdivider.subdivide(work[0], algorithm="loop", steps=1, progress=False)
+        return time.perf_counter() - t
+    t_loop = min(ours_loop() for _ in range(args.repeat))
+    big = work[0]
+    V1, F1 = np.array(big.points), np.array(big.faces)
+    diag1 = float(np.linalg.norm(V1.max(0) - V1.min(0)))
+    b.row("loop", "openflipper", t_loop, len(F1), (0.0, 0.0))
+    if o3d is not None:
+        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V0), o3d.utility.Vector3iVector(F0))
+        t, r = best_of(args.repeat, lambda: src.subdivide_loop(number_of_iterations=1))
+        res = b.mesh(np.asarray(r.vertices), np.asarray(r.triangles))
+        b.row("loop", "open3d", t, len(r.triangles), b.quality(res, big, diag1), t_loop, "vs ours")
+    else:
+        b.skip("loop", "open3d", o3d_err)
+    if trimesh is not None:
+        t, (v, f) = best_of(args.repeat, lambda: trimesh.remesh.subdivide_loop(V0, F0, iterations=1))
+        res = b.mesh(v, f)
+        b.row("loop", "trimesh", t, len(f), b.quality(res, big, diag1), t_loop, "vs ours")
+    else:
+        b.skip("loop", "trimesh", tm_err)
+
+    # -- Decimation of the 1M mesh to 100k faces
+    target = args.faces
+    print(f"decimation {len(F1)} -> {target} faces", flush=True)
+    for label, kwargs in [("openflipper", {}), ("openflipper no-flip-chk", {"prevent_flips": False})]:
+        m = b.mesh(V1, F1, "decimated")
+        t = time.perf_counter()
+        sc.plugins.decimater.decimate(m, faces=target, progress=False, **kwargs)
+        t = time.perf_counter() - t
+        if label == "openflipper":
+            t_dec = t
+        b.row("decimate", label, t, m.n_faces, b.quality(m, big, diag1), None if label == "openflipper" else t_dec)
+        sc.remove(m)
+    if o3d is not None:
+        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
+        t, r = best_of(args.repeat, lambda: src.simplify_quadric_decimation(target_number_of_triangles=target))
+        b.row("decimate", "open3d", t, len(r.triangles),
+              b.quality(b.mesh(np.asarray(r.vertices), np.asarray(r.triangles)), big, diag1), t_dec)
+    else:
+        b.skip("decimate", "open3d", o3d_err)
+    if fs is not None:
+        t, (v, f) = best_of(args.repeat, lambda: fs.simplify(V1, F1, target_reduction=1 - target / len(F1)))
+        b.row("decimate", "fast-simplification", t, len(f), b.quality(b.mesh(v, f), big, diag1), t_dec)
+    else:
+        b.skip("decimate", "fast-simplification", fs_err)
+    if pml is not None:
+        def meshlab():
+            ms = pml.MeshSet()
+            ms.add_mesh(pml.Mesh(V1, F1))
+            ms.meshing_decimation_quadric_edge_collapse(targetfacenum=target)
+            out = ms.current_mesh()
+            return out.vertex_matrix(), out.face_matrix()
+        t, (v, f) = best_of(args.repeat, meshlab)
+        b.row("decimate", "pymeshlab", t, len(f), b.quality(b.mesh(v, f), big, diag1), t_dec)
+    else:
+        b.skip("decimate", "pymeshlab", pml_err)
+
+    # -- Laplacian smoothing of the 1M mesh
+    print("laplacian smoothing, 10 iterations, lambda 0.5", flush=True)
+    m = b.mesh(V1, F1, "smoothed")
+    t, _ = best_of(1, lambda: sc.plugins.smoother.smooth(m, iterations=10, component="tangential_normal",
+                                                         continuity="C0", progress=False))
+    t_smooth = t
+    b.row("smooth", "openflipper", t, m.n_faces, b.quality(m, big, diag1), None, "distance to the input")
+    if o3d is not None:
+        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
+        t, r = best_of(args.repeat, lambda: src.filter_smooth_laplacian(number_of_iterations=10, lambda_filter=0.5))
+        res = b.mesh(np.asarray(r.vertices), np.asarray(r.triangles))
+        b.row("smooth", "open3d", t, len(r.triangles), b.quality(res, big, diag1), t_smooth, "distance to the input")
+    else:
+        b.skip("smooth", "open3d", o3d_err)
+    if trimesh is not None:
+        def tm_smooth():
+            tm = trimesh.Trimesh(V1, F1, process=False)
+            trimesh.smoothing.filter_laplacian(tm, lamb=0.5, iterations=10, implicit_time_integration=False,
+                                               volume_constraint=False)
+            return tm
+        try:
+            t, tm = best_of(args.repeat, tm_smooth)
+            b.row("smooth", "trimesh", t, len(tm.faces), b.quality(b.mesh(tm.vertices, tm.faces), big, diag1),
+                  t_smooth, "distance to the input")
+        except Exception as exc:  # its Laplacian needs scipy, an optional trimesh dependency
+            b.skip("smooth", "trimesh", f"{type(exc).__name__}: {exc}".splitlines()[0])
+    else:
+        b.skip("smooth", "trimesh", tm_err)
+
+    print()
+    print("| task | implementation | seconds | ratio (peer/ours) | faces | hausdorff / diag | mean / diag | note |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in b.rows:
+        print("| " + " | ".join(r) + " |")
+    print(f"\ninput: igea {len(F0)} triangles -> Loop {len(F1)}; diag {diag1:.4g}; meshcompare samples {args.samples}; "
+          f"load average now {os.getloadavg()[0]:.1f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
