@@ -61,10 +61,53 @@ p.smoother.smooth(noisy, iterations=10, component="tangential_normal", continuit
 r.record("smooth.noise_ratio", radial_spread(noisy) / spread_before)
 r.record("smooth.volume_ratio", noisy.info()["volume"] / volume_before)
 
+# Hole filling: no boundary left, still manifold, genus kept.
+holes = scene.load(str(DATA / "meshes" / "elephant-with-holes.off"))  # noqa: F821
+before = holes.info()
+p.holefiller.fill_all_holes(holes)
+after = holes.info()
+r.record("holefiller.boundary_loops_before", before["boundary_loops"])
+r.record("holefiller.boundary_loops", after["boundary_loops"])
+r.record("holefiller.non_manifold", after["non_manifold_edges"] + after["non_manifold_vertices"])
+r.record("holefiller.genus", after["genus"])
+
+# Isotropic remeshing: edge lengths near the target.
+target = 0.01 * np.linalg.norm(np.ptp(bunny.points, axis=0))
+remeshed = scene.load(str(DATA / "meshes" / "bunny.off"))  # noqa: F821
+p.remesher.isotropic(remeshed, edge_length=target)
+E = np.array([[remeshed.faces[:, i], remeshed.faces[:, (i + 1) % 3]] for i in range(3)]).transpose(0, 2, 1).reshape(-1, 2)
+lengths = np.linalg.norm(remeshed.points[E[:, 0]] - remeshed.points[E[:, 1]], axis=1)
+r.record("remesh.mean_edge_ratio", lengths.mean() / target)
+r.record("remesh.within_20_percent", np.mean(np.abs(lengths / target - 1) <= 0.2))
+
+# Curvature on a sphere of radius 2: H = 1/2, K = 1/4.
+ball = p.primitives.sphere(radius=2.0, subdivisions=4)
+r.record("curvature.mean_H", np.mean(p.curvature.mean(ball)))
+r.record("curvature.mean_K", np.mean(p.curvature.gaussian(ball)))
+
+# Mesh comparison: a sphere against itself scaled by 1.01 (offset 0.01 everywhere).
+unit = p.primitives.sphere(subdivisions=4)
+scaled = p.primitives.sphere(radius=1.01, subdivisions=4)
+d = p.meshcompare.compare(unit, scaled)
+r.record("meshcompare.hausdorff", d["hausdorff"])
+r.record("meshcompare.mean", d["mean"])
+
+# Repair: a soup of duplicated corners welds back to the closed mesh.
+soup_v = bunny.points[bunny.faces.reshape(-1)]
+soup = scene.add(of.TriangleMesh.from_arrays(soup_v, np.arange(len(soup_v)).reshape(-1, 3)))  # noqa: F821
+p.repair.merge_duplicate_vertices(soup)
+r.record("repair.vertices", soup.info()["vertices"])
+r.record("repair.boundary_loops", soup.info()["boundary_loops"])
+
 for obj in scene.objects:  # noqa: F821
     obj.visible = obj is bunny
 view = scene.view(160, 120)  # noqa: F821
 view.view_all()
 view.draw_mode = "flat+wireframe"
 r.snapshot("bunny_decimated", view.snapshot())
+for obj in scene.objects:  # noqa: F821
+    obj.visible = obj is holes
+view.view_all()
+view.draw_mode = "smooth"
+r.snapshot("elephant_filled", view.snapshot())
 r.save()

@@ -46,6 +46,22 @@ colored.update(of.Update.COLOR)  # noqa: F821
 view.view_all()
 shot("vertex_colors", draw_mode="vertex_colors")
 
+# Per-object color and a textured quad (uv = position, a 4x4 checker texture).
+colored.visible = False
+quad_mesh = scene.add(of.TriangleMesh.from_arrays(  # noqa: F821
+    np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], float), np.array([[0, 1, 2], [0, 2, 3]])))
+quad_mesh.set_texcoords(np.array([[0, 0], [1, 0], [1, 1], [0, 1]], float))
+checker = (np.indices((4, 4)).sum(0) % 2).astype(np.uint8)
+quad_mesh.set_texture(np.stack([checker * 255, 64 + checker * 128, 255 - checker * 255], -1).astype(np.uint8))
+view.view_all()
+shot("textured", draw_mode="textured")
+quad_mesh.visible = False
+spot.visible = True
+spot.base_color = (0.9, 0.5, 0.1)
+view.camera.look_at((2.2, 1.0, 2.6), (0.0, 0.1, 0.0))
+shot("base_color")
+spot.base_color = None
+
 spot.visible = True
 colored.visible = False
 quad = scene.view(200, 150, layout="quad")  # noqa: F821
