@@ -70,6 +70,8 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     connect(tool_, &SelectionTool::changed, viewports_, qOverload<>(&QWidget::update));
 
     objects_ = new ObjectList(scene, py_scene_, this);
+    objects_->setMinimumWidth(200);
+    objects_->set_busy_check([this] { return jobs_->running() > 0; });
     toolboxes_ = new ToolboxPanel(scene, *jobs_, this);
     log_ = new LogWidget(this);
     console_ = new PythonConsole(std::move(console), this);
@@ -114,6 +116,7 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     connect(poll, &QTimer::timeout, this, [this] {
         objects_->refresh();
         selection_bar_->rebuild();
+        toolboxes_->rebuild_if_changed();  // plug-ins (re)loaded from the console
     });
     poll->start(250);
     statusBar()->showMessage("ready");
@@ -322,6 +325,10 @@ void MainWindow::scene_changed() {
 }
 
 void MainWindow::select(const SelectionRequest& r) {
+    if (jobs_->running()) {  // the job may be writing the very object
+        of::log().warning("selection", "wait for the running job before selecting");
+        return;
+    }
     with_python("selection", [&] {
         py::list poly;
         for (const QPointF& p : r.polygon) poly.append(py::make_tuple(p.x(), p.y()));

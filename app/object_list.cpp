@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "openflipper/core/logger.h"
 #include "python_env.h"
 
 namespace ofapp {
@@ -108,6 +109,10 @@ void ObjectList::set_flag(int id, Column column, bool on) {
 }
 
 void ObjectList::remove_selected() {
+    if (busy_ && busy_()) {
+        of::log().warning("app", "objects cannot be deleted while a job runs (it may be using them)");
+        return;
+    }
     for (int id : selected_ids())
         with_python("delete", [&] {
             if (scene_.contains(id)) py_scene_.attr("remove")(py_scene_.attr("object")(id));

@@ -4,6 +4,7 @@
 // group and ungroup. Every change goes through the Python Scene API, so it
 // lands in the script log exactly as a script would have done it.
 #include <QTreeWidget>
+#include <functional>
 #include <pybind11/pybind11.h>
 #include <string>
 
@@ -22,6 +23,8 @@ public:
 
     void refresh(bool force = false);  // rebuilds when the scene's structure changed
     std::vector<int> selected_ids() const;
+    // While it returns true (a job may hold objects) deleting is refused.
+    void set_busy_check(std::function<bool()> fn) { busy_ = std::move(fn); }
     QTreeWidgetItem* item_of(int id) const;
 
     // The actions (menu, keys, tests): through the Python Scene API.
@@ -48,6 +51,7 @@ private:
     py::object py_scene_;
     std::string shown_;
     bool filling_ = false;
+    std::function<bool()> busy_;
 };
 
 }  // namespace ofapp

@@ -2,6 +2,7 @@
 
 #include <QImage>
 #include <QPixmap>
+#include <QScreen>
 #include <QWidget>
 #include <cstring>
 
@@ -9,8 +10,8 @@
 
 namespace ofapp {
 
-of::Image grab_widget(QWidget& w) {
-    QImage img = w.grab().toImage().convertToFormat(QImage::Format_RGBA8888);
+of::Image grab_widget(QWidget& w, bool from_screen) {
+    QImage img = (from_screen ? w.screen()->grabWindow(w.winId()) : w.grab()).toImage().convertToFormat(QImage::Format_RGBA8888);
     of::Image out;
     out.width = img.width();
     out.height = img.height();

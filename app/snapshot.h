@@ -12,7 +12,9 @@ namespace ofapp {
 
 class ViewportWidget;
 
-of::Image grab_widget(QWidget& w);                   // what the widget shows, GL children included
+// What the widget shows, GL children included: rendered again by the widgets,
+// or (from_screen) read back from the window system as it is displayed.
+of::Image grab_widget(QWidget& w, bool from_screen = false);
 of::Image grab_viewport(ViewportWidget& v, size_t i);  // renders viewport i now, its pixels
 void write_png(const QString& path, const of::Image& img);  // throws on failure
 

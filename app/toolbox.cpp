@@ -116,7 +116,24 @@ ToolboxPanel::ToolboxPanel(of::Scene& scene, JobTracker& jobs, QWidget* parent) 
     rebuild();
 }
 
+std::string ToolboxPanel::registry_signature() {
+    std::string sig;
+    for (const of::FunctionSpec* f : of::FunctionRegistry::instance().functions()) {
+        sig += f->qualified_name() + "(";
+        for (auto& p : f->params) sig += p.name + ",";
+        sig += ");";
+    }
+    return sig;
+}
+
+void ToolboxPanel::rebuild_if_changed() {
+    for (auto& [k, f] : forms_)
+        if (f->busy()) return;  // not under a running job's form
+    if (registry_signature() != signature_) rebuild();
+}
+
 void ToolboxPanel::rebuild() {
+    signature_ = registry_signature();
     while (pages_->count() > 0) {
         QWidget* w = pages_->widget(0);
         pages_->removeItem(0);

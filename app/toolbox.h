@@ -56,7 +56,9 @@ class ToolboxPanel : public QWidget {
     Q_OBJECT
 public:
     ToolboxPanel(of::Scene& scene, JobTracker& jobs, QWidget* parent = nullptr);
-    void rebuild();          // after plug-ins (re)load
+    void rebuild();             // after plug-ins (re)load
+    void rebuild_if_changed();  // when the registry's functions differ from the forms'
+    static std::string registry_signature();
     void refresh_objects();  // object choices follow the scene
     FunctionForm* form(const std::string& plugin, const std::string& name) const;
     void show_form(FunctionForm* f);  // opens its page
@@ -66,6 +68,7 @@ private:
     JobTracker& jobs_;
     QToolBox* pages_ = nullptr;
     std::map<std::string, FunctionForm*> forms_;  // "plugin.name"
+    std::string signature_;
 };
 
 }  // namespace ofapp

@@ -123,9 +123,14 @@ void ViewportWidget::paint_overlay() {
         }
         p.restore();
         if (n > 1) {
-            p.setPen(QPen(int(i) == active_ ? QColor(40, 110, 220) : QColor(150, 150, 150), int(i) == active_ ? 2 : 1));
+            bool act = int(i) == active_;
+            p.setPen(QPen(act ? QColor(40, 110, 220) : QColor(150, 150, 150), act ? 2 : 1));
             p.setBrush(Qt::NoBrush);
-            p.drawRect(r.adjusted(0.5, 0.5, -0.5, -0.5));
+            p.drawRect(r.adjusted(act ? 1 : 0.5, act ? 1 : 0.5, act ? -1 : -0.5, act ? -1 : -0.5));
+            const of::Viewport& v = view_->viewport(i);
+            p.setPen(QColor(90, 90, 90));
+            p.drawText(r.adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft,
+                       QString("%1: %2, %3").arg(i).arg(QString::fromStdString(v.renderer), QString::fromStdString(of::draw_mode_to_string(v.draw_mode))));
         }
     }
     std::string msg = !gl_error_.empty() ? gl_error_ : render_error_;

@@ -1,5 +1,6 @@
 // of.app.window: the main window from Python (snapshots, layout, files,
 // log, console, editor, toolboxes, selection tools).
+#include <QDockWidget>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -34,11 +35,14 @@ py::array to_numpy(const of::Image& img) {
 
 void bind_window(py::module_& m) {
     py::class_<WindowHandle>(m, "Window", "The app's main window (of.app.window).")
-        .def("snapshot", [](const WindowHandle& h, py::object path) {
-            of::Image img = grab_widget(win(h));
+        .def("snapshot", [](const WindowHandle& h, py::object path, bool from_screen) {
+            h.app->process_events(0);
+            of::Image img = grab_widget(win(h), from_screen);
             if (!path.is_none()) write_png(QString::fromStdString(py::str(path)), img);
             return to_numpy(img);
-        }, py::arg("path") = py::none(), "The whole window as (H, W, 4) uint8; also written as PNG when path is given.")
+        }, py::arg("path") = py::none(), py::arg("from_screen") = false,
+           "The whole window as (H, W, 4) uint8; also written as PNG when path is given. from_screen: as the "
+           "window system displays it (read back from the screen) instead of painted again by the widgets.")
         .def("snapshot_view", [](const WindowHandle& h, size_t i, py::object path) {
             of::Image img = grab_viewport(win(h).viewports(), i);
             if (!path.is_none()) write_png(QString::fromStdString(py::str(path)), img);
@@ -164,6 +168,16 @@ void bind_window(py::module_& m) {
             }
             return out;
         }, "(name, visible, target, parent name) of each row of the object list.")
+        .def("show_dock", [](const WindowHandle& h, const std::string& title) {
+            for (QDockWidget* d : win(h).findChildren<QDockWidget*>())
+                if (d->windowTitle().toStdString() == title) {
+                    d->show();
+                    d->raise();
+                    h.app->process_events(0);
+                    return;
+                }
+            throw py::value_error("no dock '" + title + "' (Objects, Toolboxes, Log, Python console, Script editor)");
+        }, "Shows and raises a dock by its title.")
         .def_property("title", [](const WindowHandle& h) { return win(h).windowTitle().toStdString(); },
                       [](const WindowHandle& h, const std::string& t) { win(h).setWindowTitle(QString::fromStdString(t)); });
 }

@@ -113,6 +113,7 @@ try:
     app.process_events(0.2)
     win = app.window.snapshot(OUT_DIR + "/window.png")
     np.save(OUT_DIR + "/window.npy", win)
+    np.save(OUT_DIR + "/screen.npy", app.window.snapshot(from_screen=True))
     out["view_origin"] = list(app.window.view_origin)
 
     # -- navigation by mouse: orbit drag, wheel zoom, A = view all
@@ -269,8 +270,11 @@ def test_window_shows_the_rendered_viewport(bunny_run):
     x, y = result["view_origin"]
     h, w = view.shape[:2]
     shown = win[y:y + h, x:x + w]
-    # The widget blits the render target: orientation and pixels as rendered.
+    # The widget blits the render target: orientation and pixels as rendered,
+    # both painted again for the grab and as the X server displays the window.
     np.testing.assert_array_equal(shown[..., :3], view[..., :3])
+    screen = np.load(tmp / "screen.npy")
+    np.testing.assert_array_equal(screen[y:y + h, x:x + w, :3], view[..., :3])
 
 
 def test_mouse_navigation_moves_the_camera(bunny_run):
@@ -491,6 +495,17 @@ try:
     out["cancelled"] = app.test.toolbox_status("smoother", "smooth")
     out["points_unchanged"] = bool(np.array_equal(points_before, mesh.points))
 
+    # -- a Python plug-in loaded at run time gets a toolbox; its function runs as a job (GIL on the worker)
+    with open(f"{tmp}/tiny.py", "w") as f:
+        f.write(TINY_PLUGIN)
+    of.plugins.load(f"{tmp}/tiny.py")
+    app.process_events(0.4)
+    out["tiny_in_toolbox"] = "tiny.stretch" in app.window.toolbox_functions
+    out["tiny_form"] = app.test.toolbox_form("tiny", "stretch")
+    x_before = float(mesh.points[:, 0].max())
+    out["tiny_run"] = app.test.run_toolbox("tiny", "stretch", {"factor": "3", "axis": "x"})
+    out["tiny_x"] = [x_before, float(mesh.points[:, 0].max())]
+
     # -- the script editor: commands from the log, save, reopen, run
     app.window.editor_text = ""
     app.window.log_to_editor()
@@ -513,10 +528,30 @@ finally:
 """
 
 
+TINY_PLUGIN = """
+import openflipper as of
+
+
+class Tiny(of.Plugin):
+    name = "tiny"
+    interfaces = ("Algorithm",)
+
+    @of.function
+    def stretch(self, scene, obj: of.DataObject, factor: float = of.Param(2.0, min=0.5, max=4.0, doc="scale"),
+                axis: str = of.Param("x", choices=("x", "y", "z"))) -> float:
+        \"\"\"Scales one coordinate of the points; returns the new maximum.\"\"\"
+        k = "xyz".index(axis)
+        obj.points[:, k] *= factor
+        obj.update(of.Update.GEOMETRY)
+        return float(obj.points[:, k].max())
+"""
+
+
 @pytest.fixture(scope="module")
 def features_run(display, tmp_path_factory, data_dir):
     tmp = tmp_path_factory.mktemp("app_features")
-    script = FEATURES.replace("OUT_DIR", repr(str(tmp))).replace("DROPPED", repr(str(data_dir / "meshes" / "3holes.off")))
+    script = (FEATURES.replace("OUT_DIR", repr(str(tmp))).replace("DROPPED", repr(str(data_dir / "meshes" / "3holes.off")))
+              .replace("TINY_PLUGIN", repr(TINY_PLUGIN)))
     proc, result = run_app(display, tmp, [data_dir / "meshes" / "bunny.off"], script)
     assert result is not None, f"the app wrote no result (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
     assert "exception" not in result, result["exception"] + "\n" + proc.stderr
@@ -592,6 +627,19 @@ def test_cancelled_job_kept_the_ui_responsive_and_the_mesh(features_run):
     assert not any(line.startswith("scene.plugins.smoother") for line in result["script_log"])
 
 
+def test_python_plugin_loaded_at_run_time_gets_a_toolbox_and_runs_as_a_job(features_run):
+    _, result, _ = features_run
+    assert result["tiny_in_toolbox"] is True
+    factor, axis = result["tiny_form"][1:]
+    assert factor["widget"] == "QDoubleSpinBox" and factor["range"] == [0.5, 4.0] and float(factor["text"]) == 2.0
+    assert axis["widget"] == "QComboBox" and axis["choices"] == ["x", "y", "z"]
+    assert result["tiny_run"]["state"] == "finished", result["tiny_run"]
+    before, after = result["tiny_x"]
+    assert after == pytest.approx(3 * before)
+    assert float(result["tiny_run"]["message"]) == pytest.approx(after)
+    assert "scene.plugins.tiny.stretch(obj=scene.object(1), factor=3.0, axis='x')" in result["script_log"]
+
+
 def test_editor_takes_log_commands_saves_opens_and_runs(features_run):
     _, result, _ = features_run
     assert "scene.object(1).name = 'bunny renamed'" in result["editor_from_log"].splitlines()
@@ -604,3 +652,29 @@ def test_features_run_closes_cleanly(features_run):
     assert proc.returncode == 0, proc.stderr
     assert "error(s) were logged" not in proc.stderr
     assert [w for w in result["warnings"] if w[0] >= 40] == []
+
+
+def test_openflipper_app_subcommand_starts_the_app(display, tmp_path, data_dir):
+    env = dict(os.environ, DISPLAY=display, QT_QPA_PLATFORM="xcb", XDG_CONFIG_HOME=str(tmp_path / "config"),
+               XDG_RUNTIME_DIR=str(tmp_path / "runtime"))
+    (tmp_path / "runtime").mkdir(mode=0o700)
+    script = tmp_path / "s.py"
+    script.write_text("import json, sys\nimport openflipper as of\n"
+                      "json.dump({'objects': [o.name for o in of.app.scene.objects], 'layout': of.app.window.layout,\n"
+                      "           'views': len(of.app.views), 'argv': sys.argv}, open(sys.argv[1], 'w'))\n")
+    out = tmp_path / "out.json"
+    cmd = [sys.executable, "-m", "openflipper", "app", str(data_dir / "meshes" / "bunny.off"), "--layout", "horizontal",
+           "--script", str(script), "--quit", "--", str(out)]
+    proc = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(out.read_text()) == {"objects": ["bunny.off"], "layout": "horizontal", "views": 2,
+                                           "argv": [str(script), str(out)]}
+
+
+def test_bad_file_and_failing_script_are_reported(display, tmp_path, data_dir):
+    proc, _ = run_app(display, tmp_path, [tmp_path / "missing.off", data_dir / "meshes" / "bunny.off"],
+                      "import openflipper as of\nassert len(of.app.scene.objects) == 1\nraise RuntimeError('script says no')\n")
+    assert proc.returncode == 1  # --quit: the script raised
+    assert "missing.off" in proc.stderr and "does not exist" in proc.stderr
+    assert "RuntimeError: script says no" in proc.stderr
+    assert "2 error(s) were logged" in proc.stderr
