@@ -4,7 +4,7 @@ Open3D, fast-simplification, pymeshlab and trimesh, in one run.
 
 Input: ../shared/data/meshes/igea.ply after one Loop step (our subdivider),
 1.07M triangles. Tasks:
-  decimate  to 100k faces: decimater.decimate vs Open3D
+  decimate  to 100k faces: decimater.decimate (heap, and multiple choice) vs Open3D
             simplify_quadric_decimation, fast_simplification.simplify,
             pymeshlab meshing_decimation_quadric_edge_collapse
   loop      one Loop step of igea (269k -> 1.07M triangles): subdivider vs
@@ -149,7 +149,7 @@ def main() -> int:
     # -- Decimation of the 1M mesh to 100k faces
     target = args.faces
     print(f"decimation {len(F1)} -> {target} faces", flush=True)
-    for label, kwargs in [("openflipper", {}), ("openflipper no-flip-chk", {"prevent_flips": False})]:
+    for label, kwargs in [("openflipper", {}), ("openflipper multiple_choice", {"method": "multiple_choice"})]:
         m = b.mesh(V1, F1, "decimated")
         t = time.perf_counter()
         sc.plugins.decimater.decimate(m, faces=target, progress=False, **kwargs)

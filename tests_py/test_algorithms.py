@@ -124,6 +124,16 @@ def test_decimate_normal_deviation_and_edge_length_stop_early(scene, data_dir):
     assert r["collapses"] == 0 and m.n_vertices == len(V)
 
 
+def test_decimate_multiple_choice_reaches_the_count(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    ref = scene.add(of.TriangleMesh.from_arrays(*arrays(m)))
+    r = scene.plugins.decimater.decimate(m, faces=2000, method="multiple_choice", samples=8, hausdorff=0.002)
+    assert r["faces"] == m.n_faces == 2000 and m.info()["non_manifold_edges"] == 0
+    assert hausdorff(scene, m, ref) <= 0.002 * 1.001
+    with pytest.raises(ValueError, match="method"):
+        scene.plugins.decimater.decimate(m, faces=100, method="random")
+
+
 def test_decimate_independent_sets_reaches_the_target_in_rounds(scene, data_dir):
     m = scene.load(data_dir / MESHES / "bunny.off")
     r = scene.plugins.decimater.decimate(m, vertices=700, independent_sets=True)

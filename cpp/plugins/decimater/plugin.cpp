@@ -2,6 +2,7 @@
 // Decimater (quadric error priority, Garland & Heckbert 1997) plus optional
 // binary modules. Interfaces: Algorithm. Batch: yes.
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/McDecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
 #include <OpenMesh/Tools/Decimater/ModEdgeLengthT.hh>
 #include <OpenMesh/Tools/Decimater/ModHausdorffT.hh>
@@ -37,7 +38,8 @@ private:
 };
 
 // The quadric module (priority) plus the optional binary modules asked for.
-void add_modules(D::DecimaterT<TriMesh>& dec, FunctionCall& c) {
+template <class Dec>
+void add_modules(Dec& dec, FunctionCall& c) {
     D::ModQuadricT<TriMesh>::Handle hq;
     dec.add(hq);
     // The quadric is a sum of squared distances: bound it by max_error^2.
@@ -112,6 +114,7 @@ Value decimate(FunctionCall& c) {
         const size_t tf = by_faces ? size_t(c.get_int("faces")) : 0;
         const size_t expected = nv - std::min(nv, std::max(tv, by_faces ? (nv * tf) / std::max<size_t>(nf, 1) : 0));
         const bool independent = c.get_bool("independent_sets");
+        const bool multiple_choice = c.get_string("method") == "multiple_choice";
         c.progress.report(0.0, "collapsing");
         size_t collapses = 0;
         // A round decimates until the target is met or no collapse is legal.
@@ -120,16 +123,27 @@ Value decimate(FunctionCall& c) {
         while (true) {
             for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(mesh.property(user_locked, vh));
             mesh.update_face_normals();
-            D::DecimaterT<TriMesh> dec(mesh);
-            add_modules(dec, c);
-            if (!dec.initialize()) throw InvalidInput(fn + ": the decimater could not be initialized");
             ProgressObserver observer(c.progress, std::max<size_t>(expected, 1), collapses);
-            dec.set_observer(&observer);
+            auto run = [&](auto& dec) -> size_t {
+                add_modules(dec, c);
+                if (!dec.initialize()) throw InvalidInput(fn + ": the decimater could not be initialized");
+                dec.set_observer(&observer);
+                size_t n = 0;
+                if (by_faces) n = dec.decimate_to_faces(tv, tf);
+                else if (by_vertices) n = dec.decimate_to(tv);
+                else n = dec.decimate(0);
+                dec.set_observer(nullptr);
+                return n;
+            };
             size_t done = 0;
-            if (by_faces) done = dec.decimate_to_faces(tv, tf);
-            else if (by_vertices) done = dec.decimate_to(tv);
-            else done = dec.decimate(0);
-            dec.set_observer(nullptr);
+            if (multiple_choice) {
+                D::McDecimaterT<TriMesh> dec(mesh);
+                dec.set_samples(size_t(c.get_int("samples")));
+                done = run(dec);
+            } else {
+                D::DecimaterT<TriMesh> dec(mesh);
+                done = run(dec);
+            }
             c.progress.check_cancel();
             mesh.garbage_collection();
             collapses += done;
@@ -175,6 +189,12 @@ void init(PluginContext& ctx) {
             .at_least(0),
         param("independent_sets", ValueType::Bool,
               "collapse in rounds of independent sets (ModIndependentSets: no two collapses of a round touch)", false),
+        param("method", ValueType::String,
+              "'heap': always the cheapest collapse next (DecimaterT); 'multiple_choice': the cheapest of `samples` "
+              "random ones (McDecimaterT, Wu & Kobbelt 2002; faster, slightly larger error)",
+              std::string("heap"))
+            .one_of({"heap", "multiple_choice"}),
+        param("samples", ValueType::Int, "multiple_choice: random candidates per collapse", int64_t(8)).range(1, 1000),
         param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
         param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),
     };
