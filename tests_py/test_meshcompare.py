@@ -80,6 +80,15 @@ def test_poly_meshes_and_bad_arguments(scene, data_dir):
     empty = scene.add(of.TriangleMesh.from_arrays(np.zeros((3, 3)), np.zeros((0, 3), np.int32)))
     with pytest.raises(ValueError, match="no faces"):
         scene.plugins.meshcompare.compare(q, empty)
+    flat = scene.add(of.TriangleMesh.from_arrays(np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0.0]]),
+                                                 np.array([[0, 1, 2], [1, 3, 2]], np.int32)))  # zero area
+    r = scene.plugins.meshcompare.compare(flat, flat, samples=1000)
+    assert r["a_samples"] == 4 and r["hausdorff"] == 0  # no area to sample: the vertices only
+    V = np.array(q.points, copy=True)
+    V[0, 0] = np.nan
+    bad = scene.add(of.PolyMesh.from_csr(V, np.array(q.face_indices), np.array(q.face_offsets)))
+    with pytest.raises(ValueError, match="non-finite"):
+        scene.plugins.meshcompare.compare(q, bad)
     cloud = scene.add(of.PointCloud.from_arrays(np.zeros((4, 3))))
     with pytest.raises(ValueError, match="TriangleMesh or PolyMesh"):
         scene.plugins.meshcompare.compare(q, cloud)

@@ -17,6 +17,25 @@ namespace of::algo {
 
 using Vec3 = OpenMesh::Vec3d;
 
+// Closest point to p on segment (a, b): a + t (b - a).
+inline Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b, double& t) {
+    const Vec3 ab = b - a;
+    const double l2 = ab.sqrnorm();
+    t = l2 > 0 ? std::clamp(OpenMesh::dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+    return a + t * ab;
+}
+
+// Closest point to p on the three edges of (a, b, c), for degenerate
+// (zero-area) triangles; u, v as for closest_on_triangle.
+inline Vec3 closest_on_edges(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, double& u, double& v) {
+    double t0, t1, t2;
+    const Vec3 q0 = closest_on_segment(p, a, b, t0), q1 = closest_on_segment(p, b, c, t1), q2 = closest_on_segment(p, a, c, t2);
+    const double d0 = (q0 - p).sqrnorm(), d1 = (q1 - p).sqrnorm(), d2 = (q2 - p).sqrnorm();
+    if (d0 <= d1 && d0 <= d2) return u = t0, v = 0, q0;
+    if (d1 <= d2) return u = 1 - t1, v = t1, q1;
+    return u = 0, v = t2, q2;
+}
+
 // Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision
 // Detection 5.1.5); u, v: its barycentric weights of b and c.
 inline Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c, double& u, double& v) {
@@ -44,8 +63,9 @@ inline Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, con
         const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
         return u = 1 - t, v = t, b + t * (c - b);
     }
-    const double denom = 1 / (va + vb + vc);
-    u = vb * denom, v = vc * denom;
+    const double sum = va + vb + vc;
+    if (!(sum > 0)) return closest_on_edges(p, a, b, c, u, v);  // collinear corners: no interior
+    u = vb / sum, v = vc / sum;
     return a + u * ab + v * ac;
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -79,7 +80,9 @@ void make_block(const Surface& from, size_t b, size_t e, uint64_t seed, size_t b
 }  // namespace
 
 Directed directed_distance(const Surface& from, const Surface& to, size_t samples, uint64_t seed, Progress& progress) {
-    const size_t n = from.used_vertices.size() + (from.area_cdf.empty() ? 0 : samples);
+    // A surface without area (all faces degenerate) has its vertices only.
+    const bool has_area = !from.area_cdf.empty() && from.area_cdf.back() > 0;
+    const size_t n = from.used_vertices.size() + (has_area ? samples : 0);
     const size_t block = size_t(1) << 15;
     std::vector<Vec3> pts, nrm;
     std::vector<double> dist(block), angle(block);
@@ -93,6 +96,10 @@ Directed directed_distance(const Surface& from, const Surface& to, size_t sample
         tbb::parallel_for(tbb::blocked_range<size_t>(0, e - b, 256), [&](const tbb::blocked_range<size_t>& r) {
             for (size_t i = r.begin(); i < r.end(); ++i) {
                 auto hit = to.tree.closest(pts[i]);
+                if (hit.triangle < 0) {  // only for non-finite input coordinates
+                    dist[i] = std::numeric_limits<double>::quiet_NaN(), angle[i] = 0;
+                    continue;
+                }
                 Vec3 nq = interpolate(to.vertex_normals, to.soup.tris[size_t(hit.triangle)], hit.u, hit.v);
                 dist[i] = std::sqrt(hit.dist2);
                 angle[i] = nq.sqrnorm() > 0 && nrm[i].sqrnorm() > 0 ? angle_deg(nrm[i], nq) : 0.0;

@@ -1,6 +1,8 @@
 // meshcompare: Hausdorff and mean distance and normal deviation between two
 // mesh objects, measured both ways on sampled points (as OpenFlipper's
 // MeshCompare plug-in). Interfaces: Algorithm. Batch: yes.
+#include <cmath>
+
 #include "openflipper/core/job.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
@@ -14,6 +16,10 @@ using algo::Vec3;
 compare::Surface surface_arg(FunctionCall& c, const std::string& fn, const std::string& param) {
     auto soup = algo::visit_mesh_arg(c, fn, param, [](auto& obj) { return algo::triangle_soup(obj.mesh()); });
     if (soup.tris.empty()) throw InvalidInput(fn + ": '" + param + "' has no faces");
+    for (size_t i = 0; i < soup.points.size(); ++i)
+        for (int k = 0; k < 3; ++k)
+            if (!std::isfinite(soup.points[i][k]))
+                throw InvalidInput(fn + ": '" + param + "' has a non-finite coordinate at vertex " + std::to_string(i));
     return compare::make_surface(std::move(soup));
 }
 

@@ -45,7 +45,7 @@ Stats isotropic(algo::Region& region, const Options& opt, Progress& progress) {
                 const auto n = mesh.normal(v);
                 auto hit = input.closest_if(mesh.point(v), [&](int32_t t) { return OpenMesh::dot(input_normal[size_t(t)], n) > 0; });
                 if (hit.triangle < 0) hit = input.closest(mesh.point(v));
-                mesh.set_point(v, hit.point);
+                if (hit.triangle >= 0) mesh.set_point(v, hit.point);
             }
         }
     }
