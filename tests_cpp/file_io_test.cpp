@@ -478,11 +478,13 @@ void expect_same_as_add_face(const Obj& obj, const MeshArrays& a, bool file_norm
 }
 
 TEST_F(FileIO, DirectBuildMatchesAddFace) {
-    for (const char* file : {"bunny.off", "camelhead.off", "elephant-with-holes.off", "spot_quadrangulated.obj", "suzanne.obj"}) {
+    // The larger ones (over 2^16 corners) take the parallel path of the direct build.
+    for (const char* file : {"bunny.off", "camelhead.off", "elephant-with-holes.off", "spot_quadrangulated.obj", "suzanne.obj",
+                             "armadillo.obj", "lion_vase_poly.off", "horse.ply", "stanford-bunny.obj", "aneurysm_data.stl"}) {
         SCOPED_TRACE(file);
         auto obj = load(kData / "meshes" / file);
         const MeshArrays a = arrays(*obj);
-        const bool file_normals = std::string(file) == "suzanne.obj";  // has vn lines
+        const bool file_normals = std::string(file) == "suzanne.obj" || std::string(file) == "horse.ply";  // vn lines, nx ny nz
         if (auto* t = as_triangle_mesh(obj.get())) expect_same_as_add_face(*t, a, file_normals);
         if (auto* p = as_poly_mesh(obj.get())) expect_same_as_add_face(*p, a, file_normals);
     }
@@ -506,6 +508,54 @@ TEST_F(FileIO, TwoClosedFansAtOneVertexAreSplit) {
     EXPECT_EQ(m.point(OpenMesh::VertexHandle(7)), m.point(OpenMesh::VertexHandle(0)));
     for (auto v : m.vertices()) EXPECT_FALSE(m.is_boundary(v));
     for (auto v : m.vertices()) EXPECT_EQ(m.valence(v), 3u);
+}
+
+// A large closed mesh (parallel path) with a closed tetrahedron glued to
+// a vertex in the first and one in the last vertex chunk: both vertices
+// are split, in vertex order. One more face on an existing edge (three
+// faces there) sends the whole build to add_face, which copies that
+// face's vertices.
+TEST_F(FileIO, LargeMeshNonManifoldVerticesAndEdges) {
+    const MeshArrays horse = arrays(*load(kData / "meshes" / "horse.ply"));
+    const uint32_t nv = uint32_t(horse.n_vertices()), nf = uint32_t(horse.n_faces());
+    auto plain = build_triangle_mesh(horse);
+    for (auto v : plain->mesh().vertices()) ASSERT_FALSE(plain->mesh().is_boundary(v));
+    MeshArrays a = horse;
+    const uint32_t apex[2] = {0, nv - 1};
+    for (int t = 0; t < 2; ++t) {
+        const uint32_t w = uint32_t(a.n_vertices());
+        for (int i = 0; i < 3; ++i)
+            for (int d = 0; d < 3; ++d) a.points.push_back(a.points[3 * apex[t] + d] + (i == d ? 0.01 : 0.0));
+        for (uint32_t f : {apex[t], w + 1, w, apex[t], w, w + 2, apex[t], w + 2, w + 1, w, w + 1, w + 2}) a.face_indices.push_back(f);
+        for (int f = 0; f < 4; ++f) a.face_offsets.push_back(uint32_t(a.face_indices.size() - 9 + 3 * f));
+    }
+    BuildReport report;
+    auto obj = build_triangle_mesh(a, &report);
+    const auto& m = obj->mesh();
+    ASSERT_EQ(m.n_vertices(), nv + 6 + 2);
+    ASSERT_EQ(m.n_faces(), nf + 8);
+    EXPECT_EQ(report.duplicated_vertices, 2u);
+    for (int t = 0; t < 2; ++t) {
+        const OpenMesh::VertexHandle copy(int(nv + 6 + t)), orig(int(apex[t]));
+        EXPECT_EQ(m.property(obj->vertex_source_index(), copy), int(apex[t]) + 1);
+        EXPECT_EQ(m.valence(copy), 3u);
+        EXPECT_EQ(m.valence(orig), plain->mesh().valence(orig));
+        for (uint32_t f = nf + 4 * t; f < nf + 4 * t + 3; ++f) {  // the tetrahedron's faces at the apex use the copy
+            std::vector<int> fv;
+            for (auto v : m.fv_range(OpenMesh::FaceHandle(int(f)))) fv.push_back(v.idx());
+            EXPECT_NE(std::find(fv.begin(), fv.end(), copy.idx()), fv.end());
+        }
+    }
+    for (auto v : m.vertices()) EXPECT_FALSE(m.is_boundary(v));
+
+    MeshArrays b = horse;  // a second copy of face 0: its edges get three faces
+    for (int i = 0; i < 3; ++i) b.face_indices.push_back(horse.face_indices[size_t(i)]);
+    b.face_offsets.push_back(uint32_t(b.face_indices.size()));
+    BuildReport rb;
+    auto three = build_triangle_mesh(b, &rb);
+    EXPECT_EQ(three->mesh().n_faces(), nf + 1);
+    EXPECT_EQ(three->mesh().n_vertices(), nv + 3);
+    EXPECT_EQ(rb.duplicated_vertices, 3u);
 }
 
 // Two triangles touching at one vertex: two open fans, which OpenMesh

@@ -1,0 +1,68 @@
+#include "openflipper/types/face_clean.h"
+
+#include <algorithm>
+
+namespace of {
+
+namespace {
+
+bool has_repeats(std::vector<uint32_t> v) {
+    std::sort(v.begin(), v.end());
+    return std::adjacent_find(v.begin(), v.end()) != v.end();
+}
+
+bool clean_triangles(const MeshArrays& a) {
+    const size_t nf = a.n_faces();
+    if (a.face_indices.size() != 3 * nf) return false;
+    const uint32_t* t = a.face_indices.data();
+    const uint32_t* o = a.face_offsets.data();
+    bool ok = true;  // no early exit: the loop vectorizes
+    for (size_t f = 0; f < nf; ++f, t += 3) ok &= (o[f] == 3 * f) & (t[0] != t[1]) & (t[1] != t[2]) & (t[0] != t[2]);
+    return ok;
+}
+
+}  // namespace
+
+void clean_faces(const MeshArrays& a, bool triangulate, size_t* skipped, CleanFaces& c) {
+    if (a.n_faces() > 0 && clean_triangles(a)) {
+        c.offsets = a.face_offsets.data();
+        c.corners = a.face_indices.data();
+        c.n = a.n_faces();
+        return;
+    }
+    c.own_offsets.reserve(a.n_faces() + 1);
+    c.own_corners.reserve(a.face_indices.size());
+    c.own_source.reserve(a.n_faces());
+    std::vector<uint32_t> poly;
+    auto push = [&](const uint32_t* idx, size_t n, size_t f) {
+        c.own_corners.insert(c.own_corners.end(), idx, idx + n);
+        c.own_offsets.push_back(uint32_t(c.own_corners.size()));
+        c.own_source.push_back(uint32_t(f));
+        c.triangles &= n == 3;
+    };
+    for (size_t f = 0; f < a.n_faces(); ++f) {
+        const uint32_t* idx = &a.face_indices[a.face_offsets[f]];
+        const size_t n = a.face_offsets[f + 1] - a.face_offsets[f];
+        poly.clear();
+        for (size_t i = 0; i < n; ++i)
+            if (poly.empty() || poly.back() != idx[i]) poly.push_back(idx[i]);
+        while (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
+        if (poly.size() < 3 || has_repeats(poly)) {
+            if (skipped) ++*skipped;
+            continue;
+        }
+        if (triangulate && poly.size() > 3) {
+            for (size_t k = 1; k + 1 < poly.size(); ++k) {
+                const uint32_t tri[3] = {poly[0], poly[k], poly[k + 1]};
+                push(tri, 3, f);
+            }
+            continue;
+        }
+        push(poly.data(), poly.size(), f);
+    }
+    c.offsets = c.own_offsets.data();
+    c.corners = c.own_corners.data();
+    c.n = c.own_offsets.size() - 1;
+}
+
+}  // namespace of

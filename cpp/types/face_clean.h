@@ -1,0 +1,31 @@
+#pragma once
+// Part of build_mesh (mesh_build.cpp): a reader's faces made fit for a
+// halfedge mesh. Consecutive repeated vertices are removed, faces with
+// fewer than 3 distinct vertices dropped, polygons fan-triangulated when
+// asked. A view on the input arrays when nothing needed cleaning (the
+// common case), else owned copies.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "openflipper/types/mesh_arrays.h"
+
+namespace of {
+
+struct CleanFaces {
+    const uint32_t* offsets = nullptr;  // n + 1 entries, CSR into corners
+    const uint32_t* corners = nullptr;
+    size_t n = 0;
+    bool triangles = true;  // every face has 3 corners
+    std::vector<uint32_t> own_offsets{0}, own_corners, own_source;
+
+    size_t size() const { return n; }
+    size_t n_corners() const { return offsets[n]; }
+    // The input face of face f.
+    uint32_t source(size_t f) const { return own_source.empty() ? uint32_t(f) : own_source[f]; }
+};
+
+// Fills c from a; counts dropped faces in *skipped when given.
+void clean_faces(const MeshArrays& a, bool triangulate, size_t* skipped, CleanFaces& c);
+
+}  // namespace of
