@@ -14,7 +14,9 @@ set(CMAKE_AUTOMOC ON)
 file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/launcher.cpp)
 
-pybind11_add_module(_app MODULE ${app_sources})
+# NO_EXTRAS: no LTO (nothing to gain for GUI code; GCC 12 reports false
+# -Wstringop-overflow positives in libstdc++ at LTO link time).
+pybind11_add_module(_app MODULE NO_EXTRAS ${app_sources})
 target_link_libraries(_app PRIVATE of_render of_selection of_types of_warnings
                       Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Test)
 # Python's headers use `slots`; Qt's keywords stay off (Q_SLOTS, Q_SIGNALS, Q_EMIT).

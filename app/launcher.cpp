@@ -74,6 +74,10 @@ int main(int argc, char** argv) {
                 code = c.is_none() ? 0 : py::isinstance<py::int_>(c) ? c.cast<int>() : 1;
                 if (!c.is_none() && !py::isinstance<py::int_>(c)) std::fprintf(stderr, "%s\n", py::str(c).cast<std::string>().c_str());
             } else {
+                if (e.matches(PyExc_ImportError))
+                    std::fprintf(stderr, "openflipper-app: cannot import the openflipper package with %s (sys.prefix %s); "
+                                         "install it into that environment (pip install .) or set PYTHONPATH\n",
+                                 name.c_str(), py::str(py::module_::import("sys").attr("prefix")).cast<std::string>().c_str());
                 e.restore();
                 PyErr_Print();
                 code = 1;

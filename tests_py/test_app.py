@@ -678,3 +678,21 @@ def test_bad_file_and_failing_script_are_reported(display, tmp_path, data_dir):
     assert "missing.off" in proc.stderr and "does not exist" in proc.stderr
     assert "RuntimeError: script says no" in proc.stderr
     assert "2 error(s) were logged" in proc.stderr
+
+
+def test_app_module_outside_the_app_loads_no_qt_and_says_where_it_works():
+    code = ("import openflipper as of, openflipper.app, sys\n"
+            "maps = open('/proc/self/maps').read()\n"
+            "assert not any(n in maps for n in ('libQt6', 'libGL', 'libEGL')), 'Qt or GL loaded'\n"
+            "assert not of.app.running()\n"
+            "try:\n    of.app.scene\nexcept RuntimeError as e:\n    print(e)\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "not running inside the desktop app" in r.stdout and "openflipper-app" in r.stdout
+
+
+def test_without_a_display_the_app_says_so_instead_of_aborting(tmp_path):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    r = subprocess.run([str(app_executable())], env=env, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert "no display" in r.stderr and "xvfb" in r.stderr

@@ -223,6 +223,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     import openflipper as of
 
     args = _parse(sys.argv[1:] if argv is None else argv)
+    if sys.platform.startswith("linux") and not any(os.environ.get(v) for v in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")):
+        # Qt would abort the process; say what is missing instead.
+        print("openflipper-app: no display (DISPLAY is not set); run it in a desktop session or under "
+              "xvfb-run (Debian: xvfb)", file=sys.stderr)
+        return 2
     try:
         of.plugins.configure(only=_names(args.plugins), disabled=_names(args.disable) or set(), batch_mode=False)
     except RuntimeError:  # already loaded in this process (`openflipper app` after other work): keep them
