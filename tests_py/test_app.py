@@ -140,6 +140,16 @@ try:
     app.test.lasso(0, LASSO)
     out["lasso_faces"] = np.flatnonzero(mesh.selection.faces).tolist()
     out["log_after_lasso"] = scene.script_log()[-1]
+    app.test.lasso(0, LASSO, modifiers="ctrl")  # ctrl: the same lasso deselects
+    out["faces_after_ctrl_lasso"] = int(mesh.selection.faces.sum())
+
+    # -- toggle by clicks: the face under the cursor, twice
+    app.window.set_selection_tool("face", "toggle", mode="toggle")
+    app.test.click(0, 250, 190)
+    out["toggle_once"] = np.flatnonzero(mesh.selection.faces).tolist()
+    out["picked_face"] = v.pick(250, 190).face
+    app.test.click(0, 250, 190)
+    out["toggle_twice"] = int(mesh.selection.faces.sum())
 
     # -- surface lasso on vertices, compared with the selection kernel in the app
     app.window.set_selection_tool("vertex", "surface_lasso")
@@ -319,6 +329,13 @@ def test_lasso_by_mouse_selects_the_faces_inside(bunny_run, data_dir):
     assert result["lasso_faces"] == expected.tolist()
     # Logged as the explicit, replayable index list.
     assert result["log_after_lasso"] == f"scene.plugins.selection.select_faces(obj=scene.object(1), indices={expected.tolist()})"
+
+
+def test_ctrl_lasso_deselects_and_clicks_toggle_the_picked_face(bunny_run):
+    _, result, _ = bunny_run
+    assert result["faces_after_ctrl_lasso"] == 0
+    assert result["toggle_once"] == [result["picked_face"]]
+    assert result["toggle_twice"] == 0
 
 
 def test_surface_lasso_by_mouse_equals_the_kernel(bunny_run):
