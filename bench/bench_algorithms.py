@@ -150,10 +150,12 @@ def main() -> int:
     target = args.faces
     print(f"decimation {len(F1)} -> {target} faces", flush=True)
     for label, kwargs in [("openflipper", {}), ("openflipper multiple_choice", {"method": "multiple_choice"})]:
-        m = b.mesh(V1, F1, "decimated")
-        t = time.perf_counter()
-        sc.plugins.decimater.decimate(m, faces=target, progress=False, **kwargs)
-        t = time.perf_counter() - t
+        t = float("inf")
+        for _ in range(args.repeat):
+            m = b.mesh(V1, F1, "decimated")
+            start = time.perf_counter()
+            sc.plugins.decimater.decimate(m, faces=target, progress=False, **kwargs)
+            t = min(t, time.perf_counter() - start)
         if label == "openflipper":
             t_dec = t
         b.row("decimate", label, t, m.n_faces, b.quality(m, big, diag1), None if label == "openflipper" else t_dec)
@@ -184,9 +186,12 @@ def main() -> int:
 
     # -- Laplacian smoothing of the 1M mesh
     print("laplacian smoothing, 10 iterations, lambda 0.5", flush=True)
-    m = b.mesh(V1, F1, "smoothed")
-    t, _ = best_of(1, lambda: sc.plugins.smoother.smooth(m, iterations=10, component="tangential_normal",
-                                                         continuity="C0", progress=False))
+    t = float("inf")
+    for _ in range(args.repeat):
+        m = b.mesh(V1, F1, "smoothed")
+        start = time.perf_counter()
+        sc.plugins.smoother.smooth(m, iterations=10, component="tangential_normal", continuity="C0", progress=False)
+        t = min(t, time.perf_counter() - start)
     t_smooth = t
     b.row("smooth", "openflipper", t, m.n_faces, b.quality(m, big, diag1), None, "distance to the input")
     if o3d is not None:

@@ -148,7 +148,9 @@ Value decimate(FunctionCall& c) {
             mesh.garbage_collection();
             collapses += done;
             const bool reached = (by_vertices && mesh.n_vertices() <= tv) || (by_faces && mesh.n_faces() <= tf);
-            if (!independent || done == 0 || reached) break;
+            // Multiple choice also stops when a round of random samples finds no
+            // legal collapse: go on while rounds make progress.
+            if ((!independent && !multiple_choice) || done == 0 || reached) break;
         }
         for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(false);
         mesh.remove_property(user_locked);
