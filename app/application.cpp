@@ -49,6 +49,10 @@ Application::~Application() {
 }
 
 MainWindow& Application::window() {
+    // Every of.app call goes through here: widgets live on the GUI thread only.
+    if (QThread::currentThread() != qapp_->thread())
+        throw std::runtime_error("of.app works on the app's main thread only (the one running the window, its scripts and "
+                                 "console), not from other threads");
     if (!window_) throw std::runtime_error("the app's window is closed");
     return *window_;
 }

@@ -35,7 +35,7 @@ public:
 
     const py::object& scene() const { return py_scene_; }
     of::Scene& cpp_scene() { return *scene_; }
-    MainWindow& window();         // throws std::runtime_error once the window is closed
+    MainWindow& window();         // throws std::runtime_error off the GUI thread or once the window is closed
     bool has_window() const { return window_ != nullptr; }
     py::list views();             // openflipper.app.AppView per viewport, in reading order
     void quit(int code);

@@ -253,7 +253,7 @@ void MainWindow::set_layout(of::Layout layout) {
 int MainWindow::load(const QStringList& paths) {
     int loaded = 0;
     for (const QString& p : paths) {
-        bool ok = with_python("load " + p.toStdString(), [&] { py_scene_.attr("load")(p.toStdString()); });
+        bool ok = with_python("load " + p.toStdString(), [&] { py_scene_.attr("load")(p.toStdString()); }, true);
         if (ok) {
             ++loaded;
             add_recent(QFileInfo(p).absoluteFilePath());
@@ -268,7 +268,7 @@ bool MainWindow::save(int id, const QString& path) {
         of::log().warning("app", "save: no object selected");
         return false;
     }
-    bool ok = with_python("save " + path.toStdString(), [&] { py_scene_.attr("save")(py_scene_.attr("object")(id), path.toStdString()); });
+    bool ok = with_python("save " + path.toStdString(), [&] { py_scene_.attr("save")(py_scene_.attr("object")(id), path.toStdString()); }, true);
     if (ok) {
         of::log().info("app", "saved object " + std::to_string(id) + " to " + path.toStdString());
         add_recent(QFileInfo(path).absoluteFilePath());

@@ -14,13 +14,14 @@ std::string format_exception(py::error_already_set& e) {
     }
 }
 
-bool with_python(const std::string& what, const std::function<void()>& fn) {
+bool with_python(const std::string& what, const std::function<void()>& fn, bool brief) {
     py::gil_scoped_acquire gil;
     try {
         fn();
         return true;
     } catch (py::error_already_set& e) {
-        std::string text = format_exception(e);
+        std::string text = brief ? py::str(e.type().attr("__name__")).cast<std::string>() + ": " + py::str(e.value()).cast<std::string>()
+                                 : format_exception(e);
         while (!text.empty() && text.back() == '\n') text.pop_back();
         of::log().error("app", what + ": " + text);
     } catch (const std::exception& e) {

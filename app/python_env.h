@@ -13,8 +13,9 @@ namespace ofapp {
 namespace py = pybind11;
 
 // Runs fn with the GIL held. A Python or C++ exception is logged as an
-// error ("app", prefixed with what) with its traceback; returns false then.
-bool with_python(const std::string& what, const std::function<void()>& fn);
+// error ("app", prefixed with what), with its traceback unless brief (for
+// expected failures such as a file that does not load); returns false then.
+bool with_python(const std::string& what, const std::function<void()>& fn, bool brief = false);
 
 // "Traceback ...\nValueError: ..." of a caught Python exception.
 std::string format_exception(py::error_already_set& e);

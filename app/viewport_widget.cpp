@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QPainter>
+#include <QThread>
 #include <QWheelEvent>
 #include <cmath>
 #include <sstream>
@@ -42,7 +43,12 @@ void ViewportWidget::initializeGL() {
         return;
     }
     try {
-        of::use_external_context([this] { makeCurrent(); });
+        of::use_external_context([this] {
+            // Qt's context lives on the GUI thread; a Python thread rendering here would break it.
+            if (QThread::currentThread() != thread())
+                throw std::runtime_error("in the desktop app, render from the GUI thread (the window owns the GL context)");
+            makeCurrent();
+        });
         const of::RenderContext& ctx = of::render_context();
         gl_ready_ = true;
         of::log().info("app", "viewport context: " + ctx.backend.description());

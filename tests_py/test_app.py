@@ -93,6 +93,26 @@ import openflipper as of
 
 app = of.app
 out = {}
+
+
+def _in_thread(fn):
+    import threading
+    box = {}
+
+    def run():
+        try:
+            fn()
+        except Exception as exc:
+            box["exc"] = exc
+
+    t = threading.Thread(target=run)
+    t.start()
+    while t.is_alive():
+        app.process_events(0.01)
+    if "exc" in box:
+        raise box["exc"]
+
+
 try:
     scene = app.scene
     mesh = scene.objects[0]
@@ -203,7 +223,8 @@ try:
                      ("draw mode", lambda: setattr(app.views[0], "draw_mode", "glow")),
                      ("resize", lambda: app.views[0].resize(10, 10)),
                      ("tool", lambda: app.window.set_selection_tool("face", "lasso")),
-                     ("toolbox", lambda: app.test.run_toolbox("decimater", "decimate", {"vertices": "-5"}))]:
+                     ("toolbox", lambda: app.test.run_toolbox("decimater", "decimate", {"vertices": "-5"})),
+                     ("thread", lambda: _in_thread(lambda: app.views[0].snapshot()))]:
         try:
             fn()
             errors[name] = None
@@ -408,6 +429,7 @@ def test_misuse_from_scripts_raises_clear_errors(bunny_run):
     assert m["resize"].startswith("AttributeError") and "window" in m["resize"]
     assert m["tool"].startswith("ValueError") and "lasso" in m["tool"]
     assert m["toolbox"].startswith("ValueError") and "outside" in m["toolbox"]
+    assert m["thread"].startswith("RuntimeError") and "main thread" in m["thread"]
 
 
 def test_app_closes_cleanly_without_errors(bunny_run):

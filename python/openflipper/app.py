@@ -244,3 +244,5 @@ def main(argv: Sequence[str] | None = None) -> int:
         return app.run(list(args.files), args.script or "", [args.script or "", *args.script_args], args.quit)
     finally:
         _instance = None
+        namespace.clear()  # breaks app -> console -> namespace -> app: Qt goes down now, not at interpreter exit
+        del app
