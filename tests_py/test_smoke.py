@@ -83,3 +83,37 @@ def test_disable_option(tmp_path):
     report = _start(tmp_path, "--disable", "decimater,smoother")
     assert _loaded(report) == set(ALL) - {"decimater", "smoother"}
     assert report["log"] == []
+
+
+# -- the desktop app, started under Xvfb (the display fixture and runner are test_app's)
+from test_app import display, run_app  # noqa: E402,F401  (display is a fixture)
+
+APP_START = """
+import json, sys
+import openflipper as of
+json.dump({"plugins": of.plugins.list(), "errors": of.app.window.log_records(30), "objects": len(of.app.scene.objects)},
+          open(sys.argv[1], "w"))
+"""
+
+
+def test_app_starts_with_all_plugins_and_no_warnings(display, tmp_path):
+    proc, result = run_app(display, tmp_path, [of.sample_path()], APP_START)
+    assert proc.returncode == 0, proc.stderr
+    assert result is not None, f"the app wrote no report:\n{proc.stderr}"
+    assert result["errors"] == [], result["errors"]
+    loaded = {r["name"] for r in result["plugins"] if r["status"] == "loaded"}
+    assert set(ALL) <= loaded
+    assert result["objects"] == 1
+    assert "Traceback" not in proc.stderr and "error(s) were logged" not in proc.stderr
+
+
+def test_app_reports_and_skips_a_broken_plugin(display, tmp_path, monkeypatch):
+    monkeypatch.setenv("OPENFLIPPER_PLUGIN_PATH", str(BROKEN))
+    proc, result = run_app(display, tmp_path, [of.sample_path()], APP_START)
+    assert result is not None, f"the app wrote no report:\n{proc.stderr}"
+    failed = {r["name"] for r in result["plugins"] if r["status"] == "failed"}
+    assert {"broken_import", "broken_init"} <= failed
+    assert "plug-in broken_import" in proc.stderr and "plug-in broken_init" in proc.stderr
+    assert "error(s) were logged" in proc.stderr
+    assert set(ALL) <= {r["name"] for r in result["plugins"] if r["status"] == "loaded"}
+    assert result["objects"] == 1
