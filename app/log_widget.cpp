@@ -8,6 +8,7 @@
 #include <QMenu>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <stdexcept>
 
 namespace ofapp {
 
@@ -66,7 +67,8 @@ LogWidget::LogWidget(QWidget* parent) : QWidget(parent) {
         QMenu menu;
         menu.addAction("Copy", [this] {
             QStringList out;
-            for (auto* item : list_->selectedItems()) out << item->data(kRoleText).toString();
+            for (int i = 0; i < list_->count(); ++i)
+                if (list_->item(i)->isSelected()) out << list_->item(i)->data(kRoleText).toString();
             QApplication::clipboard()->setText(out.join("\n"));
         });
         menu.addAction("Send script commands to editor", [this] { Q_EMIT send_to_editor(selected_script_lines().join("\n")); });
@@ -90,6 +92,19 @@ void LogWidget::refilter() {
     for (int i = 0; i < list_->count(); ++i) list_->item(i)->setHidden(list_->item(i)->data(kRoleLevel).toInt() < min);
 }
 
+void LogWidget::set_min_level(int level) {
+    int i = level_->findData(level);
+    if (i < 0) throw std::invalid_argument("log level must be 10, 20, 25, 30 or 40");
+    level_->setCurrentIndex(i);
+}
+
+QStringList LogWidget::shown() const {
+    QStringList out;
+    for (int i = 0; i < list_->count(); ++i)
+        if (!list_->item(i)->isHidden()) out << list_->item(i)->text();
+    return out;
+}
+
 int LogWidget::count_at_least(int level) const {
     int n = 0;
     for (auto& e : entries_) n += e.level >= level && e.level != kScript;
@@ -98,11 +113,11 @@ int LogWidget::count_at_least(int level) const {
 
 QStringList LogWidget::selected_script_lines() const {
     QStringList out;
-    auto items = list_->selectedItems();
-    if (items.isEmpty())
-        for (int i = 0; i < list_->count(); ++i) items << list_->item(i);
-    for (auto* item : items)
-        if (item->data(kRoleLevel).toInt() == kScript) out << item->data(kRoleText).toString();
+    bool any = !list_->selectedItems().isEmpty();
+    for (int i = 0; i < list_->count(); ++i) {  // in log order, not in the order they were selected
+        QListWidgetItem* item = list_->item(i);
+        if ((!any || item->isSelected()) && item->data(kRoleLevel).toInt() == kScript) out << item->data(kRoleText).toString();
+    }
     return out;
 }
 

@@ -30,6 +30,8 @@ public:
     int count_at_least(int level) const;
     QStringList selected_script_lines() const;  // selection, or every command when nothing is selected
     QListWidget* list() const { return list_; }
+    void set_min_level(int level);   // as choosing it in the filter box does
+    QStringList shown() const;       // the lines the filter leaves visible
 
 Q_SIGNALS:
     void send_to_editor(const QString& text);

@@ -98,6 +98,12 @@ void bind_window(py::module_& m) {
                 if (e.level >= min_level) out.append(py::make_tuple(e.level, e.source.toStdString(), e.message.toStdString()));
             return out;
         }, py::arg("min_level") = 0, "(level, source, message) shown in the log widget; level 25 marks script commands.")
+        .def("log_shown", [](const WindowHandle& h, int min_level) {
+            win(h).log().set_min_level(min_level);
+            std::vector<std::string> out;
+            for (auto& l : win(h).log().shown()) out.push_back(l.toStdString());
+            return out;
+        }, py::arg("min_level"), "Sets the log's level filter (10, 20, 25 script commands, 30, 40); returns the visible lines.")
         .def("script_commands", [](const WindowHandle& h) {
             std::vector<std::string> out;
             for (auto& e : win(h).log().entries())

@@ -558,6 +558,7 @@ try:
     out["name_after_editor"] = mesh.name
     out["script_log"] = scene.script_log()
     out["warnings"] = app.window.log_records(30)
+    out["log_shown"] = {level: app.window.log_shown(level) for level in (20, 25, 30)}
 except Exception:
     out["exception"] = traceback.format_exc()
 finally:
@@ -684,6 +685,16 @@ def test_editor_takes_log_commands_saves_opens_and_runs(features_run):
     assert "scene.object(1).name = 'bunny renamed'" in result["editor_from_log"].splitlines()
     assert result["editor_saved"] and result["editor_opened"] and result["editor_ran"]
     assert result["name_after_editor"] == "set by the editor"
+
+
+def test_log_widget_filters_by_level(features_run):
+    _, result, _ = features_run
+    shown = {int(k): v for k, v in result["log_shown"].items()}
+    assert any(line.startswith("[info] ") for line in shown[20])
+    assert not any(line.startswith("[info] ") for line in shown[25])
+    assert any(line.startswith("scene.plugins.tiny.stretch(") for line in shown[25])  # commands as plain Python lines
+    assert shown[30] and all(line.startswith(("[warning] ", "[error] ")) for line in shown[30])
+    assert any("smoother.smooth cancelled" in line for line in shown[30])
 
 
 def test_features_run_closes_cleanly(features_run):
