@@ -2,7 +2,16 @@
 # viewports on the shared renderer, object list, toolboxes, selection
 # toolbar, console, script editor, log) and the launcher openflipper-app,
 # which embeds the interpreter and runs openflipper.app.main().
-find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Test)
+# Everything the app needs, or it is left out with a note (the rest still builds).
+find_package(Qt6 COMPONENTS Widgets OpenGL OpenGLWidgets Test QUIET)
+if(NOT (Qt6Widgets_FOUND AND Qt6OpenGL_FOUND AND Qt6OpenGLWidgets_FOUND AND Qt6Test_FOUND))
+  message(STATUS "desktop app left out: Qt 6 Widgets, OpenGL, OpenGLWidgets and Test are needed (Debian: qt6-base-dev)")
+  return()
+endif()
+if(NOT OF_BUILD_PYTHON OR NOT TARGET of_render OR NOT TARGET of_selection)
+  message(STATUS "desktop app left out: it needs the Python module and the render and selection modules")
+  return()
+endif()
 find_package(Python REQUIRED COMPONENTS Interpreter Development.Module OPTIONAL_COMPONENTS Development.Embed)
 if(NOT pybind11_DIR)
   execute_process(COMMAND ${Python_EXECUTABLE} -m pybind11 --cmakedir
