@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/selection/mesh_bvh.h"
 
 namespace of::sel {
 
@@ -136,6 +137,65 @@ size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t str
         total += n;
     });
     return total;
+}
+
+void filter_visible(uint8_t* in, const double* points, size_t count, size_t stride, const Mat4& mvp, int width,
+                    int height, const TriangleBvh& bvh, double eps) {
+    Mat4 inv;
+    invert(mvp, inv);
+    // Candidates by tile (counting sort), so each packet's rays are neighbours.
+    constexpr int kTile = 8;
+    const int tx = (width + kTile - 1) / kTile, ty = (height + kTile - 1) / kTile;
+    std::vector<uint32_t> tile_of(count), start(size_t(tx) * size_t(ty) + 1, 0);
+    for (size_t i = 0; i < count; ++i) {
+        if (!in[i]) continue;
+        const double* p = points + i * stride;
+        double x = 0, y = 0, w = 0;
+        project(mvp, p, 0.5 * width, 0.5 * height, x, y, w);  // in front of the eye: the lasso said so
+        const int cx = int(std::clamp(x / kTile, 0.0, tx - 1.0)), cy = int(std::clamp(y / kTile, 0.0, ty - 1.0));
+        tile_of[i] = uint32_t(cy * tx + cx);
+        ++start[tile_of[i] + 1];
+    }
+    for (size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
+    std::vector<uint32_t> order(start.back());
+    for (size_t i = 0; i < count; ++i)
+        if (in[i]) order[start[tile_of[i]]++] = uint32_t(i);
+    // Packets of 16 from the start of the order, whatever the threads: the same packets every run.
+    constexpr size_t kPacket = 16;
+    parallel_for_ranges((order.size() + kPacket - 1) / kPacket, 64, [&](size_t b, size_t e) {
+        Ray rays[kPacket];
+        double tnear[kPacket], tfar[kPacket];
+        uint32_t idx[kPacket];
+        uint8_t hit[kPacket];
+        for (size_t pk = b; pk < e; ++pk) {
+            int n = 0;
+            for (size_t k = pk * kPacket; k < std::min(order.size(), (pk + 1) * kPacket); ++k) {
+                const uint32_t i = order[k];
+                const double* p = points + size_t(i) * stride;
+                const double cw = mvp[3] * p[0] + mvp[7] * p[1] + mvp[11] * p[2] + mvp[15];
+                const double cx = mvp[0] * p[0] + mvp[4] * p[1] + mvp[8] * p[2] + mvp[12];
+                const double cy = mvp[1] * p[0] + mvp[5] * p[1] + mvp[9] * p[2] + mvp[13];
+                const double cz = mvp[2] * p[0] + mvp[6] * p[1] + mvp[10] * p[2] + mvp[14];
+                const double nz = cz / cw;
+                if (!(nz >= -1.0 && nz <= 1.0)) {
+                    in[i] = 0;
+                    continue;
+                }
+                const Vec3 near = transform_point(inv, {cx / cw, cy / cw, -1.0});
+                const Vec3 d{p[0] - near[0], p[1] - near[1], p[2] - near[2]};
+                const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                if (!(len > eps)) continue;  // at the near plane: nothing can be in front
+                rays[n] = Ray{near, d};
+                tnear[n] = 0.0;
+                tfar[n] = 1.0 - eps / len;
+                idx[n++] = i;
+            }
+            if (n == 0) continue;
+            bvh.occluded16(rays, tnear, tfar, n, hit);
+            for (int j = 0; j < n; ++j)
+                if (hit[j]) in[idx[j]] = 0;
+        }
+    });
 }
 
 }  // namespace of::sel

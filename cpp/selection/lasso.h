@@ -38,6 +38,16 @@ private:
 size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
                     int width, int height, const double* polygon, size_t polygon_count);
 
+class TriangleBvh;
+
+// Surface-lasso visibility: for each point with in[i] set, clears in[i]
+// when the point is hidden: outside the depth range, or the segment from
+// it (less eps, in object units, at its end) to the near plane hits a
+// triangle of bvh. The segments are cast from the near plane, sorted by
+// 8x8-pixel tiles into packets of 16 coherent rays. Runs in parallel.
+void filter_visible(uint8_t* in, const double* points, size_t count, size_t stride, const Mat4& mvp, int width,
+                    int height, const TriangleBvh& bvh, double eps);
+
 // Projects count points to window coordinates: out_xy (2*count doubles),
 // out_w (count doubles: clip w, <= 0 behind the eye). Returns count.
 size_t project_points(double* out_xy, double* out_w, const double* points, size_t count, size_t stride,

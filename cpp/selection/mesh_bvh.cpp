@@ -89,6 +89,29 @@ bool TriangleBvh::occluded(const Ray& r, double tnear, double tfar) const {
     return ray.tfar == -std::numeric_limits<float>::infinity();
 }
 
+void TriangleBvh::occluded16(const Ray* rays, const double* tnear, const double* tfar, int count, uint8_t* hit) const {
+    RTCIntersectContext ctx;
+    rtcInitIntersectContext(&ctx);
+    ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    alignas(64) RTCRay16 p;
+    alignas(64) int valid[16];
+    for (int j = 0; j < 16; ++j) {
+        const int i = j < count ? j : 0;  // unused lanes repeat ray 0, masked off
+        valid[j] = j < count ? -1 : 0;
+        p.org_x[j] = float(rays[i].origin[0]), p.org_y[j] = float(rays[i].origin[1]), p.org_z[j] = float(rays[i].origin[2]);
+        p.dir_x[j] = float(rays[i].direction[0]), p.dir_y[j] = float(rays[i].direction[1]),
+        p.dir_z[j] = float(rays[i].direction[2]);
+        p.tnear[j] = float(tnear[i]);
+        p.tfar[j] = float(tfar[i]);
+        p.time[j] = 0;
+        p.mask[j] = 0xffffffffu;
+        p.id[j] = 0;
+        p.flags[j] = 0;
+    }
+    rtcOccluded16(valid, static_cast<RTCScene>(scene_), &ctx, &p);
+    for (int j = 0; j < count; ++j) hit[j] = p.tfar[j] == -std::numeric_limits<float>::infinity();
+}
+
 namespace {
 template <class Obj>
 std::shared_ptr<const MeshBvh> build(const Obj& obj) {

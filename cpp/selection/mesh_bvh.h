@@ -25,6 +25,10 @@ public:
 
     Hit intersect(const Ray& r, double tnear, double tfar) const;        // closest hit in [tnear, tfar]
     bool occluded(const Ray& r, double tnear, double tfar) const;        // any hit in [tnear, tfar]
+    // occluded() for count <= 16 rays at once, as one Embree ray packet:
+    // faster than single rays when they are coherent (neighbouring pixels).
+    // hit[i] = 1 if rays[i] hits a triangle in [tnear[i], tfar[i]], else 0.
+    void occluded16(const Ray* rays, const double* tnear, const double* tfar, int count, uint8_t* hit) const;
     size_t triangle_count() const { return n_tris_; }
 
 private:

@@ -171,40 +171,15 @@ public:
         }
         std::vector<uint8_t> in(n);
         volume_lasso(in.data(), pts, n, 3, mvp, view.width, view.height, polygon.data(), polygon.size() / 2);
-        if (visible_only && m.n_faces() > 0) filter_visible(in.data(), pts, n, mvp, *mesh_bvh(o));
+        if (visible_only && m.n_faces() > 0) {
+            const auto bvh = mesh_bvh(o);
+            filter_visible(in.data(), pts, n, 3, mvp, view.width, view.height, *bvh->bvh, kVisibilityEpsilon * bvh->diagonal);
+        }
         if (prim != Prim::Halfedge) return nonzero(in);
         std::vector<int64_t> out;
         for (size_t e = 0; e < n; ++e)
             if (in[e]) out.push_back(int64_t(2 * e)), out.push_back(int64_t(2 * e + 1));
         return out;
-    }
-
-    // Clears in[i] for points hidden behind the mesh (or outside the depth range).
-    static void filter_visible(uint8_t* in, const double* pts, size_t n, const Mat4& mvp, const MeshBvh& b) {
-        Mat4 inv;
-        invert(mvp, inv);
-        double eps = kVisibilityEpsilon * b.diagonal;
-        parallel_for_ranges(n, 2048, [&](size_t lo, size_t hi) {
-            for (size_t i = lo; i < hi; ++i) {
-                if (!in[i]) continue;
-                const double* p = pts + 3 * i;
-                double cw = mvp[3] * p[0] + mvp[7] * p[1] + mvp[11] * p[2] + mvp[15];
-                double cx = mvp[0] * p[0] + mvp[4] * p[1] + mvp[8] * p[2] + mvp[12];
-                double cy = mvp[1] * p[0] + mvp[5] * p[1] + mvp[9] * p[2] + mvp[13];
-                double cz = mvp[2] * p[0] + mvp[6] * p[1] + mvp[10] * p[2] + mvp[14];
-                double nz = cz / cw;
-                if (!(nz >= -1.0 && nz <= 1.0)) {
-                    in[i] = 0;
-                    continue;
-                }
-                Vec3 near = transform_point(inv, {cx / cw, cy / cw, -1.0});
-                Ray ray{{p[0], p[1], p[2]}, {near[0] - p[0], near[1] - p[1], near[2] - p[2]}};
-                double len = std::sqrt(ray.direction[0] * ray.direction[0] + ray.direction[1] * ray.direction[1] +
-                                       ray.direction[2] * ray.direction[2]);
-                double tnear = len > 0 ? eps / len : 1.0;
-                if (tnear < 1.0 && b.bvh->occluded(ray, tnear, 1.0)) in[i] = 0;
-            }
-        });
     }
 
     static std::vector<uint8_t> sphere_region(const Mesh& m, const PickHit& hit, double radius) {
