@@ -47,9 +47,7 @@ if(OF_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "OF_BUILD_FUZZERS needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  set(OF_SANITIZE ON)
-  # Coverage for libFuzzer in every library; the fuzz targets link its main.
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(OF_SANITIZE ON)  # fuzz/ adds libFuzzer's coverage to the libraries it fuzzes
 endif()
 if(OF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,8 +1,16 @@
 # libFuzzer targets, one per file reader, and the seed-corpus builder
-# (OF_BUILD_FUZZERS; clang). The whole build is compiled with
-# -fsanitize=fuzzer-no-link (top-level CMakeLists.txt) so the readers carry
-# coverage instrumentation; only these executables link libFuzzer's main.
+# (OF_BUILD_FUZZERS; clang, with ASan + UBSan for the whole build).
 # scripts/run_checks.sh builds the corpora and runs each target.
+
+# Coverage instrumentation only where the fuzzers run (core, types, the
+# readers): the rest of the sanitizer build compiles faster without it.
+foreach(lib of_core of_types of_file_common of_file_obj_io of_file_off_io of_file_ply_io of_file_stl_io of_file_om_io
+            of_file_xyz_io)
+  if(TARGET ${lib})
+    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
+endforeach()
+
 foreach(reader obj off ply stl om xyz pts)
   set(lib of_file_${reader}_io)
   if(reader STREQUAL "pts")
@@ -11,6 +19,7 @@ foreach(reader obj off ply stl om xyz pts)
   if(TARGET ${lib})
     add_executable(fuzz_${reader} fuzz_${reader}.cpp)
     target_link_libraries(fuzz_${reader} PRIVATE ${lib} of_warnings)
+    target_compile_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
     target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)
     set_target_properties(fuzz_${reader} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
   endif()
