@@ -38,9 +38,13 @@ void fill_ray(RTCRay& ray, const Ray& r, double tnear, double tfar) {
 TriangleBvh::TriangleBvh(const double* points, size_t n_points, const uint32_t* tris, size_t n_tris) : n_tris_(n_tris) {
     RTCScene scene = rtcNewScene(device());
     rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
-    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_MEDIUM);
+    // Low quality (Morton-code build): about 4x faster to build than medium
+    // and its rays about 1.4x slower; a BVH is rebuilt after every geometry
+    // change, and picks and lassos cast few rays per build.
+    rtcSetSceneBuildQuality(scene, RTC_BUILD_QUALITY_LOW);
     if (n_tris > 0) {
         RTCGeometry g = rtcNewGeometry(device(), RTC_GEOMETRY_TYPE_TRIANGLE);
+        rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_LOW);  // the builder follows the geometry's quality
         auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                               3 * sizeof(float), n_points));
         auto* idx = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
