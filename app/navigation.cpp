@@ -11,7 +11,7 @@ constexpr double kZoomPerStep = 1.15;
 }  // namespace
 
 DragKind drag_kind(Qt::MouseButton button, Qt::KeyboardModifiers mods) {
-    if (button == Qt::LeftButton) return mods & Qt::ShiftModifier ? DragKind::Pan : DragKind::Orbit;
+    if (button == Qt::LeftButton) return (mods & Qt::ShiftModifier) ? DragKind::Pan : DragKind::Orbit;
     if (button == Qt::MiddleButton) return DragKind::Pan;
     if (button == Qt::RightButton) return DragKind::Zoom;
     return DragKind::None;

@@ -89,6 +89,7 @@ std::vector<int> ObjectList::selected_ids() const {
 QTreeWidgetItem* ObjectList::item_of(int id) const {
     QTreeWidgetItemIterator it(const_cast<ObjectList*>(this));
     for (; *it; ++it)
+        // cppcheck-suppress identicalInnerCondition ; *it is the current item, the loop test only checks it exists
         if ((*it)->data(kName, kRoleId).toInt() == id) return *it;
     return nullptr;
 }

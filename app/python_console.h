@@ -34,7 +34,7 @@ protected:
 class PythonConsole : public QWidget {
     Q_OBJECT
 public:
-    PythonConsole(py::object console, QWidget* parent = nullptr);  // console: openflipper.app.Console
+    explicit PythonConsole(py::object console, QWidget* parent = nullptr);  // console: openflipper.app.Console
     ~PythonConsole() override;
 
     // Runs one input line as if typed; returns true while a block continues.

@@ -15,7 +15,7 @@ class PythonConsole;
 class ScriptEditor : public QWidget {
     Q_OBJECT
 public:
-    ScriptEditor(PythonConsole& console, QWidget* parent = nullptr);
+    explicit ScriptEditor(PythonConsole& console, QWidget* parent = nullptr);
 
     bool open(const QString& path);    // false (and a logged error) when unreadable
     bool save(const QString& path);    // atomic (QSaveFile)

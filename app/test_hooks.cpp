@@ -121,11 +121,11 @@ void trigger_menu(MainWindow& w, const QString& path) {
 
 void bind_test_hooks(py::module_& m) {
     py::class_<TestHooks>(m, "TestHooks", "QTest-driven input for tests (of.app.test).")
-        .def("drag", [](const TestHooks& t, size_t view, std::vector<std::pair<double, double>> pts, const std::string& b,
+        .def("drag", [](const TestHooks& t, size_t view, const std::vector<std::pair<double, double>>& pts, const std::string& b,
                         const std::string& mods) { drag(*t.app, view, pts, button(b), modifiers(mods)); },
              py::arg("view"), py::arg("points"), py::arg("button") = "left", py::arg("modifiers") = "",
              "Press at points[0], move through the others, release at the last (viewport pixels).")
-        .def("lasso", [](const TestHooks& t, size_t view, std::vector<std::pair<double, double>> pts, const std::string& mods) {
+        .def("lasso", [](const TestHooks& t, size_t view, const std::vector<std::pair<double, double>>& pts, const std::string& mods) {
             if (pts.size() < 3) throw py::value_error("a lasso needs at least 3 points");
             drag(*t.app, view, pts, Qt::LeftButton, modifiers(mods));
         }, py::arg("view"), py::arg("points"), py::arg("modifiers") = "",
@@ -179,7 +179,7 @@ void bind_test_hooks(py::module_& m) {
             return out;
         }, "Types text and Tab into the console input; returns the completed input line.")
         .def("start_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn,
-                                 std::map<std::string, std::string> values) { start_form(*t.app, plugin, fn, values); },
+                                 const std::map<std::string, std::string>& values) { start_form(*t.app, plugin, fn, values); },
              py::arg("plugin"), py::arg("function"), py::arg("values") = std::map<std::string, std::string>{},
              "Fills a toolbox form (values as typed text) and clicks Run; returns at once.")
         .def("toolbox_form", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
@@ -205,7 +205,7 @@ void bind_test_hooks(py::module_& m) {
         .def("toolbox_status", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
             return status(*form_of(*t.app, plugin, fn));
         }, "busy, progress (the bar, 0..1), state and message of the last run.")
-        .def("run_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn, std::map<std::string, std::string> values,
+        .def("run_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn, const std::map<std::string, std::string>& values,
                                double timeout) {
             FunctionForm* form = start_form(*t.app, plugin, fn, values);
             QElapsedTimer timer;

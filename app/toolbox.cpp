@@ -71,8 +71,8 @@ void FunctionForm::refresh_objects() {
 
 void FunctionForm::run() {
     if (job_ >= 0) return;
-    of::Args args;
     try {
+        of::Args args;
         for (auto* p : params_)
             if (auto v = p->value()) args[p->spec().name] = *v;
         job_ = jobs_.start(plugin_, name_, args);
@@ -149,9 +149,9 @@ void ToolboxPanel::rebuild() {
         auto* inner = new QWidget;
         auto* v = new QVBoxLayout(inner);
         for (const of::FunctionSpec* f : fns) {
-            auto* form = new FunctionForm(*f, scene_, jobs_, inner);
-            forms_[f->qualified_name()] = form;
-            v->addWidget(form);
+            auto* page = new FunctionForm(*f, scene_, jobs_, inner);
+            forms_[f->qualified_name()] = page;
+            v->addWidget(page);
         }
         v->addStretch(1);
         scroll->setWidget(inner);

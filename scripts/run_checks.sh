@@ -35,9 +35,15 @@ if has_step cppcheck; then
   ln -s "$root/cpp" "$inc/openflipper"
   dirs=(cpp fuzz tests_cpp)
   [ -d app ] && dirs+=(app)
-  mkdir -p "$build/cppcheck"  # per-file results, so unchanged files are not re-analysed
-  cppcheck -j "$jobs" --quiet --std=c++20 --language=c++ --library=googletest --enable=warning,performance,portability,style \
-    --inline-suppr --suppressions-list=scripts/cppcheck_suppressions.txt --cppcheck-build-dir="$build/cppcheck" \
+  # Per-file results, so unchanged files are not re-analysed; keyed on this
+  # script and the .cfg (cppcheck does not notice when its options change).
+  key=$(cat "$0" scripts/cppcheck.cfg | md5sum | cut -c1-12)
+  mkdir -p "$build"
+  find "$build" -maxdepth 1 -name 'cppcheck-*' ! -name "cppcheck-$key" -exec rm -rf {} +
+  mkdir -p "$build/cppcheck-$key"
+  cppcheck -j "$jobs" --quiet --std=c++20 --language=c++ --library=googletest --library=scripts/cppcheck.cfg \
+    --enable=warning,performance,portability,style \
+    --inline-suppr --suppressions-list=scripts/cppcheck_suppressions.txt --cppcheck-build-dir="$build/cppcheck-$key" \
     --error-exitcode=1 -I "$inc" --template='{file}:{line}: {severity}: {message} [{id}]' "${dirs[@]}"
   echo "cppcheck: no findings ($(($(stamp) - t0)) s)"
 fi
