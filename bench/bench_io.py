@@ -100,7 +100,8 @@ def make_meshes(workdir: Path) -> dict[str, Path]:
 
     import openflipper as of
 
-    m = of.Scene().load(str(DATA / "meshes" / "igea.ply"))  # tristrips: trimesh cannot read it
+    scene = of.Scene()  # kept: a scene owns its objects
+    m = scene.load(str(DATA / "meshes" / "igea.ply"))  # tristrips: trimesh cannot read it
     v, f = trimesh.remesh.subdivide_loop(np.asarray(m.points), np.asarray(m.faces), iterations=1)
     mesh = trimesh.Trimesh(v, f, process=False)
     files["ply"].write_bytes(trimesh.exchange.ply.export_ply(mesh, encoding="binary"))
@@ -133,12 +134,15 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=5, help="loads per measurement (the fastest counts)")
     ap.add_argument("--dir", type=Path, help="where the test meshes are made and kept (default: a temporary folder)")
+    ap.add_argument("--readers", default=",".join(READERS), help="comma-separated subset of " + ",".join(READERS))
     args = ap.parse_args()
     workdir = args.dir or Path(tempfile.mkdtemp(prefix="of_bench_io_"))
     workdir.mkdir(parents=True, exist_ok=True)
 
     readers = []
-    for r in READERS:
+    for r in args.readers.split(","):
+        if r not in READERS:
+            ap.error(f"unknown reader {r!r} (known: {', '.join(READERS)})")
         err = "" if r in ("openflipper", "openmesh", "raw") else import_error(r)
         if err:
             print(f"note: {r} skipped, it cannot be imported (pip install {r}): {err}")

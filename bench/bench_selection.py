@@ -72,7 +72,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--vertices", type=int, default=1_000_000)
     args = ap.parse_args()
-    src = of.Scene().load(os.path.join(DATA, "igea.ply"), force_triangles=True)  # tristrips: our PLY reader
+    src_scene = of.Scene()  # kept: a scene owns its objects
+    src = src_scene.load(os.path.join(DATA, "igea.ply"), force_triangles=True)  # tristrips: our PLY reader
     v, f = np.asarray(src.points, float), np.asarray(src.faces)
     # Flood fill needs a crack-free mesh: one full subdivision (~1.07M faces).
     v1, f1 = trimesh.remesh.subdivide(v, f)
