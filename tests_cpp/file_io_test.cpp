@@ -536,7 +536,7 @@ TEST_F(FileIO, LargeMeshNonManifoldVerticesAndEdges) {
     ASSERT_EQ(m.n_faces(), nf + 8);
     EXPECT_EQ(report.duplicated_vertices, 2u);
     for (int t = 0; t < 2; ++t) {
-        const OpenMesh::VertexHandle copy(int(nv + 6 + t)), orig(int(apex[t]));
+        const OpenMesh::VertexHandle copy{int(nv + 6 + t)}, orig{int(apex[t])};  // not (): a vexing parse
         EXPECT_EQ(m.property(obj->vertex_source_index(), copy), int(apex[t]) + 1);
         EXPECT_EQ(m.valence(copy), 3u);
         EXPECT_EQ(m.valence(orig), plain->mesh().valence(orig));
