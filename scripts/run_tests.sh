@@ -11,3 +11,5 @@ ctest --test-dir "$build" --output-on-failure -j2
 echo "== Python tests (pytest)"
 cd "$root"
 python -m pytest -q -n 2 tests_py
+echo "== Static analysis, clang ASan+UBSan build and tests, fuzzing (scripts/run_checks.sh)"
+bash "$root/scripts/run_checks.sh"
