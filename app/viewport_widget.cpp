@@ -26,6 +26,8 @@ ViewportWidget::ViewportWidget(of::Scene& scene, of::Layout layout, QWidget* par
 }
 
 ViewportWidget::~ViewportWidget() {
+    // ~QOpenGLWidget destroys the context after this object is gone: no callback into it then.
+    if (context()) disconnect(context(), nullptr, this, nullptr);
     // Our GL objects die with Qt's context; tell the render module before it goes.
     if (gl_ready_) {
         makeCurrent();
