@@ -7,6 +7,7 @@
 #include "app_bindings.h"
 #include "application.h"
 #include "main_window.h"
+#include "openflipper/bindings/frame_stats_dict.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/render/renderer.h"
 #include "openflipper/scenegraph/draw_mode.h"
@@ -104,18 +105,8 @@ void bind_viewport_core(py::module_& m) {
             std::copy(px.begin(), px.end(), a.mutable_data());
             return a;
         })
-        .def("stats", [](const ViewportCore& c) {
-            const of::FrameStats& s = widget(c).view().last_stats();
-            py::dict d;
-            d["objects"] = s.objects;
-            d["draw_calls"] = s.draw_calls;
-            d["program_switches"] = s.program_switches;
-            d["state_changes"] = s.state_changes;
-            d["collect_ms"] = s.collect_ms;
-            d["sort_ms"] = s.sort_ms;
-            d["submit_ms"] = s.submit_ms;
-            return d;
-        }, "Counters of the window's last render (all its viewports).");
+        .def("stats", [](const ViewportCore& c) { return of::py_bind::frame_stats_dict(widget(c).view().last_stats()); },
+             "Counters of the window's last render (all its viewports).");
 }
 
 }  // namespace ofapp

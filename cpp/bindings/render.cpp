@@ -2,6 +2,7 @@
 // post-processor registries, GPU buffer statistics. Creating a view loads
 // nothing; the GL context is created on the first render.
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/frame_stats_dict.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/render/context.h"
 #include "openflipper/render/view.h"
@@ -94,18 +95,7 @@ void bind_render(py::module_& m) {
             std::copy(px.begin(), px.end(), a.mutable_data());
             return a;
         }, "(H, W) float32 copy of the window depth, 1 = background.")
-        .def("stats", [](PyView& v) {
-            const FrameStats& s = v.view->last_stats();
-            py::dict d;
-            d["objects"] = s.objects;
-            d["draw_calls"] = s.draw_calls;
-            d["program_switches"] = s.program_switches;
-            d["state_changes"] = s.state_changes;
-            d["collect_ms"] = s.collect_ms;
-            d["sort_ms"] = s.sort_ms;
-            d["submit_ms"] = s.submit_ms;
-            return d;
-        });
+        .def("stats", [](PyView& v) { return frame_stats_dict(v.view->last_stats()); });
 
     m.def("renderer_names", &renderer_names, "Registered renderers (after plug-ins are loaded).");
     m.def("post_processor_names", &post_processor_names, "Registered post-processors.");

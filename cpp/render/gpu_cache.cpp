@@ -24,12 +24,13 @@ struct GpuCache::Entry {
 
 GpuCache::GpuCache(Backend& b) : backend_(b) {}
 
+static void destroy_buffers(Backend& b, const GpuGeometry& g) {
+    for (BufferHandle h : {g.positions, g.normals, g.colors, g.texcoords, g.triangles, g.edges, g.face_data, g.face_selection})
+        if (h.valid()) b.destroy_buffer(h);
+}
+
 GpuCache::~GpuCache() {
-    for (auto& [k, e] : entries_) {
-        for (BufferHandle b : {e->g.positions, e->g.normals, e->g.colors, e->g.texcoords, e->g.triangles, e->g.edges, e->g.face_data,
-                               e->g.face_selection})
-            if (b.valid()) backend_.destroy_buffer(b);
-    }
+    for (auto& [k, e] : entries_) destroy_buffers(backend_, e->g);
     for (auto& [serial, t] : textures_) backend_.destroy_texture(t.handle);
 }
 
@@ -252,9 +253,7 @@ std::vector<uint32_t> GpuCache::triangle_faces(const DataObject& obj) const {
 void GpuCache::forget(const DataObject& obj) {
     auto it = entries_.find(&obj);
     if (it == entries_.end()) return;
-    for (BufferHandle b : {it->second->g.positions, it->second->g.normals, it->second->g.colors, it->second->g.texcoords,
-                           it->second->g.triangles, it->second->g.edges, it->second->g.face_data, it->second->g.face_selection})
-        if (b.valid()) backend_.destroy_buffer(b);
+    destroy_buffers(backend_, it->second->g);
     entries_.erase(it);
 }
 
