@@ -13,13 +13,7 @@ GRID = [(x + 0.5, y + 0.5) for y in range(0, H, 4) for x in range(0, W, 4)]
 
 
 def _adjacent(mesh, f, g) -> bool:
-    def verts(face):
-        if hasattr(mesh, "face_offsets"):
-            off = np.asarray(mesh.face_offsets)
-            return set(np.asarray(mesh.face_indices)[off[face]:off[face + 1]].tolist())
-        return set(np.asarray(mesh.faces)[face].tolist())
-
-    return bool(verts(f) & verts(g))
+    return bool(_face_set(mesh, f) & _face_set(mesh, g))
 
 
 def _compare(scene, view):

@@ -51,6 +51,7 @@ def pick_gpu(view, x: float, y: float) -> PickResult | None:
 def pick_gpu_many(view, points) -> list[PickResult | None]:
     """GPU picks of many window points from one pair of id renders."""
     objects, primitives, depth = id_buffers(view)
+    faces_of: dict[int, np.ndarray] = {}  # object id -> drawn triangle -> face, fetched once per object
     out = []
     for x, y in points:
         i, j = int(np.floor(y)), int(np.floor(x))
@@ -59,7 +60,12 @@ def pick_gpu_many(view, points) -> list[PickResult | None]:
             continue
         obj = view.scene.object(int(objects[i, j]))
         point = _unproject(view, x, y, float(depth[i, j]))
-        out.append(_result(obj, int(primitives[i, j]), point))
+        if obj.type_name == "PointCloud":
+            out.append(PickResult(obj, -1, int(primitives[i, j]), -1, tuple(point), (1.0, 0.0, 0.0)))
+            continue
+        if obj.id not in faces_of:
+            faces_of[obj.id] = _core.gpu_triangle_faces(obj)
+        out.append(_mesh_result(obj, int(faces_of[obj.id][primitives[i, j]]), point))
     return out
 
 
@@ -69,10 +75,7 @@ def _unproject(view, x: float, y: float, d: float) -> np.ndarray:
     return p[:3] / p[3]
 
 
-def _result(obj, primitive: int, point: np.ndarray) -> PickResult:
-    if obj.type_name == "PointCloud":
-        return PickResult(obj, -1, primitive, -1, tuple(point), (1.0, 0.0, 0.0))
-    face = int(_core.gpu_triangle_faces(obj)[primitive])
+def _mesh_result(obj, face: int, point: np.ndarray) -> PickResult:
     corners = _triangle_of(obj, face, point)
     P = np.asarray(obj.points)[corners]
     bary = _barycentric(P, point)
