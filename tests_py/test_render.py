@@ -55,6 +55,36 @@ def test_triangle_covers_exactly_its_pixels(scene):
     np.testing.assert_array_equal(mask(img), expected)
 
 
+
+READBACK_SCRIPT = """
+import sys, numpy as np, openflipper as of
+s = of.Scene()
+s.add(of.TriangleMesh.from_arrays(np.array([(-0.61, -0.43, 0.1), (0.73, -0.29, -0.2), (0.07, 0.67, 0.3)]), np.array([(0, 1, 2)])))
+v = s.view(61, 47)  # odd sizes: the middle row stays where it is when rows are turned over
+v.camera.look_at((0, 0, 3), (0, 0, 0), (0, 1, 0))
+v.camera.view_all()
+img, depth = v.snapshot(depth=True)
+np.savez(sys.argv[1], img=img, depth=depth)
+"""
+
+
+@pytest.mark.parametrize("no_invert", ["0", "1"])
+def test_both_read_back_paths_give_top_row_first(tmp_path, no_invert):
+    """Mesa reads rows turned over (GL_MESA_pack_invert); other drivers swap them after the read: both must agree
+    with the camera: the triangle's top vertex lands in the image's upper rows, and color and depth match."""
+    out = tmp_path / "r.npz"
+    env = {**__import__("os").environ, "OPENFLIPPER_GL_NO_PACK_INVERT": no_invert}
+    subprocess.run([sys.executable, "-c", READBACK_SCRIPT, str(out)], env=env, check=True)
+    r = np.load(out)
+    img, depth = r["img"], r["depth"]
+    covered = mask(img)
+    assert np.array_equal(covered, depth < 1.0)
+    rows = np.flatnonzero(covered.any(axis=1))
+    top_col = np.flatnonzero(covered[rows[0]])  # the apex (0.07, 0.67) is right of the middle, at the top
+    assert rows[0] < 47 / 2 < rows[-1] and top_col.mean() > 61 / 2 - 3
+    assert covered[rows[-1]].sum() > covered[rows[0]].sum()  # the base is at the bottom, wide
+
+
 def test_orthographic_cube_silhouette_area(scene):
     V = [(x, y, z) for x in (-.5, .5) for y in (-.5, .5) for z in (-.5, .5)]
     F = [(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1), (2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3)]

@@ -84,15 +84,17 @@ void bind_render(py::module_& m) {
         })
         .def("render", [](PyView& v) { v.view->render(); }, "Renders all viewports (creates the GL context on first use).")
         .def("read_color", [](PyView& v) {
-            auto px = v.view->read_color();
             py::array_t<uint8_t> a({v.view->height(), v.view->width(), 4});
-            std::copy(px.begin(), px.end(), a.mutable_data());
+            uint8_t* out = a.mutable_data();
+            py::gil_scoped_release unlocked;
+            v.view->read_color(out);
             return a;
         }, "(H, W, 4) uint8 copy of the last render, row 0 at the top.")
         .def("read_depth", [](PyView& v) {
-            auto px = v.view->read_depth();
             py::array_t<float> a({v.view->height(), v.view->width()});
-            std::copy(px.begin(), px.end(), a.mutable_data());
+            float* out = a.mutable_data();
+            py::gil_scoped_release unlocked;
+            v.view->read_depth(out);
             return a;
         }, "(H, W) float32 copy of the window depth, 1 = background.")
         .def("stats", [](PyView& v) { return frame_stats_dict(v.view->last_stats()); });

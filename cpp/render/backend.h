@@ -73,8 +73,9 @@ public:
     virtual void bind_target(TargetHandle t, int x, int y, int w, int h) = 0;  // viewport in top-left pixels
     virtual void clear(const Vec4f& color) = 0;                                 // inside the bound viewport
     virtual void resolve(TargetHandle t, int x, int y, int w, int h) = 0;       // MSAA -> textures, one viewport (top-left pixels)
-    virtual std::vector<uint8_t> read_color(TargetHandle t) = 0;                // rows top first, RGBA
-    virtual std::vector<float> read_depth(TargetHandle t) = 0;                  // rows top first
+    // Read-backs into caller memory (w*h*4 bytes / w*h floats), rows top first.
+    virtual void read_color(TargetHandle t, uint8_t* out) = 0;                  // RGBA
+    virtual void read_depth(TargetHandle t, float* out) = 0;
     // Post-processing: copies the resolved color/depth into input textures and binds the output for drawing.
     virtual void begin_post(TargetHandle t, int x, int y, int w, int h, TextureHandle& color_in, TextureHandle& depth_in) = 0;
     virtual void draw_fullscreen(ProgramHandle p, const std::vector<TextureHandle>& textures) = 0;

@@ -65,6 +65,9 @@ public:
         glGetIntegerv(GL_MAX_TEXTURE_SIZE, &tex);
         max_dim_ = std::min(dims[0], std::min(dims[1], tex));
         glGenVertexArrays(1, &vao_);
+        // OPENFLIPPER_GL_NO_PACK_INVERT=1 takes the other read-back path (tests use it on Mesa).
+        const char* no_invert = std::getenv("OPENFLIPPER_GL_NO_PACK_INVERT");
+        pack_invert_ = epoxy_has_gl_extension("GL_MESA_pack_invert") && !(no_invert && *no_invert == '1');
     }
 
     void create_egl_context() {
@@ -410,26 +413,33 @@ public:
         glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
         glBindFramebuffer(GL_FRAMEBUFFER, 0);
     }
-    std::vector<uint8_t> read_color(TargetHandle h) override {
+    void read_color(TargetHandle h, uint8_t* out) override {
         Target& t = targets_.at(h.id);
-        std::vector<uint8_t> raw(size_t(t.w) * t.h * 4), out(raw.size());
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo);
-        glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        glReadPixels(0, 0, t.w, t.h, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-        size_t row = size_t(t.w) * 4;
-        for (int y = 0; y < t.h; ++y) std::memcpy(&out[size_t(y) * row], &raw[size_t(t.h - 1 - y) * row], row);
-        return out;
+        read_pixels(t, GL_RGBA, GL_UNSIGNED_BYTE, 1, out, size_t(t.w) * 4);
     }
-    std::vector<float> read_depth(TargetHandle h) override {
+    void read_depth(TargetHandle h, float* out) override {
         Target& t = targets_.at(h.id);
-        std::vector<float> raw(size_t(t.w) * t.h), out(raw.size());
+        read_pixels(t, GL_DEPTH_COMPONENT, GL_FLOAT, 4, out, size_t(t.w) * 4);
+    }
+    // GL rows count from the bottom; ours from the top. Mesa turns the rows
+    // over during the read (GL_MESA_pack_invert); elsewhere they are swapped
+    // in place afterwards. Either way the pixels are copied once.
+    void read_pixels(const Target& t, GLenum format, GLenum type, int alignment, void* out, size_t row) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo);
-        glPixelStorei(GL_PACK_ALIGNMENT, 4);
-        glReadPixels(0, 0, t.w, t.h, GL_DEPTH_COMPONENT, GL_FLOAT, raw.data());
+        glPixelStorei(GL_PACK_ALIGNMENT, alignment);
+        if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+        glReadPixels(0, 0, t.w, t.h, format, type, out);
+        if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-        for (int y = 0; y < t.h; ++y) std::memcpy(&out[size_t(y) * t.w], &raw[size_t(t.h - 1 - y) * t.w], size_t(t.w) * 4);
-        return out;
+        if (pack_invert_) return;
+        auto* px = static_cast<uint8_t*>(out);
+        std::vector<uint8_t> tmp(row);
+        for (int y = 0; y < t.h / 2; ++y) {
+            uint8_t *a = px + size_t(y) * row, *b = px + size_t(t.h - 1 - y) * row;
+            std::memcpy(tmp.data(), a, row);
+            std::memcpy(a, b, row);
+            std::memcpy(b, tmp.data(), row);
+        }
     }
     void begin_post(TargetHandle h, int x, int y, int w, int hh, TextureHandle& color_in, TextureHandle& depth_in) override {
         Target& t = targets_.at(h.id);
@@ -506,6 +516,7 @@ private:
     std::map<std::pair<GLuint, std::string>, GLint> locations_;
     RenderState state_;
     bool have_state_ = false;
+    bool pack_invert_ = false;
     StateSnapshot saved_;
     std::map<uint32_t, Target> targets_;
     uint32_t next_target_ = 0;

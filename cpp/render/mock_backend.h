@@ -37,8 +37,8 @@ public:
     void bind_target(TargetHandle, int, int, int, int) override {}
     void clear(const Vec4f&) override {}
     void resolve(TargetHandle, int, int, int, int) override {}
-    std::vector<uint8_t> read_color(TargetHandle) override { return {}; }
-    std::vector<float> read_depth(TargetHandle) override { return {}; }
+    void read_color(TargetHandle, uint8_t*) override {}
+    void read_depth(TargetHandle, float*) override {}
     void begin_post(TargetHandle, int, int, int, int, TextureHandle& c, TextureHandle& d) override { c = {1}; d = {2}; }
     void draw_fullscreen(ProgramHandle, const std::vector<TextureHandle>&) override { ++stats_.draw_calls; }
     uint32_t gl_name(TextureHandle t) const override { return t.id; }

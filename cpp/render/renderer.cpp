@@ -119,6 +119,7 @@ std::vector<RenderObject> Renderer::collect(Frame& f, bool classic) {
         ro.view = view;
         ro.projection = proj;
         customize(ro);
+        ro.shader.lights = int(std::min<size_t>(f.lights.size(), kMaxLights));
         ro.program = f.shaders.get(ro.shader);
         Mat4f mv = mul(view, ro.model);
         ro.view_depth = float(std::clamp((-mv[14] - f.camera.near_plane()) / range, 0.0, 1.0));

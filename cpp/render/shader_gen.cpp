@@ -1,7 +1,9 @@
 #include "openflipper/render/shader_gen.h"
 
+#include <algorithm>
 #include <map>
 #include <mutex>
+#include <string>
 
 #include "openflipper/core/errors.h"
 
@@ -106,7 +108,7 @@ void main() {
 )";
 
 const char* kBlinnPhong = R"(
-    for (int i = 0; i < u_num_lights; ++i) {
+    for (int i = 0; i < NUM_LIGHTS; ++i) {
         vec3 l = normalize(u_light_dir[i].xyz);
         float diffuse = max(dot(n, l), 0.0);
         vec3 h = normalize(l + view_dir);
@@ -184,6 +186,7 @@ ShaderSources generate_shader(const ShaderDesc& d) {
     defs += std::string("#define HAVE_SELECTION ") + (face_data && d.selection ? "1" : "0") + "\n";
     defs += std::string("#define HAVE_POINTS ") + (d.points ? "1" : "0") + "\n";
     defs += std::string("#define HAVE_TEXTURE ") + (d.textured ? "1" : "0") + "\n";
+    defs += "#define NUM_LIGHTS " + std::to_string(std::clamp(d.lights, 0, kMaxLights)) + "\n";
     defs += std::string("#define SHADING_FLAT ") + (d.shading == "flat" ? "true" : "false") + "\n";
     ShaderSources s{version + defs + kVertexTemplate, version + defs + kFragmentTemplate};
     std::string lighting = it->second;

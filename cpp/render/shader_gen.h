@@ -9,6 +9,8 @@
 //   u_model u_view u_modelview u_projection u_normal_matrix, u_base_color u_specular
 //   u_line_color u_selection_color u_ambient u_shininess u_point_size,
 //   u_num_lights u_light_dir[8] u_light_color[8] (eye space, towards the light).
+// NUM_LIGHTS (a #define, ShaderDesc::lights) is the loop bound the lighting
+// code uses: llvmpipe runs a constant-bound loop much faster than a uniform one.
 #include <string>
 #include <vector>
 

@@ -134,7 +134,17 @@ void View::render() {
     (void)bounds;
 }
 
-std::vector<uint8_t> View::read_color() { return render_context().backend.read_color(target_); }
-std::vector<float> View::read_depth() { return render_context().backend.read_depth(target_); }
+std::vector<uint8_t> View::read_color() {
+    std::vector<uint8_t> px(size_t(width()) * size_t(height()) * 4);
+    read_color(px.data());
+    return px;
+}
+std::vector<float> View::read_depth() {
+    std::vector<float> px(size_t(width()) * size_t(height()));
+    read_depth(px.data());
+    return px;
+}
+void View::read_color(uint8_t* out) { render_context().backend.read_color(target_, out); }
+void View::read_depth(float* out) { render_context().backend.read_depth(target_, out); }
 
 }  // namespace of

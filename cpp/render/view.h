@@ -45,6 +45,8 @@ public:
     void render();
     std::vector<uint8_t> read_color();  // (H, W, 4) rows top first
     std::vector<float> read_depth();    // (H, W) window depth, 1 = background
+    void read_color(uint8_t* out);      // the same into caller memory (H*W*4 bytes): no extra copy
+    void read_depth(float* out);        // H*W floats
     const FrameStats& last_stats() const { return stats_; }
     TargetHandle target() const { return target_; }  // what the last render drew into (the app blits it)
     Scene& scene() { return scene_; }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "openflipper/core/scene.h"
 #include "openflipper/types/point_cloud.h"
@@ -17,6 +18,7 @@ std::string ShaderDesc::key() const {
     k += selection ? "|sel" : "|-";
     k += points ? "|pt" : "|-";
     k += textured ? "|tex" : "|-";
+    k += "|l" + std::to_string(lights);
     for (auto& m : modifiers) k += "|m:" + m;
     return k;
 }

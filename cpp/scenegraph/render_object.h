@@ -44,6 +44,7 @@ struct ShaderDesc {
     bool selection = false;
     bool points = false;                  // round point sprites
     bool textured = false;                // texture unit 0 at the vertex texture coordinates (attribute 3)
+    int lights = 0;                       // set by the renderer: a constant loop bound shades ~20% faster on llvmpipe
     std::vector<std::string> modifiers;   // registered ShaderModifier names
     std::string key() const;
     bool operator==(const ShaderDesc& o) const { return key() == o.key(); }
