@@ -76,16 +76,60 @@ class Bench:
         c = self.scene.plugins.meshcompare.compare(result, reference, samples=self.samples, progress=False)
         return c["hausdorff"] / diag, c["mean"] / diag
 
-    def row(self, task, who, seconds, faces, quality, ours_seconds=None, note=""):
+    def row(self, task, who, seconds, faces, quality, ours_seconds=None, note="", ours_quality=None):
         ratio = "" if ours_seconds is None else f"{seconds / ours_seconds:.2f}"
         h, mean = quality if quality else (float("nan"), float("nan"))
-        self.rows.append((task, who, f"{seconds:.3f}", ratio, str(faces), f"{h:.2e}", f"{mean:.2e}", note))
-        print(f"  {task:9s} {who:22s} {seconds:8.3f} s  faces {faces:>8}  hausdorff {h:.2e}  mean {mean:.2e}  {note}",
-              flush=True)
+        err_ratio = "" if not ours_quality or not ours_quality[0] else f"{h / ours_quality[0]:.2f}"
+        self.rows.append((task, who, f"{seconds:.3f}", ratio, str(faces), f"{h:.2e}", f"{mean:.2e}", err_ratio, note))
+        print(f"  {task:9s} {who:28s} {seconds:8.3f} s  time ratio {ratio or '-':>6}  faces {faces:>8}  "
+              f"hausdorff {h:.2e}  mean {mean:.2e}  error ratio {err_ratio or '-':>6}  {note}", flush=True)
 
     def skip(self, task, who, why):
-        self.rows.append((task, who, "-", "-", "-", "-", "-", f"skipped: {why}"))
+        self.rows.append((task, who, "-", "-", "-", "-", "-", "-", f"skipped: {why}"))
         print(f"  {task:9s} {who:22s} skipped: {why}", flush=True)
+
+
+def bench_decimate(b, V1, F1, big, diag1, args, o3d_pair, fs_pair, pml_pair):
+    """Our methods (the first is the reference of the ratios) and the peers, same input, same target."""
+    sc, target = b.scene, args.faces
+    print(f"decimation {len(F1)} -> {target} faces", flush=True)
+    t_dec = q_dec = None
+    for method in args.methods.split(","):
+        t = float("inf")
+        for _ in range(args.repeat):
+            m = b.mesh(V1, F1, "decimated")
+            start = time.perf_counter()
+            sc.plugins.decimater.decimate(m, faces=target, method=method, progress=False)
+            t = min(t, time.perf_counter() - start)
+        q = b.quality(m, big, diag1)
+        b.row("decimate", f"openflipper {method}", t, m.n_faces, q, t_dec, ours_quality=q_dec)
+        if t_dec is None:
+            t_dec, q_dec = t, q
+        sc.remove(m)
+
+    def peer(name, pair, run):
+        module, err = pair
+        if module is None:
+            b.skip("decimate", name, err)
+            return
+        t, (v, f) = best_of(args.repeat, lambda: run(module))
+        b.row("decimate", name, t, len(f), b.quality(b.mesh(v, f), big, diag1), t_dec, ours_quality=q_dec)
+
+    def open3d(o3d):
+        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
+        r = src.simplify_quadric_decimation(target_number_of_triangles=target)
+        return np.asarray(r.vertices), np.asarray(r.triangles)
+
+    def meshlab(pml):
+        ms = pml.MeshSet()
+        ms.add_mesh(pml.Mesh(V1, F1))
+        ms.meshing_decimation_quadric_edge_collapse(targetfacenum=target)
+        out = ms.current_mesh()
+        return out.vertex_matrix(), out.face_matrix()
+
+    peer("open3d", o3d_pair, open3d)
+    peer("fast-simplification", fs_pair, lambda fs: fs.simplify(V1, F1, target_reduction=1 - target / len(F1)))
+    peer("pymeshlab", pml_pair, meshlab)
 
 
 def main() -> int:
@@ -93,7 +137,12 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=1)
     ap.add_argument("--samples", type=int, default=200000, help="meshcompare samples per mesh")
     ap.add_argument("--faces", type=int, default=100000, help="decimation target")
+    ap.add_argument("--tasks", default="loop,decimate,smooth",
+                    help="comma-separated subset of loop,decimate,smooth (the Loop step always runs: it makes the input)")
+    ap.add_argument("--methods", default="heap,heap_openmesh,multiple_choice",
+                    help="our decimater methods to time (comma-separated)")
     args = ap.parse_args()
+    tasks = set(args.tasks.split(","))
 
     o3d, o3d_err = try_import("open3d")
     fs, fs_err = try_import("fast_simplification")
@@ -132,93 +181,62 @@ def main() -> int:
     V1, F1 = np.array(big.points), np.array(big.faces)
     diag1 = float(np.linalg.norm(V1.max(0) - V1.min(0)))
     b.row("loop", "openflipper", t_loop, len(F1), (0.0, 0.0))
-    if o3d is not None:
-        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V0), o3d.utility.Vector3iVector(F0))
-        t, r = best_of(args.repeat, lambda: src.subdivide_loop(number_of_iterations=1))
-        res = b.mesh(np.asarray(r.vertices), np.asarray(r.triangles))
-        b.row("loop", "open3d", t, len(r.triangles), b.quality(res, big, diag1), t_loop, "vs ours")
-    else:
-        b.skip("loop", "open3d", o3d_err)
-    if trimesh is not None:
-        t, (v, f) = best_of(args.repeat, lambda: trimesh.remesh.subdivide_loop(V0, F0, iterations=1))
-        res = b.mesh(v, f)
-        b.row("loop", "trimesh", t, len(f), b.quality(res, big, diag1), t_loop, "vs ours")
-    else:
-        b.skip("loop", "trimesh", tm_err)
+    if "loop" in tasks:
+        if o3d is not None:
+            src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V0), o3d.utility.Vector3iVector(F0))
+            t, r = best_of(args.repeat, lambda: src.subdivide_loop(number_of_iterations=1))
+            res = b.mesh(np.asarray(r.vertices), np.asarray(r.triangles))
+            b.row("loop", "open3d", t, len(r.triangles), b.quality(res, big, diag1), t_loop, "vs ours")
+        else:
+            b.skip("loop", "open3d", o3d_err)
+        if trimesh is not None:
+            t, (v, f) = best_of(args.repeat, lambda: trimesh.remesh.subdivide_loop(V0, F0, iterations=1))
+            res = b.mesh(v, f)
+            b.row("loop", "trimesh", t, len(f), b.quality(res, big, diag1), t_loop, "vs ours")
+        else:
+            b.skip("loop", "trimesh", tm_err)
 
     # -- Decimation of the 1M mesh to 100k faces
-    target = args.faces
-    print(f"decimation {len(F1)} -> {target} faces", flush=True)
-    for label, kwargs in [("openflipper", {}), ("openflipper multiple_choice", {"method": "multiple_choice"})]:
-        t = float("inf")
-        for _ in range(args.repeat):
-            m = b.mesh(V1, F1, "decimated")
-            start = time.perf_counter()
-            sc.plugins.decimater.decimate(m, faces=target, progress=False, **kwargs)
-            t = min(t, time.perf_counter() - start)
-        if label == "openflipper":
-            t_dec = t
-        b.row("decimate", label, t, m.n_faces, b.quality(m, big, diag1), None if label == "openflipper" else t_dec)
-        sc.remove(m)
-    if o3d is not None:
-        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
-        t, r = best_of(args.repeat, lambda: src.simplify_quadric_decimation(target_number_of_triangles=target))
-        b.row("decimate", "open3d", t, len(r.triangles),
-              b.quality(b.mesh(np.asarray(r.vertices), np.asarray(r.triangles)), big, diag1), t_dec)
-    else:
-        b.skip("decimate", "open3d", o3d_err)
-    if fs is not None:
-        t, (v, f) = best_of(args.repeat, lambda: fs.simplify(V1, F1, target_reduction=1 - target / len(F1)))
-        b.row("decimate", "fast-simplification", t, len(f), b.quality(b.mesh(v, f), big, diag1), t_dec)
-    else:
-        b.skip("decimate", "fast-simplification", fs_err)
-    if pml is not None:
-        def meshlab():
-            ms = pml.MeshSet()
-            ms.add_mesh(pml.Mesh(V1, F1))
-            ms.meshing_decimation_quadric_edge_collapse(targetfacenum=target)
-            out = ms.current_mesh()
-            return out.vertex_matrix(), out.face_matrix()
-        t, (v, f) = best_of(args.repeat, meshlab)
-        b.row("decimate", "pymeshlab", t, len(f), b.quality(b.mesh(v, f), big, diag1), t_dec)
-    else:
-        b.skip("decimate", "pymeshlab", pml_err)
+    if "decimate" in tasks:
+        bench_decimate(b, V1, F1, big, diag1, args, (o3d, o3d_err), (fs, fs_err), (pml, pml_err))
 
     # -- Laplacian smoothing of the 1M mesh
-    print("laplacian smoothing, 10 iterations, lambda 0.5", flush=True)
-    t = float("inf")
-    for _ in range(args.repeat):
-        m = b.mesh(V1, F1, "smoothed")
-        start = time.perf_counter()
-        sc.plugins.smoother.smooth(m, iterations=10, component="tangential_normal", continuity="C0", progress=False)
-        t = min(t, time.perf_counter() - start)
-    t_smooth = t
-    b.row("smooth", "openflipper", t, m.n_faces, b.quality(m, big, diag1), None, "distance to the input")
-    if o3d is not None:
-        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
-        t, r = best_of(args.repeat, lambda: src.filter_smooth_laplacian(number_of_iterations=10, lambda_filter=0.5))
-        res = b.mesh(np.asarray(r.vertices), np.asarray(r.triangles))
-        b.row("smooth", "open3d", t, len(r.triangles), b.quality(res, big, diag1), t_smooth, "distance to the input")
-    else:
-        b.skip("smooth", "open3d", o3d_err)
-    if trimesh is not None:
-        def tm_smooth():
-            tm = trimesh.Trimesh(V1, F1, process=False)
-            trimesh.smoothing.filter_laplacian(tm, lamb=0.5, iterations=10, implicit_time_integration=False,
-                                               volume_constraint=False)
-            return tm
-        try:
-            t, tm = best_of(args.repeat, tm_smooth)
-            b.row("smooth", "trimesh", t, len(tm.faces), b.quality(b.mesh(tm.vertices, tm.faces), big, diag1),
-                  t_smooth, "distance to the input")
-        except Exception as exc:  # its Laplacian needs scipy, an optional trimesh dependency
-            b.skip("smooth", "trimesh", f"{type(exc).__name__}: {exc}".splitlines()[0])
-    else:
-        b.skip("smooth", "trimesh", tm_err)
+    if "smooth" in tasks:
+        print("laplacian smoothing, 10 iterations, lambda 0.5", flush=True)
+        t = float("inf")
+        for _ in range(args.repeat):
+            m = b.mesh(V1, F1, "smoothed")
+            start = time.perf_counter()
+            sc.plugins.smoother.smooth(m, iterations=10, component="tangential_normal", continuity="C0", progress=False)
+            t = min(t, time.perf_counter() - start)
+        t_smooth = t
+        b.row("smooth", "openflipper", t, m.n_faces, b.quality(m, big, diag1), None, "distance to the input")
+        if o3d is not None:
+            src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
+            t, r = best_of(args.repeat, lambda: src.filter_smooth_laplacian(number_of_iterations=10, lambda_filter=0.5))
+            res = b.mesh(np.asarray(r.vertices), np.asarray(r.triangles))
+            b.row("smooth", "open3d", t, len(r.triangles), b.quality(res, big, diag1), t_smooth, "distance to the input")
+        else:
+            b.skip("smooth", "open3d", o3d_err)
+        if trimesh is not None:
+            def tm_smooth():
+                tm = trimesh.Trimesh(V1, F1, process=False)
+                trimesh.smoothing.filter_laplacian(tm, lamb=0.5, iterations=10, implicit_time_integration=False,
+                                                   volume_constraint=False)
+                return tm
+            try:
+                t, tm = best_of(args.repeat, tm_smooth)
+                b.row("smooth", "trimesh", t, len(tm.faces), b.quality(b.mesh(tm.vertices, tm.faces), big, diag1),
+                      t_smooth, "distance to the input")
+            except Exception as exc:  # its Laplacian needs scipy, an optional trimesh dependency
+                b.skip("smooth", "trimesh", f"{type(exc).__name__}: {exc}".splitlines()[0])
+        else:
+            b.skip("smooth", "trimesh", tm_err)
 
     print()
-    print("| task | implementation | seconds | ratio (peer/ours) | faces | hausdorff / diag | mean / diag | note |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| task | implementation | seconds | time ratio (peer/ours) | faces | hausdorff / diag | mean / diag "
+          "| error ratio (peer/ours) | note |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for r in b.rows:
         print("| " + " | ".join(r) + " |")
     print(f"\ninput: igea {len(F0)} triangles -> Loop {len(F1)}; diag {diag1:.4g}; meshcompare samples {args.samples}; "

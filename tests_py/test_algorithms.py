@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+import time
 
 import numpy as np
 import pytest
@@ -138,6 +139,50 @@ def test_decimate_independent_sets_reaches_the_target_in_rounds(scene, data_dir)
     m = scene.load(data_dir / MESHES / "bunny.off")
     r = scene.plugins.decimater.decimate(m, vertices=700, independent_sets=True)
     assert r["vertices"] == m.n_vertices == 700 and m.info()["non_manifold_edges"] == 0
+
+
+@pytest.mark.parametrize("name, kwargs", [
+    ("bunny.off", {"faces": 700}),
+    ("bunny.off", {"vertices": 400, "prevent_flips": False}),
+    ("bunny.off", {"max_error": 0.0005}),
+    ("bunny.off", {"vertices": 300, "aspect_ratio": 4.0, "normal_deviation": 60.0}),
+    ("bunny.off", {"vertices": 500, "independent_sets": True}),
+    ("bunny.off", {"vertices": 500, "lock_selected": True}),
+    ("mesh_with_border.off", {"faces": 60}),
+    ("elephant-with-holes.off", {"vertices": 150}),
+    ("camelhead.off", {"faces": 500}),
+])
+def test_decimate_heap_makes_the_collapses_of_openmesh_decimater(scene, data_dir, name, kwargs):
+    """method='heap' (our engine on BaseDecimaterT) against OpenMesh's DecimaterT: the same collapses in the
+    same order, so bit-identical results, on closed meshes, boundaries and holes, with modules and locks."""
+    out = []
+    for method in ("heap", "heap_openmesh"):
+        m = scene.load(data_dir / MESHES / name)
+        m.selection.vertices[::7] = True
+        r = scene.plugins.decimater.decimate(m, method=method, **kwargs)
+        out.append((r, *arrays(m)))
+    (r0, V0, F0), (r1, V1, F1) = out
+    assert r0 == r1 and r0["collapses"] > 0
+    assert np.array_equal(V0, V1) and np.array_equal(F0, F1)
+
+
+@pytest.mark.parametrize("method", ["heap", "heap_openmesh", "multiple_choice"])
+def test_decimate_cancel_mid_job_leaves_the_input_untouched(scene, data_dir, method):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    scene.plugins.subdivider.subdivide(m, steps=2)  # ~112k faces: long enough to cancel halfway
+    V0, F0 = arrays(m)
+    undo0, n_log = scene.undo_count(m), len(scene.script_log())
+    job = scene.plugins.decimater.decimate(m, faces=1000, method=method, background=True)
+    deadline = time.monotonic() + 30
+    while job.progress == 0 and time.monotonic() < deadline:
+        time.sleep(0.002)
+    assert 0 < job.progress < 1
+    job.cancel()
+    with pytest.raises(of.Cancelled):
+        job.result()
+    V1, F1 = arrays(m)
+    assert np.array_equal(V0, V1) and np.array_equal(F0, F1)
+    assert scene.undo_count(m) == undo0 and len(scene.script_log()) == n_log
 
 
 @pytest.mark.parametrize("kwargs, needs", [

@@ -14,6 +14,7 @@
 #include <OpenMesh/Tools/Decimater/Observer.hh>
 #include <vector>
 
+#include "fast_decimater.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
@@ -114,7 +115,8 @@ Value decimate(FunctionCall& c) {
         const size_t tf = by_faces ? size_t(c.get_int("faces")) : 0;
         const size_t expected = nv - std::min(nv, std::max(tv, by_faces ? (nv * tf) / std::max<size_t>(nf, 1) : 0));
         const bool independent = c.get_bool("independent_sets");
-        const bool multiple_choice = c.get_string("method") == "multiple_choice";
+        const std::string method = c.get_string("method");
+        const bool multiple_choice = method == "multiple_choice";
         c.progress.report(0.0, "collapsing");
         size_t collapses = 0;
         // A round decimates until the target is met or no collapse is legal.
@@ -140,8 +142,11 @@ Value decimate(FunctionCall& c) {
                 D::McDecimaterT<TriMesh> dec(mesh);
                 dec.set_samples(size_t(c.get_int("samples")));
                 done = run(dec);
-            } else {
+            } else if (method == "heap_openmesh") {
                 D::DecimaterT<TriMesh> dec(mesh);
+                done = run(dec);
+            } else {
+                decimation::FastDecimaterT<TriMesh> dec(mesh);
                 done = run(dec);
             }
             c.progress.check_cancel();
@@ -192,10 +197,12 @@ void init(PluginContext& ctx) {
         param("independent_sets", ValueType::Bool,
               "collapse in rounds of independent sets (ModIndependentSets: no two collapses of a round touch)", false),
         param("method", ValueType::String,
-              "'heap': always the cheapest collapse next (DecimaterT); 'multiple_choice': the cheapest of `samples` "
-              "random ones (McDecimaterT, Wu & Kobbelt 2002; faster, slightly larger error)",
+              "'heap': always the cheapest collapse next (DecimaterT's algorithm on OpenMesh's BaseDecimaterT with "
+              "the legality test inlined, several times faster); 'heap_openmesh': the same collapses by OpenMesh's "
+              "DecimaterT itself; 'multiple_choice': the cheapest of `samples` random ones (McDecimaterT, Wu & "
+              "Kobbelt 2002; larger error)",
               std::string("heap"))
-            .one_of({"heap", "multiple_choice"}),
+            .one_of({"heap", "heap_openmesh", "multiple_choice"}),
         param("samples", ValueType::Int, "multiple_choice: random candidates per collapse", int64_t(8)).range(1, 1000),
         param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
         param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),
