@@ -156,3 +156,40 @@ def test_truncated_binary_ply_raises(tmp_path: Path) -> None:
         p.write_bytes(data[:cut])
         with pytest.raises(of.FileFormatError, match="byte"):
             scene.load(str(p))
+
+
+def _obj_corner_texcoords(path: Path):
+    """An independent read of an OBJ's faces and per-corner vt coordinates (plain v/vt[/vn] corners)."""
+    vt, faces, corners = [], [], []
+    for line in path.read_text().splitlines():
+        t = line.split()
+        if t and t[0] == "vt":
+            vt.append([float(t[1]), float(t[2])])
+        elif t and t[0] == "f":
+            faces.append([int(c.split("/")[0]) - 1 for c in t[1:]])
+            corners.append([int(c.split("/")[1]) - 1 for c in t[1:]])
+    return np.array(faces), np.array(vt, np.float32)[np.array(corners)]
+
+
+@pytest.mark.parametrize("name", ["spot_triangulated.obj", "spot_quadrangulated.obj"])
+def test_obj_texture_seams_keep_per_corner_texcoords(tmp_path: Path, name: str) -> None:
+    """Spot has more vt than v (seams): the texcoords stay per corner (halfedge texcoords), the surface is not
+    cut along the seams, and an OBJ round trip keeps both."""
+    faces, uv = _obj_corner_texcoords(DATA / "meshes" / name)
+    s = of.Scene()
+    m = s.load(DATA / "meshes" / name)
+    assert m.texcoords is None and m.n_vertices == int(faces.max()) + 1
+    padded = m.faces_padded() if hasattr(m, "faces_padded") else np.asarray(m.faces)
+    assert np.array_equal(padded, faces)
+    assert np.array_equal(m.corner_texcoords, uv.reshape(-1, 2))
+    info = m.info()
+    assert info["boundary_loops"] == 0 and info["components"] == 1  # closed: the seams are not boundaries
+    s.save(m, tmp_path / "out.obj")
+    again = s.load(tmp_path / "out.obj")
+    assert np.array_equal(again.corner_texcoords, m.corner_texcoords)
+    assert len(np.unique(uv.reshape(-1, 2), axis=0)) == (tmp_path / "out.obj").read_text().count("\nvt ")
+    with pytest.raises(ValueError, match="one row per face corner"):
+        m.set_corner_texcoords(np.zeros((3, 2), np.float32))
+    flipped = m.corner_texcoords[:, ::-1].copy()
+    m.set_corner_texcoords(flipped)
+    assert np.array_equal(m.corner_texcoords, flipped)

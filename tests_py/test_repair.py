@@ -2,6 +2,8 @@
 checked against numpy brute force; normals against numpy for each weighting."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -177,3 +179,20 @@ def test_repairs_replay_from_the_log(scene, data_dir):
     other.replay(scene.script_log())
     assert np.array_equal(np.array(other.object(m.id).points), np.array(m.points))
     assert np.array_equal(np.array(other.object(m.id).faces), np.array(m.faces))
+
+
+def test_orient_faces_keeps_each_corners_texcoord():
+    """Per-corner texcoords (spot's seams) travel with their corners when faces are turned over."""
+    s = of.Scene()
+    m = s.load(Path(__file__).resolve().parents[1].parent / "shared" / "data" / "meshes" / "spot_triangulated.obj")
+    F, uv = np.asarray(m.faces).copy(), m.corner_texcoords.reshape(-1, 3, 2).copy()
+    F2, uv2 = F.copy(), uv.copy()
+    F2[:100], uv2[:100] = F2[:100, ::-1], uv2[:100, ::-1]
+    t = s.add(of.TriangleMesh.from_arrays(np.asarray(m.points), F2))
+    t.set_corner_texcoords(uv2.reshape(-1, 2))
+    assert s.plugins.repair.orient_faces(t)["flipped_faces"] == 100
+    Fo, uvo = np.asarray(t.faces), t.corner_texcoords.reshape(-1, 3, 2)
+    for f in range(len(F)):
+        pairs = sorted(zip(Fo[f].tolist(), map(tuple, uvo[f].tolist())))
+        assert pairs == sorted(zip(F[f].tolist(), map(tuple, uv[f].tolist()))), f
+    assert np.array_equal(Fo, F)

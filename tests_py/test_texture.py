@@ -120,3 +120,29 @@ def test_obj_texture_coordinates_load_and_render(tmp_path):
     view = _front_view(scene)
     view.draw_mode = "textured"
     assert _dominant(_quadrant_colors(view.snapshot(), view)["top_left"]) == "red"
+
+
+def test_texture_seam_gives_each_face_its_own_texels():
+    """Two triangles share an edge but map to different texels (a seam: per-corner texcoords). Each must show its
+    own texel; one texcoord per shared vertex would blend the two across the second triangle."""
+    scene = of.Scene()
+    V = np.array([[-0.5, -0.5, 0], [0.5, -0.5, 0], [0.5, 0.5, 0], [-0.5, 0.5, 0]], float)
+    plane = scene.add(of.TriangleMesh.from_arrays(V, np.array([[0, 1, 2], [0, 2, 3]])))
+    red, blue = (0.25, 0.75), (0.25, 0.25)  # texel centres of _checker()
+    plane.set_corner_texcoords(np.array([red] * 3 + [blue] * 3, np.float32))
+    plane.set_texture(_checker())
+    view = _front_view(scene)
+    view.draw_mode = "textured"
+    img = view.snapshot()
+
+    def at(x, y):
+        px, py, _ = view.camera.project((x, y, 0))
+        return _dominant(img[int(py), int(px), :3].astype(float))
+    # centroids of the two triangles, and points near the shared diagonal on either side
+    assert at(1 / 6, -1 / 6) == "red" and at(0.1, 0.0) == "red"
+    assert at(-1 / 6, 1 / 6) == "blue" and at(-0.1, 0.0) == "blue"
+    # A geometry update keeps the seam (the per-corner texcoords are re-read with the positions).
+    plane.points[:, 0] *= 0.9
+    plane.update(of.Update.GEOMETRY)
+    img = view.snapshot()
+    assert at(1 / 6 * 0.9, -1 / 6) == "red" and at(-1 / 6 * 0.9, 1 / 6) == "blue"

@@ -123,6 +123,14 @@ void set_mask(Obj& o, uint8_t* dst, size_t n, py::array values, const char* what
     if (o.scene()) o.scene()->updated(o.id(), UpdateType::Selection);
 }
 
+// Face corners = halfedges with a face.
+template <class Mesh>
+size_t boundary_halfedges(const Mesh& mesh) {
+    size_t n = 0;
+    for (auto h : mesh.halfedges()) n += mesh.is_boundary(h);
+    return n;
+}
+
 template <class Obj>
 void bind_mesh(py::module_& m, const char* name, const char* doc) {
     using Sel = SelectionView<Obj>;
@@ -249,6 +257,33 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
             },
             py::arg("uv"), "Copies (n, 2) vertex texture coordinates into the mesh.")
+        .def_property_readonly(
+            "corner_texcoords",
+            [](std::shared_ptr<Obj> self) -> py::object {
+                auto& mesh = alive(*self).mesh();
+                if (!mesh.has_halfedge_texcoords2D()) return py::none();
+                py::array_t<float> out({py::ssize_t(mesh.n_halfedges() - boundary_halfedges(mesh)), py::ssize_t(2)});
+                float* p = out.mutable_data();
+                for (auto fh : mesh.faces())
+                    for (auto h : mesh.fh_range(fh)) *p++ = mesh.texcoord2D(h)[0], *p++ = mesh.texcoord2D(h)[1];
+                return py::object(std::move(out));
+            },
+            "(corners, 2) float32 copy of the per-corner texture coordinates (texture seams: OpenMesh's halfedge "
+            "texcoords), in the order of the faces' vertices (faces / face_indices), or None.")
+        .def(
+            "set_corner_texcoords",
+            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> uv) {
+                auto& mesh = alive(o).mesh();
+                const size_t corners = mesh.n_halfedges() - boundary_halfedges(mesh);
+                if (uv.ndim() != 2 || size_t(uv.shape(0)) != corners || uv.shape(1) != 2)
+                    throw py::value_error("corner texcoords must have shape (" + std::to_string(corners) + ", 2): one row per face corner");
+                mesh.request_halfedge_texcoords2D();
+                const float* p = uv.data();
+                for (auto fh : mesh.faces())
+                    for (auto h : mesh.fh_range(fh)) mesh.set_texcoord2D(h, {p[0], p[1]}), p += 2;
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
+            },
+            py::arg("uv"), "Copies (corners, 2) per-corner texture coordinates, in the order of corner_texcoords, into the mesh.")
         .def(
             "set_vertex_colors",
             [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {

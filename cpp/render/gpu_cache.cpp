@@ -6,6 +6,7 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "openflipper/render/seam_split.h"
 #include "openflipper/types/mesh_object.h"
 #include "openflipper/types/point_cloud.h"
 
@@ -17,6 +18,7 @@ struct GpuCache::Entry {
     uint64_t topo = ~0ull, geom = ~0ull, sel = ~0ull, color = ~0ull, normals = ~0ull;
     std::vector<uint32_t> tri_indices;   // optimized order
     std::vector<uint32_t> tri_face;      // triangle -> face
+    SeamSplit seams;                     // meshes with halfedge texcoords
     uint64_t last_bytes = 0;
     uint64_t lines_version = 0;
     IndexStats stats;
@@ -56,6 +58,18 @@ uint32_t pack_color(const OpenMesh::Vec4f& c) {
     return u(c[0]) | (u(c[1]) << 8) | (u(c[2]) << 16) | (u(c[3]) << 24);
 }
 
+// Texcoords per halfedge only (vertex texcoords win when a mesh has both).
+template <class Mesh>
+bool has_corner_texcoords(const Mesh& mesh) {
+    return mesh.has_halfedge_texcoords2D() && !mesh.has_vertex_texcoords2D();
+}
+
+bool has_corner_texcoords(const DataObject& obj) {
+    if (const auto* tm = as_triangle_mesh(&obj)) return has_corner_texcoords(tm->mesh());
+    if (const auto* pm = as_poly_mesh(&obj)) return has_corner_texcoords(pm->mesh());
+    return false;
+}
+
 template <class T>
 void put(Backend& b, BufferHandle& h, const std::vector<T>& v, uint64_t& bytes) {
     if (!h.valid()) h = b.create_buffer();
@@ -75,27 +89,36 @@ void put(Backend& b, BufferHandle& h, const std::vector<T>& v, uint64_t& bytes) 
 // Builds/updates a mesh entry.
 template <class MO>
 static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>& tris, std::vector<uint32_t>& tri_face,
-                              IndexStats& stats, uint64_t& bytes, const MO& obj, bool topo, bool geom, bool sel, bool color,
-                              bool optimize) {
+                              SeamSplit& seams, IndexStats& stats, uint64_t& bytes, const MO& obj, bool topo, bool geom,
+                              bool sel, bool color, bool optimize) {
     const auto& mesh = obj.mesh();
-    size_t nv = mesh.n_vertices();
+    const size_t n_mesh_vertices = mesh.n_vertices();
+    const bool corner_uv = has_corner_texcoords(mesh);
+    size_t nv = n_mesh_vertices;  // render vertices: more at texture seams
     if (topo) {
         tris.clear();
         tri_face.clear();
+        std::vector<float> uv;  // per corner, with corner_uv
+        auto corner = [&](auto h) {
+            tris.push_back(uint32_t(mesh.to_vertex_handle(h).idx()));
+            if (corner_uv) uv.insert(uv.end(), mesh.texcoord2D(h).data(), mesh.texcoord2D(h).data() + 2);
+        };
         for (auto f : mesh.faces()) {
             auto h0 = mesh.halfedge_handle(f);
-            uint32_t v0 = uint32_t(mesh.to_vertex_handle(h0).idx());
             auto h = mesh.next_halfedge_handle(h0);
             for (auto hn = mesh.next_halfedge_handle(h); hn != h0; h = hn, hn = mesh.next_halfedge_handle(hn)) {
-                tris.insert(tris.end(), {v0, uint32_t(mesh.to_vertex_handle(h).idx()), uint32_t(mesh.to_vertex_handle(hn).idx())});
+                corner(h0), corner(h), corner(hn);
                 tri_face.push_back(uint32_t(f.idx()));
             }
         }
+        seams = corner_uv ? split_seams(tris, uv, n_mesh_vertices) : SeamSplit{};
+        nv = seams.render_vertices(n_mesh_vertices);
         stats.acmr_before = stats.acmr_after = tris.empty() ? 0 : meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         if (optimize && !tris.empty() && nv > 0) {
-            std::vector<float> pos(nv * 3);
+            std::vector<float> pos(n_mesh_vertices * 3);
             for (auto v : mesh.vertices())
                 for (int k = 0; k < 3; ++k) pos[size_t(v.idx()) * 3 + k] = float(mesh.point(v)[k]);
+            seams.extend(pos, 3);
             std::vector<uint32_t> opt(tris.size());
             meshopt_optimizeVertexCache(opt.data(), tris.data(), tris.size(), nv);
             std::vector<uint32_t> od(tris.size());
@@ -127,30 +150,38 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
         put(b, g.edges, edges, bytes);
         g.n_triangle_indices = uint32_t(tris.size());
         g.n_edge_indices = uint32_t(edges.size());
-        g.n_vertices = uint32_t(nv);
+        g.n_vertices = uint32_t(n_mesh_vertices);  // points and edges: the mesh's own vertices
     }
+    nv = seams.render_vertices(n_mesh_vertices);
+    // A render vertex's mesh vertex (copies at seams share their original's position and normal).
+    auto mesh_vertex = [&](uint32_t r) { return r < n_mesh_vertices ? r : seams.source[r - n_mesh_vertices]; };
     if (geom) {
-        std::vector<float> pos(nv * 3), nrm(nv * 3, 0.f);
+        std::vector<float> pos(n_mesh_vertices * 3), nrm(n_mesh_vertices * 3, 0.f);
         for (auto v : mesh.vertices())
             for (int k = 0; k < 3; ++k) pos[size_t(v.idx()) * 3 + k] = float(mesh.point(v)[k]);
-        std::vector<double> acc(nv * 3, 0.0);
+        std::vector<double> acc(n_mesh_vertices * 3, 0.0);
         for (size_t t = 0; t + 2 < tris.size(); t += 3) {
-            const auto& p0 = mesh.point(typename MO::Mesh::VertexHandle(int(tris[t])));
-            const auto& p1 = mesh.point(typename MO::Mesh::VertexHandle(int(tris[t + 1])));
-            const auto& p2 = mesh.point(typename MO::Mesh::VertexHandle(int(tris[t + 2])));
+            const uint32_t c[3] = {mesh_vertex(tris[t]), mesh_vertex(tris[t + 1]), mesh_vertex(tris[t + 2])};
+            const auto& p0 = mesh.point(typename MO::Mesh::VertexHandle(int(c[0])));
+            const auto& p1 = mesh.point(typename MO::Mesh::VertexHandle(int(c[1])));
+            const auto& p2 = mesh.point(typename MO::Mesh::VertexHandle(int(c[2])));
             auto n = OpenMesh::cross(p1 - p0, p2 - p0);  // area weighted
             for (int i = 0; i < 3; ++i)
-                for (int k = 0; k < 3; ++k) acc[size_t(tris[t + i]) * 3 + k] += n[k];
+                for (int k = 0; k < 3; ++k) acc[size_t(c[i]) * 3 + k] += n[k];
         }
-        for (size_t v = 0; v < nv; ++v) {
+        for (size_t v = 0; v < n_mesh_vertices; ++v) {
             double l = std::sqrt(acc[3 * v] * acc[3 * v] + acc[3 * v + 1] * acc[3 * v + 1] + acc[3 * v + 2] * acc[3 * v + 2]);
             if (l > 0)
                 for (int k = 0; k < 3; ++k) nrm[3 * v + k] = float(acc[3 * v + k] / l);
         }
+        seams.extend(pos, 3);
+        seams.extend(nrm, 3);
         put(b, g.positions, pos, bytes);
         put(b, g.normals, nrm, bytes);
-        g.has_texcoords = mesh.has_vertex_texcoords2D();
-        if (g.has_texcoords) {
+        g.has_texcoords = mesh.has_vertex_texcoords2D() || corner_uv;
+        if (corner_uv) {
+            put(b, g.texcoords, seams.uv, bytes);
+        } else if (g.has_texcoords) {
             std::vector<float> uv(nv * 2);
             for (auto v : mesh.vertices())
                 for (int k = 0; k < 2; ++k) uv[size_t(v.idx()) * 2 + k] = mesh.texcoord2D(v)[k];
@@ -175,8 +206,9 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
         g.has_face_colors = obj.has_face_colors();
         std::vector<uint32_t> vc, fc;
         if (g.has_vertex_colors) {
-            vc.resize(nv);
+            vc.resize(n_mesh_vertices);
             for (auto v : mesh.vertices()) vc[size_t(v.idx())] = pack_color(mesh.color(v));
+            seams.extend(vc, 1);
         }
         if (g.has_face_colors) {
             fc.resize(tri_face.size());
@@ -194,12 +226,14 @@ GpuGeometry GpuCache::geometry(const DataObject& obj) {
     uint64_t topo = obj.version(UpdateType::Topology), geom = obj.version(UpdateType::Geometry) + obj.version(UpdateType::Normals),
              sel = obj.version(UpdateType::Selection), col = obj.version(UpdateType::Color);
     bool t = topo != e.topo || e.id != obj.id(), gm = t || geom != e.geom, s = t || sel != e.sel, c = t || col != e.color;
+    // Halfedge texcoords change with geometry updates, and the seams decide the triangles' render vertices.
+    if (gm && !t && (!e.seams.source.empty() || has_corner_texcoords(obj))) t = s = c = true;
     e.last_bytes = 0;
     if (!(t || gm || s || c)) return e.g;
     if (auto* tm = as_triangle_mesh(&obj)) {
-        update_mesh_entry(backend_, e.g, e.tri_indices, e.tri_face, e.stats, e.last_bytes, *tm, t, gm, s, c, optimize_);
+        update_mesh_entry(backend_, e.g, e.tri_indices, e.tri_face, e.seams, e.stats, e.last_bytes, *tm, t, gm, s, c, optimize_);
     } else if (auto* pm = as_poly_mesh(&obj)) {
-        update_mesh_entry(backend_, e.g, e.tri_indices, e.tri_face, e.stats, e.last_bytes, *pm, t, gm, s, c, optimize_);
+        update_mesh_entry(backend_, e.g, e.tri_indices, e.tri_face, e.seams, e.stats, e.last_bytes, *pm, t, gm, s, c, optimize_);
     } else if (auto* pc = as_point_cloud(&obj)) {
         if (gm) {
             std::vector<float> pos(pc->positions.begin(), pc->positions.end());

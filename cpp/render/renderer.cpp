@@ -59,6 +59,12 @@ Mat4f mul(const Mat4f& a, const Mat4f& b) {
     return r;
 }
 
+// The program of ro's shader for this frame's lights (their count is compiled in).
+ProgramHandle frame_program(Frame& f, RenderObject& ro) {
+    ro.shader.lights = int(std::min<size_t>(f.lights.size(), kMaxLights));
+    return f.shaders.get(ro.shader);
+}
+
 class Collector : public GeometrySink {
 public:
     Collector(Frame& f, Renderer& r, bool immediate, std::vector<RenderObject>& out) : f_(f), r_(r), immediate_(immediate), out_(out) {}
@@ -70,7 +76,7 @@ public:
             std::vector<RenderObject> one{std::move(ro)};
             one[0].view = to_float(f_.camera.view_matrix());
             one[0].projection = to_float(f_.camera.projection_matrix());
-            one[0].program = f_.shaders.get(one[0].shader);
+            one[0].program = frame_program(f_, one[0]);
             r_.submit(f_, one);
         } else {
             out_.push_back(std::move(ro));
@@ -119,8 +125,7 @@ std::vector<RenderObject> Renderer::collect(Frame& f, bool classic) {
         ro.view = view;
         ro.projection = proj;
         customize(ro);
-        ro.shader.lights = int(std::min<size_t>(f.lights.size(), kMaxLights));
-        ro.program = f.shaders.get(ro.shader);
+        ro.program = frame_program(f, ro);
         Mat4f mv = mul(view, ro.model);
         ro.view_depth = float(std::clamp((-mv[14] - f.camera.near_plane()) / range, 0.0, 1.0));
         ro.sort_key = sort_key::make(ro, ro.view_depth);

@@ -33,32 +33,41 @@ void clean_faces(const MeshArrays& a, bool triangulate, size_t* skipped, CleanFa
     c.own_offsets.reserve(a.n_faces() + 1);
     c.own_corners.reserve(a.face_indices.size());
     c.own_source.reserve(a.n_faces());
-    std::vector<uint32_t> poly;
-    auto push = [&](const uint32_t* idx, size_t n, size_t f) {
-        c.own_corners.insert(c.own_corners.end(), idx, idx + n);
+    c.own_corner_source.reserve(a.face_indices.size());
+    std::vector<uint32_t> poly, from;  // the cleaned polygon and its input corners
+    auto push = [&](const uint32_t* at, size_t n, size_t f) {  // at: positions in poly
+        for (size_t i = 0; i < n; ++i) {
+            c.own_corners.push_back(poly[at[i]]);
+            c.own_corner_source.push_back(from[at[i]]);
+        }
         c.own_offsets.push_back(uint32_t(c.own_corners.size()));
         c.own_source.push_back(uint32_t(f));
         c.triangles &= n == 3;
     };
+    std::vector<uint32_t> all;
     for (size_t f = 0; f < a.n_faces(); ++f) {
-        const uint32_t* idx = &a.face_indices[a.face_offsets[f]];
-        const size_t n = a.face_offsets[f + 1] - a.face_offsets[f];
+        const uint32_t first = a.face_offsets[f];
+        const uint32_t* idx = &a.face_indices[first];
+        const size_t n = a.face_offsets[f + 1] - first;
         poly.clear();
+        from.clear();
         for (size_t i = 0; i < n; ++i)
-            if (poly.empty() || poly.back() != idx[i]) poly.push_back(idx[i]);
-        while (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back();
+            if (poly.empty() || poly.back() != idx[i]) poly.push_back(idx[i]), from.push_back(uint32_t(first + i));
+        while (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back(), from.pop_back();
         if (poly.size() < 3 || has_repeats(poly)) {
             if (skipped) ++*skipped;
             continue;
         }
         if (triangulate && poly.size() > 3) {
-            for (size_t k = 1; k + 1 < poly.size(); ++k) {
-                const uint32_t tri[3] = {poly[0], poly[k], poly[k + 1]};
+            for (uint32_t k = 1; k + 1 < poly.size(); ++k) {
+                const uint32_t tri[3] = {0, k, k + 1};
                 push(tri, 3, f);
             }
             continue;
         }
-        push(poly.data(), poly.size(), f);
+        all.resize(poly.size());
+        for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
+        push(all.data(), all.size(), f);
     }
     c.offsets = c.own_offsets.data();
     c.corners = c.own_corners.data();

@@ -17,12 +17,14 @@ struct CleanFaces {
     const uint32_t* corners = nullptr;
     size_t n = 0;
     bool triangles = true;  // every face has 3 corners
-    std::vector<uint32_t> own_offsets{0}, own_corners, own_source;
+    std::vector<uint32_t> own_offsets{0}, own_corners, own_source, own_corner_source;
 
     size_t size() const { return n; }
     size_t n_corners() const { return offsets[n]; }
     // The input face of face f.
     uint32_t source(size_t f) const { return own_source.empty() ? uint32_t(f) : own_source[f]; }
+    // The input corner (index into face_indices) of corner k.
+    uint32_t corner_source(size_t k) const { return own_source.empty() ? uint32_t(k) : own_corner_source[k]; }
 };
 
 // Fills c from a; counts dropped faces in *skipped when given.

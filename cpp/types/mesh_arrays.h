@@ -14,6 +14,10 @@ struct MeshArrays {
     std::vector<float> vertex_colors;    // empty or 4 (RGBA, 0..1) per vertex
     std::vector<float> face_colors;      // empty or 4 per face
     std::vector<float> vertex_texcoords; // empty or 2 per vertex
+    // Empty or 2 per face corner (face_indices order): texture coordinates
+    // that differ between the faces around a vertex (seams). The mesh keeps
+    // them per halfedge (OpenMesh's halfedge texcoords), its topology intact.
+    std::vector<float> corner_texcoords;
 
     size_t n_vertices() const { return points.size() / 3; }
     size_t n_faces() const { return face_offsets.empty() ? 0 : face_offsets.size() - 1; }

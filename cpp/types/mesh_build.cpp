@@ -50,6 +50,35 @@ void copy_face_colors(Obj& obj, const MeshArrays& a, const CleanFaces& c, size_t
     obj.mesh().set_color(fh, {col[0], col[1], col[2], col[3]});
 }
 
+// OpenMesh keeps a halfedge's texcoord for the vertex it points to, in its
+// face; corner k is the halfedge corner[k] -> corner[succ(k)].
+template <class Mesh>
+void copy_corner_texcoords(Mesh& mesh, const MeshArrays& a, const CleanFaces& c, const CornerTopology& t) {
+    mesh.request_halfedge_texcoords2D();
+    auto* tex = mesh.property(mesh.halfedge_texcoords2D_pph()).data_vector().data();
+    const float* uv = a.corner_texcoords.data();
+    parallel_chunks(c.n_corners(), 1 << 16, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t k = b; k < e; ++k) {
+            const size_t src = c.corner_source(t.succ(uint32_t(k)));
+            tex[t.he[k]] = {uv[2 * src], uv[2 * src + 1]};
+        }
+    });
+}
+
+// The same for a face add_face made from corners [first, first + n) (vs: their vertices).
+template <class Mesh>
+void set_face_texcoords(Mesh& mesh, const MeshArrays& a, const CleanFaces& c, uint32_t first,
+                        const std::vector<OpenMesh::VertexHandle>& vs, OpenMesh::FaceHandle fh) {
+    for (auto h : mesh.fh_range(fh)) {
+        const auto to = mesh.to_vertex_handle(h);
+        for (size_t i = 0; i < vs.size(); ++i)
+            if (vs[i] == to) {
+                const size_t src = c.corner_source(first + i);
+                mesh.set_texcoord2D(h, {a.corner_texcoords[2 * src], a.corner_texcoords[2 * src + 1]});
+            }
+    }
+}
+
 // a with the split vertices appended (copies of their attributes) and the
 // cleaned faces re-pointed at them.
 MeshArrays apply_splits(const MeshArrays& a, const CleanFaces& c, const FanSplits& s) {
@@ -67,6 +96,11 @@ MeshArrays apply_splits(const MeshArrays& a, const CleanFaces& c, const FanSplit
     b.face_offsets.assign(c.offsets, c.offsets + c.size() + 1);
     b.face_indices.assign(c.corners, c.corners + c.n_corners());
     for (auto [k, v] : s.moves) b.face_indices[k] = uint32_t(nv + v);
+    if (!a.corner_texcoords.empty()) {  // in the cleaned corners' order, as the faces are now
+        b.corner_texcoords.resize(2 * c.n_corners());
+        for (size_t k = 0; k < c.n_corners(); ++k)
+            for (size_t i = 0; i < 2; ++i) b.corner_texcoords[2 * k + i] = a.corner_texcoords[2 * c.corner_source(k) + i];
+    }
     if (!a.face_colors.empty())
         for (size_t f = 0; f < c.size(); ++f)
             b.face_colors.insert(b.face_colors.end(), a.face_colors.begin() + ptrdiff_t(4 * c.source(f)),
@@ -86,14 +120,17 @@ void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, Build
     const bool face_colors = !a.face_colors.empty();
     if (face_colors) mesh.request_face_colors();
     const bool normals = !a.vertex_normals.empty();
+    const bool corner_uv = !a.corner_texcoords.empty();
+    if (corner_uv) mesh.request_halfedge_texcoords2D();
     omerr().disable();  // failed add_face is handled below, not printed
     std::vector<OpenMesh::VertexHandle> hs;
     for (size_t f = 0; f < c.size(); ++f) {
         hs.clear();
         for (uint32_t i = c.offsets[f]; i < c.offsets[f + 1]; ++i) hs.push_back(OpenMesh::VertexHandle(int(c.corners[i])));
         auto fh = mesh.add_face(hs);
+        const std::vector<OpenMesh::VertexHandle>* used = &hs;
+        std::vector<OpenMesh::VertexHandle> copies;
         if (!fh.is_valid()) {
-            std::vector<OpenMesh::VertexHandle> copies;
             for (auto vh : hs) {
                 const auto p = mesh.point(vh);  // a copy: add_vertex may reallocate the points
                 auto cv = mesh.add_vertex(p);
@@ -105,8 +142,10 @@ void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, Build
             }
             if (report) report->duplicated_vertices += copies.size();
             fh = mesh.add_face(copies);
+            used = &copies;
         }
         if (fh.is_valid() && face_colors) copy_face_colors(obj, a, c, f, fh);
+        if (fh.is_valid() && corner_uv) set_face_texcoords(mesh, a, c, c.offsets[f], *used, fh);
     }
     omerr().enable();
 }
@@ -130,6 +169,7 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, FanSplits&
     }
     normals_from_corners(mesh, c, t, a.vertex_normals.empty());
     write_connectivity(mesh, c, t);
+    if (!a.corner_texcoords.empty()) copy_corner_texcoords(mesh, a, c, t);
     return true;
 }
 
@@ -184,6 +224,12 @@ MeshArrays arrays_of(const Obj& obj, bool source_indices) {
         a.vertex_colors.resize(4 * mesh.n_vertices());
         std::copy_n(mesh.vertex_colors()[0].data(), a.vertex_colors.size(), a.vertex_colors.begin());
     }
+    if (mesh.has_vertex_texcoords2D()) {
+        a.vertex_texcoords.resize(2 * mesh.n_vertices());
+        std::copy_n(mesh.texcoords2D()[0].data(), a.vertex_texcoords.size(), a.vertex_texcoords.begin());
+    }
+    const bool corner_uv = mesh.has_halfedge_texcoords2D();
+    if (corner_uv) a.corner_texcoords.reserve(mesh.n_halfedges());
     if (mesh.has_face_colors()) {
         a.face_colors.resize(4 * mesh.n_faces());
         for (auto fh : mesh.faces()) std::copy_n(mesh.color(fh).data(), 4, &a.face_colors[4 * size_t(fh.idx())]);
@@ -202,7 +248,10 @@ MeshArrays arrays_of(const Obj& obj, bool source_indices) {
     if (source_indices)
         while (kept > 0 && source_of(OpenMesh::VertexHandle(kept - 1)) != kept - 1) --kept;
     for (auto fh : mesh.faces()) {
-        for (auto vh : mesh.fv_range(fh)) a.face_indices.push_back(uint32_t(source_of(vh)));
+        for (auto h : mesh.fh_range(fh)) {  // the face's vertices are its halfedges' to-vertices, in order
+            a.face_indices.push_back(uint32_t(source_of(mesh.to_vertex_handle(h))));
+            if (corner_uv) a.corner_texcoords.insert(a.corner_texcoords.end(), mesh.texcoord2D(h).data(), mesh.texcoord2D(h).data() + 2);
+        }
         a.face_offsets.push_back(uint32_t(a.face_indices.size()));
     }
     if (mesh.n_faces() == 0) a.face_offsets.clear();

@@ -102,6 +102,7 @@ private:
         if (!track_vt_) {
             track_vt_ = true;
             v_vt_.assign(a_.n_vertices(), kUnset);
+            corner_vt_.assign(a_.face_indices.size(), kUnset);  // earlier faces' corners have none
         }
     }
 
@@ -150,7 +151,11 @@ private:
                 if (p < eol && *p != '/' && !is_blank(*p)) {
                     p = parse_int(p, eol, ti);
                     if (!p) fail(at, "invalid texture index in " + quote_token(at, eol));
-                    if (track_vt_) note(v_vt_, v, resolve(ti, vt_.size() / 2, at, "texture coordinate"));
+                    if (track_vt_) {
+                        const int64_t t = resolve(ti, vt_.size() / 2, at, "texture coordinate");
+                        note(v_vt_, v, t);
+                        corner_vt_.push_back(int32_t(t));
+                    }
                 }
                 if (p < eol && *p == '/') {
                     ++p;
@@ -162,13 +167,14 @@ private:
                 }
             }
             if (p < eol && !is_blank(*p) && *p != '#') fail(at, "invalid face corner " + quote_token(at, eol));
-            if (track_vt_ && ti == 0) v_vt_[size_t(v)] = kConflict;
+            if (track_vt_ && ti == 0) v_vt_[size_t(v)] = kConflict, corner_vt_.push_back(kUnset);
             if (track_vn_ && ni == 0) v_vn_[size_t(v)] = kConflict;
             a_.face_indices.push_back(uint32_t(v));
         }
         const size_t corners = a_.face_indices.size() - first;
         if (corners < 3) {  // a point or a line written as a face: skipped
             a_.face_indices.resize(first);
+            if (track_vt_) corner_vt_.resize(first);
             if (short_faces_++ == 0) first_short_ = start;
             return;
         }
@@ -193,7 +199,14 @@ private:
         if (colors_over_one_)  // 0..255 integers rather than 0..1
             for (size_t i = 0; i < a_.vertex_colors.size(); ++i)
                 if (i % 4 != 3) a_.vertex_colors[i] /= 255.0f;
-        if (track_vt_) per_vertex(v_vt_, vt_, 2, a_.vertex_texcoords);
+        // One vt per vertex: vertex texcoords; else per corner (a seam): the
+        // mesh keeps them per halfedge, so the seam does not cut the surface.
+        if (track_vt_ && !per_vertex(v_vt_, vt_, 2, a_.vertex_texcoords) && !vt_.empty()) {
+            a_.corner_texcoords.assign(2 * corner_vt_.size(), 0.0f);
+            for (size_t k = 0; k < corner_vt_.size(); ++k)
+                if (corner_vt_[k] >= 0)
+                    for (size_t i = 0; i < 2; ++i) a_.corner_texcoords[2 * k + i] = vt_[2 * size_t(corner_vt_[k]) + i];
+        }
         if (track_vn_) per_vertex(v_vn_, vn_, 3, a_.vertex_normals);
         if (short_faces_)
             Logger::instance().warning("file_obj", path_ + ":line " + std::to_string(line_number(begin_, first_short_)) +
@@ -209,6 +222,7 @@ private:
     std::vector<float> vt_;
     std::vector<double> vn_;
     std::vector<int32_t> v_vt_, v_vn_;  // per vertex: the one vt/vn it uses, kUnset or kConflict
+    std::vector<int32_t> corner_vt_;    // per face corner: its vt, or kUnset
     bool track_vt_ = false, track_vn_ = false, colors_over_one_ = false;
     size_t short_faces_ = 0;
     const char* first_short_ = nullptr;

@@ -117,15 +117,17 @@ MergeResult merge_duplicate_vertices(MeshArrays& a, double tolerance) {
     // Faces: remap, drop repeated consecutive corners, then faces with < 3
     // distinct corners and duplicates of an earlier face (either direction).
     std::vector<uint32_t> offsets{0}, indices;
+    std::vector<float> corner_uv;  // the kept corners' texcoords, when the mesh has them
+    const bool has_corner_uv = !a.corner_texcoords.empty();
     std::vector<uint8_t> keep_face(a.n_faces(), 0);
     std::unordered_map<std::vector<uint32_t>, uint32_t, KeyHash> seen;
     for (size_t f = 0; f < a.n_faces(); ++f) {
-        std::vector<uint32_t> c;
+        std::vector<uint32_t> c, from;  // from: each kept corner's input corner
         for (uint32_t i = a.face_offsets[f]; i < a.face_offsets[f + 1]; ++i) {
             uint32_t v = new_index[a.face_indices[i]];
-            if (c.empty() || c.back() != v) c.push_back(v);
+            if (c.empty() || c.back() != v) c.push_back(v), from.push_back(i);
         }
-        while (c.size() > 1 && c.front() == c.back()) c.pop_back();
+        while (c.size() > 1 && c.front() == c.back()) c.pop_back(), from.pop_back();
         std::vector<uint32_t> sorted = c;
         std::sort(sorted.begin(), sorted.end());
         bool distinct = std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
@@ -135,6 +137,8 @@ MergeResult merge_duplicate_vertices(MeshArrays& a, double tolerance) {
         }
         keep_face[f] = 1;
         indices.insert(indices.end(), c.begin(), c.end());
+        if (has_corner_uv)
+            for (uint32_t i : from) corner_uv.insert(corner_uv.end(), {a.corner_texcoords[2 * i], a.corner_texcoords[2 * i + 1]});
         offsets.push_back(uint32_t(indices.size()));
     }
     keep_rows(a.points, 3, keep);
@@ -144,6 +148,7 @@ MergeResult merge_duplicate_vertices(MeshArrays& a, double tolerance) {
     keep_rows(a.face_colors, 4, keep_face);
     a.face_indices = std::move(indices);
     a.face_offsets = offsets.size() > 1 ? std::move(offsets) : std::vector<uint32_t>{};
+    a.corner_texcoords = std::move(corner_uv);
     return r;
 }
 
@@ -217,6 +222,10 @@ OrientResult orient_faces(MeshArrays& a, bool outward) {
         if (!flip[f]) continue;
         ++r.flipped_faces;
         std::reverse(a.face_indices.begin() + a.face_offsets[f], a.face_indices.begin() + a.face_offsets[f + 1]);
+        if (!a.corner_texcoords.empty()) {  // the corners' (u, v) pairs go with them
+            auto* uv = reinterpret_cast<std::array<float, 2>*>(a.corner_texcoords.data());
+            std::reverse(uv + a.face_offsets[f], uv + a.face_offsets[f + 1]);
+        }
     }
     return r;
 }
