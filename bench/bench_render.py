@@ -149,16 +149,26 @@ def main() -> None:
         m = of.TriangleMesh.from_arrays(tri + np.array([i % 100, i // 100, 0]) * 0.02, np.array([[0, 1, 2]], dtype=np.int64))
         small.add(m)
     v2 = small.view(640, 480)
+    runs = {}
     for name, sorted_ in (("sorted", True), ("unsorted", False)):
         v2._v.sorted = sorted_
         v2.draw_mode = "flat+wireframe"
         v2.render()
-        t = time.perf_counter()
-        v2.render()
-        wall = time.perf_counter() - t
-        s = v2.stats()
-        print(f"(2) {args.objects} objects {name}: collect {s['collect_ms']:.1f} ms, sort {s['sort_ms']:.1f} ms, submit {s['submit_ms']:.1f} ms,"
-              f" frame {wall*1e3:.1f} ms, draws {s['draw_calls']}, program switches {s['program_switches']}, state changes {s['state_changes']}")
+        best = None
+        for _ in range(3):  # the least disturbed of three frames
+            t = time.perf_counter()
+            v2.render()
+            wall = time.perf_counter() - t
+            s = dict(v2.stats(), wall_ms=wall * 1e3, cpu_ms=sum(v2.stats()[k] for k in ("collect_ms", "sort_ms", "submit_ms")))
+            best = s if best is None or s["cpu_ms"] < best["cpu_ms"] else best
+        runs[name] = s = best
+        print(f"(2) {args.objects} objects {name}: collect {s['collect_ms']:.1f} ms, sort {s['sort_ms']:.1f} ms, submit {s['submit_ms']:.1f} ms"
+              f" (CPU {s['cpu_ms']:.1f} ms), frame {s['wall_ms']:.1f} ms, draws {s['draw_calls']}, program switches"
+              f" {s['program_switches']}, state changes {s['state_changes']}")
+    a, b = runs["sorted"], runs["unsorted"]
+    print(f"(2) sorted / unsorted: CPU collect+sort+submit {a['cpu_ms'] / b['cpu_ms']:.3f}, frame {a['wall_ms'] / b['wall_ms']:.3f},"
+          f" program switches {a['program_switches']}/{b['program_switches']}, state changes {a['state_changes']}/{b['state_changes']},"
+          f" draw calls {a['draw_calls']}/{b['draw_calls']}")
 
 
 if __name__ == "__main__":
