@@ -13,15 +13,24 @@ Input: ../shared/data/meshes/igea.ply after one Loop step (our subdivider),
             smoother.smooth (OpenMesh's Jacobi-Laplace, C0, both components)
             vs Open3D filter_smooth_laplacian, trimesh.smoothing.filter_laplacian
 
+Our decimation rows: method[:placement] of decimater.decimate, by default
+heap:optimal (quadric-optimal vertex positions), heap (halfedge collapses,
+DecimaterT's algorithm in our engine), heap_openmesh (OpenMesh's DecimaterT
+itself: same result, for the engine's speed-up) and multiple_choice.
+fast-simplification runs at several aggressiveness values (--fs-agg; 7 is its
+default, lower values trade a little time for a much smaller error).
+
 Times are the fastest of --repeat runs (our calls include the copy kept for
 undo). Quality is meshcompare.compare of each result against the task's
 input (hausdorff / mean, sampled both ways, relative to the bounding-box
-diagonal); for Loop, the result against ours. ratio = peer time / our time
-(> 1: we are faster). Not a test: needs the optional peers, none of which
+diagonal); for Loop, the result against ours. time ratio = peer time / our
+time (> 1: we are faster); error ratio = peer hausdorff / our hausdorff (> 1:
+ours is closer to the input); "ours" is the first --methods entry. Not a test: needs the optional peers, none of which
 the test suite requires (pip install open3d fast-simplification pymeshlab;
 Open3D's wheel needs libusb-1.0-0 from apt).
 
     PYTHONPATH=<build>/pydev python bench/bench_algorithms.py [--repeat 1] [--samples 200000]
+        [--tasks loop,decimate,smooth] [--methods heap:optimal,heap] [--fs-agg 7,1]
 """
 from __future__ import annotations
 
@@ -94,15 +103,17 @@ def bench_decimate(b, V1, F1, big, diag1, args, o3d_pair, fs_pair, pml_pair):
     sc, target = b.scene, args.faces
     print(f"decimation {len(F1)} -> {target} faces", flush=True)
     t_dec = q_dec = None
-    for method in args.methods.split(","):
+    for spec in args.methods.split(","):
+        method, _, placement = spec.partition(":")
         t = float("inf")
         for _ in range(args.repeat):
             m = b.mesh(V1, F1, "decimated")
             start = time.perf_counter()
-            sc.plugins.decimater.decimate(m, faces=target, method=method, progress=False)
+            sc.plugins.decimater.decimate(m, faces=target, method=method, placement=placement or "vertex",
+                                          progress=False)
             t = min(t, time.perf_counter() - start)
         q = b.quality(m, big, diag1)
-        b.row("decimate", f"openflipper {method}", t, m.n_faces, q, t_dec, ours_quality=q_dec)
+        b.row("decimate", f"openflipper {spec}", t, m.n_faces, q, t_dec, ours_quality=q_dec)
         if t_dec is None:
             t_dec, q_dec = t, q
         sc.remove(m)
@@ -128,7 +139,9 @@ def bench_decimate(b, V1, F1, big, diag1, args, o3d_pair, fs_pair, pml_pair):
         return out.vertex_matrix(), out.face_matrix()
 
     peer("open3d", o3d_pair, open3d)
-    peer("fast-simplification", fs_pair, lambda fs: fs.simplify(V1, F1, target_reduction=1 - target / len(F1)))
+    for agg in args.fs_agg.split(","):
+        peer(f"fast-simplification agg={agg}", fs_pair,
+             lambda fs, a=float(agg): fs.simplify(V1, F1, target_reduction=1 - target / len(F1), agg=a))
     peer("pymeshlab", pml_pair, meshlab)
 
 
@@ -139,8 +152,11 @@ def main() -> int:
     ap.add_argument("--faces", type=int, default=100000, help="decimation target")
     ap.add_argument("--tasks", default="loop,decimate,smooth",
                     help="comma-separated subset of loop,decimate,smooth (the Loop step always runs: it makes the input)")
-    ap.add_argument("--methods", default="heap,heap_openmesh,multiple_choice",
-                    help="our decimater methods to time (comma-separated)")
+    ap.add_argument("--methods", default="heap:optimal,heap,heap_openmesh,multiple_choice",
+                    help="our decimater methods to time, METHOD[:PLACEMENT] comma-separated; the first is the "
+                         "reference of the decimation ratios")
+    ap.add_argument("--fs-agg", default="7,1,0.5",
+                    help="fast-simplification aggressiveness values to time (7 is its default; lower: smaller error)")
     args = ap.parse_args()
     tasks = set(args.tasks.split(","))
 

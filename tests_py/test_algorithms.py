@@ -166,13 +166,88 @@ def test_decimate_heap_makes_the_collapses_of_openmesh_decimater(scene, data_dir
     assert np.array_equal(V0, V1) and np.array_equal(F0, F1)
 
 
-@pytest.mark.parametrize("method", ["heap", "heap_openmesh", "multiple_choice"])
-def test_decimate_cancel_mid_job_leaves_the_input_untouched(scene, data_dir, method):
+def boundary_points(m):
+    """Positions of the vertices on boundary edges (edges used by one face)."""
+    V, F = arrays(m)
+    E = np.sort(np.concatenate([F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1)
+    u, count = np.unique(E, axis=0, return_counts=True)
+    return V[np.unique(u[count == 1])]
+
+
+@pytest.mark.parametrize("name, target", [("bunny.off", 1000), ("camelhead.off", 800), ("fandisk.obj", 1200)])
+def test_decimate_optimal_placement_exact_count_and_smaller_error(scene, data_dir, name, target):
+    """placement='optimal' reaches the exact count with a manifold result; measured on surface samples both
+    ways (meshcompare), its mean distance to the input is well below that of the halfedge collapse (the vertex
+    stays put) and its Hausdorff distance not above it by more than 5% (at this size the largest error sits
+    where both keep vertices, e.g. camelhead's boundary), and under 2% of the diagonal."""
+    err = {}
+    for placement in ("vertex", "optimal"):
+        m = scene.load(data_dir / MESHES / name)
+        ref = scene.add(of.TriangleMesh.from_arrays(*arrays(m)))
+        r = scene.plugins.decimater.decimate(m, faces=target, placement=placement)
+        assert r["faces"] == m.n_faces == target
+        info = m.info()
+        assert info["non_manifold_edges"] == 0 and info["non_manifold_vertices"] == 0
+        assert info["boundary_loops"] == ref.info()["boundary_loops"]
+        err[placement] = scene.plugins.meshcompare.compare(m, ref, samples=50000)
+        diag = np.linalg.norm(np.subtract(*ref.bounding_box()))
+    assert err["optimal"]["mean"] < 0.8 * err["vertex"]["mean"]
+    assert err["optimal"]["hausdorff"] < min(1.05 * err["vertex"]["hausdorff"], 0.02 * diag)
+
+
+def test_decimate_optimal_placement_keeps_boundaries_and_locks(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "camelhead.off")
+    V0, _ = arrays(m)
+    B0 = boundary_points(m)
+    m.selection.vertices[:300] = True
+    r = scene.plugins.decimater.decimate(m, vertices=1000, placement="optimal", lock_selected=True)
+    assert r["vertices"] == m.n_vertices == 1000
+    V1, _ = arrays(m)
+    rows = lambda A: set(map(tuple, A))  # noqa: E731 (exact positions)
+    # locked vertices survive at their positions; boundary vertices are input boundary vertices, unmoved
+    assert rows(V0[:300]) <= rows(V1)
+    B1 = boundary_points(m)
+    assert len(B1) > 0 and rows(B1) <= rows(B0)
+    # interior vertices did move (otherwise this would be the halfedge collapse)
+    assert len(rows(V1) - rows(V0)) > 100
+
+
+@pytest.mark.parametrize("kwargs, needs", [
+    ({"method": "multiple_choice"}, "method='heap'"),
+    ({"method": "heap_openmesh"}, "method='heap'"),
+    ({"aspect_ratio": 3.0}, "aspect_ratio"),
+    ({"hausdorff": 0.01}, "hausdorff"),
+    ({"independent_sets": True}, "independent_sets"),
+    ({"placement": "centroid"}, "placement"),
+])
+def test_decimate_optimal_placement_bad_combinations_raise(scene, data_dir, kwargs, needs):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    V0, F0 = arrays(m)
+    with pytest.raises(ValueError, match=needs):
+        scene.plugins.decimater.decimate(m, vertices=500, **{"placement": "optimal", **kwargs})
+    V1, F1 = arrays(m)
+    assert np.array_equal(V0, V1) and np.array_equal(F0, F1) and scene.undo_count(m) == 0
+
+
+def test_decimate_optimal_placement_undo_redo(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    V0, F0 = arrays(m)
+    scene.plugins.decimater.decimate(m, faces=900, placement="optimal")
+    V1, F1 = arrays(m)
+    scene.undo(m)
+    assert np.array_equal(np.array(m.points), V0) and np.array_equal(np.array(m.faces), F0)
+    scene.redo(m)
+    assert np.array_equal(np.array(m.points), V1) and np.array_equal(np.array(m.faces), F1)
+
+
+@pytest.mark.parametrize("method, placement", [
+    ("heap", "vertex"), ("heap", "optimal"), ("heap_openmesh", "vertex"), ("multiple_choice", "vertex")])
+def test_decimate_cancel_mid_job_leaves_the_input_untouched(scene, data_dir, method, placement):
     m = scene.load(data_dir / MESHES / "bunny.off")
     scene.plugins.subdivider.subdivide(m, steps=2)  # ~112k faces: long enough to cancel halfway
     V0, F0 = arrays(m)
     undo0, n_log = scene.undo_count(m), len(scene.script_log())
-    job = scene.plugins.decimater.decimate(m, faces=1000, method=method, background=True)
+    job = scene.plugins.decimater.decimate(m, faces=1000, method=method, placement=placement, background=True)
     deadline = time.monotonic() + 30
     while job.progress == 0 and time.monotonic() < deadline:
         time.sleep(0.002)

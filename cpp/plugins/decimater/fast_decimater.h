@@ -10,10 +10,17 @@
 // names as freshly built strings. On 1.07M -> 100k faces that test took 54%
 // of the run (memcmp 13%, malloc/free 8%; perf). The same tests inlined here
 // give the same collapses in the same order (tests_py compares the results).
+//
+// With set_placement() the remaining vertex moves to the point its quadric
+// module chooses (ModQuadricPlacementT), so candidates are evaluated there,
+// both one-rings are checked for flips and the whole new one-ring of v1 is
+// re-keyed after a collapse.
 #include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
 #include <OpenMesh/Tools/Utils/HeapT.hh>
 #include <cfloat>
 #include <vector>
+
+#include "mod_quadric_placement.h"
 
 namespace of::decimation {
 
@@ -26,6 +33,13 @@ class FastDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
 
 public:
     explicit FastDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh) {}
+
+    // Optimal placement: v1 moves where `p` says (p must be this
+    // decimater's priority module and the only one); flips: then forbid
+    // collapses that turn a face around v0 or v1 by 90 degrees or more, or
+    // make it degenerate (ModNormalFlipping's test, which only looks at v0's
+    // faces, as v1 stays put there).
+    void set_placement(const ModQuadricPlacementT<Mesh>* p, bool flips) { placement_ = p, check_flips_ = flips; }
 
     // Collapses until at most nv vertices or nf faces remain, or nothing is
     // legal, or the observer aborts. Returns the number of collapses.
@@ -71,7 +85,7 @@ private:
             const VH vp = heap.front();
             const HH v0v1 = target_[vp.idx()];
             heap.pop_front();
-            CollapseInfo ci(mesh_, v0v1);
+            CollapseInfo ci = info(v0v1);
             if (!legal(ci)) continue;
             support.clear();
             for (auto w : mesh_.vv_range(ci.v0)) support.push_back(w);
@@ -79,6 +93,13 @@ private:
             nf -= (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
             this->preprocess_collapse(ci);
             mesh_.collapse(v0v1);
+            if (placement_) {
+                // v1 moved: every neighbour's collapses towards it changed.
+                mesh_.set_point(ci.v1, ci.p1);
+                support.clear();
+                support.push_back(ci.v1);
+                for (auto w : mesh_.vv_range(ci.v1)) support.push_back(w);
+            }
             if (update_normals)
                 for (auto f : mesh_.vf_range(ci.v1))
                     if (!mesh_.status(f).deleted()) mesh_.set_normal(f, mesh_.calc_face_normal(f));
@@ -99,7 +120,7 @@ private:
         HH target;
         if (!mesh_.status(v).locked())
             for (auto h : mesh_.voh_range(v)) {
-                CollapseInfo ci(mesh_, h);
+                CollapseInfo ci = info(h);
                 const float p = this->collapse_priority(ci);
                 if (p >= 0.f && p < best && legal(ci)) best = p, target = h;
             }
@@ -115,6 +136,27 @@ private:
     }
 
     bool is_boundary_he(HH h) const { return !mesh_.face_handle(h).is_valid(); }
+
+    // The collapse of h, with p1 where v1 would go.
+    CollapseInfo info(HH h) {
+        CollapseInfo ci(mesh_, h);
+        if (placement_) ci.p1 = placement_->placement(ci);
+        return ci;
+    }
+
+    // Whether moving v0 and v1 to ci.p1 turns a remaining face around them
+    // by 90 degrees or more (against its current normal) or flattens it.
+    bool flips(const CollapseInfo& ci) const {
+        for (VH u : {ci.v0, ci.v1})
+            for (auto h : mesh_.voh_range(u)) {
+                const auto f = mesh_.face_handle(h);
+                if (!f.is_valid() || f == ci.fl || f == ci.fr) continue;
+                const auto& a = mesh_.point(mesh_.to_vertex_handle(h));
+                const auto& b = mesh_.point(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h)));
+                if ((((a - ci.p1) % (b - ci.p1)) | mesh_.normal(f)) <= 0) return true;
+            }
+        return false;
+    }
 
     // BaseDecimaterT::is_collapse_legal with TriConnectivity::is_collapse_ok
     // inlined: the collapse keeps a manifold mesh and respects locks and
@@ -148,7 +190,8 @@ private:
             if (ci.vl.is_valid() && ci.vr.is_valid()) return false;  // one one-ring intersection only
         }
         // At least two faces at v0.
-        return m.cw_rotated_halfedge_handle(m.cw_rotated_halfedge_handle(ci.v0v1)) != ci.v0v1;
+        if (m.cw_rotated_halfedge_handle(m.cw_rotated_halfedge_handle(ci.v0v1)) == ci.v0v1) return false;
+        return !(placement_ && check_flips_ && flips(ci));
     }
 
     size_t valence(VH v) const {
@@ -168,6 +211,8 @@ private:
     std::vector<HH> target_;
     Heap* heap_ = nullptr;
     mutable std::vector<VH> ring_;
+    const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
+    bool check_flips_ = false;
 };
 
 }  // namespace of::decimation

@@ -12,6 +12,7 @@
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <OpenMesh/Tools/Decimater/ModRoundnessT.hh>
 #include <OpenMesh/Tools/Decimater/Observer.hh>
+#include <type_traits>
 #include <vector>
 
 #include "fast_decimater.h"
@@ -41,6 +42,17 @@ private:
 // The quadric module (priority) plus the optional binary modules asked for.
 template <class Dec>
 void add_modules(Dec& dec, FunctionCall& c) {
+    if constexpr (std::is_same_v<Dec, decimation::FastDecimaterT<TriMesh>>) {
+        // Optimal placement: our quadric module, which places v1, and the
+        // engine's flip test over both one-rings; no other module (checked).
+        if (c.get_string("placement") == "optimal") {
+            decimation::ModQuadricPlacementT<TriMesh>::Handle hq;
+            dec.add(hq);
+            if (c.has("max_error")) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"));
+            dec.set_placement(&dec.module(hq), c.get_bool("prevent_flips"));
+            return;
+        }
+    }
     D::ModQuadricT<TriMesh>::Handle hq;
     dec.add(hq);
     // The quadric is a sum of squared distances: bound it by max_error^2.
@@ -96,6 +108,17 @@ Value decimate(FunctionCall& c) {
     if (by_faces && size_t(c.get_int("faces")) > m0.n_faces())
         throw InvalidInput(fn + ": target faces=" + std::to_string(c.get_int("faces")) + " is above the current count " +
                            std::to_string(m0.n_faces()));
+    const bool optimal = c.get_string("placement") == "optimal";
+    if (optimal) {
+        if (c.get_string("method") != "heap")
+            throw InvalidInput(fn + ": placement='optimal' needs method='heap', got method='" + c.get_string("method") + "'");
+        for (const char* p : {"normal_deviation", "edge_length", "aspect_ratio", "roundness", "hausdorff"})
+            if (c.has(p))
+                throw InvalidInput(fn + ": placement='optimal' cannot be combined with " + p +
+                                   " (its module assumes the remaining vertex stays put)");
+        if (c.get_bool("independent_sets"))
+            throw InvalidInput(fn + ": placement='optimal' cannot be combined with independent_sets");
+    }
     bool lock = c.get_bool("lock_selected");
     if (lock && algo::selected_vertex_count(obj) == 0)
         throw InvalidInput(fn + ": lock_selected=True but no vertex is selected");
@@ -203,6 +226,13 @@ void init(PluginContext& ctx) {
               "Kobbelt 2002; larger error)",
               std::string("heap"))
             .one_of({"heap", "heap_openmesh", "multiple_choice"}),
+        param("placement", ValueType::String,
+              "'vertex': the remaining vertex stays where it is (halfedge collapse, as OpenMesh's DecimaterT); "
+              "'optimal': it moves to the point of least quadric error (Garland & Heckbert; smaller error; "
+              "method='heap' only, with max_error, prevent_flips and lock_selected but no other module; boundary, "
+              "locked and feature vertices stay put)",
+              std::string("vertex"))
+            .one_of({"vertex", "optimal"}),
         param("samples", ValueType::Int, "multiple_choice: random candidates per collapse", int64_t(8)).range(1, 1000),
         param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
         param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),

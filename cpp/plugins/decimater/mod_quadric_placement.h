@@ -1,0 +1,92 @@
+#pragma once
+// ModQuadricPlacementT: an OpenMesh decimater module with ModQuadricT's
+// area-weighted plane quadrics (Garland & Heckbert 1997) that also chooses
+// where the remaining vertex goes: the point minimising the summed quadric
+// (the error the priority reports there). FastDecimaterT asks placement()
+// before a candidate's priority and legality and moves v1 after collapsing.
+// Boundary, locked and feature vertices stay where they are (the halfedge
+// collapse of ModQuadricT), so boundaries and locks keep their geometry.
+// With any other engine ci.p1 is v1's position: ModQuadricT's priority.
+#include <OpenMesh/Core/Geometry/QuadricT.hh>
+#include <OpenMesh/Tools/Decimater/ModBaseT.hh>
+#include <cfloat>
+#include <cmath>
+#include <vector>
+
+namespace of::decimation {
+
+template <class MeshT>
+class ModQuadricPlacementT : public OpenMesh::Decimater::ModBaseT<MeshT> {
+public:
+    DECIMATING_MODULE(ModQuadricPlacementT, MeshT, QuadricPlacement);
+    using Quadric = OpenMesh::Geometry::Quadricd;
+    using Point = typename Mesh::Point;
+
+    explicit ModQuadricPlacementT(Mesh& mesh) : Base(mesh, false), m_(mesh) {}
+
+    // Largest quadric error allowed (a squared distance); off by default.
+    void set_max_err(double e) { max_err_ = e; }
+
+    void initialize() override {
+        const Mesh& m = m_;
+        q_.assign(m.n_vertices(), Quadric());
+        for (auto f : m.faces()) {
+            auto h = m.halfedge_handle(f);
+            const auto a = m.to_vertex_handle(h), b = m.to_vertex_handle(m.next_halfedge_handle(h)),
+                       c = m.from_vertex_handle(h);
+            const OpenMesh::Vec3d pa(m.point(a)), pb(m.point(b)), pc(m.point(c));
+            OpenMesh::Vec3d n = (pb - pa) % (pc - pa);
+            double area = n.norm();
+            if (area > FLT_MIN) n /= area, area *= 0.5;
+            Quadric q(n[0], n[1], n[2], -(pa | n));
+            q *= area;
+            q_[a.idx()] += q, q_[b.idx()] += q, q_[c.idx()] += q;
+        }
+    }
+
+    float collapse_priority(const CollapseInfo& ci) override {
+        Quadric q = q_[ci.v0.idx()];
+        q += q_[ci.v1.idx()];
+        const double err = q(ci.p1);
+        return err < max_err_ ? float(err) : float(Base::ILLEGAL_COLLAPSE);
+    }
+
+    void postprocess_collapse(const CollapseInfo& ci) override { q_[ci.v1.idx()] += q_[ci.v0.idx()]; }
+
+    // Where v1 goes when v0v1 collapses.
+    Point placement(const CollapseInfo& ci) const {
+        const Mesh& m = m_;
+        const auto s = m.status(ci.v1);
+        if (s.locked() || s.feature() || m.is_boundary(ci.v1) || m.is_boundary(ci.v0)) return ci.p1;
+        Quadric q = q_[ci.v0.idx()];
+        q += q_[ci.v1.idx()];
+        // Solve A x = -b for the symmetric 3x3 part A by Cramer's rule.
+        const double a = q.xx(), b = q.xy(), c = q.xz(), e = q.yy(), f = q.yz(), h = q.zz();
+        const double c00 = e * h - f * f, c01 = c * f - b * h, c02 = b * f - c * e;
+        const double det = a * c00 + b * c01 + c * c02;
+        const double scale = std::abs(a) + std::abs(e) + std::abs(h);
+        if (std::abs(det) > 1e-10 * scale * scale * scale) {
+            const double c11 = a * h - c * c, c12 = b * c - a * f, c22 = a * e - b * b;
+            const double rx = -q.xw(), ry = -q.yw(), rz = -q.zw();
+            const Point x((c00 * rx + c01 * ry + c02 * rz) / det, (c01 * rx + c11 * ry + c12 * rz) / det,
+                          (c02 * rx + c12 * ry + c22 * rz) / det);
+            // A nearly flat neighbourhood can put the minimum far off: keep
+            // it within the edge's reach.
+            const Point mid = 0.5 * (ci.p0 + ci.p1);
+            if ((x - mid).sqrnorm() <= (ci.p1 - ci.p0).sqrnorm()) return x;
+        }
+        // Singular (flat or along a crease): the best of the ends and the middle.
+        Point best = ci.p1;
+        double err = q(ci.p1);
+        for (const Point& p : {ci.p0, Point(0.5 * (ci.p0 + ci.p1))})
+            if (const double e2 = q(p); e2 < err) err = e2, best = p;
+        return best;
+    }
+
+private:
+    const Mesh& m_;
+    std::vector<Quadric> q_;
+    double max_err_ = DBL_MAX;
+};
+
+}  // namespace of::decimation
