@@ -17,6 +17,7 @@
 // re-keyed after a collapse.
 #include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
 #include <OpenMesh/Tools/Utils/HeapT.hh>
+#include <algorithm>
 #include <cfloat>
 #include <vector>
 
@@ -111,19 +112,31 @@ private:
         return collapses;
     }
 
-    // DecimaterT::heap_vertex: v's cheapest legal outgoing collapse. The
-    // priority comes first, the legality test only for a new best: the
-    // same choice with about a third of the tests (modules' priorities do
-    // not change the mesh).
+    // DecimaterT::heap_vertex: v's cheapest legal outgoing collapse (the
+    // first in circulation order among equals). Priorities come first, then
+    // legality in ascending priority until one passes: the same choice with
+    // one test per vertex instead of one per running minimum (modules'
+    // priorities do not change the mesh).
     void key_vertex(VH v) {
         float best = FLT_MAX;
         HH target;
-        if (!mesh_.status(v).locked())
+        if (!mesh_.status(v).locked()) {
+            cand_.clear();
             for (auto h : mesh_.voh_range(v)) {
                 CollapseInfo ci = info(h);
                 const float p = this->collapse_priority(ci);
-                if (p >= 0.f && p < best && legal(ci)) best = p, target = h;
+                if (p >= 0.f && p < FLT_MAX) cand_.push_back({p, h, ci.p1});
             }
+            std::stable_sort(cand_.begin(), cand_.end(), [](const auto& a, const auto& b) { return a.prio < b.prio; });
+            for (const Candidate& c : cand_) {
+                CollapseInfo ci(mesh_, c.h);
+                ci.p1 = c.p1;
+                if (legal(ci)) {
+                    best = c.prio, target = c.h;
+                    break;
+                }
+            }
+        }
         target_[v.idx()] = target;
         if (target.is_valid()) {
             prio_[v.idx()] = best;
@@ -211,6 +224,12 @@ private:
     std::vector<HH> target_;
     Heap* heap_ = nullptr;
     mutable std::vector<VH> ring_;
+    struct Candidate {
+        float prio;
+        HH h;
+        typename Mesh::Point p1;
+    };
+    std::vector<Candidate> cand_;
     const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
     bool check_flips_ = false;
 };

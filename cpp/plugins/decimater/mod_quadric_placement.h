@@ -11,6 +11,7 @@
 #include <OpenMesh/Tools/Decimater/ModBaseT.hh>
 #include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 namespace of::decimation {
@@ -30,6 +31,13 @@ public:
     void initialize() override {
         const Mesh& m = m_;
         q_.assign(m.n_vertices(), Quadric());
+        // Fixed vertices stay put. Collapses never put an inner vertex on the
+        // boundary, so the flags hold for the whole run.
+        fixed_.assign(m.n_vertices(), 0);
+        for (auto v : m.vertices()) {
+            const auto s = m.status(v);
+            fixed_[v.idx()] = s.locked() || s.feature() || m.is_boundary(v);
+        }
         for (auto f : m.faces()) {
             auto h = m.halfedge_handle(f);
             const auto a = m.to_vertex_handle(h), b = m.to_vertex_handle(m.next_halfedge_handle(h)),
@@ -45,21 +53,35 @@ public:
     }
 
     float collapse_priority(const CollapseInfo& ci) override {
-        Quadric q = q_[ci.v0.idx()];
-        q += q_[ci.v1.idx()];
-        const double err = q(ci.p1);
+        double err;
+        if (ci.v0 == last_v0_ && ci.v1 == last_v1_ && ci.p1 == last_p_) {
+            err = last_err_;  // placement() just evaluated it
+        } else {
+            Quadric q = q_[ci.v0.idx()];
+            q += q_[ci.v1.idx()];
+            err = q(ci.p1);
+        }
         return err < max_err_ ? float(err) : float(Base::ILLEGAL_COLLAPSE);
     }
 
-    void postprocess_collapse(const CollapseInfo& ci) override { q_[ci.v1.idx()] += q_[ci.v0.idx()]; }
+    void postprocess_collapse(const CollapseInfo& ci) override {
+        q_[ci.v1.idx()] += q_[ci.v0.idx()];
+        last_v0_.invalidate();  // the kept error used the old quadric
+    }
 
-    // Where v1 goes when v0v1 collapses.
+    // Where v1 goes when v0v1 collapses (its quadric error is kept for the
+    // collapse_priority() call that follows).
     Point placement(const CollapseInfo& ci) const {
-        const Mesh& m = m_;
-        const auto s = m.status(ci.v1);
-        if (s.locked() || s.feature() || m.is_boundary(ci.v1) || m.is_boundary(ci.v0)) return ci.p1;
         Quadric q = q_[ci.v0.idx()];
         q += q_[ci.v1.idx()];
+        const Point x = solve(ci, q);
+        last_v0_ = ci.v0, last_v1_ = ci.v1, last_p_ = x, last_err_ = q(x);
+        return x;
+    }
+
+private:
+    Point solve(const CollapseInfo& ci, const Quadric& q) const {
+        if (fixed_[ci.v0.idx()] || fixed_[ci.v1.idx()]) return ci.p1;
         // Solve A x = -b for the symmetric 3x3 part A by Cramer's rule.
         const double a = q.xx(), b = q.xy(), c = q.xz(), e = q.yy(), f = q.yz(), h = q.zz();
         const double c00 = e * h - f * f, c01 = c * f - b * h, c02 = b * f - c * e;
@@ -83,9 +105,12 @@ public:
         return best;
     }
 
-private:
     const Mesh& m_;
     std::vector<Quadric> q_;
+    std::vector<uint8_t> fixed_;
+    mutable typename Mesh::VertexHandle last_v0_, last_v1_;
+    mutable Point last_p_;
+    mutable double last_err_ = 0;
     double max_err_ = DBL_MAX;
 };
 
