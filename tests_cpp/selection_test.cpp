@@ -16,6 +16,7 @@
 #include "openflipper/selection/mesh_bvh.h"
 #include "openflipper/selection/selector.h"
 #include "openflipper/selection/selectors.h"
+#include "openflipper/selection/visibility.h"
 #include "openflipper/types/mesh_object.h"
 
 namespace fs = std::filesystem;
@@ -141,6 +142,83 @@ TEST_F(Selection, VolumeLassoMatchesProjectionAndBruteForce) {
     }
     EXPECT_EQ(count, ref);
     EXPECT_GT(count, 100u);
+}
+
+// The depth-buffer visibility (Auto) against exact rays for every candidate,
+// for vertices and for face centroids (points that are not mesh vertices).
+TEST_F(Selection, SurfaceVisibilityDepthBufferAgreesWithRays) {
+    for (const char* name : {"armadillo.obj", "elephant-with-holes.off", "truck.obj"}) {
+        SCOPED_TRACE(name);
+        auto& m = load(name);
+        const auto& mesh = m.mesh();
+        ViewParams v = camera_for(m, 640, 480);
+        Mat4 mvp = mul(v.projection, v.view);
+        auto bvh = mesh_bvh(m);
+        const VisibilityMesh vm{mesh.points()[0].data(), mesh.n_vertices(), bvh->triangles.data(), bvh->tri_face.size(),
+                                bvh->bvh.get()};
+        const double eps = kVisibilityEpsilon * bvh->diagonal;
+        std::vector<double> poly{40, 30, 600, 60, 560, 450, 320, 200, 80, 430};
+        std::vector<double> centroids;
+        for (auto f : mesh.faces()) {
+            OpenMesh::Vec3d c(0, 0, 0);
+            for (auto u : mesh.fv_range(f)) c += mesh.point(u) / 3.0;
+            centroids.insert(centroids.end(), {c[0], c[1], c[2]});
+        }
+        for (const std::vector<double>* pts : {static_cast<const std::vector<double>*>(nullptr), static_cast<const std::vector<double>*>(&centroids)}) {
+            const double* p = pts ? pts->data() : mesh.points()[0].data();
+            const size_t n = pts ? mesh.n_faces() : mesh.n_vertices();
+            std::vector<uint8_t> cand(n);
+            const size_t n_cand = volume_lasso(cand.data(), p, n, 3, mvp, v.width, v.height, poly.data(), poly.size() / 2);
+            std::vector<uint8_t> fast = cand, exact = cand;
+            size_t fast_rays = 0, exact_rays = 0;
+            const size_t n_fast = filter_visible(fast.data(), p, n, 3, mvp, v.width, v.height, vm, eps,
+                                                 VisibilityMethod::Auto, &fast_rays);
+            const size_t n_exact = filter_visible(exact.data(), p, n, 3, mvp, v.width, v.height, vm, eps,
+                                                  VisibilityMethod::Rays, &exact_rays);
+            size_t differ = 0, outside = 0;
+            for (size_t i = 0; i < n; ++i) differ += fast[i] != exact[i], outside += fast[i] && !cand[i];
+            EXPECT_EQ(outside, 0u);
+            EXPECT_GT(n_cand, 1000u);
+            EXPECT_GT(n_exact, n_cand / 10);
+            EXPECT_LT(n_exact, n_cand);
+            EXPECT_LE(differ, n_cand / 200) << n_fast << " vs " << n_exact;  // <= 0.5%
+            EXPECT_LT(fast_rays, n_cand / 2);  // the buffer decided most
+            EXPECT_LE(exact_rays, n_cand);
+        }
+    }
+}
+
+// A mesh reaching behind the eye has no depth buffer: every candidate gets a ray.
+TEST_F(Selection, SurfaceVisibilityBehindTheEyeUsesRays) {
+    auto& m = load("armadillo.obj");
+    const auto& mesh = m.mesh();
+    ViewParams v = camera_for(m, 640, 480);
+    auto bb = m.bounding_box();
+    v.view[14] += 1.35 * std::sqrt(std::pow(bb.max[0] - bb.min[0], 2) + std::pow(bb.max[1] - bb.min[1], 2) +
+                                  std::pow(bb.max[2] - bb.min[2], 2));  // the eye inside the mesh's box
+    Mat4 mvp = mul(v.projection, v.view);
+    auto bvh = mesh_bvh(m);
+    const VisibilityMesh vm{mesh.points()[0].data(), mesh.n_vertices(), bvh->triangles.data(), bvh->tri_face.size(),
+                            bvh->bvh.get()};
+    std::vector<double> poly{0, 0, 640, 0, 640, 480, 0, 480};
+    std::vector<uint8_t> cand(mesh.n_vertices());
+    const size_t n_cand = volume_lasso(cand.data(), mesh.points()[0].data(), cand.size(), 3, mvp, v.width, v.height,
+                                       poly.data(), 4);
+    ASSERT_GT(n_cand, std::max<size_t>(1024, bvh->tri_face.size() / 32));  // enough for the depth buffer
+    size_t behind = 0;
+    for (auto u : mesh.vertices()) {
+        const auto& p = mesh.point(u);
+        behind += mvp[3] * p[0] + mvp[7] * p[1] + mvp[11] * p[2] + mvp[15] <= 0;
+    }
+    ASSERT_GT(behind, 0u);
+    std::vector<uint8_t> fast = cand, exact = cand;
+    size_t rays = 0;
+    filter_visible(fast.data(), mesh.points()[0].data(), cand.size(), 3, mvp, v.width, v.height, vm,
+                   kVisibilityEpsilon * bvh->diagonal, VisibilityMethod::Auto, &rays);
+    filter_visible(exact.data(), mesh.points()[0].data(), cand.size(), 3, mvp, v.width, v.height, vm,
+                   kVisibilityEpsilon * bvh->diagonal, VisibilityMethod::Rays);
+    EXPECT_EQ(fast, exact);
+    EXPECT_EQ(rays, n_cand);
 }
 
 TEST_F(Selection, BvhPickMatchesBruteForceRayTriangle) {

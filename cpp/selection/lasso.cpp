@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "openflipper/core/errors.h"
-#include "openflipper/selection/mesh_bvh.h"
 
 namespace of::sel {
 
@@ -64,7 +63,7 @@ PolygonTester::PolygonTester(const double* xy, size_t count) {
                     ++counts[size_t(b) + 1];
                 } else {
                     double* e = &edges_[4 * size_t(counts[size_t(b)]++)];
-                    e[0] = xy[2 * i], e[1] = ay, e[2] = xy[2 * j], e[3] = by;
+                    e[0] = ay, e[1] = by, e[2] = xy[2 * i], e[3] = (xy[2 * j] - xy[2 * i]) / (by - ay);
                 }
             }
         }
@@ -74,17 +73,6 @@ PolygonTester::PolygonTester(const double* xy, size_t count) {
             edges_.resize(4 * size_t(counts[size_t(bands_)]));
         }
     }
-}
-
-bool PolygonTester::inside(double x, double y) const {
-    if (!(x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_)) return false;
-    int b = std::clamp(int((y - y0_) * inv_band_), 0, bands_ - 1);
-    bool in = false;
-    const double* e = edges_.data() + 4 * size_t(band_offsets_[size_t(b)]);
-    const double* end = edges_.data() + 4 * size_t(band_offsets_[size_t(b) + 1]);
-    for (; e != end; e += 4)
-        if ((e[1] > y) != (e[3] > y) && x < (e[2] - e[0]) * (y - e[1]) / (e[3] - e[1]) + e[0]) in = !in;
-    return in;
 }
 
 void parallel_ranges(size_t n, size_t grain, void (*body)(size_t, size_t, void*), void* ctx) {
@@ -123,79 +111,24 @@ size_t project_points(double* out_xy, double* out_w, const double* points, size_
 
 size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
                     int width, int height, const double* polygon, size_t polygon_count) {
-    PolygonTester tester(polygon, polygon_count);
-    double wh = 0.5 * width, hh = 0.5 * height;
+    const PolygonTester tester(polygon, polygon_count);
+    const double wh = 0.5 * width, hh = 0.5 * height;
     std::atomic<size_t> total{0};
     parallel_for_ranges(count, 16384, [&](size_t b, size_t e) {
+        const Mat4 m = mvp;  // a local copy: no aliasing with out
         size_t n = 0;
         for (size_t i = b; i < e; ++i) {
-            double x, y, w;
-            uint8_t in = project(mvp, points + i * stride, wh, hh, x, y, w) && tester.inside(x, y);
+            const double* p = points + i * stride;
+            const double cx = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
+            const double cy = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
+            const double w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+            const uint8_t in = w > 0 && tester.inside((cx / w + 1.0) * wh, (1.0 - cy / w) * hh);
             out[i] = in;
             n += in;
         }
         total += n;
     });
     return total;
-}
-
-void filter_visible(uint8_t* in, const double* points, size_t count, size_t stride, const Mat4& mvp, int width,
-                    int height, const TriangleBvh& bvh, double eps) {
-    Mat4 inv;
-    invert(mvp, inv);
-    // Candidates by tile (counting sort), so each packet's rays are neighbours.
-    constexpr int kTile = 8;
-    const int tx = (width + kTile - 1) / kTile, ty = (height + kTile - 1) / kTile;
-    std::vector<uint32_t> tile_of(count), start(size_t(tx) * size_t(ty) + 1, 0);
-    for (size_t i = 0; i < count; ++i) {
-        if (!in[i]) continue;
-        const double* p = points + i * stride;
-        double x = 0, y = 0, w = 0;
-        project(mvp, p, 0.5 * width, 0.5 * height, x, y, w);  // in front of the eye: the lasso said so
-        const int cx = int(std::clamp(x / kTile, 0.0, tx - 1.0)), cy = int(std::clamp(y / kTile, 0.0, ty - 1.0));
-        tile_of[i] = uint32_t(cy * tx + cx);
-        ++start[tile_of[i] + 1];
-    }
-    for (size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
-    std::vector<uint32_t> order(start.back());
-    for (size_t i = 0; i < count; ++i)
-        if (in[i]) order[start[tile_of[i]]++] = uint32_t(i);
-    // Packets of 16 from the start of the order, whatever the threads: the same packets every run.
-    constexpr size_t kPacket = 16;
-    parallel_for_ranges((order.size() + kPacket - 1) / kPacket, 64, [&](size_t b, size_t e) {
-        Ray rays[kPacket];
-        double tnear[kPacket], tfar[kPacket];
-        uint32_t idx[kPacket];
-        uint8_t hit[kPacket];
-        for (size_t pk = b; pk < e; ++pk) {
-            int n = 0;
-            for (size_t k = pk * kPacket; k < std::min(order.size(), (pk + 1) * kPacket); ++k) {
-                const uint32_t i = order[k];
-                const double* p = points + size_t(i) * stride;
-                const double cw = mvp[3] * p[0] + mvp[7] * p[1] + mvp[11] * p[2] + mvp[15];
-                const double cx = mvp[0] * p[0] + mvp[4] * p[1] + mvp[8] * p[2] + mvp[12];
-                const double cy = mvp[1] * p[0] + mvp[5] * p[1] + mvp[9] * p[2] + mvp[13];
-                const double cz = mvp[2] * p[0] + mvp[6] * p[1] + mvp[10] * p[2] + mvp[14];
-                const double nz = cz / cw;
-                if (!(nz >= -1.0 && nz <= 1.0)) {
-                    in[i] = 0;
-                    continue;
-                }
-                const Vec3 near = transform_point(inv, {cx / cw, cy / cw, -1.0});
-                const Vec3 d{p[0] - near[0], p[1] - near[1], p[2] - near[2]};
-                const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-                if (!(len > eps)) continue;  // at the near plane: nothing can be in front
-                rays[n] = Ray{near, d};
-                tnear[n] = 0.0;
-                tfar[n] = 1.0 - eps / len;
-                idx[n++] = i;
-            }
-            if (n == 0) continue;
-            bvh.occluded16(rays, tnear, tfar, n, hit);
-            for (int j = 0; j < n; ++j)
-                if (hit[j]) in[idx[j]] = 0;
-        }
-    });
 }
 
 }  // namespace of::sel

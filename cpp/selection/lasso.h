@@ -4,6 +4,7 @@
 // is in window coordinates (see view_math.h) and is tested with the
 // even-odd rule, so self-intersecting polygons are allowed: a point is
 // inside where a ray from it crosses the outline an odd number of times.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -21,13 +22,21 @@ void check_polygon(const double* xy, size_t count);
 class PolygonTester {
 public:
     PolygonTester(const double* xy, size_t count);  // precondition: check_polygon
-    bool inside(double x, double y) const;
+    bool inside(double x, double y) const {
+        if (!(x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_)) return false;
+        const int b = std::clamp(int((y - y0_) * inv_band_), 0, bands_ - 1);
+        bool in = false;
+        const double* e = edges_.data() + 4 * size_t(band_offsets_[size_t(b)]);
+        const double* end = edges_.data() + 4 * size_t(band_offsets_[size_t(b) + 1]);
+        for (; e != end; e += 4) in ^= ((e[0] > y) != (e[1] > y)) & (x < (y - e[0]) * e[3] + e[2]);
+        return in;
+    }
 
 private:
     double x0_, x1_, y0_, y1_, inv_band_;
     int bands_;
     std::vector<uint32_t> band_offsets_;  // bands_ + 1
-    std::vector<double> edges_;           // 4 per entry: ax, ay, bx, by
+    std::vector<double> edges_;           // 4 per entry: ay, by, ax, (bx - ax) / (by - ay)
 };
 
 // Volume lasso: out[i] = 1 if point i (points[i*stride .. +3], doubles) lies
@@ -37,16 +46,6 @@ private:
 // Runs in parallel for large counts.
 size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
                     int width, int height, const double* polygon, size_t polygon_count);
-
-class TriangleBvh;
-
-// Surface-lasso visibility: for each point with in[i] set, clears in[i]
-// when the point is hidden: outside the depth range, or the segment from
-// it (less eps, in object units, at its end) to the near plane hits a
-// triangle of bvh. The segments are cast from the near plane, sorted by
-// 8x8-pixel tiles into packets of 16 coherent rays. Runs in parallel.
-void filter_visible(uint8_t* in, const double* points, size_t count, size_t stride, const Mat4& mvp, int width,
-                    int height, const TriangleBvh& bvh, double eps);
 
 // Projects count points to window coordinates: out_xy (2*count doubles),
 // out_w (count doubles: clip w, <= 0 behind the eye). Returns count.

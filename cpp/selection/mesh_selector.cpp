@@ -18,6 +18,7 @@
 #include "openflipper/selection/mesh_bvh.h"
 #include "openflipper/selection/selector.h"
 #include "openflipper/selection/selectors.h"
+#include "openflipper/selection/visibility.h"
 
 namespace of::sel {
 
@@ -173,7 +174,9 @@ public:
         volume_lasso(in.data(), pts, n, 3, mvp, view.width, view.height, polygon.data(), polygon.size() / 2);
         if (visible_only && m.n_faces() > 0) {
             const auto bvh = mesh_bvh(o);
-            filter_visible(in.data(), pts, n, 3, mvp, view.width, view.height, *bvh->bvh, kVisibilityEpsilon * bvh->diagonal);
+            const VisibilityMesh vm{m.points()[0].data(), m.n_vertices(), bvh->triangles.data(), bvh->tri_face.size(),
+                                    bvh->bvh.get()};
+            filter_visible(in.data(), pts, n, 3, mvp, view.width, view.height, vm, kVisibilityEpsilon * bvh->diagonal);
         }
         if (prim != Prim::Halfedge) return nonzero(in);
         std::vector<int64_t> out;
