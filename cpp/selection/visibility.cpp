@@ -36,7 +36,8 @@ size_t cast_rays(uint8_t* in, uint8_t want, const double* points, size_t count, 
     constexpr int kTile = 8;
     const int tx = (width + kTile - 1) / kTile, ty = (height + kTile - 1) / kTile;
     std::vector<uint32_t> start(size_t(tx) * size_t(ty) + 1, 0);
-    std::vector<uint32_t> tile_of(count);
+    thread_local std::vector<uint32_t> tile_of;  // reused: no 4 bytes per point zeroed each call
+    if (tile_of.size() < count) tile_of.resize(count);
     for (size_t i = 0; i < count; ++i) {
         if (in[i] != want) continue;
         const Clip c = clip_of(mvp, points + i * stride);  // in front of the eye: the lasso said so
@@ -278,12 +279,12 @@ size_t filter_visible(uint8_t* in, const double* points, size_t count, size_t st
             if (!in[i]) continue;
             const double* p = points + i * stride;
             const Clip c = clip_of(mvp, p);
-            const double rdv = (c.w - c.z) / c.w;
+            const double iw = 1.0 / c.w, rdv = (c.w - c.z) * iw;
             if (!(rdv >= 0.0 && rdv <= 2.0)) {  // outside the depth range
                 in[i] = 0;
                 continue;
             }
-            const double fx = (c.x / c.w + 1.0) * wh - 0.5, fy = (1.0 - c.y / c.w) * hh - 0.5;
+            const double fx = (c.x * iw + 1.0) * wh - 0.5, fy = (1.0 - c.y * iw) * hh - 0.5;
             if (!(fx >= r.x0 && fx < r.x1 && fy >= r.y0 && fy < r.y1)) {  // the view's border
                 in[i] = kNeedsRay;
                 continue;
