@@ -14,9 +14,10 @@ Input: ../shared/data/meshes/igea.ply after one Loop step (our subdivider),
             vs Open3D filter_smooth_laplacian, trimesh.smoothing.filter_laplacian
 
 Our decimation rows: method[:placement] of decimater.decimate, by default
-heap:optimal (quadric-optimal vertex positions), heap (halfedge collapses,
-DecimaterT's algorithm in our engine), heap_openmesh (OpenMesh's DecimaterT
-itself: same result, for the engine's speed-up) and multiple_choice.
+fast (quadric-optimal edge collapses from a heap of edges), heap:optimal
+(the same placement in DecimaterT's vertex-heap algorithm), heap (halfedge
+collapses, DecimaterT's algorithm in our engine), heap_openmesh (OpenMesh's
+DecimaterT itself: same result as heap) and multiple_choice.
 fast-simplification runs at several aggressiveness values (--fs-agg; 7 is its
 default, lower values trade a little time for a much smaller error).
 
@@ -30,7 +31,7 @@ the test suite requires (pip install open3d fast-simplification pymeshlab;
 Open3D's wheel needs libusb-1.0-0 from apt).
 
     PYTHONPATH=<build>/pydev python bench/bench_algorithms.py [--repeat 1] [--samples 200000]
-        [--tasks loop,decimate,smooth] [--methods heap:optimal,heap] [--fs-agg 7,1]
+        [--tasks loop,decimate,smooth] [--methods fast,heap:optimal] [--fs-agg 7,1]
 """
 from __future__ import annotations
 
@@ -109,7 +110,7 @@ def bench_decimate(b, V1, F1, big, diag1, args, o3d_pair, fs_pair, pml_pair):
         for _ in range(args.repeat):
             m = b.mesh(V1, F1, "decimated")
             start = time.perf_counter()
-            sc.plugins.decimater.decimate(m, faces=target, method=method, placement=placement or "vertex",
+            sc.plugins.decimater.decimate(m, faces=target, method=method, placement=placement or "auto",
                                           progress=False)
             t = min(t, time.perf_counter() - start)
         q = b.quality(m, big, diag1)
@@ -152,7 +153,7 @@ def main() -> int:
     ap.add_argument("--faces", type=int, default=100000, help="decimation target")
     ap.add_argument("--tasks", default="loop,decimate,smooth",
                     help="comma-separated subset of loop,decimate,smooth (the Loop step always runs: it makes the input)")
-    ap.add_argument("--methods", default="heap:optimal,heap,heap_openmesh,multiple_choice",
+    ap.add_argument("--methods", default="fast,heap:optimal,heap,heap_openmesh,multiple_choice",
                     help="our decimater methods to time, METHOD[:PLACEMENT] comma-separated; the first is the "
                          "reference of the decimation ratios")
     ap.add_argument("--fs-agg", default="7,1,0.5",

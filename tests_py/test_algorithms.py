@@ -174,8 +174,9 @@ def boundary_points(m):
     return V[np.unique(u[count == 1])]
 
 
+@pytest.mark.parametrize("method", ["heap", "fast"])
 @pytest.mark.parametrize("name, target", [("bunny.off", 1000), ("camelhead.off", 800), ("fandisk.obj", 1200)])
-def test_decimate_optimal_placement_exact_count_and_smaller_error(scene, data_dir, name, target):
+def test_decimate_optimal_placement_exact_count_and_smaller_error(scene, data_dir, name, target, method):
     """placement='optimal' reaches the exact count with a manifold result; measured on surface samples both
     ways (meshcompare), its mean distance to the input is well below that of the halfedge collapse (the vertex
     stays put) and its Hausdorff distance not above it by more than 5% (at this size the largest error sits
@@ -184,7 +185,8 @@ def test_decimate_optimal_placement_exact_count_and_smaller_error(scene, data_di
     for placement in ("vertex", "optimal"):
         m = scene.load(data_dir / MESHES / name)
         ref = scene.add(of.TriangleMesh.from_arrays(*arrays(m)))
-        r = scene.plugins.decimater.decimate(m, faces=target, placement=placement)
+        r = scene.plugins.decimater.decimate(m, faces=target, placement=placement,
+                                             method="heap" if placement == "vertex" else method)
         assert r["faces"] == m.n_faces == target
         info = m.info()
         assert info["non_manifold_edges"] == 0 and info["non_manifold_vertices"] == 0
@@ -195,12 +197,13 @@ def test_decimate_optimal_placement_exact_count_and_smaller_error(scene, data_di
     assert err["optimal"]["hausdorff"] < min(1.05 * err["vertex"]["hausdorff"], 0.02 * diag)
 
 
-def test_decimate_optimal_placement_keeps_boundaries_and_locks(scene, data_dir):
+@pytest.mark.parametrize("method", ["heap", "fast"])
+def test_decimate_optimal_placement_keeps_boundaries_and_locks(scene, data_dir, method):
     m = scene.load(data_dir / MESHES / "camelhead.off")
     V0, _ = arrays(m)
     B0 = boundary_points(m)
     m.selection.vertices[:300] = True
-    r = scene.plugins.decimater.decimate(m, vertices=1000, placement="optimal", lock_selected=True)
+    r = scene.plugins.decimater.decimate(m, vertices=1000, method=method, placement="optimal", lock_selected=True)
     assert r["vertices"] == m.n_vertices == 1000
     V1, _ = arrays(m)
     rows = lambda A: set(map(tuple, A))  # noqa: E731 (exact positions)
@@ -219,6 +222,8 @@ def test_decimate_optimal_placement_keeps_boundaries_and_locks(scene, data_dir):
     ({"hausdorff": 0.01}, "hausdorff"),
     ({"independent_sets": True}, "independent_sets"),
     ({"placement": "centroid"}, "placement"),
+    ({"method": "fast", "placement": "vertex"}, "fast"),
+    ({"method": "fast", "placement": "auto", "roundness": 10.0}, "roundness"),
 ])
 def test_decimate_optimal_placement_bad_combinations_raise(scene, data_dir, kwargs, needs):
     m = scene.load(data_dir / MESHES / "bunny.off")
@@ -229,10 +234,11 @@ def test_decimate_optimal_placement_bad_combinations_raise(scene, data_dir, kwar
     assert np.array_equal(V0, V1) and np.array_equal(F0, F1) and scene.undo_count(m) == 0
 
 
-def test_decimate_optimal_placement_undo_redo(scene, data_dir):
+@pytest.mark.parametrize("method", ["heap", "fast"])
+def test_decimate_optimal_placement_undo_redo(scene, data_dir, method):
     m = scene.load(data_dir / MESHES / "bunny.off")
     V0, F0 = arrays(m)
-    scene.plugins.decimater.decimate(m, faces=900, placement="optimal")
+    scene.plugins.decimater.decimate(m, faces=900, method=method, placement="optimal")
     V1, F1 = arrays(m)
     scene.undo(m)
     assert np.array_equal(np.array(m.points), V0) and np.array_equal(np.array(m.faces), F0)
@@ -240,8 +246,25 @@ def test_decimate_optimal_placement_undo_redo(scene, data_dir):
     assert np.array_equal(np.array(m.points), V1) and np.array_equal(np.array(m.faces), F1)
 
 
+def test_decimate_fast_exact_counts_with_boundaries_and_max_error(scene, data_dir):
+    """method='fast' (optimal placement by default): exact face counts, odd ones too on a mesh with a boundary
+    (one boundary collapse lands on them), exact vertex counts, and a max_error target that stops it early."""
+    for name, kwargs, key, want in [("mesh_with_border.off", {"faces": 51}, "faces", 51),
+                                    ("mesh_with_border.off", {"faces": 500}, "faces", 500),
+                                    ("camelhead.off", {"vertices": 777}, "vertices", 777),
+                                    ("bunny.off", {"faces": 2000}, "faces", 2000)]:
+        m = scene.load(data_dir / MESHES / name)
+        loops = m.info()["boundary_loops"]
+        r = scene.plugins.decimater.decimate(m, method="fast", **kwargs)
+        assert r[key] == want and getattr(m, "n_" + key) == want, (name, kwargs, r)
+        assert m.info()["non_manifold_edges"] == 0 and m.info()["boundary_loops"] == loops
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    n0 = m.n_vertices
+    assert 0 < scene.plugins.decimater.decimate(m, method="fast", max_error=0.0005)["vertices"] < n0
+
+
 @pytest.mark.parametrize("method, placement", [
-    ("heap", "vertex"), ("heap", "optimal"), ("heap_openmesh", "vertex"), ("multiple_choice", "vertex")])
+    ("heap", "vertex"), ("heap", "optimal"), ("fast", "auto"), ("heap_openmesh", "vertex"), ("multiple_choice", "vertex")])
 def test_decimate_cancel_mid_job_leaves_the_input_untouched(scene, data_dir, method, placement):
     m = scene.load(data_dir / MESHES / "bunny.off")
     scene.plugins.subdivider.subdivide(m, steps=2)  # ~112k faces: long enough to cancel halfway

@@ -69,6 +69,9 @@ public:
         last_v0_.invalidate();  // the kept error used the old quadric
     }
 
+    // Whether v stays where it is (boundary, locked or feature vertex).
+    bool fixed(typename Mesh::VertexHandle v) const { return fixed_[v.idx()]; }
+
     // Where v1 goes when v0v1 collapses (its quadric error is kept for the
     // collapse_priority() call that follows).
     Point placement(const CollapseInfo& ci) const {

@@ -15,6 +15,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "edge_decimater.h"
 #include "fast_decimater.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/progress.h"
@@ -39,13 +40,20 @@ private:
     size_t total_, offset_;
 };
 
+// 'auto' resolved: 'optimal' for method='fast', 'vertex' otherwise.
+std::string placement(FunctionCall& c) {
+    const std::string p = c.get_string("placement");
+    return p != "auto" ? p : c.get_string("method") == "fast" ? "optimal" : "vertex";
+}
+
 // The quadric module (priority) plus the optional binary modules asked for.
 template <class Dec>
 void add_modules(Dec& dec, FunctionCall& c) {
-    if constexpr (std::is_same_v<Dec, decimation::FastDecimaterT<TriMesh>>) {
+    if constexpr (std::is_same_v<Dec, decimation::FastDecimaterT<TriMesh>> ||
+                  std::is_same_v<Dec, decimation::EdgeDecimaterT<TriMesh>>) {
         // Optimal placement: our quadric module, which places v1, and the
         // engine's flip test over both one-rings; no other module (checked).
-        if (c.get_string("placement") == "optimal") {
+        if (placement(c) == "optimal") {
             decimation::ModQuadricPlacementT<TriMesh>::Handle hq;
             dec.add(hq);
             if (c.has("max_error")) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"));
@@ -108,10 +116,13 @@ Value decimate(FunctionCall& c) {
     if (by_faces && size_t(c.get_int("faces")) > m0.n_faces())
         throw InvalidInput(fn + ": target faces=" + std::to_string(c.get_int("faces")) + " is above the current count " +
                            std::to_string(m0.n_faces()));
-    const bool optimal = c.get_string("placement") == "optimal";
+    const bool optimal = placement(c) == "optimal";
+    if (c.get_string("method") == "fast" && !optimal)
+        throw InvalidInput(fn + ": method='fast' places vertices optimally; placement='vertex' needs method='heap'");
     if (optimal) {
-        if (c.get_string("method") != "heap")
-            throw InvalidInput(fn + ": placement='optimal' needs method='heap', got method='" + c.get_string("method") + "'");
+        if (c.get_string("method") != "heap" && c.get_string("method") != "fast")
+            throw InvalidInput(fn + ": placement='optimal' needs method='heap' or 'fast', got method='" +
+                               c.get_string("method") + "'");
         for (const char* p : {"normal_deviation", "edge_length", "aspect_ratio", "roundness", "hausdorff"})
             if (c.has(p))
                 throw InvalidInput(fn + ": placement='optimal' cannot be combined with " + p +
@@ -165,6 +176,9 @@ Value decimate(FunctionCall& c) {
                 D::McDecimaterT<TriMesh> dec(mesh);
                 dec.set_samples(size_t(c.get_int("samples")));
                 done = run(dec);
+            } else if (method == "fast") {
+                decimation::EdgeDecimaterT<TriMesh> dec(mesh);
+                done = run(dec);
             } else if (method == "heap_openmesh") {
                 D::DecimaterT<TriMesh> dec(mesh);
                 done = run(dec);
@@ -177,8 +191,9 @@ Value decimate(FunctionCall& c) {
             collapses += done;
             const bool reached = (by_vertices && mesh.n_vertices() <= tv) || (by_faces && mesh.n_faces() <= tf);
             // Multiple choice also stops when a round of random samples finds no
-            // legal collapse: go on while rounds make progress.
-            if ((!independent && !multiple_choice) || done == 0 || reached) break;
+            // legal collapse, fast when its heap runs dry while edges wait
+            // for a neighbour's collapse: go on while rounds make progress.
+            if ((!independent && !multiple_choice && method != "fast") || done == 0 || reached) break;
         }
         for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(false);
         mesh.remove_property(user_locked);
@@ -222,17 +237,18 @@ void init(PluginContext& ctx) {
         param("method", ValueType::String,
               "'heap': always the cheapest collapse next (DecimaterT's algorithm on OpenMesh's BaseDecimaterT with "
               "the legality test inlined, several times faster); 'heap_openmesh': the same collapses by OpenMesh's "
-              "DecimaterT itself; 'multiple_choice': the cheapest of `samples` random ones (McDecimaterT, Wu & "
-              "Kobbelt 2002; larger error)",
+              "DecimaterT itself; 'fast': quadric-optimal edge collapses from a lazy heap of edges (Garland & "
+              "Heckbert's loop; fastest, optimal placement only, same restrictions); 'multiple_choice': the cheapest "
+              "of `samples` random ones (McDecimaterT, Wu & Kobbelt 2002; larger error)",
               std::string("heap"))
-            .one_of({"heap", "heap_openmesh", "multiple_choice"}),
+            .one_of({"heap", "heap_openmesh", "fast", "multiple_choice"}),
         param("placement", ValueType::String,
               "'vertex': the remaining vertex stays where it is (halfedge collapse, as OpenMesh's DecimaterT); "
               "'optimal': it moves to the point of least quadric error (Garland & Heckbert; smaller error; "
-              "method='heap' only, with max_error, prevent_flips and lock_selected but no other module; boundary, "
-              "locked and feature vertices stay put)",
-              std::string("vertex"))
-            .one_of({"vertex", "optimal"}),
+              "method='heap' or 'fast', with max_error, prevent_flips and lock_selected but no other module; "
+              "boundary, locked and feature vertices stay put); 'auto': optimal for method='fast', vertex otherwise",
+              std::string("auto"))
+            .one_of({"auto", "vertex", "optimal"}),
         param("samples", ValueType::Int, "multiple_choice: random candidates per collapse", int64_t(8)).range(1, 1000),
         param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
         param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),

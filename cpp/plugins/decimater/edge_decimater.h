@@ -1,0 +1,139 @@
+#pragma once
+// EdgeDecimaterT: Garland & Heckbert's loop, quadric-optimal edge collapses
+// taken from a heap of edges, on OpenMesh's BaseDecimaterT (modules,
+// observer) and mesh.collapse().
+//
+// Why besides FastDecimaterT (DecimaterT's algorithm): after each collapse
+// DecimaterT re-keys every neighbour vertex over all its outgoing
+// halfedges (~54 candidates with optimal placement) and tests legality
+// when keying; on 1.07M -> 100k faces that evaluation took ~57% of the run
+// (legality 17%, placement 16%, flips 12%, keying 8%, heap 4%; perf).
+// Here an edge is evaluated once when its quadrics change (~8 per
+// collapse), legality only when it reaches the top; a popped edge that is
+// not legal waits until a collapse beside it re-evaluates it (the plugin
+// runs another round if the target is not met).
+#include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
+#include <cfloat>
+#include <OpenMesh/Tools/Utils/HeapT.hh>
+#include <utility>
+#include <vector>
+
+#include "collapse_tests.h"
+
+namespace of::decimation {
+
+template <class Mesh>
+class EdgeDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
+    using Base = OpenMesh::Decimater::BaseDecimaterT<Mesh>;
+    using CollapseInfo = typename Base::CollapseInfo;
+    using VH = typename Mesh::VertexHandle;
+    using HH = typename Mesh::HalfedgeHandle;
+    using EH = typename Mesh::EdgeHandle;
+
+public:
+    explicit EdgeDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) {}
+
+    // p: this decimater's priority module (the only one), which places v1.
+    void set_placement(const ModQuadricPlacementT<Mesh>* p, bool flips) { placement_ = p, tests_.set_placement(p, flips); }
+
+    size_t decimate_to_faces(size_t nv, size_t nf) {
+        if (!ready() || nv >= mesh_.n_vertices() || nf >= mesh_.n_faces()) return 0;
+        return run(nv, nf, SIZE_MAX);
+    }
+    size_t decimate_to(size_t nv) {
+        if (!ready() || nv >= mesh_.n_vertices()) return 0;
+        return run(nv, 0, SIZE_MAX);
+    }
+    size_t decimate(size_t n) { return ready() ? run(0, 0, n ? n : SIZE_MAX) : 0; }
+
+private:
+    // OpenMesh's indexed heap over edges: an edge's entry moves when it is
+    // re-evaluated (no stale copies piling up).
+    struct HeapInterface {
+        EdgeDecimaterT* d;
+        bool less(EH a, EH b) const { return d->key(a) < d->key(b); }
+        bool greater(EH a, EH b) const { return d->key(a) > d->key(b); }
+        int get_heap_position(EH e) const { return d->pos_[e.idx()]; }
+        void set_heap_position(EH e, int p) { d->pos_[e.idx()] = p; }
+    };
+    using Heap = OpenMesh::Utils::HeapT<EH, HeapInterface>;
+    // Priority, then the edge index: a deterministic order among equals.
+    std::pair<float, int> key(EH e) const { return {prio_[e.idx()], e.idx()}; }
+
+    bool ready() const { return this->is_initialized() && placement_; }
+
+    // (Re-)evaluates edge e: its cheaper legal-looking direction keys it in
+    // the heap (legality proper is tested when it reaches the top).
+    void push_edge(EH e) {
+        float best = FLT_MAX;
+        HH target;
+        for (int i = 0; i < 2; ++i) {
+            const HH h = mesh_.halfedge_handle(e, i);
+            const VH v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
+            if (mesh_.status(v0).locked() || (mesh_.is_boundary(v0) && !mesh_.is_boundary(v1))) continue;
+            const float p = this->collapse_priority(tests_.info(h));
+            if (p >= 0.f && p < best) best = p, target = h;
+            // Both ends free: both directions give the same point and error.
+            if (!placement_->fixed(v0) && !placement_->fixed(v1)) break;
+        }
+        target_[e.idx()] = target;
+        if (target.is_valid()) {
+            prio_[e.idx()] = best;
+            if (heap_->is_stored(e)) heap_->update(e);
+            else heap_->insert(e);
+        } else if (heap_->is_stored(e)) {
+            heap_->remove(e);
+        }
+    }
+
+    size_t run(size_t nv_target, size_t nf_target, size_t max_collapses) {
+        const size_t ne = mesh_.n_edges();
+        prio_.assign(ne, FLT_MAX);
+        pos_.assign(ne, -1);
+        target_.assign(ne, HH());
+        Heap heap(HeapInterface{this});
+        heap_ = &heap;
+        heap.reserve(ne);
+        for (auto e : mesh_.edges())
+            if (!mesh_.status(e).deleted()) push_edge(e);
+
+        size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
+        const bool update_normals = mesh_.has_face_normals();
+        while (!heap.empty() && nv > nv_target && nf > nf_target && collapses < max_collapses) {
+            const EH e = heap.front();
+            heap.pop_front();
+            const HH h = target_[e.idx()];
+            const CollapseInfo ci = tests_.info(h);
+            const size_t removes = (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
+            // One face short of the target only a boundary collapse lands on it.
+            if (nf < nf_target + removes || !tests_.legal(ci)) continue;
+            ++collapses, --nv;
+            nf -= removes;
+            // The edges that vanish leave the heap.
+            for (auto e2 : mesh_.ve_range(ci.v0))
+                if (heap.is_stored(e2)) heap.remove(e2);
+            CollapseInfo work = ci;
+            this->preprocess_collapse(work);
+            mesh_.collapse(h);
+            mesh_.set_point(ci.v1, ci.p1);
+            if (update_normals)
+                for (auto f : mesh_.vf_range(ci.v1))
+                    if (!mesh_.status(f).deleted()) mesh_.set_normal(f, mesh_.calc_face_normal(f));
+            this->postprocess_collapse(work);
+            for (auto e2 : mesh_.ve_range(ci.v1)) push_edge(e2);
+            if (!this->notify_observer(collapses)) break;
+        }
+        heap_ = nullptr;
+        return collapses;
+    }
+
+    Mesh& mesh_;
+    CollapseTests<Mesh> tests_;
+    const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
+    std::vector<float> prio_;
+    std::vector<int> pos_;
+    std::vector<HH> target_;
+    Heap* heap_ = nullptr;
+};
+
+}  // namespace of::decimation
