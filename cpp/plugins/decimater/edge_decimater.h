@@ -14,11 +14,10 @@
 // runs another round if the target is not met).
 #include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
 #include <cfloat>
-#include <OpenMesh/Tools/Utils/HeapT.hh>
-#include <utility>
 #include <vector>
 
 #include "collapse_tests.h"
+#include "edge_heap.h"
 
 namespace of::decimation {
 
@@ -47,24 +46,11 @@ public:
     size_t decimate(size_t n) { return ready() ? run(0, 0, n ? n : SIZE_MAX) : 0; }
 
 private:
-    // OpenMesh's indexed heap over edges: an edge's entry moves when it is
-    // re-evaluated (no stale copies piling up).
-    struct HeapInterface {
-        EdgeDecimaterT* d;
-        bool less(EH a, EH b) const { return d->key(a) < d->key(b); }
-        bool greater(EH a, EH b) const { return d->key(a) > d->key(b); }
-        int get_heap_position(EH e) const { return d->pos_[e.idx()]; }
-        void set_heap_position(EH e, int p) { d->pos_[e.idx()] = p; }
-    };
-    using Heap = OpenMesh::Utils::HeapT<EH, HeapInterface>;
-    // Priority, then the edge index: a deterministic order among equals.
-    std::pair<float, int> key(EH e) const { return {prio_[e.idx()], e.idx()}; }
-
     bool ready() const { return this->is_initialized() && placement_; }
 
     // (Re-)evaluates edge e: its cheaper legal-looking direction keys it in
     // the heap (legality proper is tested when it reaches the top).
-    void push_edge(EH e) {
+    void push_edge(EH e, bool filling = false) {
         float best = FLT_MAX;
         HH target;
         for (int i = 0; i < 2; ++i) {
@@ -77,31 +63,24 @@ private:
             if (!placement_->fixed(v0) && !placement_->fixed(v1)) break;
         }
         target_[e.idx()] = target;
-        if (target.is_valid()) {
-            prio_[e.idx()] = best;
-            if (heap_->is_stored(e)) heap_->update(e);
-            else heap_->insert(e);
-        } else if (heap_->is_stored(e)) {
-            heap_->remove(e);
-        }
+        if (!target.is_valid()) heap_.remove(e.idx());
+        else if (filling) heap_.append(e.idx(), best);
+        else heap_.set(e.idx(), best);
     }
 
     size_t run(size_t nv_target, size_t nf_target, size_t max_collapses) {
         const size_t ne = mesh_.n_edges();
-        prio_.assign(ne, FLT_MAX);
-        pos_.assign(ne, -1);
         target_.assign(ne, HH());
-        Heap heap(HeapInterface{this});
-        heap_ = &heap;
-        heap.reserve(ne);
+        heap_.reset(ne);
         for (auto e : mesh_.edges())
-            if (!mesh_.status(e).deleted()) push_edge(e);
+            if (!mesh_.status(e).deleted()) push_edge(e, true);
+        heap_.build();
 
         size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
         const bool update_normals = mesh_.has_face_normals();
-        while (!heap.empty() && nv > nv_target && nf > nf_target && collapses < max_collapses) {
-            const EH e = heap.front();
-            heap.pop_front();
+        while (!heap_.empty() && nv > nv_target && nf > nf_target && collapses < max_collapses) {
+            const EH e(heap_.top());
+            heap_.pop();
             const HH h = target_[e.idx()];
             const CollapseInfo ci = tests_.info(h);
             const size_t removes = (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
@@ -110,8 +89,7 @@ private:
             ++collapses, --nv;
             nf -= removes;
             // The edges that vanish leave the heap.
-            for (auto e2 : mesh_.ve_range(ci.v0))
-                if (heap.is_stored(e2)) heap.remove(e2);
+            for (auto e2 : mesh_.ve_range(ci.v0)) heap_.remove(e2.idx());
             CollapseInfo work = ci;
             this->preprocess_collapse(work);
             mesh_.collapse(h);
@@ -123,17 +101,15 @@ private:
             for (auto e2 : mesh_.ve_range(ci.v1)) push_edge(e2);
             if (!this->notify_observer(collapses)) break;
         }
-        heap_ = nullptr;
+        heap_.reset(0);
         return collapses;
     }
 
     Mesh& mesh_;
     CollapseTests<Mesh> tests_;
     const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
-    std::vector<float> prio_;
-    std::vector<int> pos_;
     std::vector<HH> target_;
-    Heap* heap_ = nullptr;
+    EdgeHeap heap_;
 };
 
 }  // namespace of::decimation
