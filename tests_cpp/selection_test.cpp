@@ -102,6 +102,50 @@ TEST(SelectionKernels, PolygonTesterMatchesBruteForceOnSelfIntersectingPolygon) 
     EXPECT_GT(inside, 1000);
 }
 
+// The tester's grid (lookups for cells away from edges) against its exact
+// band test and brute force: polygons from 3 to 2000 points, from a few
+// pixels to 1e6 pixels wide, queried on the grid's cell boundaries, near
+// the vertices and at random.
+TEST(SelectionKernels, PolygonTesterGridMatchesExactTest) {
+    std::mt19937 rng(11);
+    for (double size : {3.0, 100.0, 900.0, 1e6}) {
+        for (int n : {3, 7, 64, 600}) {
+            SCOPED_TRACE(std::to_string(size) + " " + std::to_string(n));
+            std::uniform_real_distribution<double> U(0, size);
+            std::vector<double> poly;
+            if (n == 64) {  // a star (the bench's lasso shape), mostly simple
+                for (int i = 0; i < n; ++i) {
+                    const double a = 2 * M_PI * i / n, r = size * (0.35 + 0.14 * std::sin(5 * a));
+                    poly.push_back(size / 2 + r * std::cos(a)), poly.push_back(size / 2 + r * std::sin(a));
+                }
+            } else {
+                for (int i = 0; i < n; ++i) poly.push_back(U(rng)), poly.push_back(U(rng));
+            }
+            check_polygon(poly.data(), poly.size() / 2);
+            PolygonTester t(poly.data(), poly.size() / 2);
+            std::vector<std::pair<double, double>> q;
+            const double step = std::max(size / 1024.0, 1.0);  // the grid's cell size
+            for (int i = 0; i < 4000; ++i) q.emplace_back(U(rng) * 1.2 - 0.1 * size, U(rng) * 1.2 - 0.1 * size);
+            for (int i = 0; i < 2000; ++i) {  // on cell boundaries
+                const double cx = std::floor(U(rng) / step) * step, cy = std::floor(U(rng) / step) * step;
+                q.emplace_back(cx, U(rng)), q.emplace_back(U(rng), cy);
+            }
+            for (int i = 0; i < n; ++i)  // next to the vertices
+                for (double d : {1e-9, 1e-3, 0.5})
+                    q.emplace_back(poly[2 * size_t(i)] + d * step, poly[2 * size_t(i) + 1] - d * step);
+            int inside = 0, mismatches = 0;
+            for (auto [x, y] : q) {
+                const bool in = t.inside(x, y);
+                ASSERT_EQ(in, t.inside_exact(x, y)) << x << "," << y;
+                mismatches += in != brute_inside(poly, x, y);  // the formulas round differently on an edge
+                inside += in;
+            }
+            EXPECT_LE(mismatches, 2);
+            EXPECT_GT(inside, 20);  // not trivially outside
+        }
+    }
+}
+
 TEST(SelectionKernels, BadPolygonsThrow) {
     std::vector<double> two{0, 0, 1, 1};
     EXPECT_THROW(check_polygon(two.data(), 2), InvalidInput);
@@ -184,6 +228,14 @@ TEST_F(Selection, SurfaceVisibilityDepthBufferAgreesWithRays) {
             EXPECT_LE(differ, n_cand / 200) << n_fast << " vs " << n_exact;  // <= 0.5%
             EXPECT_LT(fast_rays, n_cand / 2);  // the buffer decided most
             EXPECT_LE(exact_rays, n_cand);
+            // The one-call surface lasso (candidates, projection and buffer in one
+            // pass for vertices) chooses the same points as the two steps.
+            std::vector<uint8_t> fused(n, 7);
+            const size_t n_fused = surface_lasso(fused.data(), p, n, 3, mvp, v.width, v.height, poly.data(),
+                                                 poly.size() / 2, vm, eps);
+            size_t fused_differ = 0;
+            for (size_t i = 0; i < n; ++i) fused_differ += fused[i] != fast[i];
+            EXPECT_LE(fused_differ, pts ? 0u : 2u) << n_fused << " vs " << n_fast;
         }
     }
 }
@@ -218,6 +270,12 @@ TEST_F(Selection, SurfaceVisibilityBehindTheEyeUsesRays) {
     filter_visible(exact.data(), mesh.points()[0].data(), cand.size(), 3, mvp, v.width, v.height, vm,
                    kVisibilityEpsilon * bvh->diagonal, VisibilityMethod::Rays);
     EXPECT_EQ(fast, exact);
+    EXPECT_EQ(rays, n_cand);
+    std::vector<uint8_t> fused(cand.size(), 7);
+    rays = 0;
+    surface_lasso(fused.data(), mesh.points()[0].data(), cand.size(), 3, mvp, v.width, v.height, poly.data(), 4, vm,
+                  kVisibilityEpsilon * bvh->diagonal, VisibilityMethod::Auto, &rays);
+    EXPECT_EQ(fused, exact);
     EXPECT_EQ(rays, n_cand);
 }
 

@@ -73,6 +73,55 @@ PolygonTester::PolygonTester(const double* xy, size_t count) {
             edges_.resize(4 * size_t(counts[size_t(bands_)]));
         }
     }
+    build_grid(xy, count);
+}
+
+void PolygonTester::build_grid(const double* xy, size_t count) {
+    const double cell = std::max(std::max(x1_ - x0_, y1_ - y0_) / 1024.0, 1.0);  // at least a pixel
+    inv_cell_ = 1.0 / cell;
+    nx_ = std::min(size_t((x1_ - x0_) * inv_cell_), size_t(1024)) + 1;
+    ny_ = std::min(size_t((y1_ - y0_) * inv_cell_), size_t(1024)) + 1;
+    cells_.assign(nx_ * ny_, 0);
+    // Each cell center's parity by the exact rule: crossings right of it, sorted per row.
+    std::vector<double> xs;
+    for (size_t j = 0; j < ny_; ++j) {
+        const double yc = y0_ + (double(j) + 0.5) * cell;
+        const int b = std::clamp(int((yc - y0_) * inv_band_), 0, bands_ - 1);
+        xs.clear();
+        for (uint32_t k = band_offsets_[size_t(b)]; k < band_offsets_[size_t(b) + 1]; ++k) {
+            const double* e = &edges_[4 * size_t(k)];
+            if ((e[0] > yc) != (e[1] > yc)) xs.push_back((yc - e[0]) * e[3] + e[2]);
+        }
+        std::sort(xs.begin(), xs.end());
+        size_t k = 0;
+        for (size_t i = 0; i < nx_; ++i) {
+            const double xc = x0_ + (double(i) + 0.5) * cell;
+            while (k < xs.size() && !(xc < xs[k])) ++k;  // xs[k..] lie right of the center
+            cells_[j * nx_ + i] = uint8_t((xs.size() - k) & 1);
+        }
+    }
+    // Cells within one cell of an edge (rounding of the cell index included) are mixed.
+    auto index = [&](double v, double lo, size_t n) {
+        return size_t(std::clamp(std::floor((v - lo) * inv_cell_), 0.0, double(n - 1)));
+    };
+    for (size_t a = 0; a < count; ++a) {
+        const size_t c = (a + 1) % count;
+        const double ax = xy[2 * a], ay = xy[2 * a + 1], bx = xy[2 * c], by = xy[2 * c + 1];
+        const double ylo = std::min(ay, by), yhi = std::max(ay, by);
+        const size_t r0 = index(ylo - cell, y0_, ny_), r1 = index(yhi + cell, y0_, ny_);
+        for (size_t r = r0; r <= r1; ++r) {
+            const double lo = std::max(y0_ + (double(r) - 1.0) * cell, ylo);
+            const double hi = std::min(y0_ + (double(r) + 2.0) * cell, yhi);
+            if (lo > hi) continue;
+            double xa = std::min(ax, bx), xb = std::max(ax, bx);
+            if (ay != by) {
+                const double s = (bx - ax) / (by - ay), u = ax + (lo - ay) * s, v = ax + (hi - ay) * s;
+                xa = std::min(u, v), xb = std::max(u, v);
+            }
+            const size_t i0 = index(xa - cell, x0_, nx_), i1 = index(xb + cell, x0_, nx_);
+            std::fill(cells_.begin() + ptrdiff_t(r * nx_ + i0), cells_.begin() + ptrdiff_t(r * nx_ + i1 + 1), kMixed);
+        }
+    }
 }
 
 void parallel_ranges(size_t n, size_t grain, void (*body)(size_t, size_t, void*), void* ctx) {
@@ -111,7 +160,11 @@ size_t project_points(double* out_xy, double* out_w, const double* points, size_
 
 size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
                     int width, int height, const double* polygon, size_t polygon_count) {
-    const PolygonTester tester(polygon, polygon_count);
+    return volume_lasso(out, points, count, stride, mvp, width, height, PolygonTester(polygon, polygon_count));
+}
+
+size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
+                    int width, int height, const PolygonTester& tester) {
     const double wh = 0.5 * width, hh = 0.5 * height;
     std::atomic<size_t> total{0};
     parallel_for_ranges(count, 16384, [&](size_t b, size_t e) {

@@ -17,12 +17,23 @@ namespace of::sel {
 // non-zero area (a degenerate polygon selects nothing and is an error).
 void check_polygon(const double* xy, size_t count);
 
-// Even-odd point-in-polygon test with the edges bucketed into horizontal
-// bands, so a query looks only at the edges crossing its band.
+// Even-odd point-in-polygon test. A grid of up to 1024 x 1024 cells over the
+// polygon's box answers most queries by one lookup: a cell at least one cell
+// away from every edge is wholly in or out (its center decides, by the same
+// rule). The other cells use the exact test, with the edges bucketed into
+// horizontal bands so a query looks only at the edges crossing its band.
 class PolygonTester {
 public:
     PolygonTester(const double* xy, size_t count);  // precondition: check_polygon
     bool inside(double x, double y) const {
+        if (!(x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_)) return false;
+        const size_t i = std::min(size_t((x - x0_) * inv_cell_), nx_ - 1);
+        const size_t j = std::min(size_t((y - y0_) * inv_cell_), ny_ - 1);
+        const uint8_t c = cells_[j * nx_ + i];
+        return c == kMixed ? inside_exact(x, y) : c != 0;
+    }
+    // The band test alone (no grid), for any point.
+    bool inside_exact(double x, double y) const {
         if (!(x >= x0_ && x <= x1_ && y >= y0_ && y <= y1_)) return false;
         const int b = std::clamp(int((y - y0_) * inv_band_), 0, bands_ - 1);
         bool in = false;
@@ -33,10 +44,14 @@ public:
     }
 
 private:
-    double x0_, x1_, y0_, y1_, inv_band_;
+    static constexpr uint8_t kMixed = 2;
+    void build_grid(const double* xy, size_t count);
+    double x0_, x1_, y0_, y1_, inv_band_, inv_cell_ = 0;
     int bands_;
+    size_t nx_ = 1, ny_ = 1;
     std::vector<uint32_t> band_offsets_;  // bands_ + 1
     std::vector<double> edges_;           // 4 per entry: ay, by, ax, (bx - ax) / (by - ay)
+    std::vector<uint8_t> cells_;          // nx_ * ny_: 0 out, 1 in, kMixed: ask inside_exact
 };
 
 // Volume lasso: out[i] = 1 if point i (points[i*stride .. +3], doubles) lies
@@ -46,6 +61,9 @@ private:
 // Runs in parallel for large counts.
 size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
                     int width, int height, const double* polygon, size_t polygon_count);
+// The same with a tester built once (the polygon's grid).
+size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp,
+                    int width, int height, const PolygonTester& tester);
 
 // Projects count points to window coordinates: out_xy (2*count doubles),
 // out_w (count doubles: clip w, <= 0 behind the eye). Returns count.

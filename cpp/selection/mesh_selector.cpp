@@ -40,9 +40,12 @@ Prim parse_prim(const std::string& p) {
 }
 
 std::vector<int64_t> nonzero(const std::vector<uint8_t>& m) {
-    std::vector<int64_t> out;
-    for (size_t i = 0; i < m.size(); ++i)
-        if (m[i]) out.push_back(int64_t(i));
+    size_t n = 0;
+    for (uint8_t v : m) n += v != 0;
+    std::vector<int64_t> out(n + 1);  // branch-free: every index is written, the set ones advance
+    size_t k = 0;
+    for (size_t i = 0; i < m.size(); ++i) out[k] = int64_t(i), k += m[i] != 0;
+    out.resize(n);
     return out;
 }
 
@@ -171,12 +174,14 @@ public:
             pts = reps.data();
         }
         std::vector<uint8_t> in(n);
-        volume_lasso(in.data(), pts, n, 3, mvp, view.width, view.height, polygon.data(), polygon.size() / 2);
         if (visible_only && m.n_faces() > 0) {
             const auto bvh = mesh_bvh(o);
             const VisibilityMesh vm{m.points()[0].data(), m.n_vertices(), bvh->triangles.data(), bvh->tri_face.size(),
                                     bvh->bvh.get()};
-            filter_visible(in.data(), pts, n, 3, mvp, view.width, view.height, vm, kVisibilityEpsilon * bvh->diagonal);
+            surface_lasso(in.data(), pts, n, 3, mvp, view.width, view.height, polygon.data(), polygon.size() / 2, vm,
+                          kVisibilityEpsilon * bvh->diagonal);
+        } else {
+            volume_lasso(in.data(), pts, n, 3, mvp, view.width, view.height, polygon.data(), polygon.size() / 2);
         }
         if (prim != Prim::Halfedge) return nonzero(in);
         std::vector<int64_t> out;

@@ -43,4 +43,12 @@ size_t filter_visible(uint8_t* in, const double* points, size_t count, size_t st
                       int height, const VisibilityMesh& mesh, double eps,
                       VisibilityMethod method = VisibilityMethod::Auto, size_t* rays_cast = nullptr);
 
+// The surface lasso in one call: out[i] = 1 for the points inside the
+// polygon (volume_lasso's candidates, count bytes written) that are visible
+// (as filter_visible). For the mesh's own vertices the candidates, their
+// projection and the rasterizer's share one pass over the points.
+size_t surface_lasso(uint8_t* out, const double* points, size_t count, size_t stride, const Mat4& mvp, int width,
+                     int height, const double* polygon, size_t polygon_count, const VisibilityMesh& mesh, double eps,
+                     VisibilityMethod method = VisibilityMethod::Auto, size_t* rays_cast = nullptr);
+
 }  // namespace of::sel
