@@ -8,6 +8,10 @@
 #include <mutex>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "openflipper/selection/lasso.h"
 #include "openflipper/selection/mesh_bvh.h"
 
@@ -252,6 +256,21 @@ void judge(uint8_t* in, size_t count, const Region& r, const Plane* planes, Samp
             const int i0 = int(fx), j0 = int(fy);
             const float ox = fx - float(i0), oy = fy - float(j0);
             const Plane* q = &buffer[size_t(j0 - rr.y0) * row + size_t(i0 - rr.x0)];
+#if defined(__SSE2__)
+            // The 4 planes as lanes (rows of the 2x2 block are 32-byte reads), same float steps as below.
+            __m128 rd = _mm_loadu_ps(&q->rd), gx = _mm_loadu_ps(&q[1].rd), gy = _mm_loadu_ps(&q[row].rd),
+                   pad = _mm_loadu_ps(&q[row + 1].rd);  // one plane each, until transposed
+            _MM_TRANSPOSE4_PS(rd, gx, gy, pad);
+            const __m128 gsx = _mm_mul_ps(gx, _mm_sub_ps(_mm_set1_ps(ox), _mm_setr_ps(0, 1, 0, 1)));
+            const __m128 gsy = _mm_mul_ps(gy, _mm_sub_ps(_mm_set1_ps(oy), _mm_setr_ps(0, 0, 1, 1)));
+            const __m128 d = _mm_sub_ps(_mm_add_ps(_mm_add_ps(rd, gsx), gsy), _mm_set1_ps(s.rd));
+            const __m128 abs = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+            const __m128 slack = _mm_mul_ps(_mm_set1_ps(0.2f), _mm_add_ps(_mm_and_ps(gsx, abs), _mm_and_ps(gsy, abs)));
+            const __m128 present = _mm_cmpge_ps(rd, _mm_setzero_ps());
+            const int vis = _mm_movemask_ps(_mm_and_ps(present, _mm_cmple_ps(d, _mm_add_ps(_mm_set1_ps(s.band), slack))));
+            const int hid = _mm_movemask_ps(_mm_and_ps(present, _mm_cmpgt_ps(d, _mm_add_ps(_mm_set1_ps(2.0f * s.band), slack))));
+            const bool visible = vis == 15, hidden = hid == 15;
+#else
             const Plane* pl[4] = {q, q + 1, q + row, q + row + 1};
             bool visible = true, hidden = true;
             for (int k = 0; k < 4; ++k) {
@@ -264,6 +283,7 @@ void judge(uint8_t* in, size_t count, const Region& r, const Plane* planes, Samp
                 visible &= present & (d <= s.band + slack);
                 hidden &= present & (d > 2.0f * s.band + slack);
             }
+#endif
             verdict[i] = visible ? 1 : hidden ? 0 : kNeedsRay;
         }
     });
