@@ -94,7 +94,6 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
     const auto& mesh = obj.mesh();
     const size_t n_mesh_vertices = mesh.n_vertices();
     const bool corner_uv = has_corner_texcoords(mesh);
-    size_t nv = n_mesh_vertices;  // render vertices: more at texture seams
     if (topo) {
         tris.clear();
         tri_face.clear();
@@ -112,7 +111,7 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
             }
         }
         seams = corner_uv ? split_seams(tris, uv, n_mesh_vertices) : SeamSplit{};
-        nv = seams.render_vertices(n_mesh_vertices);
+        const size_t nv = seams.render_vertices(n_mesh_vertices);  // more than the mesh's at texture seams
         stats.acmr_before = stats.acmr_after = tris.empty() ? 0 : meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         if (optimize && !tris.empty() && nv > 0) {
             std::vector<float> pos(n_mesh_vertices * 3);
@@ -152,7 +151,7 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
         g.n_edge_indices = uint32_t(edges.size());
         g.n_vertices = uint32_t(n_mesh_vertices);  // points and edges: the mesh's own vertices
     }
-    nv = seams.render_vertices(n_mesh_vertices);
+    const size_t nv = seams.render_vertices(n_mesh_vertices);
     // A render vertex's mesh vertex (copies at seams share their original's position and normal).
     auto mesh_vertex = [&](uint32_t r) { return r < n_mesh_vertices ? r : seams.source[r - n_mesh_vertices]; };
     if (geom) {
