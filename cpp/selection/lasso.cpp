@@ -168,16 +168,24 @@ size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t str
     const double wh = 0.5 * width, hh = 0.5 * height;
     std::atomic<size_t> total{0};
     parallel_for_ranges(count, 16384, [&](size_t b, size_t e) {
-        const Mat4 m = mvp;  // a local copy: no aliasing with out
+        const Mat4 m = mvp;  // locals: byte stores to `out` would alias everything the loop reads
+        const double* const pts = points;
+        const size_t st = stride;
         size_t n = 0;
-        for (size_t i = b; i < e; ++i) {
-            const double* p = points + i * stride;
-            const double cx = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
-            const double cy = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
-            const double w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
-            const uint8_t in = w > 0 && tester.inside((cx / w + 1.0) * wh, (1.0 - cy / w) * hh);
-            out[i] = in;
-            n += in;
+        constexpr size_t kBlock = 256;
+        uint8_t block[kBlock];  // results land here (cannot alias), then one copy to out
+        for (size_t i0 = b; i0 < e; i0 += kBlock) {
+            const size_t len = std::min(kBlock, e - i0);
+            for (size_t k = 0; k < len; ++k) {
+                const double* p = pts + (i0 + k) * st;
+                const double cx = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
+                const double cy = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
+                const double w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+                const uint8_t in = w > 0 && tester.inside((cx / w + 1.0) * wh, (1.0 - cy / w) * hh);
+                block[k] = in;
+                n += in;
+            }
+            std::copy(block, block + len, out + i0);
         }
         total += n;
     });

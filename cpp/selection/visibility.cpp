@@ -310,37 +310,45 @@ bool project_mesh(Projected* pv, uint32_t* centers, float* bands, Box& box, size
     std::atomic<size_t> cand{0};
     const float epsf = float(eps);
     std::mutex box_mutex;
-    parallel_for_ranges(mesh.n_points, 16384, [&](size_t b, size_t e) {
-        const Mat4 m = mvp;  // locals: no aliasing with the outputs
+    parallel_for_ranges(mesh.n_points, 16384, [&, ex, ey, ez, ew, wf, hf, down, epsf](size_t b, size_t e) {
+        // locals: byte stores would alias everything the loop reads through references
+        const Mat4 m = mvp;
+        const double* const pts = mesh.points;
         Projected* const out_pv = pv;
         uint32_t* const out_centers = centers;
         float* const out_bands = bands;
+        const PolygonTester* const poly = st.poly;
+        const uint8_t* const given = st.in;
+        uint8_t* const chosen = st.out;
+        const bool vertices = st.mesh_points;
         bool bad = false;
         size_t nc = 0;
         Box bx;
-        for (size_t i = b; i < e; ++i) {
-            const double* p = mesh.points + 3 * i;
-            const Clip c = clip_of(m, p);
-            bad |= !(c.w > 0);
-            // the window position, as volume_lasso computes it up to rounding
-            const double iw = 1.0 / c.w, x = (c.x * iw + 1.0) * wf, y = (1.0 - c.y * iw) * hf;
-            const double sx = x * down, sy = y * down;
-            const int16_t cx = center_index(sx - 0.5), cy = center_index(sy - 0.5);
-            out_pv[i] = {float(sx), float(sy), float((c.w - c.z) * iw), cx, cy};
-            out_centers[i] = pack(cx, cy);
-            if (!st.mesh_points) continue;
-            bool is_cand;
-            if (st.poly) {
-                is_cand = c.w > 0 && st.poly->inside(x, y);
-                st.out[i] = is_cand;
-            } else {
-                is_cand = st.in[i] != 0;
+        constexpr size_t kBlock = 256;
+        uint8_t block[kBlock];  // the polygon's verdicts land here (cannot alias), then one copy
+        for (size_t i0 = b; i0 < e; i0 += kBlock) {
+            const size_t len = std::min(kBlock, e - i0);
+            for (size_t k = 0; k < len; ++k) {
+                const size_t i = i0 + k;
+                const double* p = pts + 3 * i;
+                const Clip c = clip_of(m, p);
+                bad |= !(c.w > 0);
+                // the window position, as volume_lasso computes it up to rounding
+                const double iw = 1.0 / c.w, x = (c.x * iw + 1.0) * wf, y = (1.0 - c.y * iw) * hf;
+                const double sx = x * down, sy = y * down;
+                const int16_t cx = center_index(sx - 0.5), cy = center_index(sy - 0.5);
+                out_pv[i] = {float(sx), float(sy), float((c.w - c.z) * iw), cx, cy};
+                out_centers[i] = pack(cx, cy);
+                if (!vertices) continue;
+                const bool is_cand = poly ? c.w > 0 && poly->inside(x, y) : given[i] != 0;
+                block[k] = is_cand;
+                if (!is_cand) continue;
+                ++nc;
+                bx.add(cx, cy);
+                const float dx = float(ex - ew * p[0]), dy = float(ey - ew * p[1]), dz = float(ez - ew * p[2]);
+                out_bands[i] = epsf / (float(c.w) * std::sqrt(dx * dx + dy * dy + dz * dz));
             }
-            if (!is_cand) continue;
-            ++nc;
-            bx.add(cx, cy);
-            const float dx = float(ex - ew * p[0]), dy = float(ey - ew * p[1]), dz = float(ez - ew * p[2]);
-            out_bands[i] = epsf / (float(c.w) * std::sqrt(dx * dx + dy * dy + dz * dz));
+            if (vertices && poly) std::copy(block, block + len, chosen + i0);
         }
         if (bad) behind = true;
         cand += nc;
@@ -449,7 +457,7 @@ size_t visibility(uint8_t* in, const double* points, size_t count, size_t stride
     Plane* planes = scratch.planes(r.size());
     planes_of(planes, keys, r, pv, mesh.triangles);
     if (mesh_points)
-        judge(in, count, r, planes, [&](size_t i) { return Sample{pv[i].x, pv[i].y, pv[i].rd, bands[i]}; });
+        judge(in, count, r, planes, [pv, bands](size_t i) { return Sample{pv[i].x, pv[i].y, pv[i].rd, bands[i]}; });
     else
         judge(in, count, r, planes, other_sample);
     return finish(cast_rays(in, kNeedsRay, points, count, stride, mvp, width, height, *mesh.bvh, eps));
