@@ -124,7 +124,7 @@ TEST(SelectionKernels, PolygonTesterGridMatchesExactTest) {
             check_polygon(poly.data(), poly.size() / 2);
             PolygonTester t(poly.data(), poly.size() / 2);
             std::vector<std::pair<double, double>> q;
-            const double step = std::max(size / 1024.0, 1.0);  // the grid's cell size
+            const double step = std::max(size / 512.0, 1.0);  // the grid's cell size
             for (int i = 0; i < 4000; ++i) q.emplace_back(U(rng) * 1.2 - 0.1 * size, U(rng) * 1.2 - 0.1 * size);
             for (int i = 0; i < 2000; ++i) {  // on cell boundaries
                 const double cx = std::floor(U(rng) / step) * step, cy = std::floor(U(rng) / step) * step;

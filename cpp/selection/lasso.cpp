@@ -77,10 +77,10 @@ PolygonTester::PolygonTester(const double* xy, size_t count) {
 }
 
 void PolygonTester::build_grid(const double* xy, size_t count) {
-    const double cell = std::max(std::max(x1_ - x0_, y1_ - y0_) / 1024.0, 1.0);  // at least a pixel
+    const double cell = std::max(std::max(x1_ - x0_, y1_ - y0_) / 512.0, 1.0);  // at least a pixel
     inv_cell_ = 1.0 / cell;
-    nx_ = std::min(size_t((x1_ - x0_) * inv_cell_), size_t(1024)) + 1;
-    ny_ = std::min(size_t((y1_ - y0_) * inv_cell_), size_t(1024)) + 1;
+    nx_ = std::min(size_t((x1_ - x0_) * inv_cell_), size_t(512)) + 1;
+    ny_ = std::min(size_t((y1_ - y0_) * inv_cell_), size_t(512)) + 1;
     cells_.assign(nx_ * ny_, 0);
     // Each cell center's parity by the exact rule: crossings right of it, sorted per row.
     std::vector<double> xs;

@@ -17,7 +17,7 @@ namespace of::sel {
 // non-zero area (a degenerate polygon selects nothing and is an error).
 void check_polygon(const double* xy, size_t count);
 
-// Even-odd point-in-polygon test. A grid of up to 1024 x 1024 cells over the
+// Even-odd point-in-polygon test. A grid of up to 513 x 513 cells over the
 // polygon's box answers most queries by one lookup: a cell at least one cell
 // away from every edge is wholly in or out (its center decides, by the same
 // rule). The other cells use the exact test, with the edges bucketed into

@@ -96,9 +96,10 @@ size_t cast_rays(uint8_t* in, uint8_t want, const double* points, size_t count, 
 // 0 at the far plane): rd is affine in window space, like z_ndc, and as a
 // float it is finest far from the near plane, where a perspective's z_ndc is
 // coarsest.
+// Their pixel centers left/above, floor(x - 0.5) and floor(y - 0.5) clamped
+// to [-1, 32766], are packed apart (pack()) for the rasterizer's first test.
 struct Projected {
     float x, y, rd;
-    int16_t cx, cy;  // floor(x - 0.5), floor(y - 0.5) clamped to [-1, 32766]: the pixel center left/above
 };
 // The front triangle's rd at a pixel center and its window-space gradient;
 // rd < 0: no triangle. 16 bytes: a row's two neighbours are one 32-byte read.
@@ -337,7 +338,7 @@ bool project_mesh(Projected* pv, uint32_t* centers, float* bands, Box& box, size
                 const double iw = 1.0 / c.w, x = (c.x * iw + 1.0) * wf, y = (1.0 - c.y * iw) * hf;
                 const double sx = x * down, sy = y * down;
                 const int16_t cx = center_index(sx - 0.5), cy = center_index(sy - 0.5);
-                out_pv[i] = {float(sx), float(sy), float((c.w - c.z) * iw), cx, cy};
+                out_pv[i] = {float(sx), float(sy), float((c.w - c.z) * iw)};
                 out_centers[i] = pack(cx, cy);
                 if (!vertices) continue;
                 const bool is_cand = poly ? c.w > 0 && poly->inside(x, y) : given[i] != 0;
