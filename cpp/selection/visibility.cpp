@@ -147,8 +147,12 @@ struct Box {
     void add(const Box& b) { x0 = std::min(x0, b.x0), x1 = std::max(x1, b.x1), y0 = std::min(y0, b.y0), y1 = std::max(y1, b.y1); }
 };
 
-// floor(v) clamped to [-1, 32766] (truncation is floor for v >= 0; no libm call).
-inline int16_t center_index(double v) { return v >= 0.0 ? int16_t(std::min(v, 32766.0)) : int16_t(-1); }
+// floor(v) clamped to [-1, 32766] (NaN: -1), branch-free and without libm.
+inline int16_t center_index(double v) {
+    const double c = std::min(32766.0, std::max(-1.0, v));
+    const int t = int(c);  // truncation: floor, but for c in (-1, 0)
+    return int16_t(t - (double(t) > c));
+}
 inline uint32_t pack(int16_t cx, int16_t cy) { return uint32_t(uint16_t(cx)) | uint32_t(uint16_t(cy)) << 16; }
 
 // The depth buffer's geometry: kScale x kScale view pixels per buffer pixel.
