@@ -36,24 +36,39 @@ size_t cast_rays(uint8_t* in, uint8_t want, const double* points, size_t count, 
                  int width, int height, const TriangleBvh& bvh, double eps) {
     Mat4 inv;
     invert(mvp, inv);
-    // Candidates by 8x8-pixel tile (counting sort), so each packet's rays are neighbours.
+    // The points to cast, gathered in parallel in index order...
+    constexpr size_t kChunk = 65536;
+    const size_t n_chunks = (count + kChunk - 1) / kChunk;
+    std::vector<size_t> offset(n_chunks + 1, 0);
+    parallel_for_ranges(n_chunks, 1, [&](size_t b, size_t e) {
+        for (size_t c = b; c < e; ++c) {
+            size_t n = 0;
+            for (size_t i = c * kChunk; i < std::min(count, (c + 1) * kChunk); ++i) n += in[i] == want;
+            offset[c + 1] = n;
+        }
+    });
+    for (size_t c = 0; c < n_chunks; ++c) offset[c + 1] += offset[c];
+    std::vector<uint32_t> listed(offset.back()), tile_of(offset.back());
+    // ...then by 8x8-pixel tile (counting sort), so each packet's rays are neighbours.
     constexpr int kTile = 8;
     const int tx = (width + kTile - 1) / kTile, ty = (height + kTile - 1) / kTile;
+    parallel_for_ranges(n_chunks, 1, [&](size_t b, size_t e) {
+        for (size_t c = b; c < e; ++c) {
+            size_t k = offset[c];
+            for (size_t i = c * kChunk; i < std::min(count, (c + 1) * kChunk); ++i) {
+                if (in[i] != want) continue;
+                const Clip p = clip_of(mvp, points + i * stride);  // in front of the eye: the lasso said so
+                const double x = (p.x / p.w + 1.0) * 0.5 * width, y = (1.0 - p.y / p.w) * 0.5 * height;
+                const int cx = int(std::clamp(x / kTile, 0.0, tx - 1.0)), cy = int(std::clamp(y / kTile, 0.0, ty - 1.0));
+                listed[k] = uint32_t(i), tile_of[k++] = uint32_t(cy * tx + cx);
+            }
+        }
+    });
     std::vector<uint32_t> start(size_t(tx) * size_t(ty) + 1, 0);
-    thread_local std::vector<uint32_t> tile_of;  // reused: no 4 bytes per point zeroed each call
-    if (tile_of.size() < count) tile_of.resize(count);
-    for (size_t i = 0; i < count; ++i) {
-        if (in[i] != want) continue;
-        const Clip c = clip_of(mvp, points + i * stride);  // in front of the eye: the lasso said so
-        const double x = (c.x / c.w + 1.0) * 0.5 * width, y = (1.0 - c.y / c.w) * 0.5 * height;
-        const int cx = int(std::clamp(x / kTile, 0.0, tx - 1.0)), cy = int(std::clamp(y / kTile, 0.0, ty - 1.0));
-        tile_of[i] = uint32_t(cy * tx + cx);
-        ++start[tile_of[i] + 1];
-    }
+    for (uint32_t t : tile_of) ++start[t + 1];
     for (size_t t = 1; t < start.size(); ++t) start[t] += start[t - 1];
-    std::vector<uint32_t> order(start.back());
-    for (size_t i = 0; i < count; ++i)
-        if (in[i] == want) order[start[tile_of[i]]++] = uint32_t(i);
+    std::vector<uint32_t> order(listed.size());
+    for (size_t k = 0; k < listed.size(); ++k) order[start[tile_of[k]]++] = listed[k];
     // Packets of 16 from the start of the order, whatever the threads: the same packets every run.
     constexpr size_t kPacket = 16;
     std::atomic<size_t> rays{0};
