@@ -39,13 +39,28 @@ Prim parse_prim(const std::string& p) {
     throw InvalidInput("meshes have no primitive type '" + p + "' (has: vertex, edge, halfedge, face)");
 }
 
+// Indices of the set entries, ascending: counted, then written, per fixed
+// chunk in parallel.
 std::vector<int64_t> nonzero(const std::vector<uint8_t>& m) {
-    size_t n = 0;
-    for (uint8_t v : m) n += v != 0;
-    std::vector<int64_t> out(n + 1);  // branch-free: every index is written, the set ones advance
-    size_t k = 0;
-    for (size_t i = 0; i < m.size(); ++i) out[k] = int64_t(i), k += m[i] != 0;
-    out.resize(n);
+    constexpr size_t kChunk = 65536;
+    const size_t n_chunks = (m.size() + kChunk - 1) / kChunk;
+    std::vector<size_t> offset(n_chunks + 1, 0);
+    parallel_for_ranges(n_chunks, 1, [&](size_t b, size_t e) {
+        for (size_t c = b; c < e; ++c) {
+            size_t n = 0;
+            for (size_t i = c * kChunk; i < std::min(m.size(), (c + 1) * kChunk); ++i) n += m[i] != 0;
+            offset[c + 1] = n;
+        }
+    });
+    for (size_t c = 0; c < n_chunks; ++c) offset[c + 1] += offset[c];
+    std::vector<int64_t> out(offset.back());
+    parallel_for_ranges(n_chunks, 1, [&](size_t b, size_t e) {
+        for (size_t c = b; c < e; ++c) {
+            int64_t* o = out.data() + offset[c];
+            for (size_t i = c * kChunk; i < std::min(m.size(), (c + 1) * kChunk); ++i)
+                if (m[i]) *o++ = int64_t(i);  // a branch-free store could land in the next chunk's first slot
+        }
+    });
     return out;
 }
 
