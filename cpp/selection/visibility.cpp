@@ -119,6 +119,7 @@ struct Projected {
 // The front triangle's rd at a pixel center and its window-space gradient;
 // rd < 0: no triangle. 16 bytes: a row's two neighbours are one 32-byte read.
 struct Plane {
+    // cppcheck-suppress unusedStructMember ; read as SSE lanes (judge) and by the scalar fallback
     float rd, gx, gy, pad;
 };
 // A candidate as the judge sees it: buffer position, rd, and eps in rd units.
