@@ -528,3 +528,20 @@ def test_plane_grid(scene):
     assert (m.n_vertices, m.n_faces) == (15, 16) and m.info()["area"] == pytest.approx(2.0)
     with pytest.raises(ValueError):
         scene.plugins.primitives.plane(x_segments=0)
+
+
+@pytest.mark.parametrize("name", ["bunny.off", "elephant-with-holes.off"])
+def test_normals_after_an_algorithm_match_numpy(scene, data_dir, name):
+    """Algorithms finish with a parallel normal update: it must give OpenMesh's normals (face: normalized
+    (p2 - p1) x (p0 - p1); vertex: normalized sum of the adjacent face normals), checked against numpy."""
+    m = scene.load(data_dir / "meshes" / name)
+    scene.plugins.smoother.smooth(m, iterations=3, progress=False)
+    P, F = np.asarray(m.points), np.asarray(m.faces)
+    fn = np.cross(P[F[:, 2]] - P[F[:, 1]], P[F[:, 0]] - P[F[:, 1]])
+    fn /= np.linalg.norm(fn, axis=1, keepdims=True)
+    vn = np.zeros_like(P)
+    for k in range(3):
+        np.add.at(vn, F[:, k], fn)
+    vn /= np.linalg.norm(vn, axis=1, keepdims=True)
+    assert np.abs(np.asarray(m.face_normals) - fn).max() < 1e-12
+    assert np.abs(np.asarray(m.vertex_normals) - vn).max() < 1e-12

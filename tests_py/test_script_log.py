@@ -73,3 +73,19 @@ def test_read_only_calls_are_not_logged(scene):
 def test_replay_reports_the_failing_line(scene):
     with pytest.raises(ValueError, match="replaying line 2"):
         scene.replay(["x = 1", "scene.load('/no/such/file.obj')"])
+
+
+def test_replay_keeps_texture_coordinates():
+    """Vertex and per-corner texcoords set from Python, on an added object and on a loaded one, replay exactly."""
+    s = of.Scene()
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0.3, 0.3, 1.0 / 7.0]])
+    tet = of.TriangleMesh.from_arrays(V, np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]))
+    tet.set_texcoords(V[:, :2] / 3.0)  # before add: travels inside the added object
+    tet = s.add(tet)
+    spot = s.load(of.sample_path())  # per-corner texcoords from the file
+    uv = spot.corner_texcoords * np.float32(0.5) + np.float32(1.0 / 3.0)
+    spot.set_corner_texcoords(uv)  # after load: logged as its own line
+    s2 = of.Scene()
+    s2.replay(s.script_log())
+    assert np.array_equal(s2.object(tet.id).texcoords, tet.texcoords)
+    assert np.array_equal(s2.object(spot.id).corner_texcoords, uv)

@@ -69,6 +69,6 @@ def mask(n: int, indices: list[int]) -> np.ndarray:
 def install() -> None:
     _wrap_update(_core.DataObject)
     for cls in (_core.TriangleMesh, _core.PolyMesh):
-        for name in ("set_points", "set_vertex_colors", "set_face_colors"):
+        for name in ("set_points", "set_vertex_colors", "set_face_colors", "set_texcoords", "set_corner_texcoords"):
             _wrap_setter(cls, name)
     _wrap_setter(_core.PointCloud, "set_points")

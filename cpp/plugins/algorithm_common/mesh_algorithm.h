@@ -8,6 +8,7 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/scene.h"
+#include "openflipper/types/mesh_normals.h"
 #include "openflipper/types/mesh_object.h"
 
 namespace of::algo {
@@ -57,7 +58,7 @@ void finish(MeshObj& obj, bool topology_changed) {
         mesh.garbage_collection();
         for (auto vh : mesh.vertices()) mesh.property(obj.vertex_source_index(), vh) = 0;
     }
-    mesh.update_normals();
+    update_normals_parallel(mesh);
 }
 
 }  // namespace of::algo

@@ -10,6 +10,9 @@
 
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 
+#include <algorithm>
+#include <chrono>
+
 namespace {
 
 using namespace of;
@@ -30,7 +33,6 @@ Value smooth(FunctionCall& c) {
 
     algo::modify(c, obj, fn, UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
-        mesh.update_normals();
         // The smoother reads OpenMesh status flags; set them from our masks on the copy only.
         for (auto vh : mesh.vertices()) {
             mesh.status(vh).set_selected(selection_only && mesh.property(work.vertex_selection(), vh));
@@ -38,6 +40,7 @@ Value smooth(FunctionCall& c) {
         }
         for (auto eh : mesh.edges()) mesh.status(eh).set_feature(keep_features && mesh.property(work.edge_feature(), eh));
         if (continuity == Smoother::C2) {
+            update_normals_parallel(mesh);  // (OpenMesh's smoother updates them in initialize())
             // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
             auto comp2 = comp == "tangential" ? smooth::Component::Tangential
                          : comp == "normal"   ? smooth::Component::Normal
@@ -52,10 +55,21 @@ Value smooth(FunctionCall& c) {
             smoother.skip_features(keep_features);
             smoother.initialize(component, continuity);
             if (c.has("max_distance")) smoother.set_absolute_local_error(c.get_double("max_distance"));
-            for (int i = 0; i < iterations; ++i) {
+            // Each smooth(n) call first scans every vertex for the active ones; run
+            // the iterations in batches of ~0.2 s (sized by the first) so that scan
+            // is paid a few times, not once per iteration, and cancel still answers.
+            int done = 0, batch = 1;
+            while (done < iterations) {
                 c.progress.check_cancel();
-                c.progress.report(double(i) / iterations, "smoothing");
-                smoother.smooth(1);
+                c.progress.report(double(done) / iterations, "smoothing");
+                const int n = std::min(batch, iterations - done);
+                const auto t0 = std::chrono::steady_clock::now();
+                smoother.smooth(unsigned(n));
+                if (done == 0) {
+                    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                    batch = int(std::clamp(0.2 / std::max(s, 1e-6), 1.0, double(iterations)));
+                }
+                done += n;
             }
         }
         for (auto vh : mesh.vertices()) {
