@@ -3,6 +3,6 @@
 find_package(embree 3 REQUIRED)
 find_package(TBB REQUIRED)
 openflipper_add_library(of_selection
-  SOURCES view_math.cpp lasso.cpp visibility.cpp selector.cpp mesh_bvh.cpp mesh_selector.cpp point_cloud_selector.cpp
+  SOURCES view_math.cpp lasso.cpp visibility.cpp visibility_rays.cpp selector.cpp mesh_bvh.cpp mesh_selector.cpp point_cloud_selector.cpp
   LIBS of_types
   PRIVATE_LIBS embree TBB::tbb)

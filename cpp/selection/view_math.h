@@ -27,6 +27,16 @@ struct Ray {
 Mat4 mul(const Mat4& a, const Mat4& b);
 // Inverse of a general 4x4 matrix; returns false (and leaves out unchanged) if singular.
 bool invert(const Mat4& m, Mat4& out);
+
+// Clip coordinates of point p (3 doubles) under m.
+struct Clip {
+    double x, y, z, w;
+};
+inline Clip clip_of(const Mat4& m, const double* p) {
+    return {m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12], m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13],
+            m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14], m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15]};
+}
+
 // p' = M p (w = 1, divided) and d' = M d (w = 0).
 Vec3 transform_point(const Mat4& m, const Vec3& p);
 Vec3 transform_vector(const Mat4& m, const Vec3& d);
