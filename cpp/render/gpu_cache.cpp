@@ -94,6 +94,18 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
     const auto& mesh = obj.mesh();
     const size_t n_mesh_vertices = mesh.n_vertices();
     const bool corner_uv = has_corner_texcoords(mesh);
+    // Float positions per render vertex, made once per update: the index
+    // optimizer and the geometry upload both read them (after the seams are known).
+    std::vector<float> pos;
+    auto positions = [&]() -> const std::vector<float>& {
+        if (pos.empty()) {
+            pos.resize(n_mesh_vertices * 3);
+            for (auto v : mesh.vertices())
+                for (int k = 0; k < 3; ++k) pos[size_t(v.idx()) * 3 + k] = float(mesh.point(v)[k]);
+            seams.extend(pos, 3);
+        }
+        return pos;
+    };
     if (topo) {
         tris.clear();
         tri_face.clear();
@@ -114,14 +126,10 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
         const size_t nv = seams.render_vertices(n_mesh_vertices);  // more than the mesh's at texture seams
         stats.acmr_before = stats.acmr_after = tris.empty() ? 0 : meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         if (optimize && !tris.empty() && nv > 0) {
-            std::vector<float> pos(n_mesh_vertices * 3);
-            for (auto v : mesh.vertices())
-                for (int k = 0; k < 3; ++k) pos[size_t(v.idx()) * 3 + k] = float(mesh.point(v)[k]);
-            seams.extend(pos, 3);
             std::vector<uint32_t> opt(tris.size());
             meshopt_optimizeVertexCache(opt.data(), tris.data(), tris.size(), nv);
             std::vector<uint32_t> od(tris.size());
-            meshopt_optimizeOverdraw(od.data(), opt.data(), opt.size(), pos.data(), nv, 12, 1.05f);
+            meshopt_optimizeOverdraw(od.data(), opt.data(), opt.size(), positions().data(), nv, 12, 1.05f);
             // Recover triangle -> face for the new order (triangles keep their vertex order).
             std::unordered_map<uint64_t, uint32_t> face_of;
             face_of.reserve(tri_face.size() * 2);
@@ -155,9 +163,7 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
     // A render vertex's mesh vertex (copies at seams share their original's position and normal).
     auto mesh_vertex = [&](uint32_t r) { return r < n_mesh_vertices ? r : seams.source[r - n_mesh_vertices]; };
     if (geom) {
-        std::vector<float> pos(n_mesh_vertices * 3), nrm(n_mesh_vertices * 3, 0.f);
-        for (auto v : mesh.vertices())
-            for (int k = 0; k < 3; ++k) pos[size_t(v.idx()) * 3 + k] = float(mesh.point(v)[k]);
+        std::vector<float> nrm(n_mesh_vertices * 3, 0.f);
         std::vector<double> acc(n_mesh_vertices * 3, 0.0);
         for (size_t t = 0; t + 2 < tris.size(); t += 3) {
             const uint32_t c[3] = {mesh_vertex(tris[t]), mesh_vertex(tris[t + 1]), mesh_vertex(tris[t + 2])};
@@ -173,9 +179,8 @@ static void update_mesh_entry(Backend& b, GpuGeometry& g, std::vector<uint32_t>&
             if (l > 0)
                 for (int k = 0; k < 3; ++k) nrm[3 * v + k] = float(acc[3 * v + k] / l);
         }
-        seams.extend(pos, 3);
         seams.extend(nrm, 3);
-        put(b, g.positions, pos, bytes);
+        put(b, g.positions, positions(), bytes);
         put(b, g.normals, nrm, bytes);
         g.has_texcoords = mesh.has_vertex_texcoords2D() || corner_uv;
         if (corner_uv) {

@@ -35,16 +35,15 @@ void clean_faces(const MeshArrays& a, bool triangulate, size_t* skipped, CleanFa
     c.own_source.reserve(a.n_faces());
     c.own_corner_source.reserve(a.face_indices.size());
     std::vector<uint32_t> poly, from;  // the cleaned polygon and its input corners
-    auto push = [&](const uint32_t* at, size_t n, size_t f) {  // at: positions in poly
-        for (size_t i = 0; i < n; ++i) {
-            c.own_corners.push_back(poly[at[i]]);
-            c.own_corner_source.push_back(from[at[i]]);
-        }
+    auto corner = [&](size_t i) {  // poly[i] as the next corner
+        c.own_corners.push_back(poly[i]);
+        c.own_corner_source.push_back(from[i]);
+    };
+    auto end_face = [&](size_t n, size_t f) {
         c.own_offsets.push_back(uint32_t(c.own_corners.size()));
         c.own_source.push_back(uint32_t(f));
         c.triangles &= n == 3;
     };
-    std::vector<uint32_t> all;
     for (size_t f = 0; f < a.n_faces(); ++f) {
         const uint32_t first = a.face_offsets[f];
         const uint32_t* idx = &a.face_indices[first];
@@ -59,15 +58,11 @@ void clean_faces(const MeshArrays& a, bool triangulate, size_t* skipped, CleanFa
             continue;
         }
         if (triangulate && poly.size() > 3) {
-            for (uint32_t k = 1; k + 1 < poly.size(); ++k) {
-                const uint32_t tri[3] = {0, k, k + 1};
-                push(tri, 3, f);
-            }
+            for (size_t k = 1; k + 1 < poly.size(); ++k) corner(0), corner(k), corner(k + 1), end_face(3, f);
             continue;
         }
-        all.resize(poly.size());
-        for (uint32_t i = 0; i < all.size(); ++i) all[i] = i;
-        push(all.data(), all.size(), f);
+        for (size_t i = 0; i < poly.size(); ++i) corner(i);
+        end_face(poly.size(), f);
     }
     c.offsets = c.own_offsets.data();
     c.corners = c.own_corners.data();

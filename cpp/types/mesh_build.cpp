@@ -50,18 +50,20 @@ void copy_face_colors(Obj& obj, const MeshArrays& a, const CleanFaces& c, size_t
     obj.mesh().set_color(fh, {col[0], col[1], col[2], col[3]});
 }
 
+// The file's texcoord of cleaned corner k.
+OpenMesh::Vec2f file_uv(const MeshArrays& a, const CleanFaces& c, size_t k) {
+    const size_t src = c.corner_source(k);
+    return {a.corner_texcoords[2 * src], a.corner_texcoords[2 * src + 1]};
+}
+
 // OpenMesh keeps a halfedge's texcoord for the vertex it points to, in its
 // face; corner k is the halfedge corner[k] -> corner[succ(k)].
 template <class Mesh>
 void copy_corner_texcoords(Mesh& mesh, const MeshArrays& a, const CleanFaces& c, const CornerTopology& t) {
     mesh.request_halfedge_texcoords2D();
     auto* tex = mesh.property(mesh.halfedge_texcoords2D_pph()).data_vector().data();
-    const float* uv = a.corner_texcoords.data();
     parallel_chunks(c.n_corners(), 1 << 16, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t k = b; k < e; ++k) {
-            const size_t src = c.corner_source(t.succ(uint32_t(k)));
-            tex[t.he[k]] = {uv[2 * src], uv[2 * src + 1]};
-        }
+        for (size_t k = b; k < e; ++k) tex[t.he[k]] = file_uv(a, c, t.succ(uint32_t(k)));
     });
 }
 
@@ -72,10 +74,7 @@ void set_face_texcoords(Mesh& mesh, const MeshArrays& a, const CleanFaces& c, ui
     for (auto h : mesh.fh_range(fh)) {
         const auto to = mesh.to_vertex_handle(h);
         for (size_t i = 0; i < vs.size(); ++i)
-            if (vs[i] == to) {
-                const size_t src = c.corner_source(first + i);
-                mesh.set_texcoord2D(h, {a.corner_texcoords[2 * src], a.corner_texcoords[2 * src + 1]});
-            }
+            if (vs[i] == to) mesh.set_texcoord2D(h, file_uv(a, c, first + i));
     }
 }
 
@@ -97,9 +96,11 @@ MeshArrays apply_splits(const MeshArrays& a, const CleanFaces& c, const FanSplit
     b.face_indices.assign(c.corners, c.corners + c.n_corners());
     for (auto [k, v] : s.moves) b.face_indices[k] = uint32_t(nv + v);
     if (!a.corner_texcoords.empty()) {  // in the cleaned corners' order, as the faces are now
-        b.corner_texcoords.resize(2 * c.n_corners());
-        for (size_t k = 0; k < c.n_corners(); ++k)
-            for (size_t i = 0; i < 2; ++i) b.corner_texcoords[2 * k + i] = a.corner_texcoords[2 * c.corner_source(k) + i];
+        b.corner_texcoords.reserve(2 * c.n_corners());
+        for (size_t k = 0; k < c.n_corners(); ++k) {
+            const auto uv = file_uv(a, c, k);
+            b.corner_texcoords.insert(b.corner_texcoords.end(), {uv[0], uv[1]});
+        }
     }
     if (!a.face_colors.empty())
         for (size_t f = 0; f < c.size(); ++f)
@@ -229,7 +230,7 @@ MeshArrays arrays_of(const Obj& obj, bool source_indices) {
         std::copy_n(mesh.texcoords2D()[0].data(), a.vertex_texcoords.size(), a.vertex_texcoords.begin());
     }
     const bool corner_uv = mesh.has_halfedge_texcoords2D();
-    if (corner_uv) a.corner_texcoords.reserve(mesh.n_halfedges());
+    if (corner_uv) a.corner_texcoords.reserve(2 * mesh.n_halfedges());  // 2 per face corner
     if (mesh.has_face_colors()) {
         a.face_colors.resize(4 * mesh.n_faces());
         for (auto fh : mesh.faces()) std::copy_n(mesh.color(fh).data(), 4, &a.face_colors[4 * size_t(fh.idx())]);

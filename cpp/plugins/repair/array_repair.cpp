@@ -222,10 +222,11 @@ OrientResult orient_faces(MeshArrays& a, bool outward) {
         if (!flip[f]) continue;
         ++r.flipped_faces;
         std::reverse(a.face_indices.begin() + a.face_offsets[f], a.face_indices.begin() + a.face_offsets[f + 1]);
-        if (!a.corner_texcoords.empty()) {  // the corners' (u, v) pairs go with them
-            auto* uv = reinterpret_cast<std::array<float, 2>*>(a.corner_texcoords.data());
-            std::reverse(uv + a.face_offsets[f], uv + a.face_offsets[f + 1]);
-        }
+        if (!a.corner_texcoords.empty())  // the corners' (u, v) pairs go with them
+            for (size_t i = a.face_offsets[f], j = a.face_offsets[f + 1] - 1; i < j; ++i, --j) {
+                std::swap(a.corner_texcoords[2 * i], a.corner_texcoords[2 * j]);
+                std::swap(a.corner_texcoords[2 * i + 1], a.corner_texcoords[2 * j + 1]);
+            }
     }
     return r;
 }
