@@ -135,12 +135,11 @@ void parallel_ranges(size_t n, size_t grain, void (*body)(size_t, size_t, void*)
 
 namespace {
 inline bool project(const Mat4& m, const double* p, double w_half, double h_half, double& x, double& y, double& w) {
-    double cx = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
-    double cy = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
-    w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+    const Clip c = clip_of(m, p);
+    w = c.w;
     if (!(w > 0)) return false;
-    x = (cx / w + 1.0) * w_half;
-    y = (1.0 - cy / w) * h_half;
+    x = (c.x / w + 1.0) * w_half;
+    y = (1.0 - c.y / w) * h_half;
     return true;
 }
 }  // namespace
@@ -178,10 +177,8 @@ size_t volume_lasso(uint8_t* out, const double* points, size_t count, size_t str
             const size_t len = std::min(kBlock, e - i0);
             for (size_t k = 0; k < len; ++k) {
                 const double* p = pts + (i0 + k) * st;
-                const double cx = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
-                const double cy = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
-                const double w = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
-                const uint8_t in = w > 0 && tester.inside((cx / w + 1.0) * wh, (1.0 - cy / w) * hh);
+                const Clip c = clip_of(m, p);
+                const uint8_t in = c.w > 0 && tester.inside((c.x / c.w + 1.0) * wh, (1.0 - c.y / c.w) * hh);
                 block[k] = in;
                 n += in;
             }
