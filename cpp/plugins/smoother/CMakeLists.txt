@@ -1,1 +1,2 @@
-openflipper_add_plugin(smoother SOURCES plugin.cpp tri_laplace.cpp LIBS of_types)
+find_package(TBB REQUIRED)
+openflipper_add_plugin(smoother SOURCES plugin.cpp jacobi_laplace.cpp tri_laplace.cpp LIBS of_types TBB::tbb)

@@ -1,11 +1,13 @@
-// smoother: Jacobi-Laplace smoothing with OpenMesh's Smoother (tangential,
-// normal or both; C0/C1/C2 continuity), optionally restricted to the
-// vertex selection and keeping feature vertices and edges fixed.
+// smoother: Jacobi-Laplace smoothing (tangential, normal or both; C0/C1/C2
+// continuity), optionally restricted to the vertex selection and keeping
+// feature vertices and edges fixed. C0/C1: OpenMesh's JacobiLaplaceSmootherT
+// or our parallel, bit-identical copy of it (jacobi_laplace.h); C2: ours.
 // Interfaces: Algorithm. Batch: yes.
 
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
+#include "openflipper/plugins/smoother/jacobi_laplace.h"
 #include "openflipper/plugins/smoother/tri_laplace.h"
 
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
@@ -23,6 +25,7 @@ Value smooth(FunctionCall& c) {
     auto& obj = algo::triangle_mesh_arg(c, fn);
     int iterations = int(c.get_int("iterations"));
     const std::string comp = c.get_string("component"), cont = c.get_string("continuity");
+    const bool use_openmesh = c.get_string("method") == "openmesh";
     bool selection_only = c.get_bool("selection_only"), keep_features = c.get_bool("preserve_features");
     if (selection_only && algo::selected_vertex_count(obj) == 0)
         throw InvalidInput(fn + ": selection_only=True but no vertex is selected");
@@ -30,6 +33,10 @@ Value smooth(FunctionCall& c) {
                      : comp == "normal"   ? Smoother::Normal
                                           : Smoother::Tangential_and_Normal;
     auto continuity = cont == "C0" ? Smoother::C0 : cont == "C1" ? Smoother::C1 : Smoother::C2;
+    const auto comp2 = comp == "tangential" ? smooth::Component::Tangential
+                       : comp == "normal"   ? smooth::Component::Normal
+                                            : smooth::Component::Both;
+    const double tolerance = c.has("max_distance") ? c.get_double("max_distance") : -1.0;
 
     algo::modify(c, obj, fn, UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
@@ -42,19 +49,23 @@ Value smooth(FunctionCall& c) {
         if (continuity == Smoother::C2) {
             update_normals_parallel(mesh);  // (OpenMesh's smoother updates them in initialize())
             // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
-            auto comp2 = comp == "tangential" ? smooth::Component::Tangential
-                         : comp == "normal"   ? smooth::Component::Normal
-                                              : smooth::Component::Both;
             for (int i = 0; i < iterations; ++i) {
                 c.progress.check_cancel();
                 c.progress.report(double(i) / iterations, "smoothing");
                 smooth::tri_laplace_step(mesh, comp2, keep_features);
             }
+        } else if (!use_openmesh) {
+            smooth::JacobiLaplace smoother(mesh, comp2, continuity == Smoother::C1, keep_features, tolerance);
+            for (int i = 0; i < iterations; ++i) {
+                c.progress.check_cancel();
+                c.progress.report(double(i) / iterations, "smoothing");
+                smoother.smooth(1);
+            }
         } else {
             Smoother smoother(mesh);
             smoother.skip_features(keep_features);
             smoother.initialize(component, continuity);
-            if (c.has("max_distance")) smoother.set_absolute_local_error(c.get_double("max_distance"));
+            if (tolerance >= 0) smoother.set_absolute_local_error(tolerance);
             // Each smooth(n) call first scans every vertex for the active ones; run
             // the iterations in batches of ~0.2 s (sized by the first) so that scan
             // is paid a few times, not once per iteration, and cancel still answers.
@@ -83,14 +94,15 @@ Value smooth(FunctionCall& c) {
 }
 
 void init(PluginContext& ctx) {
-    ctx.info().description = "Laplacian smoothing (OpenMesh Jacobi-Laplace smoother)";
+    ctx.info().description = "Laplacian smoothing (OpenMesh's Jacobi-Laplace smoother, in parallel)";
     ctx.info().interfaces = {"Algorithm"};
     ctx.info().batch_ok = true;
     FunctionSpec f;
     f.plugin = "smoother";
     f.name = "smooth";
     f.doc = "Moves vertices towards the (umbrella) Laplacian of their neighbours, `iterations` times, in the tangent "
-            "plane, along the normal or both; C1/C2 use the squared/cubed Laplacian (C2: our own step, OpenMesh's "
+            "plane, along the normal (OpenMesh's cotangent weights, whose Laplacian points along it; not projected) or "
+            "both; C1/C2 use the squared/cubed Laplacian (C2: our own step, OpenMesh's "
             "smoother has none). Boundary vertices stay (C1/C2: also the rings next to the boundary). "
             "Returns the object. Undoable.";
     f.long_running = true;
@@ -107,6 +119,11 @@ void init(PluginContext& ctx) {
               "C0/C1, normal or both components: largest distance a vertex may move along its normal "
               "from where it started (OpenMesh's local error check)")
             .at_least(0),
+        param("method", ValueType::String,
+              "C0/C1: 'parallel' (ours, multi-threaded) or 'openmesh' (OpenMesh's JacobiLaplaceSmootherT, one "
+              "thread); both give the same points bit for bit. C2 always uses ours",
+              std::string("parallel"))
+            .one_of({"parallel", "openmesh"}),
     };
     f.fn = smooth;
     ctx.add_function(std::move(f));

@@ -6,11 +6,10 @@
 // OpenMesh's smoother: selected vertices only when any is selected status-
 // wise, boundary/locked/feature vertices (and those on feature edges) fixed,
 // plus the two rings next to the boundary.
+#include "openflipper/plugins/smoother/smooth_component.h"
 #include "openflipper/types/mesh_traits.h"
 
 namespace of::smooth {
-
-enum class Component { Tangential, Normal, Both };
 
 // One Jacobi step p += 0.2 L^3 p (stable: L^3's spectrum lies in [-8, 0]),
 // the displacement projected onto the tangent plane, the normal, or not.
