@@ -26,6 +26,9 @@ public:
     // make it degenerate (ModNormalFlipping's test, which only looks at v0's
     // faces, as v1 stays put there).
     void set_placement(const ModQuadricPlacementT<Mesh>* p, bool flips) { placement_ = p, check_flips_ = flips; }
+    // The flip test takes a face's current normal from its points instead
+    // of mesh.normal() (for an engine that does not keep normals up to date).
+    void set_normals_from_points(bool on) { normals_from_points_ = on; }
     bool moves() const { return placement_ != nullptr; }
 
     // The collapse of h, with p1 where v1 would go.
@@ -47,7 +50,8 @@ private:
                 if (!f.is_valid() || f == ci.fl || f == ci.fr) continue;
                 const auto& a = mesh_.point(mesh_.to_vertex_handle(h));
                 const auto& b = mesh_.point(mesh_.to_vertex_handle(mesh_.next_halfedge_handle(h)));
-                if ((((a - ci.p1) % (b - ci.p1)) | mesh_.normal(f)) <= 0) return true;
+                const auto n = normals_from_points_ ? (a - mesh_.point(u)) % (b - mesh_.point(u)) : mesh_.normal(f);
+                if ((((a - ci.p1) % (b - ci.p1)) | n) <= 0) return true;
             }
         return false;
     }
@@ -105,6 +109,7 @@ private:
     mutable std::vector<VH> ring_;
     const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
     bool check_flips_ = false;
+    bool normals_from_points_ = false;
 };
 
 }  // namespace of::decimation

@@ -16,8 +16,10 @@
 #include <cfloat>
 #include <vector>
 
+#include "collapse.h"
 #include "collapse_tests.h"
 #include "edge_heap.h"
+#include "openflipper/types/parallel_chunks.h"
 
 namespace of::decimation {
 
@@ -30,10 +32,12 @@ class EdgeDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
     using EH = typename Mesh::EdgeHandle;
 
 public:
-    explicit EdgeDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) {}
+    explicit EdgeDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) { tests_.set_normals_from_points(true); }
 
     // p: this decimater's priority module (the only one), which places v1.
     void set_placement(const ModQuadricPlacementT<Mesh>* p, bool flips) { placement_ = p, tests_.set_placement(p, flips); }
+    // Face normals are left stale until the run ends (the flip test takes
+    // them from the points); callers update them afterwards.
 
     size_t decimate_to_faces(size_t nv, size_t nf) {
         if (!ready() || nv >= mesh_.n_vertices() || nf >= mesh_.n_faces()) return 0;
@@ -49,35 +53,53 @@ private:
     bool ready() const { return this->is_initialized() && placement_; }
 
     // (Re-)evaluates edge e: its cheaper legal-looking direction keys it in
-    // the heap (legality proper is tested when it reaches the top).
-    void push_edge(EH e, bool filling = false) {
+    // the heap (legality proper is tested when it reaches the top). Returns
+    // the priority (FLT_MAX: no direction) and sets target_[e].
+    float evaluate(EH e) {
+        const HH h0 = mesh_.halfedge_handle(e, 0);
+        const VH a = mesh_.to_vertex_handle(h0), b = mesh_.from_vertex_handle(h0);
+        typename Mesh::Point x;
+        // Both ends free (not locked, feature or boundary): both directions
+        // give the same point and error.
+        if (!placement_->fixed(a) && !placement_->fixed(b)) {
+            const float p = placement_->priority(b, a, x);
+            target_[e.idx()] = p >= 0.f ? h0 : HH();
+            return p >= 0.f ? p : FLT_MAX;
+        }
         float best = FLT_MAX;
         HH target;
         for (int i = 0; i < 2; ++i) {
             const HH h = mesh_.halfedge_handle(e, i);
             const VH v0 = mesh_.from_vertex_handle(h), v1 = mesh_.to_vertex_handle(h);
             if (mesh_.status(v0).locked() || (mesh_.is_boundary(v0) && !mesh_.is_boundary(v1))) continue;
-            const float p = this->collapse_priority(tests_.info(h));
+            const float p = placement_->priority(v0, v1, x);
             if (p >= 0.f && p < best) best = p, target = h;
-            // Both ends free: both directions give the same point and error.
-            if (!placement_->fixed(v0) && !placement_->fixed(v1)) break;
         }
         target_[e.idx()] = target;
-        if (!target.is_valid()) heap_.remove(e.idx());
-        else if (filling) heap_.append(e.idx(), best);
-        else heap_.set(e.idx(), best);
+        return best;
+    }
+    void push_edge(EH e) {
+        const float p = evaluate(e);
+        if (p == FLT_MAX) heap_.remove(e.idx());
+        else heap_.set(e.idx(), p);
     }
 
     size_t run(size_t nv_target, size_t nf_target, size_t max_collapses) {
         const size_t ne = mesh_.n_edges();
         target_.assign(ne, HH());
         heap_.reset(ne);
-        for (auto e : mesh_.edges())
-            if (!mesh_.status(e).deleted()) push_edge(e, true);
+        // The first evaluation of every edge, in parallel (evaluate() writes
+        // only target_[e] and reads the quadrics), then the heap in O(n).
+        std::vector<float> prio(ne, FLT_MAX);
+        of::detail::parallel_chunks(ne, 1 << 14, 4, [&](size_t, size_t b, size_t end) {
+            for (size_t i = b; i < end; ++i)
+                if (const EH e{int(i)}; !mesh_.status(e).deleted()) prio[i] = evaluate(e);
+        });
+        for (size_t i = 0; i < ne; ++i)
+            if (prio[i] != FLT_MAX) heap_.append(int(i), prio[i]);
         heap_.build();
 
         size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
-        const bool update_normals = mesh_.has_face_normals();
         while (!heap_.empty() && nv > nv_target && nf > nf_target && collapses < max_collapses) {
             const EH e(heap_.top());
             heap_.pop();
@@ -92,11 +114,8 @@ private:
             for (auto e2 : mesh_.ve_range(ci.v0)) heap_.remove(e2.idx());
             CollapseInfo work = ci;
             this->preprocess_collapse(work);
-            mesh_.collapse(h);
+            collapse_halfedge(mesh_, h);
             mesh_.set_point(ci.v1, ci.p1);
-            if (update_normals)
-                for (auto f : mesh_.vf_range(ci.v1))
-                    if (!mesh_.status(f).deleted()) mesh_.set_normal(f, mesh_.calc_face_normal(f));
             this->postprocess_collapse(work);
             for (auto e2 : mesh_.ve_range(ci.v1)) push_edge(e2);
             if (!this->notify_observer(collapses)) break;

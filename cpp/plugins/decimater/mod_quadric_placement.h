@@ -82,9 +82,26 @@ public:
         return x;
     }
 
+    // The priority of collapsing v0 into v1 (its quadric error, or
+    // ILLEGAL_COLLAPSE above max_err) with v1's new place in x: placement()
+    // and collapse_priority() in one call, without a CollapseInfo and
+    // without the kept state, so safe to call from several threads.
+    float priority(typename Mesh::VertexHandle v0, typename Mesh::VertexHandle v1, Point& x) const {
+        Quadric q = q_[v0.idx()];
+        q += q_[v1.idx()];
+        const Point& p1 = m_.point(v1);
+        x = fixed_[v0.idx()] || fixed_[v1.idx()] ? p1 : solve(m_.point(v0), p1, q);
+        const double err = q(x);
+        return err < max_err_ ? float(err) : float(Base::ILLEGAL_COLLAPSE);
+    }
+
 private:
     Point solve(const CollapseInfo& ci, const Quadric& q) const {
         if (fixed_[ci.v0.idx()] || fixed_[ci.v1.idx()]) return ci.p1;
+        return solve(ci.p0, ci.p1, q);
+    }
+    // The point of least q(x) for the collapse of the edge p0 p1.
+    Point solve(const Point& p0, const Point& p1, const Quadric& q) const {
         // Solve A x = -b for the symmetric 3x3 part A by Cramer's rule.
         const double a = q.xx(), b = q.xy(), c = q.xz(), e = q.yy(), f = q.yz(), h = q.zz();
         const double c00 = e * h - f * f, c01 = c * f - b * h, c02 = b * f - c * e;
@@ -97,13 +114,13 @@ private:
                           (c02 * rx + c12 * ry + c22 * rz) / det);
             // A nearly flat neighbourhood can put the minimum far off: keep
             // it within the edge's reach.
-            const Point mid = 0.5 * (ci.p0 + ci.p1);
-            if ((x - mid).sqrnorm() <= (ci.p1 - ci.p0).sqrnorm()) return x;
+            const Point mid = 0.5 * (p0 + p1);
+            if ((x - mid).sqrnorm() <= (p1 - p0).sqrnorm()) return x;
         }
         // Singular (flat or along a crease): the best of the ends and the middle.
-        Point best = ci.p1;
-        double err = q(ci.p1);
-        for (const Point& p : {ci.p0, Point(0.5 * (ci.p0 + ci.p1))})
+        Point best = p1;
+        double err = q(p1);
+        for (const Point& p : {p0, Point(0.5 * (p0 + p1))})
             if (const double e2 = q(p); e2 < err) err = e2, best = p;
         return best;
     }

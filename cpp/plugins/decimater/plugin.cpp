@@ -158,7 +158,7 @@ Value decimate(FunctionCall& c) {
         // rounds repeat, the module's locks lifted, until the target is met.
         while (true) {
             for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(mesh.property(user_locked, vh));
-            mesh.update_face_normals();
+            if (method != "fast") mesh.update_face_normals();  // the flip tests read them ('fast' does not)
             ProgressObserver observer(c.progress, std::max<size_t>(expected, 1), collapses);
             auto run = [&](auto& dec) -> size_t {
                 add_modules(dec, c);
