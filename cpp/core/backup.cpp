@@ -18,23 +18,36 @@ BackupStore::Entry make_entry(const DataObject& obj, const std::string& descript
 
 }  // namespace
 
-void BackupStore::snapshot(const DataObject& obj, const std::string& description) {
-    if (obj.id() == kNoObject) return;  // not in a scene: nothing to undo into
-    Entry e = make_entry(obj, description, 0);
+void BackupStore::push_undo(ObjectId id, Entry e) {
     std::lock_guard lock(mutex_);
     e.seq = ++clock_;
-    History& h = histories_[obj.id()];
+    History& h = histories_[id];
     h.redo.clear();
     h.undo.push_back(std::move(e));
     enforce_limits();
+}
+
+void BackupStore::snapshot(const DataObject& obj, const std::string& description) {
+    if (obj.id() == kNoObject) return;  // not in a scene: nothing to undo into
+    push_undo(obj.id(), make_entry(obj, description, 0));
 }
 
 void BackupStore::apply(DataObject& obj, const std::string& description, UpdateType update,
                         const std::function<void(DataObject& work)>& fn) {
     std::unique_ptr<DataObject> work = obj.clone();
     fn(*work);  // may throw: obj untouched
-    snapshot(obj, description);
-    obj.assign_data(*work);
+    std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : obj.save_part(update);
+    if (part && obj.assign_part(*work, update)) {
+        Entry e;
+        e.description = description;
+        e.bytes = part->bytes();
+        e.part = std::move(part);
+        e.changed = update;
+        push_undo(obj.id(), std::move(e));
+    } else {
+        snapshot(obj, description);
+        obj.assign_data(*work);
+    }
     if (Scene* s = obj.scene()) s->updated(obj.id(), update);
 }
 
@@ -51,8 +64,22 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
         target = std::move(src->back());
         src->pop_back();
     }
-    Entry current = make_entry(obj, target.description, 0);
-    obj.assign_data(*target.state);
+    Entry current;
+    try {
+        if (target.part) {
+            obj.swap_part(*target.part);  // target now holds the current part
+            current = std::move(target);
+        } else {
+            current = make_entry(obj, target.description, 0);
+            obj.assign_data(*target.state);
+        }
+    } catch (...) {  // the step stays where it was
+        std::lock_guard lock(mutex_);
+        auto& h = histories_[obj.id()];
+        (is_undo ? h.undo : h.redo).push_back(std::move(target));
+        throw;
+    }
+    const UpdateType changed = current.changed;
     {
         std::lock_guard lock(mutex_);
         current.seq = ++clock_;
@@ -61,7 +88,7 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
         enforce_limits();
     }
     if (Scene* s = obj.scene()) {
-        s->updated(obj.id(), UpdateType::All);
+        s->updated(obj.id(), changed);
         s->script_log().append(std::string("scene.") + (is_undo ? "undo" : "redo") + "(scene.object(" +
                                std::to_string(obj.id()) + "))");
     }

@@ -21,7 +21,9 @@ class BackupStore {
 public:
     struct Entry {
         std::string description;            // "decimater.decimate", "selection"...
-        std::unique_ptr<DataObject> state;  // the object's data before the change
+        std::unique_ptr<DataObject> state;  // the object's data before the change, or
+        std::unique_ptr<DataPart> part;     // just the part `changed` altered
+        UpdateType changed = UpdateType::All;
         size_t bytes = 0;
         uint64_t seq = 0;                   // age, for eviction across objects
     };
@@ -32,7 +34,9 @@ public:
 
     // Runs fn on a clone of obj; when fn returns, snapshots obj, copies the
     // result in and announces `update` on the scene. If fn throws (bad
-    // input, Cancelled...), obj is left exactly as it was.
+    // input, Cancelled...), obj is left exactly as it was. Where obj's type
+    // can save the part `update` alters (DataObject::save_part), only that
+    // part is snapshotted and copied in.
     void apply(DataObject& obj, const std::string& description, UpdateType update,
                const std::function<void(DataObject& work)>& fn);
 
@@ -58,6 +62,7 @@ private:
     struct History {
         std::deque<Entry> undo, redo;
     };
+    void push_undo(ObjectId id, Entry e);  // clears the redo history
     void enforce_limits();  // mutex_ held
     void restore(DataObject& obj, bool is_undo);
 

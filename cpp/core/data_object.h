@@ -4,6 +4,7 @@
 // TypeRegistry; the core knows only this interface.
 #include <array>
 #include <atomic>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -15,6 +16,12 @@ namespace of {
 
 class Scene;
 using ObjectId = int;
+
+// Part of an object's data saved for undo (see DataObject::save_part).
+struct DataPart {
+    virtual ~DataPart() = default;
+    virtual size_t bytes() const = 0;
+};
 constexpr ObjectId kNoObject = -1;
 
 struct BoundingBox {
@@ -66,6 +73,20 @@ public:
     virtual void assign_data(const DataObject& src);
     // Approximate bytes held by the data (bounds the undo history).
     virtual size_t data_bytes() const { return sizeof(*this); }
+
+    // Undo of a change that alters only some of the data (a smoother moves
+    // points and normals, nothing else) keeps just that part, a fraction of
+    // a clone(). save_part: a copy of what a change of kind `update` can
+    // alter, or nullptr when the type keeps no such part (then clone()).
+    virtual std::unique_ptr<DataPart> save_part(UpdateType) const { return nullptr; }
+    // Copies that part from src (same type, same element counts) into this
+    // object's own storage, so views of it stay valid; false, with nothing
+    // changed, when src does not fit (then assign_data).
+    virtual bool assign_part(const DataObject&, UpdateType) { return false; }
+    // Exchanges a saved part with the current data in place (undo and redo
+    // in one); throws InvalidInput, with nothing changed, if the element
+    // counts no longer match.
+    virtual void swap_part(DataPart&) {}
 
     // Monotonic counters bumped by Scene::updated(); caches compare them.
     uint64_t version(UpdateType t) const;

@@ -2,6 +2,8 @@
 
 #include "openflipper/core/errors.h"
 
+#include <algorithm>
+
 namespace of {
 
 template <>
@@ -57,6 +59,69 @@ size_t MeshObject<M>::data_bytes() const {
     // points + normals + status + masks per vertex; connectivity + props per halfedge, edge, face.
     return sizeof(*this) + mesh_.n_vertices() * (2 * sizeof(typename M::Point) + 16) + mesh_.n_halfedges() * 20 +
            mesh_.n_edges() * 4 + mesh_.n_faces() * (sizeof(typename M::Normal) + 8);
+}
+
+namespace {
+
+constexpr UpdateType kGeometryPart = UpdateType::Geometry | UpdateType::Normals;
+
+bool is_geometry_part(UpdateType update) { return any(update) && (update & kGeometryPart) == update; }
+
+template <class M>
+struct GeometryPart : DataPart {
+    std::vector<typename M::Point> points;
+    std::vector<typename M::Normal> vertex_normals, face_normals;
+    size_t bytes() const override {
+        return sizeof(*this) + points.size() * sizeof(typename M::Point) +
+               (vertex_normals.size() + face_normals.size()) * sizeof(typename M::Normal);
+    }
+};
+
+// The mesh's own arrays of the geometry part.
+template <class M>
+auto& points_of(M& m) { return m.property(m.points_pph()).data_vector(); }
+template <class M>
+auto& vertex_normals_of(M& m) { return m.property(m.vertex_normals_pph()).data_vector(); }
+template <class M>
+auto& face_normals_of(M& m) { return m.property(m.face_normals_pph()).data_vector(); }
+
+}  // namespace
+
+template <class M>
+std::unique_ptr<DataPart> MeshObject<M>::save_part(UpdateType update) const {
+    if (!is_geometry_part(update)) return nullptr;
+    auto part = std::make_unique<GeometryPart<M>>();
+    part->points = points_of(mesh_);
+    part->vertex_normals = vertex_normals_of(mesh_);
+    part->face_normals = face_normals_of(mesh_);
+    return part;
+}
+
+template <class M>
+bool MeshObject<M>::assign_part(const DataObject& src, UpdateType update) {
+    auto* other = dynamic_cast<const MeshObject<M>*>(&src);
+    if (!other || !is_geometry_part(update) || other->mesh_.n_vertices() != mesh_.n_vertices() ||
+        other->mesh_.n_faces() != mesh_.n_faces())
+        return false;
+    std::copy(points_of(other->mesh_).begin(), points_of(other->mesh_).end(), points_of(mesh_).begin());
+    std::copy(vertex_normals_of(other->mesh_).begin(), vertex_normals_of(other->mesh_).end(), vertex_normals_of(mesh_).begin());
+    std::copy(face_normals_of(other->mesh_).begin(), face_normals_of(other->mesh_).end(), face_normals_of(mesh_).begin());
+    return true;
+}
+
+template <class M>
+void MeshObject<M>::swap_part(DataPart& part) {
+    auto* g = dynamic_cast<GeometryPart<M>*>(&part);
+    if (!g) throw InvalidInput("undo: the saved state is not of a " + type_name());
+    if (g->points.size() != mesh_.n_vertices() || g->face_normals.size() != mesh_.n_faces())
+        throw InvalidInput("undo: '" + name() + "' has " + std::to_string(mesh_.n_vertices()) + " vertices and " +
+                           std::to_string(mesh_.n_faces()) + " faces, the saved positions are for " +
+                           std::to_string(g->points.size()) + " and " + std::to_string(g->face_normals.size()) +
+                           " (changed outside undo?)");
+    // In place, element by element: numpy views of the arrays stay valid.
+    std::swap_ranges(g->points.begin(), g->points.end(), points_of(mesh_).begin());
+    std::swap_ranges(g->vertex_normals.begin(), g->vertex_normals.end(), vertex_normals_of(mesh_).begin());
+    std::swap_ranges(g->face_normals.begin(), g->face_normals.end(), face_normals_of(mesh_).begin());
 }
 
 template <class M>

@@ -38,6 +38,11 @@ public:
     std::unique_ptr<DataObject> clone() const override;
     void assign_data(const DataObject& src) override;  // src must be the same mesh type
     size_t data_bytes() const override;
+    // Parts: changes of kind Geometry and/or Normals keep the points and
+    // the vertex and face normals only.
+    std::unique_ptr<DataPart> save_part(UpdateType update) const override;
+    bool assign_part(const DataObject& src, UpdateType update) override;
+    void swap_part(DataPart& part) override;
 
     // Selection masks, one byte per element (0 or 1).
     OpenMesh::VPropHandleT<uint8_t> vertex_selection() const { return v_selected_; }
