@@ -70,20 +70,57 @@ std::vector<int> active_vertices(const TriMesh& m, bool c1, bool skip_features) 
     return list;
 }
 
+// fn(outgoing halfedge) around v in the order of OpenMesh's cvoh_iter (its
+// deprecated default circulator: clockwise, cw_rotated_halfedge_handle,
+// from halfedge_handle(v)), without the circulator's bookkeeping.
+template <class Fn>
+void for_each_outgoing(const TriMesh& m, VH v, Fn&& fn) {
+    const auto h0 = m.halfedge_handle(v);
+    if (!h0.is_valid()) return;
+    auto h = h0;
+    do {
+        fn(h);
+        h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
+    } while (h != h0);
+}
+
+// One-rings as CSR (begin: n + 1 entries), with each entry's edge where
+// `edge` is non-null.
+void gather_rings(const TriMesh& m, std::vector<uint32_t>& begin, std::vector<int>& ring, std::vector<int>* edge) {
+    const size_t n = m.n_vertices();
+    begin.assign(n + 1, 0);
+    detail::parallel_chunks(n, kMinItems, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t v = b; v < e; ++v) for_each_outgoing(m, VH(int(v)), [&](auto) { ++begin[v + 1]; });
+    });
+    for (size_t v = 0; v < n; ++v) begin[v + 1] += begin[v];
+    ring.resize(begin[n]);
+    if (edge) edge->resize(begin[n]);
+    detail::parallel_chunks(n, kMinItems, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t v = b; v < e; ++v) {
+            uint32_t k = begin[v];
+            for_each_outgoing(m, VH(int(v)), [&](TriMesh::HalfedgeHandle h) {
+                ring[k] = m.to_vertex_handle(h).idx();
+                if (edge) (*edge)[k] = m.edge_handle(h).idx();
+                ++k;
+            });
+        }
+    });
+}
+
 }  // namespace
 
 JacobiLaplace::JacobiLaplace(TriMesh& mesh, Component component, bool c1, bool skip_features, double tolerance)
     : mesh_(mesh), component_(component), c1_(c1), tolerance_(tolerance) {
     TriMesh& m = mesh_;
     const size_t n = m.n_vertices();
-
-    // SmootherT::initialize: the normals of the initial shape.
-    m.request_face_normals();
-    m.request_vertex_normals();
-    update_normals_parallel(m);
     active_ = active_vertices(m, c1, skip_features);
     const size_t na = active_.size();
+
+    // SmootherT::initialize's points and normals, where they are used.
     if (component_ == Component::Tangential || tolerance_ >= 0.0) {
+        m.request_face_normals();
+        m.request_vertex_normals();
+        update_normals_parallel(m);
         orig_point_.resize(na);
         orig_normal_.resize(na);
         detail::parallel_chunks(na, kMinItems, 4, [&](size_t, size_t b, size_t e) {
@@ -92,36 +129,25 @@ JacobiLaplace::JacobiLaplace(TriMesh& mesh, Component component, bool c1, bool s
                 orig_normal_[i] = m.normal(VH(active_[i]));
             }
         });
+        m.release_vertex_normals();
+        m.release_face_normals();
     }
-    m.release_vertex_normals();
-    m.release_face_normals();
 
-    // One-rings in the order of OpenMesh's cvoh_iter (CSR).
-    ring_begin_.assign(n + 1, 0);
-    detail::parallel_chunks(n, kMinItems, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t v = b; v < e; ++v) ring_begin_[v + 1] = uint32_t(m.valence(VH(int(v))));
-    });
-    for (size_t v = 0; v < n; ++v) ring_begin_[v + 1] += ring_begin_[v];
-    ring_.resize(ring_begin_[n]);
-    const bool cot = component_ == Component::Normal;  // LaplaceSmootherT::initialize's choice
+    // Edge weights: LaplaceSmootherT::initialize's choice.
+    const bool cot = component_ == Component::Normal;
+    std::vector<int> ring_edge;
+    gather_rings(m, ring_begin_, ring_, cot ? &ring_edge : nullptr);
     std::vector<double> edge_weight;
     if (cot) {
         edge_weight.resize(m.n_edges());
-        ring_weight_.resize(ring_.size());
         detail::parallel_chunks(m.n_edges(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
             for (size_t i = b; i < e; ++i) edge_weight[i] = cot_weight(m, TriMesh::EdgeHandle(int(i)));
         });
+        ring_weight_.resize(ring_.size());
+        detail::parallel_chunks(ring_.size(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
+            for (size_t k = b; k < e; ++k) ring_weight_[k] = edge_weight[size_t(ring_edge[k])];
+        });
     }
-    detail::parallel_chunks(n, kMinItems, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t v = b; v < e; ++v) {
-            uint32_t k = ring_begin_[v];
-            for (const auto h : m.voh_range(VH(int(v)))) {
-                ring_[k] = m.to_vertex_handle(h).idx();
-                if (cot) ring_weight_[k] = edge_weight[size_t(m.edge_handle(h).idx())];
-                ++k;
-            }
-        }
-    });
 
     // Vertex weights: OpenMesh sums the edge weights edge by edge, in edge
     // order (serial here too: the order fixes the cotangent sums' bits);
@@ -158,16 +184,35 @@ JacobiLaplace::JacobiLaplace(TriMesh& mesh, Component component, bool c1, bool s
         });
         umbrella_.resize(n);
     }
-    next_.resize(na);
 }
 
-void JacobiLaplace::smooth(unsigned n) {
-    while (n--) iterate();
+void JacobiLaplace::smooth(unsigned n, const std::function<void(unsigned)>& before_each) {
+    if (active_.empty() || n == 0) return;
+    Point* points = &mesh_.point(VH(0));
+    // The second buffer starts as the points: inactive vertices are never
+    // written, so both buffers keep their (fixed) positions.
+    buffer_.assign(points, points + mesh_.n_vertices());
+    Point *src = points, *dst = buffer_.data();
+    try {
+        for (unsigned i = 0; i < n; ++i) {
+            if (before_each) before_each(i);
+            iterate(src, dst);
+            std::swap(src, dst);
+        }
+    } catch (...) {
+        if (src != points) copy_active(src, points);
+        throw;
+    }
+    if (src != points) copy_active(src, points);
 }
 
-void JacobiLaplace::iterate() {
-    if (active_.empty()) return;
-    Point* P = &mesh_.point(VH(0));
+void JacobiLaplace::copy_active(const Point* src, Point* dst) const {
+    detail::parallel_chunks(active_.size(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) dst[active_[i]] = src[active_[i]];
+    });
+}
+
+void JacobiLaplace::iterate(const Point* P, Point* out) {
     const int* ring = ring_.data();
     const uint32_t* rb = ring_begin_.data();
     const double* rw = ring_weight_.empty() ? nullptr : ring_weight_.data();
@@ -187,6 +232,9 @@ void JacobiLaplace::iterate() {
             }
         });
 
+    // New positions, then SmootherT's projection or error check (each only
+    // reads the vertex's own new position, so one pass does it all), written
+    // to the other buffer: OpenMesh's move_points.
     const bool tangential = component_ == Component::Tangential, check = !tangential && tolerance_ >= 0.0;
     const double tol = tolerance_;
     detail::parallel_chunks(active_.size(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
@@ -229,12 +277,8 @@ void JacobiLaplace::iterate() {
                     p = t;
                 }
             }
-            next_[i] = p;
+            out[v] = p;
         }
-    });
-    // move_points, after every new position is known (Jacobi).
-    detail::parallel_chunks(active_.size(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t i = b; i < e; ++i) P[active_[i]] = next_[i];
     });
 }
 

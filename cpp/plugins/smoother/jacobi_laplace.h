@@ -4,7 +4,8 @@
 // every iteration, on one thread; here each vertex's one-ring (in OpenMesh's
 // outgoing-halfedge order), the weights and the active set are gathered
 // once, and an iteration is a parallel pass over the active vertices into a
-// second buffer, then a copy back (Jacobi: all read the old positions). Each
+// second buffer (Jacobi: all read the old positions; the two buffers swap
+// roles each iteration). Each
 // vertex runs OpenMesh's operations in OpenMesh's order, so the points are
 // those of OpenMesh's smoother to the bit. OpenMesh's conventions, kept:
 // - active: the selected vertices (all when none is selected status-wise),
@@ -20,6 +21,7 @@
 #include "openflipper/types/mesh_traits.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace of::smooth {
@@ -31,15 +33,20 @@ public:
     // As OpenMesh's SmootherT(mesh); skip_features(skip_features);
     // initialize(component, c1 ? C1 : C0); and, for tolerance >= 0,
     // set_absolute_local_error(tolerance): the motion along the initial
-    // normal stays within it (ignored for Tangential, as there). Updates the
-    // mesh's face and vertex normals and reads its status flags, once.
+    // normal stays within it (ignored for Tangential, as there). Reads the
+    // status flags once, and the initial normals where they are used
+    // (Tangential, a tolerance): it leaves the mesh's normals stale, unlike
+    // OpenMesh's initialize(); update them after smoothing.
     JacobiLaplace(TriMesh& mesh, Component component, bool c1, bool skip_features, double tolerance = -1.0);
 
-    // n iterations; the mesh's points hold the result after each of them.
-    void smooth(unsigned n);
+    // n iterations (OpenMesh's smooth(n)); before_each(i), if given, runs
+    // before iteration i (progress, cancel) and may throw: the mesh's points
+    // then hold the result of iteration i - 1.
+    void smooth(unsigned n, const std::function<void(unsigned)>& before_each = {});
 
 private:
-    void iterate();
+    void iterate(const Point* src, Point* dst);
+    void copy_active(const Point* src, Point* dst) const;
 
     TriMesh& mesh_;
     Component component_;
@@ -53,7 +60,7 @@ private:
     std::vector<double> inv_diag_;             // C1, per active vertex: 1 / diag
     std::vector<uint8_t> has_diag_;            // C1, per active vertex: diag != 0
     std::vector<Point> orig_point_, orig_normal_;  // per active vertex, for Tangential or a tolerance
-    std::vector<Point> next_;                  // per active vertex: the new position
+    std::vector<Point> buffer_;                // the other position buffer (the mesh's points are one)
     std::vector<Point> umbrella_;              // C1: per vertex
 };
 

@@ -9,6 +9,7 @@
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
 #include "openflipper/plugins/smoother/jacobi_laplace.h"
 #include "openflipper/plugins/smoother/tri_laplace.h"
+#include "openflipper/types/parallel_chunks.h"
 
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 
@@ -19,6 +20,26 @@ namespace {
 
 using namespace of;
 using Smoother = OpenMesh::Smoother::JacobiLaplaceSmootherT<TriMesh>;
+
+// Status selected/feature flags from the object's masks (all false: cleared), in parallel.
+void set_status_flags(TriangleMeshObject& work, bool selection, bool features) {
+    TriMesh& mesh = work.mesh();
+    detail::parallel_chunks(mesh.n_vertices(), 1 << 14, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            const TriMesh::VertexHandle vh{int(i)};
+            auto& st = mesh.status(vh);
+            if (st.deleted()) continue;
+            st.set_selected(selection && mesh.property(work.vertex_selection(), vh));
+            st.set_feature(features && mesh.property(work.vertex_feature(), vh));
+        }
+    });
+    detail::parallel_chunks(mesh.n_edges(), 1 << 14, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            const TriMesh::EdgeHandle eh{int(i)};
+            if (!mesh.status(eh).deleted()) mesh.status(eh).set_feature(features && mesh.property(work.edge_feature(), eh));
+        }
+    });
+}
 
 Value smooth(FunctionCall& c) {
     const std::string fn = "smoother.smooth";
@@ -40,12 +61,8 @@ Value smooth(FunctionCall& c) {
 
     algo::modify(c, obj, fn, UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
-        // The smoother reads OpenMesh status flags; set them from our masks on the copy only.
-        for (auto vh : mesh.vertices()) {
-            mesh.status(vh).set_selected(selection_only && mesh.property(work.vertex_selection(), vh));
-            mesh.status(vh).set_feature(keep_features && mesh.property(work.vertex_feature(), vh));
-        }
-        for (auto eh : mesh.edges()) mesh.status(eh).set_feature(keep_features && mesh.property(work.edge_feature(), eh));
+        // The smoothers read OpenMesh status flags; set them from our masks on the copy only.
+        set_status_flags(work, selection_only, keep_features);
         if (continuity == Smoother::C2) {
             update_normals_parallel(mesh);  // (OpenMesh's smoother updates them in initialize())
             // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
@@ -56,11 +73,10 @@ Value smooth(FunctionCall& c) {
             }
         } else if (!use_openmesh) {
             smooth::JacobiLaplace smoother(mesh, comp2, continuity == Smoother::C1, keep_features, tolerance);
-            for (int i = 0; i < iterations; ++i) {
+            smoother.smooth(unsigned(iterations), [&](unsigned i) {
                 c.progress.check_cancel();
                 c.progress.report(double(i) / iterations, "smoothing");
-                smoother.smooth(1);
-            }
+            });
         } else {
             Smoother smoother(mesh);
             smoother.skip_features(keep_features);
@@ -83,11 +99,7 @@ Value smooth(FunctionCall& c) {
                 done += n;
             }
         }
-        for (auto vh : mesh.vertices()) {
-            mesh.status(vh).set_selected(false);
-            mesh.status(vh).set_feature(false);
-        }
-        for (auto eh : mesh.edges()) mesh.status(eh).set_feature(false);
+        set_status_flags(work, false, false);
         algo::finish(work, false);
     });
     return ObjectRef{obj.id()};
