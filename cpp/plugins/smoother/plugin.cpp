@@ -64,7 +64,6 @@ Value smooth(FunctionCall& c) {
         // The smoothers read OpenMesh status flags; set them from our masks on the copy only.
         set_status_flags(work, selection_only, keep_features);
         if (continuity == Smoother::C2) {
-            update_normals_parallel(mesh);  // (OpenMesh's smoother updates them in initialize())
             // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
             for (int i = 0; i < iterations; ++i) {
                 c.progress.check_cancel();

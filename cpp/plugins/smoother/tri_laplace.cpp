@@ -1,5 +1,8 @@
 #include "openflipper/plugins/smoother/tri_laplace.h"
 
+#include "openflipper/types/mesh_normals.h"
+#include "openflipper/types/parallel_chunks.h"
+
 #include <vector>
 
 namespace of::smooth {
@@ -8,15 +11,24 @@ using V3 = TriMesh::Point;
 
 namespace {
 
-// Uniform umbrella of a per-vertex field: mean of the neighbours - self.
+using VH = TriMesh::VertexHandle;
+
+constexpr size_t kMinItems = 1 << 13;  // per chunk: below this, threads cost more than they save
+
+// Uniform umbrella of a per-vertex field: mean of the neighbours - self
+// (each vertex on its own: parallel, same bits as serial).
 std::vector<V3> umbrella(const TriMesh& m, const std::vector<V3>& x) {
     std::vector<V3> out(x.size(), V3(0, 0, 0));
-    for (auto v : m.vertices()) {
-        V3 s(0, 0, 0);
-        int n = 0;
-        for (auto w : m.vv_range(v)) s += x[size_t(w.idx())], ++n;
-        if (n) out[size_t(v.idx())] = s / double(n) - x[size_t(v.idx())];
-    }
+    detail::parallel_chunks(m.n_vertices(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            const VH v{int(i)};
+            if (m.status(v).deleted()) continue;
+            V3 s(0, 0, 0);
+            int n = 0;
+            for (auto w : m.vv_range(v)) s += x[size_t(w.idx())], ++n;
+            if (n) out[i] = s / double(n) - x[i];
+        }
+    });
     return out;
 }
 
@@ -48,20 +60,21 @@ std::vector<uint8_t> active_vertices(TriMesh& m, bool skip_features) {
 }  // namespace
 
 void tri_laplace_step(TriMesh& m, Component component, bool skip_features) {
-    m.update_face_normals();
-    m.update_vertex_normals();
-    std::vector<V3> p(m.n_vertices());
-    for (auto v : m.vertices()) p[size_t(v.idx())] = m.point(v);
+    update_normals_parallel(m);  // OpenMesh's update_face_normals + update_vertex_normals, same bits
+    const std::vector<V3> p(m.points(), m.points() + m.n_vertices());
     const std::vector<V3> l3 = umbrella(m, umbrella(m, umbrella(m, p)));
     const std::vector<uint8_t> active = active_vertices(m, skip_features);
-    for (auto v : m.vertices()) {
-        if (!active[size_t(v.idx())]) continue;
-        V3 d = 0.2 * l3[size_t(v.idx())];
-        const V3 n = m.normal(v);
-        if (component == Component::Tangential) d -= n * OpenMesh::dot(d, n);
-        else if (component == Component::Normal) d = n * OpenMesh::dot(d, n);
-        m.set_point(v, m.point(v) + d);
-    }
+    detail::parallel_chunks(m.n_vertices(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            const VH v{int(i)};
+            if (!active[i] || m.status(v).deleted()) continue;
+            V3 d = 0.2 * l3[i];
+            const V3 n = m.normal(v);
+            if (component == Component::Tangential) d -= n * OpenMesh::dot(d, n);
+            else if (component == Component::Normal) d = n * OpenMesh::dot(d, n);
+            m.set_point(v, m.point(v) + d);
+        }
+    });
 }
 
 }  // namespace of::smooth
