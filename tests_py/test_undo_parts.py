@@ -62,3 +62,25 @@ def test_a_smoothing_step_costs_far_less_history_than_a_copy(scene, data_dir):
     scene.undo(m)  # the part
     assert scene.undo_count(m) == 0 and scene.redo_count(m) == 2
 
+
+
+def test_a_view_held_across_a_topology_change_reads_the_old_arrays(scene):
+    m = scene.plugins.primitives.sphere(radius=1.0, subdivisions=6)
+    P, N, sel = m.points, m.vertex_normals, m.selection.vertices
+    P0 = np.array(P, copy=True)
+    scene.plugins.decimater.decimate(m, faces=1000)
+    scene.set_undo_limits(1, 1)  # evicts the undo step holding the old mesh
+    assert np.array_equal(P, P0) and N.shape == P0.shape and not sel.any()
+    assert len(m.points) < len(P0) and not np.shares_memory(P, m.points)
+
+
+def test_decimation_undo_redo_swap_without_copies_and_stay_bit_identical(scene, data_dir):
+    m = scene.load(data_dir / MESHES / "bunny.off")
+    before = state(m)
+    scene.plugins.decimater.decimate(m, vertices=900)
+    after = state(m)
+    for _ in range(2):
+        scene.undo(m)
+        assert same(state(m), before)
+        scene.redo(m)
+        assert same(state(m), after)

@@ -93,6 +93,15 @@ struct SelectionView {
     std::shared_ptr<Obj> obj;
 };
 
+// The owner of a view of a mesh's arrays: its storage, which the view keeps
+// alive, so a view held across a topology change (which gives the object
+// new storage) still reads valid memory, the old arrays.
+template <class Obj>
+py::capsule storage_owner(const Obj& o) {
+    using Storage = std::shared_ptr<const typename Obj::Mesh>;
+    return py::capsule(new Storage(o.shared_mesh()), [](void* p) { delete static_cast<Storage*>(p); });
+}
+
 // A read-only view of one of the cached index arrays, keeping the cache alive.
 py::array index_view(std::shared_ptr<const FaceIndexArrays> cache, const std::vector<int32_t>& vec,
                      std::vector<py::ssize_t> shape) {
@@ -137,16 +146,16 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
     std::string sel_name = std::string(name) + "Selection";
     py::class_<Sel>(m, sel_name.c_str(), "Selection masks as writable numpy bool views of the mesh's own storage.")
         .def_property(
-            "vertices", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.vertex_selection_data(), py::ssize_t(o.mesh().n_vertices()), py::cast(s.obj)); },
+            "vertices", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.vertex_selection_data(), py::ssize_t(o.mesh().n_vertices()), storage_owner(o)); },
             [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.vertex_selection_data(), o.mesh().n_vertices(), v, "vertex"); })
         .def_property(
-            "edges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.edge_selection_data(), py::ssize_t(o.mesh().n_edges()), py::cast(s.obj)); },
+            "edges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.edge_selection_data(), py::ssize_t(o.mesh().n_edges()), storage_owner(o)); },
             [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.edge_selection_data(), o.mesh().n_edges(), v, "edge"); })
         .def_property(
-            "halfedges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.halfedge_selection_data(), py::ssize_t(o.mesh().n_halfedges()), py::cast(s.obj)); },
+            "halfedges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.halfedge_selection_data(), py::ssize_t(o.mesh().n_halfedges()), storage_owner(o)); },
             [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.halfedge_selection_data(), o.mesh().n_halfedges(), v, "halfedge"); })
         .def_property(
-            "faces", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.face_selection_data(), py::ssize_t(o.mesh().n_faces()), py::cast(s.obj)); },
+            "faces", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.face_selection_data(), py::ssize_t(o.mesh().n_faces()), storage_owner(o)); },
             [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.face_selection_data(), o.mesh().n_faces(), v, "face"); });
 
     py::class_<Obj, DataObject, std::shared_ptr<Obj>> cls(m, name, doc);
@@ -196,16 +205,17 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             [](std::shared_ptr<Obj> self) {
                 auto& mesh = alive(*self).mesh();
                 double* p = mesh.n_vertices() ? const_cast<double*>(mesh.points()[0].data()) : nullptr;
-                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, py::cast(self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(*self));
             },
             "Writable (n, 3) float64 view of the vertex positions (no copy). Call update(Update.GEOMETRY) after writing. "
-            "Valid until the next topology change.")
+            "A topology change (decimation, subdivision, its undo) gives the mesh new arrays: a view taken before keeps "
+            "the old ones (safe to read, no longer the mesh); take m.points again.")
         .def_property_readonly(
             "vertex_normals",
             [](std::shared_ptr<Obj> self) {
                 auto& mesh = alive(*self).mesh();
                 double* p = mesh.n_vertices() ? const_cast<double*>(mesh.vertex_normals()[0].data()) : nullptr;
-                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, py::cast(self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(*self));
             },
             "Writable (n, 3) float64 view of the vertex normals.")
         .def_property_readonly(
@@ -214,7 +224,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 auto& mesh = alive(*self).mesh();
                 auto& vec = mesh.property(mesh.face_normals_pph()).data_vector();
                 double* p = vec.empty() ? nullptr : vec[0].data();
-                return view(p, {py::ssize_t(mesh.n_faces()), 3}, py::cast(self));
+                return view(p, {py::ssize_t(mesh.n_faces()), 3}, storage_owner(*self));
             },
             "Writable (f, 3) float64 view of the face normals.")
         .def_property_readonly(
@@ -223,7 +233,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 auto& mesh = alive(*self).mesh();
                 if (!mesh.has_vertex_colors()) return py::none();
                 float* p = mesh.n_vertices() ? const_cast<float*>(mesh.vertex_colors()[0].data()) : nullptr;
-                return view(p, {py::ssize_t(mesh.n_vertices()), 4}, py::cast(self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 4}, storage_owner(*self));
             },
             "Writable (n, 4) float32 RGBA view, or None when the mesh has no vertex colors.")
         .def_property_readonly(
@@ -233,7 +243,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 if (!mesh.has_face_colors()) return py::none();
                 auto& vec = mesh.property(mesh.face_colors_pph()).data_vector();
                 float* p = vec.empty() ? nullptr : vec[0].data();
-                return view(p, {py::ssize_t(mesh.n_faces()), 4}, py::cast(self));
+                return view(p, {py::ssize_t(mesh.n_faces()), 4}, storage_owner(*self));
             },
             "Writable (f, 4) float32 RGBA view, or None when the mesh has no face colors.")
         .def_property_readonly(
@@ -243,7 +253,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 if (!mesh.has_vertex_texcoords2D()) return py::none();
                 auto& vec = mesh.property(mesh.vertex_texcoords2D_pph()).data_vector();
                 float* p = vec.empty() ? nullptr : vec[0].data();
-                return view(p, {py::ssize_t(mesh.n_vertices()), 2}, py::cast(self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 2}, storage_owner(*self));
             },
             "Writable (n, 2) float32 view of the vertex texture coordinates, or None when the mesh has none.")
         .def(

@@ -45,8 +45,14 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
         e.changed = update;
         push_undo(obj.id(), std::move(e));
     } else {
-        snapshot(obj, description);
-        obj.assign_data(*work);
+        obj.swap_data(*work);  // work now holds the state before: the undo step
+        if (obj.id() != kNoObject) {
+            Entry e;
+            e.description = description;
+            e.bytes = work->data_bytes();
+            e.state = std::move(work);
+            push_undo(obj.id(), std::move(e));
+        }
     }
     if (Scene* s = obj.scene()) s->updated(obj.id(), update);
 }
@@ -70,8 +76,9 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
             obj.swap_part(*target.part);  // target now holds the current part
             current = std::move(target);
         } else {
-            current = make_entry(obj, target.description, 0);
-            obj.assign_data(*target.state);
+            obj.swap_data(*target.state);  // target now holds the current state
+            target.bytes = target.state->data_bytes();
+            current = std::move(target);
         }
     } catch (...) {  // the step stays where it was
         std::lock_guard lock(mutex_);

@@ -1,8 +1,9 @@
 #pragma once
 // BackupStore: per-object undo/redo history of DataObject snapshots
-// (deep copies from clone()), bounded in memory. Restoring copies the
-// snapshot's data into the existing object (assign_data), so its id and
-// every Python handle stay valid. Each Scene owns one (Scene::backups()).
+// (deep copies from clone(), or the part a change altered), bounded in
+// memory. Restoring exchanges the snapshot's data with the existing
+// object's (swap_data, swap_part), so its id and every Python handle stay
+// valid. Each Scene owns one (Scene::backups()).
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -32,11 +33,12 @@ public:
     // Evicts the oldest entries (of any object) beyond the bounds.
     void snapshot(const DataObject& obj, const std::string& description);
 
-    // Runs fn on a clone of obj; when fn returns, snapshots obj, copies the
-    // result in and announces `update` on the scene. If fn throws (bad
+    // Runs fn on a clone of obj; when fn returns, the clone's data and obj's
+    // are swapped (the clone, now holding the state before, is the undo
+    // step) and `update` is announced on the scene. If fn throws (bad
     // input, Cancelled...), obj is left exactly as it was. Where obj's type
     // can save the part `update` alters (DataObject::save_part), only that
-    // part is snapshotted and copied in.
+    // part is saved and copied in, in place.
     void apply(DataObject& obj, const std::string& description, UpdateType update,
                const std::function<void(DataObject& work)>& fn);
 

@@ -61,4 +61,10 @@ void DataObject::assign_data(const DataObject&) {
     throw InvalidInput("objects of type " + type_name_ + " do not support undo");
 }
 
+void DataObject::swap_data(DataObject& other) {
+    std::unique_ptr<DataObject> mine = clone();
+    assign_data(other);
+    other.assign_data(*mine);
+}
+
 }  // namespace of

@@ -71,6 +71,9 @@ public:
     // scene and flags stay). Used by undo/redo so handles stay valid.
     // The default throws InvalidInput (type without undo support).
     virtual void assign_data(const DataObject& src);
+    // Exchanges this object's data with other's (same type). Meshes swap
+    // their storage, no copy; the default copies through clone/assign_data.
+    virtual void swap_data(DataObject& other);
     // Approximate bytes held by the data (bounds the undo history).
     virtual size_t data_bytes() const { return sizeof(*this); }
 

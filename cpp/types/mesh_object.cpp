@@ -18,21 +18,21 @@ MeshObject<M>::MeshObject() : DataObject(kTypeName) {
 
 template <class M>
 void MeshObject<M>::add_properties() {
-    mesh_.request_vertex_normals();
-    mesh_.request_face_normals();
-    mesh_.add_property(v_selected_, "v:selected");
-    mesh_.add_property(e_selected_, "e:selected");
-    mesh_.add_property(h_selected_, "h:selected");
-    mesh_.add_property(f_selected_, "f:selected");
-    mesh_.add_property(v_feature_, "v:feature");
-    mesh_.add_property(e_feature_, "e:feature");
-    mesh_.add_property(v_source_, "v:source_index");
+    mesh_->request_vertex_normals();
+    mesh_->request_face_normals();
+    mesh_->add_property(v_selected_, "v:selected");
+    mesh_->add_property(e_selected_, "e:selected");
+    mesh_->add_property(h_selected_, "h:selected");
+    mesh_->add_property(f_selected_, "f:selected");
+    mesh_->add_property(v_feature_, "v:feature");
+    mesh_->add_property(e_feature_, "e:feature");
+    mesh_->add_property(v_source_, "v:source_index");
 }
 
 template <class M>
 BoundingBox MeshObject<M>::bounding_box() const {
     BoundingBox b;
-    for (auto vh : mesh_.vertices()) b.extend(mesh_.point(vh).data());
+    for (auto vh : mesh_->vertices()) b.extend(mesh_->point(vh).data());
     return b;
 }
 
@@ -42,7 +42,7 @@ std::unique_ptr<DataObject> MeshObject<M>::clone() const {
     copy_base_into(*copy);
     // OpenMesh's assignment copies connectivity and every property; the
     // property handles are the same because they were added in the same order.
-    copy->mesh_ = mesh_;
+    *copy->mesh_ = *mesh_;
     return copy;
 }
 
@@ -51,14 +51,34 @@ void MeshObject<M>::assign_data(const DataObject& src) {
     auto* other = dynamic_cast<const MeshObject<M>*>(&src);
     if (!other) throw InvalidInput("assign_data: cannot assign a " + src.type_name() + " to a " + type_name());
     if (other == this) return;
-    mesh_ = other->mesh_;
+    // Into fresh storage: views of the old arrays keep theirs.
+    auto fresh = std::make_shared<Mesh>();
+    *fresh = *other->mesh_;  // as clone()
+    mesh_ = std::move(fresh);
+    drop_face_cache();
+}
+
+template <class M>
+void MeshObject<M>::swap_data(DataObject& other_obj) {
+    auto* other = dynamic_cast<MeshObject<M>*>(&other_obj);
+    if (!other) throw InvalidInput("swap_data: cannot swap a " + other_obj.type_name() + " with a " + type_name());
+    if (other == this) return;
+    std::swap(mesh_, other->mesh_);
+    drop_face_cache();
+    other->drop_face_cache();
+}
+
+template <class M>
+void MeshObject<M>::drop_face_cache() {
+    std::lock_guard lock(cache_mutex_);
+    face_cache_.reset();
 }
 
 template <class M>
 size_t MeshObject<M>::data_bytes() const {
     // points + normals + status + masks per vertex; connectivity + props per halfedge, edge, face.
-    return sizeof(*this) + mesh_.n_vertices() * (2 * sizeof(typename M::Point) + 16) + mesh_.n_halfedges() * 20 +
-           mesh_.n_edges() * 4 + mesh_.n_faces() * (sizeof(typename M::Normal) + 8);
+    return sizeof(*this) + mesh_->n_vertices() * (2 * sizeof(typename M::Point) + 16) + mesh_->n_halfedges() * 20 +
+           mesh_->n_edges() * 4 + mesh_->n_faces() * (sizeof(typename M::Normal) + 8);
 }
 
 namespace {
@@ -91,21 +111,21 @@ template <class M>
 std::unique_ptr<DataPart> MeshObject<M>::save_part(UpdateType update) const {
     if (!is_geometry_part(update)) return nullptr;
     auto part = std::make_unique<GeometryPart<M>>();
-    part->points = points_of(mesh_);
-    part->vertex_normals = vertex_normals_of(mesh_);
-    part->face_normals = face_normals_of(mesh_);
+    part->points = points_of(*mesh_);
+    part->vertex_normals = vertex_normals_of(*mesh_);
+    part->face_normals = face_normals_of(*mesh_);
     return part;
 }
 
 template <class M>
 bool MeshObject<M>::assign_part(const DataObject& src, UpdateType update) {
     auto* other = dynamic_cast<const MeshObject<M>*>(&src);
-    if (!other || !is_geometry_part(update) || other->mesh_.n_vertices() != mesh_.n_vertices() ||
-        other->mesh_.n_faces() != mesh_.n_faces())
+    if (!other || !is_geometry_part(update) || other->mesh_->n_vertices() != mesh_->n_vertices() ||
+        other->mesh_->n_faces() != mesh_->n_faces())
         return false;
-    std::copy(points_of(other->mesh_).begin(), points_of(other->mesh_).end(), points_of(mesh_).begin());
-    std::copy(vertex_normals_of(other->mesh_).begin(), vertex_normals_of(other->mesh_).end(), vertex_normals_of(mesh_).begin());
-    std::copy(face_normals_of(other->mesh_).begin(), face_normals_of(other->mesh_).end(), face_normals_of(mesh_).begin());
+    std::copy(points_of(*other->mesh_).begin(), points_of(*other->mesh_).end(), points_of(*mesh_).begin());
+    std::copy(vertex_normals_of(*other->mesh_).begin(), vertex_normals_of(*other->mesh_).end(), vertex_normals_of(*mesh_).begin());
+    std::copy(face_normals_of(*other->mesh_).begin(), face_normals_of(*other->mesh_).end(), face_normals_of(*mesh_).begin());
     return true;
 }
 
@@ -113,15 +133,15 @@ template <class M>
 void MeshObject<M>::swap_part(DataPart& part) {
     auto* g = dynamic_cast<GeometryPart<M>*>(&part);
     if (!g) throw InvalidInput("undo: the saved state is not of a " + type_name());
-    if (g->points.size() != mesh_.n_vertices() || g->face_normals.size() != mesh_.n_faces())
-        throw InvalidInput("undo: '" + name() + "' has " + std::to_string(mesh_.n_vertices()) + " vertices and " +
-                           std::to_string(mesh_.n_faces()) + " faces, the saved positions are for " +
+    if (g->points.size() != mesh_->n_vertices() || g->face_normals.size() != mesh_->n_faces())
+        throw InvalidInput("undo: '" + name() + "' has " + std::to_string(mesh_->n_vertices()) + " vertices and " +
+                           std::to_string(mesh_->n_faces()) + " faces, the saved positions are for " +
                            std::to_string(g->points.size()) + " and " + std::to_string(g->face_normals.size()) +
                            " (changed outside undo?)");
     // In place, element by element: numpy views of the arrays stay valid.
-    std::swap_ranges(g->points.begin(), g->points.end(), points_of(mesh_).begin());
-    std::swap_ranges(g->vertex_normals.begin(), g->vertex_normals.end(), vertex_normals_of(mesh_).begin());
-    std::swap_ranges(g->face_normals.begin(), g->face_normals.end(), face_normals_of(mesh_).begin());
+    std::swap_ranges(g->points.begin(), g->points.end(), points_of(*mesh_).begin());
+    std::swap_ranges(g->vertex_normals.begin(), g->vertex_normals.end(), vertex_normals_of(*mesh_).begin());
+    std::swap_ranges(g->face_normals.begin(), g->face_normals.end(), face_normals_of(*mesh_).begin());
 }
 
 template <class M>
@@ -131,11 +151,11 @@ std::shared_ptr<const FaceIndexArrays> MeshObject<M>::face_index_arrays() const 
     if (face_cache_ && face_cache_->topology_version == v) return face_cache_;
     auto c = std::make_shared<FaceIndexArrays>();
     c->topology_version = v;
-    c->offsets.reserve(mesh_.n_faces() + 1);
-    c->indices.reserve(mesh_.n_faces() * 3);
+    c->offsets.reserve(mesh_->n_faces() + 1);
+    c->indices.reserve(mesh_->n_faces() * 3);
     c->offsets.push_back(0);
-    for (auto fh : mesh_.faces()) {
-        for (auto vh : mesh_.fv_range(fh)) c->indices.push_back(vh.idx());
+    for (auto fh : mesh_->faces()) {
+        for (auto vh : mesh_->fv_range(fh)) c->indices.push_back(vh.idx());
         c->offsets.push_back(int32_t(c->indices.size()));
         c->all_triangles = c->all_triangles && c->offsets.back() - c->offsets[c->offsets.size() - 2] == 3;
     }

@@ -31,12 +31,16 @@ public:
 
     MeshObject();
 
-    Mesh& mesh() { return mesh_; }
-    const Mesh& mesh() const { return mesh_; }
+    Mesh& mesh() { return *mesh_; }
+    const Mesh& mesh() const { return *mesh_; }
+    // The mesh's storage, for numpy views: a view keeps the storage it was
+    // made of alive (after a topology change it sees the old arrays).
+    std::shared_ptr<const Mesh> shared_mesh() const { return mesh_; }
 
     BoundingBox bounding_box() const override;
     std::unique_ptr<DataObject> clone() const override;
     void assign_data(const DataObject& src) override;  // src must be the same mesh type
+    void swap_data(DataObject& other) override;        // other must be the same mesh type
     size_t data_bytes() const override;
     // Parts: changes of kind Geometry and/or Normals keep the points and
     // the vertex and face normals only.
@@ -57,14 +61,14 @@ public:
     OpenMesh::VPropHandleT<int> vertex_source_index() const { return v_source_; }
 
     // Raw pointers to the uint8 masks (for numpy views); valid until the next topology change.
-    uint8_t* vertex_selection_data() { return mask_data(v_selected_, mesh_.n_vertices()); }
-    uint8_t* edge_selection_data() { return mask_data(e_selected_, mesh_.n_edges()); }
-    uint8_t* halfedge_selection_data() { return mask_data(h_selected_, mesh_.n_halfedges()); }
-    uint8_t* face_selection_data() { return mask_data(f_selected_, mesh_.n_faces()); }
+    uint8_t* vertex_selection_data() { return mask_data(v_selected_, mesh_->n_vertices()); }
+    uint8_t* edge_selection_data() { return mask_data(e_selected_, mesh_->n_edges()); }
+    uint8_t* halfedge_selection_data() { return mask_data(h_selected_, mesh_->n_halfedges()); }
+    uint8_t* face_selection_data() { return mask_data(f_selected_, mesh_->n_faces()); }
 
     // Whether vertex colors / face colors / normals carry data.
-    bool has_vertex_colors() const { return mesh_.has_vertex_colors(); }
-    bool has_face_colors() const { return mesh_.has_face_colors(); }
+    bool has_vertex_colors() const { return mesh_->has_vertex_colors(); }
+    bool has_face_colors() const { return mesh_->has_face_colors(); }
 
     // The cached face index arrays, rebuilt if the topology changed since.
     std::shared_ptr<const FaceIndexArrays> face_index_arrays() const;
@@ -72,11 +76,12 @@ public:
 private:
     template <class H>
     uint8_t* mask_data(H h, size_t n) {
-        return n == 0 ? nullptr : mesh_.property(h).data_vector().data();
+        return n == 0 ? nullptr : mesh_->property(h).data_vector().data();
     }
     void add_properties();
+    void drop_face_cache();
 
-    Mesh mesh_;
+    std::shared_ptr<Mesh> mesh_ = std::make_shared<Mesh>();
     OpenMesh::VPropHandleT<uint8_t> v_selected_, v_feature_;
     OpenMesh::EPropHandleT<uint8_t> e_selected_, e_feature_;
     OpenMesh::HPropHandleT<uint8_t> h_selected_;
