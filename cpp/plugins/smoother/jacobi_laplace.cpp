@@ -85,25 +85,31 @@ void for_each_outgoing(const TriMesh& m, VH v, Fn&& fn) {
 }
 
 // One-rings as CSR (begin: n + 1 entries), with each entry's edge where
-// `edge` is non-null.
+// `edge` is non-null. One walk per vertex (the walks are chains of
+// dependent loads, the costly part): each chunk gathers its rings locally,
+// then they are concatenated in chunk order.
 void gather_rings(const TriMesh& m, std::vector<uint32_t>& begin, std::vector<int>& ring, std::vector<int>* edge) {
-    const size_t n = m.n_vertices();
+    const size_t n = m.n_vertices(), chunks = detail::chunk_count(n, kMinItems, 4);
+    std::vector<std::vector<int>> local(chunks), local_edge(edge ? chunks : 0);
     begin.assign(n + 1, 0);
-    detail::parallel_chunks(n, kMinItems, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t v = b; v < e; ++v) for_each_outgoing(m, VH(int(v)), [&](auto) { ++begin[v + 1]; });
+    detail::parallel_chunks(n, kMinItems, 4, [&](size_t c, size_t b, size_t e) {
+        auto& out = local[c];
+        out.reserve(7 * (e - b));
+        for (size_t v = b; v < e; ++v) {
+            const size_t before = out.size();
+            for_each_outgoing(m, VH(int(v)), [&](TriMesh::HalfedgeHandle h) {
+                out.push_back(m.to_vertex_handle(h).idx());
+                if (edge) local_edge[c].push_back(m.edge_handle(h).idx());
+            });
+            begin[v + 1] = uint32_t(out.size() - before);
+        }
     });
     for (size_t v = 0; v < n; ++v) begin[v + 1] += begin[v];
     ring.resize(begin[n]);
     if (edge) edge->resize(begin[n]);
-    detail::parallel_chunks(n, kMinItems, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t v = b; v < e; ++v) {
-            uint32_t k = begin[v];
-            for_each_outgoing(m, VH(int(v)), [&](TriMesh::HalfedgeHandle h) {
-                ring[k] = m.to_vertex_handle(h).idx();
-                if (edge) (*edge)[k] = m.edge_handle(h).idx();
-                ++k;
-            });
-        }
+    detail::parallel_chunks(n, kMinItems, 4, [&](size_t c, size_t b, size_t) {
+        std::copy(local[c].begin(), local[c].end(), ring.begin() + begin[b]);
+        if (edge) std::copy(local_edge[c].begin(), local_edge[c].end(), edge->begin() + begin[b]);
     });
 }
 
