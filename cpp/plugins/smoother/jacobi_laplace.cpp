@@ -1,5 +1,6 @@
 #include "openflipper/plugins/smoother/jacobi_laplace.h"
 
+#include "openflipper/plugins/smoother/one_ring.h"
 #include "openflipper/types/mesh_normals.h"
 #include "openflipper/types/parallel_chunks.h"
 
@@ -70,49 +71,6 @@ std::vector<int> active_vertices(const TriMesh& m, bool c1, bool skip_features) 
     return list;
 }
 
-// fn(outgoing halfedge) around v in the order of OpenMesh's cvoh_iter (its
-// deprecated default circulator: clockwise, cw_rotated_halfedge_handle,
-// from halfedge_handle(v)), without the circulator's bookkeeping.
-template <class Fn>
-void for_each_outgoing(const TriMesh& m, VH v, Fn&& fn) {
-    const auto h0 = m.halfedge_handle(v);
-    if (!h0.is_valid()) return;
-    auto h = h0;
-    do {
-        fn(h);
-        h = m.next_halfedge_handle(m.opposite_halfedge_handle(h));
-    } while (h != h0);
-}
-
-// One-rings as CSR (begin: n + 1 entries), with each entry's edge where
-// `edge` is non-null. One walk per vertex (the walks are chains of
-// dependent loads, the costly part): each chunk gathers its rings locally,
-// then they are concatenated in chunk order.
-void gather_rings(const TriMesh& m, std::vector<uint32_t>& begin, std::vector<int>& ring, std::vector<int>* edge) {
-    const size_t n = m.n_vertices(), chunks = detail::chunk_count(n, kMinItems, 4);
-    std::vector<std::vector<int>> local(chunks), local_edge(edge ? chunks : 0);
-    begin.assign(n + 1, 0);
-    detail::parallel_chunks(n, kMinItems, 4, [&](size_t c, size_t b, size_t e) {
-        auto& out = local[c];
-        out.reserve(7 * (e - b));
-        for (size_t v = b; v < e; ++v) {
-            const size_t before = out.size();
-            for_each_outgoing(m, VH(int(v)), [&](TriMesh::HalfedgeHandle h) {
-                out.push_back(m.to_vertex_handle(h).idx());
-                if (edge) local_edge[c].push_back(m.edge_handle(h).idx());
-            });
-            begin[v + 1] = uint32_t(out.size() - before);
-        }
-    });
-    for (size_t v = 0; v < n; ++v) begin[v + 1] += begin[v];
-    ring.resize(begin[n]);
-    if (edge) edge->resize(begin[n]);
-    detail::parallel_chunks(n, kMinItems, 4, [&](size_t c, size_t b, size_t) {
-        std::copy(local[c].begin(), local[c].end(), ring.begin() + begin[b]);
-        if (edge) std::copy(local_edge[c].begin(), local_edge[c].end(), edge->begin() + begin[b]);
-    });
-}
-
 }  // namespace
 
 JacobiLaplace::JacobiLaplace(TriMesh& mesh, Component component, bool c1, bool skip_features, double tolerance)
@@ -141,8 +99,10 @@ JacobiLaplace::JacobiLaplace(TriMesh& mesh, Component component, bool c1, bool s
 
     // Edge weights: LaplaceSmootherT::initialize's choice.
     const bool cot = component_ == Component::Normal;
-    std::vector<int> ring_edge;
-    gather_rings(m, ring_begin_, ring_, cot ? &ring_edge : nullptr);
+    OneRings rings = gather_one_rings(m, cot);
+    ring_begin_ = std::move(rings.begin);
+    ring_ = std::move(rings.vertex);
+    const std::vector<int>& ring_edge = rings.edge;
     std::vector<double> edge_weight;
     if (cot) {
         edge_weight.resize(m.n_edges());

@@ -65,10 +65,11 @@ Value smooth(FunctionCall& c) {
         set_status_flags(work, selection_only, keep_features);
         if (continuity == Smoother::C2) {
             // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
+            smooth::TriLaplace smoother(mesh, comp2, keep_features);
             for (int i = 0; i < iterations; ++i) {
                 c.progress.check_cancel();
                 c.progress.report(double(i) / iterations, "smoothing");
-                smooth::tri_laplace_step(mesh, comp2, keep_features);
+                smoother.step();
             }
         } else if (!use_openmesh) {
             smooth::JacobiLaplace smoother(mesh, comp2, continuity == Smoother::C1, keep_features, tolerance);

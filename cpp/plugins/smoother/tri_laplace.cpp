@@ -1,5 +1,6 @@
 #include "openflipper/plugins/smoother/tri_laplace.h"
 
+#include "openflipper/plugins/smoother/one_ring.h"
 #include "openflipper/types/mesh_normals.h"
 #include "openflipper/types/parallel_chunks.h"
 
@@ -15,24 +16,7 @@ using VH = TriMesh::VertexHandle;
 
 constexpr size_t kMinItems = 1 << 13;  // per chunk: below this, threads cost more than they save
 
-// Uniform umbrella of a per-vertex field: mean of the neighbours - self
-// (each vertex on its own: parallel, same bits as serial).
-std::vector<V3> umbrella(const TriMesh& m, const std::vector<V3>& x) {
-    std::vector<V3> out(x.size(), V3(0, 0, 0));
-    detail::parallel_chunks(m.n_vertices(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t i = b; i < e; ++i) {
-            const VH v{int(i)};
-            if (m.status(v).deleted()) continue;
-            V3 s(0, 0, 0);
-            int n = 0;
-            for (auto w : m.vv_range(v)) s += x[size_t(w.idx())], ++n;
-            if (n) out[i] = s / double(n) - x[i];
-        }
-    });
-    return out;
-}
-
-std::vector<uint8_t> active_vertices(TriMesh& m, bool skip_features) {
+std::vector<uint8_t> active_vertices(const TriMesh& m, bool skip_features) {
     bool any_selected = false;
     for (auto v : m.vertices()) any_selected = any_selected || m.status(v).selected();
     std::vector<uint8_t> active(m.n_vertices(), 0), near_boundary(m.n_vertices(), 0);
@@ -59,19 +43,42 @@ std::vector<uint8_t> active_vertices(TriMesh& m, bool skip_features) {
 
 }  // namespace
 
-void tri_laplace_step(TriMesh& m, Component component, bool skip_features) {
+TriLaplace::TriLaplace(TriMesh& mesh, Component component, bool skip_features)
+    : mesh_(mesh), component_(component), active_(active_vertices(mesh, skip_features)) {
+    OneRings rings = gather_one_rings(mesh_, false);
+    ring_begin_ = std::move(rings.begin);
+    ring_ = std::move(rings.vertex);
+}
+
+// Uniform umbrella of a per-vertex field: mean of the neighbours - self
+// (each vertex on its own: parallel, same bits as serial).
+std::vector<V3> TriLaplace::umbrella(const std::vector<V3>& x) const {
+    std::vector<V3> out(x.size(), V3(0, 0, 0));
+    detail::parallel_chunks(mesh_.n_vertices(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
+        for (size_t i = b; i < e; ++i) {
+            if (mesh_.status(VH(int(i))).deleted()) continue;
+            V3 s(0, 0, 0);
+            const uint32_t n = ring_begin_[i + 1] - ring_begin_[i];
+            for (uint32_t k = ring_begin_[i]; k < ring_begin_[i + 1]; ++k) s += x[size_t(ring_[k])];
+            if (n) out[i] = s / double(n) - x[i];
+        }
+    });
+    return out;
+}
+
+void TriLaplace::step() {
+    TriMesh& m = mesh_;
     update_normals_parallel(m);  // OpenMesh's update_face_normals + update_vertex_normals, same bits
     const std::vector<V3> p(m.points(), m.points() + m.n_vertices());
-    const std::vector<V3> l3 = umbrella(m, umbrella(m, umbrella(m, p)));
-    const std::vector<uint8_t> active = active_vertices(m, skip_features);
+    const std::vector<V3> l3 = umbrella(umbrella(umbrella(p)));
     detail::parallel_chunks(m.n_vertices(), kMinItems, 4, [&](size_t, size_t b, size_t e) {
         for (size_t i = b; i < e; ++i) {
             const VH v{int(i)};
-            if (!active[i] || m.status(v).deleted()) continue;
+            if (!active_[i] || m.status(v).deleted()) continue;
             V3 d = 0.2 * l3[i];
             const V3 n = m.normal(v);
-            if (component == Component::Tangential) d -= n * OpenMesh::dot(d, n);
-            else if (component == Component::Normal) d = n * OpenMesh::dot(d, n);
+            if (component_ == Component::Tangential) d -= n * OpenMesh::dot(d, n);
+            else if (component_ == Component::Normal) d = n * OpenMesh::dot(d, n);
             m.set_point(v, m.point(v) + d);
         }
     });

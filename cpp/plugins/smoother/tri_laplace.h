@@ -9,10 +9,29 @@
 #include "openflipper/plugins/smoother/smooth_component.h"
 #include "openflipper/types/mesh_traits.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace of::smooth {
 
-// One Jacobi step p += 0.2 L^3 p (stable: L^3's spectrum lies in [-8, 0]),
-// the displacement projected onto the tangent plane, the normal, or not.
-void tri_laplace_step(TriMesh& mesh, Component component, bool skip_features);
+class TriLaplace {
+public:
+    // Reads the status flags (selection, features, locks) and the one-rings once.
+    TriLaplace(TriMesh& mesh, Component component, bool skip_features);
+
+    // One Jacobi step p += 0.2 L^3 p (stable: L^3's spectrum lies in [-8, 0]),
+    // the displacement projected onto the tangent plane, the normal, or not,
+    // of the current vertex normals (updated first, as OpenMesh computes them).
+    void step();
+
+private:
+    std::vector<TriMesh::Point> umbrella(const std::vector<TriMesh::Point>& x) const;
+
+    TriMesh& mesh_;
+    Component component_;
+    std::vector<uint8_t> active_;   // per vertex
+    std::vector<uint32_t> ring_begin_;
+    std::vector<int> ring_;         // one-rings, OpenMesh's vv order (one_ring.h)
+};
 
 }  // namespace of::smooth
