@@ -3,11 +3,11 @@
 // parallel. OpenMesh walks the halfedge structure and its property maps in
 // every iteration, on one thread; here each vertex's one-ring (in OpenMesh's
 // outgoing-halfedge order), the weights and the active set are gathered
-// once, and an iteration is a parallel pass over the active vertices into a
-// second buffer (Jacobi: all read the old positions; the two buffers swap
-// roles each iteration). Each
-// vertex runs OpenMesh's operations in OpenMesh's order, so the points are
-// those of OpenMesh's smoother to the bit. OpenMesh's conventions, kept:
+// once (one_ring.h), and an iteration is a parallel pass over the active
+// vertices into a second buffer (Jacobi: all read the old positions; the two
+// buffers swap roles each iteration). Each vertex runs OpenMesh's operations
+// in OpenMesh's order, so the points are those of OpenMesh's smoother to the
+// bit. OpenMesh's conventions, kept:
 // - active: the selected vertices (all when none is selected status-wise),
 //   minus boundary and locked ones; with skip_features also minus feature
 //   vertices and those on a feature edge or face; C1: minus the ring next to
