@@ -127,3 +127,26 @@ def test_method_parameter(scene, inputs):
         scene.plugins.smoother.smooth(m, method="fast")
     scene.plugins.smoother.smooth(m, iterations=2, method="openmesh", continuity="C2")  # C2: ours either way
     assert any("method='openmesh'" in line for line in scene.script_log())
+
+
+@pytest.mark.parametrize("continuity", ["C0", "C1"])
+@pytest.mark.parametrize("component", ["tangential", "normal", "tangential_normal"])
+def test_isolated_vertex_matches_openmesh_and_stays(scene, component, continuity):
+    s = scene.plugins.primitives.sphere(radius=1.0, subdivisions=3)
+    V = np.vstack([np.array(s.points), [[5.0, 5.0, 5.0]]])  # the last vertex is in no face
+    V0, ours, om = smooth_both(scene, V, np.array(s.faces), 0.01, iterations=3, component=component,
+                               continuity=continuity, max_distance=0.002)
+    assert_bits_equal(ours, om)
+    assert np.array_equal(ours[-1], V0[-1]) and not np.array_equal(ours[:-1], V0[:-1])
+
+
+@pytest.mark.parametrize("method", ["parallel", "openmesh"])
+def test_zero_iterations_and_the_empty_mesh(scene, method):
+    s = scene.plugins.primitives.sphere(radius=1.0, subdivisions=3)
+    V0 = np.array(s.points, copy=True)
+    scene.plugins.smoother.smooth(s, iterations=0, method=method)
+    assert np.array_equal(np.array(s.points), V0)
+    e = scene.add(of.TriangleMesh())
+    for continuity in ("C0", "C1"):
+        scene.plugins.smoother.smooth(e, continuity=continuity, component="tangential", method=method)
+    assert e.n_vertices == 0
