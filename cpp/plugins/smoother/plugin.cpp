@@ -50,13 +50,13 @@ Value smooth(FunctionCall& c) {
     bool selection_only = c.get_bool("selection_only"), keep_features = c.get_bool("preserve_features");
     if (selection_only && algo::selected_vertex_count(obj) == 0)
         throw InvalidInput(fn + ": selection_only=True but no vertex is selected");
-    auto component = comp == "tangential" ? Smoother::Tangential
-                     : comp == "normal"   ? Smoother::Normal
-                                          : Smoother::Tangential_and_Normal;
+    const auto om_component = comp == "tangential" ? Smoother::Tangential
+                                : comp == "normal"   ? Smoother::Normal
+                                                     : Smoother::Tangential_and_Normal;
     auto continuity = cont == "C0" ? Smoother::C0 : cont == "C1" ? Smoother::C1 : Smoother::C2;
-    const auto comp2 = comp == "tangential" ? smooth::Component::Tangential
-                       : comp == "normal"   ? smooth::Component::Normal
-                                            : smooth::Component::Both;
+    const auto component = comp == "tangential" ? smooth::Component::Tangential
+                           : comp == "normal"   ? smooth::Component::Normal
+                                                : smooth::Component::Both;
     const double tolerance = c.has("max_distance") ? c.get_double("max_distance") : -1.0;
 
     algo::modify(c, obj, fn, UpdateType::Geometry, [&](TriangleMeshObject& work) {
@@ -65,14 +65,14 @@ Value smooth(FunctionCall& c) {
         set_status_flags(work, selection_only, keep_features);
         if (continuity == Smoother::C2) {
             // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
-            smooth::TriLaplace smoother(mesh, comp2, keep_features);
+            smooth::TriLaplace smoother(mesh, component, keep_features);
             for (int i = 0; i < iterations; ++i) {
                 c.progress.check_cancel();
                 c.progress.report(double(i) / iterations, "smoothing");
                 smoother.step();
             }
         } else if (!use_openmesh) {
-            smooth::JacobiLaplace smoother(mesh, comp2, continuity == Smoother::C1, keep_features, tolerance);
+            smooth::JacobiLaplace smoother(mesh, component, continuity == Smoother::C1, keep_features, tolerance);
             smoother.smooth(unsigned(iterations), [&](unsigned i) {
                 c.progress.check_cancel();
                 c.progress.report(double(i) / iterations, "smoothing");
@@ -80,7 +80,7 @@ Value smooth(FunctionCall& c) {
         } else {
             Smoother smoother(mesh);
             smoother.skip_features(keep_features);
-            smoother.initialize(component, continuity);
+            smoother.initialize(om_component, continuity);
             if (tolerance >= 0) smoother.set_absolute_local_error(tolerance);
             // Each smooth(n) call first scans every vertex for the active ones; run
             // the iterations in batches of ~0.2 s (sized by the first) so that scan
