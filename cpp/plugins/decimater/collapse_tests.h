@@ -6,6 +6,8 @@
 // remaining vertex moves (optimal placement), a flip test over both
 // one-rings.
 #include <OpenMesh/Tools/Decimater/CollapseInfoT.hh>
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "mod_quadric_placement.h"
@@ -70,13 +72,12 @@ public:
         if (ci.fr.is_valid() && is_boundary_he(ci.vrv0) && is_boundary_he(ci.v1vr)) return false;
         if (ci.vl == ci.vr) return false;  // equal, or both missing (a dangling edge)
         // Link condition: v0 and v1 share no neighbour but vl and vr.
-        ring_.clear();
-        for (auto w : m.vv_range(ci.v1))
-            if (w != ci.vl && w != ci.vr) ring_.push_back(w);
+        // (v1's neighbours tagged, then v0's looked up: linear, not quadratic.)
+        if (tag_.size() < m.n_vertices()) tag_.assign(m.n_vertices(), 0), stamp_ = 0;
+        if (++stamp_ == 0) std::fill(tag_.begin(), tag_.end(), 0), stamp_ = 1;
+        for (auto w : m.vv_range(ci.v1)) tag_[w.idx()] = stamp_;
         for (auto w : m.vv_range(ci.v0))
-            if (w != ci.vl && w != ci.vr)
-                for (VH r : ring_)
-                    if (r == w) return false;
+            if (tag_[w.idx()] == stamp_ && w != ci.vl && w != ci.vr) return false;
         const bool b0 = m.is_boundary(ci.v0), b1 = m.is_boundary(ci.v1);
         if (b0 && b1 && !is_boundary_he(ci.v0v1) && !is_boundary_he(ci.v1v0)) return false;
         // A tetrahedron's last two faces: vl and vr joined, both of valence 3.
@@ -106,7 +107,8 @@ private:
     }
 
     Mesh& mesh_;
-    mutable std::vector<VH> ring_;
+    mutable std::vector<uint32_t> tag_;  // per vertex: stamp_ when a neighbour of v1
+    mutable uint32_t stamp_ = 0;
     const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
     bool check_flips_ = false;
     bool normals_from_points_ = false;

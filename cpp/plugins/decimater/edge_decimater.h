@@ -1,7 +1,14 @@
 #pragma once
-// EdgeDecimaterT: Garland & Heckbert's loop, quadric-optimal edge collapses
-// taken from a heap of edges, on OpenMesh's BaseDecimaterT (modules,
-// observer) and mesh.collapse().
+// EdgeDecimaterT: Garland & Heckbert's quadric-optimal edge collapses on
+// OpenMesh's BaseDecimaterT (modules, observer) and OpenMesh's
+// connectivity, in one of two orders:
+// - threshold sweeps (set_sweep; Forstmann's fast quadric simplification,
+//   which fast-simplification implements): passes over the edges in index
+//   order, each collapsing every legal edge below a threshold that touches
+//   no vertex moved in the same pass. Memory order and no heap: 1.6 s
+//   against 3.1 s for the heap on 1.07M -> 100k faces, with a smaller
+//   Hausdorff distance (the collapses of a pass spread over the surface).
+// - a heap of edges (the default of the class): always the cheapest next.
 //
 // Why besides FastDecimaterT (DecimaterT's algorithm): after each collapse
 // DecimaterT re-keys every neighbour vertex over all its outgoing
@@ -9,11 +16,14 @@
 // when keying; on 1.07M -> 100k faces that evaluation took ~57% of the run
 // (legality 17%, placement 16%, flips 12%, keying 8%, heap 4%; perf).
 // Here an edge is evaluated once when its quadrics change (~8 per
-// collapse), legality only when it reaches the top; a popped edge that is
-// not legal waits until a collapse beside it re-evaluates it (the plugin
-// runs another round if the target is not met).
+// collapse), legality only when it is taken; a heap edge that is not legal
+// waits until a collapse beside it re-evaluates it, a sweep edge until the
+// next pass (the plugin runs another round if the target is not met).
+// Collapses go through collapse_halfedge (OpenMesh's collapse, inlined).
 #include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
+#include <algorithm>
 #include <cfloat>
+#include <cstdint>
 #include <vector>
 
 #include "collapse.h"
@@ -38,7 +48,11 @@ public:
     void set_placement(const ModQuadricPlacementT<Mesh>* p, bool flips) { placement_ = p, tests_.set_placement(p, flips); }
     // Face normals are left stale until the run ends (the flip test takes
     // them from the points); callers update them afterwards.
-
+    // Threshold sweeps instead of the heap: each pass collapses, in edge
+    // order, every legal edge whose priority is below the pass's threshold
+    // and that touches no vertex moved in this pass; the threshold takes
+    // about `fraction` of the collapses still to do. 0: the heap.
+    void set_sweep(double fraction) { sweep_ = fraction; }
     size_t decimate_to_faces(size_t nv, size_t nf) {
         if (!ready() || nv >= mesh_.n_vertices() || nf >= mesh_.n_faces()) return 0;
         return run(nv, nf, SIZE_MAX);
@@ -52,8 +66,8 @@ public:
 private:
     bool ready() const { return this->is_initialized() && placement_; }
 
-    // (Re-)evaluates edge e: its cheaper legal-looking direction keys it in
-    // the heap (legality proper is tested when it reaches the top). Returns
+    // (Re-)evaluates edge e: its cheaper legal-looking direction keys it
+    // (legality proper is tested when it is taken). Returns
     // the priority (FLT_MAX: no direction) and sets target_[e].
     float evaluate(EH e) {
         const HH h0 = mesh_.halfedge_handle(e, 0);
@@ -95,8 +109,10 @@ private:
             for (size_t i = b; i < end; ++i)
                 if (const EH e{int(i)}; !mesh_.status(e).deleted()) prio[i] = evaluate(e);
         });
-        for (size_t i = 0; i < ne; ++i)
-            if (prio[i] != FLT_MAX) heap_.append(int(i), prio[i]);
+        if (!sweep_)
+            for (size_t i = 0; i < ne; ++i)
+                if (prio[i] != FLT_MAX) heap_.append(int(i), prio[i]);
+        if (sweep_ > 0) return run_sweep(nv_target, nf_target, max_collapses, prio);
         heap_.build();
 
         size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
@@ -124,11 +140,82 @@ private:
         return collapses;
     }
 
+    // The collapse of h if it is legal and keeps the face target: collapses,
+    // moves v1 and updates the quadrics; the edges at v0 get prio FLT_MAX,
+    // the edges at v1 are re-evaluated into prio. Returns the faces removed
+    // (0: not collapsed).
+    size_t try_collapse(HH h, size_t nf, size_t nf_target, std::vector<float>& prio) {
+        const CollapseInfo ci = tests_.info(h);
+        const size_t removes = (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
+        // One face short of the target only a boundary collapse lands on it.
+        // Not legal: tried again next pass (a collapse nearby may have made
+        // it legal; waiting for the edge's own re-evaluation, as the heap
+        // does, gave a larger Hausdorff distance: 1.83e-4 against 1.76e-4).
+        if (nf < nf_target + removes || !tests_.legal(ci)) return 0;
+        for (auto e2 : mesh_.ve_range(ci.v0)) prio[e2.idx()] = FLT_MAX;
+        CollapseInfo work = ci;
+        this->preprocess_collapse(work);
+        collapse_halfedge(mesh_, h);
+        mesh_.set_point(ci.v1, ci.p1);
+        this->postprocess_collapse(work);
+        for (auto e2 : mesh_.ve_range(ci.v1)) prio[e2.idx()] = evaluate(e2);
+        return removes;
+    }
+
+    // The threshold of a sweep: the priority below which about `want` of
+    // the live edges lie, from a sample of every stride-th edge; FLT_MAX
+    // when the sample runs out (take every edge with a priority).
+    float threshold(const std::vector<float>& prio, size_t want) {
+        const size_t ne = prio.size(), stride = std::max<size_t>(1, ne / 65536);
+        sample_.clear();
+        for (size_t i = 0; i < ne; i += stride)
+            if (prio[i] != FLT_MAX) sample_.push_back(prio[i]);
+        if (sample_.empty()) return -1.f;
+        const size_t live = sample_.size() * stride;
+        const size_t r = (want * sample_.size() + live - 1) / live;
+        if (r >= sample_.size()) return FLT_MAX;
+        std::nth_element(sample_.begin(), sample_.begin() + std::ptrdiff_t(r), sample_.end());
+        return sample_[r];
+    }
+
+    size_t run_sweep(size_t nv_target, size_t nf_target, size_t max_collapses, std::vector<float>& prio) {
+        const size_t ne = mesh_.n_edges();
+        std::vector<uint32_t> moved(mesh_.n_vertices(), 0);  // pass in which the vertex last moved
+        size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
+        double fraction = sweep_;
+        for (uint32_t pass = 1; nv > nv_target && nf > nf_target && collapses < max_collapses; ++pass) {
+            const size_t need = std::min({nv - nv_target, (nf - nf_target + 1) / 2, max_collapses - collapses});
+            const size_t want = size_t(std::clamp(fraction * double(need), 1.0, double(ne)));
+            const float t = threshold(prio, want);
+            if (t < 0.f) break;  // no edge has a priority
+            size_t done = 0;
+            for (size_t i = 0; i < ne && nv > nv_target && nf > nf_target && collapses < max_collapses; ++i) {
+                if (prio[i] > t || prio[i] == FLT_MAX) continue;
+                const HH h = target_[i];
+                const VH a = mesh_.to_vertex_handle(h), b = mesh_.from_vertex_handle(h);
+                if (moved[a.idx()] == pass || moved[b.idx()] == pass) continue;
+                const size_t removes = try_collapse(h, nf, nf_target, prio);
+                if (!removes) continue;
+                moved[a.idx()] = pass;
+                ++collapses, ++done, --nv;
+                nf -= removes;
+                if (!this->notify_observer(collapses)) return collapses;
+            }
+            // Few collapses (the ones below the threshold were illegal or
+            // blocked): take more next pass; none with every edge taken: done.
+            if (done == 0 && t == FLT_MAX) break;
+            fraction = 4 * done < want ? 2 * fraction : sweep_;
+        }
+        return collapses;
+    }
+
     Mesh& mesh_;
     CollapseTests<Mesh> tests_;
     const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
     std::vector<HH> target_;
     EdgeHeap heap_;
+    std::vector<float> sample_;
+    double sweep_ = 0;
 };
 
 }  // namespace of::decimation

@@ -28,6 +28,11 @@ public:
     // Largest quadric error allowed (a squared distance); off by default.
     void set_max_err(double e) { max_err_ = e; }
 
+    // Whether a face's plane counts by its area (ModQuadricT's weights, the
+    // default) or once (Garland & Heckbert's plain sum of squared distances:
+    // finely tessellated parts do not look cheaper to remove).
+    void set_area_weighted(bool on) { area_weighted_ = on; }
+
     void initialize() override {
         const Mesh& m = m_;
         q_.assign(m.n_vertices(), Quadric());
@@ -47,7 +52,7 @@ public:
             double area = n.norm();
             if (area > FLT_MIN) n /= area, area *= 0.5;
             Quadric q(n[0], n[1], n[2], -(pa | n));
-            q *= area;
+            if (area_weighted_) q *= area;
             q_[a.idx()] += q, q_[b.idx()] += q, q_[c.idx()] += q;
         }
     }
@@ -132,6 +137,7 @@ private:
     mutable Point last_p_;
     mutable double last_err_ = 0;
     double max_err_ = DBL_MAX;
+    bool area_weighted_ = true;
 };
 
 }  // namespace of::decimation

@@ -57,6 +57,11 @@ void add_modules(Dec& dec, FunctionCall& c) {
             decimation::ModQuadricPlacementT<TriMesh>::Handle hq;
             dec.add(hq);
             if (c.has("max_error")) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"));
+            // 'fast': plain plane quadrics (area weights let the fine parts of
+            // a mesh collapse further: Hausdorff 1.76e-4 against 1.61e-4 on
+            // bench_algorithms' igea).
+            if constexpr (std::is_same_v<Dec, decimation::EdgeDecimaterT<TriMesh>>)
+                dec.module(hq).set_area_weighted(false);
             dec.set_placement(&dec.module(hq), c.get_bool("prevent_flips"));
             return;
         }
@@ -178,6 +183,7 @@ Value decimate(FunctionCall& c) {
                 done = run(dec);
             } else if (method == "fast") {
                 decimation::EdgeDecimaterT<TriMesh> dec(mesh);
+                dec.set_sweep(0.4);  // bench_algorithms: fractions 0.25-0.5 give the same error; 0.4 is fastest
                 done = run(dec);
             } else if (method == "heap_openmesh") {
                 D::DecimaterT<TriMesh> dec(mesh);
@@ -237,8 +243,9 @@ void init(PluginContext& ctx) {
         param("method", ValueType::String,
               "'heap': always the cheapest collapse next (DecimaterT's algorithm on OpenMesh's BaseDecimaterT with "
               "the legality test inlined, several times faster); 'heap_openmesh': the same collapses by OpenMesh's "
-              "DecimaterT itself; 'fast': quadric-optimal edge collapses from a lazy heap of edges (Garland & "
-              "Heckbert's loop; fastest, optimal placement only, same restrictions); 'multiple_choice': the cheapest "
+              "DecimaterT itself; 'fast': quadric-optimal edge collapses (Garland & Heckbert, plain plane quadrics) in "
+              "threshold sweeps over the edges (Forstmann's order, as fast-simplification; fastest, optimal placement "
+              "only, same restrictions); 'multiple_choice': the cheapest "
               "of `samples` random ones (McDecimaterT, Wu & Kobbelt 2002; larger error)",
               std::string("heap"))
             .one_of({"heap", "heap_openmesh", "fast", "multiple_choice"}),
