@@ -27,6 +27,13 @@ void BackupStore::push_undo(ObjectId id, Entry e) {
     enforce_limits();
 }
 
+std::recursive_mutex& BackupStore::change_mutex(ObjectId id) {
+    std::lock_guard lock(mutex_);
+    auto& m = change_mutexes_[id];  // kept for the store's life: a running change may hold it
+    if (!m) m = std::make_unique<std::recursive_mutex>();
+    return *m;
+}
+
 void BackupStore::snapshot(const DataObject& obj, const std::string& description) {
     if (obj.id() == kNoObject) return;  // not in a scene: nothing to undo into
     push_undo(obj.id(), make_entry(obj, description, 0));
@@ -34,6 +41,8 @@ void BackupStore::snapshot(const DataObject& obj, const std::string& description
 
 void BackupStore::apply(DataObject& obj, const std::string& description, UpdateType update,
                         const std::function<void(DataObject& work)>& fn) {
+    std::unique_lock<std::recursive_mutex> one_at_a_time;
+    if (obj.id() != kNoObject) one_at_a_time = std::unique_lock(change_mutex(obj.id()));
     std::unique_ptr<DataObject> work = obj.clone();
     fn(*work);  // may throw: obj untouched
     std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : obj.save_part(update);
@@ -58,6 +67,7 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
 }
 
 void BackupStore::restore(DataObject& obj, bool is_undo) {
+    std::lock_guard one_at_a_time(change_mutex(obj.id()));
     Entry target;
     {
         std::lock_guard lock(mutex_);
@@ -70,15 +80,13 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
         target = std::move(src->back());
         src->pop_back();
     }
-    Entry current;
+    // Exchanged in place: target then holds the current part or state.
     try {
         if (target.part) {
-            obj.swap_part(*target.part);  // target now holds the current part
-            current = std::move(target);
+            obj.swap_part(*target.part);
         } else {
-            obj.swap_data(*target.state);  // target now holds the current state
+            obj.swap_data(*target.state);
             target.bytes = target.state->data_bytes();
-            current = std::move(target);
         }
     } catch (...) {  // the step stays where it was
         std::lock_guard lock(mutex_);
@@ -86,6 +94,7 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
         (is_undo ? h.undo : h.redo).push_back(std::move(target));
         throw;
     }
+    Entry current = std::move(target);
     const UpdateType changed = current.changed;
     {
         std::lock_guard lock(mutex_);

@@ -38,7 +38,9 @@ public:
     // step) and `update` is announced on the scene. If fn throws (bad
     // input, Cancelled...), obj is left exactly as it was. Where obj's type
     // can save the part `update` alters (DataObject::save_part), only that
-    // part is saved and copied in, in place.
+    // part is saved and copied in, in place. Changes of one object run one
+    // at a time: two background jobs on it apply in turn, the second to the
+    // first's result; undo and redo wait for a running change.
     void apply(DataObject& obj, const std::string& description, UpdateType update,
                const std::function<void(DataObject& work)>& fn);
 
@@ -47,6 +49,12 @@ public:
     // "scene.undo(scene.object(N))". Throws InvalidInput when there is nothing to do.
     void undo(DataObject& obj);
     void redo(DataObject& obj);
+
+    // Holds off every other change of the object (apply, undo, redo,
+    // another holder) for the lock's life; the same thread may nest. The
+    // function registry holds it over a call and its script-log line, so
+    // lines stay in the order the changes were made.
+    std::unique_lock<std::recursive_mutex> lock_changes(ObjectId id) { return std::unique_lock(change_mutex(id)); }
 
     size_t undo_count(ObjectId id) const;
     size_t redo_count(ObjectId id) const;
@@ -65,11 +73,13 @@ private:
         std::deque<Entry> undo, redo;
     };
     void push_undo(ObjectId id, Entry e);  // clears the redo history
+    std::recursive_mutex& change_mutex(ObjectId id);
     void enforce_limits();  // mutex_ held
     void restore(DataObject& obj, bool is_undo);
 
     mutable std::mutex mutex_;
     std::map<ObjectId, History> histories_;
+    std::map<ObjectId, std::unique_ptr<std::recursive_mutex>> change_mutexes_;
     uint64_t clock_ = 0;
     size_t max_bytes_ = size_t(1) << 30;  // 1 GiB
     size_t max_steps_ = 32;

@@ -1,6 +1,8 @@
 #include "openflipper/core/function_registry.h"
 
+#include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/progress.h"
@@ -133,6 +135,25 @@ Args FunctionRegistry::bind(const FunctionSpec& spec, const std::vector<Value>& 
     return bound;
 }
 
+namespace {
+
+// A changing call on an object waits for the object's running changes
+// (background jobs) and holds off new ones until its line is logged.
+std::vector<std::unique_lock<std::recursive_mutex>> lock_changed_objects(Scene& scene, const FunctionSpec& spec,
+                                                                          const Args& bound) {
+    std::vector<std::unique_lock<std::recursive_mutex>> locks;
+    if (!spec.changes_scene) return locks;
+    std::vector<ObjectId> ids;
+    for (auto& [_, v] : bound)
+        if (auto* ref = std::get_if<ObjectRef>(&v)) ids.push_back(ref->id);
+    std::sort(ids.begin(), ids.end());  // one order for all: no deadlock
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    for (ObjectId id : ids) locks.push_back(scene.backups().lock_changes(id));
+    return locks;
+}
+
+}  // namespace
+
 Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std::string& name,
                              const std::vector<Value>& positional, const Args& keywords, Progress* progress) const {
     const FunctionSpec& spec = get(plugin, name);
@@ -145,6 +166,8 @@ Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std:
             throw InvalidInput(spec.qualified_name() + ": parameter '" + p.name + "' needs a " + p.object_type +
                                ", got a " + obj.type_name());
     }
+    // cppcheck-suppress unreadVariable ; held, not read: the locks last the call and its log line
+    const auto changing = lock_changed_objects(scene, spec, bound);
     NullProgress null_progress;
     FunctionCall call{scene, bound, progress ? *progress : null_progress};
     Value result;

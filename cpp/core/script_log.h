@@ -13,17 +13,19 @@ public:
     void append(const std::string& line);
     std::vector<std::string> lines() const;
     void clear();
-    // While suspended (e.g. inside a function that itself is logged), appends are dropped.
-    void suspend() { ++suspended_; }
-    void resume() { --suspended_; }
-    bool suspended() const { return suspended_ > 0; }
+    // While suspended (e.g. inside a function that itself is logged),
+    // appends from the suspending thread are dropped. Per thread: a
+    // background job's call must not silence the changes made meanwhile
+    // on the Python thread.
+    void suspend();
+    void resume();
+    bool suspended() const;
     // Called after each append (the scene publishes a ScriptCommand event).
     void set_listener(std::function<void(const std::string&)> fn) { listener_ = std::move(fn); }
 
 private:
     mutable std::mutex mutex_;
     std::vector<std::string> lines_;
-    int suspended_ = 0;
     std::function<void(const std::string&)> listener_;
 };
 
