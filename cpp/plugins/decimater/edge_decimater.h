@@ -5,7 +5,7 @@
 // - threshold sweeps (set_sweep; Forstmann's fast quadric simplification,
 //   which fast-simplification implements): passes over the edges in index
 //   order, each collapsing every legal edge below a threshold that touches
-//   no vertex moved in the same pass. Memory order and no heap: 1.6 s
+//   no vertex moved in the same pass. Memory order and no heap: ~1.5 s
 //   against 3.1 s for the heap on 1.07M -> 100k faces, with a smaller
 //   Hausdorff distance (the collapses of a pass spread over the surface).
 // - a heap of edges (the default of the class): always the cheapest next.
@@ -142,9 +142,10 @@ private:
 
     // The collapse of h if it is legal and keeps the face target: collapses,
     // moves v1 and updates the quadrics; the edges at v0 get prio FLT_MAX,
-    // the edges at v1 are re-evaluated into prio. Returns the faces removed
+    // the edges at v1 are re-evaluated into prio and marked moved in this
+    // pass. Returns the faces removed
     // (0: not collapsed).
-    size_t try_collapse(HH h, size_t nf, size_t nf_target, std::vector<float>& prio) {
+    size_t try_collapse(HH h, size_t nf, size_t nf_target, std::vector<float>& prio, uint32_t pass) {
         const CollapseInfo ci = tests_.info(h);
         const size_t removes = (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
         // One face short of the target only a boundary collapse lands on it.
@@ -158,7 +159,7 @@ private:
         collapse_halfedge(mesh_, h);
         mesh_.set_point(ci.v1, ci.p1);
         this->postprocess_collapse(work);
-        for (auto e2 : mesh_.ve_range(ci.v1)) prio[e2.idx()] = evaluate(e2);
+        for (auto e2 : mesh_.ve_range(ci.v1)) prio[e2.idx()] = evaluate(e2), moved_[e2.idx()] = pass;
         return removes;
     }
 
@@ -180,7 +181,10 @@ private:
 
     size_t run_sweep(size_t nv_target, size_t nf_target, size_t max_collapses, std::vector<float>& prio) {
         const size_t ne = mesh_.n_edges();
-        std::vector<uint32_t> moved(mesh_.n_vertices(), 0);  // pass in which the vertex last moved
+        // Per edge: the pass in which an end of it last moved (the edges at
+        // v1 are those re-evaluated after a collapse, so a check of the edge
+        // alone, in edge order, instead of both its vertices).
+        moved_.assign(ne, 0);
         size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
         double fraction = sweep_;
         for (uint32_t pass = 1; nv > nv_target && nf > nf_target && collapses < max_collapses; ++pass) {
@@ -190,13 +194,9 @@ private:
             if (t < 0.f) break;  // no edge has a priority
             size_t done = 0;
             for (size_t i = 0; i < ne && nv > nv_target && nf > nf_target && collapses < max_collapses; ++i) {
-                if (prio[i] > t || prio[i] == FLT_MAX) continue;
-                const HH h = target_[i];
-                const VH a = mesh_.to_vertex_handle(h), b = mesh_.from_vertex_handle(h);
-                if (moved[a.idx()] == pass || moved[b.idx()] == pass) continue;
-                const size_t removes = try_collapse(h, nf, nf_target, prio);
+                if (prio[i] > t || prio[i] == FLT_MAX || moved_[i] == pass) continue;
+                const size_t removes = try_collapse(target_[i], nf, nf_target, prio, pass);
                 if (!removes) continue;
-                moved[a.idx()] = pass;
                 ++collapses, ++done, --nv;
                 nf -= removes;
                 if (!this->notify_observer(collapses)) return collapses;
@@ -215,6 +215,7 @@ private:
     std::vector<HH> target_;
     EdgeHeap heap_;
     std::vector<float> sample_;
+    std::vector<uint32_t> moved_;
     double sweep_ = 0;
 };
 

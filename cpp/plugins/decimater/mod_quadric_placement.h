@@ -30,7 +30,8 @@ public:
 
     // Whether a face's plane counts by its area (ModQuadricT's weights, the
     // default) or once (Garland & Heckbert's plain sum of squared distances:
-    // finely tessellated parts do not look cheaper to remove).
+    // finely tessellated parts do not look cheaper to remove), with the
+    // boundary planes of add_boundary_planes().
     void set_area_weighted(bool on) { area_weighted_ = on; }
 
     void initialize() override {
@@ -55,6 +56,7 @@ public:
             if (area_weighted_) q *= area;
             q_[a.idx()] += q, q_[b.idx()] += q, q_[c.idx()] += q;
         }
+        if (!area_weighted_) add_boundary_planes();
     }
 
     float collapse_priority(const CollapseInfo& ci) override {
@@ -101,6 +103,29 @@ public:
     }
 
 private:
+    // Garland & Heckbert's boundary constraint: for each boundary edge the
+    // plane through it perpendicular to its face, once, on both ends. Face
+    // planes alone do not see a collapse along a curved boundary (the kept
+    // vertex lies on them), so boundaries would cut their corners.
+    void add_boundary_planes() {
+        const Mesh& m = m_;
+        for (auto h : m.halfedges()) {
+            if (!m.is_boundary(h) || m.status(m.edge_handle(h)).deleted()) continue;
+            const auto f = m.face_handle(m.opposite_halfedge_handle(h));
+            const auto a = m.from_vertex_handle(h), b = m.to_vertex_handle(h);
+            const OpenMesh::Vec3d pa(m.point(a)), pb(m.point(b));
+            const auto fh = m.halfedge_handle(f);
+            const OpenMesh::Vec3d p0(m.point(m.from_vertex_handle(fh))), p1(m.point(m.to_vertex_handle(fh))),
+                p2(m.point(m.to_vertex_handle(m.next_halfedge_handle(fh))));
+            OpenMesh::Vec3d n = (pb - pa) % ((p1 - p0) % (p2 - p0));
+            const double len = n.norm();
+            if (len <= DBL_MIN) continue;
+            n /= len;
+            const Quadric q(n[0], n[1], n[2], -(pa | n));
+            q_[a.idx()] += q, q_[b.idx()] += q;
+        }
+    }
+
     Point solve(const CollapseInfo& ci, const Quadric& q) const {
         if (fixed_[ci.v0.idx()] || fixed_[ci.v1.idx()]) return ci.p1;
         return solve(ci.p0, ci.p1, q);

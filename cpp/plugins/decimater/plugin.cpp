@@ -57,9 +57,9 @@ void add_modules(Dec& dec, FunctionCall& c) {
             decimation::ModQuadricPlacementT<TriMesh>::Handle hq;
             dec.add(hq);
             if (c.has("max_error")) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"));
-            // 'fast': plain plane quadrics (area weights let the fine parts of
-            // a mesh collapse further: Hausdorff 1.76e-4 against 1.61e-4 on
-            // bench_algorithms' igea).
+            // 'fast': plain plane quadrics plus boundary planes (area weights
+            // let the fine parts of a mesh collapse further: Hausdorff 1.76e-4
+            // against 1.61e-4 on bench_algorithms' igea).
             if constexpr (std::is_same_v<Dec, decimation::EdgeDecimaterT<TriMesh>>)
                 dec.module(hq).set_area_weighted(false);
             dec.set_placement(&dec.module(hq), c.get_bool("prevent_flips"));
@@ -183,7 +183,10 @@ Value decimate(FunctionCall& c) {
                 done = run(dec);
             } else if (method == "fast") {
                 decimation::EdgeDecimaterT<TriMesh> dec(mesh);
-                dec.set_sweep(0.4);  // bench_algorithms: fractions 0.25-0.5 give the same error; 0.4 is fastest
+                // bench_algorithms (igea, 1.07M -> 100k faces): fractions 0.4-0.8 give Hausdorff/diag
+                // 1.61e-4-1.69e-4 (1.0: 1.77e-4), fewer passes are faster (0.4: 1.63 s, 0.6: 1.52 s);
+                // above 0.6 fandisk's mean error grows (0.8: 15x the heap's; tests_py).
+                dec.set_sweep(0.6);
                 done = run(dec);
             } else if (method == "heap_openmesh") {
                 D::DecimaterT<TriMesh> dec(mesh);
