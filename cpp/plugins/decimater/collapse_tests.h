@@ -81,7 +81,7 @@ public:
         const bool b0 = m.is_boundary(ci.v0), b1 = m.is_boundary(ci.v1);
         if (b0 && b1 && !is_boundary_he(ci.v0v1) && !is_boundary_he(ci.v1v0)) return false;
         // A tetrahedron's last two faces: vl and vr joined, both of valence 3.
-        if (ci.vl.is_valid() && ci.vr.is_valid() && valence(ci.vl) == 3 && valence(ci.vr) == 3 &&
+        if (ci.vl.is_valid() && ci.vr.is_valid() && valence_is_3(ci.vl) && valence_is_3(ci.vr) &&
             joined(ci.vl, ci.vr))
             return false;
         if (m.status(ci.v0).feature() && !m.status(m.edge_handle(ci.v0v1)).feature()) return false;
@@ -95,10 +95,15 @@ public:
     }
 
 private:
-    size_t valence(VH v) const {
-        size_t n = 0;
-        for (auto h : mesh_.voh_range(v)) (void)h, ++n;
-        return n;
+    // (Stops after the fourth neighbour: most vertices have six.)
+    bool valence_is_3(VH v) const {
+        const HH start = mesh_.halfedge_handle(v);
+        HH h = start;
+        for (int n = 1; n <= 4; ++n) {
+            h = mesh_.cw_rotated_halfedge_handle(h);
+            if (h == start) return n == 3;
+        }
+        return false;
     }
     bool joined(VH a, VH b) const {
         for (auto w : mesh_.vv_range(a))
