@@ -67,8 +67,8 @@ private:
     bool ready() const { return this->is_initialized() && placement_; }
 
     // (Re-)evaluates edge e: its cheaper legal-looking direction keys it
-    // (legality proper is tested when it is taken). Returns
-    // the priority (FLT_MAX: no direction) and sets target_[e].
+    // (legality proper is tested when it is taken). Returns the priority
+    // (FLT_MAX: no direction) and sets target_[e].
     float evaluate(EH e) {
         const HH h0 = mesh_.halfedge_handle(e, 0);
         const VH a = mesh_.to_vertex_handle(h0), b = mesh_.from_vertex_handle(h0);
@@ -109,10 +109,9 @@ private:
             for (size_t i = b; i < end; ++i)
                 if (const EH e{int(i)}; !mesh_.status(e).deleted()) prio[i] = evaluate(e);
         });
-        if (!sweep_)
-            for (size_t i = 0; i < ne; ++i)
-                if (prio[i] != FLT_MAX) heap_.append(int(i), prio[i]);
         if (sweep_ > 0) return run_sweep(nv_target, nf_target, max_collapses, prio);
+        for (size_t i = 0; i < ne; ++i)
+            if (prio[i] != FLT_MAX) heap_.append(int(i), prio[i]);
         heap_.build();
 
         size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
@@ -143,8 +142,7 @@ private:
     // The collapse of h if it is legal and keeps the face target: collapses,
     // moves v1 and updates the quadrics; the edges at v0 get prio FLT_MAX,
     // the edges at v1 are re-evaluated into prio and marked moved in this
-    // pass. Returns the faces removed
-    // (0: not collapsed).
+    // pass. Returns the faces removed (0: not collapsed).
     size_t try_collapse(HH h, size_t nf, size_t nf_target, std::vector<float>& prio, uint32_t pass) {
         const CollapseInfo ci = tests_.info(h);
         const size_t removes = (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
