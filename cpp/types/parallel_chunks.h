@@ -1,5 +1,5 @@
 #pragma once
-// Internal to cpp/types kernels: [0, n) cut into a fixed number of
+// For the cpp/types kernels and the plug-ins: [0, n) cut into a fixed number of
 // contiguous chunks run in parallel on TBB (the project's one parallel
 // runtime). The cut depends only on n and the thread count, and chunk c
 // covers lower indices than chunk c + 1, so per-chunk results joined in

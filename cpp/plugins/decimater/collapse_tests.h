@@ -74,6 +74,7 @@ public:
         // Link condition: v0 and v1 share no neighbour but vl and vr.
         // (v1's neighbours tagged, then v0's looked up: linear, not quadratic.)
         if (tag_.size() < m.n_vertices()) tag_.assign(m.n_vertices(), 0), stamp_ = 0;
+        // cppcheck-suppress knownConditionTrueFalse ; true once the 32-bit stamp wraps
         if (++stamp_ == 0) std::fill(tag_.begin(), tag_.end(), 0), stamp_ = 1;
         for (auto w : m.vv_range(ci.v1)) tag_[w.idx()] = stamp_;
         for (auto w : m.vv_range(ci.v0))
