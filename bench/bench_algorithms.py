@@ -10,11 +10,12 @@ Input: ../shared/data/meshes/igea.ply after one Loop step (our subdivider),
   loop      one Loop step of igea (269k -> 1.07M triangles): subdivider vs
             Open3D subdivide_loop, trimesh.remesh.subdivide_loop
   smooth    10 Laplacian iterations, lambda 0.5 (uniform weights):
-            smoother.smooth (OpenMesh's Jacobi-Laplace, C0, both components)
+            smoother.smooth (C0, both components; our parallel kernel, and
+            method='openmesh', OpenMesh's JacobiLaplaceSmootherT: same bits)
             vs Open3D filter_smooth_laplacian, trimesh.smoothing.filter_laplacian
 
 Our decimation rows: method[:placement] of decimater.decimate, by default
-fast (quadric-optimal edge collapses from a heap of edges), heap:optimal
+fast (quadric-optimal edge collapses in threshold sweeps), heap:optimal
 (the same placement in DecimaterT's vertex-heap algorithm), heap (halfedge
 collapses, DecimaterT's algorithm in our engine), heap_openmesh (OpenMesh's
 DecimaterT itself: same result as heap) and multiple_choice.
@@ -220,14 +221,22 @@ def main() -> int:
     # -- Laplacian smoothing of the 1M mesh
     if "smooth" in tasks:
         print("laplacian smoothing, 10 iterations, lambda 0.5", flush=True)
-        t = float("inf")
-        for _ in range(args.repeat):
-            m = b.mesh(V1, F1, "smoothed")
-            start = time.perf_counter()
-            sc.plugins.smoother.smooth(m, iterations=10, component="tangential_normal", continuity="C0", progress=False)
-            t = min(t, time.perf_counter() - start)
-        t_smooth = t
-        b.row("smooth", "openflipper", t, m.n_faces, b.quality(m, big, diag1), None, "distance to the input")
+        def ours_smooth(method):
+            t = float("inf")
+            for _ in range(args.repeat):
+                m = b.mesh(V1, F1, "smoothed")
+                start = time.perf_counter()
+                sc.plugins.smoother.smooth(m, iterations=10, component="tangential_normal", continuity="C0",
+                                           method=method, progress=False)
+                t = min(t, time.perf_counter() - start)
+            return t, m
+
+        t_smooth, m = ours_smooth("parallel")
+        b.row("smooth", "openflipper", t_smooth, m.n_faces, b.quality(m, big, diag1), None, "distance to the input")
+        t, m_om = ours_smooth("openmesh")
+        same = np.array_equal(np.asarray(m_om.points), np.asarray(m.points))
+        b.row("smooth", "openflipper method=openmesh", t, m_om.n_faces, b.quality(m_om, big, diag1), t_smooth,
+              "same points" if same else "POINTS DIFFER")
         if o3d is not None:
             src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
             t, r = best_of(args.repeat, lambda: src.filter_smooth_laplacian(number_of_iterations=10, lambda_filter=0.5))
