@@ -86,9 +86,10 @@ TEST_P(Smoother, PreserveFeaturesWithMaxDistanceMatchesOpenMesh) {
     expect_bits_equal(smooth("parallel", kw), smooth("openmesh", kw));
 }
 
-// elephant-with-holes: boundaries, one parallel chunk; igea: 134k vertices, several chunks.
+// elephant-with-holes: boundaries, one parallel chunk; horse: 48k vertices, several chunks
+// (igea, 134k, took 3 min under ASan in CI).
 INSTANTIATE_TEST_SUITE_P(Meshes, Smoother,
-                         ::testing::Combine(::testing::Values("elephant-with-holes.off", "igea.ply"),
+                         ::testing::Combine(::testing::Values("elephant-with-holes.off", "horse.ply"),
                                             ::testing::Values("tangential", "normal", "tangential_normal"),
                                             ::testing::Values("C0", "C1")));
 
