@@ -521,6 +521,7 @@ TEST_F(FileIO, LargeMeshNonManifoldVerticesAndEdges) {
     auto plain = build_triangle_mesh(horse);
     for (auto v : plain->mesh().vertices()) ASSERT_FALSE(plain->mesh().is_boundary(v));
     MeshArrays a = horse;
+    a.vertex_normals.clear();  // the vertices added below have none
     const uint32_t apex[2] = {0, nv - 1};
     for (int t = 0; t < 2; ++t) {
         const uint32_t w = uint32_t(a.n_vertices());
@@ -626,4 +627,35 @@ TEST_F(FileIO, BinaryStlStartingWithSolid) {
     std::ofstream(tmp_ / "solid_binary.stl", std::ios::binary) << bytes;
     auto back = load(tmp_ / "solid_binary.stl");
     EXPECT_EQ(n_faces(*back), 100u);
+}
+
+TEST_F(FileIO, AttributeArraysOfTheWrongSizeAreRejected) {
+    MeshArrays a;
+    a.points = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+    a.face_indices = {0, 1, 2, 0, 2, 3};
+    a.face_offsets = {0, 3, 6};
+    EXPECT_EQ(build_triangle_mesh(a)->mesh().n_faces(), 2u);
+    auto rejects = [&](MeshArrays b, const std::string& what) {
+        try {
+            build_mesh(b, false);
+            ADD_FAILURE() << what << ": no error";
+        } catch (const InvalidInput& e) {
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    };
+    MeshArrays b = a;
+    b.face_colors.assign(4, 1.0f);  // one face's worth for two faces
+    rejects(b, "face colors given for 1 faces, the mesh has 2");
+    b = a;
+    b.vertex_colors.assign(4 * 5, 1.0f);
+    rejects(b, "vertex colors given for 5 vertices, the mesh has 4");
+    b = a;
+    b.vertex_normals.assign(3, 0.0);
+    rejects(b, "vertex normals given for 1 vertices");
+    b = a;
+    b.corner_texcoords.assign(2 * 5, 0.0f);
+    rejects(b, "corner texcoords given for 5 face corners, the mesh has 6");
+    b = a;
+    b.face_offsets = {0, 3, 5};
+    rejects(b, "face offsets do not span the face indices");
 }

@@ -29,6 +29,8 @@ const std::map<std::string, std::string> kExpected = {
     {"ply_ascii_index_4e24.ply", "expected an integer"},
     // PLY: "element vertex 0" with x, y, z: the targets were offsets from null data.
     {"ply_zero_vertices_with_faces.ply", "line 15: expected an integer in face 0 of 6"},
+    // PLY: a second "face" element (with colors) after a first one: the face colors were read past their array.
+    {"ply_second_face_element_with_colors.ply", "line 14: element 'face' declared twice"},
     // OFF: an ST vertex with 9 trailing values; the texture coordinates were read past the 8 kept.
     {"off_st_texcoords_after_9_values.off", ""},
     // OM: a next-halfedge index past the halfedges (OpenMesh wrote outside its array).

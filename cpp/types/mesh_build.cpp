@@ -174,8 +174,27 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, FanSplits&
     return true;
 }
 
+// Every attribute array empty or sized for its elements: readers and
+// numpy callers build the arrays separately, and the copies trust them.
+void check_attribute_sizes(const MeshArrays& a) {
+    auto check = [](const auto& v, size_t per, size_t n, const char* what, const char* of_what) {
+        if (!v.empty() && v.size() != per * n)
+            throw InvalidInput(std::string(what) + " given for " + std::to_string(v.size() / per) + " " + of_what +
+                               ", the mesh has " + std::to_string(n));
+    };
+    const size_t nv = a.n_vertices(), nf = a.n_faces();
+    check(a.vertex_normals, 3, nv, "vertex normals", "vertices");
+    check(a.vertex_colors, 4, nv, "vertex colors", "vertices");
+    check(a.vertex_texcoords, 2, nv, "vertex texcoords", "vertices");
+    check(a.face_colors, 4, nf, "face colors", "faces");
+    check(a.corner_texcoords, 2, a.face_indices.size(), "corner texcoords", "face corners");
+    if (nf && (a.face_offsets.front() != 0 || a.face_offsets.back() != a.face_indices.size()))
+        throw InvalidInput("face offsets do not span the face indices");
+}
+
 template <class Obj>
 void fill(Obj& obj, const MeshArrays& a, bool triangulate, BuildReport* report) {
+    check_attribute_sizes(a);
     const size_t nv = a.n_vertices();
     uint32_t top = 0;  // a max first: the loop vectorizes
     for (uint32_t i : a.face_indices) top = std::max(top, i);

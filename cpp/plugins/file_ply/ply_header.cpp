@@ -103,6 +103,7 @@ PlyHeader parse_ply_header(const std::string& path, const char* data, size_t siz
             int64_t count = 0;
             if (w.size() < 3 || !parse_int_token(w[2].data(), w[2].data() + w[2].size(), count) || count < 0)
                 fail("element line needs a name and a non-negative count");
+            if (h.find(std::string(w[1]))) fail("element '" + std::string(w[1]) + "' declared twice");
             h.elements.push_back({std::string(w[1]), uint64_t(count), {}});
         } else if (w[0] == "property") {
             if (h.elements.empty()) fail("property before any element");
