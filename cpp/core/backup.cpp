@@ -45,24 +45,19 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
     if (obj.id() != kNoObject) one_at_a_time = std::unique_lock(change_mutex(obj.id()));
     std::unique_ptr<DataObject> work = obj.clone();
     fn(*work);  // may throw: obj untouched
+    Entry e;
+    e.description = description;
     std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : obj.save_part(update);
     if (part && obj.assign_part(*work, update)) {
-        Entry e;
-        e.description = description;
         e.bytes = part->bytes();
         e.part = std::move(part);
         e.changed = update;
-        push_undo(obj.id(), std::move(e));
     } else {
         obj.swap_data(*work);  // work now holds the state before: the undo step
-        if (obj.id() != kNoObject) {
-            Entry e;
-            e.description = description;
-            e.bytes = work->data_bytes();
-            e.state = std::move(work);
-            push_undo(obj.id(), std::move(e));
-        }
+        e.bytes = work->data_bytes();
+        e.state = std::move(work);
     }
+    if (obj.id() != kNoObject) push_undo(obj.id(), std::move(e));
     if (Scene* s = obj.scene()) s->updated(obj.id(), update);
 }
 

@@ -16,13 +16,13 @@ namespace of {
 
 class Scene;
 using ObjectId = int;
+constexpr ObjectId kNoObject = -1;
 
 // Part of an object's data saved for undo (see DataObject::save_part).
 struct DataPart {
     virtual ~DataPart() = default;
     virtual size_t bytes() const = 0;
 };
-constexpr ObjectId kNoObject = -1;
 
 struct BoundingBox {
     std::array<double, 3> min{0, 0, 0};

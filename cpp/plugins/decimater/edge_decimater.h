@@ -1,14 +1,13 @@
 #pragma once
 // EdgeDecimaterT: Garland & Heckbert's quadric-optimal edge collapses on
 // OpenMesh's BaseDecimaterT (modules, observer) and OpenMesh's
-// connectivity, in one of two orders:
-// - threshold sweeps (set_sweep; Forstmann's fast quadric simplification,
-//   which fast-simplification implements): passes over the edges in index
-//   order, each collapsing every legal edge below a threshold that touches
-//   no vertex moved in the same pass. Memory order and no heap: ~1.5 s
-//   against 3.1 s for the heap on 1.07M -> 100k faces, with a smaller
-//   Hausdorff distance (the collapses of a pass spread over the surface).
-// - a heap of edges (the default of the class): always the cheapest next.
+// connectivity, in threshold sweeps (Forstmann's fast quadric
+// simplification, which fast-simplification implements): passes over the
+// edges in index order, each collapsing every legal edge below a threshold
+// that touches no vertex moved in the same pass. Memory order and no heap:
+// ~1.5 s against 3.1 s for a heap of edges on 1.07M -> 100k faces, with a
+// smaller Hausdorff distance (the collapses of a pass spread over the
+// surface).
 //
 // Why besides FastDecimaterT (DecimaterT's algorithm): after each collapse
 // DecimaterT re-keys every neighbour vertex over all its outgoing
@@ -16,10 +15,10 @@
 // when keying; on 1.07M -> 100k faces that evaluation took ~57% of the run
 // (legality 17%, placement 16%, flips 12%, keying 8%, heap 4%; perf).
 // Here an edge is evaluated once when its quadrics change (~8 per
-// collapse), legality only when it is taken; a heap edge that is not legal
-// waits until a collapse beside it re-evaluates it, a sweep edge until the
-// next pass (the plugin runs another round if the target is not met).
-// Collapses go through collapse_halfedge (OpenMesh's collapse, inlined).
+// collapse), legality only when it is taken; an edge that is not legal
+// waits for the next pass (the plugin runs another round if the target is
+// not met). Collapses go through collapse_halfedge (OpenMesh's collapse,
+// inlined).
 #include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
 #include <algorithm>
 #include <cfloat>
@@ -28,7 +27,6 @@
 
 #include "collapse.h"
 #include "collapse_tests.h"
-#include "edge_heap.h"
 #include "openflipper/types/parallel_chunks.h"
 
 namespace of::decimation {
@@ -45,14 +43,9 @@ public:
     explicit EdgeDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) { tests_.set_normals_from_points(true); }
 
     // p: this decimater's priority module (the only one), which places v1.
-    void set_placement(const ModQuadricPlacementT<Mesh>* p, bool flips) { placement_ = p, tests_.set_placement(p, flips); }
     // Face normals are left stale until the run ends (the flip test takes
     // them from the points); callers update them afterwards.
-    // Threshold sweeps instead of the heap: each pass collapses, in edge
-    // order, every legal edge whose priority is below the pass's threshold
-    // and that touches no vertex moved in this pass; the threshold takes
-    // about `fraction` of the collapses still to do. 0: the heap.
-    void set_sweep(double fraction) { sweep_ = fraction; }
+    void set_placement(const ModQuadricPlacementT<Mesh>* p, bool flips) { placement_ = p, tests_.set_placement(p, flips); }
     size_t decimate_to_faces(size_t nv, size_t nf) {
         if (!ready() || nv >= mesh_.n_vertices() || nf >= mesh_.n_faces()) return 0;
         return run(nv, nf, SIZE_MAX);
@@ -92,51 +85,17 @@ private:
         target_[e.idx()] = target;
         return best;
     }
-    void push_edge(EH e) {
-        const float p = evaluate(e);
-        if (p == FLT_MAX) heap_.remove(e.idx());
-        else heap_.set(e.idx(), p);
-    }
-
     size_t run(size_t nv_target, size_t nf_target, size_t max_collapses) {
         const size_t ne = mesh_.n_edges();
         target_.assign(ne, HH());
-        heap_.reset(ne);
         // The first evaluation of every edge, in parallel (evaluate() writes
-        // only target_[e] and reads the quadrics), then the heap in O(n).
+        // only target_[e] and reads the quadrics).
         std::vector<float> prio(ne, FLT_MAX);
         of::detail::parallel_chunks(ne, 1 << 14, 4, [&](size_t, size_t b, size_t end) {
             for (size_t i = b; i < end; ++i)
                 if (const EH e{int(i)}; !mesh_.status(e).deleted()) prio[i] = evaluate(e);
         });
-        if (sweep_ > 0) return run_sweep(nv_target, nf_target, max_collapses, prio);
-        for (size_t i = 0; i < ne; ++i)
-            if (prio[i] != FLT_MAX) heap_.append(int(i), prio[i]);
-        heap_.build();
-
-        size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
-        while (!heap_.empty() && nv > nv_target && nf > nf_target && collapses < max_collapses) {
-            const EH e(heap_.top());
-            heap_.pop();
-            const HH h = target_[e.idx()];
-            const CollapseInfo ci = tests_.info(h);
-            const size_t removes = (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
-            // One face short of the target only a boundary collapse lands on it.
-            if (nf < nf_target + removes || !tests_.legal(ci)) continue;
-            ++collapses, --nv;
-            nf -= removes;
-            // The edges that vanish leave the heap.
-            for (auto e2 : mesh_.ve_range(ci.v0)) heap_.remove(e2.idx());
-            CollapseInfo work = ci;
-            this->preprocess_collapse(work);
-            collapse_halfedge(mesh_, h);
-            mesh_.set_point(ci.v1, ci.p1);
-            this->postprocess_collapse(work);
-            for (auto e2 : mesh_.ve_range(ci.v1)) push_edge(e2);
-            if (!this->notify_observer(collapses)) break;
-        }
-        heap_.reset(0);
-        return collapses;
+        return run_sweeps(nv_target, nf_target, max_collapses, prio);
     }
 
     // The collapse of h if it is legal and keeps the face target: collapses,
@@ -148,7 +107,7 @@ private:
         const size_t removes = (mesh_.is_boundary(ci.v0v1) || mesh_.is_boundary(ci.v1v0)) ? 1 : 2;
         // One face short of the target only a boundary collapse lands on it.
         // Not legal: tried again next pass (a collapse nearby may have made
-        // it legal; waiting for the edge's own re-evaluation, as the heap
+        // it legal; waiting for the edge's own re-evaluation, as a heap
         // does, gave a larger Hausdorff distance: 1.83e-4 against 1.76e-4).
         if (nf < nf_target + removes || !tests_.legal(ci)) return 0;
         for (auto e2 : mesh_.ve_range(ci.v0)) prio[e2.idx()] = FLT_MAX;
@@ -177,14 +136,14 @@ private:
         return sample_[r];
     }
 
-    size_t run_sweep(size_t nv_target, size_t nf_target, size_t max_collapses, std::vector<float>& prio) {
+    size_t run_sweeps(size_t nv_target, size_t nf_target, size_t max_collapses, std::vector<float>& prio) {
         const size_t ne = mesh_.n_edges();
         // Per edge: the pass in which an end of it last moved (the edges at
         // v1 are those re-evaluated after a collapse, so a check of the edge
         // alone, in edge order, instead of both its vertices).
         moved_.assign(ne, 0);
         size_t nv = mesh_.n_vertices(), nf = mesh_.n_faces(), collapses = 0;
-        double fraction = sweep_;
+        double fraction = kSweepFraction;
         for (uint32_t pass = 1; nv > nv_target && nf > nf_target && collapses < max_collapses; ++pass) {
             const size_t need = std::min({nv - nv_target, (nf - nf_target + 1) / 2, max_collapses - collapses});
             const size_t want = size_t(std::clamp(fraction * double(need), 1.0, double(ne)));
@@ -202,19 +161,24 @@ private:
             // Few collapses (the ones below the threshold were illegal or
             // blocked): take more next pass; none with every edge taken: done.
             if (done == 0 && t == FLT_MAX) break;
-            fraction = 4 * done < want ? 2 * fraction : sweep_;
+            fraction = 4 * done < want ? 2 * fraction : kSweepFraction;
         }
         return collapses;
     }
+
+    // The share of the collapses still to do that a pass's threshold aims
+    // at. bench_algorithms (igea, 1.07M -> 100k faces): 0.4-0.8 give
+    // Hausdorff/diag 1.61e-4-1.69e-4 (1.0: 1.77e-4), fewer passes are
+    // faster (0.4: 1.63 s, 0.6: 1.52 s); above 0.6 fandisk's mean error
+    // grows (0.8: 15x the heap's; tests_py).
+    static constexpr double kSweepFraction = 0.6;
 
     Mesh& mesh_;
     CollapseTests<Mesh> tests_;
     const ModQuadricPlacementT<Mesh>* placement_ = nullptr;
     std::vector<HH> target_;
-    EdgeHeap heap_;
     std::vector<float> sample_;
     std::vector<uint32_t> moved_;
-    double sweep_ = 0;
 };
 
 }  // namespace of::decimation

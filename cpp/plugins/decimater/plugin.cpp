@@ -183,10 +183,6 @@ Value decimate(FunctionCall& c) {
                 done = run(dec);
             } else if (method == "fast") {
                 decimation::EdgeDecimaterT<TriMesh> dec(mesh);
-                // bench_algorithms (igea, 1.07M -> 100k faces): fractions 0.4-0.8 give Hausdorff/diag
-                // 1.61e-4-1.69e-4 (1.0: 1.77e-4), fewer passes are faster (0.4: 1.63 s, 0.6: 1.52 s);
-                // above 0.6 fandisk's mean error grows (0.8: 15x the heap's; tests_py).
-                dec.set_sweep(0.6);
                 done = run(dec);
             } else if (method == "heap_openmesh") {
                 D::DecimaterT<TriMesh> dec(mesh);

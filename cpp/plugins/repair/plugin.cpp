@@ -18,8 +18,9 @@ template <class Obj>
 size_t rebuild(Obj& work, MeshArrays& a) {
     a.vertex_normals.clear();  // stale after merging or flipping: recomputed from the faces
     BuildReport report;
-    if constexpr (std::is_same_v<Obj, TriangleMeshObject>) work.assign_data(*build_triangle_mesh(a, &report));
-    else work.assign_data(*build_poly_mesh(a, &report));
+    // work takes the new mesh's storage (no copy); the temporary takes the old.
+    if constexpr (std::is_same_v<Obj, TriangleMeshObject>) work.swap_data(*build_triangle_mesh(a, &report));
+    else work.swap_data(*build_poly_mesh(a, &report));
     return report.duplicated_vertices;
 }
 
