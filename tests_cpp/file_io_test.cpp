@@ -525,8 +525,11 @@ TEST_F(FileIO, LargeMeshNonManifoldVerticesAndEdges) {
     const uint32_t apex[2] = {0, nv - 1};
     for (int t = 0; t < 2; ++t) {
         const uint32_t w = uint32_t(a.n_vertices());
-        for (int i = 0; i < 3; ++i)
-            for (int d = 0; d < 3; ++d) a.points.push_back(a.points[3 * apex[t] + d] + (i == d ? 0.01 : 0.0));
+        for (int i = 0; i < 3; ++i) {
+            double p[3];
+            for (int d = 0; d < 3; ++d) p[d] = a.points[3 * apex[t] + d] + (i == d ? 0.01 : 0.0);
+            a.points.insert(a.points.end(), p, p + 3);
+        }
         for (uint32_t f : {apex[t], w + 1, w, apex[t], w, w + 2, apex[t], w + 2, w + 1, w, w + 1, w + 2}) a.face_indices.push_back(f);
         for (int f = 0; f < 4; ++f) a.face_offsets.push_back(uint32_t(a.face_indices.size() - 9 + 3 * f));
     }

@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "openflipper/types/point_buffer.h"
+
 namespace of {
 
 struct MeshArrays {
-    std::vector<double> points;          // 3 per vertex
+    PointBuffer points;                  // 3 per vertex
     std::vector<uint32_t> face_offsets;  // CSR: face f uses face_indices[face_offsets[f] .. face_offsets[f+1])
     std::vector<uint32_t> face_indices;  // face_offsets has n_faces + 1 entries (or is empty for no faces)
     std::vector<double> vertex_normals;  // empty or 3 per vertex

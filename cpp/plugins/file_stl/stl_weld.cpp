@@ -33,7 +33,7 @@ uint64_t hash(const T* p) {
 // one slot per two corners (closed meshes have ~6 corners per vertex) and
 // doubles when half full.
 template <class T, class Corner>
-void weld(size_t n, Corner corner, std::vector<double>& points, std::vector<uint32_t>& indices) {
+void weld(size_t n, Corner corner, PointBuffer& points, std::vector<uint32_t>& indices) {
     constexpr uint32_t kEmpty = UINT32_MAX;
     size_t cap = 1024;
     while (cap < n / 2) cap <<= 1;
@@ -74,11 +74,11 @@ void weld(size_t n, Corner corner, std::vector<double>& points, std::vector<uint
 
 }  // namespace
 
-void weld_corners(const double* corners, size_t n, std::vector<double>& points, std::vector<uint32_t>& indices) {
+void weld_corners(const double* corners, size_t n, PointBuffer& points, std::vector<uint32_t>& indices) {
     weld<double>(n, [&](size_t i, double* p) { std::memcpy(p, corners + 3 * i, 3 * sizeof(double)); }, points, indices);
 }
 
-void weld_binary_facets(const char* facets, size_t n, std::vector<double>& points, std::vector<uint32_t>& indices) {
+void weld_binary_facets(const char* facets, size_t n, PointBuffer& points, std::vector<uint32_t>& indices) {
     weld<float>(
         3 * n,
         [&](size_t i, float* p) {

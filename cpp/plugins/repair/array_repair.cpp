@@ -31,8 +31,8 @@ struct CellHash {
     }
 };
 
-template <class T>
-void keep_rows(std::vector<T>& v, size_t width, const std::vector<uint8_t>& keep) {
+template <class Rows>  // a std::vector or a PointBuffer
+void keep_rows(Rows& v, size_t width, const std::vector<uint8_t>& keep) {
     if (v.empty()) return;
     size_t out = 0;
     for (size_t i = 0; i < keep.size(); ++i)
