@@ -88,6 +88,18 @@ py::dict info_dict(const MeshInfo& i) {
     return d;
 }
 
+// The object, alive, with its mesh built: a loaded mesh builds on first
+// use, a C++ loop that runs without the GIL.
+template <class Obj>
+Obj& built(Obj& o) {
+    alive(o);
+    if (!o.is_built()) {
+        py::gil_scoped_release nogil;
+        o.mesh();
+    }
+    return o;
+}
+
 template <class Obj>
 struct SelectionView {
     std::shared_ptr<Obj> obj;
@@ -112,7 +124,7 @@ py::array index_view(std::shared_ptr<const FaceIndexArrays> cache, const std::ve
 
 template <class Obj>
 py::array cached_indices(std::shared_ptr<Obj> self, bool offsets) {
-    auto cache = alive(*self).face_index_arrays();
+    auto cache = built(*self).face_index_arrays();
     auto& vec = offsets ? cache->offsets : cache->indices;
     return index_view(cache, vec, {py::ssize_t(vec.size())});
 }
@@ -146,17 +158,17 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
     std::string sel_name = std::string(name) + "Selection";
     py::class_<Sel>(m, sel_name.c_str(), "Selection masks as writable numpy bool views of the mesh's own storage.")
         .def_property(
-            "vertices", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.vertex_selection_data(), py::ssize_t(o.mesh().n_vertices()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.vertex_selection_data(), o.mesh().n_vertices(), v, "vertex"); })
+            "vertices", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.vertex_selection_data(), py::ssize_t(o.mesh().n_vertices()), storage_owner(o)); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.vertex_selection_data(), o.mesh().n_vertices(), v, "vertex"); })
         .def_property(
-            "edges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.edge_selection_data(), py::ssize_t(o.mesh().n_edges()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.edge_selection_data(), o.mesh().n_edges(), v, "edge"); })
+            "edges", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.edge_selection_data(), py::ssize_t(o.mesh().n_edges()), storage_owner(o)); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.edge_selection_data(), o.mesh().n_edges(), v, "edge"); })
         .def_property(
-            "halfedges", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.halfedge_selection_data(), py::ssize_t(o.mesh().n_halfedges()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.halfedge_selection_data(), o.mesh().n_halfedges(), v, "halfedge"); })
+            "halfedges", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.halfedge_selection_data(), py::ssize_t(o.mesh().n_halfedges()), storage_owner(o)); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.halfedge_selection_data(), o.mesh().n_halfedges(), v, "halfedge"); })
         .def_property(
-            "faces", [](Sel& s) { auto& o = alive(*s.obj); return bool_view(o.face_selection_data(), py::ssize_t(o.mesh().n_faces()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = alive(*s.obj); set_mask(o, o.face_selection_data(), o.mesh().n_faces(), v, "face"); });
+            "faces", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.face_selection_data(), py::ssize_t(o.mesh().n_faces()), storage_owner(o)); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.face_selection_data(), o.mesh().n_faces(), v, "face"); });
 
     py::class_<Obj, DataObject, std::shared_ptr<Obj>> cls(m, name, doc);
     cls.def(py::init<>(), "An empty mesh.")
@@ -186,12 +198,12 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             },
             py::arg("vertices"), py::arg("face_indices"), py::arg("face_offsets"),
             "Builds a mesh from vertices and faces in CSR form (mixed valences). Copies the data.")
-        .def_property_readonly("n_vertices", [](Obj& o) { return alive(o).mesh().n_vertices(); })
-        .def_property_readonly("n_edges", [](Obj& o) { return alive(o).mesh().n_edges(); })
+        .def_property_readonly("n_vertices", [](Obj& o) { return built(o).mesh().n_vertices(); })
+        .def_property_readonly("n_edges", [](Obj& o) { return built(o).mesh().n_edges(); })
         .def(
             "edge_index",
             [](Obj& o, int64_t a, int64_t b) -> int64_t {
-                auto& mesh = alive(o).mesh();
+                auto& mesh = built(o).mesh();
                 int64_t n = int64_t(mesh.n_vertices());
                 for (int64_t v : {a, b})
                     if (v < 0 || v >= n) throw py::index_error("vertex " + std::to_string(v) + " out of range [0, " + std::to_string(n) + ")");
@@ -199,11 +211,15 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 return h.is_valid() ? int64_t(mesh.edge_handle(h).idx()) : -1;
             },
             py::arg("a"), py::arg("b"), "Index of the edge between vertices a and b, or -1 when they are not adjacent.")
-        .def_property_readonly("n_faces", [](Obj& o) { return alive(o).mesh().n_faces(); })
+        .def_property_readonly("n_faces", [](Obj& o) { return alive(o).n_faces(); })
+        .def_property_readonly(
+            "is_built", [](Obj& o) { return alive(o).is_built(); },
+            "False while a loaded mesh holds only its file's arrays: its halfedge structure is built on first use "
+            "(n_faces, bounding box and info() do not build it).")
         .def_property_readonly(
             "points",
             [](std::shared_ptr<Obj> self) {
-                auto& mesh = alive(*self).mesh();
+                auto& mesh = built(*self).mesh();
                 double* p = mesh.n_vertices() ? const_cast<double*>(mesh.points()[0].data()) : nullptr;
                 return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(*self));
             },
@@ -213,7 +229,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def_property_readonly(
             "vertex_normals",
             [](std::shared_ptr<Obj> self) {
-                auto& mesh = alive(*self).mesh();
+                auto& mesh = built(*self).mesh();
                 double* p = mesh.n_vertices() ? const_cast<double*>(mesh.vertex_normals()[0].data()) : nullptr;
                 return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(*self));
             },
@@ -221,7 +237,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def_property_readonly(
             "face_normals",
             [](std::shared_ptr<Obj> self) {
-                auto& mesh = alive(*self).mesh();
+                auto& mesh = built(*self).mesh();
                 auto& vec = mesh.property(mesh.face_normals_pph()).data_vector();
                 double* p = vec.empty() ? nullptr : vec[0].data();
                 return view(p, {py::ssize_t(mesh.n_faces()), 3}, storage_owner(*self));
@@ -230,7 +246,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def_property_readonly(
             "vertex_colors",
             [](std::shared_ptr<Obj> self) -> py::object {
-                auto& mesh = alive(*self).mesh();
+                auto& mesh = built(*self).mesh();
                 if (!mesh.has_vertex_colors()) return py::none();
                 float* p = mesh.n_vertices() ? const_cast<float*>(mesh.vertex_colors()[0].data()) : nullptr;
                 return view(p, {py::ssize_t(mesh.n_vertices()), 4}, storage_owner(*self));
@@ -239,7 +255,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def_property_readonly(
             "face_colors",
             [](std::shared_ptr<Obj> self) -> py::object {
-                auto& mesh = alive(*self).mesh();
+                auto& mesh = built(*self).mesh();
                 if (!mesh.has_face_colors()) return py::none();
                 auto& vec = mesh.property(mesh.face_colors_pph()).data_vector();
                 float* p = vec.empty() ? nullptr : vec[0].data();
@@ -249,7 +265,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def_property_readonly(
             "texcoords",
             [](std::shared_ptr<Obj> self) -> py::object {
-                auto& mesh = alive(*self).mesh();
+                auto& mesh = built(*self).mesh();
                 if (!mesh.has_vertex_texcoords2D()) return py::none();
                 auto& vec = mesh.property(mesh.vertex_texcoords2D_pph()).data_vector();
                 float* p = vec.empty() ? nullptr : vec[0].data();
@@ -259,7 +275,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "set_texcoords",
             [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> uv) {
-                auto& mesh = alive(o).mesh();
+                auto& mesh = built(o).mesh();
                 if (uv.ndim() != 2 || size_t(uv.shape(0)) != mesh.n_vertices() || uv.shape(1) != 2)
                     throw py::value_error("texcoords must have shape (" + std::to_string(mesh.n_vertices()) + ", 2)");
                 mesh.request_vertex_texcoords2D();
@@ -270,7 +286,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def_property_readonly(
             "corner_texcoords",
             [](std::shared_ptr<Obj> self) -> py::object {
-                auto& mesh = alive(*self).mesh();
+                auto& mesh = built(*self).mesh();
                 if (!mesh.has_halfedge_texcoords2D()) return py::none();
                 py::array_t<float> out({py::ssize_t(mesh.n_halfedges() - boundary_halfedges(mesh)), py::ssize_t(2)});
                 float* p = out.mutable_data();
@@ -283,7 +299,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "set_corner_texcoords",
             [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> uv) {
-                auto& mesh = alive(o).mesh();
+                auto& mesh = built(o).mesh();
                 const size_t corners = mesh.n_halfedges() - boundary_halfedges(mesh);
                 if (uv.ndim() != 2 || size_t(uv.shape(0)) != corners || uv.shape(1) != 2)
                     throw py::value_error("corner texcoords must have shape (" + std::to_string(corners) + ", 2): one row per face corner");
@@ -297,7 +313,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "set_vertex_colors",
             [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {
-                auto& mesh = alive(o).mesh();
+                auto& mesh = built(o).mesh();
                 if (c.ndim() != 2 || size_t(c.shape(0)) != mesh.n_vertices() || (c.shape(1) != 3 && c.shape(1) != 4))
                     throw py::value_error("vertex colors must have shape (" + std::to_string(mesh.n_vertices()) + ", 3) or (n, 4)");
                 mesh.request_vertex_colors();
@@ -309,7 +325,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "set_face_colors",
             [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {
-                auto& mesh = alive(o).mesh();
+                auto& mesh = built(o).mesh();
                 if (c.ndim() != 2 || size_t(c.shape(0)) != mesh.n_faces() || (c.shape(1) != 3 && c.shape(1) != 4))
                     throw py::value_error("face colors must have shape (" + std::to_string(mesh.n_faces()) + ", 3) or (f, 4)");
                 mesh.request_face_colors();
@@ -321,7 +337,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "set_points",
             [](Obj& o, py::array P) {
-                auto& mesh = alive(o).mesh();
+                auto& mesh = built(o).mesh();
                 check_numeric(P, "points", false);
                 check_points(P, "points");
                 if (size_t(P.shape(0)) != mesh.n_vertices())
@@ -335,7 +351,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "update_normals",
             [](Obj& o) {
-                alive(o).mesh().update_normals();
+                built(o).mesh().update_normals();
                 if (o.scene()) o.scene()->updated(o.id(), UpdateType::Normals);
             },
             "Recomputes face and vertex normals from the positions.")
@@ -348,7 +364,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "faces_padded",
             [](std::shared_ptr<Obj> self, int fill) {
-                auto cache = alive(*self).face_index_arrays();
+                auto cache = built(*self).face_index_arrays();
                 size_t nf = cache->offsets.size() - 1, width = 0;
                 for (size_t f = 0; f < nf; ++f) width = std::max(width, size_t(cache->offsets[f + 1] - cache->offsets[f]));
                 py::array_t<int32_t> out({py::ssize_t(nf), py::ssize_t(width)});
@@ -366,7 +382,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "info",
             [](std::shared_ptr<Obj> self) {
-                MeshArrays a = to_source_arrays(alive(*self));
+                MeshArrays a = to_source_geometry(alive(*self));
                 MeshInfo info;
                 {
                     py::gil_scoped_release nogil;
@@ -381,7 +397,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         cls.def_property_readonly(
             "faces",
             [](std::shared_ptr<Obj> self) {
-                auto cache = alive(*self).face_index_arrays();
+                auto cache = built(*self).face_index_arrays();
                 return index_view(cache, cache->indices, {py::ssize_t(cache->indices.size() / 3), 3});
             },
             "(f, 3) int32 vertex indices, read-only, cached per topology version.");

@@ -18,10 +18,10 @@ using detail::parallel_chunks;
 
 // Positions and the file's vertex attributes, straight into the
 // property arrays (the mesh already has a.n_vertices() vertices).
+// points_adopted: the mesh already holds a's points (moved in).
 template <class Obj>
-void copy_vertex_attributes(Obj& obj, const MeshArrays& a) {
+void copy_vertex_attributes(Obj& obj, const MeshArrays& a, size_t nv, bool points_adopted = false) {
     auto& mesh = obj.mesh();
-    const size_t nv = a.n_vertices();
     if (!a.vertex_colors.empty()) mesh.request_vertex_colors();
     if (!a.vertex_texcoords.empty()) mesh.request_vertex_texcoords2D();
     auto* pts = mesh.property(mesh.points_pph()).data_vector().data();
@@ -30,10 +30,9 @@ void copy_vertex_attributes(Obj& obj, const MeshArrays& a) {
     auto* col = mesh.has_vertex_colors() ? mesh.property(mesh.vertex_colors_pph()).data_vector().data() : nullptr;
     auto* tex = mesh.has_vertex_texcoords2D() ? mesh.property(mesh.vertex_texcoords2D_pph()).data_vector().data() : nullptr;
     parallel_chunks(nv, 1 << 16, 4, [&](size_t, size_t b, size_t e) {
-        for (size_t v = b; v < e; ++v) {
-            pts[v] = {a.points[3 * v], a.points[3 * v + 1], a.points[3 * v + 2]};
-            src[v] = 0;  // an original vertex
-        }
+        if (!points_adopted)
+            for (size_t v = b; v < e; ++v) pts[v] = {a.points[3 * v], a.points[3 * v + 1], a.points[3 * v + 2]};
+        std::fill(src + b, src + e, 0);  // original vertices
         if (!a.vertex_normals.empty())
             for (size_t v = b; v < e; ++v) nrm[v] = {a.vertex_normals[3 * v], a.vertex_normals[3 * v + 1], a.vertex_normals[3 * v + 2]};
         if (col)
@@ -117,7 +116,7 @@ void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, Build
     auto& mesh = obj.mesh();
     mesh.reserve(a.n_vertices(), c.n_corners(), c.size());
     mesh.resize(a.n_vertices(), 0, 0);
-    copy_vertex_attributes(obj, a);
+    copy_vertex_attributes(obj, a, a.n_vertices());
     const bool face_colors = !a.face_colors.empty();
     if (face_colors) mesh.request_face_colors();
     const bool normals = !a.vertex_normals.empty();
@@ -155,15 +154,18 @@ void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, Build
 // straight into OpenMesh's storage (halfedge_write), with the numbering
 // add_face would give. Returns false, with the mesh untouched, when it
 // cannot be: splits then hold the vertices to split first, if that helps.
+// adopt (a's own points, or null): moved into the mesh instead of copied.
 template <class Obj>
-bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, FanSplits& splits) {
+bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, FanSplits& splits, PointBuffer* adopt = nullptr) {
+    const size_t nv = a.n_vertices();
     CornerTopology t;
-    if (link_corners(c, a.n_vertices(), t, splits) != Linked::Ok) return false;
+    if (link_corners(c, nv, t, splits) != Linked::Ok) return false;
     // Vertices and faces first, with their attributes and normals; then
     // the edges, in the memory the stars leave.
     auto& mesh = obj.mesh();
-    mesh.resize(a.n_vertices(), 0, c.size());
-    copy_vertex_attributes(obj, a);
+    if (adopt) mesh.property(mesh.points_pph()).data_vector().swap(adopt->points());  // resize keeps it
+    mesh.resize(nv, 0, c.size());
+    copy_vertex_attributes(obj, a, nv, adopt != nullptr);
     if (!a.face_colors.empty()) {
         mesh.request_face_colors();
         for (size_t f = 0; f < c.size(); ++f) copy_face_colors(obj, a, c, f, OpenMesh::FaceHandle(int(f)));
@@ -192,8 +194,8 @@ void check_attribute_sizes(const MeshArrays& a) {
         throw InvalidInput("face offsets do not span the face indices");
 }
 
-template <class Obj>
-void fill(Obj& obj, const MeshArrays& a, bool triangulate, BuildReport* report) {
+// What every build needs of its arrays; throws InvalidInput.
+void validate(const MeshArrays& a) {
     check_attribute_sizes(a);
     const size_t nv = a.n_vertices();
     uint32_t top = 0;  // a max first: the loop vectorizes
@@ -202,11 +204,15 @@ void fill(Obj& obj, const MeshArrays& a, bool triangulate, BuildReport* report) 
         for (uint32_t i : a.face_indices)
             if (i >= nv)
                 throw InvalidInput("face index " + std::to_string(i) + " out of range (the mesh has " + std::to_string(nv) + " vertices)");
-    CleanFaces c;
-    clean_faces(a, triangulate, report ? &report->skipped_faces : nullptr, c);
+}
+
+// Builds obj's empty mesh from validated arrays and their cleaned faces.
+template <class Obj>
+void fill(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* report, PointBuffer* adopt = nullptr) {
+    const size_t nv = a.n_vertices();
     auto& mesh = obj.mesh();
     FanSplits splits;
-    if (build_direct(obj, a, c, splits)) return;
+    if (build_direct(obj, a, c, splits, adopt)) return;
     if (!splits.vertex_of.empty()) {
         // Closed fans beside other fans: build from arrays with those split off.
         const MeshArrays b = apply_splits(a, c, splits);
@@ -279,18 +285,31 @@ MeshArrays arrays_of(const Obj& obj, bool source_indices) {
     return a;
 }
 
-}  // namespace
-
-std::unique_ptr<TriangleMeshObject> build_triangle_mesh(const MeshArrays& a, BuildReport* report) {
-    auto obj = std::make_unique<TriangleMeshObject>();
-    fill(*obj, a, true, report);
+template <class Obj>
+std::unique_ptr<Obj> build_now(const MeshArrays& a, bool triangulate, BuildReport* report) {
+    validate(a);
+    CleanFaces c;
+    clean_faces(a, triangulate, report ? &report->skipped_faces : nullptr, c);
+    auto obj = std::make_unique<Obj>();
+    fill(*obj, a, c, report);
     return obj;
 }
 
+template <class Obj>
+void build_from_pending(Obj& obj, PendingMesh& p, BuildReport* report) {
+    const CleanFaces& c = pending_faces(p);
+    if (report) report->skipped_faces = p.skipped_faces;
+    fill(obj, p.arrays, c, report, &p.arrays.points);
+}
+
+}  // namespace
+
+std::unique_ptr<TriangleMeshObject> build_triangle_mesh(const MeshArrays& a, BuildReport* report) {
+    return build_now<TriangleMeshObject>(a, true, report);
+}
+
 std::unique_ptr<PolyMeshObject> build_poly_mesh(const MeshArrays& a, BuildReport* report) {
-    auto obj = std::make_unique<PolyMeshObject>();
-    fill(*obj, a, false, report);
-    return obj;
+    return build_now<PolyMeshObject>(a, false, report);
 }
 
 std::unique_ptr<DataObject> build_mesh(const MeshArrays& a, bool force_triangles, BuildReport* report) {
@@ -298,6 +317,48 @@ std::unique_ptr<DataObject> build_mesh(const MeshArrays& a, bool force_triangles
     return build_poly_mesh(a, report);
 }
 
+std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangles, std::string path, std::string plugin) {
+    validate(a);
+    auto p = std::make_shared<PendingMesh>();
+    p->triangulate = force_triangles || a.all_triangles();
+    p->arrays = std::move(a);
+    p->path = std::move(path);
+    p->plugin = std::move(plugin);
+    if (p->triangulate) return std::make_unique<TriangleMeshObject>(std::move(p));
+    return std::make_unique<PolyMeshObject>(std::move(p));
+}
+
+const CleanFaces& pending_faces(PendingMesh& p) {
+    if (!p.faces) clean_faces(p.arrays, p.triangulate, &p.skipped_faces, p.faces.emplace());
+    return *p.faces;
+}
+
+void build_pending_mesh(TriangleMeshObject& obj, PendingMesh& p, BuildReport* report) { build_from_pending(obj, p, report); }
+void build_pending_mesh(PolyMeshObject& obj, PendingMesh& p, BuildReport* report) { build_from_pending(obj, p, report); }
+
+namespace {
+
+// Pending: the file's points and the faces the mesh will have, which is
+// what the built mesh's source arrays hold.
+template <class Obj>
+MeshArrays source_geometry_of(const Obj& obj) {
+    MeshArrays a;
+    auto of_file = [&](PendingMesh& p) {
+        const CleanFaces& c = pending_faces(p);
+        a.points = p.arrays.points;
+        if (c.size() == 0) return;
+        a.face_offsets.assign(c.offsets, c.offsets + c.size() + 1);
+        a.face_indices.assign(c.corners, c.corners + c.n_corners());
+    };
+    if (obj.with_pending(of_file)) return a;
+    a = arrays_of(obj, true);
+    return {std::move(a.points), std::move(a.face_offsets), std::move(a.face_indices), {}, {}, {}, {}, {}};
+}
+
+}  // namespace
+
+MeshArrays to_source_geometry(const TriangleMeshObject& m) { return source_geometry_of(m); }
+MeshArrays to_source_geometry(const PolyMeshObject& m) { return source_geometry_of(m); }
 MeshArrays to_arrays(const TriangleMeshObject& m) { return arrays_of(m, false); }
 MeshArrays to_arrays(const PolyMeshObject& m) { return arrays_of(m, false); }
 MeshArrays to_source_arrays(const TriangleMeshObject& m) { return arrays_of(m, true); }

@@ -1,6 +1,8 @@
 #include "openflipper/types/mesh_object.h"
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/logger.h"
+#include "openflipper/types/mesh_build.h"
 
 #include <algorithm>
 
@@ -14,6 +16,45 @@ const char* MeshObject<PolyMesh>::kTypeName = "PolyMesh";
 template <class M>
 MeshObject<M>::MeshObject() : DataObject(kTypeName) {
     add_properties();
+}
+
+template <class M>
+MeshObject<M>::MeshObject(std::shared_ptr<PendingMesh> pending) : MeshObject() {
+    pending_ = std::move(pending);
+    pending_flag_.store(pending_ != nullptr, std::memory_order_release);
+}
+
+template <class M>
+MeshObject<M>::~MeshObject() = default;
+
+template <class M>
+void MeshObject<M>::build_pending() const {
+    if (builder_.load() == std::this_thread::get_id()) return;  // mesh() within the build itself
+    std::lock_guard lock(build_mutex_);
+    if (!pending_) return;
+    builder_.store(std::this_thread::get_id());
+    struct Done {
+        const MeshObject* o;
+        ~Done() { o->builder_.store(std::thread::id{}); }
+    } done{this};
+    BuildReport report;
+    build_pending_mesh(const_cast<MeshObject&>(*this), *pending_, &report);
+    const PendingMesh& p = *pending_;
+    if (report.duplicated_vertices)
+        Logger::instance().warning(p.plugin, p.path + ": non-manifold input, " + std::to_string(report.duplicated_vertices) +
+                                                 " vertices duplicated to keep the mesh manifold");
+    if (report.skipped_faces)
+        Logger::instance().warning(p.plugin, p.path + ": " + std::to_string(report.skipped_faces) +
+                                                 " degenerate faces (fewer than 3 distinct vertices) skipped");
+    pending_.reset();
+    pending_flag_.store(false, std::memory_order_release);
+}
+
+template <class M>
+size_t MeshObject<M>::n_faces() const {
+    size_t n = 0;
+    if (with_pending([&](PendingMesh& p) { n = pending_faces(p).size(); })) return n;
+    return mesh().n_faces();
 }
 
 template <class M>
@@ -32,7 +73,12 @@ void MeshObject<M>::add_properties() {
 template <class M>
 BoundingBox MeshObject<M>::bounding_box() const {
     BoundingBox b;
-    for (auto vh : mesh_->vertices()) b.extend(mesh_->point(vh).data());
+    auto of_file = [&](const PendingMesh& p) {  // the same box: a build's split vertices copy positions
+        for (size_t i = 0; i < p.arrays.points.size(); i += 3) b.extend(&p.arrays.points[i]);
+    };
+    if (with_pending(of_file)) return b;
+    const Mesh& m = mesh();
+    for (auto vh : m.vertices()) b.extend(m.point(vh).data());
     return b;
 }
 
@@ -42,7 +88,7 @@ std::unique_ptr<DataObject> MeshObject<M>::clone() const {
     copy_base_into(*copy);
     // OpenMesh's assignment copies connectivity and every property; the
     // property handles are the same because they were added in the same order.
-    *copy->mesh_ = *mesh_;
+    *copy->mesh_ = mesh();
     return copy;
 }
 
@@ -53,8 +99,13 @@ void MeshObject<M>::assign_data(const DataObject& src) {
     if (other == this) return;
     // Into fresh storage: views of the old arrays keep theirs.
     auto fresh = std::make_shared<Mesh>();
-    *fresh = *other->mesh_;  // as clone()
-    mesh_ = std::move(fresh);
+    *fresh = other->mesh();  // as clone()
+    {
+        std::lock_guard lock(build_mutex_);  // replaced, so never built
+        pending_.reset();
+        pending_flag_.store(false, std::memory_order_release);
+        mesh_ = std::move(fresh);
+    }
     drop_face_cache();
 }
 
@@ -63,6 +114,8 @@ void MeshObject<M>::swap_data(DataObject& other_obj) {
     auto* other = dynamic_cast<MeshObject<M>*>(&other_obj);
     if (!other) throw InvalidInput("swap_data: cannot swap a " + other_obj.type_name() + " with a " + type_name());
     if (other == this) return;
+    build_if_pending();
+    other->build_if_pending();
     std::swap(mesh_, other->mesh_);
     drop_face_cache();
     other->drop_face_cache();
@@ -76,6 +129,13 @@ void MeshObject<M>::drop_face_cache() {
 
 template <class M>
 size_t MeshObject<M>::data_bytes() const {
+    size_t bytes = sizeof(*this);
+    auto of_file = [&](const PendingMesh& p) {
+        const MeshArrays& a = p.arrays;
+        bytes += (a.points.size() + a.vertex_normals.size()) * sizeof(double) + (a.face_offsets.size() + a.face_indices.size()) * 4 +
+                 (a.vertex_colors.size() + a.face_colors.size() + a.vertex_texcoords.size() + a.corner_texcoords.size()) * 4;
+    };
+    if (with_pending(of_file)) return bytes;
     // points + normals + status + masks per vertex; connectivity + props per halfedge, edge, face.
     return sizeof(*this) + mesh_->n_vertices() * (2 * sizeof(typename M::Point) + 16) + mesh_->n_halfedges() * 20 +
            mesh_->n_edges() * 4 + mesh_->n_faces() * (sizeof(typename M::Normal) + 8);
@@ -110,6 +170,7 @@ auto& face_normals_of(M& m) { return m.property(m.face_normals_pph()).data_vecto
 template <class M>
 std::unique_ptr<DataPart> MeshObject<M>::save_part(UpdateType update) const {
     if (!is_geometry_part(update)) return nullptr;
+    build_if_pending();
     auto part = std::make_unique<GeometryPart<M>>();
     part->points = points_of(*mesh_);
     part->vertex_normals = vertex_normals_of(*mesh_);
@@ -120,6 +181,7 @@ std::unique_ptr<DataPart> MeshObject<M>::save_part(UpdateType update) const {
 template <class M>
 bool MeshObject<M>::assign_part(const DataObject& src, UpdateType update) {
     auto* other = dynamic_cast<const MeshObject<M>*>(&src);
+    if (other) build_if_pending(), other->build_if_pending();
     if (!other || !is_geometry_part(update) || other->mesh_->n_vertices() != mesh_->n_vertices() ||
         other->mesh_->n_faces() != mesh_->n_faces())
         return false;
@@ -133,6 +195,7 @@ template <class M>
 void MeshObject<M>::swap_part(DataPart& part) {
     auto* g = dynamic_cast<GeometryPart<M>*>(&part);
     if (!g) throw InvalidInput("undo: the saved state is not of a " + type_name());
+    build_if_pending();
     if (g->points.size() != mesh_->n_vertices() || g->face_normals.size() != mesh_->n_faces())
         throw InvalidInput("undo: '" + name() + "' has " + std::to_string(mesh_->n_vertices()) + " vertices and " +
                            std::to_string(mesh_->n_faces()) + " faces, the saved positions are for " +
@@ -146,6 +209,7 @@ void MeshObject<M>::swap_part(DataPart& part) {
 
 template <class M>
 std::shared_ptr<const FaceIndexArrays> MeshObject<M>::face_index_arrays() const {
+    build_if_pending();
     std::lock_guard lock(cache_mutex_);
     uint64_t v = version(UpdateType::Topology);
     if (face_cache_ && face_cache_->topology_version == v) return face_cache_;

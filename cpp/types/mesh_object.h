@@ -4,15 +4,23 @@
 // feature masks stored as uint8 (so numpy can view them as bool without a
 // copy), and a per-vertex source index where a reader had to duplicate
 // vertices to keep the mesh manifold.
+//
+// A mesh read from a file starts pending (see pending_mesh.h): it keeps
+// the file's arrays and builds the OpenMesh structure on the first call of
+// mesh() (from any thread; the build runs once, under a lock).
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "openflipper/core/data_object.h"
 #include "openflipper/types/mesh_traits.h"
 
 namespace of {
+
+struct PendingMesh;
 
 // Face-vertex index arrays in CSR form, built on demand and cached per
 // topology version (for numpy, renderers, BVHs).
@@ -31,11 +39,32 @@ public:
 
     MeshObject();
 
-    Mesh& mesh() { return *mesh_; }
-    const Mesh& mesh() const { return *mesh_; }
+    // A pending mesh of the arrays (validated by the caller, see
+    // make_pending_mesh in mesh_build.h).
+    explicit MeshObject(std::shared_ptr<PendingMesh> pending);
+    ~MeshObject() override;
+
+    Mesh& mesh() { build_if_pending(); return *mesh_; }
+    const Mesh& mesh() const { build_if_pending(); return *mesh_; }
     // The mesh's storage, for numpy views: a view keeps the storage it was
     // made of alive (after a topology change it sees the old arrays).
-    std::shared_ptr<const Mesh> shared_mesh() const { return mesh_; }
+    std::shared_ptr<const Mesh> shared_mesh() const { build_if_pending(); return mesh_; }
+    // False while the mesh still holds only the file's arrays.
+    bool is_built() const { return !pending_flag_.load(std::memory_order_acquire); }
+
+    // Answered without building a pending mesh: the faces as the mesh
+    // will have them (degenerate ones dropped). The vertex count is not:
+    // the build may split non-manifold vertices.
+    size_t n_faces() const;
+    // Runs f on the pending arrays, under the build lock, and returns true;
+    // false, without calling f, once the mesh is built.
+    template <class F>
+    bool with_pending(F&& f) const {
+        std::lock_guard lock(build_mutex_);
+        if (!pending_) return false;
+        f(*pending_);
+        return true;
+    }
 
     BoundingBox bounding_box() const override;
     std::unique_ptr<DataObject> clone() const override;
@@ -61,14 +90,14 @@ public:
     OpenMesh::VPropHandleT<int> vertex_source_index() const { return v_source_; }
 
     // Raw pointers to the uint8 masks (for numpy views); valid until the next topology change.
-    uint8_t* vertex_selection_data() { return mask_data(v_selected_, mesh_->n_vertices()); }
-    uint8_t* edge_selection_data() { return mask_data(e_selected_, mesh_->n_edges()); }
-    uint8_t* halfedge_selection_data() { return mask_data(h_selected_, mesh_->n_halfedges()); }
-    uint8_t* face_selection_data() { return mask_data(f_selected_, mesh_->n_faces()); }
+    uint8_t* vertex_selection_data() { return mask_data(v_selected_, mesh().n_vertices()); }
+    uint8_t* edge_selection_data() { return mask_data(e_selected_, mesh().n_edges()); }
+    uint8_t* halfedge_selection_data() { return mask_data(h_selected_, mesh().n_halfedges()); }
+    uint8_t* face_selection_data() { return mask_data(f_selected_, mesh().n_faces()); }
 
     // Whether vertex colors / face colors / normals carry data.
-    bool has_vertex_colors() const { return mesh_->has_vertex_colors(); }
-    bool has_face_colors() const { return mesh_->has_face_colors(); }
+    bool has_vertex_colors() const { return mesh().has_vertex_colors(); }
+    bool has_face_colors() const { return mesh().has_face_colors(); }
 
     // The cached face index arrays, rebuilt if the topology changed since.
     std::shared_ptr<const FaceIndexArrays> face_index_arrays() const;
@@ -80,6 +109,10 @@ private:
     }
     void add_properties();
     void drop_face_cache();
+    void build_if_pending() const {
+        if (pending_flag_.load(std::memory_order_acquire)) build_pending();
+    }
+    void build_pending() const;
 
     std::shared_ptr<Mesh> mesh_ = std::make_shared<Mesh>();
     OpenMesh::VPropHandleT<uint8_t> v_selected_, v_feature_;
@@ -89,6 +122,12 @@ private:
     OpenMesh::VPropHandleT<int> v_source_;
     mutable std::mutex cache_mutex_;
     mutable std::shared_ptr<const FaceIndexArrays> face_cache_;
+    // The lazy build: pending_ is set (and pending_flag_ true) until the
+    // first mesh() builds; builder_ lets the build itself call mesh().
+    mutable std::mutex build_mutex_;
+    mutable std::shared_ptr<PendingMesh> pending_;
+    mutable std::atomic<bool> pending_flag_{false};
+    mutable std::atomic<std::thread::id> builder_{};
 };
 
 using TriangleMeshObject = MeshObject<TriMesh>;

@@ -1,7 +1,6 @@
 #include "openflipper/plugins/file_common/mesh_result.h"
 
 #include "openflipper/core/errors.h"
-#include "openflipper/core/logger.h"
 #include "openflipper/types/mesh_build.h"
 
 namespace of::io {
@@ -19,20 +18,12 @@ std::unique_ptr<DataObject> make_mesh_object(MeshArrays&& a, const FileOptions& 
                                              const std::string& plugin) {
     if (a.n_vertices() == 0) throw FileFormatError(path, "", "no vertices");
     if (opts.prefer_type == "PointCloud") return point_cloud_from_arrays(std::move(a));
-    BuildReport report;
-    std::unique_ptr<DataObject> obj;
     try {
-        obj = build_mesh(a, opts.force_triangles, &report);
+        // Built on first use; its warnings (split vertices, skipped faces) come then.
+        return make_pending_mesh(std::move(a), opts.force_triangles, path, plugin);
     } catch (const InvalidInput& e) {
         throw FileFormatError(path, "", e.what());
     }
-    if (report.duplicated_vertices)
-        Logger::instance().warning(plugin, path + ": non-manifold input, " + std::to_string(report.duplicated_vertices) +
-                                               " vertices duplicated to keep the mesh manifold");
-    if (report.skipped_faces)
-        Logger::instance().warning(plugin, path + ": " + std::to_string(report.skipped_faces) +
-                                               " degenerate faces (fewer than 3 distinct vertices) skipped");
-    return obj;
 }
 
 }  // namespace of::io

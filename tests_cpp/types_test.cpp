@@ -1,0 +1,132 @@
+// The lazy build of loaded meshes (pending_mesh.h, MeshObject): the built
+// mesh equals one built at once, the file's point buffer becomes the
+// mesh's own, and concurrent first uses build once.
+#include <gtest/gtest.h>
+
+#include <thread>
+#include <vector>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/types/mesh_build.h"
+
+using namespace of;
+
+namespace {
+
+// A closed octahedron (manifold), plus a duplicate and a degenerate face when asked.
+MeshArrays octahedron(bool degenerate = false) {
+    MeshArrays a;
+    a.points = {1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1, 0, 0, -1};
+    a.face_indices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+    if (degenerate) a.face_indices.insert(a.face_indices.end(), {0, 0, 1});
+    for (uint32_t f = 0; f <= a.face_indices.size() / 3; ++f) a.face_offsets.push_back(3 * f);
+    return a;
+}
+
+// Two tetrahedra sharing one vertex: the build splits it.
+MeshArrays bowtie() {
+    MeshArrays a;
+    a.points = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, -1, 0, 0, 0, -1, 0, 0, 0, -1};
+    a.face_indices = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3, 0, 5, 4, 0, 4, 6, 0, 6, 5, 4, 5, 6};
+    for (uint32_t f = 0; f <= a.face_indices.size() / 3; ++f) a.face_offsets.push_back(3 * f);
+    return a;
+}
+
+TriangleMeshObject& tri(std::unique_ptr<DataObject>& o) {
+    auto* t = as_triangle_mesh(o.get());
+    EXPECT_NE(t, nullptr);
+    return *t;
+}
+
+void expect_same_mesh(const TriangleMeshObject& a, const TriangleMeshObject& b) {
+    const MeshArrays x = to_arrays(a), y = to_arrays(b);
+    EXPECT_EQ(x.points, y.points);
+    EXPECT_EQ(x.face_offsets, y.face_offsets);
+    EXPECT_EQ(x.face_indices, y.face_indices);
+    EXPECT_EQ(x.vertex_normals, y.vertex_normals);
+    EXPECT_EQ(a.mesh().n_edges(), b.mesh().n_edges());
+}
+
+}  // namespace
+
+TEST(PendingMesh, AnswersCountsAndBoxWithoutBuilding) {
+    auto o = make_pending_mesh(octahedron(true), false, "octa.off", "test");
+    auto& m = tri(o);
+    EXPECT_FALSE(m.is_built());
+    EXPECT_EQ(m.n_faces(), 8u);  // the degenerate face is dropped, as the build drops it
+    const BoundingBox b = m.bounding_box();
+    EXPECT_TRUE(b.valid);
+    EXPECT_EQ(b.min[0], -1.0);
+    EXPECT_EQ(b.max[2], 1.0);
+    const MeshArrays g = to_source_geometry(m);
+    EXPECT_EQ(g.n_faces(), 8u);
+    EXPECT_FALSE(m.is_built());
+    EXPECT_EQ(m.mesh().n_faces(), 8u);  // mesh() builds
+    EXPECT_TRUE(m.is_built());
+    const MeshArrays built = to_source_geometry(m);
+    EXPECT_EQ(built.points, g.points);
+    EXPECT_EQ(built.face_indices, g.face_indices);
+}
+
+TEST(PendingMesh, BuildEqualsEagerBuildAndAdoptsThePoints) {
+    MeshArrays a = octahedron();
+    auto eager = build_triangle_mesh(a);
+    auto o = make_pending_mesh(MeshArrays(a), false, "octa.off", "test");
+    auto& m = tri(o);
+    const double* file_points = nullptr;
+    m.with_pending([&](PendingMesh& p) { file_points = p.arrays.points.data(); });
+    ASSERT_NE(file_points, nullptr);
+    expect_same_mesh(m, *eager);
+    EXPECT_EQ(m.mesh().points()[0].data(), file_points);  // moved in, not copied
+}
+
+TEST(PendingMesh, NonManifoldInputSplitsOnBuild) {
+    auto eager = build_triangle_mesh(bowtie());
+    auto o = make_pending_mesh(bowtie(), false, "bowtie.off", "test");
+    auto& m = tri(o);
+    EXPECT_EQ(m.n_faces(), 8u);
+    EXPECT_EQ(m.mesh().n_vertices(), 8u);  // the shared vertex split in two
+    expect_same_mesh(m, *eager);
+    // info's geometry maps the split back: the file's 7 vertices
+    EXPECT_EQ(to_source_geometry(m).n_vertices(), 7u);
+}
+
+TEST(PendingMesh, ConcurrentFirstUsesBuildOnce) {
+    auto o = make_pending_mesh(octahedron(), false, "octa.off", "test");
+    auto& m = tri(o);
+    std::vector<std::thread> threads;
+    std::vector<const void*> seen(8);
+    for (size_t i = 0; i < seen.size(); ++i)
+        threads.emplace_back([&, i] { seen[i] = m.mesh().points(); });
+    for (auto& t : threads) t.join();
+    for (const void* p : seen) EXPECT_EQ(p, seen[0]);
+    EXPECT_EQ(m.mesh().n_edges(), 12u);
+}
+
+TEST(PendingMesh, CloneAndSwapBuildFirst) {
+    auto o = make_pending_mesh(octahedron(), false, "octa.off", "test");
+    auto& m = tri(o);
+    auto copy = m.clone();
+    EXPECT_TRUE(m.is_built());
+    expect_same_mesh(m, tri(copy));
+    auto other = make_pending_mesh(bowtie(), false, "bowtie.off", "test");
+    m.swap_data(*other);
+    EXPECT_EQ(m.mesh().n_vertices(), 8u);
+    EXPECT_EQ(tri(other).mesh().n_vertices(), 6u);
+}
+
+TEST(PendingMesh, AssignReplacesThePendingArrays) {
+    auto o = make_pending_mesh(octahedron(), false, "octa.off", "test");
+    auto& m = tri(o);
+    auto b = build_triangle_mesh(bowtie());
+    m.assign_data(*b);
+    EXPECT_TRUE(m.is_built());
+    EXPECT_EQ(m.n_faces(), 8u);
+    EXPECT_EQ(m.mesh().n_vertices(), 8u);
+}
+
+TEST(PendingMesh, BadIndicesFailAtOnce) {
+    MeshArrays a = octahedron();
+    a.face_indices[4] = 99;
+    EXPECT_THROW(make_pending_mesh(std::move(a), false, "bad.off", "test"), InvalidInput);
+}
