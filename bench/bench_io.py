@@ -7,7 +7,8 @@ The mesh is ../shared/data/meshes/igea.ply after one Loop subdivision
 Each measurement runs in its own subprocess (fresh heap, warmed up on a
 small file first); the time is the fastest of --repeat loads, the memory
 is the growth of the process's peak RSS (VmHWM) during the loads, per
-triangle. Targets (issue 2): at least 2x faster than the fastest peer and
+triangle. `openflipper` is scene.load (parse and validate; the halfedge
+mesh is built on first use), `of+build` adds that first use (m.points). Targets (issue 2): at least 2x faster than the fastest peer and
 within 3x of the raw read, for every format.
 
     PYTHONPATH=<build>/pydev python bench/bench_io.py [--repeat 5] [--dir DIR]
@@ -25,18 +26,21 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT.parent / "shared" / "data"
 FORMATS = ["ply", "obj", "stl", "off"]
-READERS = ["openflipper", "openmesh", "open3d", "trimesh", "raw"]
+READERS = ["openflipper", "of+build", "openmesh", "open3d", "trimesh", "raw"]
 
 # Runs in a subprocess: python -c MEASURE reader path repeat warmup
 MEASURE = r"""
 import json, sys, time
 reader, path, repeat, warm = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
-if reader == "openflipper":
+if reader in ("openflipper", "of+build"):
     import openflipper as of
     scene = of.Scene()
+    build = reader == "of+build"
     def load(p):
         m = scene.load(p)
         n = m.n_faces
+        if build:  # first use: the halfedge structure, normals, the points view
+            m.points
         scene.remove(m)
         return n
 elif reader == "trimesh":
@@ -143,7 +147,7 @@ def main() -> int:
     for r in args.readers.split(","):
         if r not in READERS:
             ap.error(f"unknown reader {r!r} (known: {', '.join(READERS)})")
-        err = "" if r in ("openflipper", "openmesh", "raw") else import_error(r)
+        err = "" if r in ("openflipper", "of+build", "openmesh", "raw") else import_error(r)
         if err:
             print(f"note: {r} skipped, it cannot be imported (pip install {r}): {err}")
         else:
@@ -173,14 +177,17 @@ def main() -> int:
             ratio = r["seconds"] / ours if ours else float("nan")
             per_tri = r["peak_bytes"] / tris
             print(f"{fmt:6} {reader:12} {size:7.1f} {1000 * r['seconds']:9.1f} {ratio:8.2f} {per_tri:7.0f}")
-        peers = {k: v["seconds"] for k, v in res.items() if k not in ("openflipper", "raw")}
+        peers = {k: v["seconds"] for k, v in res.items() if k not in ("openflipper", "of+build", "raw")}
         if ours and peers:
             fastest = min(peers, key=peers.get)
-            summary.append((fmt, fastest, peers[fastest] / ours, ours / res["raw"]["seconds"] if "raw" in res else float("nan")))
+            raw = res["raw"]["seconds"] if "raw" in res else float("nan")
+            built = res.get("of+build", {}).get("seconds", float("nan"))
+            summary.append((fmt, fastest, peers[fastest] / ours, ours / raw, peers[fastest] / built))
         print()
-    print(f"{'format':6} {'fastest peer':12} {'speedup':>8} {'target':>7} {'x raw':>7} {'target':>7}")
-    for fmt, peer, speedup, vs_raw in summary:
-        print(f"{fmt:6} {peer:12} {speedup:8.2f} {'>=2':>7} {vs_raw:7.2f} {'<=3':>7}")
+    print("speedup: the fastest peer's time / our load; built: the same with our first use (halfedges + normals) added")
+    print(f"{'format':6} {'fastest peer':12} {'speedup':>8} {'target':>7} {'x raw':>7} {'target':>7} {'built':>7}")
+    for fmt, peer, speedup, vs_raw, vs_built in summary:
+        print(f"{fmt:6} {peer:12} {speedup:8.2f} {'>=2':>7} {vs_raw:7.2f} {'<=3':>7} {vs_built:7.2f}")
     if not args.dir:
         shutil.rmtree(workdir, ignore_errors=True)
     return 0

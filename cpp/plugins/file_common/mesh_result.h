@@ -1,8 +1,10 @@
 #pragma once
 // The last step of every mesh reader: arrays -> the object the caller asked
 // for (TriangleMesh / PolyMesh through build_mesh, or a PointCloud of the
-// vertices when FileOptions::prefer_type is "PointCloud"). Vertex splits and
-// skipped degenerate faces are logged as warnings under the plug-in's name.
+// vertices when FileOptions::prefer_type is "PointCloud"). A mesh comes
+// back pending (validated now, built on first use, see pending_mesh.h);
+// the build logs vertex splits and skipped degenerate faces as warnings
+// under the plug-in's name.
 #include <memory>
 #include <string>
 
