@@ -107,3 +107,17 @@ def test_script_log_replay_of_a_pending_load(tmp_path):
     (r,) = replayed.objects
     assert not r.is_built
     assert np.array_equal(r.points, m.points)
+
+
+def test_build_in_a_job_while_python_asks(caplog):
+    # The job's first use builds (and warns: truck.obj is non-manifold)
+    # while this thread, holding the GIL, asks the pending mesh questions.
+    scene = of.Scene()
+    m = scene.load(DATA / "meshes" / "truck.obj")
+    with caplog.at_level(logging.WARNING, logger="openflipper"):
+        job = scene.plugins.smoother.smooth(m, iterations=2, background=True)
+        counts = {m.n_faces for _ in range(200)}
+        job.result()
+    assert counts == {m.n_faces}
+    assert m.is_built
+    assert any("non-manifold input" in r.getMessage() for r in caplog.records)

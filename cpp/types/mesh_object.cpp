@@ -30,24 +30,28 @@ MeshObject<M>::~MeshObject() = default;
 template <class M>
 void MeshObject<M>::build_pending() const {
     if (builder_.load() == std::this_thread::get_id()) return;  // mesh() within the build itself
-    std::lock_guard lock(build_mutex_);
-    if (!pending_) return;
-    builder_.store(std::this_thread::get_id());
-    struct Done {
-        const MeshObject* o;
-        ~Done() { o->builder_.store(std::thread::id{}); }
-    } done{this};
     BuildReport report;
-    build_pending_mesh(const_cast<MeshObject&>(*this), *pending_, &report);
-    const PendingMesh& p = *pending_;
+    std::shared_ptr<PendingMesh> built;
+    {
+        std::lock_guard lock(build_mutex_);
+        if (!pending_) return;
+        builder_.store(std::this_thread::get_id());
+        struct Done {
+            const MeshObject* o;
+            ~Done() { o->builder_.store(std::thread::id{}); }
+        } done{this};
+        build_pending_mesh(const_cast<MeshObject&>(*this), *pending_, &report);
+        built = std::move(pending_);
+        pending_flag_.store(false, std::memory_order_release);
+    }
+    // Logged after the lock: a log sink may wait for Python's GIL, whose
+    // holder may be waiting for this lock.
     if (report.duplicated_vertices)
-        Logger::instance().warning(p.plugin, p.path + ": non-manifold input, " + std::to_string(report.duplicated_vertices) +
-                                                 " vertices duplicated to keep the mesh manifold");
+        Logger::instance().warning(built->plugin, built->path + ": non-manifold input, " + std::to_string(report.duplicated_vertices) +
+                                                      " vertices duplicated to keep the mesh manifold");
     if (report.skipped_faces)
-        Logger::instance().warning(p.plugin, p.path + ": " + std::to_string(report.skipped_faces) +
-                                                 " degenerate faces (fewer than 3 distinct vertices) skipped");
-    pending_.reset();
-    pending_flag_.store(false, std::memory_order_release);
+        Logger::instance().warning(built->plugin, built->path + ": " + std::to_string(report.skipped_faces) +
+                                                      " degenerate faces (fewer than 3 distinct vertices) skipped");
 }
 
 template <class M>
