@@ -6,8 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -661,4 +663,203 @@ TEST_F(FileIO, AttributeArraysOfTheWrongSizeAreRejected) {
     b = a;
     b.face_offsets = {0, 3, 5};
     rejects(b, "face offsets do not span the face indices");
+}
+
+// A w x h grid (two triangles per cell) as a binary PLY, to check the PLY
+// reader's fast paths (fixed-size vertex rows in one pass, faces as
+// `list uchar int|uint` triangles in parallel chunks) against its general
+// reader, which other list types take.
+namespace {
+
+struct GridPly {
+    int w = 2, h = 66000;  // 132000 vertices, 131998 faces: two parallel chunks of each
+    bool big = false;
+    std::string coord = "float";   // type of x, y, z
+    bool extras = false;           // nx before x, red between y and z, a double after z
+    std::string list = "uchar int";  // count and index types of vertex_indices
+    // Corners of face f, editable (a count other than 3, a bad index).
+    std::function<void(size_t f, std::vector<int64_t>& corners)> edit;
+
+    size_t n_vertices() const { return size_t(w) * size_t(h); }
+    size_t n_faces() const { return 2 * size_t(w - 1) * size_t(h - 1); }
+    double coordinate(size_t v, int axis) const {  // exact in float: multiples of 1/4 below 2^16
+        const double c[3] = {double(v % size_t(w)), 0.25 * double(v / size_t(w)), 0.5 * double((v * 7) % 13)};
+        return c[axis];
+    }
+    std::string header_text() const {
+        std::string s = std::string("ply\nformat binary_") + (big ? "big" : "little") + "_endian 1.0\nelement vertex " +
+                        std::to_string(n_vertices()) + "\n";
+        if (extras) s += "property float nx\n";
+        s += "property " + coord + " x\nproperty " + coord + " y\n";
+        if (extras) s += "property uchar red\n";
+        s += "property " + coord + " z\n";
+        if (extras) s += "property double quality\n";
+        return s + "element face " + std::to_string(n_faces()) + "\nproperty list " + list +
+               " vertex_indices\nend_header\n";
+    }
+    size_t vertex_bytes() const {
+        const size_t c = coord == "double" ? 8 : 4;
+        return n_vertices() * (3 * c + (extras ? 4 + 1 + 8 : 0));
+    }
+    std::string bytes() const {
+        std::string out = header_text();
+        auto put = [&](const std::string& type, double v) {
+            char b[8];
+            size_t n = 0;
+            auto raw = [&](auto x) {
+                n = sizeof x;
+                std::memcpy(b, &x, n);
+            };
+            if (type == "float") raw(float(v));
+            else if (type == "double") raw(v);
+            else if (type == "uchar") raw(uint8_t(v));
+            else if (type == "int") raw(int32_t(v));
+            else if (type == "uint") raw(uint32_t(int64_t(v)));
+            else ADD_FAILURE() << type;
+            if (big) std::reverse(b, b + n);
+            out.append(b, n);
+        };
+        for (size_t v = 0; v < n_vertices(); ++v) {
+            if (extras) put("float", 1.0);
+            put(coord, coordinate(v, 0));
+            put(coord, coordinate(v, 1));
+            if (extras) put("uchar", double(v % 256));
+            put(coord, coordinate(v, 2));
+            if (extras) put("double", -double(v));
+        }
+        const std::string count_type = list.substr(0, list.find(' ')), index_type = list.substr(list.find(' ') + 1);
+        size_t f = 0;
+        for (int j = 0; j + 1 < h; ++j)
+            for (int i = 0; i + 1 < w; ++i) {
+                const int64_t a = int64_t(j) * w + i, b = a + 1, c = a + w, d = c + 1;
+                for (std::vector<int64_t> corners : {std::vector<int64_t>{a, b, d}, std::vector<int64_t>{a, d, c}}) {
+                    if (edit) edit(f, corners);
+                    put(count_type, double(corners.size()));
+                    for (int64_t k : corners) put(index_type, double(k));
+                    ++f;
+                }
+            }
+        return out;
+    }
+};
+
+// Loads g as written and with `list int int` (the general reader): the same
+// arrays, and the coordinates that were written.
+void expect_fast_equals_general(const GridPly& g, const fs::path& dir, size_t expected_faces) {
+    GridPly general = g;
+    general.list = "int int";
+    std::ofstream(dir / "fast.ply", std::ios::binary) << g.bytes();
+    std::ofstream(dir / "general.ply", std::ios::binary) << general.bytes();
+    const MeshArrays a = arrays(*load(dir / "fast.ply")), b = arrays(*load(dir / "general.ply"));
+    ASSERT_EQ(a.n_vertices(), g.n_vertices());
+    EXPECT_EQ(a.n_faces(), expected_faces);
+    EXPECT_TRUE(a.points == b.points);
+    EXPECT_EQ(a.face_offsets, b.face_offsets);
+    EXPECT_EQ(a.face_indices, b.face_indices);
+    EXPECT_EQ(a.vertex_normals, b.vertex_normals);
+    EXPECT_EQ(a.vertex_colors, b.vertex_colors);
+    size_t wrong = 0;
+    for (size_t v = 0; v < g.n_vertices(); ++v)
+        for (int k = 0; k < 3; ++k) wrong += a.points[3 * v + size_t(k)] != g.coordinate(v, k);
+    EXPECT_EQ(wrong, 0u);
+}
+
+}  // namespace
+
+TEST_F(FileIO, PlyFastPathsMatchTheGeneralReader) {
+    GridPly g;  // little endian float, several chunks
+    expect_fast_equals_general(g, tmp_, g.n_faces());
+    g.list = "uchar uint";
+    expect_fast_equals_general(g, tmp_, g.n_faces());
+    GridPly small;  // one chunk; big endian, doubles, extra vertex properties around x, y, z
+    small.w = 9;
+    small.h = 7;
+    for (bool big : {false, true})
+        for (const char* coord : {"float", "double"})
+            for (bool extras : {false, true}) {
+                small.big = big;
+                small.coord = coord;
+                small.extras = extras;
+                SCOPED_TRACE(std::string(coord) + (big ? " big" : " little") + (extras ? " extras" : ""));
+                expect_fast_equals_general(small, tmp_, small.n_faces());
+            }
+}
+
+// Counts other than 3 in the middle of a big face block: the fast path
+// gives the block back to the general reader, which reads it as always.
+TEST_F(FileIO, PlyFastPathFallsBackOnOtherCounts) {
+    GridPly g;
+    g.edit = [](size_t f, std::vector<int64_t>& c) {
+        if (f == 100000) c.pop_back();  // a 2-corner face: skipped
+    };
+    expect_fast_equals_general(g, tmp_, g.n_faces() - 1);
+    g.edit = [](size_t f, std::vector<int64_t>& c) {
+        if (f == 80000) c.push_back(c[0] + 2);  // a cell's first triangle (a, b, d) becomes its quad (a, b, d, c)
+        if (f == 80001) c.clear();              // and its second one an empty face (skipped)
+    };
+    expect_fast_equals_general(g, tmp_, g.n_faces() - 1);
+    EXPECT_EQ(load(tmp_ / "fast.ply")->type_name(), "PolyMesh");
+}
+
+TEST_F(FileIO, PlyFastPathKeepsTheGeneralErrors) {
+    auto message = [&](const GridPly& g, size_t cut = 0) {
+        std::string bytes = g.bytes();
+        if (cut) bytes.resize(cut);
+        std::ofstream(tmp_ / "e.ply", std::ios::binary) << bytes;
+        try {
+            load(tmp_ / "e.ply");
+        } catch (const FileFormatError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    GridPly g;
+    auto faces_at = [&] { return g.header_text().size() + g.vertex_bytes(); };
+    const std::string of_faces = " in face 120000 of 131998";
+    // The byte is that of the face's first index (after its count), as the general reader reports it.
+    const std::string at = ":byte " + std::to_string(faces_at() + 13 * 120000 + 1) + ": vertex index ";
+    for (int64_t bad : {int64_t(132000), int64_t(-1), int64_t(INT32_MIN)}) {
+        g.edit = [bad](size_t f, std::vector<int64_t>& c) {
+            if (f == 120000) c[1] = bad;
+        };
+        const std::string expected = at + std::to_string(bad) + " out of range (132000 vertices)" + of_faces;
+        EXPECT_NE(message(g).find(expected), std::string::npos) << message(g);
+    }
+    g.list = "uchar uint";  // one header byte more
+    g.edit = [](size_t f, std::vector<int64_t>& c) {
+        if (f == 120000) c[2] = 0xffffffff;
+    };
+    const std::string at_uint = ":byte " + std::to_string(faces_at() + 13 * 120000 + 1) + ": vertex index ";
+    EXPECT_NE(message(g).find(at_uint + "4294967295 out of range (132000 vertices)" + of_faces), std::string::npos)
+        << message(g);
+    g.edit = nullptr;
+    // Cut inside the face block (the fast path does not start): the byte where the indices stop.
+    const size_t cut = faces_at() + 13 * 70000 + 5;
+    const std::string truncated = ":byte " + std::to_string(cut - 4) + ": unexpected end of file while reading face indices";
+    EXPECT_NE(message(g, cut).find(truncated), std::string::npos) << message(g, cut);
+}
+
+// Float vertex indices beyond int64 (the PLY fuzzer's UBSan find:
+// converting them was undefined) are errors naming the face.
+TEST_F(FileIO, PlyHugeFloatIndicesAreErrors) {
+    auto message = [&](float index) {
+        std::string bytes =
+            "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+            "property float z\nelement face 1\nproperty list uchar float vertex_indices\nend_header\n" +
+            std::string(36, '\0') + "\x03";
+        const float row[3] = {index, 1.0f, 2.0f};
+        bytes.append(reinterpret_cast<const char*>(row), sizeof row);
+        std::ofstream(tmp_ / "f.ply", std::ios::binary) << bytes;
+        try {
+            load(tmp_ / "f.ply");
+        } catch (const FileFormatError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    EXPECT_EQ(message(0.0f), "loaded");
+    const std::string range = " out of range (3 vertices) in face 0 of 1";
+    EXPECT_NE(message(1e30f).find("vertex index 9223372036854775807" + range), std::string::npos) << message(1e30f);
+    EXPECT_NE(message(-1e30f).find("vertex index -9223372036854775808" + range), std::string::npos) << message(-1e30f);
+    EXPECT_NE(message(std::nanf("")).find("vertex index -9223372036854775808" + range), std::string::npos);
 }

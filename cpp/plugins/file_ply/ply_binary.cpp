@@ -1,7 +1,10 @@
 // Binary PLY bodies (little and big endian).
+#include <cstdint>
+
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/plausible_count.h"
 #include "openflipper/plugins/file_ply/ply_elements.h"
+#include "openflipper/plugins/file_ply/ply_rows.h"
 
 namespace of::io {
 
@@ -21,6 +24,14 @@ double load_real(const char* p, PlyType t, bool big) {
     return 0;
 }
 
+// A float list item (a vertex index) as an integer, saturated (converting a
+// value beyond int64 is undefined); NaN gives INT64_MIN. Both ends are out
+// of every index range.
+int64_t float_to_int(double v) {
+    if (v >= 9.2e18) return INT64_MAX;
+    return v > -9.2e18 ? int64_t(v) : INT64_MIN;
+}
+
 int64_t load_int(const char* p, PlyType t, bool big) {
     switch (t) {
         case PlyType::Int8: return load_value<int8_t>(p, big);
@@ -29,29 +40,10 @@ int64_t load_int(const char* p, PlyType t, bool big) {
         case PlyType::UInt16: return load_value<uint16_t>(p, big);
         case PlyType::Int32: return load_value<int32_t>(p, big);
         case PlyType::UInt32: return load_value<uint32_t>(p, big);
-        case PlyType::Float32: return int64_t(load_value<float>(p, big));
-        case PlyType::Float64: return int64_t(load_value<double>(p, big));
+        case PlyType::Float32: return float_to_int(load_value<float>(p, big));
+        case PlyType::Float64: return float_to_int(load_value<double>(p, big));
     }
     return 0;
-}
-
-// One column of a fixed-size element into its target.
-template <class T>
-void extract(const char* base, size_t row_size, size_t n, bool big, const PlyTarget& t) {
-    for (size_t r = 0; r < n; ++r) t.store(r, double(load_value<T>(base + r * row_size, big)));
-}
-
-void extract_column(const char* base, size_t row_size, size_t n, PlyType type, bool big, const PlyTarget& t) {
-    switch (type) {
-        case PlyType::Int8: return extract<int8_t>(base, row_size, n, big, t);
-        case PlyType::UInt8: return extract<uint8_t>(base, row_size, n, big, t);
-        case PlyType::Int16: return extract<int16_t>(base, row_size, n, big, t);
-        case PlyType::UInt16: return extract<uint16_t>(base, row_size, n, big, t);
-        case PlyType::Int32: return extract<int32_t>(base, row_size, n, big, t);
-        case PlyType::UInt32: return extract<uint32_t>(base, row_size, n, big, t);
-        case PlyType::Float32: return extract<float>(base, row_size, n, big, t);
-        case PlyType::Float64: return extract<double>(base, row_size, n, big, t);
-    }
 }
 
 class BinaryBody {
@@ -87,14 +79,8 @@ private:
     void vertices(const PlyElement& e) {
         if (e.fixed_size()) {
             check_fixed(e);
-            auto targets = prepare_vertex_targets(e, data_);
-            const size_t rs = e.row_size(), n = size_t(e.count);
-            size_t off = 0;
-            for (size_t i = 0; i < e.properties.size(); ++i) {
-                if (targets[i].used()) extract_column(in_.pos() + off, rs, n, e.properties[i].type, in_.big_endian(), targets[i]);
-                off += ply_type_size(e.properties[i].type);
-            }
-            in_.skip(rs * n);
+            read_vertex_rows(in_.pos(), e, in_.big_endian(), prepare_vertex_targets(e, data_));
+            in_.skip(e.row_size() * size_t(e.count));
             return;
         }
         // Vertices with list properties: row by row (each row is at least its list counts long).
@@ -141,6 +127,12 @@ private:
         MeshArrays& m = data_.mesh;
         const auto slots = face_color_slots(e, &list);
         if (list < 0) return skip(e);
+        // The common layout: all triangles in 13-byte rows (a miss falls through and reads it again here).
+        if (triangle_layout(e) && m.face_offsets.empty() && plausible_count(e.count, in_.remaining(), 13) &&
+            read_triangle_rows(in_.pos(), size_t(e.count), in_.big_endian(), nv_, m)) {
+            in_.skip(13 * size_t(e.count));
+            return;
+        }
         // Each face takes at least its list count bytes.
         const size_t min_row = ply_type_size(e.properties[size_t(list)].count_type);
         const size_t reserve = plausible_reserve(e.count, in_.remaining(), min_row + 3 * ply_type_size(e.properties[size_t(list)].type));
@@ -160,7 +152,11 @@ private:
                 in_.need(4 * n, "face indices");
                 const char* q = in_.pos();
                 const size_t first = m.face_indices.size();
-                for (size_t k = 0; k < n; ++k) m.face_indices.push_back(index(load_value<int32_t>(q + 4 * k, big), e, r));
+                for (size_t k = 0; k < n; ++k) {
+                    const int64_t i = lp.type == PlyType::Int32 ? int64_t(load_value<int32_t>(q + 4 * k, big))
+                                                                : int64_t(load_value<uint32_t>(q + 4 * k, big));
+                    m.face_indices.push_back(index(i, e, r));
+                }
                 in_.skip(4 * n);
                 commit_face(first);
             }

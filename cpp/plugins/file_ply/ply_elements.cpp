@@ -1,5 +1,7 @@
 #include "openflipper/plugins/file_ply/ply_elements.h"
 
+#include "openflipper/plugins/file_common/fresh_pages.h"
+
 namespace of::io {
 
 namespace {
@@ -25,6 +27,14 @@ int color_component(const std::string& n) {
     return -1;
 }
 
+// v sized n and filled with value, huge pages asked for before the first write.
+template <class V, class T>
+void fresh(V& v, size_t n, T value) {
+    v.reserve(n);
+    advise_huge_pages(v.data(), n * sizeof(T));
+    v.assign(n, value);
+}
+
 }  // namespace
 
 std::vector<PlyTarget> prepare_vertex_targets(const PlyElement& e, PlyData& data) {
@@ -36,14 +46,19 @@ std::vector<PlyTarget> prepare_vertex_targets(const PlyElement& e, PlyData& data
             if (e.find(s) >= 0) return true;
         return false;
     };
-    m.points.assign(3 * n, 0.0);
-    if (has({"nx", "ny", "nz"})) m.vertex_normals.assign(3 * n, 0.0);
+    if (e.find("x") >= 0 && e.find("y") >= 0 && e.find("z") >= 0) {
+        m.points.resize(3 * n);  // every row stores x, y, z: no zero fill first (PointBuffer leaves new points unset)
+        advise_huge_pages(m.points.data(), 3 * n * sizeof(double));
+    } else {
+        m.points.assign(3 * n, 0.0);
+    }
+    if (has({"nx", "ny", "nz"})) fresh(m.vertex_normals, 3 * n, 0.0);
     bool colors = false;
     for (auto& p : e.properties)
         if (!p.is_list && color_component(p.name) >= 0) colors = true;
-    if (colors) m.vertex_colors.assign(4 * n, 1.0f);
-    if (has({"u", "s", "texture_u", "texture_s"})) m.vertex_texcoords.assign(2 * n, 0.0f);
-    if (has({"radius"})) data.radii.assign(n, 0.0f);
+    if (colors) fresh(m.vertex_colors, 4 * n, 1.0f);
+    if (has({"u", "s", "texture_u", "texture_s"})) fresh(m.vertex_texcoords, 2 * n, 0.0f);
+    if (has({"radius"})) fresh(data.radii, n, 0.0f);
     if (n == 0) return t;  // no rows to store (and offsets from the arrays' null data would be undefined)
     for (size_t i = 0; i < e.properties.size(); ++i) {
         const auto& p = e.properties[i];

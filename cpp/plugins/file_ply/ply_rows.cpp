@@ -1,0 +1,197 @@
+#include "openflipper/plugins/file_ply/ply_rows.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "openflipper/plugins/file_common/binary_reader.h"
+#include "openflipper/plugins/file_common/fresh_pages.h"
+#include "openflipper/types/parallel_chunks.h"
+
+namespace of::io {
+
+namespace {
+
+// Rows per parallel chunk: below that a second thread costs more than it saves.
+constexpr size_t kMinChunk = size_t(1) << 16;
+constexpr size_t kPerThread = 2;  // chunks per thread: some balance when the other core is busy
+
+template <class T, bool Big>
+void column(const char* base, size_t rs, size_t b, size_t e, const PlyTarget& t) {
+    for (size_t r = b; r < e; ++r) t.store(r, double(load_value<T>(base + r * rs, Big)));
+}
+
+template <bool Big>
+void column(const char* base, size_t rs, size_t b, size_t e, PlyType type, const PlyTarget& t) {
+    switch (type) {
+        case PlyType::Int8: return column<int8_t, Big>(base, rs, b, e, t);
+        case PlyType::UInt8: return column<uint8_t, Big>(base, rs, b, e, t);
+        case PlyType::Int16: return column<int16_t, Big>(base, rs, b, e, t);
+        case PlyType::UInt16: return column<uint16_t, Big>(base, rs, b, e, t);
+        case PlyType::Int32: return column<int32_t, Big>(base, rs, b, e, t);
+        case PlyType::UInt32: return column<uint32_t, Big>(base, rs, b, e, t);
+        case PlyType::Float32: return column<float, Big>(base, rs, b, e, t);
+        case PlyType::Float64: return column<double, Big>(base, rs, b, e, t);
+    }
+}
+
+// x, y and z in one pass instead of three strided ones.
+template <class T, bool Big>
+void xyz_rows(const char* rows, size_t rs, size_t b, size_t e, const size_t off[3], double* out) {
+    for (size_t r = b; r < e; ++r) {
+        const char* p = rows + r * rs;
+        out[3 * r] = double(load_value<T>(p + off[0], Big));
+        out[3 * r + 1] = double(load_value<T>(p + off[1], Big));
+        out[3 * r + 2] = double(load_value<T>(p + off[2], Big));
+    }
+}
+
+// 0, 1, 2 for a property named x, y, z; -1 otherwise.
+int axis(const std::string& name) { return name.size() == 1 && name[0] >= 'x' && name[0] <= 'z' ? name[0] - 'x' : -1; }
+
+// Where x, y, z are read from when one pass can read them: the last
+// property of each name (the general order lets a later column overwrite an
+// earlier one; the fused pass replaces all of them), one float type.
+struct Xyz {
+    size_t off[3] = {0, 0, 0};
+    PlyType type = PlyType::Float32;
+    double* out = nullptr;  // null: x, y, z are read as columns
+};
+
+Xyz fused_xyz(const PlyElement& e, const std::vector<PlyTarget>& t, const std::vector<size_t>& off) {
+    Xyz x;
+    int prop[3] = {-1, -1, -1};
+    for (size_t i = 0; i < e.properties.size(); ++i)
+        if (const int a = axis(e.properties[i].name); a >= 0) {
+            prop[a] = int(i);
+            x.off[a] = off[i];
+        }
+    if (prop[0] < 0 || prop[1] < 0 || prop[2] < 0) return x;
+    const PlyTarget &tx = t[size_t(prop[0])], &ty = t[size_t(prop[1])], &tz = t[size_t(prop[2])];
+    x.type = e.properties[size_t(prop[0])].type;
+    const bool same = e.properties[size_t(prop[1])].type == x.type && e.properties[size_t(prop[2])].type == x.type;
+    const bool floats = x.type == PlyType::Float32 || x.type == PlyType::Float64;
+    const bool layout = tx.d && ty.d == tx.d + 1 && tz.d == tx.d + 2 && tx.stride == 3 && ty.stride == 3 &&
+                        tz.stride == 3 && tx.scale == 1.0 && ty.scale == 1.0 && tz.scale == 1.0;
+    if (same && floats && layout) x.out = tx.d;
+    return x;
+}
+
+template <bool Big>
+void vertex_chunk(const char* rows, const PlyElement& e, size_t rs, const std::vector<size_t>& off, const Xyz& xyz,
+                  const std::vector<PlyTarget>& t, size_t b, size_t end) {
+    if (xyz.out) {
+        if (xyz.type == PlyType::Float32)
+            xyz_rows<float, Big>(rows, rs, b, end, xyz.off, xyz.out);
+        else
+            xyz_rows<double, Big>(rows, rs, b, end, xyz.off, xyz.out);
+    }
+    for (size_t i = 0; i < e.properties.size(); ++i)
+        if (t[i].used() && !(xyz.out && axis(e.properties[i].name) >= 0))
+            column<Big>(rows + off[i], rs, b, end, e.properties[i].type, t[i]);
+}
+
+// One chunk of triangle rows; false at the first block with a count other
+// than 3 or an index >= nv. Indices are read as uint32: a negative int32 is
+// then >= 2^31, above every nv the caller allows.
+template <bool Big>
+bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t* idx, uint32_t* offsets) {
+    constexpr size_t kBlock = 4096;  // rows between checks, so a bad file stops early
+    for (size_t s = b; s < e; s += kBlock) {
+        const size_t stop = std::min(e, s + kBlock);
+        unsigned bad = 0;
+        uint32_t top = 0;
+        size_t r = s;
+#if defined(__GNUC__)
+        if constexpr (Big == (__BYTE_ORDER__ == __ORDER_BIG_ENDIAN__)) {
+            // A row as 16 bytes: its 3 indices and 4 bytes of the next row, whose store overwrites that
+            // lane; so never the chunk's last row (the next chunk's first index, or the file's end).
+            // 1.39 ms instead of 1.75 for igea's 1M faces on one thread (memcpy of the bytes: 1.20).
+            using U4 = uint32_t __attribute__((vector_size(16)));
+            const U4 limit = {nv, nv, nv, nv};
+            U4 over = {0, 0, 0, 0};
+            for (const size_t last = std::min(stop, e - 1); r < last; ++r) {
+                const char* p = rows + 13 * r;
+                bad |= uint8_t(p[0]) ^ 3u;
+                U4 v;
+                std::memcpy(&v, p + 1, 16);
+                std::memcpy(idx + 3 * r, &v, 16);
+                over |= U4(v >= limit);
+                offsets[r + 1] = uint32_t(3 * (r + 1));
+            }
+            if (over[0] | over[1] | over[2]) return false;
+        }
+#endif
+        for (; r < stop; ++r) {
+            const char* p = rows + 13 * r;
+            bad |= uint8_t(p[0]) ^ 3u;
+            const uint32_t i0 = load_value<uint32_t>(p + 1, Big), i1 = load_value<uint32_t>(p + 5, Big),
+                           i2 = load_value<uint32_t>(p + 9, Big);
+            idx[3 * r] = i0;
+            idx[3 * r + 1] = i1;
+            idx[3 * r + 2] = i2;
+            top = std::max(top, std::max(i0, std::max(i1, i2)));
+            offsets[r + 1] = uint32_t(3 * (r + 1));
+        }
+        if (bad || top >= nv) return false;
+    }
+    return true;
+}
+
+// v.reserve(n), the new storage on huge pages and faulted in by all
+// threads, so that the kernel's zeroing of fresh pages is shared too.
+template <class V>
+void reserve_fresh(V& v, size_t n) {
+    v.reserve(n);
+    const char* p = reinterpret_cast<const char*>(v.data());
+    const size_t bytes = n * sizeof(*v.data());
+    advise_huge_pages(p, bytes);
+    constexpr size_t kUnit = size_t(2) << 20;  // a huge page
+    if (bytes < 2 * kUnit) return;
+    detail::parallel_chunks(bytes / kUnit + 1, 2, 1, [&](size_t, size_t b, size_t e) {
+        prefault_pages(p + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
+    });
+}
+
+}  // namespace
+
+void read_vertex_rows(const char* rows, const PlyElement& e, bool big, const std::vector<PlyTarget>& t) {
+    const size_t n = size_t(e.count), rs = e.row_size();
+    std::vector<size_t> off(e.properties.size());
+    for (size_t i = 1; i < off.size(); ++i) off[i] = off[i - 1] + ply_type_size(e.properties[i - 1].type);
+    const Xyz xyz = fused_xyz(e, t, off);
+    detail::parallel_chunks(n, kMinChunk, kPerThread, [&](size_t, size_t b, size_t end) {
+        if (big)
+            vertex_chunk<true>(rows, e, rs, off, xyz, t, b, end);
+        else
+            vertex_chunk<false>(rows, e, rs, off, xyz, t, b, end);
+    });
+}
+
+bool triangle_layout(const PlyElement& e) {
+    if (e.properties.size() != 1) return false;
+    const PlyProperty& p = e.properties[0];
+    return p.is_list && p.count_type == PlyType::UInt8 && (p.type == PlyType::Int32 || p.type == PlyType::UInt32) &&
+           (p.name == "vertex_indices" || p.name == "vertex_index");
+}
+
+bool read_triangle_rows(const char* rows, size_t n, bool big, uint64_t nv, MeshArrays& m) {
+    if (n == 0 || uint8_t(rows[0]) != 3 || nv > uint64_t(INT32_MAX) || n > (UINT32_MAX - 3) / 3) return false;
+    reserve_fresh(m.face_indices, 3 * n);
+    reserve_fresh(m.face_offsets, n + 1);
+    m.face_indices.resize(3 * n);
+    m.face_offsets.resize(n + 1);
+    std::vector<char> ok(detail::chunk_count(n, kMinChunk, kPerThread), 0);
+    detail::parallel_chunks(n, kMinChunk, kPerThread, [&](size_t c, size_t b, size_t e) {
+        uint32_t* idx = m.face_indices.data();
+        uint32_t* off = m.face_offsets.data();
+        ok[c] = big ? triangle_chunk<true>(rows, b, e, uint32_t(nv), idx, off)
+                    : triangle_chunk<false>(rows, b, e, uint32_t(nv), idx, off);
+    });
+    if (std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) return true;
+    m.face_indices.clear();
+    m.face_offsets.clear();
+    return false;
+}
+
+}  // namespace of::io
