@@ -863,3 +863,386 @@ TEST_F(FileIO, PlyHugeFloatIndicesAreErrors) {
     EXPECT_NE(message(-1e30f).find("vertex index -9223372036854775808" + range), std::string::npos) << message(-1e30f);
     EXPECT_NE(message(std::nanf("")).find("vertex index -9223372036854775808" + range), std::string::npos);
 }
+
+// OBJ and OFF are parsed in parallel runs of whole lines (text_chunks.h:
+// 64 KiB at least each, a few per thread). These files, megabytes of a
+// grid with known arrays, take several runs: the arrays must come out
+// exactly as built, and an error must name its line wherever the cuts
+// fall (checked at the cuts of 2 to 8 runs, so on any thread count).
+#include <array>
+#include <cstdio>
+
+#include "openflipper/core/logger.h"
+#include "openflipper/types/pending_mesh.h"
+
+namespace {
+
+// The arrays of a loaded mesh as parsed (the halfedge mesh is not built).
+MeshArrays parsed_arrays(const DataObject& obj) {
+    MeshArrays out;
+    const auto copy = [&](const PendingMesh& p) { out = p.arrays; };
+    const bool pending = as_triangle_mesh(&obj) ? as_triangle_mesh(&obj)->with_pending(copy)
+                                                : as_poly_mesh(&obj) && as_poly_mesh(&obj)->with_pending(copy);
+    EXPECT_TRUE(pending) << "not a pending mesh";
+    return out;
+}
+
+void expect_same_arrays(const MeshArrays& got, const MeshArrays& want) {
+    EXPECT_EQ(got.n_vertices(), want.n_vertices());
+    EXPECT_TRUE(got.points == want.points);
+    EXPECT_EQ(got.face_offsets, want.face_offsets);
+    EXPECT_EQ(got.face_indices, want.face_indices);
+    EXPECT_EQ(got.vertex_normals, want.vertex_normals);
+    EXPECT_EQ(got.vertex_colors, want.vertex_colors);
+    EXPECT_EQ(got.face_colors, want.face_colors);
+    EXPECT_EQ(got.vertex_texcoords, want.vertex_texcoords);
+    EXPECT_EQ(got.corner_texcoords, want.corner_texcoords);
+}
+
+// Warnings logged while f runs.
+template <class F>
+std::vector<std::string> warnings_of(F&& f) {
+    std::vector<std::string> w;
+    const int id = Logger::instance().add_sink([&](const LogRecord& r) {
+        if (r.level == LogLevel::Warning) w.push_back(r.message);
+    });
+    f();
+    Logger::instance().remove_sink(id);
+    return w;
+}
+
+std::string fmt(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return b;
+}
+
+// A w x h grid written row by row: a row's vertex lines, then the faces
+// between it and the row before, so relative indices reach into earlier
+// runs; quads and triangles, comment, group and blank lines among them.
+struct TextGrid {
+    int w = 100, h = 300;
+    bool crlf = false;
+    bool normals = false, texcoords = false;  // OBJ: vn / vt lines (v//vn or v/vt/vn corners)
+    bool short_faces = false;                 // two-corner faces now and then (skipped, with a warning)
+
+    std::string text;  // the file
+    MeshArrays want;   // what parsing it must give
+    size_t n_short = 0, first_short_line = 0;
+    size_t line = 1;   // lines written so far + 1
+    size_t body_at = 0, faces_at = 0;  // OFF: where the vertex and the face records start
+
+    size_t n(int i, int j) const { return size_t(j) * size_t(w) + size_t(i); }
+    std::array<double, 3> point(int i, int j) const { return {0.25 * i, 0.5 * j, 0.125 * ((i * 7 + j * 3) % 13)}; }
+    std::array<double, 3> normal(int i, int j) const { return {0.5 * (i % 4), 0.25 * (j % 8), 1.0}; }
+    std::array<float, 4> color(int i, int j) const { return {0.25f * float(i % 5), 0.5f * float(j % 3), 1.0f, 1.0f}; }
+    bool colored(int j) const { return j >= h / 2; }  // only the second half: the first half's runs have none
+    bool quad(int i, int j) const { return (i + j) % 3 == 0; }
+
+    void put(const std::string& s) {
+        text += s;
+        text += crlf ? "\r\n" : "\n";
+        ++line;
+    }
+    void junk(int j, bool groups) {
+        if (j % 7 == 0) put("# row " + std::to_string(j));
+        if (j % 11 == 0) put("");
+        if (groups && j % 13 == 0) put("g row" + std::to_string(j));
+    }
+    void add_face(std::initializer_list<size_t> c) {
+        for (size_t v : c) want.face_indices.push_back(uint32_t(v));
+        want.face_offsets.push_back(uint32_t(want.face_indices.size()));
+    }
+};
+
+TextGrid grid_obj(TextGrid g) {
+    g.want.face_offsets = {0};
+    for (int j = 0; j < g.h; ++j) {
+        g.junk(j, true);
+        for (int i = 0; i < g.w; ++i) {
+            const auto p = g.point(i, j);
+            std::string v = (i % 17 == 5 ? "  v " : "v ") + fmt(p[0]) + " " + fmt(p[1]) + " " + fmt(p[2]);
+            g.want.points.insert(g.want.points.end(), p.begin(), p.end());
+            if (g.colored(j)) {
+                const auto c = g.color(i, j);
+                for (int k = 0; k < 3; ++k) v += " " + fmt(c[size_t(k)]);
+            }
+            g.put(v + (i % 19 == 3 ? " # a comment" : ""));
+            if (g.normals) {
+                const auto nv = g.normal(i, j);
+                g.put("vn " + fmt(nv[0]) + " " + fmt(nv[1]) + " " + fmt(nv[2]));
+                g.want.vertex_normals.insert(g.want.vertex_normals.end(), nv.begin(), nv.end());
+            }
+            if (g.texcoords) {
+                g.put("vt " + fmt(0.25 * i) + " " + fmt(0.125 * j));
+                g.want.vertex_texcoords.insert(g.want.vertex_texcoords.end(), {0.25f * float(i), 0.125f * float(j)});
+            }
+        }
+        if (j == 0) continue;
+        const size_t defined = g.n(0, j + 1);
+        // Odd rows use relative indices (-1 is the last vertex so far).
+        auto ref = [&](size_t v) {
+            std::string s = j % 2 ? std::to_string(int64_t(v) - int64_t(defined)) : std::to_string(v + 1);
+            if (g.normals && g.texcoords) return s + "/" + s + "/" + s;
+            if (g.normals) return s + "//" + s;
+            if (g.texcoords) return s + "/" + s;
+            return s;
+        };
+        for (int i = 0; i + 1 < g.w; ++i) {
+            const size_t a = g.n(i, j - 1), b = g.n(i + 1, j - 1), c = g.n(i + 1, j), d = g.n(i, j);
+            if (g.quad(i, j)) {
+                g.put("f " + ref(a) + " " + ref(b) + " " + ref(c) + " " + ref(d));
+                g.add_face({a, b, c, d});
+            } else {
+                g.put("f " + ref(a) + " " + ref(b) + " " + ref(c));
+                g.put("f\t" + ref(a) + "  " + ref(c) + " " + ref(d) + (i % 23 == 1 ? " # c" : ""));
+                g.add_face({a, b, c});
+                g.add_face({a, c, d});
+            }
+            if (g.short_faces && (i * 31 + j) % 97 == 0) {
+                if (g.n_short++ == 0) g.first_short_line = g.line;
+                g.put("f " + ref(a) + " " + ref(b));
+            }
+        }
+    }
+    for (int j = 0; j < g.h; ++j)  // the rows without colors get white
+        for (int i = 0; i < g.w; ++i) {
+            const auto c = g.colored(j) ? g.color(i, j) : std::array<float, 4>{1, 1, 1, 1};
+            g.want.vertex_colors.insert(g.want.vertex_colors.end(), c.begin(), c.end());
+        }
+    return g;
+}
+
+// The line (1-based) holding byte `at` and the byte where it starts.
+std::pair<size_t, size_t> line_at(const std::string& s, size_t at) {
+    const size_t start = at == 0 ? 0 : s.rfind('\n', at - 1) + 1;
+    return {size_t(1 + std::count(s.begin(), s.begin() + ptrdiff_t(start), '\n')), start};
+}
+
+// Line starts next to the cuts of every run count from 2 to 8: the first
+// line of each run and the last line of the run before it.
+std::set<size_t> starts_near_cuts(const std::string& s) {
+    std::set<size_t> starts;
+    for (size_t k = 2; k <= 8; ++k)
+        for (size_t c = 1; c < k; ++c) {
+            const size_t at = s.size() * c / k;
+            const size_t next = s.find('\n', at == 0 ? 0 : at - 1);
+            if (next == std::string::npos || next + 1 >= s.size()) continue;
+            starts.insert(next + 1);
+            starts.insert(line_at(s, next).second);
+        }
+    return starts;
+}
+
+}  // namespace
+
+TEST_F(FileIO, ObjParsedInRunsGivesTheArraysItWasBuiltFrom) {
+    for (int variant = 0; variant < 4; ++variant) {
+        TextGrid spec;
+        spec.crlf = variant == 1;
+        spec.normals = variant >= 2;
+        spec.texcoords = variant == 3;
+        spec.short_faces = variant == 1;
+        const TextGrid g = grid_obj(spec);
+        ASSERT_GT(g.text.size(), size_t(1) << 20) << "too small to be cut into several runs";
+        std::ofstream(tmp_ / "grid.obj", std::ios::binary) << g.text;
+        std::unique_ptr<DataObject> obj;
+        const auto warnings = warnings_of([&] { obj = load(tmp_ / "grid.obj"); });
+        expect_same_arrays(parsed_arrays(*obj), g.want);
+        if (g.n_short) {
+            const std::string w = (tmp_ / "grid.obj").string() + ":line " + std::to_string(g.first_short_line) + ": " +
+                                  std::to_string(g.n_short) + " face(s) with fewer than 3 vertices skipped";
+            EXPECT_NE(std::find(warnings.begin(), warnings.end(), w), warnings.end()) << "variant " << variant;
+        }
+    }
+}
+
+TEST_F(FileIO, ObjErrorsNameTheirLineWhereverTheRunsAreCut) {
+    TextGrid spec;
+    spec.w = 60, spec.h = 150;
+    spec.normals = true;
+    const TextGrid g = grid_obj(spec);
+    auto error_of = [&](const std::string& text) {
+        std::ofstream(tmp_ / "bad.obj", std::ios::binary) << text;
+        try {
+            load(tmp_ / "bad.obj");
+        } catch (const FileFormatError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    auto vertices_before = [&](size_t start) {  // counted independently: "v " at line starts
+        size_t n = g.text.compare(0, 2, "v ") == 0;
+        for (size_t p = g.text.find('\n'); p + 1 < start; p = g.text.find('\n', p + 1))
+            n += g.text.compare(p + 1, 2, "v ") == 0 || g.text.compare(p + 1, 4, "  v ") == 0;
+        return n;
+    };
+    size_t checked = 0;
+    for (size_t start : starts_near_cuts(g.text)) {
+        const size_t end = g.text.find('\n', start);
+        const std::string old = g.text.substr(start, end - start);
+        const size_t line = line_at(g.text, start).first;
+        const std::string at = ":line " + std::to_string(line) + ": ";
+        // A bad number or index where the line's first argument starts (same length, so the cuts stay).
+        const size_t arg = old.find_first_of(' ', old.find_first_not_of(' ')) + 1;
+        if (old.empty() || old[0] == '#' || old[0] == 'g' || arg == 0) continue;
+        std::string text = g.text;
+        text[start + arg] = 'x';
+        const std::string kind = old.rfind("f", 0) == 0 ? "invalid face index 'x" : "invalid number 'x";
+        const std::string e1 = error_of(text);
+        EXPECT_NE(e1.find(at + kind), std::string::npos) << e1 << " (want " << at << kind << ")";
+        // The same line written as a face that reaches past the vertices defined so far.
+        if (old.size() >= 24) {
+            const size_t known = vertices_before(start);
+            for (const std::string& idx : {std::to_string(known + 1), "-" + std::to_string(known + 1)}) {
+                std::string face = "f 1 2 " + idx;
+                face.resize(old.size(), ' ');
+                text = g.text;
+                text.replace(start, old.size(), face);
+                const std::string want = at + "vertex index " + idx + " out of range (" + std::to_string(known) + " defined so far)";
+                const std::string e2 = error_of(text);
+                EXPECT_NE(e2.find(want), std::string::npos) << e2 << " (want " << want << ")";
+            }
+        }
+        ++checked;
+    }
+    ASSERT_GT(g.text.size(), size_t(512) << 10) << "too small to be cut into several runs";
+    EXPECT_GT(checked, size_t(20));
+    // Two errors in different runs: the first in the file is reported.
+    std::string two = g.text;
+    const size_t late = two.find("\nv ", two.size() * 7 / 8) + 3, early = two.find("\nv ", two.size() / 8) + 3;
+    two[late] = 'x';
+    two[early] = 'x';
+    EXPECT_NE(error_of(two).find(":line " + std::to_string(line_at(two, early).first) + ": invalid number"), std::string::npos)
+        << error_of(two);
+}
+
+namespace {
+
+// The grid as OFF: a header, one record per line (or, with wrap, some
+// faces over two lines, which the reader takes front to back), colors on
+// the second half's vertices and on every fifth face, comments and blank
+// lines among the records.
+TextGrid grid_off(TextGrid g, bool wrap) {
+    std::vector<std::string> faces;
+    std::vector<std::array<float, 4>> face_colors;
+    g.want.face_offsets = {0};
+    for (int j = 1; j < g.h; ++j)
+        for (int i = 0; i + 1 < g.w; ++i) {
+            const size_t a = g.n(i, j - 1), b = g.n(i + 1, j - 1), c = g.n(i + 1, j), d = g.n(i, j);
+            auto add = [&](std::vector<size_t> f) {
+                std::string s = std::to_string(f.size());
+                for (size_t v : f) s += " " + std::to_string(v);
+                const bool colored = g.want.n_faces() % 5 == 2;
+                if (colored) s += " " + fmt(0.5) + " " + fmt(0.25) + " 0 1";
+                face_colors.push_back(colored ? std::array<float, 4>{0.5f, 0.25f, 0.0f, 1.0f} : std::array<float, 4>{1, 1, 1, 1});
+                faces.push_back(s);
+                for (size_t v : f) g.want.face_indices.push_back(uint32_t(v));
+                g.want.face_offsets.push_back(uint32_t(g.want.face_indices.size()));
+            };
+            if (g.quad(i, j)) {
+                add({a, b, c, d});
+            } else {
+                add({a, b, c});
+                add({a, c, d});
+            }
+            if (g.short_faces && (i * 31 + j) % 97 == 0) {
+                faces.push_back("2 " + std::to_string(a) + " " + std::to_string(b));
+                ++g.n_short;
+            }
+        }
+    g.put("COFF");
+    g.put("# a grid");
+    g.put(std::to_string(g.w * g.h) + " " + std::to_string(faces.size()) + " 0");
+    g.body_at = g.text.size();
+    for (int j = 0; j < g.h; ++j) {
+        g.junk(j, false);
+        for (int i = 0; i < g.w; ++i) {
+            const auto p = g.point(i, j);
+            g.want.points.insert(g.want.points.end(), p.begin(), p.end());
+            std::string v = fmt(p[0]) + " " + fmt(p[1]) + " " + fmt(p[2]);
+            const auto c = g.colored(j) ? g.color(i, j) : std::array<float, 4>{1, 1, 1, 1};
+            if (g.colored(j)) v += " " + fmt(c[0]) + " " + fmt(c[1]) + " " + fmt(c[2]);
+            g.want.vertex_colors.insert(g.want.vertex_colors.end(), c.begin(), c.end());
+            g.put(v);
+        }
+    }
+    g.faces_at = g.text.size();
+    for (size_t f = 0; f < faces.size(); ++f) {
+        if (f % 1000 == 10) g.put("# faces " + std::to_string(f));
+        std::string s = faces[f];
+        if (wrap && f % 501 == 7) s[s.find(' ')] = '\n';
+        g.put(s);
+    }
+    for (const auto& c : face_colors) g.want.face_colors.insert(g.want.face_colors.end(), c.begin(), c.end());
+    return g;
+}
+
+}  // namespace
+
+TEST_F(FileIO, OffParsedInRunsGivesTheArraysItWasBuiltFrom) {
+    for (int variant = 0; variant < 3; ++variant) {
+        TextGrid spec;
+        spec.crlf = variant == 1;
+        spec.short_faces = variant == 1;
+        const TextGrid g = grid_off(spec, variant == 2);  // 2: some records wrapped: read front to back
+        ASSERT_GT(g.text.size(), size_t(1) << 20) << "too small to be cut into several runs";
+        std::ofstream(tmp_ / "grid.off", std::ios::binary) << g.text;
+        std::unique_ptr<DataObject> obj;
+        const auto warnings = warnings_of([&] { obj = load(tmp_ / "grid.off"); });
+        expect_same_arrays(parsed_arrays(*obj), g.want);
+        if (g.n_short) {
+            const std::string w = (tmp_ / "grid.off").string() + ": " + std::to_string(g.n_short) +
+                                  " face(s) with fewer than 3 vertices skipped";
+            EXPECT_NE(std::find(warnings.begin(), warnings.end(), w), warnings.end()) << "variant " << variant;
+        }
+    }
+}
+
+TEST_F(FileIO, OffErrorsNameTheirLineWhereverTheRunsAreCut) {
+    TextGrid spec;
+    spec.w = 80, spec.h = 150;
+    const TextGrid g = grid_off(spec, false);
+    ASSERT_GT(g.text.size(), size_t(512) << 10) << "too small to be cut into several runs";
+    const size_t nv = size_t(g.w * g.h);
+    auto error_of = [&](const std::string& text) {
+        std::ofstream(tmp_ / "bad.off", std::ios::binary) << text;
+        try {
+            load(tmp_ / "bad.off");
+        } catch (const FileFormatError& e) {
+            return std::string(e.what());
+        }
+        return std::string("loaded");
+    };
+    size_t checked = 0;
+    for (size_t start : starts_near_cuts(g.text)) {
+        const std::string old = g.text.substr(start, g.text.find('\n', start) - start);
+        if (start < g.body_at || old.empty() || old[0] == '#') continue;
+        const bool face = start >= g.faces_at;
+        const std::string at = ":line " + std::to_string(line_at(g.text, start).first) + ": ";
+        // A face's second index, or a vertex's first coordinate, made a letter.
+        std::string text = g.text;
+        text[start + (face ? old.find(' ', old.find(' ') + 1) + 1 : 0)] = 'x';
+        const std::string want = at + (face ? "expected vertex index, found 'x" : "expected vertex coordinate, found 'x");
+        const std::string e1 = error_of(text);
+        EXPECT_NE(e1.find(want), std::string::npos) << e1 << " (want " << want << ")";
+        std::string rec = "3 0 1 " + std::to_string(nv);  // an index past the vertices, in the same bytes
+        if (face && old.size() >= rec.size()) {
+            rec.resize(old.size(), ' ');
+            text = g.text;
+            text.replace(start, old.size(), rec);
+            const std::string range = at + "vertex index " + std::to_string(nv) + " out of range";
+            const std::string e2 = error_of(text);
+            EXPECT_NE(e2.find(range), std::string::npos) << e2 << " (want " << range << ")";
+        }
+        ++checked;
+    }
+    EXPECT_GT(checked, size_t(20));
+    // A header that promises one face more than the file holds.
+    const size_t nf = g.want.n_faces();
+    std::string more = g.text;
+    const std::string counts = std::to_string(nv) + " " + std::to_string(nf) + " 0";
+    ASSERT_EQ(more.compare(g.body_at - counts.size() - 1, counts.size(), counts), 0);
+    more.replace(g.body_at - counts.size() - 1, counts.size(), std::to_string(nv) + " " + std::to_string(nf + 1) + " 0");
+    EXPECT_NE(error_of(more).find("unexpected end of file, expected face vertex count"), std::string::npos) << error_of(more);
+}

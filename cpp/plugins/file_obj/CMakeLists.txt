@@ -1,4 +1,5 @@
-add_library(of_file_obj_io STATIC obj_reader.cpp obj_writer.cpp)
+find_package(TBB REQUIRED)
+add_library(of_file_obj_io STATIC obj_reader.cpp obj_chunk.cpp obj_writer.cpp)
 set_target_properties(of_file_obj_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(of_file_obj_io PUBLIC of_file_common PRIVATE of_warnings)
+target_link_libraries(of_file_obj_io PUBLIC of_file_common PRIVATE of_warnings TBB::tbb)
 openflipper_add_plugin(file_obj SOURCES plugin.cpp LIBS of_file_obj_io)

@@ -1,4 +1,5 @@
-add_library(of_file_off_io STATIC off_reader.cpp off_writer.cpp)
+find_package(TBB REQUIRED)
+add_library(of_file_off_io STATIC off_reader.cpp off_fast.cpp off_writer.cpp)
 set_target_properties(of_file_off_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(of_file_off_io PUBLIC of_file_common PRIVATE of_warnings)
+target_link_libraries(of_file_off_io PUBLIC of_file_common PRIVATE of_warnings TBB::tbb)
 openflipper_add_plugin(file_off SOURCES plugin.cpp LIBS of_file_off_io)

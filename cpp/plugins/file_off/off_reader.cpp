@@ -8,6 +8,7 @@
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/plausible_count.h"
 #include "openflipper/plugins/file_common/text_encoding.h"
+#include "openflipper/plugins/file_off/off_fast.h"
 #include "openflipper/plugins/file_off/off_io.h"
 
 namespace of::io {
@@ -21,8 +22,10 @@ public:
     MeshArrays parse() {
         p_ = begin_ + check_text_encoding(path_, begin_, size_t(end_ - begin_));
         header();
-        vertices();
-        faces();
+        if (!fast_body()) {
+            vertices();
+            faces();
+        }
         if (colors_over_one_) scale_colors(a_.vertex_colors);
         if (face_colors_over_one_) scale_colors(a_.face_colors);
         if (short_faces_)
@@ -98,6 +101,22 @@ private:
                          " faces, more than the " + std::to_string(left) + " remaining bytes can hold");
         nv_ = size_t(nv);
         nf_ = size_t(nf);
+    }
+
+    // The records in parallel when the header line ends there and the body
+    // has one record per line (off_fast.h); false leaves a_ untouched.
+    bool fast_body() {
+        const char* p = skip_blanks(p_, end_);
+        if (p < end_ && *p == '#') p = static_cast<const char*>(std::memchr(p, '\n', size_t(end_ - p)));
+        if (!p || p == end_) return false;  // nothing after the header: no records to parse
+        if (*p != '\n') return false;
+        off::BodyResult r;
+        if (!off::parse_body({nv_, nf_, normals_, texcoords_}, p + 1, end_, r)) return false;
+        a_ = std::move(r.a);
+        short_faces_ = r.short_faces;
+        colors_over_one_ = r.colors_over_one;
+        face_colors_over_one_ = r.face_colors_over_one;
+        return true;
     }
 
     void vertices() {

@@ -1,0 +1,84 @@
+#pragma once
+// Faces of a text mesh parsed in parallel runs of lines (OBJ, OFF): the
+// file's face arrays are sized for triangles (3 corners per face line) and
+// each run writes into its own slot of them, so a triangle mesh is parsed
+// in place; a run whose faces do not fit (polygons) continues in a spill
+// vector, and joining then gathers slots and spills in file order.
+#include <algorithm>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "openflipper/types/mesh_arrays.h"
+
+namespace of::io {
+
+struct FaceRun {
+    size_t lines = 0;   // face lines of this run (counting pass)
+    size_t before = 0;  // face lines in the runs before it
+    uint32_t* slot = nullptr;   // 3 * lines corners of the file's face_indices
+    uint32_t* ends = nullptr;   // lines entries of its face_offsets: each face's end, as if all were triangles
+    std::vector<uint32_t> spill;  // corners past the slot
+    size_t corners = 0, faces = 0;  // kept so far
+
+    void push(uint32_t v) {
+        if (corners < 3 * lines)
+            slot[corners] = v;
+        else
+            spill.push_back(v);
+        ++corners;
+    }
+    // Forgets the corners from `first` on (a face that is skipped).
+    void drop_from(size_t first) {
+        corners = first;
+        spill.resize(first > 3 * lines ? first - 3 * lines : 0);
+    }
+    void end_face() {
+        if (faces == lines) throw std::logic_error("text mesh reader: more faces than counted");
+        ends[faces++] = uint32_t(3 * before + corners);
+    }
+};
+
+// Sets each run's `before`, sizes a's face arrays for triangles and points
+// each run at its slot.
+inline void place_face_runs(std::vector<FaceRun>& runs, MeshArrays& a) {
+    size_t total = 0;
+    for (FaceRun& r : runs) r.before = total, total += r.lines;
+    a.face_indices.resize(3 * total);
+    a.face_offsets.resize(total + 1);
+    for (FaceRun& r : runs) {
+        r.slot = a.face_indices.data() + 3 * r.before;
+        r.ends = a.face_offsets.data() + 1 + r.before;
+    }
+}
+
+// After every run has parsed: a's faces are in place when each run filled
+// its slot with triangles exactly; otherwise they are gathered.
+inline void join_face_runs(const std::vector<FaceRun>& runs, MeshArrays& a) {
+    bool in_place = true;
+    size_t corners = 0, faces = 0;
+    for (const FaceRun& r : runs) {
+        in_place &= r.faces == r.lines && r.corners == 3 * r.lines;
+        corners += r.corners, faces += r.faces;
+    }
+    if (faces == 0) {
+        a.face_indices.clear();
+        a.face_offsets.clear();
+        return;
+    }
+    if (in_place) return;
+    std::vector<uint32_t> indices, offsets;
+    indices.reserve(corners);
+    offsets.reserve(faces + 1);
+    offsets.push_back(0);
+    for (const FaceRun& r : runs) {
+        const uint32_t shift = uint32_t(indices.size()) - uint32_t(3 * r.before);  // wraps: added back below
+        indices.insert(indices.end(), r.slot, r.slot + std::min(r.corners, 3 * r.lines));
+        indices.insert(indices.end(), r.spill.begin(), r.spill.end());
+        for (size_t f = 0; f < r.faces; ++f) offsets.push_back(r.ends[f] + shift);
+    }
+    a.face_indices = std::move(indices);
+    a.face_offsets = std::move(offsets);
+}
+
+}  // namespace of::io

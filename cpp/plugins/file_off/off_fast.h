@@ -1,0 +1,31 @@
+#pragma once
+// The body of an OFF file (the records after the header) parsed in
+// parallel runs of whole lines, for files that write one record per line,
+// as nearly all do. A counting pass numbers the records, so each run knows
+// which of its lines are vertices and which are faces. Anything else (a
+// record wrapped over lines, a bad number, an index out of range) makes it
+// give up, and the reader parses the file front to back instead, which
+// reports errors exactly as it always has.
+#include <cstddef>
+
+#include "openflipper/types/mesh_arrays.h"
+
+namespace of::io::off {
+
+struct Layout {
+    size_t nv = 0, nf = 0;
+    bool normals = false, texcoords = false;
+};
+
+struct BodyResult {
+    MeshArrays a;
+    size_t short_faces = 0;
+    bool colors_over_one = false, face_colors_over_one = false;
+};
+
+// Parses [body, end) (body is a line start) into out. Returns false, with
+// out unspecified, when the body is not one record per line or has any
+// error.
+bool parse_body(const Layout& layout, const char* body, const char* end, BodyResult& out);
+
+}  // namespace of::io::off
