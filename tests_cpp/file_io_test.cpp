@@ -1084,8 +1084,9 @@ TEST_F(FileIO, ObjErrorsNameTheirLineWhereverTheRunsAreCut) {
         const size_t line = line_at(g.text, start).first;
         const std::string at = ":line " + std::to_string(line) + ": ";
         // A bad number or index where the line's first argument starts (same length, so the cuts stay).
-        const size_t arg = old.find_first_of(' ', old.find_first_not_of(' ')) + 1;
-        if (old.empty() || old[0] == '#' || old[0] == 'g' || arg == 0) continue;
+        const size_t space = old.find_first_of(' ', old.find_first_not_of(' '));
+        if (old.empty() || old[0] == '#' || old[0] == 'g' || space == std::string::npos) continue;
+        const size_t arg = space + 1;
         std::string text = g.text;
         text[start + arg] = 'x';
         const std::string kind = old.rfind("f", 0) == 0 ? "invalid face index 'x" : "invalid number 'x";
