@@ -9,7 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
+#include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/types/mesh_arrays.h"
+#include "openflipper/types/parallel_chunks.h"
 
 namespace of::io {
 
@@ -39,13 +41,30 @@ struct FaceRun {
     }
 };
 
+// v sized n, its new memory on huge pages and faulted in by all threads
+// first (fresh_pages.h), so that the zero fill a vector must do is a plain
+// memset rather than a page fault every 4 KiB on one thread.
+template <class T>
+void resize_fresh(std::vector<T>& v, size_t n) {
+    v.reserve(n);
+    const char* p = reinterpret_cast<const char*>(v.data());
+    const size_t bytes = n * sizeof(T);
+    advise_huge_pages(p, bytes);
+    constexpr size_t kUnit = size_t(2) << 20;
+    if (bytes >= 2 * kUnit)
+        of::detail::parallel_chunks(bytes / kUnit + 1, 1, 1, [&](size_t, size_t b, size_t e) {
+            prefault_pages(p + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
+        });
+    v.resize(n);
+}
+
 // Sets each run's `before`, sizes a's face arrays for triangles and points
 // each run at its slot.
 inline void place_face_runs(std::vector<FaceRun>& runs, MeshArrays& a) {
     size_t total = 0;
     for (FaceRun& r : runs) r.before = total, total += r.lines;
-    a.face_indices.resize(3 * total);
-    a.face_offsets.resize(total + 1);
+    resize_fresh(a.face_indices, 3 * total);
+    resize_fresh(a.face_offsets, total + 1);
     for (FaceRun& r : runs) {
         r.slot = a.face_indices.data() + 3 * r.before;
         r.ends = a.face_offsets.data() + 1 + r.before;

@@ -78,8 +78,12 @@ inline const char* parse_plain_decimal(const char* p, const char* end, double& o
     if (m >= (uint64_t(1) << 53) || !is_delimiter(*p)) return nullptr;  // 'e', or more digits
     static constexpr double pow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                   1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    // The sign as a bit, not a branch: signs in a mesh file are a coin toss.
+    uint64_t bits;
     const double v = double(m) / pow10[k];
-    out = neg ? -v : v;
+    std::memcpy(&bits, &v, 8);
+    bits |= uint64_t(neg) << 63;
+    std::memcpy(&out, &bits, 8);
     return p;
 #else
     (void)p, (void)end, (void)out;

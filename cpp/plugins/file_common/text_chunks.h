@@ -52,6 +52,7 @@ inline std::vector<const char*> line_cuts(const char* begin, const char* end, si
 // the lowest c that threw (the others are dropped).
 template <class Fn>
 void run_chunks_in_order(size_t n, Fn&& fn) {
+    if (n == 0) return;
     std::vector<std::exception_ptr> errors(n);
     of::detail::parallel_chunks(n, 1, n, [&](size_t, size_t b, size_t e) {
         for (size_t c = b; c < e; ++c) try {

@@ -44,6 +44,13 @@ public:
         c.tracking_vt = c.before.vt > 0;
         const char* p = c.begin;
         while (p < end_) {
+            if (end_ - p >= 64 && p[1] == ' ') {  // the common lines, without the general tokenizer
+                const char* q = p[0] == 'v' ? plain_vertex(p + 1) : p[0] == 'f' ? plain_face(p + 1) : nullptr;
+                if (q) {
+                    p = q;
+                    continue;
+                }
+            }
             const char* k;
             switch (classify(p, end_, &k)) {
             case Line::V: p = vertex(k); break;
@@ -103,6 +110,45 @@ private:
             colors.insert(colors.end(), {1.0f, 1.0f, 1.0f, 1.0f});
         }
         return p;
+    }
+
+    // " x y z" and the line's end, single blanks, plain decimals: read the
+    // way vertex() would; nullptr for anything else (vertex() then reads it).
+    const char* plain_vertex(const char* p) {
+        double v[3];
+        for (double& x : v)
+            if (*p != ' ' || !(p = detail::parse_plain_decimal(p + 1, end_, x))) return nullptr;
+        p += *p == '\r';
+        if (*p != '\n' || nv_ == c_.lines.v || !c_.colors.empty()) return nullptr;
+        std::memcpy(s_.points + 3 * (c_.before.v + nv_), v, sizeof v);
+        ++nv_;
+        return p + 1;
+    }
+
+    // " a b c ..." and the line's end: at least 3 positive indices (up to
+    // 7 digits) in range, single blanks, nothing per corner to note: read
+    // the way face() would; nullptr for anything else (face() then reads it).
+    const char* plain_face(const char* p) {
+        if (c_.tracking_vt || c_.before.vn + c_.vn.size() > 0) return nullptr;
+        FaceRun& out = *c_.faces;
+        const size_t first = out.corners, nv = c_.before.v + nv_;
+        for (; *p == ' '; ) {
+            if (end_ - p < 9) break;
+            const uint64_t w = detail::load8(p + 1);
+            const int n = detail::digit_run(w);
+            if (n == 0 || n == 8) break;
+            const uint64_t i = detail::digits_value(w, n);
+            if (i == 0 || i > nv) break;
+            out.push(uint32_t(i - 1));
+            p += 1 + n;
+        }
+        p += *p == '\r';
+        if (*p != '\n' || out.corners - first < 3) {
+            out.drop_from(first);
+            return nullptr;
+        }
+        out.end_face();
+        return p + 1;
     }
 
     const char* texcoord(const char* p) {

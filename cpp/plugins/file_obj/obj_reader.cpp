@@ -6,6 +6,7 @@
 
 #include "openflipper/core/logger.h"
 #include "openflipper/plugins/file_common/face_runs.h"
+#include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/plugins/file_common/location.h"
 #include "openflipper/plugins/file_common/mapped_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
@@ -50,6 +51,7 @@ public:
         obj::Counts total;
         for (obj::Chunk& c : chunks) c.before = total, total += c.lines;
         a_.points.resize(3 * total.v);  // not zeroed: every vertex line writes its point
+        advise_huge_pages(a_.points.data(), a_.points.size() * sizeof(double));
         face_runs_.resize(chunks.size());
         for (size_t c = 0; c < chunks.size(); ++c) face_runs_[c].lines = chunks[c].lines.f, chunks[c].faces = &face_runs_[c];
         place_face_runs(face_runs_, a_);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "openflipper/plugins/file_common/face_runs.h"
+#include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/text_chunks.h"
 
@@ -21,7 +22,13 @@ inline const char* record_at(const char* p, const char* end) {
 
 size_t count_records(const char* begin, const char* end) {
     size_t n = begin < end && record_at(begin, end);
-    for_each_newline(begin, end, [&](const char* nl) { n += nl + 1 < end && record_at(nl + 1, end); });
+    for_each_newline(begin, end, [&](const char* nl) {
+        const char* q = nl + 1;
+        if (q < end && unsigned(*q - '0') < 10u)  // the usual record start, without a look at blanks
+            ++n;
+        else
+            n += q < end && record_at(q, end);
+    });
     return n;
 }
 
@@ -47,7 +54,8 @@ struct Run {
 // One run's records; false where the front-to-back parser must decide.
 class RunParser {
 public:
-    RunParser(const Layout& l, MeshArrays& a, Run& r) : l_(l), a_(a), r_(r), end_(r.end) {}
+    RunParser(const Layout& l, MeshArrays& a, Run& r, const char* file_end)
+        : l_(l), a_(a), r_(r), end_(r.end), file_end_(file_end) {}
 
     bool parse() {
         const char* p = r_.begin;
@@ -58,10 +66,15 @@ public:
                 if (!p) return false;
                 ++rec;
             }
+            if (p < end_ && *p == '\n') {  // the usual end of a record
+                ++p;
+                continue;
+            }
             const char* nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end_ - p)));
             p = nl ? nl + 1 : end_;
         }
-        return true;
+        // The last run ends the file: it must have reached the last face.
+        return r_.end != file_end_ || rec >= l_.nv + l_.nf;
     }
 
 private:
@@ -90,7 +103,44 @@ private:
         }
     }
 
+    // "x y z" and the line's end, single blanks, plain decimals: what
+    // vertex() would read, without its tokenizer; nullptr for anything else.
+    const char* plain_vertex(const char* p, double* out) const {
+        if (l_.normals || end_ - p < 64) return nullptr;
+        for (int k = 0; k < 3; ++k)
+            if ((k && *p++ != ' ') || !(p = detail::parse_plain_decimal(p, end_, out[k]))) return nullptr;
+        p += *p == '\r';
+        return *p == '\n' ? p : nullptr;
+    }
+
+    // "n i1 .. in" (n >= 3) and the line's end, single blanks, indices of
+    // up to 7 digits in range: what face() would read; nullptr for anything else.
+    const char* plain_face(const char* p) {
+        if (end_ - p < 64) return nullptr;
+        FaceRun& out = *r_.faces;
+        uint64_t n = 0;
+        const int digits = detail::digit_run(detail::load8(p));
+        if (digits != 1 || (n = uint64_t(*p - '0')) < 3 || p[1] != ' ') return nullptr;
+        ++p;
+        const size_t first = out.corners;
+        for (uint64_t k = 0; k < n; ++k) {
+            if (*p != ' ' || end_ - p < 9) return out.drop_from(first), nullptr;
+            const uint64_t w = detail::load8(p + 1);
+            const int d = detail::digit_run(w);
+            if (d == 0 || d == 8) return out.drop_from(first), nullptr;
+            const uint64_t i = detail::digits_value(w, d);
+            if (i >= l_.nv) return out.drop_from(first), nullptr;
+            out.push(uint32_t(i));
+            p += 1 + d;
+        }
+        p += *p == '\r';
+        if (*p != '\n') return out.drop_from(first), nullptr;
+        out.end_face();
+        return p;
+    }
+
     const char* vertex(const char* p, size_t v) {
+        if (const char* q = plain_vertex(p, a_.points.data() + 3 * v)) return q;
         if (!(p = reals(p, a_.points.data() + 3 * v, 3))) return nullptr;
         if (l_.normals && !(p = reals(p, a_.vertex_normals.data() + 3 * v, 3))) return nullptr;
         double extra[8];
@@ -111,6 +161,7 @@ private:
     }
 
     const char* face(const char* p) {
+        if (const char* q = plain_face(p)) return q;
         FaceRun& out = *r_.faces;
         int64_t n;
         if (!(p = parse_int_token(p, end_, n)) || n < 0) return nullptr;
@@ -141,6 +192,7 @@ private:
     MeshArrays& a_;
     Run& r_;
     const char* end_;
+    const char* file_end_;
 };
 
 // Appends each run's per-element values (or `fill` for a run without any).
@@ -164,31 +216,30 @@ void join_values(const std::vector<Run>& runs, std::vector<float> Run::*values, 
 bool parse_body(const Layout& l, const char* body, const char* end, BodyResult& out) {
     const std::vector<const char*> cuts = line_cuts(body, end, text_chunk_count(size_t(end - body)));
     std::vector<Run> runs(cuts.size() - 1);
-    run_chunks_in_order(runs.size(), [&](size_t c) {
-        runs[c].begin = cuts[c];
-        runs[c].end = cuts[c + 1];
-        runs[c].records = count_records(cuts[c], cuts[c + 1]);
-    });
+    // Records of each run but the last (which needs no count: it takes the rest).
+    run_chunks_in_order(runs.size() - 1, [&](size_t c) { runs[c].records = count_records(cuts[c], cuts[c + 1]); });
     size_t records = 0;
     std::vector<FaceRun> face_runs(runs.size());
+    const auto clip = [](size_t x, size_t lo, size_t hi) { return x < lo ? lo : x > hi ? hi : x; };
     for (size_t c = 0; c < runs.size(); ++c) {
         Run& r = runs[c];
+        r.begin = cuts[c];
+        r.end = cuts[c + 1];
         r.first = records;
-        records += r.records;
-        const auto clip = [](size_t x, size_t lo, size_t hi) { return x < lo ? lo : x > hi ? hi : x; };
+        records = c + 1 < runs.size() ? records + r.records : l.nv + l.nf;
         r.v0 = clip(r.first, 0, l.nv);
         r.nv = clip(records, 0, l.nv) - r.v0;
         face_runs[c].lines = clip(records, l.nv, l.nv + l.nf) - clip(r.first, l.nv, l.nv + l.nf);
         r.faces = &face_runs[c];
     }
-    if (records < l.nv + l.nf) return false;  // the file ends early: an error for the other parser to name
 
     MeshArrays& a = out.a;
     a.points.resize(3 * l.nv);  // not zeroed: every vertex record writes its point
+    advise_huge_pages(a.points.data(), a.points.size() * sizeof(double));
     if (l.normals) a.vertex_normals.resize(3 * l.nv);
     place_face_runs(face_runs, a);
     std::vector<char> ok(runs.size(), 0);
-    run_chunks_in_order(runs.size(), [&](size_t c) { ok[c] = RunParser(l, a, runs[c]).parse(); });
+    run_chunks_in_order(runs.size(), [&](size_t c) { ok[c] = RunParser(l, a, runs[c], end).parse(); });
     for (char o : ok)
         if (!o) return false;
 
