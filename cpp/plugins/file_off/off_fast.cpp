@@ -1,5 +1,6 @@
 #include "openflipper/plugins/file_off/off_fast.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -54,14 +55,15 @@ struct Run {
 // One run's records; false where the front-to-back parser must decide.
 class RunParser {
 public:
-    RunParser(const Layout& l, MeshArrays& a, Run& r, const char* file_end)
-        : l_(l), a_(a), r_(r), end_(r.end), file_end_(file_end) {}
+    RunParser(const Layout& l, MeshArrays& a, Run& r, const char* file_end, const std::atomic<bool>& gave_up)
+        : l_(l), a_(a), r_(r), end_(r.end), file_end_(file_end), gave_up_(gave_up) {}
 
     bool parse() {
         const char* p = r_.begin;
         size_t rec = r_.first;
         while (p < end_ && rec < l_.nv + l_.nf) {  // records after the last face are ignored
             if (const char* q = record_at(p, end_)) {
+                if (gave_up_.load(std::memory_order_relaxed)) return false;  // another run did: no need to go on
                 p = rec < l_.nv ? vertex(q, rec) : face(q);
                 if (!p) return false;
                 ++rec;
@@ -193,6 +195,7 @@ private:
     Run& r_;
     const char* end_;
     const char* file_end_;
+    const std::atomic<bool>& gave_up_;
 };
 
 // Appends each run's per-element values (or `fill` for a run without any).
@@ -238,10 +241,11 @@ bool parse_body(const Layout& l, const char* body, const char* end, BodyResult& 
     advise_huge_pages(a.points.data(), a.points.size() * sizeof(double));
     if (l.normals) a.vertex_normals.resize(3 * l.nv);
     place_face_runs(face_runs, a);
-    std::vector<char> ok(runs.size(), 0);
-    run_chunks_in_order(runs.size(), [&](size_t c) { ok[c] = RunParser(l, a, runs[c], end).parse(); });
-    for (char o : ok)
-        if (!o) return false;
+    std::atomic<bool> gave_up{false};
+    run_chunks_in_order(runs.size(), [&](size_t c) {
+        if (!RunParser(l, a, runs[c], end, gave_up).parse()) gave_up = true;
+    });
+    if (gave_up) return false;
 
     join_face_runs(face_runs, a);
     join_values(runs, &Run::colors, 4, 1.0f, [](const Run& r) { return r.nv; }, a.vertex_colors);
