@@ -801,6 +801,28 @@ TEST_F(FileIO, PlyFastPathFallsBackOnOtherCounts) {
     EXPECT_EQ(load(tmp_ / "fast.ply")->type_name(), "PolyMesh");
 }
 
+// The fast path also tells the mesh build whether every triangle has three
+// distinct vertices (so that nothing is scanned twice). One repeated
+// corner, in each pair of positions, in rows read by its vector loop and in
+// the last rows of the two chunks (its scalar loop), must still be dropped
+// by the build as the general reader's arrays are.
+TEST_F(FileIO, PlyFastPathFindsRepeatedCorners) {
+    GridPly g;
+    const size_t n = g.n_faces(), chunk_end = n / 2;  // two chunks: [0, n/2), [n/2, n)
+    const std::vector<std::pair<size_t, std::pair<int, int>>> cases = {
+        {10, {1, 0}}, {70000, {0, 2}}, {chunk_end - 1, {2, 1}}, {n - 1, {2, 0}}, {chunk_end, {1, 2}}};
+    for (const auto& [face, pair] : cases) {
+        const auto [to, from] = pair;
+        SCOPED_TRACE("face " + std::to_string(face));
+        g.edit = [face = face, to = to, from = from](size_t f, std::vector<int64_t>& c) {
+            if (f == face) c[size_t(to)] = c[size_t(from)];
+        };
+        expect_fast_equals_general(g, tmp_, n - 1);
+    }
+    g.edit = nullptr;  // and a clean grid keeps every face
+    expect_fast_equals_general(g, tmp_, n);
+}
+
 TEST_F(FileIO, PlyFastPathKeepsTheGeneralErrors) {
     auto message = [&](const GridPly& g, size_t cut = 0) {
         std::string bytes = g.bytes();

@@ -1,6 +1,9 @@
 #include "openflipper/types/face_clean.h"
 
 #include <algorithm>
+#include <atomic>
+
+#include "openflipper/types/parallel_chunks.h"
 
 namespace of {
 
@@ -11,20 +14,35 @@ bool has_repeats(std::vector<uint32_t> v) {
     return std::adjacent_find(v.begin(), v.end()) != v.end();
 }
 
-bool clean_triangles(const MeshArrays& a) {
-    const size_t nf = a.n_faces();
-    if (a.face_indices.size() != 3 * nf) return false;
-    const uint32_t* t = a.face_indices.data();
-    const uint32_t* o = a.face_offsets.data();
-    bool ok = true;  // no early exit: the loop vectorizes
-    for (size_t f = 0; f < nf; ++f, t += 3) ok &= (o[f] == 3 * f) & (t[0] != t[1]) & (t[1] != t[2]) & (t[0] != t[2]);
-    return ok;
-}
-
 }  // namespace
 
-void clean_faces(const MeshArrays& a, bool triangulate, size_t* skipped, CleanFaces& c) {
-    if (a.n_faces() > 0 && clean_triangles(a)) {
+FaceFacts scan_faces(const MeshArrays& a) {
+    const size_t nf = a.n_faces();
+    const uint32_t* t = a.face_indices.data();
+    const uint32_t* o = a.face_offsets.data();
+    const bool triangle_sized = a.face_indices.size() == 3 * nf;
+    std::atomic<uint32_t> top{0};
+    std::atomic<bool> clean{triangle_sized && nf > 0};
+    detail::parallel_chunks(triangle_sized ? nf : a.face_indices.size(), 1 << 18, 1, [&](size_t, size_t b, size_t e) {
+        uint32_t m = 0;
+        bool ok = true;  // no early exits: the loops vectorize
+        if (triangle_sized) {
+            for (size_t f = b; f < e; ++f) {
+                const uint32_t x = t[3 * f], y = t[3 * f + 1], z = t[3 * f + 2];
+                m = std::max(m, std::max(x, std::max(y, z)));
+                ok &= (o[f] == 3 * f) & (x != y) & (y != z) & (x != z);
+            }
+        } else {
+            for (size_t k = b; k < e; ++k) m = std::max(m, t[k]);
+        }
+        if (!ok) clean = false;
+        for (uint32_t seen = top.load(); m > seen && !top.compare_exchange_weak(seen, m);) {}
+    });
+    return {a.face_indices.empty() || top.load() < a.n_vertices(), clean.load()};
+}
+
+void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, size_t* skipped, CleanFaces& c) {
+    if (facts.clean_triangles) {
         c.offsets = a.face_offsets.data();
         c.corners = a.face_indices.data();
         c.n = a.n_faces();

@@ -27,7 +27,21 @@ struct CleanFaces {
     uint32_t corner_source(size_t k) const { return own_source.empty() ? uint32_t(k) : own_corner_source[k]; }
 };
 
-// Fills c from a; counts dropped faces in *skipped when given.
-void clean_faces(const MeshArrays& a, bool triangulate, size_t* skipped, CleanFaces& c);
+// What one pass over the faces tells: whether every index is below
+// n_vertices, and whether every face is a triangle (offsets 3f) with three
+// distinct vertices, which clean_faces then keeps as they are. Readers that
+// learn both while parsing hand them on instead of scanning again.
+struct FaceFacts {
+    bool in_range = false;
+    bool clean_triangles = false;
+    friend bool operator==(const FaceFacts&, const FaceFacts&) = default;
+};
+
+// The pass itself, in parallel.
+FaceFacts scan_faces(const MeshArrays& a);
+
+// Fills c from a, whose faces have the given facts (in range); counts
+// dropped faces in *skipped when given.
+void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, size_t* skipped, CleanFaces& c);
 
 }  // namespace of

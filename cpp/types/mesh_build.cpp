@@ -3,7 +3,6 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include <algorithm>
-#include <atomic>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/types/corner_topology.h"
@@ -195,48 +194,17 @@ void check_attribute_sizes(const MeshArrays& a) {
         throw InvalidInput("face offsets do not span the face indices");
 }
 
-// One pass over the faces (in parallel): the largest index, and whether
-// they are all triangles (offsets 3f) with three distinct vertices each.
-struct FaceScan {
-    uint32_t top = 0;
-    bool clean_triangles = false;
-};
-
-FaceScan scan_faces(const MeshArrays& a) {
-    const size_t nf = a.n_faces();
-    const uint32_t* t = a.face_indices.data();
-    const uint32_t* o = a.face_offsets.data();
-    const bool triangle_sized = a.face_indices.size() == 3 * nf;
-    std::atomic<uint32_t> top{0};
-    std::atomic<bool> clean{triangle_sized && nf > 0};
-    parallel_chunks(triangle_sized ? nf : a.face_indices.size(), 1 << 18, 1, [&](size_t, size_t b, size_t e) {
-        uint32_t m = 0;
-        bool ok = true;  // no early exits: the loops vectorize
-        if (triangle_sized) {
-            for (size_t f = b; f < e; ++f) {
-                const uint32_t x = t[3 * f], y = t[3 * f + 1], z = t[3 * f + 2];
-                m = std::max(m, std::max(x, std::max(y, z)));
-                ok &= (o[f] == 3 * f) & (x != y) & (y != z) & (x != z);
-            }
-        } else {
-            for (size_t k = b; k < e; ++k) m = std::max(m, t[k]);
-        }
-        if (!ok) clean = false;
-        for (uint32_t seen = top.load(); m > seen && !top.compare_exchange_weak(seen, m);) {}
-    });
-    return {top.load(), clean.load()};
-}
-
 // What every build needs of its arrays; throws InvalidInput.
-FaceScan validate(const MeshArrays& a) {
+// known: what the reader found (it checked the indices), else scanned now.
+FaceFacts validate(const MeshArrays& a, const std::optional<FaceFacts>& known = std::nullopt) {
     check_attribute_sizes(a);
     const size_t nv = a.n_vertices();
-    const FaceScan scan = scan_faces(a);
-    if (!a.face_indices.empty() && scan.top >= nv)
+    const FaceFacts facts = known ? *known : scan_faces(a);
+    if (!facts.in_range)
         for (uint32_t i : a.face_indices)
             if (i >= nv)
                 throw InvalidInput("face index " + std::to_string(i) + " out of range (the mesh has " + std::to_string(nv) + " vertices)");
-    return scan;
+    return facts;
 }
 
 // Builds obj's empty mesh from validated arrays and their cleaned faces.
@@ -249,8 +217,8 @@ void fill(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* repor
     if (!splits.vertex_of.empty()) {
         // Closed fans beside other fans: build from arrays with those split off.
         const MeshArrays b = apply_splits(a, c, splits);
-        CleanFaces cb;
-        clean_faces(b, false, nullptr, cb);
+        CleanFaces cb;  // c's faces re-pointed at new vertices: still clean
+        clean_faces(b, {true, c.triangles && c.size() > 0}, false, nullptr, cb);
         FanSplits again;
         if (!build_direct(obj, b, cb, again)) {
             build_incremental(obj, b, cb, report);
@@ -320,9 +288,9 @@ MeshArrays arrays_of(const Obj& obj, bool source_indices) {
 
 template <class Obj>
 std::unique_ptr<Obj> build_now(const MeshArrays& a, bool triangulate, BuildReport* report) {
-    validate(a);
+    const FaceFacts facts = validate(a);
     CleanFaces c;
-    clean_faces(a, triangulate, report ? &report->skipped_faces : nullptr, c);
+    clean_faces(a, facts, triangulate, report ? &report->skipped_faces : nullptr, c);
     auto obj = std::make_unique<Obj>();
     fill(*obj, a, c, report);
     return obj;
@@ -350,17 +318,12 @@ std::unique_ptr<DataObject> build_mesh(const MeshArrays& a, bool force_triangles
     return build_poly_mesh(a, report);
 }
 
-std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangles, std::string path, std::string plugin) {
-    const FaceScan scan = validate(a);
+std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangles, std::string path, std::string plugin,
+                                              const std::optional<FaceFacts>& known) {
     auto p = std::make_shared<PendingMesh>();
-    p->triangulate = force_triangles || scan.clean_triangles || a.all_triangles();
+    p->facts = validate(a, known);
+    p->triangulate = force_triangles || p->facts.clean_triangles || a.all_triangles();
     p->arrays = std::move(a);
-    if (scan.clean_triangles) {  // nothing to clean: a view on the arrays, as clean_faces makes
-        CleanFaces& c = p->faces.emplace();
-        c.offsets = p->arrays.face_offsets.data();
-        c.corners = p->arrays.face_indices.data();
-        c.n = p->arrays.n_faces();
-    }
     p->path = std::move(path);
     p->plugin = std::move(plugin);
     if (p->triangulate) return std::make_unique<TriangleMeshObject>(std::move(p));
@@ -368,7 +331,7 @@ std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangl
 }
 
 const CleanFaces& pending_faces(PendingMesh& p) {
-    if (!p.faces) clean_faces(p.arrays, p.triangulate, &p.skipped_faces, p.faces.emplace());
+    if (!p.faces) clean_faces(p.arrays, p.facts, p.triangulate, &p.skipped_faces, p.faces.emplace());
     return *p.faces;
 }
 

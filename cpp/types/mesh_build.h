@@ -2,6 +2,7 @@
 // Conversions between MeshArrays (flat arrays from readers and numpy) and
 // the OpenMesh-backed mesh objects.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "openflipper/types/mesh_arrays.h"
@@ -24,8 +25,10 @@ std::unique_ptr<PolyMeshObject> build_poly_mesh(const MeshArrays& a, BuildReport
 
 // A pending TriangleMesh or PolyMesh (as build_mesh chooses) that keeps
 // the arrays and builds on first use; validates them now (InvalidInput).
-// path and plugin name the source in the build's warnings.
-std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangles, std::string path, std::string plugin);
+// path and plugin name the source in the build's warnings. known: the
+// faces' facts when the reader found them while parsing (saves a pass).
+std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangles, std::string path, std::string plugin,
+                                              const std::optional<FaceFacts>& known = std::nullopt);
 // For MeshObject: the faces the mesh will have (cleaned once, kept in p),
 // and the build itself, into obj's empty mesh.
 const CleanFaces& pending_faces(PendingMesh& p);

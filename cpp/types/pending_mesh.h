@@ -15,7 +15,8 @@ struct PendingMesh {
     MeshArrays arrays;  // its points' buffer becomes the mesh's when the build keeps the vertices as they are
     bool triangulate = false;
     std::string path, plugin;  // for the build's warnings
-    std::optional<CleanFaces> faces;  // the faces the mesh will have, made on first need
+    FaceFacts facts;                  // of arrays' faces, found at load
+    std::optional<CleanFaces> faces;  // the faces the mesh will have, made on first need (a view when clean)
     size_t skipped_faces = 0;         // degenerate faces clean_faces dropped
 };
 

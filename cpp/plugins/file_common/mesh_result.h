@@ -6,17 +6,20 @@
 // the build logs vertex splits and skipped degenerate faces as warnings
 // under the plug-in's name.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "openflipper/core/file_format_registry.h"
+#include "openflipper/types/face_clean.h"
 #include "openflipper/types/mesh_arrays.h"
 #include "openflipper/types/point_cloud.h"
 
 namespace of::io {
 
 // Throws FileFormatError when the arrays have no vertices or bad indices.
+// known: the faces' facts when the reader found them while parsing.
 std::unique_ptr<DataObject> make_mesh_object(MeshArrays&& a, const FileOptions& opts, const std::string& path,
-                                             const std::string& plugin);
+                                             const std::string& plugin, const std::optional<FaceFacts>& known = std::nullopt);
 
 // The vertices (with normals and colors) of a as a point cloud.
 std::unique_ptr<PointCloudObject> point_cloud_from_arrays(MeshArrays&& a);

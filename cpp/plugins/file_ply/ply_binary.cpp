@@ -128,11 +128,14 @@ private:
         const auto slots = face_color_slots(e, &list);
         if (list < 0) return skip(e);
         // The common layout: all triangles in 13-byte rows (a miss falls through and reads it again here).
+        FaceFacts facts;
         if (triangle_layout(e) && m.face_offsets.empty() && plausible_count(e.count, in_.remaining(), 13) &&
-            read_triangle_rows(in_.pos(), size_t(e.count), in_.big_endian(), nv_, m)) {
+            read_triangle_rows(in_.pos(), size_t(e.count), in_.big_endian(), nv_, m, &facts)) {
             in_.skip(13 * size_t(e.count));
+            data_.face_facts = facts;
             return;
         }
+        data_.face_facts.reset();  // faces from here on are checked at load
         // Each face takes at least its list count bytes.
         const size_t min_row = ply_type_size(e.properties[size_t(list)].count_type);
         const size_t reserve = plausible_reserve(e.count, in_.remaining(), min_row + 3 * ply_type_size(e.properties[size_t(list)].type));
@@ -204,6 +207,7 @@ private:
     void strips(const PlyElement& e) {
         const int list = strip_list(e);
         if (list < 0) return skip(e);
+        data_.face_facts.reset();
         const bool big = in_.big_endian();
         std::vector<int64_t> strip;
         for (uint64_t r = 0; r < e.count; ++r)

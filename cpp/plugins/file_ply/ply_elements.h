@@ -5,10 +5,12 @@
 // vertex_index list, colors) and `tristrips` (a vertex_indices list with -1
 // restarts) are read; every other element and property is skipped.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "openflipper/plugins/file_ply/ply_header.h"
+#include "openflipper/types/face_clean.h"
 #include "openflipper/types/mesh_arrays.h"
 
 namespace of::io {
@@ -17,6 +19,7 @@ struct PlyData {
     MeshArrays mesh;
     std::vector<float> radii;
     size_t short_faces = 0;  // faces with fewer than 3 vertices, skipped
+    std::optional<FaceFacts> face_facts;  // when the whole face arrays came from the triangle fast path
 };
 
 // Where one scalar property goes: an array slot per row, scaled (colors).

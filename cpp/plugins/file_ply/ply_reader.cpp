@@ -43,7 +43,7 @@ std::unique_ptr<DataObject> read_ply(const std::string& path, const FileOptions&
                                                    " face(s) with fewer than 3 vertices skipped");
     if (r.has_faces && opts.prefer_type != "PointCloud") {
         if (data.mesh.face_offsets.size() == 1) data.mesh.face_offsets.clear();
-        return make_mesh_object(std::move(data.mesh), opts, path, "file_ply");
+        return make_mesh_object(std::move(data.mesh), opts, path, "file_ply", data.face_facts);
     }
     auto pc = point_cloud_from_arrays(std::move(data.mesh));
     pc->radii = std::move(data.radii);

@@ -93,9 +93,11 @@ void vertex_chunk(const char* rows, const PlyElement& e, size_t rs, const std::v
 
 // One chunk of triangle rows; false at the first block with a count other
 // than 3 or an index >= nv. Indices are read as uint32: a negative int32 is
-// then >= 2^31, above every nv the caller allows.
+// then >= 2^31, above every nv the caller allows. *repeats: some triangle
+// uses a vertex twice (the mesh build drops it).
 template <bool Big>
-bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t* idx, uint32_t* offsets) {
+bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t* idx, uint32_t* offsets, char* repeats) {
+    unsigned same = 0;
     constexpr size_t kBlock = 4096;  // rows between checks, so a bad file stops early
     for (size_t s = b; s < e; s += kBlock) {
         const size_t stop = std::min(e, s + kBlock);
@@ -109,7 +111,7 @@ bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t*
             // 1.39 ms instead of 1.75 for igea's 1M faces on one thread (memcpy of the bytes: 1.20).
             using U4 = uint32_t __attribute__((vector_size(16)));
             const U4 limit = {nv, nv, nv, nv};
-            U4 over = {0, 0, 0, 0};
+            U4 over = {0, 0, 0, 0}, eq = {0, 0, 0, 0};
             for (const size_t last = std::min(stop, e - 1); r < last; ++r) {
                 const char* p = rows + 13 * r;
                 bad |= uint8_t(p[0]) ^ 3u;
@@ -117,9 +119,11 @@ bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t*
                 std::memcpy(&v, p + 1, 16);
                 std::memcpy(idx + 3 * r, &v, 16);
                 over |= U4(v >= limit);
+                eq |= U4(v == __builtin_shufflevector(v, v, 1, 2, 0, 3));  // i0 == i1, i1 == i2, i2 == i0
                 offsets[r + 1] = uint32_t(3 * (r + 1));
             }
             if (over[0] | over[1] | over[2]) return false;
+            same |= eq[0] | eq[1] | eq[2];
         }
 #endif
         for (; r < stop; ++r) {
@@ -131,10 +135,12 @@ bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t*
             idx[3 * r + 1] = i1;
             idx[3 * r + 2] = i2;
             top = std::max(top, std::max(i0, std::max(i1, i2)));
+            same |= unsigned(i0 == i1) | unsigned(i1 == i2) | unsigned(i0 == i2);
             offsets[r + 1] = uint32_t(3 * (r + 1));
         }
         if (bad || top >= nv) return false;
     }
+    *repeats = char(same != 0);
     return true;
 }
 
@@ -175,20 +181,25 @@ bool triangle_layout(const PlyElement& e) {
            (p.name == "vertex_indices" || p.name == "vertex_index");
 }
 
-bool read_triangle_rows(const char* rows, size_t n, bool big, uint64_t nv, MeshArrays& m) {
+bool read_triangle_rows(const char* rows, size_t n, bool big, uint64_t nv, MeshArrays& m, FaceFacts* facts) {
     if (n == 0 || uint8_t(rows[0]) != 3 || nv > uint64_t(INT32_MAX) || n > (UINT32_MAX - 3) / 3) return false;
     reserve_fresh(m.face_indices, 3 * n);
     reserve_fresh(m.face_offsets, n + 1);
     m.face_indices.resize(3 * n);
     m.face_offsets.resize(n + 1);
-    std::vector<char> ok(detail::chunk_count(n, kMinChunk, kPerThread), 0);
+    const size_t chunks = detail::chunk_count(n, kMinChunk, kPerThread);
+    std::vector<char> ok(chunks, 0);
+    std::vector<char> repeats(chunks, 0);
     detail::parallel_chunks(n, kMinChunk, kPerThread, [&](size_t c, size_t b, size_t e) {
         uint32_t* idx = m.face_indices.data();
         uint32_t* off = m.face_offsets.data();
-        ok[c] = big ? triangle_chunk<true>(rows, b, e, uint32_t(nv), idx, off)
-                    : triangle_chunk<false>(rows, b, e, uint32_t(nv), idx, off);
+        ok[c] = big ? triangle_chunk<true>(rows, b, e, uint32_t(nv), idx, off, &repeats[c])
+                    : triangle_chunk<false>(rows, b, e, uint32_t(nv), idx, off, &repeats[c]);
     });
-    if (std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) return true;
+    if (std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) {
+        *facts = {true, std::none_of(repeats.begin(), repeats.end(), [](char r) { return r != 0; })};
+        return true;
+    }
     m.face_indices.clear();
     m.face_offsets.clear();
     return false;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "openflipper/plugins/file_ply/ply_elements.h"
+#include "openflipper/types/face_clean.h"
 
 namespace of::io {
 
@@ -20,9 +21,10 @@ void read_vertex_rows(const char* rows, const PlyElement& e, bool big_endian, co
 // when every count is 3).
 bool triangle_layout(const PlyElement& e);
 // Reads n rows of that layout at rows (13 * n bytes, checked by the caller)
-// into m's face arrays, which must be empty. Returns false, the arrays left
-// empty (capacity kept), when a count is not 3 or an index is not below
-// n_vertices, for the general reader to read or report.
-bool read_triangle_rows(const char* rows, size_t n, bool big_endian, uint64_t n_vertices, MeshArrays& m);
+// into m's face arrays, which must be empty, and sets *facts (what
+// scan_faces would find). Returns false, the arrays left empty (capacity
+// kept), when a count is not 3 or an index is not below n_vertices, for the
+// general reader to read or report.
+bool read_triangle_rows(const char* rows, size_t n, bool big_endian, uint64_t n_vertices, MeshArrays& m, FaceFacts* facts);
 
 }  // namespace of::io
