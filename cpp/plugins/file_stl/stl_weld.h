@@ -1,7 +1,8 @@
 #pragma once
 // Welds triangle-soup corners with exactly equal coordinates (as STL
-// readers need): an open-addressing hash table over the coordinates, in
-// one pass, keeping first-seen order; -0 and +0 are the same coordinate.
+// readers need), keeping first-seen order; -0 and +0 are the same
+// coordinate, NaNs equal when their bits are. Runs in parallel (hash
+// partitions, see stl_weld.cpp) with the same result as a serial pass.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
