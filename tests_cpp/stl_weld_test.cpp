@@ -28,7 +28,7 @@ uint64_t bits_of(T v) {
 template <class T>
 struct Welded {
     std::vector<double> points;
-    std::vector<uint32_t> indices;
+    of::IndexBuffer indices;
 };
 
 // corners: 3 values per corner.
@@ -104,7 +104,7 @@ void expect_binary_matches(const std::vector<float>& corners, uint64_t seed) {
     const std::vector<char> f = facets_of(corners, rng);
     const Welded<float> ref = reference(corners);
     PointBuffer pts;
-    std::vector<uint32_t> idx;
+    of::IndexBuffer idx;
     of::io::weld_binary_facets(f.data(), corners.size() / 9, pts, idx);
     EXPECT_TRUE(same_bits(ref.points, pts, 0)) << corners.size() / 3 << " corners";
     EXPECT_EQ(ref.indices, idx) << corners.size() / 3 << " corners";
@@ -113,7 +113,7 @@ void expect_binary_matches(const std::vector<float>& corners, uint64_t seed) {
 void expect_doubles_match(const std::vector<double>& corners, size_t points_before = 0) {
     const Welded<double> ref = reference(corners);
     PointBuffer pts;
-    std::vector<uint32_t> idx;
+    of::IndexBuffer idx;
     for (size_t i = 0; i < points_before; ++i) {
         pts.insert(pts.end(), {double(i), 0.5, -1.0});
         idx.push_back(uint32_t(7 * i));
@@ -130,22 +130,22 @@ void expect_doubles_match(const std::vector<double>& corners, size_t points_befo
 
 TEST(StlWeld, EmptyInputAppendsNothing) {
     PointBuffer pts{1, 2, 3};
-    std::vector<uint32_t> idx{0};
+    of::IndexBuffer idx{0};
     of::io::weld_binary_facets(nullptr, 0, pts, idx);
     of::io::weld_corners(nullptr, 0, pts, idx);
     EXPECT_EQ(pts, (PointBuffer{1, 2, 3}));
-    EXPECT_EQ(idx, std::vector<uint32_t>{0});
+    EXPECT_EQ(idx, of::IndexBuffer{0});
 }
 
 TEST(StlWeld, SingleTriangle) {
     expect_binary_matches({0, 0, 0, 1, 0, 0, 0, 1, 0}, 1);
     expect_binary_matches({0, 0, 0, -0.f, 0, 0, 0, 0, -0.f}, 2);  // one point: -0 is +0
     PointBuffer pts;
-    std::vector<uint32_t> idx;
+    of::IndexBuffer idx;
     std::mt19937_64 rng(3);
     const std::vector<float> c{0, -0.f, 0, 0, 0, 0, 2, 2, 2};
     of::io::weld_binary_facets(facets_of(c, rng).data(), 1, pts, idx);
-    EXPECT_EQ(idx, (std::vector<uint32_t>{0, 0, 1}));
+    EXPECT_EQ(idx, (of::IndexBuffer{0, 0, 1}));
     ASSERT_EQ(pts.size(), 6u);
     EXPECT_FALSE(std::signbit(pts[1]));  // stored as +0
 }
@@ -160,10 +160,10 @@ TEST(StlWeld, NanWeldsWithTheSameBitsOnly) {
     const std::vector<float> c{nan, 0, 0, nan, 0, 0, other, 0, 0, -nan, 0, 0, other, 0, 0, nan, 0, 0};
     expect_binary_matches(c, 4);
     PointBuffer pts;
-    std::vector<uint32_t> idx;
+    of::IndexBuffer idx;
     std::mt19937_64 rng(5);
     of::io::weld_binary_facets(facets_of(c, rng).data(), 2, pts, idx);
-    EXPECT_EQ(idx, (std::vector<uint32_t>{0, 0, 1, 2, 1, 0}));
+    EXPECT_EQ(idx, (of::IndexBuffer{0, 0, 1, 2, 1, 0}));
 }
 
 // Soups of binary facets around the weld's chunk size (65536 corners) and

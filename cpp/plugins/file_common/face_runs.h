@@ -42,13 +42,13 @@ struct FaceRun {
 };
 
 // v sized n, its new memory on huge pages and faulted in by all threads
-// first (fresh_pages.h), so that the zero fill a vector must do is a plain
-// memset rather than a page fault every 4 KiB on one thread.
-template <class T>
-void resize_fresh(std::vector<T>& v, size_t n) {
+// first (fresh_pages.h) rather than a page fault every 4 KiB on one thread
+// (by the zero fill of a std::vector, or the writes into an IndexBuffer).
+template <class V>
+void resize_fresh(V& v, size_t n) {
     v.reserve(n);
     const char* p = reinterpret_cast<const char*>(v.data());
-    const size_t bytes = n * sizeof(T);
+    const size_t bytes = n * sizeof(*v.data());
     advise_huge_pages(p, bytes);
     constexpr size_t kUnit = size_t(2) << 20;
     if (bytes >= 2 * kUnit)
@@ -65,6 +65,7 @@ inline void place_face_runs(std::vector<FaceRun>& runs, MeshArrays& a) {
     for (FaceRun& r : runs) r.before = total, total += r.lines;
     resize_fresh(a.face_indices, 3 * total);
     resize_fresh(a.face_offsets, total + 1);
+    a.face_offsets[0] = 0;  // the runs write each face's end
     for (FaceRun& r : runs) {
         r.slot = a.face_indices.data() + 3 * r.before;
         r.ends = a.face_offsets.data() + 1 + r.before;
@@ -86,7 +87,7 @@ inline void join_face_runs(const std::vector<FaceRun>& runs, MeshArrays& a) {
         return;
     }
     if (in_place) return;
-    std::vector<uint32_t> indices, offsets;
+    IndexBuffer indices, offsets;
     indices.reserve(corners);
     offsets.reserve(faces + 1);
     offsets.push_back(0);

@@ -186,7 +186,8 @@ bool read_triangle_rows(const char* rows, size_t n, bool big, uint64_t nv, MeshA
     reserve_fresh(m.face_indices, 3 * n);
     reserve_fresh(m.face_offsets, n + 1);
     m.face_indices.resize(3 * n);
-    m.face_offsets.resize(n + 1);
+    m.face_offsets.resize(n + 1);  // unset (IndexBuffer): the chunks write every end
+    m.face_offsets[0] = 0;
     const size_t chunks = detail::chunk_count(n, kMinChunk, kPerThread);
     std::vector<char> ok(chunks, 0);
     std::vector<char> repeats(chunks, 0);

@@ -136,7 +136,7 @@ private:
 
 // src: the corners (see DoubleCorners).
 template <class T, class Src>
-void weld(size_t n, const Src& src, PointBuffer& points, std::vector<uint32_t>& indices) {
+void weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
     if (n == 0) return;
     const size_t chunks = detail::chunk_count(n, kMinChunk, 16);
     auto begin = [&](size_t c) { return n * c / chunks; };
@@ -270,11 +270,11 @@ struct BinaryFacetCorners {
 
 }  // namespace
 
-void weld_corners(const double* corners, size_t n, PointBuffer& points, std::vector<uint32_t>& indices) {
+void weld_corners(const double* corners, size_t n, PointBuffer& points, IndexBuffer& indices) {
     weld<double>(n, DoubleCorners{corners}, points, indices);
 }
 
-void weld_binary_facets(const char* facets, size_t n, PointBuffer& points, std::vector<uint32_t>& indices) {
+void weld_binary_facets(const char* facets, size_t n, PointBuffer& points, IndexBuffer& indices) {
     weld<float>(3 * n, BinaryFacetCorners{facets}, points, indices);
 }
 

@@ -7,15 +7,15 @@
 #include <cstdint>
 #include <vector>
 
-#include "openflipper/types/point_buffer.h"
+#include "openflipper/types/mesh_arrays.h"
 
 namespace of::io {
 
 // corners: 3 values per corner, n corners. Appends the distinct points to
 // `points` and one index per corner to `indices`.
-void weld_corners(const double* corners, size_t n, PointBuffer& points, std::vector<uint32_t>& indices);
+void weld_corners(const double* corners, size_t n, PointBuffer& points, IndexBuffer& indices);
 // The corners of n binary STL facets (50 bytes each: normal, 3 corners of
 // 3 little-endian floats, attribute), read in place.
-void weld_binary_facets(const char* facets, size_t n, PointBuffer& points, std::vector<uint32_t>& indices);
+void weld_binary_facets(const char* facets, size_t n, PointBuffer& points, IndexBuffer& indices);
 
 }  // namespace of::io

@@ -116,7 +116,7 @@ MergeResult merge_duplicate_vertices(MeshArrays& a, double tolerance) {
 
     // Faces: remap, drop repeated consecutive corners, then faces with < 3
     // distinct corners and duplicates of an earlier face (either direction).
-    std::vector<uint32_t> offsets{0}, indices;
+    IndexBuffer offsets{0}, indices;
     std::vector<float> corner_uv;  // the kept corners' texcoords, when the mesh has them
     const bool has_corner_uv = !a.corner_texcoords.empty();
     std::vector<uint8_t> keep_face(a.n_faces(), 0);
@@ -147,7 +147,7 @@ MergeResult merge_duplicate_vertices(MeshArrays& a, double tolerance) {
     keep_rows(a.vertex_texcoords, 2, keep);
     keep_rows(a.face_colors, 4, keep_face);
     a.face_indices = std::move(indices);
-    a.face_offsets = offsets.size() > 1 ? std::move(offsets) : std::vector<uint32_t>{};
+    a.face_offsets = offsets.size() > 1 ? std::move(offsets) : IndexBuffer{};
     a.corner_texcoords = std::move(corner_uv);
     return r;
 }
