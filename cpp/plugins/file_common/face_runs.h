@@ -46,15 +46,7 @@ struct FaceRun {
 // (by the zero fill of a std::vector, or the writes into an IndexBuffer).
 template <class V>
 void resize_fresh(V& v, size_t n) {
-    v.reserve(n);
-    const char* p = reinterpret_cast<const char*>(v.data());
-    const size_t bytes = n * sizeof(*v.data());
-    advise_huge_pages(p, bytes);
-    constexpr size_t kUnit = size_t(2) << 20;
-    if (bytes >= 2 * kUnit)
-        of::detail::parallel_chunks(bytes / kUnit + 1, 1, 1, [&](size_t, size_t b, size_t e) {
-            prefault_pages(p + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
-        });
+    reserve_fresh(v, n);
     v.resize(n);
 }
 

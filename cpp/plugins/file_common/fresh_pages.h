@@ -7,6 +7,7 @@
 // zeroes it), so threads can share that work. Both act on the page-aligned
 // interior only, are advice (errors are harmless) and are no-ops where the
 // platform lacks them.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -14,6 +15,8 @@
 #include <sys/mman.h>
 #include <unistd.h>
 #endif
+
+#include "openflipper/types/parallel_chunks.h"
 
 namespace of::io {
 
@@ -40,6 +43,22 @@ inline void prefault_pages([[maybe_unused]] const void* p, [[maybe_unused]] size
     fresh_pages_detail::aligned_interior(p, bytes, uintptr_t(::sysconf(_SC_PAGESIZE)), &b, &e);
     if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_POPULATE_WRITE);
 #endif
+}
+
+// v.reserve(n), the new storage on huge pages and faulted in by all
+// threads, so that the kernel's zeroing of fresh pages is shared too (a
+// 4 KiB fault at a time on one thread costs more than the parse).
+template <class V>
+void reserve_fresh(V& v, size_t n) {
+    v.reserve(n);
+    const char* p = reinterpret_cast<const char*>(v.data());
+    const size_t bytes = n * sizeof(*v.data());
+    advise_huge_pages(p, bytes);
+    constexpr size_t kUnit = size_t(2) << 20;  // a huge page
+    if (bytes < 2 * kUnit) return;
+    detail::parallel_chunks(bytes / kUnit + 1, 1, 1, [&](size_t, size_t b, size_t e) {
+        prefault_pages(p + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
+    });
 }
 
 }  // namespace of::io

@@ -144,21 +144,6 @@ bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t*
     return true;
 }
 
-// v.reserve(n), the new storage on huge pages and faulted in by all
-// threads, so that the kernel's zeroing of fresh pages is shared too.
-template <class V>
-void reserve_fresh(V& v, size_t n) {
-    v.reserve(n);
-    const char* p = reinterpret_cast<const char*>(v.data());
-    const size_t bytes = n * sizeof(*v.data());
-    advise_huge_pages(p, bytes);
-    constexpr size_t kUnit = size_t(2) << 20;  // a huge page
-    if (bytes < 2 * kUnit) return;
-    detail::parallel_chunks(bytes / kUnit + 1, 2, 1, [&](size_t, size_t b, size_t e) {
-        prefault_pages(p + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
-    });
-}
-
 }  // namespace
 
 void read_vertex_rows(const char* rows, const PlyElement& e, bool big, const std::vector<PlyTarget>& t) {
