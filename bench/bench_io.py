@@ -11,6 +11,13 @@ triangle. `openflipper` is scene.load (parse and validate; the halfedge
 mesh is built on first use), `of+build` adds that first use (m.points). Targets (issue 2): at least 2x faster than the fastest peer and
 within 3x of the raw read, for every format.
 
+The fastest of --repeat loads runs on a warm heap: from the second load on,
+the raw read gets its buffer back from malloc already faulted in (igea_loop.ply:
+2 ms, against 12 ms for its first read), while our arrays are fresh pages
+each time. `x raw cold` compares first loads instead (the load a script
+does once): the median over --cold fresh processes, each warmed up on the
+small file only, of our first scene.load and of the first raw read.
+
     PYTHONPATH=<build>/pydev python bench/bench_io.py [--repeat 5] [--dir DIR]
 """
 from __future__ import annotations
@@ -18,6 +25,7 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -139,6 +147,7 @@ def main() -> int:
     ap.add_argument("--repeat", type=int, default=5, help="loads per measurement (the fastest counts)")
     ap.add_argument("--dir", type=Path, help="where the test meshes are made and kept (default: a temporary folder)")
     ap.add_argument("--readers", default=",".join(READERS), help="comma-separated subset of " + ",".join(READERS))
+    ap.add_argument("--cold", type=int, default=7, help="fresh processes for the first-load comparison with the raw read")
     args = ap.parse_args()
     workdir = args.dir or Path(tempfile.mkdtemp(prefix="of_bench_io_"))
     workdir.mkdir(parents=True, exist_ok=True)
@@ -165,6 +174,10 @@ def main() -> int:
             res = measure(reader, path, args.repeat, warm, om_exe)
             if res:
                 results[fmt][reader] = res
+        for reader in ("openflipper", "raw"):
+            if reader in results[fmt] and args.cold > 0:
+                firsts = [measure(reader, path, 1, warm, om_exe) for _ in range(args.cold)]
+                results[fmt][reader]["cold"] = statistics.median(r["seconds"] for r in firsts if r)
 
     tris = ply_face_count(files["ply"])
     print(f"\nLoad time at {tris:,} triangles (fastest of {args.repeat}; memory = peak RSS growth per triangle)\n")
@@ -182,12 +195,14 @@ def main() -> int:
             fastest = min(peers, key=peers.get)
             raw = res["raw"]["seconds"] if "raw" in res else float("nan")
             built = res.get("of+build", {}).get("seconds", float("nan"))
-            summary.append((fmt, fastest, peers[fastest] / ours, ours / raw, peers[fastest] / built))
+            cold = res["openflipper"].get("cold", float("nan")) / res.get("raw", {}).get("cold", float("nan"))
+            summary.append((fmt, fastest, peers[fastest] / ours, ours / raw, cold, peers[fastest] / built))
         print()
-    print("speedup: the fastest peer's time / our load; built: the same with our first use (halfedges + normals) added")
-    print(f"{'format':6} {'fastest peer':12} {'speedup':>8} {'target':>7} {'x raw':>7} {'target':>7} {'built':>7}")
-    for fmt, peer, speedup, vs_raw, vs_built in summary:
-        print(f"{fmt:6} {peer:12} {speedup:8.2f} {'>=2':>7} {vs_raw:7.2f} {'<=3':>7} {vs_built:7.2f}")
+    print("speedup: the fastest peer's time / our load; built: the same with our first use (halfedges + normals) added;")
+    print(f"x raw cold: first loads, median of {args.cold} processes each (see the top of this file)")
+    print(f"{'format':6} {'fastest peer':12} {'speedup':>8} {'target':>7} {'x raw':>7} {'x raw cold':>11} {'target':>7} {'built':>7}")
+    for fmt, peer, speedup, vs_raw, cold, vs_built in summary:
+        print(f"{fmt:6} {peer:12} {speedup:8.2f} {'>=2':>7} {vs_raw:7.2f} {cold:11.2f} {'<=3':>7} {vs_built:7.2f}")
     if not args.dir:
         shutil.rmtree(workdir, ignore_errors=True)
     return 0
