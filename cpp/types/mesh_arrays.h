@@ -23,7 +23,7 @@ struct NoZeroAllocator : std::allocator<T> {
     };
     NoZeroAllocator() = default;
     template <class U>
-    NoZeroAllocator(const NoZeroAllocator<U>&) noexcept {}
+    explicit NoZeroAllocator(const NoZeroAllocator<U>&) noexcept {}
     template <class U>
     void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
         ::new (static_cast<void*>(p)) U;
