@@ -19,8 +19,7 @@ foreach(src ${test_sources})
     target_link_libraries(${name} PRIVATE of_file_common)
   endif()
   if(name STREQUAL "stl_weld_test" AND TARGET of_file_stl_io)
-    find_package(TBB REQUIRED)  # as cpp/types: the weld runs on TBB
-    target_link_libraries(${name} PRIVATE of_file_stl_io TBB::tbb)  # the weld is inside the STL plug-in
+    target_link_libraries(${name} PRIVATE of_file_stl_io)  # the weld is inside the STL plug-in
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/cpp/plugins)
   target_compile_definitions(${name} PRIVATE
