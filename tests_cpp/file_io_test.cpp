@@ -1269,3 +1269,49 @@ TEST_F(FileIO, OffErrorsNameTheirLineWhereverTheRunsAreCut) {
     more.replace(g.body_at - counts.size() - 1, counts.size(), std::to_string(nv) + " " + std::to_string(nf + 1) + " 0");
     EXPECT_NE(error_of(more).find("unexpected end of file, expected face vertex count"), std::string::npos) << error_of(more);
 }
+
+// The OBJ and OFF runs tell the mesh build whether every face is a
+// triangle with three distinct vertices, as the binary PLY rows do. A
+// triangle grid (8 runs of lines) with one corner repeated, in each pair of
+// positions and at faces spread over the runs, must lose that face in the
+// build exactly as the same arrays built directly (which scan) do.
+TEST_F(FileIO, TextRunsFindRepeatedCorners) {
+    const int w = 200, h = 200;
+    MeshArrays grid;
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) grid.points.insert(grid.points.end(), {double(i), double(j), double((i * j) % 7)});
+    grid.face_offsets = {0};
+    for (int j = 0; j + 1 < h; ++j)
+        for (int i = 0; i + 1 < w; ++i) {
+            const uint32_t a = uint32_t(j * w + i), b = a + 1, c = a + uint32_t(w) + 1, d = a + uint32_t(w);
+            for (uint32_t v : {a, b, c, a, c, d}) grid.face_indices.push_back(v);
+            grid.face_offsets.push_back(uint32_t(grid.face_indices.size() - 3));
+            grid.face_offsets.push_back(uint32_t(grid.face_indices.size()));
+        }
+    const size_t n = grid.n_faces();
+    auto text = [&](const MeshArrays& m, bool obj) {
+        std::string s = obj ? "" : "OFF\n" + std::to_string(m.n_vertices()) + " " + std::to_string(m.n_faces()) + " 0\n";
+        for (size_t v = 0; v < m.n_vertices(); ++v)
+            s += (obj ? "v " : "") + fmt(m.points[3 * v]) + " " + fmt(m.points[3 * v + 1]) + " " + fmt(m.points[3 * v + 2]) + "\n";
+        for (size_t f = 0; f < m.n_faces(); ++f) {
+            s += obj ? "f" : "3";
+            for (int k = 0; k < 3; ++k) s += " " + std::to_string(m.face_indices[3 * f + size_t(k)] + (obj ? 1 : 0));
+            s += "\n";
+        }
+        return s;
+    };
+    const std::vector<std::pair<size_t, std::pair<int, int>>> cases = {
+        {0, {1, 0}}, {n / 3, {2, 1}}, {n / 2, {0, 2}}, {n - 1, {2, 0}}, {size_t(-1), {0, 0}}};
+    for (bool obj : {true, false})
+        for (const auto& [face, pair] : cases) {
+            SCOPED_TRACE(std::string(obj ? "obj" : "off") + " face " + std::to_string(face));
+            MeshArrays m = grid;
+            if (face != size_t(-1)) m.face_indices[3 * face + size_t(pair.first)] = m.face_indices[3 * face + size_t(pair.second)];
+            const fs::path p = tmp_ / (obj ? "runs.obj" : "runs.off");
+            std::ofstream(p, std::ios::binary) << text(m, obj);
+            const MeshArrays loaded = arrays(*load(p)), direct = arrays(*build_mesh(m));
+            EXPECT_EQ(loaded.n_faces(), face == size_t(-1) ? n : n - 1);
+            EXPECT_EQ(loaded.face_indices, direct.face_indices);
+            EXPECT_TRUE(loaded.points == direct.points);
+        }
+}

@@ -6,10 +6,12 @@
 // vector, and joining then gathers slots and spills in file order.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "openflipper/plugins/file_common/fresh_pages.h"
+#include "openflipper/types/face_clean.h"
 #include "openflipper/types/mesh_arrays.h"
 #include "openflipper/types/parallel_chunks.h"
 
@@ -22,6 +24,7 @@ struct FaceRun {
     uint32_t* ends = nullptr;   // lines entries of its face_offsets: each face's end, as if all were triangles
     std::vector<uint32_t> spill;  // corners past the slot
     size_t corners = 0, faces = 0;  // kept so far
+    bool repeats = false;  // a triangle uses a vertex twice (looked at while every face is a triangle)
 
     void push(uint32_t v) {
         if (corners < 3 * lines)
@@ -37,6 +40,10 @@ struct FaceRun {
     }
     void end_face() {
         if (faces == lines) throw std::logic_error("text mesh reader: more faces than counted");
+        if (corners == 3 * (faces + 1)) {  // every face has 3 or more corners: all so far are triangles
+            const uint32_t* t = slot + 3 * faces;
+            repeats |= (t[0] == t[1]) | (t[1] == t[2]) | (t[0] == t[2]);
+        }
         ends[faces++] = uint32_t(3 * before + corners);
     }
 };
@@ -65,20 +72,24 @@ inline void place_face_runs(std::vector<FaceRun>& runs, MeshArrays& a) {
 }
 
 // After every run has parsed: a's faces are in place when each run filled
-// its slot with triangles exactly; otherwise they are gathered.
-inline void join_face_runs(const std::vector<FaceRun>& runs, MeshArrays& a) {
-    bool in_place = true;
+// its slot with triangles exactly; otherwise they are gathered. Returns
+// the faces' facts when they are in place (the readers check every index
+// against the vertex count as they parse), else nothing: gathered faces
+// are scanned at load.
+inline std::optional<FaceFacts> join_face_runs(const std::vector<FaceRun>& runs, MeshArrays& a) {
+    bool in_place = true, repeats = false;
     size_t corners = 0, faces = 0;
     for (const FaceRun& r : runs) {
         in_place &= r.faces == r.lines && r.corners == 3 * r.lines;
+        repeats |= r.repeats;
         corners += r.corners, faces += r.faces;
     }
     if (faces == 0) {
         a.face_indices.clear();
         a.face_offsets.clear();
-        return;
+        return FaceFacts{true, false};
     }
-    if (in_place) return;
+    if (in_place) return FaceFacts{true, !repeats};
     IndexBuffer indices, offsets;
     indices.reserve(corners);
     offsets.reserve(faces + 1);
@@ -91,6 +102,7 @@ inline void join_face_runs(const std::vector<FaceRun>& runs, MeshArrays& a) {
     }
     a.face_indices = std::move(indices);
     a.face_offsets = std::move(offsets);
+    return std::nullopt;
 }
 
 }  // namespace of::io

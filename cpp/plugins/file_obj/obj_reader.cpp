@@ -3,6 +3,7 @@
 // how many vertices precede it, writing its points straight into place;
 // the runs' faces and attributes are then joined in file order.
 #include <cmath>
+#include <optional>
 
 #include "openflipper/core/logger.h"
 #include "openflipper/plugins/file_common/face_runs.h"
@@ -38,6 +39,9 @@ bool per_vertex(const std::vector<int32_t>& map, const std::vector<T>& values, i
 class ObjReader {
 public:
     explicit ObjReader(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
+
+    // What the runs found of the faces (after parse).
+    const std::optional<FaceFacts>& face_facts() const { return facts_; }
 
     MeshArrays parse() {
         const char* body = begin_ + check_text_encoding(path_, begin_, size_t(end_ - begin_));
@@ -90,7 +94,7 @@ private:
                 else
                     corner_vt_.insert(corner_vt_.end(), c.faces->corners, kUnset);
         }
-        join_face_runs(face_runs_, a_);
+        facts_ = join_face_runs(face_runs_, a_);
     }
 
     MeshArrays finish() {
@@ -118,6 +122,7 @@ private:
     const char* end_;
     MeshArrays a_;
     std::vector<FaceRun> face_runs_;
+    std::optional<FaceFacts> facts_;
     std::vector<float> vt_;
     std::vector<double> vn_;
     std::vector<int32_t> v_vt_, v_vn_;  // per vertex: the one vt/vn it uses, kUnset or kConflict
@@ -130,8 +135,15 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_obj(const std::string& path, const FileOptions& opts) {
-    MeshArrays a = ObjReader(MappedFile(path)).parse();  // the file is unmapped before the mesh is built
-    return make_mesh_object(std::move(a), opts, path, "file_obj");
+    MeshArrays a;
+    std::optional<FaceFacts> facts;
+    {  // the file is unmapped before the mesh is made
+        const MappedFile file(path);
+        ObjReader reader(file);
+        a = reader.parse();
+        facts = reader.face_facts();
+    }
+    return make_mesh_object(std::move(a), opts, path, "file_obj", facts);
 }
 
 }  // namespace of::io

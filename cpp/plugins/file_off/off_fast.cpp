@@ -247,7 +247,7 @@ bool parse_body(const Layout& l, const char* body, const char* end, BodyResult& 
     });
     if (gave_up) return false;
 
-    join_face_runs(face_runs, a);
+    out.facts = join_face_runs(face_runs, a);
     join_values(runs, &Run::colors, 4, 1.0f, [](const Run& r) { return r.nv; }, a.vertex_colors);
     join_values(runs, &Run::texcoords, 2, 0.0f, [](const Run& r) { return r.nv; }, a.vertex_texcoords);
     join_values(runs, &Run::face_colors, 4, 1.0f, [](const Run& r) { return r.faces->faces; }, a.face_colors);

@@ -7,7 +7,9 @@
 // give up, and the reader parses the file front to back instead, which
 // reports errors exactly as it always has.
 #include <cstddef>
+#include <optional>
 
+#include "openflipper/types/face_clean.h"
 #include "openflipper/types/mesh_arrays.h"
 
 namespace of::io::off {
@@ -19,6 +21,7 @@ struct Layout {
 
 struct BodyResult {
     MeshArrays a;
+    std::optional<FaceFacts> facts;  // of a's faces, when the runs know them
     size_t short_faces = 0;
     bool colors_over_one = false, face_colors_over_one = false;
 };

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <optional>
 #include <cstring>
 
 #include "openflipper/core/logger.h"
@@ -18,6 +19,9 @@ namespace {
 class OffParser {
 public:
     explicit OffParser(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
+
+    // What the parallel records found of the faces (after parse).
+    const std::optional<FaceFacts>& face_facts() const { return facts_; }
 
     MeshArrays parse() {
         p_ = begin_ + check_text_encoding(path_, begin_, size_t(end_ - begin_));
@@ -113,6 +117,7 @@ private:
         off::BodyResult r;
         if (!off::parse_body({nv_, nf_, normals_, texcoords_}, p + 1, end_, r)) return false;
         a_ = std::move(r.a);
+        facts_ = r.facts;
         short_faces_ = r.short_faces;
         colors_over_one_ = r.colors_over_one;
         face_colors_over_one_ = r.face_colors_over_one;
@@ -192,13 +197,21 @@ private:
     size_t nv_ = 0, nf_ = 0, short_faces_ = 0;
     bool normals_ = false, texcoords_ = false, colors_over_one_ = false, face_colors_over_one_ = false;
     MeshArrays a_;
+    std::optional<FaceFacts> facts_;  // from the parallel records
 };
 
 }  // namespace
 
 std::unique_ptr<DataObject> read_off(const std::string& path, const FileOptions& opts) {
-    MeshArrays a = OffParser(MappedFile(path)).parse();  // the file is unmapped before the mesh is built
-    return make_mesh_object(std::move(a), opts, path, "file_off");
+    MeshArrays a;
+    std::optional<FaceFacts> facts;
+    {  // the file is unmapped before the mesh is made
+        const MappedFile file(path);
+        OffParser parser(file);
+        a = parser.parse();
+        facts = parser.face_facts();
+    }
+    return make_mesh_object(std::move(a), opts, path, "file_off", facts);
 }
 
 }  // namespace of::io
