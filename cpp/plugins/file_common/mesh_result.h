@@ -10,6 +10,7 @@
 #include <string>
 
 #include "openflipper/core/file_format_registry.h"
+#include "openflipper/plugins/file_common/mapped_file.h"
 #include "openflipper/types/face_clean.h"
 #include "openflipper/types/mesh_arrays.h"
 #include "openflipper/types/point_cloud.h"
@@ -20,6 +21,22 @@ namespace of::io {
 // known: the faces' facts when the reader found them while parsing.
 std::unique_ptr<DataObject> make_mesh_object(MeshArrays&& a, const FileOptions& opts, const std::string& path,
                                              const std::string& plugin, const std::optional<FaceFacts>& known = std::nullopt);
+
+// A mesh parsed by Reader (made on the mapped file; parse() gives the
+// arrays, face_facts() what it learnt of the faces), made into its object
+// once the file is unmapped.
+template <class Reader>
+std::unique_ptr<DataObject> read_mapped_mesh(const std::string& path, const FileOptions& opts, const std::string& plugin) {
+    MeshArrays a;
+    std::optional<FaceFacts> facts;
+    {
+        const MappedFile file(path);
+        Reader reader(file);
+        a = reader.parse();
+        facts = reader.face_facts();
+    }
+    return make_mesh_object(std::move(a), opts, path, plugin, facts);
+}
 
 // The vertices (with normals and colors) of a as a point cloud.
 std::unique_ptr<PointCloudObject> point_cloud_from_arrays(MeshArrays&& a);

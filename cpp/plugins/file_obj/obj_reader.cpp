@@ -135,15 +135,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_obj(const std::string& path, const FileOptions& opts) {
-    MeshArrays a;
-    std::optional<FaceFacts> facts;
-    {  // the file is unmapped before the mesh is made
-        const MappedFile file(path);
-        ObjReader reader(file);
-        a = reader.parse();
-        facts = reader.face_facts();
-    }
-    return make_mesh_object(std::move(a), opts, path, "file_obj", facts);
+    return read_mapped_mesh<ObjReader>(path, opts, "file_obj");
 }
 
 }  // namespace of::io

@@ -203,15 +203,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_off(const std::string& path, const FileOptions& opts) {
-    MeshArrays a;
-    std::optional<FaceFacts> facts;
-    {  // the file is unmapped before the mesh is made
-        const MappedFile file(path);
-        OffParser parser(file);
-        a = parser.parse();
-        facts = parser.face_facts();
-    }
-    return make_mesh_object(std::move(a), opts, path, "file_off", facts);
+    return read_mapped_mesh<OffParser>(path, opts, "file_off");
 }
 
 }  // namespace of::io
