@@ -947,6 +947,9 @@ struct TextGrid {
     bool crlf = false;
     bool normals = false, texcoords = false;  // OBJ: vn / vt lines (v//vn or v/vt/vn corners)
     bool short_faces = false;                 // two-corner faces now and then (skipped, with a warning)
+    bool quads = true;                        // false: triangles only
+    // Corners of kept face f, editable before it is written (a repeated corner).
+    std::function<void(size_t f, std::vector<size_t>& corners)> edit;
 
     std::string text;  // the file
     MeshArrays want;   // what parsing it must give
@@ -959,7 +962,7 @@ struct TextGrid {
     std::array<double, 3> normal(int i, int j) const { return {0.5 * (i % 4), 0.25 * (j % 8), 1.0}; }
     std::array<float, 4> color(int i, int j) const { return {0.25f * float(i % 5), 0.5f * float(j % 3), 1.0f, 1.0f}; }
     bool colored(int j) const { return j >= h / 2; }  // only the second half: the first half's runs have none
-    bool quad(int i, int j) const { return (i + j) % 3 == 0; }
+    bool quad(int i, int j) const { return quads && (i + j) % 3 == 0; }
 
     void put(const std::string& s) {
         text += s;
@@ -971,9 +974,12 @@ struct TextGrid {
         if (j % 11 == 0) put("");
         if (groups && j % 13 == 0) put("g row" + std::to_string(j));
     }
-    void add_face(std::initializer_list<size_t> c) {
+    // c as edit leaves it (the face's corners in the file), added to want.
+    std::vector<size_t> face(std::vector<size_t> c) {
+        if (edit) edit(want.n_faces(), c);
         for (size_t v : c) want.face_indices.push_back(uint32_t(v));
         want.face_offsets.push_back(uint32_t(want.face_indices.size()));
+        return c;
     }
 };
 
@@ -1013,13 +1019,13 @@ TextGrid grid_obj(TextGrid g) {
         for (int i = 0; i + 1 < g.w; ++i) {
             const size_t a = g.n(i, j - 1), b = g.n(i + 1, j - 1), c = g.n(i + 1, j), d = g.n(i, j);
             if (g.quad(i, j)) {
-                g.put("f " + ref(a) + " " + ref(b) + " " + ref(c) + " " + ref(d));
-                g.add_face({a, b, c, d});
+                const auto q = g.face({a, b, c, d});
+                g.put("f " + ref(q[0]) + " " + ref(q[1]) + " " + ref(q[2]) + " " + ref(q[3]));
             } else {
-                g.put("f " + ref(a) + " " + ref(b) + " " + ref(c));
-                g.put("f\t" + ref(a) + "  " + ref(c) + " " + ref(d) + (i % 23 == 1 ? " # c" : ""));
-                g.add_face({a, b, c});
-                g.add_face({a, c, d});
+                const auto t = g.face({a, b, c});
+                g.put("f " + ref(t[0]) + " " + ref(t[1]) + " " + ref(t[2]));
+                const auto u = g.face({a, c, d});
+                g.put("f\t" + ref(u[0]) + "  " + ref(u[1]) + " " + ref(u[2]) + (i % 23 == 1 ? " # c" : ""));
             }
             if (g.short_faces && (i * 31 + j) % 97 == 0) {
                 if (g.n_short++ == 0) g.first_short_line = g.line;
@@ -1153,15 +1159,14 @@ TextGrid grid_off(TextGrid g, bool wrap) {
     for (int j = 1; j < g.h; ++j)
         for (int i = 0; i + 1 < g.w; ++i) {
             const size_t a = g.n(i, j - 1), b = g.n(i + 1, j - 1), c = g.n(i + 1, j), d = g.n(i, j);
-            auto add = [&](std::vector<size_t> f) {
+            auto add = [&](std::vector<size_t> corners) {
+                const bool colored = g.want.n_faces() % 5 == 2;
+                const auto f = g.face(std::move(corners));
                 std::string s = std::to_string(f.size());
                 for (size_t v : f) s += " " + std::to_string(v);
-                const bool colored = g.want.n_faces() % 5 == 2;
                 if (colored) s += " " + fmt(0.5) + " " + fmt(0.25) + " 0 1";
                 face_colors.push_back(colored ? std::array<float, 4>{0.5f, 0.25f, 0.0f, 1.0f} : std::array<float, 4>{1, 1, 1, 1});
                 faces.push_back(s);
-                for (size_t v : f) g.want.face_indices.push_back(uint32_t(v));
-                g.want.face_offsets.push_back(uint32_t(g.want.face_indices.size()));
             };
             if (g.quad(i, j)) {
                 add({a, b, c, d});
@@ -1272,44 +1277,28 @@ TEST_F(FileIO, OffErrorsNameTheirLineWhereverTheRunsAreCut) {
 
 // The OBJ and OFF runs tell the mesh build whether every face is a
 // triangle with three distinct vertices, as the binary PLY rows do. A
-// triangle grid (8 runs of lines) with one corner repeated, in each pair of
-// positions and at faces spread over the runs, must lose that face in the
-// build exactly as the same arrays built directly (which scan) do.
+// triangle grid (several runs of lines) with one corner repeated, in each
+// pair of positions and at faces spread over the runs, must lose that face
+// in the build exactly as the same arrays built directly (which scan) do.
 TEST_F(FileIO, TextRunsFindRepeatedCorners) {
-    const int w = 200, h = 200;
-    MeshArrays grid;
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) grid.points.insert(grid.points.end(), {double(i), double(j), double((i * j) % 7)});
-    grid.face_offsets = {0};
-    for (int j = 0; j + 1 < h; ++j)
-        for (int i = 0; i + 1 < w; ++i) {
-            const uint32_t a = uint32_t(j * w + i), b = a + 1, c = a + uint32_t(w) + 1, d = a + uint32_t(w);
-            for (uint32_t v : {a, b, c, a, c, d}) grid.face_indices.push_back(v);
-            grid.face_offsets.push_back(uint32_t(grid.face_indices.size() - 3));
-            grid.face_offsets.push_back(uint32_t(grid.face_indices.size()));
-        }
-    const size_t n = grid.n_faces();
-    auto text = [&](const MeshArrays& m, bool obj) {
-        std::string s = obj ? "" : "OFF\n" + std::to_string(m.n_vertices()) + " " + std::to_string(m.n_faces()) + " 0\n";
-        for (size_t v = 0; v < m.n_vertices(); ++v)
-            s += (obj ? "v " : "") + fmt(m.points[3 * v]) + " " + fmt(m.points[3 * v + 1]) + " " + fmt(m.points[3 * v + 2]) + "\n";
-        for (size_t f = 0; f < m.n_faces(); ++f) {
-            s += obj ? "f" : "3";
-            for (int k = 0; k < 3; ++k) s += " " + std::to_string(m.face_indices[3 * f + size_t(k)] + (obj ? 1 : 0));
-            s += "\n";
-        }
-        return s;
-    };
+    TextGrid spec;
+    spec.quads = false;
+    const size_t n = 2 * size_t(spec.w - 1) * size_t(spec.h - 1);
     const std::vector<std::pair<size_t, std::pair<int, int>>> cases = {
         {0, {1, 0}}, {n / 3, {2, 1}}, {n / 2, {0, 2}}, {n - 1, {2, 0}}, {size_t(-1), {0, 0}}};
     for (bool obj : {true, false})
         for (const auto& [face, pair] : cases) {
             SCOPED_TRACE(std::string(obj ? "obj" : "off") + " face " + std::to_string(face));
-            MeshArrays m = grid;
-            if (face != size_t(-1)) m.face_indices[3 * face + size_t(pair.first)] = m.face_indices[3 * face + size_t(pair.second)];
+            TextGrid g = spec;
+            g.edit = [face = face, to = pair.first, from = pair.second](size_t f, std::vector<size_t>& c) {
+                if (f == face) c[size_t(to)] = c[size_t(from)];
+            };
+            g = obj ? grid_obj(g) : grid_off(g, false);
+            ASSERT_EQ(g.want.n_faces(), n);
+            ASSERT_GT(g.text.size(), size_t(1) << 20) << "too small to be cut into several runs";
             const fs::path p = tmp_ / (obj ? "runs.obj" : "runs.off");
-            std::ofstream(p, std::ios::binary) << text(m, obj);
-            const MeshArrays loaded = arrays(*load(p)), direct = arrays(*build_mesh(m));
+            std::ofstream(p, std::ios::binary) << g.text;
+            const MeshArrays loaded = arrays(*load(p)), direct = arrays(*build_mesh(g.want));
             EXPECT_EQ(loaded.n_faces(), face == size_t(-1) ? n : n - 1);
             EXPECT_EQ(loaded.face_indices, direct.face_indices);
             EXPECT_TRUE(loaded.points == direct.points);
