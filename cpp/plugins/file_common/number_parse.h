@@ -51,6 +51,17 @@ inline int digits8(const char* p, uint64_t& m) {
     }
     return n;
 }
+// " 123": a blank at p, then an index of 1 to 7 digits (8 bytes readable
+// after the blank). Returns how many digits, the value in *v; 0 for
+// anything else (no blank, no digit, 8 or more digits, too near the end).
+inline int blank_then_index(const char* p, const char* end, uint64_t* v) {
+    if (*p != ' ' || end - p < 9) return 0;
+    const uint64_t w = load8(p + 1);
+    const int n = digit_run(w);
+    if (n == 0 || n == 8) return 0;
+    *v = digits_value(w, n);
+    return n;
+}
 #define OF_IO_SWAR_DIGITS 1
 #endif
 

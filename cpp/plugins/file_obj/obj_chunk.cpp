@@ -132,12 +132,7 @@ private:
         if (c_.tracking_vt || c_.before.vn + c_.vn.size() > 0) return nullptr;
         FaceRun& out = *c_.faces;
         const size_t first = out.corners, nv = c_.before.v + nv_;
-        for (; *p == ' '; ) {
-            if (end_ - p < 9) break;
-            const uint64_t w = detail::load8(p + 1);
-            const int n = detail::digit_run(w);
-            if (n == 0 || n == 8) break;
-            const uint64_t i = detail::digits_value(w, n);
+        for (uint64_t i; const int n = detail::blank_then_index(p, end_, &i);) {
             if (i == 0 || i > nv) break;
             out.push(uint32_t(i - 1));
             p += 1 + n;

@@ -126,12 +126,9 @@ private:
         ++p;
         const size_t first = out.corners;
         for (uint64_t k = 0; k < n; ++k) {
-            if (*p != ' ' || end_ - p < 9) return out.drop_from(first), nullptr;
-            const uint64_t w = detail::load8(p + 1);
-            const int d = detail::digit_run(w);
-            if (d == 0 || d == 8) return out.drop_from(first), nullptr;
-            const uint64_t i = detail::digits_value(w, d);
-            if (i >= l_.nv) return out.drop_from(first), nullptr;
+            uint64_t i;
+            const int d = detail::blank_then_index(p, end_, &i);
+            if (d == 0 || i >= l_.nv) return out.drop_from(first), nullptr;
             out.push(uint32_t(i));
             p += 1 + d;
         }
