@@ -48,15 +48,6 @@ struct FaceRun {
     }
 };
 
-// v sized n, its new memory on huge pages and faulted in by all threads
-// first (fresh_pages.h) rather than a page fault every 4 KiB on one thread
-// (by the zero fill of a std::vector, or the writes into an IndexBuffer).
-template <class V>
-void resize_fresh(V& v, size_t n) {
-    reserve_fresh(v, n);
-    v.resize(n);
-}
-
 // Sets each run's `before`, sizes a's face arrays for triangles and points
 // each run at its slot.
 inline void place_face_runs(std::vector<FaceRun>& runs, MeshArrays& a) {

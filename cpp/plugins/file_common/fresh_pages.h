@@ -6,7 +6,8 @@
 // before the first write; prefault_pages faults a range in now (the kernel
 // zeroes it), so threads can share that work. Both act on the page-aligned
 // interior only, are advice (errors are harmless) and are no-ops where the
-// platform lacks them.
+// platform lacks them. reserve_fresh and resize_fresh do both for a
+// vector's new storage.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -59,6 +60,14 @@ void reserve_fresh(V& v, size_t n) {
     detail::parallel_chunks(bytes / kUnit + 1, 1, 1, [&](size_t, size_t b, size_t e) {
         prefault_pages(p + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
     });
+}
+
+// v sized n the same way (an IndexBuffer's new elements stay unset, a
+// std::vector's are zeroed in memory already faulted in).
+template <class V>
+void resize_fresh(V& v, size_t n) {
+    reserve_fresh(v, n);
+    v.resize(n);
 }
 
 }  // namespace of::io

@@ -168,10 +168,8 @@ bool triangle_layout(const PlyElement& e) {
 
 bool read_triangle_rows(const char* rows, size_t n, bool big, uint64_t nv, MeshArrays& m, FaceFacts* facts) {
     if (n == 0 || uint8_t(rows[0]) != 3 || nv > uint64_t(INT32_MAX) || n > (UINT32_MAX - 3) / 3) return false;
-    reserve_fresh(m.face_indices, 3 * n);
-    reserve_fresh(m.face_offsets, n + 1);
-    m.face_indices.resize(3 * n);
-    m.face_offsets.resize(n + 1);  // unset (IndexBuffer): the chunks write every end
+    resize_fresh(m.face_indices, 3 * n);
+    resize_fresh(m.face_offsets, n + 1);  // unset (IndexBuffer): the chunks write every end
     m.face_offsets[0] = 0;
     const size_t chunks = detail::chunk_count(n, kMinChunk, kPerThread);
     std::vector<char> ok(chunks, 0);

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "openflipper/plugins/file_common/binary_reader.h"
-#include "openflipper/plugins/file_common/face_runs.h"
 #include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/types/parallel_chunks.h"
 
