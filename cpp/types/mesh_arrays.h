@@ -2,40 +2,15 @@
 // MeshArrays: a mesh as flat arrays (structure of arrays), the common
 // currency of fast file readers, writers, numpy and mesh_info.
 #include <cstdint>
-#include <memory>
-#include <new>
-#include <utility>
 #include <vector>
 
+#include "openflipper/types/array_allocator.h"
 #include "openflipper/types/point_buffer.h"
 
 namespace of {
 
-// std::allocator, except that resize(n) leaves new elements default-
-// initialized (unset, for integers): readers size their face arrays and
-// then write every element; zeroing them first is a serial pass over
-// 17 MB at 1M faces, as long as the parse itself.
-template <class T>
-struct NoZeroAllocator : std::allocator<T> {
-    template <class U>
-    struct rebind {
-        using other = NoZeroAllocator<U>;
-    };
-    NoZeroAllocator() = default;
-    template <class U>
-    explicit NoZeroAllocator(const NoZeroAllocator<U>&) noexcept {}
-    template <class U>
-    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
-        ::new (static_cast<void*>(p)) U;
-    }
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
-};
-
-// Face indices and offsets: resize(n) does not zero (NoZeroAllocator).
-using IndexBuffer = std::vector<uint32_t, NoZeroAllocator<uint32_t>>;
+// Face indices and offsets: resize(n) does not zero; big blocks are recycled.
+using IndexBuffer = std::vector<uint32_t, ArrayAllocator<uint32_t>>;
 
 struct MeshArrays {
     PointBuffer points;                  // 3 per vertex

@@ -73,8 +73,13 @@ struct Key {
 
 // Storage that is written before it is read: no zero fill, huge pages.
 template <class T>
-std::unique_ptr<T[]> scratch(size_t n) {
-    std::unique_ptr<T[]> p(new T[n]);
+struct ScratchFree {
+    size_t n;
+    void operator()(T* p) const { ArrayAllocator<T>().deallocate(p, n); }
+};
+template <class T>
+std::unique_ptr<T[], ScratchFree<T>> scratch(size_t n) {
+    std::unique_ptr<T[], ScratchFree<T>> p(ArrayAllocator<T>().allocate(n), ScratchFree<T>{n});
     advise_huge_pages(p.get(), n * sizeof(T));
     return p;
 }
