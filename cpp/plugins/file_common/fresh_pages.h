@@ -7,7 +7,7 @@
 // zeroes it), so threads can share that work. Both act on the page-aligned
 // interior only, are advice (errors are harmless) and are no-ops where the
 // platform lacks them. reserve_fresh and resize_fresh do both for a
-// vector's new storage.
+// vector's new storage; grow_points_fresh only advises.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -18,6 +18,7 @@
 #endif
 
 #include "openflipper/types/parallel_chunks.h"
+#include "openflipper/types/point_buffer.h"
 
 namespace of::io {
 
@@ -68,6 +69,17 @@ template <class V>
 void resize_fresh(V& v, size_t n) {
     reserve_fresh(v, n);
     v.resize(n);
+}
+
+// points grown by n vertices, on huge pages and left unset (PointBuffer
+// does not zero them): the reader writes every one. Not prefaulted: two
+// threads faulting the points in cost more faults than the parse's own
+// first writes (4.5k against 2k for igea_loop.ply).
+inline void grow_points_fresh(PointBuffer& points, size_t n) {
+    const size_t old = points.size() / 3;
+    points.reserve(3 * (old + n));
+    advise_huge_pages(points.points().data() + old, n * sizeof(PointBuffer::Point));
+    points.resize(3 * (old + n));
 }
 
 }  // namespace of::io

@@ -54,8 +54,7 @@ public:
         });
         obj::Counts total;
         for (obj::Chunk& c : chunks) c.before = total, total += c.lines;
-        a_.points.resize(3 * total.v);  // not zeroed: every vertex line writes its point
-        advise_huge_pages(a_.points.data(), a_.points.size() * sizeof(double));
+        grow_points_fresh(a_.points, total.v);  // every vertex line writes its point
         face_runs_.resize(chunks.size());
         for (size_t c = 0; c < chunks.size(); ++c) face_runs_[c].lines = chunks[c].lines.f, chunks[c].faces = &face_runs_[c];
         place_face_runs(face_runs_, a_);

@@ -234,8 +234,7 @@ bool parse_body(const Layout& l, const char* body, const char* end, BodyResult& 
     }
 
     MeshArrays& a = out.a;
-    a.points.resize(3 * l.nv);  // not zeroed: every vertex record writes its point
-    advise_huge_pages(a.points.data(), a.points.size() * sizeof(double));
+    grow_points_fresh(a.points, l.nv);  // every vertex record writes its point
     if (l.normals) a.vertex_normals.resize(3 * l.nv);
     place_face_runs(face_runs, a);
     std::atomic<bool> gave_up{false};

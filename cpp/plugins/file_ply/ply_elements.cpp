@@ -47,8 +47,7 @@ std::vector<PlyTarget> prepare_vertex_targets(const PlyElement& e, PlyData& data
         return false;
     };
     if (e.find("x") >= 0 && e.find("y") >= 0 && e.find("z") >= 0) {
-        m.points.resize(3 * n);  // every row stores x, y, z: no zero fill first (PointBuffer leaves new points unset)
-        advise_huge_pages(m.points.data(), 3 * n * sizeof(double));
+        grow_points_fresh(m.points, n);  // every row stores x, y, z
     } else {
         m.points.assign(3 * n, 0.0);
     }

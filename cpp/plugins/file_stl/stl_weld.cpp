@@ -3,6 +3,7 @@
 #include <cstring>
 #include <memory>
 #include <stdexcept>
+#include <type_traits>
 
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/fresh_pages.h"
@@ -71,7 +72,8 @@ struct Key {
 
 [[noreturn]] void too_many() { throw std::length_error("STL weld: more than 2^32 - 1 distinct points"); }
 
-// Storage that is written before it is read: no zero fill, huge pages.
+// Storage that is written before it is read: no zero fill; big blocks are
+// recycled, on huge pages (ArrayAllocator).
 template <class T>
 struct ScratchFree {
     size_t n;
@@ -79,9 +81,8 @@ struct ScratchFree {
 };
 template <class T>
 std::unique_ptr<T[], ScratchFree<T>> scratch(size_t n) {
-    std::unique_ptr<T[], ScratchFree<T>> p(ArrayAllocator<T>().allocate(n), ScratchFree<T>{n});
-    advise_huge_pages(p.get(), n * sizeof(T));
-    return p;
+    static_assert(std::is_trivially_default_constructible_v<T> && std::is_trivially_destructible_v<T>);
+    return std::unique_ptr<T[], ScratchFree<T>>(ArrayAllocator<T>().allocate(n), ScratchFree<T>{n});
 }
 
 // A partition's open-addressing table, the key stored in the slot so a
@@ -205,9 +206,7 @@ void weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
 
     auto gid = scratch<uint32_t>(total);  // by first[p] + local id
     const size_t p0 = points.size() / 3;
-    points.reserve(points.size() + 3 * total);
-    advise_huge_pages(points.points().data() + p0, total * sizeof(PointBuffer::Point));
-    points.resize(points.size() + 3 * total);  // leaves the new points unset, 3 writes each
+    grow_points_fresh(points, total);
     PointBuffer::Point* out = points.points().data() + p0;
     each_chunk([&](size_t c, size_t b, size_t e) {  // 3
         size_t r[kParts];
