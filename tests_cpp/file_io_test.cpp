@@ -17,6 +17,7 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/core/file_format_registry.h"
 #include "openflipper/core/plugin_manager.h"
+#include "openflipper/plugins/file_common/mesh_result.h"
 #include "openflipper/types/mesh_build.h"
 #include "openflipper/types/mesh_object.h"
 #include "openflipper/types/point_cloud.h"
@@ -167,7 +168,16 @@ TEST_F(FileIO, PointClouds) {
     EXPECT_TRUE(as_point_cloud(building.get())->has_normals());
     auto b9 = load(kData / "pointclouds" / "b9_training.ply");
     EXPECT_TRUE(as_point_cloud(b9.get())->has_colors());
-    EXPECT_DOUBLE_EQ(as_point_cloud(b9.get())->positions[0], as_point_cloud(b9.get())->positions[0]);
+    {  // the first row's x, y, z (doubles) and red (uchar) straight from the file's bytes
+        std::ifstream raw(kData / "pointclouds" / "b9_training.ply", std::ios::binary);
+        const std::string bytes((std::istreambuf_iterator<char>(raw)), {});
+        const size_t body = bytes.find("end_header\n") + 11;
+        double xyz[3];
+        std::memcpy(xyz, bytes.data() + body, sizeof xyz);
+        const auto* b9pc = as_point_cloud(b9.get());
+        for (size_t k = 0; k < 3; ++k) EXPECT_EQ(b9pc->positions[k], xyz[k]) << k;
+        EXPECT_FLOAT_EQ(b9pc->colors[0], float(uint8_t(bytes[body + 24])) / 255.0f);
+    }
     auto kitten = load(kData / "pointclouds" / "kitten.xyz");
     EXPECT_TRUE(as_point_cloud(kitten.get())->has_normals());
     EXPECT_FALSE(as_point_cloud(kitten.get())->has_colors());
@@ -177,6 +187,21 @@ TEST_F(FileIO, PointClouds) {
     EXPECT_FALSE(ag->has_normals());
     EXPECT_NEAR(ag->colors[0], 117.0 / 255.0, 1e-6);
     EXPECT_DOUBLE_EQ(ag->positions[0], 665187.522077);
+}
+
+TEST_F(FileIO, PointCloudsAdoptTheReadersPoints) {
+    MeshArrays a;
+    a.points = {1, 2, 3, 4, 5, 6};
+    a.vertex_normals = {0, 0, 1, 0, 1, 0};
+    const double* points = a.points.data();
+    const double* normals = a.vertex_normals.data();
+    auto pc = io::point_cloud_from_arrays(std::move(a));
+    EXPECT_EQ(pc->positions.data(), points);  // moved, not copied
+    EXPECT_EQ(pc->normals.data(), normals);
+    EXPECT_EQ(pc->selection, std::vector<uint8_t>(2, 0));
+    pc->resize(3);  // grown: the new point at the origin
+    EXPECT_EQ(pc->positions, (PointBuffer{1, 2, 3, 4, 5, 6, 0, 0, 0}));
+    EXPECT_EQ(pc->normals.size(), 9u);
 }
 
 TEST_F(FileIO, AttributesAreRead) {

@@ -10,8 +10,8 @@ namespace {
 
 using FloatArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-template <class T>
-void assign_rows(std::vector<T>& dst, py::array src, size_t n, size_t width, std::initializer_list<size_t> allowed, const char* what) {
+template <class Array, class T = std::remove_reference_t<decltype(*std::declval<Array&>().data())>>
+void assign_rows(Array& dst, py::array src, size_t n, size_t width, std::initializer_list<size_t> allowed, const char* what) {
     py::array_t<T, py::array::c_style | py::array::forcecast> a = src;
     size_t w = a.ndim() == 1 ? 1 : size_t(a.shape(1));
     bool shape_ok = (a.ndim() == 1 && width == 1) || a.ndim() == 2;

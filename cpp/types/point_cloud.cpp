@@ -1,9 +1,13 @@
 #include "openflipper/types/point_cloud.h"
 
+#include <algorithm>
+
 namespace of {
 
 void PointCloudObject::resize(size_t n) {
+    const size_t old = size();
     positions.resize(3 * n);
+    if (n > old) std::fill(positions.begin() + 3 * old, positions.end(), 0.0);  // PointBuffer leaves them unset
     if (has_normals()) normals.resize(3 * n);
     if (has_colors()) colors.resize(4 * n);
     if (has_radii()) radii.resize(n);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "openflipper/core/data_object.h"
+#include "openflipper/types/point_buffer.h"
 
 namespace of {
 
@@ -14,7 +15,8 @@ public:
     PointCloudObject() : DataObject(kTypeName) {}
 
     size_t size() const { return positions.size() / 3; }
-    // Resizes all present attributes (and the selection) to n points.
+    // Resizes all present attributes (and the selection) to n points; new
+    // points are at the origin.
     void resize(size_t n);
 
     bool has_normals() const { return !normals.empty(); }
@@ -24,7 +26,7 @@ public:
     BoundingBox bounding_box() const override;
     std::unique_ptr<DataObject> clone() const override;
 
-    std::vector<double> positions;  // 3 per point
+    PointBuffer positions;          // 3 per point (a file reader's buffer, moved in)
     std::vector<double> normals;    // empty or 3 per point
     std::vector<float> colors;      // empty or 4 (RGBA 0..1) per point
     std::vector<float> radii;       // empty or 1 per point

@@ -7,7 +7,7 @@ namespace of::io {
 
 std::unique_ptr<PointCloudObject> point_cloud_from_arrays(MeshArrays&& a) {
     auto pc = std::make_unique<PointCloudObject>();
-    pc->positions.assign(a.points.begin(), a.points.end());
+    pc->positions = std::move(a.points);
     pc->normals = std::move(a.vertex_normals);
     pc->colors = std::move(a.vertex_colors);
     pc->selection.assign(pc->size(), 0);

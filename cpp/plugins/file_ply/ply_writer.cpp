@@ -117,7 +117,7 @@ private:
 void write_ply(const DataObject& obj, const std::string& path, const FileOptions& opts) {
     PlyContent c;
     if (auto* pc = as_point_cloud(&obj)) {
-        c.a.points.assign(pc->positions.begin(), pc->positions.end());
+        c.a.points = pc->positions;
         c.a.vertex_normals = pc->normals;
         c.a.vertex_colors = pc->colors;
         c.radii = pc->radii;
