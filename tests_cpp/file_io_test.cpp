@@ -1329,3 +1329,43 @@ TEST_F(FileIO, TextRunsFindRepeatedCorners) {
             EXPECT_TRUE(loaded.points == direct.points);
         }
 }
+
+// The STL weld tells the mesh build the same (its indices are in range by
+// construction). A binary STL ribbon of 200000 facets (several weld chunks)
+// with one facet that uses a point twice, at facets spread over the chunks
+// (44444 spans a corner cut that is not a multiple of 3), must lose that
+// facet in the build exactly as the welded arrays built directly do.
+TEST_F(FileIO, StlWeldFindsRepeatedCorners) {
+    constexpr size_t n = 200000;
+    for (size_t bad : {size_t(0), size_t(44444), size_t(150001), n - 1, size_t(-1)}) {
+        SCOPED_TRACE("facet " + std::to_string(bad));
+        MeshArrays want;  // welded: points in first-seen order
+        for (size_t v = 0; v < n + 2; ++v) want.points.insert(want.points.end(), {double(v / 2), double(v % 2), 0.0});
+        std::string stl(80, ' ');
+        const uint32_t count = n;
+        stl.append(reinterpret_cast<const char*>(&count), 4);
+        want.face_offsets.push_back(0);
+        for (size_t f = 0; f < n; ++f) {
+            uint32_t c[3] = {uint32_t(f), uint32_t(f + 1), uint32_t(f + 2)};
+            if (f % 2) std::swap(c[0], c[1]);  // a consistent orientation along the ribbon
+            if (f == bad) c[2] = c[0];
+            float facet[12] = {0, 0, 1};
+            for (int k = 0; k < 3; ++k) {
+                want.face_indices.push_back(c[k]);
+                for (int j = 0; j < 3; ++j) facet[3 + 3 * k + j] = float(want.points[3 * c[k] + size_t(j)]);
+            }
+            want.face_offsets.push_back(uint32_t(3 * (f + 1)));
+            stl.append(reinterpret_cast<const char*>(facet), 48);
+            stl.append(2, '\0');
+        }
+        if (bad == n - 1) want.points.resize(3 * (n + 1));  // the last point was only in the last facet
+        const fs::path p = tmp_ / "ribbon.stl";
+        std::ofstream(p, std::ios::binary) << stl;
+        const auto obj = load(p);
+        expect_same_arrays(parsed_arrays(*obj), want);
+        const MeshArrays loaded = arrays(*obj), direct = arrays(*build_mesh(want));
+        EXPECT_EQ(loaded.n_faces(), bad == size_t(-1) ? n : n - 1);
+        EXPECT_EQ(loaded.face_indices, direct.face_indices);
+        EXPECT_TRUE(loaded.points == direct.points);
+    }
+}

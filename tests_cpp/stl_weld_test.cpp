@@ -1,7 +1,8 @@
 // The STL corner weld (cpp/plugins/file_stl/stl_weld.cpp) against a
 // brute-force reference: a std::map over the coordinates' bit patterns
 // (after v + 0, which makes -0 into +0 and leaves NaNs as their bits), the
-// points numbered in first-seen order.
+// points numbered in first-seen order; and its answer to "does a facet use
+// a point twice" against a look at the reference's indices.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -65,6 +66,14 @@ std::vector<char> facets_of(const std::vector<float>& corners, std::mt19937_64& 
     return f;
 }
 
+// Whether a facet (indices 3k, 3k + 1, 3k + 2) uses one point twice.
+template <class It>
+bool repeats(It begin, It end) {
+    for (It i = begin; end - i >= 3; i += 3)
+        if (i[0] == i[1] || i[1] == i[2] || i[0] == i[2]) return true;
+    return false;
+}
+
 bool same_bits(const std::vector<double>& a, const PointBuffer& b, size_t from) {
     if (a.size() != b.size() - from) return false;
     for (size_t i = 0; i < a.size(); ++i)
@@ -105,9 +114,10 @@ void expect_binary_matches(const std::vector<float>& corners, uint64_t seed) {
     const Welded<float> ref = reference(corners);
     PointBuffer pts;
     of::IndexBuffer idx;
-    of::io::weld_binary_facets(f.data(), corners.size() / 9, pts, idx);
+    const bool found = of::io::weld_binary_facets(f.data(), corners.size() / 9, pts, idx);
     EXPECT_TRUE(same_bits(ref.points, pts, 0)) << corners.size() / 3 << " corners";
     EXPECT_EQ(ref.indices, idx) << corners.size() / 3 << " corners";
+    EXPECT_EQ(found, repeats(ref.indices.begin(), ref.indices.end())) << corners.size() / 3 << " corners";
 }
 
 void expect_doubles_match(const std::vector<double>& corners, size_t points_before = 0) {
@@ -119,8 +129,9 @@ void expect_doubles_match(const std::vector<double>& corners, size_t points_befo
         idx.push_back(uint32_t(7 * i));
     }
     const PointBuffer pts_before = pts;
-    of::io::weld_corners(corners.data(), corners.size() / 3, pts, idx);
+    const bool found = of::io::weld_corners(corners.data(), corners.size() / 3, pts, idx);
     ASSERT_EQ(idx.size(), points_before + ref.indices.size());
+    EXPECT_EQ(found, repeats(ref.indices.begin(), ref.indices.end())) << corners.size() / 3 << " corners";
     for (size_t i = 0; i < 3 * points_before; ++i) EXPECT_EQ(pts[i], pts_before[i]);  // appended, not replaced
     for (size_t i = 0; i < points_before; ++i) EXPECT_EQ(idx[i], 7 * i);
     EXPECT_TRUE(same_bits(ref.points, pts, 3 * points_before)) << corners.size() / 3 << " corners";
@@ -131,8 +142,8 @@ void expect_doubles_match(const std::vector<double>& corners, size_t points_befo
 TEST(StlWeld, EmptyInputAppendsNothing) {
     PointBuffer pts{1, 2, 3};
     of::IndexBuffer idx{0};
-    of::io::weld_binary_facets(nullptr, 0, pts, idx);
-    of::io::weld_corners(nullptr, 0, pts, idx);
+    EXPECT_FALSE(of::io::weld_binary_facets(nullptr, 0, pts, idx));
+    EXPECT_FALSE(of::io::weld_corners(nullptr, 0, pts, idx));
     EXPECT_EQ(pts, (PointBuffer{1, 2, 3}));
     EXPECT_EQ(idx, of::IndexBuffer{0});
 }
@@ -183,6 +194,30 @@ TEST(StlWeld, DoubleSoupsMatchTheReference) {
         for (size_t pool : {size_t(3), corners / 5 + 1, corners})
             expect_doubles_match(soup<double>(corners, pool, seed++));
     expect_doubles_match(soup<double>(70001, 9000, 7), 4);
+}
+
+// One facet that uses a point twice, anywhere among 100001 facets of
+// distinct points (4 chunks: 300003 corners cut at multiples of 3, so that
+// the facets at corners 150001 and 225002, which a plain cut would split,
+// are whole), is found; none, none is.
+TEST(StlWeld, AFacetThatUsesAPointTwiceIsFoundAnywhere) {
+    constexpr size_t facets = 100001;
+    std::vector<float> distinct(9 * facets);
+    for (size_t i = 0; i < 3 * facets; ++i)
+        distinct[3 * i] = float(i), distinct[3 * i + 1] = 0.5f * float(i % 1024), distinct[3 * i + 2] = -1.0f;
+    std::mt19937_64 rng(42);
+    auto weld = [&](const std::vector<float>& c) {
+        PointBuffer pts;
+        of::IndexBuffer idx;
+        return of::io::weld_binary_facets(facets_of(c, rng).data(), facets, pts, idx);
+    };
+    EXPECT_FALSE(weld(distinct));
+    for (size_t f : {size_t(0), size_t(24999), size_t(25000), size_t(50000), size_t(75000), facets - 1})
+        for (int corner : {1, 2}) {
+            std::vector<float> c = distinct;
+            std::copy_n(&c[9 * f], 3, &c[9 * f + 3 * size_t(corner)]);  // corner 1 or 2 = corner 0
+            EXPECT_TRUE(weld(c)) << "facet " << f << ", corner " << corner;
+        }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include "openflipper/core/errors.h"
 #include "openflipper/plugins/file_common/binary_reader.h"
+#include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/plugins/file_common/location.h"
 #include "openflipper/plugins/file_common/mapped_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
@@ -10,6 +11,7 @@
 #include "openflipper/plugins/file_common/text_encoding.h"
 #include "openflipper/plugins/file_stl/stl_io.h"
 #include "openflipper/plugins/file_stl/stl_weld.h"
+#include "openflipper/types/parallel_chunks.h"
 
 namespace of::io {
 
@@ -17,20 +19,21 @@ namespace {
 
 constexpr size_t kHeader = 84, kFacet = 50;
 
-void read_binary(const MappedFile& f, MeshArrays& a) {
+// Both readers return whether a facet uses one point twice (see weld_corners).
+bool read_binary(const MappedFile& f, MeshArrays& a) {
     const uint32_t n = load_value<uint32_t>(f.data() + 80, false);
     if (uint64_t(n) * kFacet > f.size() - kHeader)
         fail_at_byte(f.path(), 80, "header declares " + std::to_string(n) + " triangles (" +
                                        std::to_string(kHeader + uint64_t(n) * kFacet) + " bytes) but the file has " +
                                        std::to_string(f.size()) + " bytes");
-    weld_binary_facets(f.data() + kHeader, n, a.points, a.face_indices);
+    return weld_binary_facets(f.data() + kHeader, n, a.points, a.face_indices);
 }
 
 class AsciiStl {
 public:
     explicit AsciiStl(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
 
-    void parse(MeshArrays& a) {
+    bool parse(MeshArrays& a) {
         p_ = begin_ + check_text_encoding(path_, begin_, size_t(end_ - begin_));
         std::vector<double> corners;
         corners.reserve(size_t(end_ - p_) / 25);  // a vertex line is at least "vertex 0 0 0\n"
@@ -68,7 +71,7 @@ public:
             }
         }
         if (facet) fail(end_, "unexpected end of file inside a facet");
-        weld_corners(corners.data(), corners.size() / 3, a.points, a.face_indices);
+        return weld_corners(corners.data(), corners.size() / 3, a.points, a.face_indices);
     }
 
 private:
@@ -109,12 +112,13 @@ bool looks_ascii(const MappedFile& f) {
     return true;
 }
 
-MeshArrays parse(const std::string& path) {
+// *repeats: whether a facet uses one point twice.
+MeshArrays parse(const std::string& path, bool* repeats) {
     MappedFile file(path);
     MeshArrays a;
     if (looks_ascii(file)) {
         try {
-            AsciiStl(file).parse(a);
+            *repeats = AsciiStl(file).parse(a);
             return a;
         } catch (const FileFormatError&) {
             // Some binary writers start the 80-byte header with "solid" and
@@ -127,7 +131,7 @@ MeshArrays parse(const std::string& path) {
         if (file.size() < kHeader)
             fail_at_byte(path, file.size(), "too short for a binary STL (" + std::to_string(file.size()) +
                                                 " bytes, the header alone is 84) and not ASCII STL");
-        read_binary(file, a);
+        *repeats = read_binary(file, a);
     }
     return a;
 }
@@ -135,11 +139,16 @@ MeshArrays parse(const std::string& path) {
 }  // namespace
 
 std::unique_ptr<DataObject> read_stl(const std::string& path, const FileOptions& opts) {
-    MeshArrays a = parse(path);  // the file is unmapped before the mesh is built
+    bool repeats = false;
+    MeshArrays a = parse(path, &repeats);  // the file is unmapped before the mesh is built
     if (a.face_indices.empty()) fail_file(path, "no triangles");
-    a.face_offsets.resize(a.face_indices.size() / 3 + 1);
-    for (size_t f = 0; f < a.face_offsets.size(); ++f) a.face_offsets[f] = uint32_t(3 * f);
-    return make_mesh_object(std::move(a), opts, path, "file_stl");
+    const size_t n = a.face_indices.size() / 3;
+    resize_fresh(a.face_offsets, n + 1);
+    of::detail::parallel_chunks(n + 1, size_t(1) << 16, 2, [&](size_t, size_t b, size_t e) {
+        for (size_t f = b; f < e; ++f) a.face_offsets[f] = uint32_t(3 * f);
+    });
+    // The weld's indices are in range by construction.
+    return make_mesh_object(std::move(a), opts, path, "file_stl", FaceFacts{true, !repeats});
 }
 
 }  // namespace of::io

@@ -1,5 +1,6 @@
 #include "openflipper/plugins/file_stl/stl_weld.h"
 
+#include <algorithm>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
@@ -26,7 +27,9 @@
 //  3. per chunk: the chunk's corners in order again; a corner that brings a
 //     new local id is a new point, numbered after the new points of the
 //     chunks before (counted in 2), which is the serial first-seen order;
-//  4. per chunk: each corner's index from its partition's local id.
+//  4. per chunk: each corner's index from its partition's local id, and
+//     whether a facet of the chunk uses a point twice (chunks are whole
+//     facets, so that the mesh build need not look again).
 namespace of::io {
 
 namespace {
@@ -141,10 +144,10 @@ private:
 
 // src: the corners (see DoubleCorners).
 template <class T, class Src>
-void weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
-    if (n == 0) return;
+bool weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
+    if (n == 0) return false;
     const size_t chunks = detail::chunk_count(n, kMinChunk, 16);
-    auto begin = [&](size_t c) { return n * c / chunks; };
+    auto begin = [&](size_t c) { return c == chunks ? n : 3 * (n / 3 * c / chunks); };  // whole facets
     auto each_chunk = [&](auto&& fn) {  // fn(c, b, e) on chunk c = [b, e) of the corners
         detail::parallel_chunks(chunks, 1, chunks, [&](size_t c, size_t, size_t) { fn(c, begin(c), begin(c + 1)); });
     };
@@ -228,6 +231,7 @@ void weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
     const size_t i0 = indices.size();
     resize_fresh(indices, i0 + n);
     uint32_t* idx = indices.data() + i0;
+    std::vector<char> repeats(chunks, 0);
     each_chunk([&](size_t c, size_t b, size_t e) {  // 4
         size_t r[kParts];
         std::copy_n(&at[c * kParts], kParts, r);
@@ -235,7 +239,11 @@ void weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
             const size_t p = part[i];
             idx[i] = gid[first[p] + lid[r[p]++]];
         }
+        bool same = false;
+        for (size_t i = b; i + 3 <= e; i += 3) same |= idx[i] == idx[i + 1] || idx[i + 1] == idx[i + 2] || idx[i] == idx[i + 2];
+        repeats[c] = same;
     });
+    return std::find(repeats.begin(), repeats.end(), 1) != repeats.end();
 }
 
 // Corner sources for weld: visit(b, e, fn) calls fn(i, xyz) for the
@@ -273,12 +281,12 @@ struct BinaryFacetCorners {
 
 }  // namespace
 
-void weld_corners(const double* corners, size_t n, PointBuffer& points, IndexBuffer& indices) {
-    weld<double>(n, DoubleCorners{corners}, points, indices);
+bool weld_corners(const double* corners, size_t n, PointBuffer& points, IndexBuffer& indices) {
+    return weld<double>(n, DoubleCorners{corners}, points, indices);
 }
 
-void weld_binary_facets(const char* facets, size_t n, PointBuffer& points, IndexBuffer& indices) {
-    weld<float>(3 * n, BinaryFacetCorners{facets}, points, indices);
+bool weld_binary_facets(const char* facets, size_t n, PointBuffer& points, IndexBuffer& indices) {
+    return weld<float>(3 * n, BinaryFacetCorners{facets}, points, indices);
 }
 
 }  // namespace of::io
