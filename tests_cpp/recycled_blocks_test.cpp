@@ -88,22 +88,22 @@ TEST_F(RecycledBlocks, AtMostTheCapIsKeptOldestFirst) {
 }
 
 TEST_F(RecycledBlocks, IndexBuffersRecycleBigBlocksOnly) {
-    const uint32_t* first = nullptr;
+    uintptr_t first = 0;  // an address only: the buffer is gone when it is compared
     {
         IndexBuffer small(1000, 5), big;
         big.resize(3 * MiB);  // 12 MiB
-        first = big.data();
+        first = uintptr_t(big.data());
+        EXPECT_EQ(small.size() + big.size(), 1000 + 3 * MiB);
     }
     EXPECT_EQ(rb::kept_bytes(), rb::kEnabled ? 12 * MiB : 0u);  // not the small one
-    IndexBuffer again;
-    again.resize(3 * MiB);
-    if (rb::kEnabled) {
-        EXPECT_EQ(again.data(), first);  // the same warm block
-        EXPECT_EQ(rb::kept_bytes(), 0u);
-    } else {
-        EXPECT_EQ(rb::kept_bytes(), 0u);  // heap blocks, which AddressSanitizer checks
+    {
+        IndexBuffer again;
+        again.resize(3 * MiB);
+        if (rb::kEnabled) {
+            EXPECT_EQ(uintptr_t(again.data()), first);  // the same warm block
+        }
+        EXPECT_EQ(rb::kept_bytes(), 0u);  // taken (or, under AddressSanitizer, never kept)
     }
-    again = IndexBuffer();
     EXPECT_EQ(rb::kept_bytes(), rb::kEnabled ? 12 * MiB : 0u);
 }
 
