@@ -37,7 +37,7 @@ void build_stars(const CleanFaces& c, size_t nv, CornerTopology& t) {
     const size_t nh = c.n_corners();
     const uint32_t* corner = c.corners;
     const size_t chunks = chunk_count(nh, kMinCorners, 1);
-    std::vector<std::vector<uint32_t>> pos(chunks);
+    std::vector<IndexBuffer> pos(chunks);
     parallel_chunks(nh, kMinCorners, 1, [&](size_t ch, size_t b, size_t e) {
         pos[ch].assign(nv, 0);
         uint32_t* cnt = pos[ch].data();

@@ -33,13 +33,14 @@ struct CornerTopology {
     struct Boundary {
         uint32_t vertex, out_corner, in_corner;
     };
-    std::vector<uint32_t> star_start;  // n_vertices + 1
-    std::vector<uint32_t> star;        // corners by vertex, ascending
-    std::vector<uint32_t> he;          // halfedge of each corner: edge e owns halfedges 2e, 2e + 1
+    // IndexBuffers: recycled blocks on huge pages, every element written after resize.
+    IndexBuffer star_start;  // n_vertices + 1
+    IndexBuffer star;        // corners by vertex, ascending
+    IndexBuffer he;          // halfedge of each corner: edge e owns halfedges 2e, 2e + 1
     std::vector<Boundary> boundary;
     size_t n_edges = 0;
     // Polygon faces only (empty for triangles): successor, predecessor and face of each corner.
-    std::vector<uint32_t> succ_v, pred_v, face_v;
+    IndexBuffer succ_v, pred_v, face_v;
 
     uint32_t succ(uint32_t k) const { return succ_v.empty() ? (k % 3 == 2 ? k - 2 : k + 1) : succ_v[k]; }
     uint32_t pred(uint32_t k) const { return pred_v.empty() ? (k % 3 == 0 ? k + 2 : k - 1) : pred_v[k]; }

@@ -1,5 +1,8 @@
 #include "openflipper/types/halfedge_write.h"
 
+#include <algorithm>
+
+#include "openflipper/types/huge_pages.h"
 #include "openflipper/types/parallel_chunks.h"
 
 namespace of {
@@ -10,6 +13,7 @@ using detail::parallel_chunks;
 using HH = OpenMesh::HalfedgeHandle;
 using VH = OpenMesh::VertexHandle;
 using FH = OpenMesh::FaceHandle;
+using EH = OpenMesh::EdgeHandle;
 using Vec = OpenMesh::Vec3d;
 constexpr size_t kMinFaces = 1 << 15;
 constexpr size_t kMinVertices = 1 << 15;
@@ -43,7 +47,38 @@ Vec newell_normal(const Vec* pts, const uint32_t* k, uint32_t n) {
     return normalized(s);
 }
 
+// Advice for a property's storage, reserved for n elements.
+template <class Mesh, class Handle>
+void advise_property(Mesh& mesh, Handle h, size_t n) {
+    auto& v = mesh.property(h).data_vector();
+    advise_huge_pages(v.data(), n * sizeof(*v.data()));
+}
+
 }  // namespace
+
+template <class Mesh>
+void resize_on_huge_pages(Mesh& mesh, size_t nv, size_t ne, size_t nf) {
+    mesh.reserve(nv, ne, nf);  // the storage, not yet written
+    if (mesh.has_vertex_normals()) advise_property(mesh, mesh.vertex_normals_pph(), nv);
+    if (mesh.has_vertex_status()) advise_property(mesh, mesh.vertex_status_pph(), nv);
+    if (mesh.has_face_normals()) advise_property(mesh, mesh.face_normals_pph(), nf);
+    if (mesh.has_face_status()) advise_property(mesh, mesh.face_status_pph(), nf);
+    if (mesh.has_edge_status()) advise_property(mesh, mesh.edge_status_pph(), ne);
+    if (mesh.has_halfedge_status()) advise_property(mesh, mesh.halfedge_status_pph(), 2 * ne);
+    // The items' arrays are private: their first element gives the address
+    // (a vector's storage stays put within its capacity).
+    const size_t ne0 = mesh.n_edges(), nf0 = mesh.n_faces();
+    mesh.resize(nv, std::max<size_t>(ne0, std::min<size_t>(ne, 1)), std::max<size_t>(nf0, std::min<size_t>(nf, 1)));
+    if (ne > ne0) {
+        auto* e = &mesh.edge(EH(0));
+        advise_huge_pages(e + ne0, (ne - ne0) * sizeof(*e));
+    }
+    if (nf > nf0) {
+        auto* f = &mesh.face(FH(0));
+        advise_huge_pages(f + nf0, (nf - nf0) * sizeof(*f));
+    }
+    mesh.resize(nv, ne, nf);
+}
 
 template <class Mesh>
 void normals_from_corners(Mesh& mesh, const CleanFaces& c, const CornerTopology& t, bool vertex_normals) {
@@ -79,10 +114,10 @@ void write_connectivity(Mesh& mesh, const CleanFaces& c, CornerTopology& t) {
                 mesh.set_halfedge_handle(VH(int(u)), HH(int(t.he[t.star[t.star_start[u + 1] - 1]])));
     });
     for (const auto& bd : t.boundary) mesh.set_halfedge_handle(VH(int(bd.vertex)), HH(int(t.he[bd.in_corner] ^ 1u)));
-    std::vector<uint32_t>().swap(t.star);
-    std::vector<uint32_t>().swap(t.star_start);
+    IndexBuffer().swap(t.star);
+    IndexBuffer().swap(t.star_start);
 
-    mesh.resize(nv, t.n_edges, c.size());
+    resize_on_huge_pages(mesh, nv, t.n_edges, c.size());
     // Each face writes its own halfedges (set_next also sets the next one's prev, in the same face).
     parallel_chunks(c.size(), kMinFaces, 4, [&](size_t, size_t b, size_t e) {
         for (size_t f = b; f < e; ++f) {
@@ -109,6 +144,8 @@ void write_connectivity(Mesh& mesh, const CleanFaces& c, CornerTopology& t) {
     });
 }
 
+template void resize_on_huge_pages(TriMesh&, size_t, size_t, size_t);
+template void resize_on_huge_pages(PolyMesh&, size_t, size_t, size_t);
 template void normals_from_corners(TriMesh&, const CleanFaces&, const CornerTopology&, bool);
 template void normals_from_corners(PolyMesh&, const CleanFaces&, const CornerTopology&, bool);
 template void write_connectivity(TriMesh&, const CleanFaces&, CornerTopology&);

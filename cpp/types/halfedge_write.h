@@ -1,8 +1,8 @@
 #pragma once
 // Part of build_mesh (mesh_build.cpp): normals computed from the corner
 // arrays and a linked CornerTopology written straight into an OpenMesh
-// mesh's arrays, both in parallel. The caller resizes the mesh to its
-// vertices and faces first (mesh.resize(n_vertices, 0, n_faces)).
+// mesh's arrays, both in parallel. The caller sizes the mesh for its
+// vertices and faces first (resize_on_huge_pages(mesh, n_vertices, 0, n_faces)).
 #include "openflipper/types/corner_topology.h"
 #include "openflipper/types/mesh_traits.h"
 
@@ -13,6 +13,14 @@ namespace of {
 // vertex_normals is set, vertex normals as its update_vertex_normals (the
 // normalised sum of the adjacent face normals, summed in face order).
 // Needs only the points, not the connectivity.
+// mesh.resize(nv, ne, nf) (no count may shrink), with transparent huge
+// pages asked for before the new storage is first written: the items' own
+// arrays (edges and faces; vertices are 4 bytes each) and the normal and
+// status properties. Fresh memory faulted in 4 KiB at a time was a third
+// of a 1M-triangle build.
+template <class Mesh>
+void resize_on_huge_pages(Mesh& mesh, size_t nv, size_t ne, size_t nf);
+
 template <class Mesh>
 void normals_from_corners(Mesh& mesh, const CleanFaces& c, const CornerTopology& t, bool vertex_normals);
 
@@ -21,6 +29,8 @@ void normals_from_corners(Mesh& mesh, const CleanFaces& c, const CornerTopology&
 template <class Mesh>
 void write_connectivity(Mesh& mesh, const CleanFaces& c, CornerTopology& t);
 
+extern template void resize_on_huge_pages(TriMesh&, size_t, size_t, size_t);
+extern template void resize_on_huge_pages(PolyMesh&, size_t, size_t, size_t);
 extern template void normals_from_corners(TriMesh&, const CleanFaces&, const CornerTopology&, bool);
 extern template void normals_from_corners(PolyMesh&, const CleanFaces&, const CornerTopology&, bool);
 extern template void write_connectivity(TriMesh&, const CleanFaces&, CornerTopology&);

@@ -164,7 +164,7 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, FanSplits&
     // the edges, in the memory the stars leave.
     auto& mesh = obj.mesh();
     if (adopt) mesh.property(mesh.points_pph()).data_vector().swap(adopt->points());  // resize keeps it
-    mesh.resize(nv, 0, c.size());
+    resize_on_huge_pages(mesh, nv, 0, c.size());
     copy_vertex_attributes(obj, a, nv, adopt != nullptr);
     if (!a.face_colors.empty()) {
         mesh.request_face_colors();
