@@ -7,6 +7,7 @@
 // kernel zeroes it), so that threads can share that work. Both act on the
 // page-aligned interior only, are advice (errors are harmless) and are
 // no-ops where the platform lacks them.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -14,6 +15,8 @@
 #include <sys/mman.h>
 #include <unistd.h>
 #endif
+
+#include "openflipper/types/parallel_chunks.h"
 
 namespace of {
 
@@ -40,6 +43,18 @@ inline void prefault_pages([[maybe_unused]] const void* p, [[maybe_unused]] size
     huge_pages_detail::aligned_interior(p, bytes, uintptr_t(::sysconf(_SC_PAGESIZE)), &b, &e);
     if (e > b) ::madvise(reinterpret_cast<void*>(b), e - b, MADV_POPULATE_WRITE);
 #endif
+}
+
+// prefault_pages over [p, p + bytes) by all threads, a huge page at a
+// time, so that the kernel's zeroing is shared too (a fault at a time on
+// one thread costs more than a reader's parse). Below two huge pages: nothing.
+inline void prefault_in_parallel(const void* p, size_t bytes) {
+    constexpr size_t kUnit = size_t(2) << 20;
+    if (bytes < 2 * kUnit) return;
+    const char* c = static_cast<const char*>(p);
+    detail::parallel_chunks(bytes / kUnit + 1, 1, 1, [&](size_t, size_t b, size_t e) {
+        prefault_pages(c + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
+    });
 }
 
 }  // namespace of

@@ -3,11 +3,9 @@
 // best on huge pages and faulted in by all threads (huge_pages.h).
 // reserve_fresh and resize_fresh do both for a vector's new storage;
 // grow_points_fresh only advises.
-#include <algorithm>
 #include <cstddef>
 
 #include "openflipper/types/huge_pages.h"
-#include "openflipper/types/parallel_chunks.h"
 #include "openflipper/types/point_buffer.h"
 
 namespace of::io {
@@ -18,14 +16,8 @@ namespace of::io {
 template <class V>
 void reserve_fresh(V& v, size_t n) {
     v.reserve(n);
-    const char* p = reinterpret_cast<const char*>(v.data());
-    const size_t bytes = n * sizeof(*v.data());
-    advise_huge_pages(p, bytes);
-    constexpr size_t kUnit = size_t(2) << 20;  // a huge page
-    if (bytes < 2 * kUnit) return;
-    detail::parallel_chunks(bytes / kUnit + 1, 1, 1, [&](size_t, size_t b, size_t e) {
-        prefault_pages(p + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
-    });
+    advise_huge_pages(v.data(), n * sizeof(*v.data()));
+    prefault_in_parallel(v.data(), n * sizeof(*v.data()));
 }
 
 // v sized n the same way (an IndexBuffer's new elements stay unset, a
