@@ -23,26 +23,6 @@ W, H = 1280, 960
 TARGETS = {"volume_lasso": 0.020, "surface_lasso": 0.060, "bvh_build": 0.5, "pick": 50e-6, "flood_fill": 0.200}
 
 
-def look_at(eye, target, up=(0.0, 1.0, 0.0)):
-    eye, target, up = (np.asarray(a, float) for a in (eye, target, up))
-    f = (target - eye) / np.linalg.norm(target - eye)
-    r = np.cross(f, up)
-    r /= np.linalg.norm(r)
-    u = np.cross(r, f)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = r, u, -f
-    m[:3, 3] = -m[:3, :3] @ eye
-    return m
-
-
-def perspective(fovy, aspect, near, far):
-    t = 1.0 / np.tan(np.radians(fovy) / 2)
-    p = np.zeros((4, 4))
-    p[0, 0], p[1, 1] = t / aspect, t
-    p[2, 2], p[2, 3], p[3, 2] = (far + near) / (near - far), 2 * far * near / (near - far), -1.0
-    return p
-
-
 def numpy_volume_lasso(pts, view, poly):
     """The same kernel, vectorized numpy: project, then even-odd crossings per edge."""
     mvp = view.projection_matrix @ view.view_matrix
@@ -87,7 +67,9 @@ def main():
     print(f"mesh: igea.ply subdivided, {m.n_vertices} vertices, {m.n_faces} faces")
     lo, hi = v.min(0), v.max(0)
     c, d = (lo + hi) / 2, np.linalg.norm(hi - lo)
-    view = MatrixView(s, look_at(c + np.array([0.2, 0.1, 1.0]) * 1.1 * d, c), perspective(45, W / H, 0.05 * d, 5 * d), W, H)
+    cam = s.view(width=W, height=H).camera  # the package's camera math; no GL until a snapshot
+    cam.look_at(c + np.array([0.2, 0.1, 1.0]) * 1.1 * d, c).perspective(45).set_near_far(0.05 * d, 5 * d)
+    view = MatrixView(s, cam.view_matrix, cam.projection_matrix, W, H)
     vm, pm = view.view_matrix, view.projection_matrix
     ang = np.linspace(0, 2 * np.pi, 64, endpoint=False)
     rad = 300 + 120 * np.sin(5 * ang)
