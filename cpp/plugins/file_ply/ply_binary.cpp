@@ -1,5 +1,6 @@
 // Binary PLY bodies (little and big endian).
 #include <cstdint>
+#include <type_traits>
 
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/plausible_count.h"
@@ -11,17 +12,7 @@ namespace of::io {
 namespace {
 
 double load_real(const char* p, PlyType t, bool big) {
-    switch (t) {
-        case PlyType::Int8: return load_value<int8_t>(p, big);
-        case PlyType::UInt8: return load_value<uint8_t>(p, big);
-        case PlyType::Int16: return load_value<int16_t>(p, big);
-        case PlyType::UInt16: return load_value<uint16_t>(p, big);
-        case PlyType::Int32: return load_value<int32_t>(p, big);
-        case PlyType::UInt32: return load_value<uint32_t>(p, big);
-        case PlyType::Float32: return load_value<float>(p, big);
-        case PlyType::Float64: return load_value<double>(p, big);
-    }
-    return 0;
+    return with_ply_type(t, [&](auto v) { return double(load_value<decltype(v)>(p, big)); });
 }
 
 // A float list item (a vertex index) as an integer, saturated (converting a
@@ -33,17 +24,13 @@ int64_t float_to_int(double v) {
 }
 
 int64_t load_int(const char* p, PlyType t, bool big) {
-    switch (t) {
-        case PlyType::Int8: return load_value<int8_t>(p, big);
-        case PlyType::UInt8: return load_value<uint8_t>(p, big);
-        case PlyType::Int16: return load_value<int16_t>(p, big);
-        case PlyType::UInt16: return load_value<uint16_t>(p, big);
-        case PlyType::Int32: return load_value<int32_t>(p, big);
-        case PlyType::UInt32: return load_value<uint32_t>(p, big);
-        case PlyType::Float32: return float_to_int(load_value<float>(p, big));
-        case PlyType::Float64: return float_to_int(load_value<double>(p, big));
-    }
-    return 0;
+    return with_ply_type(t, [&](auto v) -> int64_t {
+        using T = decltype(v);
+        if constexpr (std::is_floating_point_v<T>)
+            return float_to_int(double(load_value<T>(p, big)));
+        else
+            return int64_t(load_value<T>(p, big));
+    });
 }
 
 class BinaryBody {

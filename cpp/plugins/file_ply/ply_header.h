@@ -37,6 +37,23 @@ struct PlyHeader {
 
 size_t ply_type_size(PlyType t);
 
+// fn(T()) for the C++ type T of a PLY scalar type: one switch for the
+// readers' per-type loops and loads.
+template <class Fn>
+decltype(auto) with_ply_type(PlyType t, Fn&& fn) {
+    switch (t) {
+        case PlyType::Int8: return fn(int8_t());
+        case PlyType::UInt8: return fn(uint8_t());
+        case PlyType::Int16: return fn(int16_t());
+        case PlyType::UInt16: return fn(uint16_t());
+        case PlyType::Int32: return fn(int32_t());
+        case PlyType::UInt32: return fn(uint32_t());
+        case PlyType::Float32: return fn(float());
+        case PlyType::Float64: break;
+    }
+    return fn(double());
+}
+
 // Parses the header of data[0, size). Throws FileFormatError naming the line.
 PlyHeader parse_ply_header(const std::string& path, const char* data, size_t size);
 

@@ -23,16 +23,7 @@ void column(const char* base, size_t rs, size_t b, size_t e, const PlyTarget& t)
 
 template <bool Big>
 void column(const char* base, size_t rs, size_t b, size_t e, PlyType type, const PlyTarget& t) {
-    switch (type) {
-        case PlyType::Int8: return column<int8_t, Big>(base, rs, b, e, t);
-        case PlyType::UInt8: return column<uint8_t, Big>(base, rs, b, e, t);
-        case PlyType::Int16: return column<int16_t, Big>(base, rs, b, e, t);
-        case PlyType::UInt16: return column<uint16_t, Big>(base, rs, b, e, t);
-        case PlyType::Int32: return column<int32_t, Big>(base, rs, b, e, t);
-        case PlyType::UInt32: return column<uint32_t, Big>(base, rs, b, e, t);
-        case PlyType::Float32: return column<float, Big>(base, rs, b, e, t);
-        case PlyType::Float64: return column<double, Big>(base, rs, b, e, t);
-    }
+    with_ply_type(type, [&](auto v) { column<decltype(v), Big>(base, rs, b, e, t); });
 }
 
 // x, y and z in one pass instead of three strided ones.
