@@ -24,8 +24,8 @@ void resize_on_huge_pages(Mesh& mesh, size_t nv, size_t ne, size_t nf);
 template <class Mesh>
 void normals_from_corners(Mesh& mesh, const CleanFaces& c, const CornerTopology& t, bool vertex_normals);
 
-// Every halfedge, vertex and face handle. Frees t's stars before it
-// allocates the edges (their memory is reused).
+// Every halfedge, vertex and face handle. Frees t's stars (back to
+// recycled_blocks, for the next build) before it allocates the edges.
 template <class Mesh>
 void write_connectivity(Mesh& mesh, const CleanFaces& c, CornerTopology& t);
 

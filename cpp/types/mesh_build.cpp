@@ -161,7 +161,7 @@ bool build_direct(Obj& obj, const MeshArrays& a, const CleanFaces& c, FanSplits&
     CornerTopology t;
     if (link_corners(c, nv, t, splits) != Linked::Ok) return false;
     // Vertices and faces first, with their attributes and normals; then
-    // the edges, in the memory the stars leave.
+    // the edges, once the stars are freed.
     auto& mesh = obj.mesh();
     if (adopt) mesh.property(mesh.points_pph()).data_vector().swap(adopt->points());  // resize keeps it
     resize_on_huge_pages(mesh, nv, 0, c.size());
