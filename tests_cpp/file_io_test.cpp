@@ -21,6 +21,7 @@
 #include "openflipper/types/mesh_build.h"
 #include "openflipper/types/mesh_object.h"
 #include "openflipper/types/point_cloud.h"
+#include "openflipper/types/recycled_blocks.h"
 
 namespace fs = std::filesystem;
 using namespace of;
@@ -1368,4 +1369,44 @@ TEST_F(FileIO, StlWeldFindsRepeatedCorners) {
         EXPECT_EQ(loaded.face_indices, direct.face_indices);
         EXPECT_TRUE(loaded.points == direct.points);
     }
+}
+
+// Readers size their big arrays without zeroing them and get recycled
+// blocks (recycled_blocks.h), dirty with an earlier load's data. Blocks
+// filled with 0xAB, of every size these loads ask for, must not show
+// through: what a load gives equals what its file says (a fresh mapping's
+// zeros would hide an element a reader forgot, as face_offsets[0] once was).
+TEST_F(FileIO, RecycledBlocksDoNotShowThroughLoads) {
+    const auto dirty_blocks = [] {
+        std::vector<std::pair<void*, size_t>> blocks;
+        for (size_t mib : {2, 2, 4, 4, 6, 8, 10, 12, 16, 24}) {
+            const size_t bytes = mib << 20;
+            void* p = recycled_blocks::take(bytes);
+            std::memset(p, 0xAB, bytes);
+            blocks.emplace_back(p, bytes);
+        }
+        for (auto [p, bytes] : blocks) recycled_blocks::give_back(p, bytes);
+    };
+    TextGrid spec;
+    spec.w = 300, spec.h = 300, spec.quads = false;  // 178,802 triangles: 2.1 MB of face indices
+    for (bool obj : {true, false}) {
+        SCOPED_TRACE(obj ? "obj" : "off");
+        const TextGrid g = obj ? grid_obj(spec) : grid_off(spec, false);
+        const fs::path p = tmp_ / (obj ? "dirty.obj" : "dirty.off");
+        std::ofstream(p, std::ios::binary) << g.text;
+        dirty_blocks();
+        expect_same_arrays(parsed_arrays(*load(p)), g.want);
+    }
+    GridPly ply;
+    ply.w = 3;  // 264,000 faces: 3.2 MB of face indices
+    std::ofstream(tmp_ / "dirty.ply", std::ios::binary) << ply.bytes();
+    dirty_blocks();
+    const MeshArrays a = parsed_arrays(*load(tmp_ / "dirty.ply"));
+    ASSERT_EQ(a.n_faces(), ply.n_faces());
+    size_t wrong = 0;
+    for (size_t f = 0; f <= a.n_faces(); ++f) wrong += a.face_offsets[f] != 3 * f;
+    for (uint32_t i : a.face_indices) wrong += i >= ply.n_vertices();
+    for (size_t v = 0; v < ply.n_vertices(); ++v)
+        for (int k = 0; k < 3; ++k) wrong += a.points[3 * v + size_t(k)] != ply.coordinate(v, k);
+    EXPECT_EQ(wrong, 0u);
 }
