@@ -1331,48 +1331,59 @@ TEST_F(FileIO, TextRunsFindRepeatedCorners) {
         }
 }
 
+// A binary STL ribbon of n facets over n + 2 points, facet `bad` (if any)
+// using one point twice; want: its welded arrays (points in first-seen order).
+struct StlRibbon {
+    std::string bytes;
+    MeshArrays want;
+};
+StlRibbon stl_ribbon(size_t n, size_t bad = size_t(-1)) {
+    StlRibbon r;
+    for (size_t v = 0; v < n + 2; ++v) r.want.points.insert(r.want.points.end(), {double(v / 2), double(v % 2), 0.0});
+    r.bytes.assign(80, ' ');
+    const uint32_t count = uint32_t(n);
+    r.bytes.append(reinterpret_cast<const char*>(&count), 4);
+    r.want.face_offsets.push_back(0);
+    for (size_t f = 0; f < n; ++f) {
+        uint32_t c[3] = {uint32_t(f), uint32_t(f + 1), uint32_t(f + 2)};
+        if (f % 2) std::swap(c[0], c[1]);  // a consistent orientation along the ribbon
+        if (f == bad) c[2] = c[0];
+        float facet[12] = {0, 0, 1};
+        for (int k = 0; k < 3; ++k) {
+            r.want.face_indices.push_back(c[k]);
+            for (int j = 0; j < 3; ++j) facet[3 + 3 * k + j] = float(r.want.points[3 * c[k] + size_t(j)]);
+        }
+        r.want.face_offsets.push_back(uint32_t(3 * (f + 1)));
+        r.bytes.append(reinterpret_cast<const char*>(facet), 48);
+        r.bytes.append(2, '\0');
+    }
+    if (bad == n - 1) r.want.points.resize(3 * (n + 1));  // the last point was only in the last facet
+    return r;
+}
+
 // The STL weld tells the mesh build the same (its indices are in range by
-// construction). A binary STL ribbon of 200000 facets (several weld chunks)
-// with one facet that uses a point twice, at facets spread over the chunks
-// (44444 spans a corner cut that is not a multiple of 3), must lose that
-// facet in the build exactly as the welded arrays built directly do.
+// construction). A ribbon of 200000 facets (several weld chunks) with one
+// facet that uses a point twice, at facets spread over the chunks (44444
+// spans a corner cut that is not a multiple of 3), must lose that facet in
+// the build exactly as the welded arrays built directly do.
 TEST_F(FileIO, StlWeldFindsRepeatedCorners) {
     constexpr size_t n = 200000;
     for (size_t bad : {size_t(0), size_t(44444), size_t(150001), n - 1, size_t(-1)}) {
         SCOPED_TRACE("facet " + std::to_string(bad));
-        MeshArrays want;  // welded: points in first-seen order
-        for (size_t v = 0; v < n + 2; ++v) want.points.insert(want.points.end(), {double(v / 2), double(v % 2), 0.0});
-        std::string stl(80, ' ');
-        const uint32_t count = n;
-        stl.append(reinterpret_cast<const char*>(&count), 4);
-        want.face_offsets.push_back(0);
-        for (size_t f = 0; f < n; ++f) {
-            uint32_t c[3] = {uint32_t(f), uint32_t(f + 1), uint32_t(f + 2)};
-            if (f % 2) std::swap(c[0], c[1]);  // a consistent orientation along the ribbon
-            if (f == bad) c[2] = c[0];
-            float facet[12] = {0, 0, 1};
-            for (int k = 0; k < 3; ++k) {
-                want.face_indices.push_back(c[k]);
-                for (int j = 0; j < 3; ++j) facet[3 + 3 * k + j] = float(want.points[3 * c[k] + size_t(j)]);
-            }
-            want.face_offsets.push_back(uint32_t(3 * (f + 1)));
-            stl.append(reinterpret_cast<const char*>(facet), 48);
-            stl.append(2, '\0');
-        }
-        if (bad == n - 1) want.points.resize(3 * (n + 1));  // the last point was only in the last facet
+        const StlRibbon r = stl_ribbon(n, bad);
         const fs::path p = tmp_ / "ribbon.stl";
-        std::ofstream(p, std::ios::binary) << stl;
+        std::ofstream(p, std::ios::binary) << r.bytes;
         const auto obj = load(p);
-        expect_same_arrays(parsed_arrays(*obj), want);
-        const MeshArrays loaded = arrays(*obj), direct = arrays(*build_mesh(want));
+        expect_same_arrays(parsed_arrays(*obj), r.want);
+        const MeshArrays loaded = arrays(*obj), direct = arrays(*build_mesh(r.want));
         EXPECT_EQ(loaded.n_faces(), bad == size_t(-1) ? n : n - 1);
         EXPECT_EQ(loaded.face_indices, direct.face_indices);
         EXPECT_TRUE(loaded.points == direct.points);
     }
 }
 
-// Readers size their big arrays without zeroing them and get recycled
-// blocks (recycled_blocks.h), dirty with an earlier load's data. Blocks
+// Readers (and the STL weld's scratch) size their big arrays without
+// zeroing them and get recycled blocks (recycled_blocks.h), dirty with an earlier load's data. Blocks
 // filled with 0xAB, of every size these loads ask for, must not show
 // through: what a load gives equals what its file says (a fresh mapping's
 // zeros would hide an element a reader forgot, as face_offsets[0] once was).
@@ -1397,6 +1408,10 @@ TEST_F(FileIO, RecycledBlocksDoNotShowThroughLoads) {
         dirty_blocks();
         expect_same_arrays(parsed_arrays(*load(p)), g.want);
     }
+    const StlRibbon stl = stl_ribbon(300000);  // 3.6 MB of face indices, 38 MB of weld scratch
+    std::ofstream(tmp_ / "dirty.stl", std::ios::binary) << stl.bytes;
+    dirty_blocks();
+    expect_same_arrays(parsed_arrays(*load(tmp_ / "dirty.stl")), stl.want);
     GridPly ply;
     ply.w = 3;  // 264,000 faces: 3.2 MB of face indices
     std::ofstream(tmp_ / "dirty.ply", std::ios::binary) << ply.bytes();
