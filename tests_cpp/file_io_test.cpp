@@ -30,6 +30,8 @@ namespace {
 
 const fs::path kData = OF_DATA_DIR;
 
+std::unique_ptr<DataObject> load(const fs::path& p, const FileOptions& o = {});
+
 class FileIO : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
@@ -42,10 +44,20 @@ protected:
         fs::create_directories(tmp_);
     }
     void TearDown() override { fs::remove_all(tmp_); }
+    // bytes written to tmp_/name and loaded: the FileFormatError's message, or "loaded".
+    std::string load_message(const std::string& name, const std::string& bytes) const {
+        std::ofstream(tmp_ / name, std::ios::binary) << bytes;
+        try {
+            load(tmp_ / name);
+        } catch (const FileFormatError& e) {
+            return e.what();
+        }
+        return "loaded";
+    }
     fs::path tmp_;
 };
 
-std::unique_ptr<DataObject> load(const fs::path& p, const FileOptions& o = {}) {
+std::unique_ptr<DataObject> load(const fs::path& p, const FileOptions& o) {
     return FileFormatRegistry::instance().read(p.string(), o);
 }
 void save(const DataObject& obj, const fs::path& p, const FileOptions& o = {}) {
@@ -375,29 +387,20 @@ TEST_F(FileIO, MalformedSuite) {
 }
 
 TEST_F(FileIO, ErrorsNameLineOrByte) {
-    auto message = [&](const std::string& name, const std::string& content) {
-        std::ofstream(tmp_ / name, std::ios::binary) << content;
-        try {
-            load(tmp_ / name);
-        } catch (const FileFormatError& e) {
-            return std::string(e.what());
-        }
-        return std::string("loaded");
-    };
-    EXPECT_NE(message("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n").find(":line 4: invalid face index 'x'"), std::string::npos);
-    EXPECT_NE(message("b.obj", "v 0 0\n").find(":line 1: vertex needs 3 coordinates"), std::string::npos);
-    EXPECT_NE(message("c.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").find(":line 6: vertex index 7 out of range"),
+    EXPECT_NE(load_message("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n").find(":line 4: invalid face index 'x'"), std::string::npos);
+    EXPECT_NE(load_message("b.obj", "v 0 0\n").find(":line 1: vertex needs 3 coordinates"), std::string::npos);
+    EXPECT_NE(load_message("c.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n").find(":line 6: vertex index 7 out of range"),
               std::string::npos);
-    EXPECT_NE(message("d.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
+    EXPECT_NE(load_message("d.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\n"
                                "end_header\n0 0 zz\n").find(":line 8: invalid number 'zz'"), std::string::npos);
-    EXPECT_NE(message("e.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nbogus line\nend_header\n")
+    EXPECT_NE(load_message("e.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nbogus line\nend_header\n")
                   .find(":line 5: unexpected header line"), std::string::npos);
-    EXPECT_NE(message("f.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n")
+    EXPECT_NE(load_message("f.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nendloop\nendfacet\n")
                   .find(":line 2: facet with 2 vertices"), std::string::npos);
-    EXPECT_NE(message("g.xyz", "0 0 0\n1 1\n").find(":line 2: 2 columns"), std::string::npos);
-    EXPECT_NE(message("h.om", std::string("OMT\x02\xff\xff\xff\x7f\0\0\0\0\0\0\0\0", 16)).find("more than a 16-byte file"), std::string::npos);
-    EXPECT_NE(message("i.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3").find("loaded"), std::string::npos);
-    EXPECT_NE(message("j.off", "# a comment first\nOFF 3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2").find("loaded"), std::string::npos);
+    EXPECT_NE(load_message("g.xyz", "0 0 0\n1 1\n").find(":line 2: 2 columns"), std::string::npos);
+    EXPECT_NE(load_message("h.om", std::string("OMT\x02\xff\xff\xff\x7f\0\0\0\0\0\0\0\0", 16)).find("more than a 16-byte file"), std::string::npos);
+    EXPECT_NE(load_message("i.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3").find("loaded"), std::string::npos);
+    EXPECT_NE(load_message("j.off", "# a comment first\nOFF 3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2").find("loaded"), std::string::npos);
     EXPECT_THROW(load(tmp_ / "missing.obj"), FileFormatError);
 }
 
@@ -853,13 +856,7 @@ TEST_F(FileIO, PlyFastPathKeepsTheGeneralErrors) {
     auto message = [&](const GridPly& g, size_t cut = 0) {
         std::string bytes = g.bytes();
         if (cut) bytes.resize(cut);
-        std::ofstream(tmp_ / "e.ply", std::ios::binary) << bytes;
-        try {
-            load(tmp_ / "e.ply");
-        } catch (const FileFormatError& e) {
-            return std::string(e.what());
-        }
-        return std::string("loaded");
+        return load_message("e.ply", bytes);
     };
     GridPly g;
     auto faces_at = [&] { return g.header_text().size() + g.vertex_bytes(); };
@@ -897,13 +894,7 @@ TEST_F(FileIO, PlyHugeFloatIndicesAreErrors) {
             std::string(36, '\0') + "\x03";
         const float row[3] = {index, 1.0f, 2.0f};
         bytes.append(reinterpret_cast<const char*>(row), sizeof row);
-        std::ofstream(tmp_ / "f.ply", std::ios::binary) << bytes;
-        try {
-            load(tmp_ / "f.ply");
-        } catch (const FileFormatError& e) {
-            return std::string(e.what());
-        }
-        return std::string("loaded");
+        return load_message("f.ply", bytes);
     };
     EXPECT_EQ(message(0.0f), "loaded");
     const std::string range = " out of range (3 vertices) in face 0 of 1";
@@ -1088,6 +1079,21 @@ std::set<size_t> starts_near_cuts(const std::string& s) {
     return starts;
 }
 
+// g's text (big enough to be cut into several runs) written to p and
+// loaded: the arrays must be g.want and, with short faces, the warning must
+// be "<p><where><count> face(s) with fewer than 3 vertices skipped".
+void expect_grid_loads(const TextGrid& g, const fs::path& p, const std::string& where) {
+    ASSERT_GT(g.text.size(), size_t(1) << 20) << "too small to be cut into several runs";
+    std::ofstream(p, std::ios::binary) << g.text;
+    std::unique_ptr<DataObject> obj;
+    const auto warnings = warnings_of([&] { obj = load(p); });
+    expect_same_arrays(parsed_arrays(*obj), g.want);
+    if (g.n_short) {
+        const std::string w = p.string() + where + std::to_string(g.n_short) + " face(s) with fewer than 3 vertices skipped";
+        EXPECT_NE(std::find(warnings.begin(), warnings.end(), w), warnings.end()) << w;
+    }
+}
+
 }  // namespace
 
 TEST_F(FileIO, ObjParsedInRunsGivesTheArraysItWasBuiltFrom) {
@@ -1097,17 +1103,9 @@ TEST_F(FileIO, ObjParsedInRunsGivesTheArraysItWasBuiltFrom) {
         spec.normals = variant >= 2;
         spec.texcoords = variant == 3;
         spec.short_faces = variant == 1;
+        SCOPED_TRACE("variant " + std::to_string(variant));
         const TextGrid g = grid_obj(spec);
-        ASSERT_GT(g.text.size(), size_t(1) << 20) << "too small to be cut into several runs";
-        std::ofstream(tmp_ / "grid.obj", std::ios::binary) << g.text;
-        std::unique_ptr<DataObject> obj;
-        const auto warnings = warnings_of([&] { obj = load(tmp_ / "grid.obj"); });
-        expect_same_arrays(parsed_arrays(*obj), g.want);
-        if (g.n_short) {
-            const std::string w = (tmp_ / "grid.obj").string() + ":line " + std::to_string(g.first_short_line) + ": " +
-                                  std::to_string(g.n_short) + " face(s) with fewer than 3 vertices skipped";
-            EXPECT_NE(std::find(warnings.begin(), warnings.end(), w), warnings.end()) << "variant " << variant;
-        }
+        expect_grid_loads(g, tmp_ / "grid.obj", ":line " + std::to_string(g.first_short_line) + ": ");
     }
 }
 
@@ -1116,15 +1114,7 @@ TEST_F(FileIO, ObjErrorsNameTheirLineWhereverTheRunsAreCut) {
     spec.w = 60, spec.h = 150;
     spec.normals = true;
     const TextGrid g = grid_obj(spec);
-    auto error_of = [&](const std::string& text) {
-        std::ofstream(tmp_ / "bad.obj", std::ios::binary) << text;
-        try {
-            load(tmp_ / "bad.obj");
-        } catch (const FileFormatError& e) {
-            return std::string(e.what());
-        }
-        return std::string("loaded");
-    };
+    auto error_of = [&](const std::string& text) { return load_message("bad.obj", text); };
     auto vertices_before = [&](size_t start) {  // counted independently: "v " at line starts
         size_t n = g.text.compare(0, 2, "v ") == 0;
         for (size_t p = g.text.find('\n'); p + 1 < start; p = g.text.find('\n', p + 1))
@@ -1239,17 +1229,9 @@ TEST_F(FileIO, OffParsedInRunsGivesTheArraysItWasBuiltFrom) {
         TextGrid spec;
         spec.crlf = variant == 1;
         spec.short_faces = variant == 1;
+        SCOPED_TRACE("variant " + std::to_string(variant));
         const TextGrid g = grid_off(spec, variant == 2);  // 2: some records wrapped: read front to back
-        ASSERT_GT(g.text.size(), size_t(1) << 20) << "too small to be cut into several runs";
-        std::ofstream(tmp_ / "grid.off", std::ios::binary) << g.text;
-        std::unique_ptr<DataObject> obj;
-        const auto warnings = warnings_of([&] { obj = load(tmp_ / "grid.off"); });
-        expect_same_arrays(parsed_arrays(*obj), g.want);
-        if (g.n_short) {
-            const std::string w = (tmp_ / "grid.off").string() + ": " + std::to_string(g.n_short) +
-                                  " face(s) with fewer than 3 vertices skipped";
-            EXPECT_NE(std::find(warnings.begin(), warnings.end(), w), warnings.end()) << "variant " << variant;
-        }
+        expect_grid_loads(g, tmp_ / "grid.off", ": ");  // OFF's warning names no line
     }
 }
 
@@ -1259,15 +1241,7 @@ TEST_F(FileIO, OffErrorsNameTheirLineWhereverTheRunsAreCut) {
     const TextGrid g = grid_off(spec, false);
     ASSERT_GT(g.text.size(), size_t(512) << 10) << "too small to be cut into several runs";
     const size_t nv = size_t(g.w * g.h);
-    auto error_of = [&](const std::string& text) {
-        std::ofstream(tmp_ / "bad.off", std::ios::binary) << text;
-        try {
-            load(tmp_ / "bad.off");
-        } catch (const FileFormatError& e) {
-            return std::string(e.what());
-        }
-        return std::string("loaded");
-    };
+    auto error_of = [&](const std::string& text) { return load_message("bad.off", text); };
     size_t checked = 0;
     for (size_t start : starts_near_cuts(g.text)) {
         const std::string old = g.text.substr(start, g.text.find('\n', start) - start);
