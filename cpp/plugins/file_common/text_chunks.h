@@ -66,6 +66,27 @@ void run_chunks_in_order(size_t n, Fn&& fn) {
         if (e) std::rethrow_exception(e);
 }
 
+// Joins the runs' per-element values (per values per element, count(run)
+// elements each) in run order into out: a run without any gets `fill` for
+// its elements; out is left alone when no run has any.
+template <class Run, class T, class Count>
+void join_run_values(const std::vector<Run>& runs, std::vector<T> Run::*values, size_t per, T fill, Count&& count,
+                     std::vector<T>& out) {
+    size_t total = 0;
+    bool some = false;
+    for (const Run& r : runs) some |= !(r.*values).empty(), total += per * count(r);
+    if (!some) return;
+    out.reserve(out.size() + total);
+    for (const Run& r : runs) {
+        const std::vector<T>& v = r.*values;
+        const size_t n = per * count(r);
+        if (v.empty())
+            out.insert(out.end(), n, fill);
+        else
+            out.insert(out.end(), v.begin(), v.begin() + std::ptrdiff_t(n));
+    }
+}
+
 // fn(p) for each '\n' at p in [begin, end), in order (SSE2 where available:
 // the counting passes look at line starts only).
 template <class Fn>

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <stdexcept>
 
-
 #include "openflipper/plugins/file_common/location.h"
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/text_chunks.h"

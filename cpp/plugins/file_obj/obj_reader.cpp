@@ -69,17 +69,10 @@ public:
 
 private:
     void join(std::vector<obj::Chunk>& chunks, const obj::Counts& total) {
-        bool colors = false;
-        for (const obj::Chunk& c : chunks) colors |= !c.colors.empty(), colors_over_one_ |= c.colors_over_one;
-        if (colors) {
-            a_.vertex_colors.reserve(4 * total.v);
-            for (const obj::Chunk& c : chunks)
-                if (c.colors.empty())
-                    a_.vertex_colors.insert(a_.vertex_colors.end(), 4 * c.lines.v, 1.0f);
-                else
-                    a_.vertex_colors.insert(a_.vertex_colors.end(), c.colors.begin(), c.colors.end());
-        }
+        join_run_values(chunks, &obj::Chunk::colors, 4, 1.0f, [](const obj::Chunk& c) { return c.lines.v; },
+                        a_.vertex_colors);
         for (const obj::Chunk& c : chunks) {
+            colors_over_one_ |= c.colors_over_one;
             vt_.insert(vt_.end(), c.vt.begin(), c.vt.end());
             vn_.insert(vn_.end(), c.vn.begin(), c.vn.end());
             short_faces_ += c.short_faces;

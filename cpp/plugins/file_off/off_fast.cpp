@@ -33,13 +33,6 @@ size_t count_records(const char* begin, const char* end) {
     return n;
 }
 
-void store_color(float* dst, const double* c, int n, bool& over_one) {
-    for (int k = 0; k < n; ++k) {
-        dst[k] = std::isfinite(c[k]) ? float(c[k]) : 0.0f;
-        if (c[k] > 1.0) over_one = true;
-    }
-}
-
 struct Run {
     const char* begin = nullptr;
     const char* end = nullptr;
@@ -195,22 +188,6 @@ private:
     const std::atomic<bool>& gave_up_;
 };
 
-// Appends each run's per-element values (or `fill` for a run without any).
-void join_values(const std::vector<Run>& runs, std::vector<float> Run::*values, size_t per, float fill,
-                 size_t (*count)(const Run&), std::vector<float>& out) {
-    bool any = false;
-    for (const Run& r : runs) any |= !(r.*values).empty();
-    if (!any) return;
-    for (const Run& r : runs) {
-        const std::vector<float>& v = r.*values;
-        const size_t n = per * count(r);
-        if (v.empty())
-            out.insert(out.end(), n, fill);
-        else
-            out.insert(out.end(), v.begin(), v.begin() + ptrdiff_t(n));
-    }
-}
-
 }  // namespace
 
 bool parse_body(const Layout& l, const char* body, const char* end, BodyResult& out) {
@@ -244,9 +221,9 @@ bool parse_body(const Layout& l, const char* body, const char* end, BodyResult& 
     if (gave_up) return false;
 
     out.facts = join_face_runs(face_runs, a);
-    join_values(runs, &Run::colors, 4, 1.0f, [](const Run& r) { return r.nv; }, a.vertex_colors);
-    join_values(runs, &Run::texcoords, 2, 0.0f, [](const Run& r) { return r.nv; }, a.vertex_texcoords);
-    join_values(runs, &Run::face_colors, 4, 1.0f, [](const Run& r) { return r.faces->faces; }, a.face_colors);
+    join_run_values(runs, &Run::colors, 4, 1.0f, [](const Run& r) { return r.nv; }, a.vertex_colors);
+    join_run_values(runs, &Run::texcoords, 2, 0.0f, [](const Run& r) { return r.nv; }, a.vertex_texcoords);
+    join_run_values(runs, &Run::face_colors, 4, 1.0f, [](const Run& r) { return r.faces->faces; }, a.face_colors);
     for (const Run& r : runs) {
         out.short_faces += r.short_faces;
         out.colors_over_one |= r.colors_over_one;

@@ -1,6 +1,6 @@
 #include <cmath>
-#include <optional>
 #include <cstring>
+#include <optional>
 
 #include "openflipper/core/logger.h"
 #include "openflipper/plugins/file_common/location.h"
@@ -141,17 +141,11 @@ private:
             }
             if (n == 3 || n == 4) {
                 if (a_.vertex_colors.empty()) a_.vertex_colors.assign(4 * nv_, 1.0f);
-                store_color(&a_.vertex_colors[4 * v], extra, n, colors_over_one_);
+                off::store_color(&a_.vertex_colors[4 * v], extra, n, colors_over_one_);
             }
         }
     }
 
-    static void store_color(float* dst, const double* c, int n, bool& over_one) {
-        for (int k = 0; k < n; ++k) {
-            dst[k] = std::isfinite(c[k]) ? float(c[k]) : 0.0f;
-            if (c[k] > 1.0) over_one = true;
-        }
-    }
     static void scale_colors(std::vector<float>& c) {
         for (size_t i = 0; i < c.size(); ++i)
             if (i % 4 != 3 || c[i] > 1.0f) c[i] /= 255.0f;
@@ -183,7 +177,7 @@ private:
             a_.face_offsets.push_back(uint32_t(a_.face_indices.size()));
             if (nc == 3 || nc == 4) {
                 if (a_.face_colors.empty()) a_.face_colors.assign(4 * nf_, 1.0f);
-                store_color(&a_.face_colors[4 * (a_.face_offsets.size() - 2)], extra, nc, face_colors_over_one_);
+                off::store_color(&a_.face_colors[4 * (a_.face_offsets.size() - 2)], extra, nc, face_colors_over_one_);
             }
         }
         if (!a_.face_colors.empty()) a_.face_colors.resize(4 * a_.n_faces());
