@@ -130,3 +130,22 @@ TEST(PendingMesh, BadIndicesFailAtOnce) {
     a.face_indices[4] = 99;
     EXPECT_THROW(make_pending_mesh(std::move(a), false, "bad.off", "test"), InvalidInput);
 }
+
+// scan_faces against what the arrays plainly are; the pending mesh's type
+// follows its `triangles` (a triangle with a repeated vertex is still a
+// triangle mesh, a quad makes a poly mesh).
+TEST(PendingMesh, FaceFactsChooseTheMeshType) {
+    MeshArrays clean = octahedron(), repeated = octahedron(true), quad = octahedron(), none;
+    quad.face_indices.insert(quad.face_indices.end(), {0, 1, 2, 3});
+    quad.face_offsets.push_back(uint32_t(quad.face_indices.size()));
+    none.points = {0, 0, 0};
+    EXPECT_EQ(scan_faces(clean), (FaceFacts{true, true, true}));
+    EXPECT_EQ(scan_faces(repeated), (FaceFacts{true, false, true}));
+    EXPECT_EQ(scan_faces(quad), (FaceFacts{true, false, false}));
+    EXPECT_EQ(scan_faces(none), (FaceFacts{true, false, true}));
+    MeshArrays far = octahedron();
+    far.face_indices[5] = 6;
+    EXPECT_FALSE(scan_faces(far).in_range);
+    EXPECT_NE(as_triangle_mesh(make_pending_mesh(std::move(repeated), false, "r.off", "test").get()), nullptr);
+    EXPECT_NE(as_poly_mesh(make_pending_mesh(std::move(quad), false, "q.off", "test").get()), nullptr);
+}

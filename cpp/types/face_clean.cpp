@@ -22,23 +22,26 @@ FaceFacts scan_faces(const MeshArrays& a) {
     const uint32_t* o = a.face_offsets.data();
     const bool triangle_sized = a.face_indices.size() == 3 * nf;
     std::atomic<uint32_t> top{0};
-    std::atomic<bool> clean{triangle_sized && nf > 0};
+    std::atomic<bool> triangles{triangle_sized}, distinct{nf > 0};
     detail::parallel_chunks(triangle_sized ? nf : a.face_indices.size(), 1 << 18, 1, [&](size_t, size_t b, size_t e) {
         uint32_t m = 0;
-        bool ok = true;  // no early exits: the loops vectorize
+        bool tri = true, ok = true;  // no early exits: the loops vectorize
         if (triangle_sized) {
             for (size_t f = b; f < e; ++f) {
                 const uint32_t x = t[3 * f], y = t[3 * f + 1], z = t[3 * f + 2];
                 m = std::max(m, std::max(x, std::max(y, z)));
-                ok &= (o[f] == 3 * f) & (x != y) & (y != z) & (x != z);
+                tri &= o[f] == 3 * f;
+                ok &= (x != y) & (y != z) & (x != z);
             }
         } else {
             for (size_t k = b; k < e; ++k) m = std::max(m, t[k]);
         }
-        if (!ok) clean = false;
+        if (!tri) triangles = false;
+        if (!ok) distinct = false;
         for (uint32_t seen = top.load(); m > seen && !top.compare_exchange_weak(seen, m);) {}
     });
-    return {a.face_indices.empty() || top.load() < a.n_vertices(), clean.load()};
+    const bool all_triangles = triangles.load();
+    return {a.face_indices.empty() || top.load() < a.n_vertices(), all_triangles && distinct.load(), all_triangles};
 }
 
 void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, size_t* skipped, CleanFaces& c) {

@@ -28,16 +28,19 @@ struct CleanFaces {
 };
 
 // What one pass over the faces tells: whether every index is below
-// n_vertices, and whether every face is a triangle (offsets 3f) with three
-// distinct vertices, which clean_faces then keeps as they are. Readers that
-// learn both while parsing hand them on instead of scanning again.
+// n_vertices, whether every face is a triangle (offsets 3f; true for no
+// faces), and whether moreover every triangle has three distinct vertices
+// (and there is one), which clean_faces then keeps as they are. Readers
+// that learn these while parsing hand them on instead of scanning again.
 struct FaceFacts {
     bool in_range = false;
     bool clean_triangles = false;
+    bool triangles = false;
     friend bool operator==(const FaceFacts&, const FaceFacts&) = default;
 };
 
-// The pass itself, in parallel.
+// The pass itself, in parallel (offsets as check_attribute_sizes leaves
+// them: the first 0, the last the number of indices).
 FaceFacts scan_faces(const MeshArrays& a);
 
 // Fills c from a, whose faces have the given facts (in range); counts

@@ -218,7 +218,7 @@ void fill(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* repor
         // Closed fans beside other fans: build from arrays with those split off.
         const MeshArrays b = apply_splits(a, c, splits);
         CleanFaces cb;  // c's faces re-pointed at new vertices: still clean
-        clean_faces(b, {true, c.triangles && c.size() > 0}, false, nullptr, cb);
+        clean_faces(b, {true, c.triangles && c.size() > 0, c.triangles}, false, nullptr, cb);
         FanSplits again;
         if (!build_direct(obj, b, cb, again)) {
             build_incremental(obj, b, cb, report);
@@ -322,7 +322,7 @@ std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangl
                                               const std::optional<FaceFacts>& known) {
     auto p = std::make_shared<PendingMesh>();
     p->facts = validate(a, known);
-    p->triangulate = force_triangles || p->facts.clean_triangles || a.all_triangles();
+    p->triangulate = force_triangles || p->facts.triangles;
     p->arrays = std::move(a);
     p->path = std::move(path);
     p->plugin = std::move(plugin);

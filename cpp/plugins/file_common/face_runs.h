@@ -78,9 +78,9 @@ inline std::optional<FaceFacts> join_face_runs(const std::vector<FaceRun>& runs,
     if (faces == 0) {
         a.face_indices.clear();
         a.face_offsets.clear();
-        return FaceFacts{true, false};
+        return FaceFacts{true, false, true};
     }
-    if (in_place) return FaceFacts{true, !repeats};
+    if (in_place) return FaceFacts{true, !repeats, true};
     IndexBuffer indices, offsets;
     indices.reserve(corners);
     offsets.reserve(faces + 1);

@@ -172,7 +172,7 @@ bool read_triangle_rows(const char* rows, size_t n, bool big, uint64_t nv, MeshA
                     : triangle_chunk<false>(rows, b, e, uint32_t(nv), idx, off, &repeats[c]);
     });
     if (std::all_of(ok.begin(), ok.end(), [](char c) { return c != 0; })) {
-        *facts = {true, std::none_of(repeats.begin(), repeats.end(), [](char r) { return r != 0; })};
+        *facts = {true, std::none_of(repeats.begin(), repeats.end(), [](char r) { return r != 0; }), true};
         return true;
     }
     m.face_indices.clear();

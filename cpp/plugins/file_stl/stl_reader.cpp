@@ -148,7 +148,7 @@ std::unique_ptr<DataObject> read_stl(const std::string& path, const FileOptions&
         for (size_t f = b; f < e; ++f) a.face_offsets[f] = uint32_t(3 * f);
     });
     // The weld's indices are in range by construction.
-    return make_mesh_object(std::move(a), opts, path, "file_stl", FaceFacts{true, !repeats});
+    return make_mesh_object(std::move(a), opts, path, "file_stl", FaceFacts{true, !repeats, true});
 }
 
 }  // namespace of::io
