@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
-#include <memory>
+#include <vector>
 #include <stdexcept>
 #include <type_traits>
 
@@ -75,17 +75,13 @@ struct Key {
 
 [[noreturn]] void too_many() { throw std::length_error("STL weld: more than 2^32 - 1 distinct points"); }
 
-// Storage that is written before it is read: no zero fill; big blocks are
-// recycled, on huge pages (ArrayAllocator).
+// Storage that is written before it is read: an ArrayAllocator vector,
+// sized without a zero fill, its big blocks recycled on huge pages.
 template <class T>
-struct ScratchFree {
-    size_t n;
-    void operator()(T* p) const { ArrayAllocator<T>().deallocate(p, n); }
-};
-template <class T>
-std::unique_ptr<T[], ScratchFree<T>> scratch(size_t n) {
-    static_assert(std::is_trivially_default_constructible_v<T> && std::is_trivially_destructible_v<T>);
-    return std::unique_ptr<T[], ScratchFree<T>>(ArrayAllocator<T>().allocate(n), ScratchFree<T>{n});
+std::vector<T, ArrayAllocator<T>> scratch(size_t n) {
+    std::vector<T, ArrayAllocator<T>> v;
+    v.resize(n);
+    return v;
 }
 
 // A partition's open-addressing table, the key stored in the slot so a
@@ -187,7 +183,7 @@ bool weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
             unique[p] = table.take_keys();
         }
     });
-    keys.reset();
+    decltype(keys)().swap(keys);  // freed before the points are made
 
     // first[p]: partition p's first point in the global numbering of 3 (gid);
     // chunk_first[c]: the first new point of chunk c; next[c * kParts + p]:
