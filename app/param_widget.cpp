@@ -28,9 +28,9 @@ QString literal(const of::Value& v) {
         for (auto d : *l) out << QString::number(d, 'g', 17);
         return out.join(", ");
     }
-    if (auto* d = std::get_if<of::NumberDict>(&v)) {
+    if (auto* d = std::get_if<of::ValueDict>(&v)) {
         QStringList out;
-        for (auto& [k, x] : *d) out << QString::fromStdString(k) + "=" + QString::number(x, 'g', 17);
+        for (auto& [k, x] : *d) out << QString::fromStdString(k) + "=" + QString::fromStdString(of::python_literal(x));
         return out.join(", ");
     }
     return QString::fromStdString(of::python_literal(v));
@@ -162,7 +162,7 @@ std::optional<of::Value> ParamWidget::value() const {
         return spec_.type == of::ValueType::IntList ? of::Value(ints) : of::Value(doubles);
     }
     if (spec_.type == of::ValueType::Dict) {
-        of::NumberDict d;
+        of::ValueDict d;
         for (const QString& part : t.split(',', Qt::SkipEmptyParts)) {
             auto kv = part.split('=');
             if (kv.size() != 2) throw of::InvalidInput(what + ": '" + part.toStdString() + "' is not name=value");

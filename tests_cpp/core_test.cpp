@@ -153,6 +153,53 @@ TEST(Value, PythonLiteralsRoundTripDoubles) {
     EXPECT_EQ(python_literal(Value(std::vector<int64_t>{1, 2})), "[1, 2]");
 }
 
+TEST(Value, DictsKeepIntsAndArraysRoundTripExactly) {
+    ValueDict d{{"faces", int64_t(2000)}, {"error", 0.5}, {"method", std::string("quadric")}};
+    EXPECT_EQ(python_literal(Value(d)), "{'error': 0.5, 'faces': 2000, 'method': 'quadric'}");
+    const double xyz[6] = {0.1, -2.0, 3.5, 1e-300, 7.0, 8.0};
+    NdArray a = NdArray::copy_of(xyz, {2, 3});
+    EXPECT_EQ(a.describe(), "float64 (2, 3)");
+    EXPECT_EQ(a.size(), 6u);
+    EXPECT_EQ(a.values<double>()[3], 1e-300);
+    EXPECT_THROW(a.values<float>(), InvalidInput);
+    EXPECT_TRUE(a == NdArray::copy_of(xyz, {2, 3}));
+    EXPECT_FALSE(a == NdArray::copy_of(xyz, {3, 2}));
+    EXPECT_THROW(NdArray::from_bytes(DType::Int32, {3}, std::vector<std::byte>(8)), InvalidInput);
+    EXPECT_EQ(parse_dtype("uint32"), DType::UInt32);
+    EXPECT_THROW(parse_dtype("complex128"), InvalidInput);
+    EXPECT_EQ(parse_value_type("array"), ValueType::Array);
+}
+
+TEST(FunctionRegistry, ArraysConvertToListsButMasksAreNotIndices) {
+    auto& reg = FunctionRegistry::instance();
+    reg.remove_plugin("testing_arrays");
+    FunctionSpec f;
+    f.plugin = "testing_arrays";
+    f.name = "sum";
+    f.changes_scene = false;
+    f.params = {required_param("indices", ValueType::IntList, "indices")};
+    f.fn = [](FunctionCall& c) -> Value {
+        int64_t total = 0;
+        for (int64_t i : std::get<std::vector<int64_t>>(c.args.at("indices"))) total += i;
+        return total;
+    };
+    reg.add(f);
+    Scene s;
+    const int32_t idx[3] = {4, 5, 9};
+    EXPECT_EQ(std::get<int64_t>(reg.call(s, "testing_arrays", "sum", {NdArray::copy_of(idx, {3})}, {})), 18);
+    const double whole[2] = {2.0, 3.0}, half[2] = {2.0, 3.5};
+    EXPECT_EQ(std::get<int64_t>(reg.call(s, "testing_arrays", "sum", {NdArray::copy_of(whole, {2})}, {})), 5);
+    EXPECT_THROW(reg.call(s, "testing_arrays", "sum", {NdArray::copy_of(half, {2})}, {}), InvalidInput);
+    const bool mask[3] = {true, false, true};
+    try {
+        reg.call(s, "testing_arrays", "sum", {NdArray::copy_of(mask, {3})}, {});
+        FAIL() << "a bool mask was read as indices";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("bool mask"), std::string::npos) << e.what();
+    }
+    reg.remove_plugin("testing_arrays");
+}
+
 TEST(PluginManager, LoadsGoodPluginsAndRecordsEachFailure) {
     auto& pm = PluginManager::instance();
     EXPECT_EQ(pm.load_directory(std::string(OF_TEST_PLUGIN_DIR) + "/good"), 1);

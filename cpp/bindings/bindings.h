@@ -24,6 +24,9 @@ void bind_selection(py::module_& m);    // selection.cpp: picking, metaphors (OF
 // Value <-> Python object. Objects become ObjectRefs (their id) and back.
 Value to_value(const py::handle& h);
 py::object from_value(const Value& v, class Scene* scene);
+// numpy <-> NdArray (copies into the NdArray; the numpy side of from_array is a read-only view of its bytes).
+NdArray to_array(const py::array& a);
+py::array from_array(const NdArray& a);
 
 // Raises ObjectDeletedError for a handle whose object was removed.
 template <class T>

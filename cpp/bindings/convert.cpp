@@ -1,34 +1,113 @@
 // Value <-> Python conversions and small shared helpers.
+#include <cstring>
+
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/core/scene.h"
 
 namespace of::py_bind {
 
+namespace {
+
+std::string type_name(const py::handle& h) { return py::str(py::type::handle_of(h).attr("__name__")); }
+
+Scalar to_scalar(const py::handle& h, const std::string& key) {
+    if (h.is_none()) return std::monostate{};
+    if (py::isinstance<py::bool_>(h)) return h.cast<bool>();
+    py::module_ np = py::module_::import("numpy");
+    if (py::isinstance<py::int_>(h) || py::isinstance(h, np.attr("integer"))) {
+        try {
+            return h.cast<int64_t>();
+        } catch (const py::cast_error&) {
+            throw py::value_error("dict value '" + key + "' = " + std::string(py::repr(h)) + " does not fit a 64-bit integer");
+        }
+    }
+    if (py::isinstance<py::float_>(h) || py::isinstance(h, np.attr("floating"))) return h.cast<double>();
+    if (py::isinstance<py::str>(h)) return h.cast<std::string>();
+    throw py::type_error("dict value '" + key + "' is a " + type_name(h) + "; dict values must be None, bool, int, float or str");
+}
+
+}  // namespace
+
+NdArray to_array(const py::array& in) {
+    py::module_ np = py::module_::import("numpy");
+    py::array a = np.attr("ascontiguousarray")(in);
+    std::string kind(1, a.dtype().kind());
+    const auto item = size_t(a.itemsize());
+    DType t;
+    if (kind == "b") t = DType::Bool;
+    else if (kind == "u" && item == 1) t = DType::UInt8;
+    else if (kind == "u" && item == 4) t = DType::UInt32;
+    else if (kind == "i" && item == 4) t = DType::Int32;
+    else if ((kind == "i" && item == 8) || (kind == "i" && item < 8) || (kind == "u" && item == 2)) t = DType::Int64;
+    else if (kind == "f" && item == 4) t = DType::Float32;
+    else if (kind == "f" && item <= 8) t = DType::Float64;
+    else
+        throw py::type_error("arrays passed to plug-in functions must hold bools, integers or floats, got dtype " +
+                             std::string(py::str(a.dtype())) + " (convert with numpy's astype)");
+    if (dtype_size(t) != item) a = a.attr("astype")(dtype_name(t));
+    std::vector<int64_t> shape(size_t(a.ndim()));
+    for (size_t i = 0; i < shape.size(); ++i) shape[i] = int64_t(a.shape(py::ssize_t(i)));
+    std::vector<std::byte> bytes(size_t(a.nbytes()));
+    if (!bytes.empty()) std::memcpy(bytes.data(), a.data(), bytes.size());
+    return NdArray::from_bytes(t, std::move(shape), std::move(bytes));
+}
+
+py::array from_array(const NdArray& a) {
+    using Bytes = std::shared_ptr<const std::vector<std::byte>>;
+    py::capsule owner(new Bytes(a.bytes), [](void* p) { delete static_cast<Bytes*>(p); });
+    std::vector<py::ssize_t> shape(a.shape.begin(), a.shape.end()), strides(shape.size());
+    py::ssize_t step = py::ssize_t(dtype_size(a.dtype));
+    for (size_t i = shape.size(); i-- > 0;) {
+        strides[i] = step;
+        step *= shape[i];
+    }
+    static const std::byte dummy[8] = {};
+    py::array out(py::dtype(dtype_name(a.dtype)), shape, strides, a.data() ? a.data() : dummy, owner);
+    py::detail::array_proxy(out.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;  // shared bytes are immutable
+    return out;
+}
+
 Value to_value(const py::handle& h) {
     if (h.is_none()) return std::monostate{};
     if (py::isinstance<py::bool_>(h)) return h.cast<bool>();
     if (py::isinstance<DataObject>(h)) return ObjectRef{alive(h.cast<DataObject&>()).id()};
-    if (py::isinstance<py::int_>(h)) return h.cast<int64_t>();
+    if (py::isinstance<py::int_>(h)) {
+        try {
+            return h.cast<int64_t>();
+        } catch (const py::cast_error&) {
+            throw py::value_error("the integer " + std::string(py::repr(h)) + " does not fit 64 bits (range -2**63 .. 2**63-1)");
+        }
+    }
     if (py::isinstance<py::float_>(h)) return h.cast<double>();
     if (py::isinstance<py::str>(h)) return h.cast<std::string>();
     py::module_ np = py::module_::import("numpy");
     if (py::isinstance(h, np.attr("integer"))) return h.cast<int64_t>();
     if (py::isinstance(h, np.attr("floating"))) return h.cast<double>();
     if (py::isinstance<py::dict>(h)) {
-        NumberDict d;
-        for (auto [k, v] : h.cast<py::dict>()) d[py::str(k)] = v.cast<double>();
+        ValueDict d;
+        for (auto [k, v] : h.cast<py::dict>()) {
+            if (!py::isinstance<py::str>(k))
+                throw py::type_error("dict keys passed to or from plug-in functions must be str, got " + type_name(k));
+            d[k.cast<std::string>()] = to_scalar(v, k.cast<std::string>());
+        }
         return d;
     }
-    if (py::isinstance<py::array>(h) || py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h)) {
+    if (py::isinstance<py::array>(h)) return to_array(h.cast<py::array>());
+    if (py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h)) {
         py::array a = np.attr("asarray")(h);
         if (a.ndim() != 1) throw py::type_error("lists passed to plug-in functions must be one-dimensional");
         if (a.size() == 0) return std::vector<int64_t>{};
         std::string kind(1, a.dtype().kind());
-        if (kind == "i" || kind == "u" || kind == "b") return a.attr("astype")("int64").cast<std::vector<int64_t>>();
+        if (kind == "b") return to_array(a);  // a mask, not indices: the registry says so where indices are expected
+        if (kind == "i" || kind == "u") return a.attr("astype")("int64").cast<std::vector<int64_t>>();
         if (kind == "f") return a.attr("astype")("float64").cast<std::vector<double>>();
-        throw py::type_error("unsupported list element type for a plug-in argument");
+        for (auto item : h)  // name the element numpy could not type
+            if (!py::isinstance<py::bool_>(item) && !py::isinstance<py::float_>(item) && py::isinstance<py::int_>(item))
+                to_value(item);  // raises for an int beyond 64 bits
+        throw py::type_error("lists passed to plug-in functions hold bools, ints or floats; got " +
+                             std::string(py::repr(h)).substr(0, 80));
     }
-    throw py::type_error("cannot pass a " + std::string(py::str(py::type::handle_of(h).attr("__name__"))) + " to a plug-in function");
+    throw py::type_error("cannot pass a " + type_name(h) + " to a plug-in function");
 }
 
 py::object from_value(const Value& v, Scene* scene) {
@@ -45,11 +124,12 @@ py::object from_value(const Value& v, Scene* scene) {
         }
         py::object operator()(const std::vector<int64_t>& l) const { return py::array_t<int64_t>(py::ssize_t(l.size()), l.data()); }
         py::object operator()(const std::vector<double>& l) const { return py::array_t<double>(py::ssize_t(l.size()), l.data()); }
-        py::object operator()(const NumberDict& d) const {
+        py::object operator()(const ValueDict& d) const {
             py::dict out;
-            for (auto& [k, x] : d) out[py::str(k)] = x;
+            for (auto& [k, x] : d) out[py::str(k)] = std::visit([this](const auto& y) { return (*this)(y); }, x);
             return out;
         }
+        py::object operator()(const NdArray& a) const { return from_array(a); }
     };
     return std::visit(Visitor{scene}, v);
 }

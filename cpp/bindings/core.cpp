@@ -2,6 +2,8 @@
 // function registry, logger bridge, events.
 #include <pybind11/functional.h>
 
+#include <cmath>
+
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/logger.h"
@@ -45,8 +47,14 @@ py::dict param_to_dict(const ParamSpec& p) {
     d["doc"] = p.doc;
     d["default"] = from_value(p.default_value, nullptr);
     d["required"] = p.required;
-    d["min"] = p.min ? py::object(py::float_(*p.min)) : py::none();
-    d["max"] = p.max ? py::object(py::float_(*p.max)) : py::none();
+    // Bounds of an int parameter are ints.
+    auto bound = [&](const std::optional<double>& b) -> py::object {
+        if (!b) return py::none();
+        if (p.type == ValueType::Int && std::floor(*b) == *b && std::fabs(*b) < 9.0e15) return py::int_(int64_t(*b));
+        return py::float_(*b);
+    };
+    d["min"] = bound(p.min);
+    d["max"] = bound(p.max);
     d["choices"] = p.choices;
     d["object_type"] = p.object_type;
     return d;
@@ -63,12 +71,6 @@ py::dict function_to_dict(const FunctionSpec& f) {
     for (auto& p : f.params) params.append(param_to_dict(p));
     d["params"] = params;
     return d;
-}
-
-ValueType value_type_from_name(const std::string& n) {
-    for (int t = 0; t <= int(ValueType::Dict); ++t)
-        if (n == value_type_name(ValueType(t))) return ValueType(t);
-    throw InvalidInput("unknown parameter type '" + n + "'");
 }
 
 }  // namespace
@@ -348,7 +350,7 @@ void bind_core(py::module_& m) {
               spec.long_running = long_running;
               for (auto item : params) {
                   auto d = item.cast<py::dict>();
-                  ParamSpec p = param(d["name"].cast<std::string>(), value_type_from_name(d["type"].cast<std::string>()),
+                  ParamSpec p = param(d["name"].cast<std::string>(), parse_value_type(d["type"].cast<std::string>()),
                                       d.contains("doc") ? d["doc"].cast<std::string>() : "",
                                       d.contains("default") ? to_value(d["default"]) : Value{});
                   if (d.contains("required")) p.required = d["required"].cast<bool>();

@@ -61,6 +61,46 @@ std::vector<std::string> FunctionRegistry::plugins() const {
     return out;
 }
 
+// A numpy array given for a list parameter: 1-D integers for list[int],
+// 1-D numbers for list[float]. A bool mask is not an index list: refused,
+// never read as indices 0 and 1.
+static Value coerce_array(const std::string& where, ValueType want, const NdArray& a) {
+    if (want == ValueType::Array) return a;
+    if (want != ValueType::IntList && want != ValueType::DoubleList)
+        throw InvalidInput(where + ": expected " + value_type_name(want) + ", got an array " + a.describe());
+    if (a.shape.size() != 1) throw InvalidInput(where + ": expected a 1-D list, got an array " + a.describe());
+    if (a.dtype == DType::Bool)
+        throw InvalidInput(where + ": got a bool mask " + a.describe() + " where " + value_type_name(want) +
+                           " is expected (pass indices, e.g. numpy.flatnonzero(mask))");
+    auto convert = [&](auto out) {
+        out.resize(a.size());
+        auto fill = [&](auto span) { std::copy(span.begin(), span.end(), out.begin()); };
+        switch (a.dtype) {
+            case DType::UInt8: fill(a.values<uint8_t>()); break;
+            case DType::Int32: fill(a.values<int32_t>()); break;
+            case DType::UInt32: fill(a.values<uint32_t>()); break;
+            case DType::Int64: fill(a.values<int64_t>()); break;
+            case DType::Float32: fill(a.values<float>()); break;
+            case DType::Float64: fill(a.values<double>()); break;
+            case DType::Bool: break;
+        }
+        return out;
+    };
+    if (want == ValueType::DoubleList) return convert(std::vector<double>{});
+    if (a.dtype == DType::Float32 || a.dtype == DType::Float64) {
+        std::vector<double> d = convert(std::vector<double>{});
+        std::vector<int64_t> out(d.size());
+        for (size_t i = 0; i < d.size(); ++i) {
+            if (!(std::floor(d[i]) == d[i]) || std::fabs(d[i]) > 9.0e15)
+                throw InvalidInput(where + ": element " + std::to_string(i) + " = " + python_literal(Value(d[i])) +
+                                   " is not an integer");
+            out[i] = int64_t(d[i]);
+        }
+        return out;
+    }
+    return convert(std::vector<int64_t>{});
+}
+
 // Converts v to the parameter's type where that is lossless (int -> float,
 // int list -> float list); throws otherwise.
 static Value coerce(const FunctionSpec& spec, const ParamSpec& p, const Value& v) {
@@ -82,6 +122,15 @@ static Value coerce(const FunctionSpec& spec, const ParamSpec& p, const Value& v
     }
     if (p.type == ValueType::IntList && t == ValueType::DoubleList && std::get<std::vector<double>>(v).empty())
         return std::vector<int64_t>{};
+    if (t == ValueType::Array) return coerce_array(where, p.type, std::get<NdArray>(v));
+    if (p.type == ValueType::Array && t == ValueType::IntList) {
+        auto& l = std::get<std::vector<int64_t>>(v);
+        return NdArray::copy_of(l.data(), {int64_t(l.size())});
+    }
+    if (p.type == ValueType::Array && t == ValueType::DoubleList) {
+        auto& l = std::get<std::vector<double>>(v);
+        return NdArray::copy_of(l.data(), {int64_t(l.size())});
+    }
     throw InvalidInput(where + ": expected " + value_type_name(p.type) + ", got " + value_type_name(t));
 }
 
@@ -103,8 +152,11 @@ static void check_range(const FunctionSpec& spec, const ParamSpec& p, const Valu
         return;
     }
     if (std::isnan(x)) throw InvalidInput(where + " is NaN");
-    if (p.min && x < *p.min) throw InvalidInput(where + " = " + python_literal(v) + " is below its minimum " + std::to_string(*p.min));
-    if (p.max && x > *p.max) throw InvalidInput(where + " = " + python_literal(v) + " is above its maximum " + std::to_string(*p.max));
+    auto bound = [&](double b) {
+        return p.type == ValueType::Int ? python_literal(Value(int64_t(b))) : python_literal(Value(b));
+    };
+    if (p.min && x < *p.min) throw InvalidInput(where + " = " + python_literal(v) + " is below its minimum " + bound(*p.min));
+    if (p.max && x > *p.max) throw InvalidInput(where + " = " + python_literal(v) + " is above its maximum " + bound(*p.max));
 }
 
 Args FunctionRegistry::bind(const FunctionSpec& spec, const std::vector<Value>& positional, const Args& keywords) const {

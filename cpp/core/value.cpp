@@ -3,14 +3,45 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+
+#include "openflipper/core/errors.h"
 
 namespace of {
 
+namespace {
+
+constexpr const char* kTypeNames[] = {"None", "bool", "int", "float", "str", "object", "list[int]", "list[float]", "dict", "array"};
+static_assert(std::size(kTypeNames) == std::variant_size_v<Value>);
+
+std::string base64(const std::byte* data, size_t n) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    out.reserve((n + 2) / 3 * 4);
+    for (size_t i = 0; i < n; i += 3) {
+        uint32_t w = uint32_t(data[i]) << 16;
+        if (i + 1 < n) w |= uint32_t(data[i + 1]) << 8;
+        if (i + 2 < n) w |= uint32_t(data[i + 2]);
+        out += digits[(w >> 18) & 63];
+        out += digits[(w >> 12) & 63];
+        out += i + 1 < n ? digits[(w >> 6) & 63] : '=';
+        out += i + 2 < n ? digits[w & 63] : '=';
+    }
+    return out;
+}
+
+}  // namespace
+
 ValueType type_of(const Value& v) { return ValueType(v.index()); }
 
-const char* value_type_name(ValueType t) {
-    static const char* names[] = {"None", "bool", "int", "float", "str", "object", "list[int]", "list[float]", "dict"};
-    return names[int(t)];
+const char* value_type_name(ValueType t) { return kTypeNames[int(t)]; }
+
+ValueType parse_value_type(const std::string& name) {
+    for (size_t t = 0; t < std::size(kTypeNames); ++t)
+        if (name == kTypeNames[t]) return ValueType(t);
+    std::string known;
+    for (auto* n : kTypeNames) known += (known.empty() ? "" : ", ") + std::string(n);
+    throw InvalidInput("unknown parameter type '" + name + "' (one of: " + known + ")");
 }
 
 static std::string double_literal(double d) {
@@ -60,17 +91,27 @@ std::string python_literal(const Value& v) {
             for (size_t i = 0; i < l.size(); ++i) s += (i ? ", " : "") + double_literal(l[i]);
             return s + "]";
         }
-        std::string operator()(const NumberDict& d) const {
+        std::string operator()(const ValueDict& d) const {
             std::string s = "{";
             bool first = true;
             for (auto& [k, x] : d) {
-                s += (first ? "" : ", ") + python_string_literal(k) + ": " + double_literal(x);
+                s += (first ? "" : ", ") + python_string_literal(k) + ": " + python_literal(x);
                 first = false;
             }
             return s + "}";
         }
+        std::string operator()(const NdArray& a) const {
+            std::string shape = "(";
+            for (size_t i = 0; i < a.shape.size(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape[i]);
+            shape += a.shape.size() == 1 ? ",)" : ")";
+            return "of.array('" + std::string(dtype_name(a.dtype)) + "', " + shape + ", '" + base64(a.data(), a.nbytes()) + "')";
+        }
     };
     return std::visit(Visitor{}, v);
+}
+
+std::string python_literal(const Scalar& v) {
+    return std::visit([](const auto& x) { return python_literal(Value(x)); }, v);
 }
 
 }  // namespace of

@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "openflipper/core/array.h"
 #include "openflipper/core/data_object.h"
 
 namespace of {
@@ -16,20 +17,25 @@ struct ObjectRef {
     bool operator==(const ObjectRef&) const = default;
 };
 
-using NumberDict = std::map<std::string, double>;
+// A dict's values keep their type: counts stay ints, names stay strings.
+using Scalar = std::variant<std::monostate, bool, int64_t, double, std::string>;
+using ValueDict = std::map<std::string, Scalar>;
 
 using Value = std::variant<std::monostate, bool, int64_t, double, std::string, ObjectRef,
-                           std::vector<int64_t>, std::vector<double>, NumberDict>;
+                           std::vector<int64_t>, std::vector<double>, ValueDict, NdArray>;
 
-enum class ValueType { None, Bool, Int, Double, String, Object, IntList, DoubleList, Dict };
+// In the order of Value's alternatives.
+enum class ValueType { None, Bool, Int, Double, String, Object, IntList, DoubleList, Dict, Array };
 
 ValueType type_of(const Value& v);
-const char* value_type_name(ValueType t);  // "int", "float", "object", ...
+const char* value_type_name(ValueType t);  // "int", "float", "object", ..., "array"
+ValueType parse_value_type(const std::string& name);  // inverse; throws InvalidInput
 
 // The Python literal that reproduces v in the script log ("scene.object(3)",
 // "[1, 2]", "0.1"); doubles are written with 17 significant digits so a
 // replay is bit-exact.
 std::string python_literal(const Value& v);
+std::string python_literal(const Scalar& v);
 std::string python_string_literal(const std::string& s);
 
 }  // namespace of

@@ -31,7 +31,7 @@ from .object_logging import mask as _mask
 from .plugin import Param, Plugin, function
 from .plugins import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
-from .serialize import decode_array, decode_object
+from .serialize import array, decode_array, decode_object
 from .view import View
 from .sample import sample_path
 
@@ -49,6 +49,7 @@ __all__ = [
     "Scene",
     "TriangleMesh",
     "Update",
+    "array",
     "decode_array",
     "decode_object",
     "default_scene",

@@ -33,6 +33,17 @@ def decode_array(text: str) -> np.ndarray:
     return np.load(io.BytesIO(raw), allow_pickle=False)
 
 
+def array(dtype: str, shape: tuple, payload: str) -> np.ndarray:
+    """The array a script-log literal ``of.array('float64', (n, 3), '<base64>')`` stands for.
+
+    The payload is the array's raw little-endian bytes in C order, base64-encoded."""
+    raw = base64.b64decode(payload, validate=True)
+    expected = int(np.prod(shape, dtype=np.int64)) * np.dtype(dtype).itemsize
+    if len(raw) != expected:
+        raise ValueError(f"of.array: {dtype} {tuple(shape)} needs {expected} bytes, the payload has {len(raw)}")
+    return np.frombuffer(raw, dtype=np.dtype(dtype).newbyteorder("<")).reshape(shape).astype(dtype).copy()
+
+
 def _arrays_of(obj: _core.DataObject) -> dict[str, np.ndarray]:
     if isinstance(obj, _core.PointCloud):
         out = {"points": obj.points}

@@ -139,7 +139,7 @@ Value decimate(FunctionCall& c) {
     if (lock && algo::selected_vertex_count(obj) == 0)
         throw InvalidInput(fn + ": lock_selected=True but no vertex is selected");
 
-    NumberDict out;
+    ValueDict out;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         // Vertices the user locks (lock_selected), kept apart from the locks
@@ -203,9 +203,9 @@ Value decimate(FunctionCall& c) {
         for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(false);
         mesh.remove_property(user_locked);
         algo::finish(work, true);
-        out["vertices"] = double(mesh.n_vertices());
-        out["faces"] = double(mesh.n_faces());
-        out["collapses"] = double(collapses);
+        out["vertices"] = int64_t(mesh.n_vertices());
+        out["faces"] = int64_t(mesh.n_faces());
+        out["collapses"] = int64_t(collapses);
     });
     return out;
 }

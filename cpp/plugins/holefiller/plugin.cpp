@@ -14,11 +14,16 @@ using namespace of;
 
 holes::FillOptions options(FunctionCall& c) { return {c.get_bool("refine"), c.get_bool("fair")}; }
 
+ValueDict fill_counts(int64_t filled, int64_t failed, size_t left_open, int64_t added_faces, int64_t added_vertices) {
+    return {{"filled", filled}, {"failed", failed}, {"left_open", int64_t(left_open)}, {"added_faces", added_faces},
+            {"added_vertices", added_vertices}};
+}
+
 // Fills the loops through `starts` on a copy of obj; returns the counts.
-NumberDict fill(FunctionCall& c, TriangleMeshObject& obj, const std::string& fn, const std::vector<int>& starts,
+ValueDict fill(FunctionCall& c, TriangleMeshObject& obj, const std::string& fn, const std::vector<int>& starts,
                 size_t left_open) {
     const holes::FillOptions opt = options(c);
-    NumberDict out{{"filled", 0.0}, {"failed", 0.0}, {"left_open", double(left_open)}, {"added_faces", 0.0}, {"added_vertices", 0.0}};
+    int64_t filled = 0, failed = 0, added_faces = 0, added_vertices = 0;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         OpenMesh::FPropHandleT<uint8_t> in;
@@ -28,13 +33,13 @@ NumberDict fill(FunctionCall& c, TriangleMeshObject& obj, const std::string& fn,
             c.progress.check_cancel();
             c.progress.report(double(i) / double(starts.size()), "hole " + std::to_string(i + 1) + " of " + std::to_string(starts.size()));
             auto r = holes::fill_loop(mesh, TriMesh::HalfedgeHandle(starts[i]), in, opt, c.progress);
-            out[r.filled ? "filled" : "failed"] += 1;
-            out["added_faces"] += double(r.faces), out["added_vertices"] += double(r.vertices);
+            ++(r.filled ? filled : failed);
+            added_faces += int64_t(r.faces), added_vertices += int64_t(r.vertices);
         }
         mesh.remove_property(in);
         algo::finish(work, true);
     });
-    return out;
+    return fill_counts(filled, failed, left_open, added_faces, added_vertices);
 }
 
 Value fill_all(FunctionCall& c) {
@@ -48,7 +53,7 @@ Value fill_all(FunctionCall& c) {
         else starts.push_back(loop.front().idx());
     }
     if (starts.empty())
-        return NumberDict{{"filled", 0.0}, {"failed", 0.0}, {"left_open", double(left_open)}, {"added_faces", 0.0}, {"added_vertices", 0.0}};
+        return fill_counts(0, 0, left_open, 0, 0);
     return fill(c, obj, fn, starts, left_open);
 }
 

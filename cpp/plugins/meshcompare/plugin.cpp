@@ -33,7 +33,7 @@ Value compare_meshes(FunctionCall& c) {
     compare::Directed ab = compare::directed_distance(a, b, n, seed, first);
     compare::Directed ba = compare::directed_distance(b, a, n, seed + 1, second);
     double total = double(ab.count + ba.count);
-    return NumberDict{
+    return ValueDict{
         {"hausdorff", std::max(ab.max, ba.max)},
         {"mean", 0.5 * (ab.mean + ba.mean)},
         {"rms", std::sqrt((ab.rms * ab.rms * double(ab.count) + ba.rms * ba.rms * double(ba.count)) / total)},
@@ -43,8 +43,8 @@ Value compare_meshes(FunctionCall& c) {
         {"a_to_b_mean", ab.mean},
         {"b_to_a_max", ba.max},
         {"b_to_a_mean", ba.mean},
-        {"a_samples", double(ab.count)},
-        {"b_samples", double(ba.count)},
+        {"a_samples", int64_t(ab.count)},
+        {"b_samples", int64_t(ba.count)},
     };
 }
 

@@ -54,7 +54,7 @@ Value isotropic(FunctionCall& c) {
     if (selection_only && !by_faces && algo::selected_vertex_count(obj) == 0)
         throw InvalidInput(fn + ": selection_only=True but no face or vertex is selected");
 
-    NumberDict out;
+    ValueDict out;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry | UpdateType::Selection, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         OpenMesh::FPropHandleT<uint8_t> in;
@@ -93,8 +93,8 @@ Value isotropic(FunctionCall& c) {
         mesh.remove_property(in);
         if (feature.is_valid()) mesh.remove_property(feature);
         algo::finish(work, true);
-        out = {{"vertices", double(mesh.n_vertices())}, {"faces", double(mesh.n_faces())}, {"splits", double(st.splits)},
-               {"collapses", double(st.collapses)}, {"flips", double(st.flips)}, {"edge_length", opt.edge_length}};
+        out = {{"vertices", int64_t(mesh.n_vertices())}, {"faces", int64_t(mesh.n_faces())}, {"splits", int64_t(st.splits)},
+               {"collapses", int64_t(st.collapses)}, {"flips", int64_t(st.flips)}, {"edge_length", opt.edge_length}};
     });
     return out;
 }

@@ -31,13 +31,13 @@ Value merge_duplicates(FunctionCall& c) {
         using Obj = std::remove_reference_t<decltype(obj)>;
         MeshArrays a = to_source_arrays(obj);
         repair::MergeResult r = repair::merge_duplicate_vertices(a, tol);
-        NumberDict out{{"merged_vertices", double(r.merged_vertices)}, {"removed_faces", double(r.removed_faces)},
-                       {"split_vertices", 0.0}};
+        ValueDict out{{"merged_vertices", int64_t(r.merged_vertices)}, {"removed_faces", int64_t(r.removed_faces)},
+                       {"split_vertices", int64_t(0)}};
         if (r.merged_vertices || r.removed_faces)
             algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry,
-                         [&](Obj& work) { out["split_vertices"] = double(rebuild(work, a)); });
-        out["vertices"] = double(obj.mesh().n_vertices());
-        out["faces"] = double(obj.mesh().n_faces());
+                         [&](Obj& work) { out["split_vertices"] = int64_t(rebuild(work, a)); });
+        out["vertices"] = int64_t(obj.mesh().n_vertices());
+        out["faces"] = int64_t(obj.mesh().n_faces());
         return out;
     });
 }
@@ -49,10 +49,10 @@ Value orient(FunctionCall& c) {
         using Obj = std::remove_reference_t<decltype(obj)>;
         MeshArrays a = to_source_arrays(obj);
         repair::OrientResult r = repair::orient_faces(a, outward);
-        NumberDict out{{"flipped_faces", double(r.flipped_faces)}, {"components", double(r.components)}, {"split_vertices", 0.0}};
+        ValueDict out{{"flipped_faces", int64_t(r.flipped_faces)}, {"components", int64_t(r.components)}, {"split_vertices", int64_t(0)}};
         if (r.flipped_faces)
             algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry,
-                         [&](Obj& work) { out["split_vertices"] = double(rebuild(work, a)); });
+                         [&](Obj& work) { out["split_vertices"] = int64_t(rebuild(work, a)); });
         return out;
     });
 }
@@ -67,15 +67,15 @@ Value degenerate(FunctionCall& c) {
     const std::string fn = "repair.remove_degenerate_faces";
     auto& obj = algo::triangle_mesh_arg(c, fn);
     const double tol = c.get_double("tolerance") * diagonal(obj.mesh());
-    NumberDict out{{"collapses", 0.0}, {"flips", 0.0}, {"deleted_faces", 0.0}};
+    ValueDict out{{"collapses", int64_t(0)}, {"flips", int64_t(0)}, {"deleted_faces", int64_t(0)}};
     if (repair::count_degenerate_faces(obj.mesh(), tol) > 0)
         algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
             repair::DegenerateResult r = repair::remove_degenerate_faces(work.mesh(), tol);
-            out = {{"collapses", double(r.collapses)}, {"flips", double(r.flips)}, {"deleted_faces", double(r.deleted)}};
+            out = {{"collapses", int64_t(r.collapses)}, {"flips", int64_t(r.flips)}, {"deleted_faces", int64_t(r.deleted)}};
             algo::finish(work, true);
         });
-    out["faces"] = double(obj.mesh().n_faces());
-    out["remaining"] = double(repair::count_degenerate_faces(obj.mesh(), tol));
+    out["faces"] = int64_t(obj.mesh().n_faces());
+    out["remaining"] = int64_t(repair::count_degenerate_faces(obj.mesh(), tol));
     return out;
 }
 

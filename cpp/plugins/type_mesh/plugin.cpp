@@ -3,13 +3,20 @@
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/types/mesh_object.h"
 
+template <class Obj>
+static of::TypeInfo mesh_type(std::string name, std::string description) {
+    of::TypeInfo t;
+    t.name = std::move(name);
+    t.description = std::move(description);
+    t.hooks.create = [] { return std::make_unique<Obj>(); };
+    return t;
+}
+
 static void init(of::PluginContext& ctx) {
     ctx.info().description = "Triangle and polygon meshes (OpenMesh)";
     ctx.info().interfaces = {"Type"};
-    ctx.add_type({"TriangleMesh", "triangle mesh with double-precision points (OpenMesh TriMesh)",
-                  [] { return std::make_unique<of::TriangleMeshObject>(); }});
-    ctx.add_type({"PolyMesh", "polygon mesh with double-precision points (OpenMesh PolyMesh)",
-                  [] { return std::make_unique<of::PolyMeshObject>(); }});
+    ctx.add_type(mesh_type<of::TriangleMeshObject>("TriangleMesh", "triangle mesh with double-precision points (OpenMesh TriMesh)"));
+    ctx.add_type(mesh_type<of::PolyMeshObject>("PolyMesh", "polygon mesh with double-precision points (OpenMesh PolyMesh)"));
 }
 
 OF_PLUGIN(init)

@@ -6,8 +6,11 @@
 static void init(of::PluginContext& ctx) {
     ctx.info().description = "Point clouds with optional normals, colors and radii";
     ctx.info().interfaces = {"Type"};
-    ctx.add_type({"PointCloud", "points with optional normals, colors and radii",
-                  [] { return std::make_unique<of::PointCloudObject>(); }});
+    of::TypeInfo t;
+    t.name = "PointCloud";
+    t.description = "points with optional normals, colors and radii";
+    t.hooks.create = [] { return std::make_unique<of::PointCloudObject>(); };
+    ctx.add_type(std::move(t));
 }
 
 OF_PLUGIN(init)
