@@ -4,3 +4,4 @@ openflipper_add_library(of_types
           mesh_normals.cpp
   LIBS of_core OpenMeshCore OpenMeshTools
   PRIVATE_LIBS TBB::tbb)
+add_subdirectory(volume)

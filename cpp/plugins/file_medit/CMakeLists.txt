@@ -1,0 +1,5 @@
+find_package(TBB REQUIRED)
+add_library(of_file_medit_io STATIC medit_reader.cpp medit_writer.cpp)
+set_target_properties(of_file_medit_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(of_file_medit_io PUBLIC of_file_volume_common PRIVATE of_warnings TBB::tbb)
+openflipper_add_plugin(file_medit SOURCES plugin.cpp LIBS of_file_medit_io)

@@ -1,0 +1,5 @@
+find_package(TBB REQUIRED)
+add_library(of_file_vtk_io STATIC vtk_reader.cpp vtk_writer.cpp vtk_types.cpp)
+set_target_properties(of_file_vtk_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(of_file_vtk_io PUBLIC of_file_volume_common PRIVATE of_warnings TBB::tbb)
+openflipper_add_plugin(file_vtk SOURCES plugin.cpp LIBS of_file_vtk_io)

@@ -1,0 +1,65 @@
+#pragma once
+// The reference cells of a volume mesh: which vertex tuples make a
+// tetrahedron, hexahedron, wedge or pyramid, and their faces.
+//
+// Vertex order is VTK's for tets, hexes and pyramids (Gmsh, Medit and
+// Abaqus agree) and Gmsh's for wedges (VTK's wedge lists its triangles the
+// other way round; the VTK reader and writer swap them). A cell is
+// positively oriented when its volume (right-hand rule) is positive:
+// det(v1 - v0, v2 - v0, v3 - v0) > 0 for a tet, v4 above the face
+// v0 v1 v2 v3 seen counter-clockwise for a hex. Each face is listed as
+// seen from outside, counter-clockwise (its normal points out of the
+// cell), so a cell's half-faces point outward, as OpenVolumeMesh's do.
+//
+// Tet face k is the face opposite vertex k. Hex faces come in opposite
+// pairs (top, bottom, front, back, right, left), in the order
+// OpenVolumeMesh's HexahedralMesh checks, so files written from them read
+// as hexahedral meshes there.
+#include <array>
+#include <cstdint>
+#include <span>
+
+namespace of::volume {
+
+// VTK cell type numbers, used as the shape code of cells given by vertices.
+enum class CellType : uint8_t {
+    Tetrahedron = 10,
+    Hexahedron = 12,
+    Wedge = 13,
+    Pyramid = 14,
+};
+
+struct CellShapeInfo {
+    CellType type;
+    const char* name;  // "tetrahedron"
+    uint8_t n_vertices;
+    uint8_t n_faces;
+    uint8_t n_edges;
+    std::array<uint8_t, 6> face_size;                   // vertices of face k
+    std::array<std::array<uint8_t, 4>, 6> faces;        // local vertex loops (outward)
+};
+
+// The shape of a VTK code, or nullptr for other codes.
+const CellShapeInfo* cell_shape(CellType t);
+const CellShapeInfo* cell_shape(uint8_t vtk_code);
+const CellShapeInfo& tetrahedron();
+const CellShapeInfo& hexahedron();
+
+// Total number of face corners of a cell of shape s.
+inline int face_corners(const CellShapeInfo& s) {
+    int n = 0;
+    for (int k = 0; k < s.n_faces; ++k) n += s.face_size[size_t(k)];
+    return n;
+}
+
+// A cell's vertex tuple from its half-faces, each given as its vertex loop
+// as seen from the cell (outward). Inverse of the shape's face table: a
+// tuple whose faces are written and read back comes out unchanged. For
+// faces in another order (other programs' files) the tuple is rebuilt from
+// the loops and their orientation. Returns false when the faces do not
+// make a cell of that shape (wrong sizes, faces that do not close).
+// loops[k] holds face_size vertices of half-face k.
+bool tet_from_faces(std::span<const std::array<int32_t, 4>, 4> loops, std::array<int32_t, 4>& tet);
+bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array<int32_t, 8>& hex);
+
+}  // namespace of::volume
