@@ -9,7 +9,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 pybind11_add_module(_core MODULE ${binding_sources})
-target_link_libraries(_core PRIVATE of_types of_warnings)
+target_link_libraries(_core PRIVATE of_types of_volume of_warnings)
 foreach(module scenegraph render selection)
   if(TARGET of_${module})
     target_link_libraries(_core PRIVATE of_${module})

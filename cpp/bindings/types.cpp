@@ -5,6 +5,7 @@
 #include "openflipper/types/mesh_build.h"
 #include "openflipper/types/mesh_info.h"
 #include "openflipper/types/mesh_object.h"
+#include "openflipper/types/mesh_vertex_map.h"
 
 namespace of::py_bind {
 
@@ -377,6 +378,15 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 return out;
             },
             py::arg("fill") = -1, "(f, max_valence) int32 copy, short faces padded with fill.")
+        .def_property_readonly(
+            "vertex_map",
+            [](Obj& o) -> py::object {
+                auto map = mesh_vertex_map(built(o));
+                if (!map) return py::none();
+                return py::array_t<int32_t>(py::ssize_t(map->size()), map->data());
+            },
+            "For a mesh extracted from another object (a volume mesh's boundary): (n,) int32, each vertex's index "
+            "there (a copy); None for other meshes.")
         .def_property_readonly("selection", [](std::shared_ptr<Obj> self) { alive(*self); return Sel{self}; },
                                "Vertex, edge, halfedge and face selection masks (writable bool views).")
         .def(

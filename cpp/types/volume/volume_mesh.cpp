@@ -58,9 +58,9 @@ void VolumeMeshObject::check_cells(const CellVertices& cells) const {
 
 void VolumeMeshObject::set_cells(CellVertices cells) {
     check_cells(cells);
+    auto shared = std::make_shared<const CellVertices>(std::move(cells));
     std::lock_guard lock(topology_mutex_);
-    cells_ = std::move(cells);
-    has_tuples_ = true;
+    cells_ = std::move(shared);
     faces_given_ = false;
     faces_.reset(), edges_.reset(), adjacency_.reset();
     props_.drop_topology_properties();
@@ -71,18 +71,17 @@ void VolumeMeshObject::set_cells(CellVertices cells) {
 
 void VolumeMeshObject::set_faces(std::shared_ptr<const Faces> faces, std::shared_ptr<const Edges> edges) {
     if (!faces) throw InvalidInput("set_faces: no faces");
-    CellVertices tuples;
-    bool tuples_ok = false;
+    std::shared_ptr<const CellVertices> tuples;
     if (const CellShapeInfo* want = required_shape()) {
-        tuples.shape = want->type;
-        tuples.vertices = cell_tuples_from_faces(*faces, want->type);
-        tuples_ok = true;
+        CellVertices t;
+        t.shape = want->type;
+        t.vertices = cell_tuples_from_faces(*faces, want->type);
+        tuples = std::make_shared<const CellVertices>(std::move(t));
     }
     if (edges && edges->face_halfedges.size() != faces->face_vertices.size())
         throw InvalidInput("set_faces: the edges' half-edge loops do not match the faces");
     std::lock_guard lock(topology_mutex_);
     cells_ = std::move(tuples);
-    has_tuples_ = tuples_ok;
     faces_given_ = true;
     faces_ = std::move(faces);
     edges_ = std::move(edges);
@@ -93,16 +92,21 @@ void VolumeMeshObject::set_faces(std::shared_ptr<const Faces> faces, std::shared
     cell_colors_.clear(), colored_by_.clear();
 }
 
+std::shared_ptr<const CellVertices> VolumeMeshObject::shared_cell_vertices() const {
+    std::lock_guard lock(topology_mutex_);
+    return cells_;
+}
+
 size_t VolumeMeshObject::n_cells() const {
     std::lock_guard lock(topology_mutex_);
-    if (has_tuples_) return cells_.n_cells();
+    if (cells_) return cells_->n_cells();
     return faces_ ? faces_->n_cells() : 0;
 }
 
 std::shared_ptr<const Faces> VolumeMeshObject::faces() const {
     std::lock_guard lock(topology_mutex_);
     if (!faces_) {
-        faces_ = has_tuples_ ? std::make_shared<const Faces>(faces_from_cells(cells_, n_vertices()))
+        faces_ = cells_ ? std::make_shared<const Faces>(faces_from_cells(*cells_, n_vertices()))
                              : std::make_shared<const Faces>(faces_from_loops({}, {}, {}, {}, n_vertices()));
     }
     return faces_;
@@ -164,20 +168,17 @@ uint8_t* VolumeMeshObject::selection_data(Entity e) {
 
 BoundingBox VolumeMeshObject::bounding_box() const {
     BoundingBox b;
-    for (size_t i = 0; i + 2 < points_.size(); i += 3) b.extend(&points_[i]);
+    const PointArray& p = *points_;
+    for (size_t i = 0; i + 2 < p.size(); i += 3) b.extend(&p[i]);
     return b;
 }
 
 void VolumeMeshObject::copy_into(VolumeMeshObject& o) const {
     copy_base_into(o);
-    o.points_ = points_;
+    o.points_ = std::make_shared<PointArray>(*points_);
     {
         std::lock_guard lock(topology_mutex_);
-        o.cells_.shape = cells_.shape;
-        o.cells_.types = cells_.types;
-        o.cells_.offsets = cells_.offsets;
-        o.cells_.vertices = cells_.vertices;
-        o.has_tuples_ = has_tuples_;
+        o.cells_ = cells_;
         o.faces_given_ = faces_given_;
         o.faces_ = faces_, o.edges_ = edges_, o.adjacency_ = adjacency_;
     }
@@ -218,7 +219,6 @@ void VolumeMeshObject::swap_contents(VolumeMeshObject& o) {
     std::scoped_lock lock(topology_mutex_, o.topology_mutex_);
     std::swap(points_, o.points_);
     std::swap(cells_, o.cells_);
-    std::swap(has_tuples_, o.has_tuples_);
     std::swap(faces_given_, o.faces_given_);
     std::swap(faces_, o.faces_), std::swap(edges_, o.edges_), std::swap(adjacency_, o.adjacency_);
     std::swap(props_, o.props_);
@@ -238,9 +238,10 @@ void VolumeMeshObject::swap_data(DataObject& other) {
 }
 
 size_t VolumeMeshObject::data_bytes() const {
-    size_t n = sizeof(*this) + points_.size() * sizeof(double) + cells_.vertices.size() * 4 + cells_.offsets.size() * 4 +
-               cells_.types.size() + props_.bytes() + surface_.vertices.size() * 4 + cell_colors_.size() * 4;
+    size_t n = sizeof(*this) + points_->size() * sizeof(double) + props_.bytes() + surface_.vertices.size() * 4 +
+               cell_colors_.size() * 4;
     std::lock_guard lock(topology_mutex_);
+    if (cells_) n += cells_->vertices.size() * 4 + cells_->offsets.size() * 4 + cells_->types.size();
     if (faces_given_ && faces_) n += (faces_->face_vertices.size() + faces_->cell_halffaces.size()) * 4;
     return n;
 }

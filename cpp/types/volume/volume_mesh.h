@@ -65,9 +65,11 @@ public:
     ~VolumeMeshObject() override;
 
     // -- geometry ------------------------------------------------------------
-    PointArray& points() { return points_; }  // 3 per vertex; announce Geometry after writing
-    const PointArray& points() const { return points_; }
-    size_t n_vertices() const { return points_.size() / 3; }
+    PointArray& points() { return *points_; }  // 3 per vertex; announce Geometry after writing
+    const PointArray& points() const { return *points_; }
+    // The points' storage, for numpy views: a view keeps the array it was made of alive.
+    std::shared_ptr<PointArray> shared_points() const { return points_; }
+    size_t n_vertices() const { return points_->size() / 3; }
 
     // -- cells -----------------------------------------------------------------
     // Cells by vertices (checked: indices < n_vertices, and the type's shape);
@@ -78,7 +80,8 @@ public:
     // cell is not one).
     void set_faces(std::shared_ptr<const volume::Faces> faces, std::shared_ptr<const volume::Edges> edges = nullptr);
     // The vertex tuples, or nullptr for polyhedral cells given by faces.
-    const volume::CellVertices* cell_vertices() const { return has_tuples_ ? &cells_ : nullptr; }
+    const volume::CellVertices* cell_vertices() const { return cells_.get(); }
+    std::shared_ptr<const volume::CellVertices> shared_cell_vertices() const;
     size_t n_cells() const;  // without building anything
 
     // -- topology, built on first use (any thread; once) ---------------------------
@@ -134,9 +137,8 @@ protected:
 private:
     void swap_contents(VolumeMeshObject& o);
 
-    PointArray points_;
-    volume::CellVertices cells_;
-    bool has_tuples_ = false;
+    std::shared_ptr<PointArray> points_ = std::make_shared<PointArray>();
+    std::shared_ptr<const volume::CellVertices> cells_;  // immutable, replaced by set_cells / set_faces
     bool faces_given_ = false;
     mutable std::mutex topology_mutex_;
     mutable std::shared_ptr<const volume::Faces> faces_;

@@ -1,0 +1,4 @@
+add_library(of_file_hedra_io STATIC hedra_io.cpp)
+set_target_properties(of_file_hedra_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(of_file_hedra_io PUBLIC of_file_volume_common PRIVATE of_warnings)
+openflipper_add_plugin(file_hedra SOURCES plugin.cpp LIBS of_file_hedra_io)

@@ -1,0 +1,5 @@
+find_package(TBB REQUIRED)
+add_library(of_file_ovm_io STATIC ovm_properties.cpp ovm_build.cpp ovm_ascii_reader.cpp ovm_ascii_writer.cpp ovmb_reader.cpp ovmb_writer.cpp)
+set_target_properties(of_file_ovm_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(of_file_ovm_io PUBLIC of_file_volume_common PRIVATE of_warnings TBB::tbb)
+openflipper_add_plugin(file_ovm SOURCES plugin.cpp LIBS of_file_ovm_io)
