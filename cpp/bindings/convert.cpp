@@ -95,6 +95,12 @@ Value to_value(const py::handle& h) {
     if (py::isinstance<py::array>(h)) return to_array(h.cast<py::array>());
     if (py::isinstance<py::list>(h) || py::isinstance<py::tuple>(h)) {
         py::array a = np.attr("asarray")(h);
+        if (a.ndim() > 1) {  // nested lists of numbers, as numpy reads them: ((0, 0, 0), (1, 0, 0))
+            const char k = a.dtype().kind();
+            if (k == 'b' || k == 'i' || k == 'u' || k == 'f') return to_array(a);
+            throw py::type_error("nested lists passed to plug-in functions must hold numbers of one shape; got " +
+                                 std::string(py::repr(h)).substr(0, 80));
+        }
         if (a.ndim() != 1) throw py::type_error("lists passed to plug-in functions must be one-dimensional");
         if (a.size() == 0) return std::vector<int64_t>{};
         std::string kind(1, a.dtype().kind());

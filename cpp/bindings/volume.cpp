@@ -242,7 +242,8 @@ void bind_volume(py::module_& m) {
             },
             py::arg("points"), py::arg("faces"), py::arg("cells"),
             "A polyhedral mesh from points (n, 3), faces (a list of vertex loops) and cells (a list of half-face lists: "
-            "2 f sees face f as listed, 2 f + 1 reversed; each seen from inside the cell looking out). Copies the data.")
+            "2 f sees face f as listed, 2 f + 1 reversed; a cell's half-faces have their normals, by the right-hand rule, "
+            "pointing into it, as in OpenVolumeMesh). Copies the data.")
         .def_static(
             "from_cells",
             [](py::array P, py::array types, py::array offsets, py::array vertices) {
@@ -307,7 +308,7 @@ void bind_volume(py::module_& m) {
         .def_property_readonly("cell_offsets", [](VM& o) { auto f = faces_of(o); return index_view(f, f->cell_offsets, {py::ssize_t(f->cell_offsets.size())}); },
                                "(c + 1,) int32 CSR offsets into cell_halffaces.")
         .def_property_readonly("cell_halffaces", [](VM& o) { auto f = faces_of(o); return index_view(f, f->cell_halffaces, {py::ssize_t(f->cell_halffaces.size())}); },
-                               "Each cell's half-faces (outward), CSR.")
+                               "Each cell's half-faces (normals into the cell), CSR.")
         .def_property_readonly("halfface_cells", [](VM& o) { auto f = faces_of(o); return index_view(f, f->halfface_cell, {py::ssize_t(f->halfface_cell.size())}); },
                                "(2 f,) int32: the cell on each half-face, -1 for none. face_cells is the same as (f, 2).")
         .def_property_readonly("face_cells", [](VM& o) { auto f = faces_of(o); return index_view(f, f->halfface_cell, {py::ssize_t(f->n_faces()), 2}); },
@@ -321,7 +322,7 @@ void bind_volume(py::module_& m) {
                     if (f->is_boundary_halfface(int32_t(i))) out.push_back(int32_t(i));
                 return py::array_t<int32_t>(py::ssize_t(out.size()), out.data());
             },
-            "The half-faces with a cell on their side and none on the other, ascending (a copy).")
+            "The free half-faces of the boundary (no cell on their side, one on the other; normals out of the volume), ascending (a copy).")
         .def_property_readonly(
             "cell_vertex_offsets",
             [](VM& o) {
@@ -464,7 +465,7 @@ void bind_volume(py::module_& m) {
                 return out;
             },
             py::arg("triangulate") = false,
-            "(b, k) int32 loops of the boundary faces in the volume's vertex numbering, outward (a copy); "
+            "(b, k) int32 loops of the boundary faces in the volume's vertex numbering, normals out of the volume (a copy); "
             "scene.plugins.volume.boundary(vm) makes them a mesh.")
         .def(
             "info",

@@ -47,7 +47,7 @@ std::unique_ptr<DataObject> read_hedra(const std::string& path, const FileOption
     list(np, "cells", [&](int64_t f, size_t pos) {
         const int64_t a = f < 0 ? -f : f;
         if (a < 1 || a > nf) fail_at_line(path, file.data(), at(pos), "a cell uses face " + std::to_string(f) + ", but there are " + std::to_string(nf) + " (numbered from 1, signed)");
-        cell_halffaces.push_back(int32_t(2 * (a - 1) + (f < 0 ? 1 : 0)));
+        cell_halffaces.push_back(int32_t(2 * (a - 1) + (f > 0 ? 1 : 0)));  // positive: the face as listed is seen from outside
     });
     if (i != ints.size()) fail_at_line(path, file.data(), at(i), "more numbers after the " + std::to_string(np) + " cells");
     PointArray points(xyz.begin(), xyz.end());
@@ -58,7 +58,7 @@ std::unique_ptr<DataObject> read_hedra(const std::string& path, const FileOption
                                     " vertices (a face needs at least 3)");
         if (const size_t fixed = orient_cells(face_offsets, face_vertices, cell_offsets, cell_halffaces, points.data()))
             log_warnings({std::to_string(fixed) + " of " + std::to_string(np) +
-                          " cells list faces with windings that do not agree: turned to face out of their cells"},
+                          " cells list faces whose signs do not make a consistent surface pointing into the cell: re-oriented"},
                          path, "file_hedra");
         auto faces = std::make_shared<const Faces>(faces_from_loops(std::move(face_offsets), std::move(face_vertices),
                                                                     std::move(cell_offsets), std::move(cell_halffaces), size_t(nv)));
@@ -86,7 +86,7 @@ void write_hedra(const DataObject& obj, const std::string& path, const FileOptio
     write_rows(out, nc, [&](size_t c, RowText& t) {
         const auto hfs = faces->cell(c);
         t.integer(int64_t(hfs.size()));
-        for (int32_t h : hfs) t.put(' '), t.integer((h & 1) ? -int64_t(h / 2 + 1) : int64_t(h / 2 + 1));
+        for (int32_t h : hfs) t.put(' '), t.integer((h & 1) ? int64_t(h / 2 + 1) : -int64_t(h / 2 + 1));
         t.put('\n');
     });
     out.close();

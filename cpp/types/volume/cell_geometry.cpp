@@ -30,8 +30,8 @@ double det(V3 a, V3 b, V3 c) { return dot(a, cross(b, c)); }
 
 constexpr const char* kNames[] = {"volume", "radius_ratio", "min_dihedral", "scaled_jacobian"};
 
-// Volume of a cell from its outward faces: tets from the centroid c to
-// each face's fan around the face centroid.
+// Volume of a cell from its half-faces (normals into the cell): tets from
+// the centroid c to each face's fan around the face centroid.
 template <class Loops>
 double fan_volume(V3 c, Loops&& for_each_loop) {
     double v6 = 0;
@@ -39,7 +39,7 @@ double fan_volume(V3 c, Loops&& for_each_loop) {
         V3 m{0, 0, 0};
         for (size_t i = 0; i < n; ++i) m = m + loop[i];
         m = (1.0 / double(n)) * m;
-        for (size_t i = 0; i < n; ++i) v6 += det(loop[i] - c, loop[(i + 1) % n] - c, m - c);
+        for (size_t i = 0; i < n; ++i) v6 -= det(loop[i] - c, loop[(i + 1) % n] - c, m - c);
     });
     return v6 / 6;
 }

@@ -41,7 +41,7 @@ bool consistent(const CellFaces& cf, const int32_t* hs, size_t n) {
     return out == back;
 }
 
-bool make_outward(const CellFaces& cf, int32_t* hs, size_t n, const double* P);
+bool make_inward(const CellFaces& cf, int32_t* hs, size_t n, const double* P);
 
 // Re-orients cell c's half-faces; false when its faces are not a closed surface.
 bool orient(const CellFaces& cf, int32_t* hs, size_t n, const double* P) {
@@ -89,12 +89,12 @@ bool orient(const CellFaces& cf, int32_t* hs, size_t n, const double* P) {
         }
     }
     for (size_t k = 0; k < n; ++k) hs[k] = (hs[k] & ~1) | flip[k];
-    return make_outward(cf, hs, n, P), true;
+    return make_inward(cf, hs, n, P), true;
 }
 
-// Turns a consistently oriented cell's half-faces out of it (positive
-// volume by the divergence theorem); true when it had to.
-bool make_outward(const CellFaces& cf, int32_t* hs, size_t n, const double* P) {
+// Turns a consistently oriented cell's half-faces into it (their loops
+// give a negative volume by the divergence theorem); true when it had to.
+bool make_inward(const CellFaces& cf, int32_t* hs, size_t n, const double* P) {
     double v6 = 0;
     for (size_t k = 0; k < n; ++k) {
         const size_t m = cf.size(hs[k] >> 1);
@@ -105,7 +105,7 @@ bool make_outward(const CellFaces& cf, int32_t* hs, size_t n, const double* P) {
             v6 += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) + a[2] * (b[0] * c[1] - b[1] * c[0]);
         }
     }
-    if (v6 >= 0) return false;
+    if (v6 <= 0) return false;
     for (size_t k = 0; k < n; ++k) hs[k] ^= 1;
     return true;
 }
@@ -121,7 +121,7 @@ size_t orient_cells(const IndexArray& face_offsets, const IndexArray& face_verti
         int32_t* hs = cell_halffaces.data() + cell_offsets[c];
         const size_t n = size_t(cell_offsets[c + 1] - cell_offsets[c]);
         if (consistent(cf, hs, n)) {
-            if (make_outward(cf, hs, n, points)) ++changed;
+            if (make_inward(cf, hs, n, points)) ++changed;
             return;
         }
         if (orient(cf, hs, n, points)) {

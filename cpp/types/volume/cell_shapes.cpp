@@ -7,13 +7,13 @@ namespace of::volume {
 namespace {
 
 constexpr CellShapeInfo kTet{CellType::Tetrahedron, "tetrahedron", 4, 4, 6, {3, 3, 3, 3, 0, 0},
-                             {{{1, 2, 3, 0}, {0, 3, 2, 0}, {0, 1, 3, 0}, {0, 2, 1, 0}}}};
+                             {{{0, 1, 2, 0}, {0, 2, 3, 0}, {0, 3, 1, 0}, {1, 3, 2, 0}}}};
 constexpr CellShapeInfo kHex{CellType::Hexahedron, "hexahedron", 8, 6, 12, {4, 4, 4, 4, 4, 4},
-                             {{{4, 5, 6, 7}, {0, 3, 2, 1}, {0, 1, 5, 4}, {2, 3, 7, 6}, {1, 2, 6, 5}, {3, 0, 4, 7}}}};
+                             {{{4, 7, 6, 5}, {0, 1, 2, 3}, {0, 4, 5, 1}, {2, 6, 7, 3}, {3, 7, 4, 0}, {1, 5, 6, 2}}}};
 constexpr CellShapeInfo kWedge{CellType::Wedge, "wedge", 6, 5, 9, {3, 3, 4, 4, 4, 0},
-                               {{{0, 2, 1, 0}, {3, 4, 5, 0}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}}}};
+                               {{{0, 1, 2, 0}, {3, 5, 4, 0}, {0, 3, 4, 1}, {1, 4, 5, 2}, {2, 5, 3, 0}}}};
 constexpr CellShapeInfo kPyramid{CellType::Pyramid, "pyramid", 5, 5, 8, {4, 3, 3, 3, 3, 0},
-                                 {{{0, 3, 2, 1}, {0, 1, 4, 0}, {1, 2, 4, 0}, {2, 3, 4, 0}, {3, 0, 4, 0}}}};
+                                 {{{0, 1, 2, 3}, {0, 4, 1, 0}, {1, 4, 2, 0}, {2, 4, 3, 0}, {3, 4, 0, 0}}}};
 
 // Whether every directed edge of the loops has its reverse among them:
 // the faces close up into one consistently oriented surface.
@@ -87,23 +87,25 @@ bool tet_from_faces(std::span<const std::array<int32_t, 4>, 4> loops, std::array
         }
         return found == 1;
     };
-    std::array<int32_t, 4> by_missing{};
+    std::array<int32_t, 4> missed{};
     for (size_t k = 0; k < 4; ++k)
-        if (!missing(k, by_missing[k])) return false;
+        if (!missing(k, missed[k])) return false;
     for (size_t i = 0; i < 4; ++i)
         for (size_t j = i + 1; j < 4; ++j)
-            if (by_missing[i] == by_missing[j]) return false;
-    // Face 0 seen from outside, with the vertex it misses first, is a positive tet.
-    const std::array<int32_t, 4> from_loop{by_missing[0], loops[0][0], loops[0][1], loops[0][2]};
+            if (missed[i] == missed[j]) return false;
+    // Faces k = 0..3 miss vertices 3, 1, 2, 0 of the tuple (see kTet).
+    const std::array<int32_t, 4> by_missing{missed[3], missed[1], missed[2], missed[0]};
+    // Face 0 seen from its cell (normal inward), then the vertex it misses, is a positive tet.
+    const std::array<int32_t, 4> from_loop{loops[0][0], loops[0][1], loops[0][2], missed[0]};
     tet = even_permutation(by_missing, from_loop) ? by_missing : from_loop;
     return true;
 }
 
 bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array<int32_t, 8>& hex) {
     if (!closes(loops, 4)) return false;
-    // Half-face 1 is the bottom (0 3 2 1) seen from outside.
+    // Half-face 1 is the bottom, (0 1 2 3) seen from inside.
     const auto& b = loops[1];
-    hex = {b[0], b[3], b[2], b[1], -1, -1, -1, -1};
+    hex = {b[0], b[1], b[2], b[3], -1, -1, -1, -1};
     std::array<bool, 6> used{};
     used[1] = true;
     for (size_t i = 0; i < 4; ++i) {
@@ -112,9 +114,9 @@ bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array
         for (size_t g = 0; g < 6 && !found; ++g) {
             if (used[g]) continue;
             for (size_t j = 0; j < 4 && !found; ++j) {
-                if (loops[g][j] != from || loops[g][(j + 1) % 4] != to) continue;
-                // Side face (from, to, top of to, top of from).
-                const int32_t top_to = loops[g][(j + 2) % 4], top_from = loops[g][(j + 3) % 4];
+                if (loops[g][j] != to || loops[g][(j + 1) % 4] != from) continue;
+                // Side face (to, from, top of from, top of to).
+                const int32_t top_from = loops[g][(j + 2) % 4], top_to = loops[g][(j + 3) % 4];
                 int32_t& t_from = hex[4 + i];
                 int32_t& t_to = hex[4 + (i + 1) % 4];
                 if ((t_from != -1 && t_from != top_from) || (t_to != -1 && t_to != top_to)) return false;
@@ -127,12 +129,12 @@ bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array
     for (size_t i = 0; i < 8; ++i)
         for (size_t j = i + 1; j < 8; ++j)
             if (hex[i] == hex[j]) return false;
-    // The face left over is the top, 4 5 6 7 in some rotation.
+    // The face left over is the top, 4 7 6 5 in some rotation.
     for (size_t g = 0; g < 6; ++g) {
         if (used[g]) continue;
         for (size_t r = 0; r < 4; ++r)
             if (loops[g][r] == hex[4])
-                return loops[g][(r + 1) % 4] == hex[5] && loops[g][(r + 2) % 4] == hex[6] && loops[g][(r + 3) % 4] == hex[7];
+                return loops[g][(r + 1) % 4] == hex[7] && loops[g][(r + 2) % 4] == hex[6] && loops[g][(r + 3) % 4] == hex[5];
         return false;
     }
     return false;

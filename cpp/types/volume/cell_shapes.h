@@ -7,14 +7,16 @@
 // other way round; the VTK reader and writer swap them). A cell is
 // positively oriented when its volume (right-hand rule) is positive:
 // det(v1 - v0, v2 - v0, v3 - v0) > 0 for a tet, v4 above the face
-// v0 v1 v2 v3 seen counter-clockwise for a hex. Each face is listed as
-// seen from outside, counter-clockwise (its normal points out of the
-// cell), so a cell's half-faces point outward, as OpenVolumeMesh's do.
+// v0 v1 v2 v3 seen counter-clockwise for a hex.
 //
-// Tet face k is the face opposite vertex k. Hex faces come in opposite
-// pairs (top, bottom, front, back, right, left), in the order
-// OpenVolumeMesh's HexahedralMesh checks, so files written from them read
-// as hexahedral meshes there.
+// Faces are listed as a cell's half-faces are in OpenVolumeMesh: seen
+// from outside the face looking into the cell, counter-clockwise, so each
+// half-face's normal points into its cell and the free half-faces of the
+// boundary point out of the volume. Tet faces are OpenVolumeMesh's
+// (0 1 2), (0 2 3), (0 3 1), (1 3 2). Hex faces come in opposite pairs
+// (top, bottom, front, back, left, right) in the order OpenVolumeMesh's
+// HexahedralMesh checks, so files written from them read as hexahedral
+// meshes there.
 #include <array>
 #include <cstdint>
 #include <span>
@@ -36,7 +38,7 @@ struct CellShapeInfo {
     uint8_t n_faces;
     uint8_t n_edges;
     std::array<uint8_t, 6> face_size;                   // vertices of face k
-    std::array<std::array<uint8_t, 4>, 6> faces;        // local vertex loops (outward)
+    std::array<std::array<uint8_t, 4>, 6> faces;        // local vertex loops (normals into the cell)
 };
 
 // The shape of a VTK code, or nullptr for other codes.
@@ -53,7 +55,7 @@ inline int face_corners(const CellShapeInfo& s) {
 }
 
 // A cell's vertex tuple from its half-faces, each given as its vertex loop
-// as seen from the cell (outward). Inverse of the shape's face table: a
+// as the cell's half-face (normal into the cell). Inverse of the shape's face table: a
 // tuple whose faces are written and read back comes out unchanged. For
 // faces in another order (other programs' files) the tuple is rebuilt from
 // the loops and their orientation. Returns false when the faces do not

@@ -1,7 +1,7 @@
 #pragma once
-// The boundary surface of a volume mesh: every half-face that has a cell
-// on its side and none on the other, as the cell sees it (normals point
-// out of the volume), in face order. Vertices are numbered afresh,
+// The boundary surface of a volume mesh: every free half-face (no cell on
+// its side, one on the other; its normal points out of the volume), in
+// face order. Vertices are numbered afresh,
 // ascending with the volume's own numbering; vertex_map[i] is the volume
 // vertex of surface vertex i, halffaces[f] the half-face surface face f
 // came from (quads split into two triangles share theirs).

@@ -2,8 +2,9 @@
 // The connectivity of a cell complex, as OpenVolumeMesh numbers it:
 // vertices; edges (from, to), half-edge 2e runs from -> to and 2e + 1 back;
 // faces as loops of vertices (and of half-edges), half-face 2f sees the
-// loop as stored and 2f + 1 reversed; cells as lists of half-faces, each
-// seen from inside the cell looking out (outward normals).
+// loop as stored and 2f + 1 reversed; cells as lists of half-faces whose
+// normals point into the cell, so the boundary's free half-faces (no cell
+// on their side, one on the other) point out of the volume.
 //
 // Faces and Edges are built in parallel (TBB) from cells given by their
 // vertices (tets, hexes, wedges, pyramids), or completed from faces given
@@ -47,7 +48,7 @@ struct Faces {
     IndexArray face_offsets;    // F + 1 into face_vertices
     IndexArray face_vertices;   // each face's vertex loop
     IndexArray cell_offsets;    // C + 1 into cell_halffaces
-    IndexArray cell_halffaces;  // outward half-faces of each cell
+    IndexArray cell_halffaces;  // half-faces of each cell (normals into the cell)
     IndexArray halfface_cell;   // 2F: the cell on each half-face, or kNone
     // Found while building from cell vertices (the input is kept as it is):
     size_t orientation_conflicts = 0;  // faces whose two cells both list them the same way round
@@ -67,7 +68,8 @@ struct Faces {
         const size_t f = size_t(h >> 1), n = face_size(f);
         return face_vertices[size_t(face_offsets[f]) + ((h & 1) ? (n - i) % n : i)];
     }
-    bool is_boundary_halfface(int32_t h) const { return halfface_cell[size_t(h)] != kNone && halfface_cell[size_t(h ^ 1)] == kNone; }
+    // A free half-face of the boundary: no cell on it, one on the other side (its normal points out).
+    bool is_boundary_halfface(int32_t h) const { return halfface_cell[size_t(h)] == kNone && halfface_cell[size_t(h ^ 1)] != kNone; }
 };
 
 struct Edges {

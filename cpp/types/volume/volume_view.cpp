@@ -13,36 +13,43 @@ using detail::parallel_for_each;
 
 std::vector<CutSide> classify_cells(const VolumeMeshObject& vm) {
     const size_t nc = vm.n_cells();
-    std::vector<CutSide> side(nc, CutSide::Kept);
+    std::vector<CutSide> sides(nc, CutSide::Kept);
     const CutPlane* plane = vm.cut_plane();
-    if (!plane) return side;
+    if (!plane) return sides;
     const double* P = vm.points().data();
     const auto& n = plane->normal;
     const double d = n[0] * plane->point[0] + n[1] * plane->point[1] + n[2] * plane->point[2];
-    const auto front = [&](int32_t v) {
+    // +1 in front of the plane, -1 behind it, 0 on it.
+    const auto side = [&](int32_t v) {
         const double* p = P + 3 * size_t(v);
-        return n[0] * p[0] + n[1] * p[1] + n[2] * p[2] > d;
+        const double x = n[0] * p[0] + n[1] * p[1] + n[2] * p[2] - d;
+        return x > 0 ? 1 : x < 0 ? -1 : 0;
     };
-    const auto classify = [](size_t in_front, size_t total) {
-        return in_front == 0 ? CutSide::Kept : in_front == total ? CutSide::Removed : CutSide::Cut;
+    const auto classify = [](size_t front, size_t behind) {
+        return front == 0 ? CutSide::Kept : behind == 0 ? CutSide::Removed : CutSide::Cut;
     };
     if (const CellVertices* cv = vm.cell_vertices()) {
         parallel_for_each(nc, [&](size_t c) {
-            const auto v = cv->cell(c);
-            size_t k = 0;
-            for (int32_t i : v) k += front(i);
-            side[c] = classify(k, v.size());
+            size_t front = 0, behind = 0;
+            for (int32_t i : cv->cell(c)) {
+                const int s = side(i);
+                front += s > 0, behind += s < 0;
+            }
+            sides[c] = classify(front, behind);
         });
-        return side;
+        return sides;
     }
     const auto faces = vm.faces();
     parallel_for_each(nc, [&](size_t c) {
-        size_t k = 0, total = 0;
+        size_t front = 0, behind = 0;
         for (int32_t h : faces->cell(c))
-            for (int32_t v : faces->face(size_t(h >> 1))) k += front(v), ++total;
-        side[c] = classify(k, total);
+            for (int32_t v : faces->face(size_t(h >> 1))) {
+                const int s = side(v);
+                front += s > 0, behind += s < 0;
+            }
+        sides[c] = classify(front, behind);
     });
-    return side;
+    return sides;
 }
 
 std::vector<float> color_map(const std::vector<double>& values, double lo, double hi) {

@@ -11,9 +11,9 @@
 namespace of::volume {
 
 enum class CutSide : uint8_t {
-    Kept = 0,     // every vertex on the back side of the plane (or on it)
+    Kept = 0,     // no vertex in front of the plane
     Cut = 1,      // vertices on both sides: kept, and drawn as the cut
-    Removed = 2,  // every vertex in front (the side the normal points to)
+    Removed = 2,  // vertices in front (the side the normal points to) and none behind
 };
 
 // The side of each cell (all Kept when the mesh has no cut plane).
