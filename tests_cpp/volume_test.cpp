@@ -306,6 +306,9 @@ TEST(VolumeMesh, PolyhedraFromFacesAndTheirOrientationRepair) {
     IndexArray fo{0, 4, 8, 12, 16, 20, 24};
     IndexArray fv{0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5};
     IndexArray co{0, 6}, ch{0, 2, 4, 6, 8, 10};
+    // Consistent on its own: kept (and reported inverted); with faces that disagree it is repaired.
+    EXPECT_EQ(orient_cells(fo, fv, co, ch, P.data()), 0u);
+    ch[0] ^= 1, ch[3] ^= 1;
     EXPECT_EQ(orient_cells(fo, fv, co, ch, P.data()), 1u);
     for (int32_t h : ch) EXPECT_EQ(h & 1, 1);  // every face reversed: now into the cell
     auto faces = std::make_shared<const Faces>(faces_from_loops(fo, fv, co, ch, 8));

@@ -7,6 +7,7 @@
 #include "openflipper/core/scene.h"
 #include "openflipper/types/volume/cell_geometry.h"
 #include "openflipper/types/volume/volume_boundary.h"
+#include "openflipper/types/volume/volume_encode.h"
 #include "openflipper/types/volume/volume_info.h"
 #include "openflipper/types/volume/volume_view.h"
 
@@ -49,7 +50,11 @@ std::shared_ptr<const Adjacency> adjacency_of(VM& o) {
     return o.adjacency();
 }
 
-PointArray points_from(py::array P) {
+// Any array-like as a numpy array (lists and tuples too).
+py::array as_array(py::handle h) { return py::module_::import("numpy").attr("asarray")(h); }
+
+PointArray points_from(py::handle h) {
+    py::array P = as_array(h);
     if (P.ndim() != 2 || P.shape(1) != 3) throw py::value_error("points must have shape (n, 3), got " + std::string(py::str(P.attr("shape"))));
     const char k = P.dtype().kind();
     if (k != 'f' && k != 'i' && k != 'u') throw py::type_error("points must be a float array, got dtype " + std::string(py::str(P.dtype())));
@@ -58,8 +63,9 @@ PointArray points_from(py::array P) {
 }
 
 IndexArray indices_from(py::handle h, const char* what, int64_t limit) {
-    py::array a = py::array::ensure(h);
-    if (!a || (a.dtype().kind() != 'i' && a.dtype().kind() != 'u'))
+    py::array a = as_array(h);
+    if (a.size() == 0) return {};
+    if (a.dtype().kind() != 'i' && a.dtype().kind() != 'u')
         throw py::type_error(std::string(what) + " must be an integer array");
     IntIn v = a;
     IndexArray out(size_t(v.size()));
@@ -84,7 +90,8 @@ void csr_from_lists(py::handle lists, const char* what, int64_t limit, IndexArra
 }
 
 template <class T>
-std::shared_ptr<T> with_points_and_cells(py::array P, py::array C, CellType shape, const char* type) {
+std::shared_ptr<T> with_points_and_cells(py::handle P, py::handle cells, CellType shape, const char* type) {
+    py::array C = as_array(cells);
     if (C.ndim() != 2 || C.shape(1) != cell_shape(shape)->n_vertices)
         throw py::value_error(std::string(type) + ".from_arrays: cells must have shape (c, " + std::to_string(cell_shape(shape)->n_vertices) +
                               "), got " + std::string(py::str(C.attr("shape"))));
@@ -225,7 +232,7 @@ void bind_volume(py::module_& m) {
     vm.def(py::init<>(), "An empty polyhedral mesh.")
         .def_static(
             "from_faces",
-            [](py::array P, py::object faces, py::object cells) {
+            [](py::object P, py::object faces, py::object cells) {
                 auto o = std::make_shared<VM>();
                 o->points() = points_from(P);
                 IndexArray fo, fv, co, ch;
@@ -246,7 +253,7 @@ void bind_volume(py::module_& m) {
             "pointing into it, as in OpenVolumeMesh). Copies the data.")
         .def_static(
             "from_cells",
-            [](py::array P, py::array types, py::array offsets, py::array vertices) {
+            [](py::object P, py::object types, py::object offsets, py::object vertices) {
                 auto o = std::make_shared<VM>();
                 o->points() = points_from(P);
                 CellVertices cv;
@@ -279,7 +286,7 @@ void bind_volume(py::module_& m) {
             "Writable (n, 3) float64 view of the vertex positions (no copy); call update(Update.GEOMETRY) after writing.")
         .def(
             "set_points",
-            [](VM& o, py::array P) {
+            [](VM& o, py::object P) {
                 PointArray p = points_from(P);
                 if (p.size() != live(o).points().size())
                     throw py::value_error("points must have shape (" + std::to_string(o.n_vertices()) + ", 3)");
@@ -486,7 +493,7 @@ void bind_volume(py::module_& m) {
         .def(py::init<>())
         .def_static(
             "from_arrays",
-            [](py::array P, py::array C) { return with_points_and_cells<TetrahedralMeshObject>(P, C, CellType::Tetrahedron, "TetrahedralMesh"); },
+            [](py::object P, py::object C) { return with_points_and_cells<TetrahedralMeshObject>(P, C, CellType::Tetrahedron, "TetrahedralMesh"); },
             py::arg("points"), py::arg("cells"), "From points (n, 3) and cells (c, 4). Copies the data.")
         .def_property_readonly(
             "cells",
@@ -501,7 +508,7 @@ void bind_volume(py::module_& m) {
         .def(py::init<>())
         .def_static(
             "from_arrays",
-            [](py::array P, py::array C) { return with_points_and_cells<HexahedralMeshObject>(P, C, CellType::Hexahedron, "HexahedralMesh"); },
+            [](py::object P, py::object C) { return with_points_and_cells<HexahedralMeshObject>(P, C, CellType::Hexahedron, "HexahedralMesh"); },
             py::arg("points"), py::arg("cells"), "From points (n, 3) and cells (c, 8). Copies the data.")
         .def_property_readonly(
             "cells",
@@ -510,6 +517,44 @@ void bind_volume(py::module_& m) {
                 return index_view(cv, cv->vertices, {py::ssize_t(cv->n_cells()), 8});
             },
             "(c, 8) int32 vertex indices of the cells, read-only.");
+
+    // The encode/decode hooks for the script log's scene.add lines (serialize.py).
+    m.def(
+        "_volume_encode",
+        [](VM& o) {
+            const EncodedObject e = encode_volume_mesh(live(o));
+            py::dict arrays, attributes;
+            for (const auto& [k, a] : e.arrays) arrays[py::str(k)] = from_array(a);
+            for (const auto& [k, v] : e.attributes) attributes[py::str(k)] = from_value(std::visit([](const auto& x) { return Value(x); }, v), nullptr);
+            return py::make_tuple(e.type, arrays, attributes);
+        },
+        py::arg("obj"));
+    m.def(
+        "_volume_decode",
+        [](const std::string& type, py::dict arrays, py::dict attributes) {
+            EncodedObject e;
+            e.type = type;
+            for (auto [k, v] : arrays) e.arrays[k.cast<std::string>()] = to_array(py::array::ensure(v));
+            for (auto [k, v] : attributes) {
+                const Value x = to_value(v);
+                Scalar s;
+                std::visit([&](const auto& y) {
+                    using Y = std::decay_t<decltype(y)>;
+                    if constexpr (std::is_same_v<Y, bool> || std::is_same_v<Y, int64_t> || std::is_same_v<Y, double> ||
+                                  std::is_same_v<Y, std::string>)
+                        s = y;
+                }, x);
+                e.attributes[k.cast<std::string>()] = s;
+            }
+            std::unique_ptr<DataObject> obj;
+            try {
+                obj = decode_volume_mesh(e);
+            } catch (const InvalidInput& err) {
+                throw py::value_error(err.what());
+            }
+            return std::shared_ptr<DataObject>(std::move(obj));
+        },
+        py::arg("type"), py::arg("arrays"), py::arg("attributes"));
 }
 
 }  // namespace of::py_bind

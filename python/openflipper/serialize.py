@@ -67,7 +67,12 @@ def _arrays_of(obj: _core.DataObject) -> dict[str, np.ndarray]:
 def encode_object(obj: _core.DataObject) -> str:
     """A Python expression that rebuilds ``obj``'s data exactly."""
     buf = io.BytesIO()
-    np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **_arrays_of(obj))
+    if isinstance(obj, _core.VolumeMesh):  # its type's encode hook: arrays and attributes
+        _, arrays, attributes = _core._volume_encode(obj)
+        np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name),
+                 **{f"varray:{k}": v for k, v in arrays.items()}, **{f"vattr:{k}": np.array(v) for k, v in attributes.items()})
+    else:
+        np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **_arrays_of(obj))
     text = base64.b64encode(zlib.compress(buf.getvalue(), _LEVEL)).decode("ascii")
     return f"of.decode_object('{text}')"
 
@@ -77,7 +82,10 @@ def decode_object(text: str) -> _core.DataObject:
     raw = zlib.decompress(base64.b64decode(text))
     data = np.load(io.BytesIO(raw), allow_pickle=False)
     type_name = str(data["type"])
-    if type_name == "PointCloud":
+    if any(k.startswith("varray:") for k in data.files):
+        obj = _core._volume_decode(type_name, {k[7:]: data[k] for k in data.files if k.startswith("varray:")},
+                                   {k[6:]: data[k].item() for k in data.files if k.startswith("vattr:")})
+    elif type_name == "PointCloud":
         obj = _core.PointCloud.from_arrays(
             data["points"],
             normals=data["normals"] if "normals" in data else None,

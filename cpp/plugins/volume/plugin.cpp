@@ -92,7 +92,7 @@ Value color_by_quality(FunctionCall& c) {
 
 Value color_by_property(FunctionCall& c) {
     VolumeMeshObject& vm = volume_arg(c, "volume.color_by_property");
-    const std::string name = c.get_string("name");
+    const std::string name = c.get_string("property");
     const Property* p = vm.properties().find(Entity::Cell, name);
     if (!p) {
         std::string known;
@@ -193,7 +193,7 @@ void init(PluginContext& ctx) {
     ctx.add_function(spec("color_by_property",
                           "Colors each cell by a numeric cell property (one component of it) through the viridis color map. "
                           "Undoable.",
-                          {required_param("name", ValueType::String, "cell property name"),
+                          {required_param("property", ValueType::String, "cell property name"),
                            param("component", ValueType::Int, "component of a vector property", int64_t(0)).at_least(0),
                            param("min", ValueType::Double, "value shown darkest"), param("max", ValueType::Double, "value shown brightest")},
                           color_by_property));

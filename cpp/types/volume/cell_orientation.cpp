@@ -120,10 +120,7 @@ size_t orient_cells(const IndexArray& face_offsets, const IndexArray& face_verti
     parallel_for_each(nc, [&](size_t c) {
         int32_t* hs = cell_halffaces.data() + cell_offsets[c];
         const size_t n = size_t(cell_offsets[c + 1] - cell_offsets[c]);
-        if (consistent(cf, hs, n)) {
-            if (make_inward(cf, hs, n, points)) ++changed;
-            return;
-        }
+        if (consistent(cf, hs, n)) return;
         if (orient(cf, hs, n, points)) {
             ++changed;
         } else {
@@ -134,6 +131,26 @@ size_t orient_cells(const IndexArray& face_offsets, const IndexArray& face_verti
     });
     if (bad.load() < nc)
         throw InvalidInput("cell " + std::to_string(bad.load()) + " is not closed: some edge of its faces is not shared by exactly two of them");
+    // Cells left pointing out of themselves that claim a half-face another
+    // cell has: turn them (repeat, as a turn can free or claim others).
+    size_t nh = 0;
+    for (int32_t h : cell_halffaces) nh = std::max(nh, size_t(h) + 1);
+    for (bool again = true; again;) {
+        again = false;
+        std::vector<int32_t> owner(nh + 1, kNone);
+        std::vector<uint8_t> conflicted(nc, 0);
+        for (size_t c = 0; c < nc; ++c)
+            for (int32_t k = cell_offsets[c]; k < cell_offsets[c + 1]; ++k) {
+                int32_t& o = owner[size_t(cell_halffaces[size_t(k)])];
+                if (o != kNone) conflicted[c] = conflicted[size_t(o)] = 1;
+                o = int32_t(c);
+            }
+        for (size_t c = 0; c < nc; ++c) {
+            if (!conflicted[c]) continue;
+            int32_t* hs = cell_halffaces.data() + cell_offsets[c];
+            if (make_inward(cf, hs, size_t(cell_offsets[c + 1] - cell_offsets[c]), points)) ++changed, again = true;
+        }
+    }
     return changed.load();
 }
 

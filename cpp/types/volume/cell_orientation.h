@@ -11,7 +11,10 @@
 namespace of::volume {
 
 // Fixes cell_halffaces in place for every cell that does not close with
-// consistent, inward orientation; returns how many cells changed. Throws
+// consistent orientation (turning it into the cell), then turns consistent
+// cells that point out of themselves where that makes two cells claim one
+// half-face (cells inverted on their own are kept: info reports them);
+// returns how many cells changed. Throws
 // InvalidInput naming a cell whose faces do not close even as an
 // unoriented surface (an edge used by other than two of its faces).
 size_t orient_cells(const IndexArray& face_offsets, const IndexArray& face_vertices, const IndexArray& cell_offsets,

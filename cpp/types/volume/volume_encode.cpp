@@ -1,5 +1,6 @@
 #include "openflipper/types/volume/volume_encode.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "openflipper/core/errors.h"
@@ -110,14 +111,10 @@ EncodedObject encode_volume_mesh(const VolumeMeshObject& vm) {
         e.arrays["cell_colors"] = NdArray::copy_of(vm.cell_colors().data(), {int64_t(vm.cell_colors().size() / 4), 4});
         e.attributes["colored_by"] = vm.colored_by();
     }
-    auto& mutable_vm = const_cast<VolumeMeshObject&>(vm);
     for (Entity s_e : kSelectable) {
-        const size_t n = vm.entity_count(s_e);
-        const uint8_t* m = mutable_vm.selection_data(s_e);
-        bool any = false;
-        for (size_t i = 0; i < n && !any; ++i) any = m[i] != 0;
-        if (!any) continue;
-        std::vector<uint8_t> bytes(m, m + n);
+        const std::vector<uint8_t>& bytes = vm.selection_mask(s_e);
+        const size_t n = bytes.size();
+        if (std::find(bytes.begin(), bytes.end(), uint8_t(1)) == bytes.end()) continue;
         e.arrays[std::string("selection.") + entity_plural(s_e)] = NdArray::from_bytes(
             DType::Bool, {int64_t(n)}, std::vector<std::byte>(reinterpret_cast<const std::byte*>(bytes.data()),
                                                                 reinterpret_cast<const std::byte*>(bytes.data()) + n));

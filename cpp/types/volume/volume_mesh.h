@@ -113,6 +113,8 @@ public:
 
     // Selection masks, one byte per element (0 or 1), sized on first use.
     uint8_t* selection_data(volume::Entity e);  // Vertex, Edge, Face or Cell
+    // The mask as it is now (empty until first used; sizes nothing).
+    const std::vector<uint8_t>& selection_mask(volume::Entity e) const { return selection_[size_t(e)]; }
 
     // -- DataObject ----------------------------------------------------------------
     BoundingBox bounding_box() const override;
