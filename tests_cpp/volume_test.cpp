@@ -248,10 +248,13 @@ TEST(CellShapes, TuplesComeBackFromTheirFacesInAnyFaceOrder) {
             }
         }
     }
-    // Faces that do not close are refused.
-    std::vector<std::array<int32_t, 4>> open = {{0, 1, 2, 0}, {0, 2, 3, 0}, {0, 3, 1, 0}, {1, 2, 3, 0}};
+    // A face the other way round (a neighbour's view) still gives the tuple back; faces that are no tet do not.
+    std::vector<std::array<int32_t, 4>> turned = {{0, 1, 2, 0}, {0, 2, 3, 0}, {0, 3, 1, 0}, {1, 2, 3, 0}};
     std::array<int32_t, 4> t;
-    EXPECT_FALSE(tet_from_faces(std::span<const std::array<int32_t, 4>, 4>(open.data(), 4), t));
+    ASSERT_TRUE(tet_from_faces(std::span<const std::array<int32_t, 4>, 4>(turned.data(), 4), t));
+    EXPECT_EQ(t, (std::array<int32_t, 4>{0, 1, 2, 3}));
+    std::vector<std::array<int32_t, 4>> twice = {{0, 1, 2, 0}, {0, 2, 3, 0}, {0, 3, 1, 0}, {0, 1, 2, 0}};
+    EXPECT_FALSE(tet_from_faces(std::span<const std::array<int32_t, 4>, 4>(twice.data(), 4), t));
 }
 
 TEST(VolumeMesh, CheckedSpecializationsRefuseOtherCells) {

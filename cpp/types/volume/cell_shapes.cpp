@@ -34,18 +34,6 @@ bool closes(std::span<const std::array<int32_t, 4>, N> loops, int size) {
     return true;
 }
 
-// Parity of the permutation taking a to b (same four values): true when even.
-bool even_permutation(std::array<int32_t, 4> a, const std::array<int32_t, 4>& b) {
-    int swaps = 0;
-    for (size_t i = 0; i < 4; ++i)
-        for (size_t j = i; j < 4; ++j)
-            if (a[j] == b[i]) {
-                if (j != i) std::swap(a[i], a[j]), ++swaps;
-                break;
-            }
-    return swaps % 2 == 0;
-}
-
 }  // namespace
 
 const CellShapeInfo* cell_shape(CellType t) {
@@ -71,37 +59,50 @@ const CellShapeInfo* cell_shape(uint8_t vtk_code) {
 const CellShapeInfo& tetrahedron() { return kTet; }
 const CellShapeInfo& hexahedron() { return kHex; }
 
-bool tet_from_faces(std::span<const std::array<int32_t, 4>, 4> loops, std::array<int32_t, 4>& tet) {
-    if (!closes(loops, 3)) return false;
-    const auto missing = [&](size_t k, int32_t& out) {
-        int found = 0;
-        for (size_t g = 0; g < 4; ++g) {
-            if (g == k) continue;
-            for (size_t j = 0; j < 3; ++j) {
-                const int32_t v = loops[g][j];
-                if (std::find(loops[k].begin(), loops[k].begin() + 3, v) == loops[k].begin() + 3) {
-                    if (found && v != out) return false;
-                    out = v, found = 1;
-                }
-            }
+namespace {
+
+// +1 when loop (n vertices) is the cycle want, -1 when it is want reversed, 0 otherwise.
+int same_cycle(const std::array<int32_t, 4>& loop, const std::array<int32_t, 4>& want, size_t n) {
+    for (size_t r = 0; r < n; ++r) {
+        bool fwd = true, back = true;
+        for (size_t i = 0; i < n; ++i) {
+            fwd &= loop[(r + i) % n] == want[i];
+            back &= loop[(r + n - i) % n] == want[i];
         }
-        return found == 1;
-    };
-    std::array<int32_t, 4> missed{};
-    for (size_t k = 0; k < 4; ++k)
-        if (!missing(k, missed[k])) return false;
-    for (size_t i = 0; i < 4; ++i)
-        for (size_t j = i + 1; j < 4; ++j)
-            if (missed[i] == missed[j]) return false;
-    // Faces k = 0..3 miss vertices 3, 1, 2, 0 of the tuple (see kTet).
-    const std::array<int32_t, 4> by_missing{missed[3], missed[1], missed[2], missed[0]};
-    // Face 0 seen from its cell (normal inward), then the vertex it misses, is a positive tet.
-    const std::array<int32_t, 4> from_loop{loops[0][0], loops[0][1], loops[0][2], missed[0]};
-    tet = even_permutation(by_missing, from_loop) ? by_missing : from_loop;
+        if (fwd) return 1;
+        if (back) return -1;
+    }
+    return 0;
+}
+
+// How the loops sit against shape s's faces of tuple t: +1 all as the
+// table has them, -1 all reversed, 0 mixed; -2 when a face differs.
+template <size_t N>
+int vote(std::span<const std::array<int32_t, 4>, N> loops, const CellShapeInfo& s, const int32_t* t) {
+    int plus = 0, minus = 0;
+    for (size_t k = 0; k < N; ++k) {
+        std::array<int32_t, 4> want{};
+        for (size_t i = 0; i < s.face_size[k]; ++i) want[i] = t[s.faces[k][i]];
+        const int m = same_cycle(loops[k], want, s.face_size[k]);
+        if (m == 0) return -2;
+        (m > 0 ? plus : minus)++;
+    }
+    return minus == 0 ? 1 : plus == 0 ? -1 : 0;
+}
+
+template <size_t N>
+bool distinct_in_each(std::span<const std::array<int32_t, 4>, N> loops, size_t n) {
+    for (const auto& l : loops)
+        for (size_t i = 0; i < n; ++i)
+            for (size_t j = i + 1; j < n; ++j)
+                if (l[i] == l[j]) return false;
     return true;
 }
 
-bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array<int32_t, 8>& hex) {
+bool contains(const std::array<int32_t, 4>& l, size_t n, int32_t v) { return std::find(l.begin(), l.begin() + std::ptrdiff_t(n), v) != l.begin() + std::ptrdiff_t(n); }
+
+// The loop-based rebuild of a hex whose faces run consistently (any face order).
+bool hex_from_loops(std::span<const std::array<int32_t, 4>, 6> loops, std::array<int32_t, 8>& hex) {
     if (!closes(loops, 4)) return false;
     // Half-face 1 is the bottom, (0 1 2 3) seen from inside.
     const auto& b = loops[1];
@@ -132,12 +133,71 @@ bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array
     // The face left over is the top, 4 7 6 5 in some rotation.
     for (size_t g = 0; g < 6; ++g) {
         if (used[g]) continue;
-        for (size_t r = 0; r < 4; ++r)
-            if (loops[g][r] == hex[4])
-                return loops[g][(r + 1) % 4] == hex[7] && loops[g][(r + 2) % 4] == hex[6] && loops[g][(r + 3) % 4] == hex[5];
-        return false;
+        return same_cycle(loops[g], {hex[4], hex[7], hex[6], hex[5]}, 4) == 1;
     }
     return false;
+}
+
+}  // namespace
+
+// The tuple comes from the faces' vertex sets (face k misses tuple vertex
+// 3, 1, 2, 0), which gives a written tuple back whatever the faces'
+// orientation; faces that all run the other way round (another program's
+// orientation of the same cell) give the tuple their orientation says.
+bool tet_from_faces(std::span<const std::array<int32_t, 4>, 4> loops, std::array<int32_t, 4>& tet) {
+    if (!distinct_in_each(loops, 3)) return false;
+    std::array<int32_t, 4> all{};
+    size_t n = 0;
+    for (const auto& l : loops)
+        for (size_t i = 0; i < 3; ++i) {
+            if (std::find(all.begin(), all.begin() + std::ptrdiff_t(n), l[i]) != all.begin() + std::ptrdiff_t(n)) continue;
+            if (n == 4) return false;
+            all[n++] = l[i];
+        }
+    if (n != 4) return false;
+    std::array<int32_t, 4> missed{};
+    for (size_t k = 0; k < 4; ++k) {
+        int found = 0;
+        for (int32_t v : all)
+            if (!contains(loops[k], 3, v)) missed[k] = v, ++found;
+        if (found != 1) return false;
+    }
+    for (size_t i = 0; i < 4; ++i)
+        for (size_t j = i + 1; j < 4; ++j)
+            if (missed[i] == missed[j]) return false;
+    const std::array<int32_t, 4> t{missed[3], missed[1], missed[2], missed[0]};
+    const int v = vote(loops, tetrahedron(), t.data());
+    // All reversed: face 0 seen from its cell, then the vertex it misses, is the positive tet.
+    tet = v == -1 ? std::array<int32_t, 4>{loops[0][0], loops[0][1], loops[0][2], missed[0]} : t;
+    return v != -2;
+}
+
+// By vertex sets as for tets when the faces come in opposite pairs (top,
+// bottom, front, back, left, right: vertex 0 is on faces 1, 2 and 4, ...),
+// else rebuilt from the loops of a consistently oriented cell.
+bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array<int32_t, 8>& hex) {
+    if (!distinct_in_each(loops, 4)) return false;
+    static const int kOn[8][3] = {{1, 2, 4}, {1, 2, 5}, {1, 5, 3}, {1, 3, 4}, {0, 2, 4}, {0, 2, 5}, {0, 5, 3}, {0, 3, 4}};
+    std::array<int32_t, 8> t{};
+    bool sets = true;
+    for (size_t i = 0; i < 8 && sets; ++i) {
+        int found = 0;
+        for (int32_t v : loops[size_t(kOn[i][0])])
+            if (contains(loops[size_t(kOn[i][1])], 4, v) && contains(loops[size_t(kOn[i][2])], 4, v)) t[i] = v, ++found;
+        sets = found == 1;
+    }
+    for (size_t i = 0; i < 8 && sets; ++i)
+        for (size_t j = i + 1; j < 8; ++j) sets &= t[i] != t[j];
+    const int v = sets ? vote(loops, hexahedron(), t.data()) : -2;
+    if (v == 1 || v == 0) {
+        hex = t;
+        return true;
+    }
+    if (v == -1) {  // mirrored: the other way up
+        hex = {t[4], t[5], t[6], t[7], t[0], t[1], t[2], t[3]};
+        return true;
+    }
+    return hex_from_loops(loops, hex);
 }
 
 }  // namespace of::volume

@@ -55,12 +55,13 @@ inline int face_corners(const CellShapeInfo& s) {
 }
 
 // A cell's vertex tuple from its half-faces, each given as its vertex loop
-// as the cell's half-face (normal into the cell). Inverse of the shape's face table: a
-// tuple whose faces are written and read back comes out unchanged. For
-// faces in another order (other programs' files) the tuple is rebuilt from
-// the loops and their orientation. Returns false when the faces do not
-// make a cell of that shape (wrong sizes, faces that do not close).
-// loops[k] holds face_size vertices of half-face k.
+// as the cell's half-face (normal into the cell). Inverse of the shape's
+// face table: a tuple whose faces are written and read back comes out
+// unchanged, whatever the faces' orientation (a cell meeting an inverted
+// neighbour may see a shared face the other way round). For faces in
+// another order (other programs' files) the tuple follows the faces'
+// orientation. Returns false when the faces do not make a cell of that
+// shape. loops[k] holds face_size vertices of half-face k.
 bool tet_from_faces(std::span<const std::array<int32_t, 4>, 4> loops, std::array<int32_t, 4>& tet);
 bool hex_from_faces(std::span<const std::array<int32_t, 4>, 6> loops, std::array<int32_t, 8>& hex);
 

@@ -94,34 +94,48 @@ void cell_edges(const Faces& f, size_t c, std::vector<std::pair<int32_t, int32_t
     std::sort(back.begin(), back.end());
 }
 
-// Every cell's faces must close up into a consistently oriented surface.
-// Throws InvalidInput naming the first open cell and an open edge.
-void check_cells_closed(const Faces& f) {
+// Every cell's faces must close up: each edge of its faces used by exactly
+// two of them (throws InvalidInput naming the first open cell and edge).
+// Returns how many cells close only with some face the wrong way round.
+size_t check_cells_closed(const Faces& f) {
     const size_t nc = f.n_cells();
-    std::atomic<size_t> first_open{nc};
+    std::atomic<size_t> first_open{nc}, inconsistent{0};
     parallel_for_each(nc, [&](size_t c) {
         std::vector<std::pair<int32_t, int32_t>> out, back;
         cell_edges(f, c, out, back);
         if (out == back) return;
+        std::vector<std::pair<int32_t, int32_t>> undirected(out);
+        for (auto& e : undirected)
+            if (e.first > e.second) std::swap(e.first, e.second);
+        std::sort(undirected.begin(), undirected.end());
+        bool twice = undirected.size() % 2 == 0;
+        for (size_t i = 0; twice && i < undirected.size(); i += 2)
+            twice = undirected[i] == undirected[i + 1] && (i + 2 >= undirected.size() || undirected[i + 2] != undirected[i]);
+        if (twice) {
+            ++inconsistent;
+            return;
+        }
         size_t cur = first_open.load();
         while (c < cur && !first_open.compare_exchange_weak(cur, c)) {
         }
     });
     const size_t c = first_open.load();
-    if (c == nc) return;
+    if (c == nc) return inconsistent.load();
     std::vector<std::pair<int32_t, int32_t>> out, back;
     cell_edges(f, c, out, back);
+    std::vector<std::pair<int32_t, int32_t>> undirected(out);
+    for (auto& e : undirected)
+        if (e.first > e.second) std::swap(e.first, e.second);
+    std::sort(undirected.begin(), undirected.end());
     std::pair<int32_t, int32_t> open{-1, -1};
-    for (auto e : out) {
-        const auto in_out = std::equal_range(out.begin(), out.end(), e);
-        const auto in_back = std::equal_range(back.begin(), back.end(), e);
-        if (in_out.second - in_out.first != in_back.second - in_back.first) {
+    for (auto e : undirected)
+        if (std::count(undirected.begin(), undirected.end(), e) != 2) {
             open = e;
             break;
         }
-    }
     throw InvalidInput("cell " + std::to_string(c) + " is not closed: the edge " + std::to_string(open.first) + "-" +
-                       std::to_string(open.second) + " of its faces has no partner running the other way");
+                       std::to_string(open.second) + " belongs to " +
+                       std::to_string(std::count(undirected.begin(), undirected.end(), open)) + " of its faces (needs 2)");
 }
 
 }  // namespace
@@ -245,7 +259,7 @@ Faces faces_from_loops(IndexArray face_offsets, IndexArray face_vertices, IndexA
             owner = int32_t(c);
         }
     }
-    check_cells_closed(f);
+    f.orientation_conflicts = check_cells_closed(f);
     return f;
 }
 

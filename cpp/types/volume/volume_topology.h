@@ -50,8 +50,9 @@ struct Faces {
     IndexArray cell_offsets;    // C + 1 into cell_halffaces
     IndexArray cell_halffaces;  // half-faces of each cell (normals into the cell)
     IndexArray halfface_cell;   // 2F: the cell on each half-face, or kNone
-    // Found while building from cell vertices (the input is kept as it is):
-    size_t orientation_conflicts = 0;  // faces whose two cells both list them the same way round
+    // Found while building (the input is kept as it is):
+    size_t orientation_conflicts = 0;  // from cell vertices: faces whose two cells both list them the same way
+                                       // round; from given faces: cells with a face the wrong way round
     size_t non_manifold_faces = 0;     // faces of more than two cells (split into several faces)
 
     size_t n_faces() const { return face_offsets.empty() ? 0 : face_offsets.size() - 1; }
@@ -84,8 +85,10 @@ struct Edges {
 Faces faces_from_cells(const CellVertices& cells, size_t n_vertices);
 
 // Faces as a file gives them: vertex loops and cells as half-face lists.
-// Checks indices and that no half-face belongs to two cells; throws
-// InvalidInput naming the face or cell.
+// Checks indices, that no half-face belongs to two cells and that each
+// cell's faces close up (every edge in two of them); throws InvalidInput
+// naming the face or cell. Cells that close with a face the wrong way
+// round are kept and counted in orientation_conflicts.
 Faces faces_from_loops(IndexArray face_offsets, IndexArray face_vertices, IndexArray cell_offsets,
                        IndexArray cell_halffaces, size_t n_vertices);
 
