@@ -142,7 +142,6 @@ const char* MshReader::elements_binary(const char* b) {
     const uint64_t total = r.read<uint64_t>("the element count");
     r.skip(16, "the element tag range");
     uint64_t seen = 0;
-    std::vector<int64_t> records;
     for (uint64_t blk = 0; blk < blocks; ++blk) {
         const int32_t dim = r.read<int32_t>("an element block's dimension");
         const int32_t entity = r.read<int32_t>("an element block's entity");
@@ -153,9 +152,9 @@ const char* MshReader::elements_binary(const char* b) {
         const size_t stride = 1 + size_t(t->nodes);
         r.need(8 * stride * n, "an element block");
         const char* p = r.pos();
-        records.resize(n * stride);
-        parallel_for_each(n * stride, [&](size_t i) { records[i] = int64_t(load_value<uint64_t>(p + 8 * i, big_endian_)); });
-        add_block(*t, n, records.data(), stride, physical_of(dim, entity), entity, p);
+        const bool big = big_endian_;
+        add_block(*t, n, [p, stride, big](size_t el, size_t k) { return int64_t(load_value<uint64_t>(p + 8 * (el * stride + k), big)); },
+                  physical_of(dim, entity), entity, p);
         r.skip(8 * stride * n);
         seen += n;
     }

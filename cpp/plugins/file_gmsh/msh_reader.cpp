@@ -47,6 +47,23 @@ const char* find_section_end(const char* p, const char* end) {
 
 }  // namespace
 
+void NodeIndex::compact(size_t n) {
+    if (n == 0 || sparse_.size() || dense_.empty()) return;
+    int64_t first = -1;
+    for (size_t t = 0; t < dense_.size(); ++t)
+        if (dense_[t] >= 0) {
+            first = int64_t(t);
+            break;
+        }
+    if (first < 0 || size_t(first) + n > dense_.size()) return;
+    for (size_t i = 0; i < n; ++i)
+        if (dense_[size_t(first) + i] != int32_t(i)) return;
+    for (size_t t = size_t(first) + n; t < dense_.size(); ++t)
+        if (dense_[t] >= 0) return;
+    first_ = first, run_ = int64_t(n);
+    dense_ = {};
+}
+
 void NodeIndex::add(int64_t tag, int32_t index) {
     if (tag >= 0 && size_t(tag) < dense_.size())
         dense_[size_t(tag)] = index;
@@ -98,6 +115,7 @@ VolumeData MshReader::read() {
             const std::string want = "$End" + name;
             if (size_t(end - q) < want.size() || std::memcmp(q, want.data(), want.size()) != 0)
                 fail_byte(q, "$" + name + ": expected " + want + " after the data (the counts disagree with the data)");
+            if (name == "Nodes") nodes_.compact(d_.n_vertices());
             have_nodes_ |= name == "Nodes";
             have_elements |= name == "Elements";
             p = next_line(q, end);
@@ -110,6 +128,7 @@ VolumeData MshReader::read() {
             d_.warnings.push_back("$" + name + " ends with '" + closing + "', read as $End" + name);
         if (name == "Nodes") {
             nodes_ascii(body, e);
+            nodes_.compact(d_.n_vertices());
             have_nodes_ = true;
         } else if (name == "Elements") {
             elements_ascii(body, e);
@@ -314,47 +333,6 @@ void MshReader::add_element(const ElementType& t, const int64_t* node_tags, int3
     }
 }
 
-void MshReader::add_block(const ElementType& t, size_t n, const int64_t* records, size_t stride, int32_t physical,
-                          int32_t geometrical, const char* where) {
-    note_type(t, n);
-    if (t.dim < 2 || n == 0) return;
-    std::vector<int32_t> v(n * size_t(t.corners));
-    std::atomic<size_t> bad{n};
-    parallel_for_each(n, [&](size_t e) {
-        for (size_t k = 0; k < size_t(t.corners); ++k) {
-            const int32_t i = nodes_.find(records[e * stride + 1 + k]);
-            if (i < 0) {
-                size_t cur = bad.load();
-                while (e < cur && !bad.compare_exchange_weak(cur, e)) {
-                }
-            }
-            v[e * size_t(t.corners) + k] = i;
-        }
-    });
-    if (const size_t e = bad.load(); e < n) {
-        for (size_t k = 0; k < size_t(t.corners); ++k)
-            if (nodes_.find(records[e * stride + 1 + k]) < 0)
-                fail(where, "element " + std::to_string(records[e * stride]) + " uses node " +
-                                std::to_string(records[e * stride + 1 + k]) + ", which $Nodes does not list");
-    }
-    auto& phys = t.dim == 3 ? cell_physical_ : surface_physical_;
-    auto& geom = t.dim == 3 ? cell_geometrical_ : surface_geometrical_;
-    auto& tags = t.dim == 3 ? cell_tags_ : surface_tags_;
-    phys.insert(phys.end(), n, physical);
-    geom.insert(geom.end(), n, geometrical);
-    for (size_t e = 0; e < n; ++e) tags.push_back(records[e * stride]);
-    if (t.dim == 3) {
-        CellBlock& blk = d_.block(t.cell);
-        blk.vertices.insert(blk.vertices.end(), v.begin(), v.end());
-    } else {
-        for (size_t e = 0; e < n; ++e) {
-            d_.surface.vertices.insert(d_.surface.vertices.end(), v.begin() + std::ptrdiff_t(e * size_t(t.corners)),
-                                       v.begin() + std::ptrdiff_t((e + 1) * size_t(t.corners)));
-            d_.surface.offsets.push_back(int32_t(d_.surface.vertices.size()));
-        }
-    }
-}
-
 void MshReader::elements_ascii(const char* b, const char* e) {
     const auto nums = parse_integers(path_, file_.data(), b, e);
     const auto at = [&](size_t i) { return token_position(b, e, i); };
@@ -399,7 +377,8 @@ void MshReader::elements_ascii(const char* b, const char* e) {
         i += 4;
         const size_t stride = 1 + size_t(t->nodes);
         if (i + n * stride > nums.size()) fail(e, "$Elements: block " + std::to_string(blk + 1) + " ends early");
-        add_block(*t, n, &nums[i], stride, physical_of(dim, entity), entity, at(i));
+        const int64_t* rec = &nums[i];
+        add_block(*t, n, [rec, stride](size_t el, size_t k) { return rec[el * stride + k]; }, physical_of(dim, entity), entity, at(i));
         i += n * stride;
         seen += n;
     }

@@ -7,7 +7,6 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -50,26 +49,45 @@ int64_t exclusive_scan(size_t n, Value&& value, IndexArray& out) {
     return sums[chunks];
 }
 
-// Items 0..n-1 grouped by key(i) in [0, n_keys): items of key k are
-// items[start[k] .. start[k + 1]), in ascending order.
+// Items 0..n-1 grouped by key(i) in [0, n_keys): out[start[k] ..
+// start[k + 1]) holds make(i) for the items of key k, in ascending i. A
+// counting sort in chunks, each with its own counters (no atomics, no sort
+// per key: a chunk's items land in order after the lower chunks' ones).
+// Moving make(i) rather than i lets a pass over a key's items read them in
+// a row instead of jumping through the input.
+template <class T, class Key, class Make>
+void bucket_values(size_t n, size_t n_keys, Key&& key, Make&& make, IndexArray& start, std::vector<T, ArrayAllocator<T>>& out) {
+    // At most 2 counters per item in all (meshes with few items per key get fewer chunks).
+    const size_t chunks = std::max<size_t>(1, std::min(of::detail::chunk_count(n, 1 << 15, 2), 2 * n / std::max<size_t>(n_keys, 1)));
+    const auto chunk_of = [&](size_t c) { return std::pair{n * c / chunks, n * (c + 1) / chunks}; };
+    // counts[k * chunks + c]: items of key k in chunk c (key-major, so the scan below is one pass).
+    std::vector<int32_t> counts(n_keys * chunks, 0);
+    parallel_for_each(chunks, [&](size_t c) {
+        const auto [b, e] = chunk_of(c);
+        for (size_t i = b; i < e; ++i) ++counts[size_t(key(i)) * chunks + c];
+    }, 1);
+    start.resize(n_keys + 1);
+    int32_t at = 0;
+    for (size_t k = 0; k < n_keys; ++k) {
+        start[k] = at;
+        for (size_t c = 0; c < chunks; ++c) {
+            const int32_t m = counts[k * chunks + c];
+            counts[k * chunks + c] = at;
+            at += m;
+        }
+    }
+    start[n_keys] = at;
+    out.resize(n);
+    parallel_for_each(chunks, [&](size_t c) {
+        const auto [b, e] = chunk_of(c);
+        for (size_t i = b; i < e; ++i) out[size_t(counts[size_t(key(i)) * chunks + c]++)] = make(i);
+    }, 1);
+}
+
+// The items themselves, grouped by key.
 template <class Key>
 void bucket_by_key(size_t n, size_t n_keys, Key&& key, IndexArray& start, IndexArray& items) {
-    std::vector<int32_t> count(n_keys + 1, 0);
-    parallel_for_each(n, [&](size_t i) {
-        std::atomic_ref<int32_t>(count[size_t(key(i))]).fetch_add(1, std::memory_order_relaxed);
-    });
-    start.resize(n_keys + 1);
-    int32_t s = 0;
-    for (size_t k = 0; k < n_keys; ++k) start[k] = s, s += count[k];
-    start[n_keys] = s;
-    for (size_t k = 0; k < n_keys; ++k) count[k] = start[k];
-    items.resize(n);
-    parallel_for_each(n, [&](size_t i) {
-        const int32_t pos = std::atomic_ref<int32_t>(count[size_t(key(i))]).fetch_add(1, std::memory_order_relaxed);
-        items[size_t(pos)] = int32_t(i);
-    });
-    parallel_for_each(
-        n_keys, [&](size_t k) { std::sort(items.begin() + start[k], items.begin() + start[k + 1]); }, 1024);
+    bucket_values(n, n_keys, key, [](size_t i) { return int32_t(i); }, start, items);
 }
 
 }  // namespace of::volume::detail

@@ -13,7 +13,7 @@
 
 namespace of::volume {
 
-using detail::bucket_by_key;
+using detail::bucket_values;
 using detail::exclusive_scan;
 using detail::parallel_for_each;
 
@@ -34,12 +34,14 @@ namespace {
 constexpr int32_t kPad = std::numeric_limits<int32_t>::max();
 
 // A face's vertex set up to orientation: its loop rotated to start at the
-// lowest vertex, then read in the direction whose second vertex is lower.
+// lowest vertex, then read in the direction whose second vertex is lower;
+// packed two vertices to a word so keys compare as two integers.
 struct FaceKey {
-    std::array<int32_t, 4> v{};
-    bool reversed = false;  // the loop had to be read backwards
-    bool operator<(const FaceKey& o) const { return v < o.v; }
-    bool same_face(const FaceKey& o) const { return v == o.v; }
+    uint64_t hi = 0, lo = 0;  // (v0, v1), (v2, v3 or kPad)
+    bool reversed = false;    // the loop had to be read backwards
+    int32_t lowest() const { return int32_t(hi >> 32); }
+    size_t size() const { return uint32_t(lo) == uint32_t(kPad) ? 3 : 4; }
+    bool same_face(const FaceKey& o) const { return hi == o.hi && lo == o.lo; }
 };
 
 FaceKey face_key(const int32_t* loop, size_t n) {
@@ -47,9 +49,11 @@ FaceKey face_key(const int32_t* loop, size_t n) {
     for (size_t i = 1; i < n; ++i)
         if (loop[i] < loop[m]) m = i;
     FaceKey k;
-    k.v.fill(kPad);
     k.reversed = loop[(m + n - 1) % n] < loop[(m + 1) % n];
-    for (size_t i = 0; i < n; ++i) k.v[i] = loop[k.reversed ? (m + n - i) % n : (m + i) % n];
+    uint32_t v[4] = {uint32_t(kPad), uint32_t(kPad), uint32_t(kPad), uint32_t(kPad)};
+    for (size_t i = 0; i < n; ++i) v[i] = uint32_t(loop[k.reversed ? (m + n - i) % n : (m + i) % n]);
+    k.hi = uint64_t(v[0]) << 32 | v[1];
+    k.lo = uint64_t(v[2]) << 32 | v[3];
     return k;
 }
 
@@ -156,31 +160,39 @@ Faces faces_from_cells(const CellVertices& cells, size_t n_vertices) {
     }
     const size_t n_slots = size_t(slots.cell_offsets[n_cells]);
 
-    // Slots grouped by their lowest vertex, then equal faces side by side.
-    IndexArray start, items;
-    bucket_by_key(n_slots, n_vertices, [&](size_t s) { return slots.key(s).v[0]; }, start, items);
+    // Each slot's face key, once; then slots grouped by their lowest vertex, equal faces side by side.
+    std::vector<FaceKey, ArrayAllocator<FaceKey>> keys(n_slots);
+    parallel_for_each(n_slots, [&](size_t s) { keys[s] = slots.key(s); });
+    struct Keyed {
+        FaceKey key;
+        int32_t slot;
+    };
+    IndexArray start;
+    std::vector<Keyed, ArrayAllocator<Keyed>> bucketed;
+    bucket_values(n_slots, n_vertices, [&](size_t s) { return keys[s].lowest(); }, [&](size_t s) { return Keyed{keys[s], int32_t(s)}; },
+                  start, bucketed);
     IndexArray owner(n_slots);  // the slot whose face a slot shares, or kNone for the face's first slot
     tbb::combinable<size_t> conflicts, non_manifold;
     parallel_for_each(
         n_vertices,
         [&](size_t b) {
-            const size_t lo = size_t(start[b]), hi = size_t(start[b + 1]);
-            if (lo == hi) return;
-            std::vector<std::pair<FaceKey, int32_t>> group;
-            group.reserve(hi - lo);
-            for (size_t i = lo; i < hi; ++i) group.emplace_back(slots.key(size_t(items[i])), items[i]);
-            std::sort(group.begin(), group.end(), [](const auto& x, const auto& y) {
-                return x.first.v != y.first.v ? x.first.v < y.first.v : x.second < y.second;
+            Keyed* group = bucketed.data() + start[b];
+            const size_t n = size_t(start[b + 1] - start[b]);
+            if (n == 0) return;
+            // Equal faces side by side, each run in slot order.
+            std::sort(group, group + n, [](const Keyed& x, const Keyed& y) {
+                if (x.key.hi != y.key.hi) return x.key.hi < y.key.hi;
+                return x.key.lo != y.key.lo ? x.key.lo < y.key.lo : x.slot < y.slot;
             });
-            for (size_t i = 0; i < group.size();) {
+            for (size_t i = 0; i < n;) {
                 size_t j = i + 1;
-                while (j < group.size() && group[j].first.same_face(group[i].first)) ++j;
+                while (j < n && group[j].key.same_face(group[i].key)) ++j;
                 // Slots i, i+2, ... open faces; each next slot is its partner.
                 for (size_t k = i; k < j; k += 2) {
-                    owner[size_t(group[k].second)] = kNone;
+                    owner[size_t(group[k].slot)] = kNone;
                     if (k + 1 < j) {
-                        owner[size_t(group[k + 1].second)] = group[k].second;
-                        if (group[k + 1].first.reversed == group[k].first.reversed) ++conflicts.local();
+                        owner[size_t(group[k + 1].slot)] = group[k].slot;
+                        if (group[k + 1].key.reversed == group[k].key.reversed) ++conflicts.local();
                     }
                 }
                 if (j - i > 2) ++non_manifold.local();
@@ -197,10 +209,7 @@ Faces faces_from_cells(const CellVertices& cells, size_t n_vertices) {
     parallel_for_each(n_slots, [&](size_t s) {
         if (owner[s] == kNone) opener[size_t(face_of[s])] = int32_t(s);
     });
-    exclusive_scan(size_t(n_faces), [&](size_t fi) {
-        int32_t l[4];
-        return int64_t(slots.loop(size_t(opener[fi]), l));
-    }, f.face_offsets);
+    exclusive_scan(size_t(n_faces), [&](size_t fi) { return int64_t(keys[size_t(opener[fi])].size()); }, f.face_offsets);
     f.face_vertices.resize(size_t(f.face_offsets[size_t(n_faces)]));
     f.cell_halffaces.resize(n_slots);
     f.halfface_cell.resize(2 * size_t(n_faces));
@@ -303,24 +312,22 @@ Edges edges_from_faces(const Faces& faces, size_t n_vertices) {
     });
     const auto from = [&](size_t p) { return faces.face_vertices[p]; };
     const auto to = [&](size_t p) { return faces.face_vertices[size_t(next[p])]; };
-    IndexArray start, items;
-    bucket_by_key(n_corners, n_vertices, [&](size_t p) { return std::min(from(p), to(p)); }, start, items);
+    // Corners grouped by their lowest vertex, with the other vertex for the grouping.
+    IndexArray start;
+    std::vector<std::pair<int32_t, int32_t>, ArrayAllocator<std::pair<int32_t, int32_t>>> bucketed;  // (other vertex, corner)
+    bucket_values(n_corners, n_vertices, [&](size_t p) { return std::min(from(p), to(p)); },
+                  [&](size_t p) { return std::pair{std::max(from(p), to(p)), int32_t(p)}; }, start, bucketed);
     IndexArray owner(n_corners);  // the corner that opened a corner's edge, kNone for openers
     parallel_for_each(
         n_vertices,
         [&](size_t b) {
-            const size_t lo = size_t(start[b]), hi = size_t(start[b + 1]);
-            if (lo == hi) return;
-            std::vector<std::pair<int32_t, int32_t>> group;  // (other vertex, corner)
-            group.reserve(hi - lo);
-            for (size_t i = lo; i < hi; ++i) {
-                const size_t p = size_t(items[i]);
-                group.emplace_back(std::max(from(p), to(p)), int32_t(p));
-            }
-            std::sort(group.begin(), group.end());
-            for (size_t i = 0; i < group.size();) {
+            auto* group = bucketed.data() + start[b];
+            const size_t n = size_t(start[b + 1] - start[b]);
+            if (n == 0) return;
+            std::sort(group, group + n);
+            for (size_t i = 0; i < n;) {
                 size_t j = i + 1;
-                while (j < group.size() && group[j].first == group[i].first) ++j;
+                while (j < n && group[j].first == group[i].first) ++j;
                 owner[size_t(group[i].second)] = kNone;
                 for (size_t k = i + 1; k < j; ++k) owner[size_t(group[k].second)] = group[i].second;
                 i = j;
