@@ -5,17 +5,28 @@
 # Coverage instrumentation only where the fuzzers run (core, types, the
 # readers): the rest of the sanitizer build compiles faster without it.
 foreach(lib of_core of_types of_file_common of_file_obj_io of_file_off_io of_file_ply_io of_file_stl_io of_file_om_io
-            of_file_xyz_io)
+            of_file_xyz_io of_volume of_file_volume_common of_file_medit_io of_file_gmsh_io of_file_vtk_io of_file_ovm_io
+            of_file_hedra_io of_file_abaqus_io)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endforeach()
 
-foreach(reader obj off ply stl om xyz pts)
+# Volume readers: the target is named for the extension (its seeds' folder).
+set(volume_readers mesh:medit msh:gmsh vtk:vtk ovm:ovm ovmb:ovm hedra:hedra inp:abaqus)
+foreach(reader obj off ply stl om xyz pts mesh msh vtk ovm ovmb hedra inp)
   set(lib of_file_${reader}_io)
   if(reader STREQUAL "pts")
     set(lib of_file_xyz_io)
   endif()
+  foreach(pair ${volume_readers})
+    string(REPLACE ":" ";" pair ${pair})
+    list(GET pair 0 ext)
+    list(GET pair 1 plugin)
+    if(reader STREQUAL ext)
+      set(lib of_file_${plugin}_io)
+    endif()
+  endforeach()
   if(TARGET ${lib})
     add_executable(fuzz_${reader} fuzz_${reader}.cpp)
     target_link_libraries(fuzz_${reader} PRIVATE ${lib} of_warnings)
@@ -26,5 +37,6 @@ foreach(reader obj off ply stl om xyz pts)
 endforeach()
 
 add_executable(of_make_seeds make_seeds.cpp)
-target_link_libraries(of_make_seeds PRIVATE of_file_io of_warnings)
+target_link_libraries(of_make_seeds PRIVATE of_file_io of_file_medit_io of_file_gmsh_io of_file_vtk_io of_file_ovm_io
+                      of_file_hedra_io of_file_abaqus_io of_warnings)
 set_target_properties(of_make_seeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)

@@ -3,7 +3,8 @@
 // repository. Each FILE is copied to OUT/<its extension>/ as it is (malformed
 // files too), then, when it loads, written by our writers in every format
 // its type has (OBJ, OFF, PLY binary and ASCII, STL binary and ASCII, OM;
-// XYZ, PTS and PLY for point clouds, and for a mesh's vertices) into
+// XYZ, PTS and PLY for point clouds, and for a mesh's vertices; the volume
+// formats for volume meshes) into
 // OUT/<format>/. Seeds larger than MAX_BYTES are left out: small inputs
 // make fast fuzzing.
 #include <cstdio>
@@ -24,6 +25,13 @@
 #include "openflipper/plugins/file_ply/ply_io.h"
 #include "openflipper/plugins/file_stl/stl_io.h"
 #include "openflipper/plugins/file_xyz/xyz_io.h"
+#include "openflipper/plugins/file_abaqus/abaqus_io.h"
+#include "openflipper/plugins/file_gmsh/msh_io.h"
+#include "openflipper/plugins/file_hedra/hedra_io.h"
+#include "openflipper/plugins/file_medit/medit_io.h"
+#include "openflipper/plugins/file_ovm/ovm_io.h"
+#include "openflipper/plugins/file_vtk/vtk_io.h"
+#include "openflipper/types/volume/volume_mesh.h"
 #include "openflipper/types/point_cloud.h"
 
 namespace fs = std::filesystem;
@@ -36,7 +44,9 @@ using Writer = void (*)(const DataObject&, const std::string&, const FileOptions
 
 const std::map<std::string, Reader> kReaders = {{"obj", io::read_obj}, {"off", io::read_off}, {"ply", io::read_ply},
                                                 {"stl", io::read_stl}, {"om", io::read_om},   {"xyz", io::read_xyz},
-                                                {"pts", io::read_pts}};
+                                                {"pts", io::read_pts},   {"mesh", io::read_medit}, {"msh", io::read_msh},
+                                                {"vtk", io::read_vtk},   {"ovm", io::read_ovm},    {"ovmb", io::read_ovmb},
+                                                {"hedra", io::read_hedra}, {"inp", io::read_inp}};
 
 struct Output {
     const char* ext;
@@ -46,6 +56,9 @@ struct Output {
 const Output kMeshOutputs[] = {{"obj", io::write_obj, true},  {"off", io::write_off, true},  {"ply", io::write_ply, true},
                                {"ply", io::write_ply, false}, {"stl", io::write_stl, true},  {"stl", io::write_stl, false},
                                {"om", io::write_om, true}};
+const Output kVolumeOutputs[] = {{"mesh", io::write_medit, true}, {"msh", io::write_msh, true},  {"msh", io::write_msh, false},
+                                 {"vtk", io::write_vtk, true},    {"vtk", io::write_vtk, false}, {"ovm", io::write_ovm, true},
+                                 {"ovmb", io::write_ovmb, true},  {"hedra", io::write_hedra, true}, {"inp", io::write_inp, true}};
 const Output kCloudOutputs[] = {{"ply", io::write_ply, true}, {"ply", io::write_ply, false}, {"xyz", io::write_xyz, true},
                                 {"pts", io::write_pts, true}};
 
@@ -83,6 +96,21 @@ int main(int argc, char** argv) {
             continue;  // a malformed seed: kept as it is
         }
         const bool cloud = as_point_cloud(obj.get()) != nullptr;
+        if (as_volume_mesh(obj.get())) {  // volume meshes: every volume format that holds their cells
+            for (const Output& o : kVolumeOutputs) {
+                FileOptions opts;
+                opts.binary = o.binary;
+                fs::create_directories(out / o.ext);
+                const fs::path file = out / o.ext / (stem + "_from_" + ext + (o.binary ? "" : "_ascii") + "." + o.ext);
+                try {
+                    o.write(*obj, file.string(), opts);
+                } catch (const InvalidInput&) {
+                    continue;  // polyhedra in an element format
+                }
+                seeds += keep(file, max_bytes);
+            }
+            continue;
+        }
         std::vector<std::pair<const DataObject*, Output>> outputs;
         for (const Output& o : cloud ? std::span<const Output>(kCloudOutputs) : std::span<const Output>(kMeshOutputs))
             outputs.push_back({obj.get(), o});

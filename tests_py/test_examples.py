@@ -16,3 +16,15 @@ def test_tour_runs_and_replays_exactly(tmp_path):
     assert "replayed scene matches bit for bit: True" in r.stdout
     for ext in ("ply", "obj", "off", "stl", "om"):
         assert (tmp_path / f"spot.{ext}").stat().st_size > 0
+
+
+def test_volume_example_runs(tmp_path):
+    r = subprocess.run([sys.executable, str(EXAMPLES / "volume_mesh.py"), str(tmp_path)], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "loaded bunny_tet.mesh: a TetrahedralMesh of 34055 cells, 5433 vertices" in r.stdout
+    assert "boundary: a TriangleMesh of 670 faces" in r.stdout
+    for ext in ("msh", "vtk", "ovmb"):
+        assert f"volume.{ext}: cells read back identical: True" in r.stdout
+    assert "replayed: same cut plane: True, same colors: True" in r.stdout
+    assert (tmp_path / "boundary.ply").stat().st_size > 0

@@ -43,7 +43,7 @@ public:
         data();
         out_.close();
         if (split_entities_)
-            Logger::instance().warning("file_gmsh", path_ + ": " + std::to_string(split_entities_) +
+            Logger::instance().warning("file_gmsh", written_path(path_) + ": " + std::to_string(split_entities_) +
                                                         " entities held elements of several physical groups: written as "
                                                         "separate entities with new geometrical tags");
     }

@@ -203,7 +203,7 @@ private:
         if (q < cur_.end && (std::isdigit(static_cast<unsigned char>(*q)) != 0)) {
             auto [b, e] = counted_block(name, n);
             (void)b, (void)e;
-            skipped_ += (skipped_.empty() ? "" : ", ") + name + " (" + std::to_string(n) + ")";
+            if (n > 0) skipped_ += (skipped_.empty() ? "" : ", ") + name + " (" + std::to_string(n) + ")";
         } else {
             skipped_ += (skipped_.empty() ? "" : ", ") + name;
         }

@@ -59,7 +59,7 @@ void write_ovm(const DataObject& obj, const std::string& path, const FileOptions
         }
     out.close();
     if (vm.surface_elements().size())
-        Logger::instance().warning("file_ovm", path + ": " + std::to_string(vm.surface_elements().size()) +
+        Logger::instance().warning("file_ovm", written_path(path) + ": " + std::to_string(vm.surface_elements().size()) +
                                                    " surface elements not written (OpenVolumeMesh files have no place for them)");
 }
 

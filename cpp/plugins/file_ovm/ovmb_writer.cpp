@@ -155,7 +155,7 @@ void write_ovmb(const DataObject& obj, const std::string& path, const FileOption
     Chunk().write(out, "EOF ");
     out.close();
     if (vm.surface_elements().size())
-        Logger::instance().warning("file_ovm", path + ": " + std::to_string(vm.surface_elements().size()) +
+        Logger::instance().warning("file_ovm", written_path(path) + ": " + std::to_string(vm.surface_elements().size()) +
                                                    " surface elements not written (OpenVolumeMesh files have no place for them)");
 }
 

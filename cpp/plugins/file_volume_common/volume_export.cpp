@@ -20,6 +20,13 @@ const CellVertices& element_cells(const VolumeMeshObject& vm, const std::string&
     return *cv;
 }
 
+std::string written_path(const std::string& path) {
+    const std::string tmp = ".of-tmp";
+    if (path.size() > tmp.size() && path.compare(path.size() - tmp.size(), tmp.size(), tmp) == 0)
+        return path.substr(0, path.size() - tmp.size());
+    return path;
+}
+
 double property_value(const Property& p, size_t i) {
     switch (p.dtype) {
         case DType::Bool:

@@ -93,7 +93,7 @@ public:
         cell_data();
         out_.close();
         if (renamed_)
-            Logger::instance().warning("file_vtk", path_ + ": " + std::to_string(renamed_) +
+            Logger::instance().warning("file_vtk", written_path(path_) + ": " + std::to_string(renamed_) +
                                                        " property names had blanks, written with '_' (legacy VTK names are one word)");
     }
 
