@@ -244,8 +244,9 @@ private:
             if (generate) {
                 if (nums.size() % 3) fail_at_line(path_, cur_.file_begin, b, "*ELSET, GENERATE: lines of first, last, step");
                 for (size_t i = 0; i < nums.size(); i += 3) {
-                    const int64_t step = nums[i + 2] ? nums[i + 2] : 1;
-                    if (step < 0 || (nums[i + 1] - nums[i]) / step > 100000000) fail_at_line(path_, cur_.file_begin, b, "*ELSET, GENERATE: bad range");
+                    const int64_t step = nums[i + 2] == 0 ? 1 : nums[i + 2];
+                    if (step <= 0 || nums[i + 1] - nums[i] > 100000000 * step)
+                        fail_at_line(path_, cur_.file_begin, b, "*ELSET, GENERATE: bad range");
                     for (int64_t id = nums[i]; id <= nums[i + 1]; id += step) ids.push_back(id);
                 }
             } else {

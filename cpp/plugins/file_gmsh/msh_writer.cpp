@@ -274,7 +274,8 @@ private:
         for (const std::string& name : names) {
             const Property* sp = vm_.properties().find(Entity::SurfaceElement, name);
             const Property* cp = vm_.properties().find(Entity::Cell, name);
-            const uint32_t comps = cp ? cp->components : sp->components;
+            const Property* any_of = cp ? cp : sp;
+            const uint32_t comps = any_of->components;
             if (sp && cp && sp->components != cp->components)
                 throw InvalidInput("Gmsh .msh: the cell and surface element properties '" + name + "' differ in components");
             std::vector<size_t> rows;  // indices into order_

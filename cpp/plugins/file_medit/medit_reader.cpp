@@ -198,9 +198,9 @@ private:
 
     void skip_section(const std::string& name) {
         cur_.skip_space();
-        int64_t n = 0;
         const char* q = cur_.p;
         if (q < cur_.end && (std::isdigit(static_cast<unsigned char>(*q)) != 0)) {
+            int64_t n = 0;
             auto [b, e] = counted_block(name, n);
             (void)b, (void)e;
             if (n > 0) skipped_ += (skipped_.empty() ? "" : ", ") + name + " (" + std::to_string(n) + ")";

@@ -37,7 +37,7 @@ constexpr Named kBinary[] = {
 // The component count of a vector type "vec3d" (ASCII) / "3d" (binary).
 bool vector_type(const std::string& rest, uint32_t n, bool ascii, PropType& out) {
     if (n < 2 || n > 4) return false;
-    const std::string f = ascii ? "f" : "f", d = "d", i = ascii ? "i" : "i32", ui = ascii ? "ui" : "u32";
+    const std::string f = "f", d = "d", i = ascii ? "i" : "i32", ui = ascii ? "ui" : "u32";
     if (rest == f) out = {DType::Float32, n, 4, true};
     else if (rest == d) out = {DType::Float64, n, 8, true};
     else if (rest == i) out = {DType::Int32, n, 4, true};

@@ -34,9 +34,9 @@ public:
         r.read<uint8_t>();  // file version
         const uint8_t header_version = r.read<uint8_t>();
         if (header_version != 1) r.fail("OVMB header version " + std::to_string(header_version) + " is not read (1 is)");
-        dim_ = r.read<uint8_t>();
+        const uint8_t dim = r.read<uint8_t>();
         topo_type_ = r.read<uint8_t>();
-        if (dim_ != 3) r.fail("vertices of dimension " + std::to_string(dim_) + " (3 is read)");
+        if (dim != 3) r.fail("vertices of dimension " + std::to_string(dim) + " (3 is read)");
         if (topo_type_ > 2) r.fail("unknown topology type " + std::to_string(topo_type_));
         r.skip(4);
         for (auto& n : counts_) n = r.read<uint64_t>();
@@ -279,7 +279,7 @@ private:
 
     const MappedFile& file_;
     const std::string& path_;
-    uint8_t dim_ = 3, topo_type_ = 0;
+    uint8_t topo_type_ = 0;
     uint64_t counts_[4] = {0, 0, 0, 0};
     uint64_t read_[4] = {0, 0, 0, 0};
     std::vector<DirEntry> props_;

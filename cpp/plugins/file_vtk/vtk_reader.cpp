@@ -43,6 +43,13 @@ struct CellSlot {
 };
 
 class VtkReader {
+    struct Pending {  // a data array, stored once the cells are known
+        std::string name;
+        bool points;
+        size_t comps;
+        Values values;
+    };
+
 public:
     VtkReader(const MappedFile& file, const std::string& path)
         : path_(path), cur_{path, file.data(), file.data(), file.end()} {}
@@ -353,11 +360,8 @@ private:
         for (size_t c = 0; !fast && c < n_cells_; ++c) {
             const int code = int(types_[c]);
             const vtk::VtkCellType* t = vtk::cell_type(code);
-            const auto fail_type = [&](const std::string& what) {
-                if (binary_) fail_at_byte(path_, size_t(types_at_ - cur_.file_begin) + 4 * c, what);
-                fail_at_line(path_, cur_.file_begin, token_position(types_at_, cur_.end, c), what);
-            };
-            if (!t) fail_type("cell " + std::to_string(c) + " has the cell type " + std::to_string(code) + ", which is not read" +
+            const auto fail_type = [&](const std::string& what) { fail_cell(c, what); };
+            if (!t) fail_cell(c, "cell " + std::to_string(c) + " has the cell type " + std::to_string(code) + ", which is not read" +
                               (code == 42 ? " (polyhedron cells need the XML format)" : ""));
             const size_t k = cell_size(c);
             if (t->nodes && k != size_t(t->nodes))
@@ -406,6 +410,11 @@ private:
         }
     }
 
+    [[noreturn]] void fail_cell(size_t c, const std::string& what) const {
+        if (binary_) fail_at_byte(path_, size_t(types_at_ - cur_.file_begin) + 4 * c, what);
+        fail_at_line(path_, cur_.file_begin, token_position(types_at_, cur_.end, c), what);
+    }
+
     template <class Source>
     void add_property(Entity e, const std::string& name, const Values& v, size_t comps, size_t n, Source&& source) {
         const DType dt = v.dtype == DType::Bool ? DType::UInt8 : v.dtype;
@@ -425,13 +434,6 @@ private:
             }
         }
     }
-
-    struct Pending {
-        std::string name;
-        bool points;
-        size_t comps;
-        Values values;
-    };
 
     const std::string& path_;
     TextCursor cur_;

@@ -172,9 +172,8 @@ private:
             // One array for cells then surface elements; the part a property lacks is NaN or 0.
             struct Proxy {
                 const Property* cells;
-                const Property* surface;
                 size_t nc;
-            } proxy{cp, sp, nc};
+            } proxy{cp, nc};
             out_.put(legacy_name(name, renamed_)), out_.put(' '), out_.put_int(p->components), out_.put(' ');
             out_.put_int(int64_t(nc + ns)), out_.put(' '), out_.put(vtk::data_type_name(p->dtype)), out_.put('\n');
             // Values through whichever property covers the element.

@@ -20,20 +20,20 @@ struct V3 {
     double x, y, z;
 };
 V3 at(const double* p) { return {p[0], p[1], p[2]}; }
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator*(double s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double norm(V3 a) { return std::sqrt(dot(a, a)); }
-double det(V3 a, V3 b, V3 c) { return dot(a, cross(b, c)); }
+V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+V3 operator*(double s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+V3 cross(const V3& a, const V3& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
+double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+double det(const V3& a, const V3& b, const V3& c) { return dot(a, cross(b, c)); }
 
 constexpr const char* kNames[] = {"volume", "radius_ratio", "min_dihedral", "scaled_jacobian"};
 
 // Volume of a cell from its half-faces (normals into the cell): tets from
 // the centroid c to each face's fan around the face centroid.
 template <class Loops>
-double fan_volume(V3 c, Loops&& for_each_loop) {
+double fan_volume(const V3& c, Loops&& for_each_loop) {
     double v6 = 0;
     for_each_loop([&](const V3* loop, size_t n) {
         V3 m{0, 0, 0};
@@ -122,7 +122,7 @@ double hex_volume(const double* const p[8]) {
 double hex_scaled_jacobian(const double* const p[8]) {
     // Corner i's edges to its neighbours, in right-handed order for a positive hex.
     static const int nb[8][3] = {{1, 3, 4}, {2, 0, 5}, {3, 1, 6}, {0, 2, 7}, {7, 5, 0}, {4, 6, 1}, {5, 7, 2}, {6, 4, 3}};
-    const auto scaled = [](V3 a, V3 b, V3 c) {
+    const auto scaled = [](const V3& a, const V3& b, const V3& c) {
         const double l = norm(a) * norm(b) * norm(c);
         return l > 0 ? det(a, b, c) / l : 0.0;
     };

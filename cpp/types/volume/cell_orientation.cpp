@@ -89,7 +89,8 @@ bool orient(const CellFaces& cf, int32_t* hs, size_t n, const double* P) {
         }
     }
     for (size_t k = 0; k < n; ++k) hs[k] = (hs[k] & ~1) | flip[k];
-    return make_inward(cf, hs, n, P), true;
+    make_inward(cf, hs, n, P);
+    return true;
 }
 
 // Turns a consistently oriented cell's half-faces into it (their loops

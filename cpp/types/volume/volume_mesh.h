@@ -157,6 +157,7 @@ private:
 
 class TetrahedralMeshObject final : public VolumeMeshObject {
 public:
+    // cppcheck-suppress duplInheritedMember ; each type names itself, as the registry knows it
     static constexpr const char* kTypeName = "TetrahedralMesh";
     TetrahedralMeshObject() : VolumeMeshObject(kTypeName) {}
     const volume::CellShapeInfo* required_shape() const override { return &volume::tetrahedron(); }
@@ -165,6 +166,7 @@ public:
 
 class HexahedralMeshObject final : public VolumeMeshObject {
 public:
+    // cppcheck-suppress duplInheritedMember ; each type names itself, as the registry knows it
     static constexpr const char* kTypeName = "HexahedralMesh";
     HexahedralMeshObject() : VolumeMeshObject(kTypeName) {}
     const volume::CellShapeInfo* required_shape() const override { return &volume::hexahedron(); }

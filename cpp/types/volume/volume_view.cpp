@@ -84,12 +84,12 @@ void color_cells(VolumeMeshObject& vm, const std::vector<double>& values, const 
     if (values.size() != vm.n_cells())
         throw InvalidInput("color_cells: " + std::to_string(values.size()) + " values for " + std::to_string(vm.n_cells()) + " cells");
     if (lo > hi) {
-        bool any = false;
+        bool seen = false;
         for (double x : values) {
             if (std::isnan(x)) continue;
-            lo = any ? std::min(lo, x) : x;
-            hi = any ? std::max(hi, x) : x;
-            any = true;
+            lo = seen ? std::min(lo, x) : x;
+            hi = seen ? std::max(hi, x) : x;
+            seen = true;
         }
     }
     vm.cell_colors() = color_map(values, lo, hi);
