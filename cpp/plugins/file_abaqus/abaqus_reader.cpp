@@ -244,10 +244,14 @@ private:
             if (generate) {
                 if (nums.size() % 3) fail_at_line(path_, cur_.file_begin, b, "*ELSET, GENERATE: lines of first, last, step");
                 for (size_t i = 0; i < nums.size(); i += 3) {
+                    const int64_t first = nums[i], last = nums[i + 1];
                     const int64_t step = nums[i + 2] == 0 ? 1 : nums[i + 2];
-                    if (step <= 0 || nums[i + 1] - nums[i] > 100000000 * step)
-                        fail_at_line(path_, cur_.file_begin, b, "*ELSET, GENERATE: bad range");
-                    for (int64_t id = nums[i]; id <= nums[i + 1]; id += step) ids.push_back(id);
+                    if (step < 0) fail_at_line(path_, cur_.file_begin, b, "*ELSET, GENERATE: bad range");
+                    if (last < first) continue;
+                    // Unsigned: any int64 range fits, and no id steps past last.
+                    const uint64_t count = (uint64_t(last) - uint64_t(first)) / uint64_t(step);
+                    if (count > 100000000) fail_at_line(path_, cur_.file_begin, b, "*ELSET, GENERATE: bad range");
+                    for (uint64_t k = 0; k <= count; ++k) ids.push_back(int64_t(uint64_t(first) + k * uint64_t(step)));
                 }
             } else {
                 ids.insert(ids.end(), nums.begin(), nums.end());
