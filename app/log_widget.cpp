@@ -27,7 +27,7 @@ QColor level_color(int level) {
     if (level >= 20) return QColor(30, 30, 30);
     return QColor(120, 120, 120);
 }
-constexpr int kRoleLevel = Qt::UserRole, kRoleText = Qt::UserRole + 1;
+constexpr int kRoleLevel = Qt::UserRole, kRoleText = Qt::UserRole + 1, kRoleSeq = Qt::UserRole + 2;
 }  // namespace
 
 LogWidget::LogWidget(QWidget* parent) : QWidget(parent) {
@@ -87,6 +87,12 @@ void LogWidget::add(int level, const QString& source, const QString& message) {
     if (!item->isHidden()) list_->scrollToBottom();
 }
 
+void LogWidget::add_command(qulonglong seq, const QString& summary) {
+    add(kScript, "script", summary);
+    entries_.back().seq = seq;
+    list_->item(list_->count() - 1)->setData(kRoleSeq, seq);
+}
+
 void LogWidget::refilter() {
     int min = level_->currentData().toInt();
     for (int i = 0; i < list_->count(); ++i) list_->item(i)->setHidden(list_->item(i)->data(kRoleLevel).toInt() < min);
@@ -116,7 +122,9 @@ QStringList LogWidget::selected_script_lines() const {
     bool any = !list_->selectedItems().isEmpty();
     for (int i = 0; i < list_->count(); ++i) {  // in log order, not in the order they were selected
         QListWidgetItem* item = list_->item(i);
-        if ((!any || item->isSelected()) && item->data(kRoleLevel).toInt() == kScript) out << item->data(kRoleText).toString();
+        if ((any && !item->isSelected()) || item->data(kRoleLevel).toInt() != kScript) continue;
+        QString full = full_line_ ? full_line_(item->data(kRoleSeq).toULongLong()) : QString();
+        out << (full.isEmpty() ? item->data(kRoleText).toString() : full);
     }
     return out;
 }

@@ -1,10 +1,12 @@
 #pragma once
-// LogWidget: the logger's records with their levels, and the script
-// commands operations emit (the Python lines of the script log), in one
-// list. A level filter hides what is below it; selected script lines can
-// be copied to the clipboard or sent to the script editor.
+// LogWidget: the logger's records with their levels, and the scene's
+// recorded commands (as script-log lines, big arrays summarized), in one
+// list. A level filter hides what is below it; selected commands can be
+// copied to the clipboard or sent to the script editor as their full,
+// replayable lines.
 #include <QString>
 #include <QWidget>
+#include <functional>
 #include <vector>
 
 class QComboBox;
@@ -16,6 +18,7 @@ struct LogEntry {
     int level;       // 10 debug, 20 info, 30 warning, 40 error; 25: a script command
     QString source;  // plug-in / module, "script" for commands
     QString message;
+    qulonglong seq = 0;  // a command's sequence number
 };
 
 class LogWidget : public QWidget {
@@ -25,7 +28,9 @@ public:
     explicit LogWidget(QWidget* parent = nullptr);
 
     void add(int level, const QString& source, const QString& message);
-    void add_script_command(const QString& line) { add(kScript, "script", line); }
+    void add_command(qulonglong seq, const QString& summary);
+    // Gives a command's full line by its sequence number (the recorder keeps the commands).
+    void set_full_line(std::function<QString(qulonglong)> fn) { full_line_ = std::move(fn); }
     const std::vector<LogEntry>& entries() const { return entries_; }
     int count_at_least(int level) const;
     QStringList selected_script_lines() const;  // selection, or every command when nothing is selected
@@ -41,6 +46,7 @@ private:
     std::vector<LogEntry> entries_;
     QListWidget* list_ = nullptr;
     QComboBox* level_ = nullptr;
+    std::function<QString(qulonglong)> full_line_;
 };
 
 }  // namespace ofapp

@@ -15,6 +15,7 @@
 #include "job_tracker.h"
 #include "log_widget.h"
 #include "object_list.h"
+#include "openflipper/core/command_script.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/render/renderer.h"
 #include "openflipper/scenegraph/draw_mode.h"
@@ -94,7 +95,12 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     build_menus();
 
     connect(events_, &SceneEvents::log_record, log_, &LogWidget::add);
-    connect(events_, &SceneEvents::script_command, log_, &LogWidget::add_script_command);
+    connect(events_, &SceneEvents::command_recorded, log_, &LogWidget::add_command);
+    log_->set_full_line([this](qulonglong seq) {  // the replayable line, arrays encoded, when it is copied
+        for (auto& c : scene_.recorder().commands())
+            if (c->seq == seq) return QString::fromStdString(of::script_line(*c));
+        return QString();
+    });
     connect(events_, &SceneEvents::objects_changed, this, &MainWindow::scene_changed);
     connect(events_, &SceneEvents::object_updated, viewports_, [this] { viewports_->update(); });
     connect(objects_, &ObjectList::changed_by_user, this, &MainWindow::scene_changed);
@@ -111,14 +117,10 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     });
     connect(viewports_, &ViewportWidget::active_changed, this, &MainWindow::rebuild_view_menus);
     connect(viewports_, &ViewportWidget::layout_changed, this, &MainWindow::rebuild_view_menus);
-    // Changes that publish no event (target flags, regrouping from the console) show within a moment.
-    auto* poll = new QTimer(this);
-    connect(poll, &QTimer::timeout, this, [this] {
-        objects_->refresh();
+    connect(events_, &SceneEvents::plugins_changed, this, [this] {  // plug-ins (re)loaded from the console
+        toolboxes_->rebuild_if_changed();
         selection_bar_->rebuild();
-        toolboxes_->rebuild_if_changed();  // plug-ins (re)loaded from the console
     });
-    poll->start(250);
     statusBar()->showMessage("ready");
 }
 

@@ -2,7 +2,9 @@
 
 #include <QMetaObject>
 
+#include "openflipper/core/command_script.h"
 #include "openflipper/core/event_bus.h"
+#include "openflipper/core/function_registry.h"
 #include "openflipper/core/logger.h"
 
 namespace ofapp {
@@ -22,14 +24,17 @@ SceneEvents::SceneEvents(of::Scene& scene, QObject* parent) : QObject(parent), s
         auto type = unsigned(e.type);
         later([this, id, type] {
             Q_EMIT object_updated(id, type);
-            if (of::touches(of::UpdateType(type), of::UpdateType::Name | of::UpdateType::Visibility | of::UpdateType::Topology))
+            if (of::touches(of::UpdateType(type), of::UpdateType::Name | of::UpdateType::Visibility | of::UpdateType::Topology |
+                                                      of::UpdateType::Flags | of::UpdateType::Parent))
                 Q_EMIT objects_changed();
         });
     }));
-    subscriptions_.push_back(bus.subscribe<of::ScriptCommand>([this, later](const of::ScriptCommand& e) {
-        QString line = QString::fromStdString(e.line);
-        later([this, line] { Q_EMIT script_command(line); });
+    subscriptions_.push_back(bus.subscribe<of::CommandRecorded>([this, later](const of::CommandRecorded& e) {
+        qulonglong seq = e.command->seq;
+        QString summary = QString::fromStdString(of::script_line(*e.command, true));
+        later([this, seq, summary] { Q_EMIT command_recorded(seq, summary); });
     }));
+    registry_listener_ = of::FunctionRegistry::instance().add_listener([this, later] { later([this] { Q_EMIT plugins_changed(); }); });
     sink_ = of::log().add_sink([this, later](const of::LogRecord& r) {
         int level = int(r.level);
         QString src = QString::fromStdString(r.source), msg = QString::fromStdString(r.message);
@@ -38,6 +43,7 @@ SceneEvents::SceneEvents(of::Scene& scene, QObject* parent) : QObject(parent), s
 }
 
 SceneEvents::~SceneEvents() {
+    of::FunctionRegistry::instance().remove_listener(registry_listener_);
     of::log().remove_sink(sink_);
     for (int id : subscriptions_) scene_.events().unsubscribe(id);
 }

@@ -1,7 +1,9 @@
 #pragma once
-// SceneEvents: the scene's events and the logger's records as Qt signals
-// on the GUI thread. Jobs change the scene and log from worker threads;
-// everything arrives here queued, so widgets only ever run on the GUI thread.
+// SceneEvents: the scene's events, its recorder's commands, plug-in
+// (re)loads and the logger's records as Qt signals on the GUI thread. Jobs
+// change the scene and log from worker threads; everything arrives here
+// queued, so widgets only ever run on the GUI thread. The widgets refresh
+// from these signals alone (nothing polls).
 #include <QObject>
 #include <QString>
 
@@ -16,15 +18,17 @@ public:
     ~SceneEvents() override;
 
 Q_SIGNALS:
-    void objects_changed();                    // added, removed, renamed, shown/hidden, regrouped
+    void objects_changed();                    // added, removed, renamed, shown/hidden, target/source, regrouped
     void object_updated(int id, unsigned type);  // every ObjectUpdated (UpdateType bits)
-    void script_command(const QString& line);  // a line appended to the script log
+    void command_recorded(qulonglong seq, const QString& summary);  // a command of the recorder (arrays summarized)
+    void plugins_changed();                    // plug-ins loaded, reloaded or unloaded (the function registry changed)
     void log_record(int level, const QString& source, const QString& message);
 
 private:
     of::Scene& scene_;
     std::vector<int> subscriptions_;
     int sink_ = 0;
+    int registry_listener_ = 0;
 };
 
 }  // namespace ofapp

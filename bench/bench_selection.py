@@ -1,6 +1,8 @@
 """Selection benchmark (not a test): ~1M-vertex real mesh (igea.ply,
-subdivided), volume lasso vs a vectorized numpy baseline, surface lasso,
-BVH build, one pick, flood fill over ~1M+ faces. Prints times and ratios.
+subdivided), volume lasso vs a vectorized numpy baseline, the public
+scene.select (kernel + applying + recording the command) vs its kernel on
+the same lasso, the log's bytes per selected element, surface lasso, BVH
+build, one pick, flood fill over ~1M+ faces. Prints times and ratios.
 
     PYTHONPATH=build/pydev python bench/bench_selection.py [--vertices N]
 """
@@ -20,7 +22,8 @@ from openflipper.selection import MatrixView
 
 DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "shared", "data", "meshes")
 W, H = 1280, 960
-TARGETS = {"volume_lasso": 0.020, "surface_lasso": 0.060, "bvh_build": 0.5, "pick": 50e-6, "flood_fill": 0.200}
+TARGETS = {"volume_lasso": 0.020, "surface_lasso": 0.060, "bvh_build": 0.5, "pick": 50e-6, "flood_fill": 0.200,
+           "select_ratio": 1.3}
 
 
 def numpy_volume_lasso(pts, view, poly):
@@ -97,6 +100,15 @@ def main():
     t_vl, got = timed(lambda: _core._compute_selection(m, "volume_lasso", "vertex", vm, pm, W, H, poly))
     assert len(np.setxor1d(ref, got)) <= 2, "volume lasso disagrees with numpy"
     results["volume_lasso"] = t_vl
+    # The public call: the same lasso through scene.select, which applies the indices with the
+    # selection plug-in and records the command (indices as an array, encoded only when written out).
+    t_pub, pub = timed(lambda: s.select(m, "volume_lasso", "vertex", view=view, polygon=poly))
+    assert np.array_equal(pub, got)
+    command = s.commands()[-1]
+    json_bytes = len(command.to_json_text())
+    line_bytes = len(s.script_log()[-1])
+    old_line_bytes = len(", ".join(map(str, got.tolist())))  # the old log's decimal index list
+    results["select_ratio"] = t_pub / t_vl
     t_sl, vis = timed(lambda: _core._compute_selection(m, "surface_lasso", "vertex", vm, pm, W, H, poly))
     results["surface_lasso"] = t_sl
     m1 = s.add(of.TriangleMesh.from_arrays(v1, f1))
@@ -108,13 +120,17 @@ def main():
 
     print(f"volume lasso: {t_vl * 1e3:8.2f} ms ({len(got)} vertices), numpy {t_np * 1e3:.1f} ms, "
           f"ratio {t_np / t_vl:.1f}x (target <= 20 ms, >= 10x)")
+    print(f"scene.select: {t_pub * 1e3:8.2f} ms, its kernel {t_vl * 1e3:.2f} ms, ratio {t_pub / t_vl:.2f} (target <= 1.3)")
+    print(f"  log of that selection: {json_bytes} bytes of JSON, {line_bytes} of script line = "
+          f"{json_bytes / len(got):.4f} / {line_bytes / len(got):.4f} bytes per selected element "
+          f"(the old decimal list: {old_line_bytes / len(got):.2f})")
     print(f"surface lasso: {t_sl * 1e3:7.2f} ms ({len(vis)} visible)   (target <= 60 ms)")
     print(f"BVH build:    {results['bvh_build'] * 1e3:8.2f} ms                 (target <= 500 ms)")
     print(f"one pick:     {results['pick'] * 1e6:8.2f} us                 (target <= 50 us)")
     print(f"flood fill:   {t_ff * 1e3:8.2f} ms ({len(ff)} faces)  (target <= 200 ms)")
     for k, t in TARGETS.items():
         print(f"  {k:14s} {'ok' if results[k] <= t else 'OVER'}  ({results[k] / t:.2f} of budget)")
-    print(f"cores: {os.cpu_count()}")
+    print(f"cores: {os.cpu_count()}, load average: {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <thread>
 
+#include "openflipper/core/command_script.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/function_registry.h"
@@ -138,10 +139,11 @@ TEST(FunctionRegistry, BindsDefaultsChecksRangesAndChoices) {
     EXPECT_THROW(reg.call(s, "testing_core", "scale", {3.0}, {{"nope", 1.0}}), InvalidInput);
     EXPECT_THROW(reg.call(s, "testing_core", "scale", {std::string("a")}, {}), InvalidInput);
     EXPECT_THROW(reg.get("testing_core", "missing"), InvalidInput);
-    // Each successful call was logged, exactly reproducible.
-    auto lines = s.script_log().lines();
-    ASSERT_EQ(lines.size(), 2u);
-    EXPECT_EQ(lines[1], "scene.plugins.testing_core.scale(x=3.0, factor=0.5, mode='fast')");
+    // Each successful call was recorded (the failed ones not), exactly reproducible.
+    auto commands = s.recorder().commands();
+    ASSERT_EQ(commands.size(), 2u);
+    EXPECT_EQ(commands[1]->seq, 2u);
+    EXPECT_EQ(script_line(*commands[1]), "scene.plugins.testing_core.scale(x=3.0, factor=0.5, mode='fast')");
     reg.remove_plugin("testing_core");
 }
 

@@ -160,6 +160,8 @@ try:
     app.test.lasso(0, LASSO)
     out["lasso_faces"] = np.flatnonzero(mesh.selection.faces).tolist()
     out["log_after_lasso"] = scene.script_log()[-1]
+    last = scene.commands()[-1]
+    out["command_after_lasso"] = [last.label, last.args["obj"], np.asarray(last.args["indices"]).tolist()]
     app.test.lasso(0, LASSO, modifiers="ctrl")  # ctrl: the same lasso deselects
     out["faces_after_ctrl_lasso"] = int(mesh.selection.faces.sum())
 
@@ -348,8 +350,12 @@ def test_lasso_by_mouse_selects_the_faces_inside(bunny_run, data_dir):
     expected = np.flatnonzero(point_in_polygon(px, np.array(LASSO, float)))
     assert len(expected) > 200
     assert result["lasso_faces"] == expected.tolist()
-    # Logged as the explicit, replayable index list.
-    assert result["log_after_lasso"] == f"scene.plugins.selection.select_faces(obj=scene.object(1), indices={expected.tolist()})"
+    # Recorded as the explicit, replayable indices (an encoded array, not the lasso).
+    assert result["log_after_lasso"].startswith("scene.plugins.selection.select_faces(obj=scene.object(1), indices=of.array('int64', ")
+    assert result["command_after_lasso"] == ["selection.select_faces", 1, expected.tolist()]
+    replayed = of.Scene()
+    replayed.replay(["scene.load(" + repr(str(data_dir / "meshes" / "bunny.off")) + ")", result["log_after_lasso"]])
+    assert np.flatnonzero(replayed.object(1).selection.faces).tolist() == expected.tolist()
 
 
 def test_ctrl_lasso_deselects_and_clicks_toggle_the_picked_face(bunny_run):
@@ -372,7 +378,7 @@ def test_sphere_radius_by_wheel_and_click(bunny_run):
     got, kernel = result["sphere"]["got"], result["sphere"]["kernel"]
     assert len(kernel) > 3
     assert got == kernel
-    assert result["log_after_sphere"].startswith("scene.plugins.selection.select_vertices(obj=scene.object(1), indices=[")
+    assert result["log_after_sphere"].startswith("scene.plugins.selection.select_vertices(obj=scene.object(1), indices=of.array('int64', ")
 
 
 def test_toolbox_widgets_follow_the_registry(bunny_run):

@@ -1,5 +1,6 @@
-"""Script log: every scene-changing call is logged as Python; replaying the
-log on a fresh scene reproduces the scene bit for bit."""
+"""Script log: every scene-changing call is recorded and rendered as a line
+of Python; replaying the log (parsed, never run) on a fresh scene
+reproduces the scene bit for bit."""
 from __future__ import annotations
 
 import numpy as np
@@ -71,8 +72,10 @@ def test_read_only_calls_are_not_logged(scene):
 
 
 def test_replay_reports_the_failing_line(scene):
-    with pytest.raises(ValueError, match="replaying line 2"):
+    with pytest.raises(of.ScriptLogError, match="script line 1: .*not a recorded command"):
         scene.replay(["x = 1", "scene.load('/no/such/file.obj')"])
+    with pytest.raises(of.FileFormatError, match="replaying line 2 .*no/such/file.obj"):
+        scene.replay(["scene.clear()", "scene.load('/no/such/file.obj')"])
 
 
 def test_replay_keeps_texture_coordinates():

@@ -413,9 +413,9 @@ def test_modes_and_replay_reproduce_masks():
     s.plugins.selection.invert_vertex_selection(m)
     s.plugins.selection.convert_selection(m, "face", "edge")
     sel = m.selection
-    sel.vertices = np.arange(m.n_vertices) % 7 == 0  # a direct write logs itself too
+    sel.vertices = np.arange(m.n_vertices) % 7 == 0  # a direct write is recorded too
     log = s.script_log()
-    assert any("select_vertices(obj=scene.object(1), indices=[" in line for line in log)
+    assert any("select_vertices(obj=scene.object(1), indices=of.array('int64'" in line for line in log)
     assert not any("polygon" in line or "lasso" in line for line in log)
     s2 = of.Scene()
     s2.replay(log)

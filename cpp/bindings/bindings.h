@@ -13,6 +13,7 @@ namespace of::py_bind {
 namespace py = pybind11;
 
 void bind_core(py::module_& m);
+void bind_recorder(py::module_& m);     // recorder.cpp: commands, script log, replay, array codec
 void bind_plugins(py::module_& m);
 void bind_types(py::module_& m);
 void bind_point_cloud(py::module_& m);
@@ -53,8 +54,20 @@ py::array_t<T> view(T* data, std::vector<py::ssize_t> shape, py::handle owner, b
 // A (shape) array of dtype bool viewing uint8 storage.
 py::array bool_view(uint8_t* data, py::ssize_t n, py::handle owner);
 
-// Appends a line to the object's scene's script log (if it is in a scene).
-void log_line(const DataObject& obj, const std::string& line);
-std::string object_expr(const DataObject& obj);  // "scene.object(3)"
+// The owner of a writable view of one of obj's arrays (slot: its name in
+// the type's `arrays` hook): keeps `storage` alive and, while obj is in a
+// scene, holds a watch of its recorder, so writes through the view are
+// recorded (recorder.h).
+py::capsule watched_owner(const std::shared_ptr<DataObject>& obj, const std::string& slot, std::shared_ptr<const void> storage);
+
+// Changes of objects from Python: through the scene (recorded) when the
+// object is in one, else directly on the object.
+void set_property(DataObject& obj, const std::string& name, const Value& value);
+void set_array(DataObject& obj, const std::string& name, const NdArray& value);
+void announce(DataObject& obj, UpdateType what);
+
+// Paths: Python's filesystem encoding (str with surrogate escapes, bytes, PathLike) <-> the bytes C++ uses.
+std::string fs_path(const py::handle& path);
+py::str fs_str(const std::string& path);
 
 }  // namespace of::py_bind

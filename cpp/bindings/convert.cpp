@@ -2,7 +2,9 @@
 #include <cstring>
 
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/object_properties.h"
 #include "openflipper/core/scene.h"
+#include "openflipper/core/type_registry.h"
 
 namespace of::py_bind {
 
@@ -139,10 +141,59 @@ py::array bool_view(uint8_t* data, py::ssize_t n, py::handle owner) {
     return py::array(py::dtype("bool"), {n}, {py::ssize_t(1)}, data ? data : &dummy, owner);
 }
 
-std::string object_expr(const DataObject& obj) { return "scene.object(" + std::to_string(obj.id()) + ")"; }
+py::capsule watched_owner(const std::shared_ptr<DataObject>& obj, const std::string& slot, std::shared_ptr<const void> storage) {
+    struct Owner {
+        std::shared_ptr<const void> storage;
+        std::shared_ptr<void> watch;
+    };
+    auto* owner = new Owner{std::move(storage), nullptr};
+    if (Scene* s = obj->scene()) owner->watch = s->recorder().watch(obj, slot);
+    return py::capsule(owner, [](void* p) { delete static_cast<Owner*>(p); });
+}
 
-void log_line(const DataObject& obj, const std::string& line) {
-    if (obj.scene()) obj.scene()->script_log().append(line);
+void set_property(DataObject& obj, const std::string& name, const Value& value) {
+    alive(obj);
+    if (Scene* s = obj.scene()) return s->set_property(obj.id(), name, value);
+    set_object_property(obj, name, canonical_property(name, value));
+}
+
+static TypeHooks hooks_of(const DataObject& obj) {
+    if (!TypeRegistry::instance().has(obj.type_name())) return {};
+    return TypeRegistry::instance().get(obj.type_name()).hooks;
+}
+
+void set_array(DataObject& obj, const std::string& name, const NdArray& value) {
+    alive(obj);
+    if (Scene* s = obj.scene()) {
+        py::gil_scoped_release nogil;
+        return s->set_array(obj.id(), name, value);
+    }
+    TypeHooks hooks = hooks_of(obj);
+    if (!hooks.assign_array) throw InvalidInput("objects of type " + obj.type_name() + " have no arrays that can be set");
+    hooks.assign_array(obj, name, value);
+    obj.bump_versions(UpdateType::All);
+}
+
+void announce(DataObject& obj, UpdateType what) {
+    alive(obj);
+    py::gil_scoped_release nogil;
+    if (Scene* s = obj.scene()) return s->announce(obj.id(), what);
+    if (TypeHooks hooks = hooks_of(obj); hooks.derive) hooks.derive(obj, what);
+    obj.bump_versions(what);
+}
+
+std::string fs_path(const py::handle& path) {
+    py::object os = py::module_::import("os");
+    py::object b = os.attr("fsencode")(path);  // str (surrogate escapes), bytes or PathLike; TypeError otherwise
+    std::string out = b.cast<std::string>();
+    if (out.find('\0') != std::string::npos) throw InvalidInput("a path must not contain NUL characters");
+    return out;
+}
+
+py::str fs_str(const std::string& path) {
+    PyObject* s = PyUnicode_DecodeFSDefaultAndSize(path.data(), py::ssize_t(path.size()));
+    if (!s) throw py::error_already_set();
+    return py::reinterpret_steal<py::str>(s);
 }
 
 }  // namespace of::py_bind

@@ -7,6 +7,8 @@
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/logger.h"
+#include "openflipper/core/object_properties.h"
+#include "openflipper/core/text.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/core/type_registry.h"
 
@@ -31,7 +33,12 @@ py::object event_to_python(const std::string& name, const std::any& e) {
     else if (auto* u = std::any_cast<ObjectUpdated>(&e)) {
         d["id"] = u->id;
         d["update"] = uint32_t(u->type);
-    } else if (auto* s = std::any_cast<ScriptCommand>(&e)) d["line"] = s->line;
+    } else if (auto* c = std::any_cast<CommandRecorded>(&e)) {
+        d["seq"] = c->command->seq;
+        d["op"] = c->command->op;
+        d["label"] = c->command->label();
+        d["command"] = py::cast(std::const_pointer_cast<Command>(c->command));
+    }
     else if (auto* j = std::any_cast<JobProgressEvent>(&e)) {
         d["job"] = j->job_id;
         d["progress"] = j->fraction;
@@ -73,6 +80,42 @@ py::dict function_to_dict(const FunctionSpec& f) {
     return d;
 }
 
+// A name is text: a str (not bytes), without surrogates.
+Value name_value(const py::object& n) {
+    if (!py::isinstance<py::str>(n))
+        throw py::type_error("name must be a str, got " + std::string(py::str(py::type::handle_of(n).attr("__name__"))) +
+                             (py::isinstance<py::bytes>(n) ? " (decode it first, e.g. b.decode('utf-8', 'replace'))" : ""));
+    Py_ssize_t size = 0;
+    const char* utf8 = PyUnicode_AsUTF8AndSize(n.ptr(), &size);
+    if (!utf8) {
+        PyErr_Clear();
+        throw py::value_error("name must be text; " + std::string(py::repr(n)) + " holds characters that are not (surrogates)");
+    }
+    return std::string(utf8, size_t(size));
+}
+
+// Numbers for base_color and transform: None, a sequence or an array (checked by the property table).
+Value numbers_value(const py::object& v, const char* what) {
+    if (v.is_none()) return std::monostate{};
+    py::module_ np = py::module_::import("numpy");
+    py::array a;
+    try {
+        a = np.attr("asarray")(v, "float64");
+    } catch (py::error_already_set&) {
+        throw py::type_error(std::string(what) + " must be numbers, got " + std::string(py::repr(v)).substr(0, 80));
+    }
+    return to_array(a);
+}
+
+Value texture_value(const py::object& image) {
+    if (image.is_none()) return std::monostate{};
+    py::array a = py::array::ensure(image);
+    if (!a) throw py::type_error("texture must be an (H, W, 3) or (H, W, 4) uint8 image");
+    if (a.dtype().kind() != 'u' || a.itemsize() != 1)
+        throw py::type_error("texture must be uint8 (0..255), got dtype " + std::string(py::str(a.dtype())));
+    return to_array(a);
+}
+
 }  // namespace
 
 void bind_core(py::module_& m) {
@@ -94,6 +137,8 @@ void bind_core(py::module_& m) {
         .value("TRANSFORM", UpdateType::Transform)
         .value("NAME", UpdateType::Name)
         .value("NORMALS", UpdateType::Normals)
+        .value("FLAGS", UpdateType::Flags)
+        .value("PARENT", UpdateType::Parent)
         .value("ALL", UpdateType::All);
     m.def("update_type_names", [](uint32_t t) { return update_type_names(UpdateType(t)); },
           "'GEOMETRY|SELECTION' style name of an update bitmask.");
@@ -103,19 +148,11 @@ void bind_core(py::module_& m) {
         .def_property_readonly("type_name", [](DataObject& o) { return alive(o).type_name(); }, "Registered type name.")
         .def_property(
             "name", [](DataObject& o) { return alive(o).name(); },
-            [](DataObject& o, const std::string& n) {
-                alive(o).set_name(n);
-                log_line(o, object_expr(o) + ".name = " + python_string_literal(n));
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Name);
-            })
-        .def_property_readonly("source_path", [](DataObject& o) { return alive(o).source_path(); }, "File it was loaded from.")
+            [](DataObject& o, const py::object& n) { set_property(o, "name", name_value(n)); }, "The object's name (text: a str).")
+        .def_property_readonly("source_path", [](DataObject& o) { return fs_str(alive(o).source_path()); },
+                               "File it was loaded from (as os.fsdecode gives it).")
         .def_property(
-            "visible", [](DataObject& o) { return alive(o).visible(); },
-            [](DataObject& o, bool v) {
-                alive(o).set_visible(v);
-                log_line(o, object_expr(o) + ".visible = " + (v ? "True" : "False"));
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Visibility);
-            })
+            "visible", [](DataObject& o) { return alive(o).visible(); }, [](DataObject& o, bool v) { set_property(o, "visible", v); })
         .def_property(
             "base_color",
             [](DataObject& o) -> py::object {
@@ -123,48 +160,9 @@ void bind_core(py::module_& m) {
                 if (!c) return py::none();
                 return py::make_tuple((*c)[0], (*c)[1], (*c)[2], (*c)[3]);
             },
-            [](DataObject& o, py::object value) {
-                Appearance look = alive(o).appearance();
-                std::string expr = "None";
-                if (value.is_none()) {
-                    look.base_color.reset();
-                } else {
-                    auto v = value.cast<std::vector<float>>();
-                    if (v.size() != 3 && v.size() != 4) throw py::value_error("base_color must be (r, g, b) or (r, g, b, a) in 0..1, or None");
-                    for (float x : v)
-                        if (!(x >= 0.0f && x <= 1.0f)) throw py::value_error("base_color components must lie in 0..1");
-                    look.base_color = std::array<float, 4>{v[0], v[1], v[2], v.size() == 4 ? v[3] : 1.0f};
-                    expr = "(";
-                    for (size_t i = 0; i < 4; ++i) expr += (i ? ", " : "") + python_literal(Value(double((*look.base_color)[i])));
-                    expr += ")";
-                }
-                o.set_appearance(std::move(look));
-                log_line(o, object_expr(o) + ".base_color = " + expr);
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
-            },
+            [](DataObject& o, py::object value) { set_property(o, "base_color", numbers_value(value, "base_color")); },
             "RGBA surface color in 0..1 (None: the renderer's default).")
-        .def(
-            "set_texture",
-            [](DataObject& o, py::array_t<uint8_t, py::array::c_style | py::array::forcecast> img) {
-                if (img.ndim() != 3 || (img.shape(2) != 3 && img.shape(2) != 4) || img.shape(0) < 1 || img.shape(1) < 1)
-                    throw py::value_error("texture must be an (H, W, 3) or (H, W, 4) uint8 image");
-                auto tex = std::make_shared<TextureImage>();
-                tex->height = int(img.shape(0));
-                tex->width = int(img.shape(1));
-                tex->rgba.resize(size_t(tex->width) * size_t(tex->height) * 4);
-                const int c = int(img.shape(2));
-                const uint8_t* src = img.data();
-                for (size_t p = 0; p < size_t(tex->width) * size_t(tex->height); ++p)
-                    for (int k = 0; k < 4; ++k) tex->rgba[p * 4 + size_t(k)] = k < c ? src[p * size_t(c) + size_t(k)] : 255;
-                Appearance look = alive(o).appearance();
-                look.texture = std::move(tex);
-                o.set_appearance(std::move(look));
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
-            },
-            py::arg("image"),
-            "Textures the object with an (H, W, 3|4) uint8 image (row 0 at the top; uv (0, 0) is its bottom-left), "
-            "shown in the 'textured' draw mode with the mesh's texcoords. Not part of the script log.")
-        .def_property_readonly(
+        .def_property(
             "texture",
             [](DataObject& o) -> py::object {
                 auto& t = alive(o).appearance().texture;
@@ -173,54 +171,22 @@ void bind_core(py::module_& m) {
                 std::copy(t->rgba.begin(), t->rgba.end(), a.mutable_data());
                 return a;
             },
-            "A copy of the texture image, (H, W, 4) uint8, or None.")
+            [](DataObject& o, py::object image) { set_property(o, "texture", texture_value(image)); },
+            "The texture image, (H, W, 4) uint8 (a copy), or None. Set an (H, W, 3|4) uint8 image (row 0 at the top; uv "
+            "(0, 0) is its bottom-left), shown in the 'textured' draw mode with the mesh's texcoords, or None.")
         .def(
-            "clear_texture",
-            [](DataObject& o) {
-                Appearance look = alive(o).appearance();
-                look.texture.reset();
-                o.set_appearance(std::move(look));
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
-            },
-            "Removes the texture.")
+            "set_texture", [](DataObject& o, py::object image) { set_property(o, "texture", texture_value(image)); }, py::arg("image"),
+            "The same as obj.texture = image.")
+        .def("clear_texture", [](DataObject& o) { set_property(o, "texture", Value{}); }, "Removes the texture.")
         .def_property(
-            "target", [](DataObject& o) { return alive(o).target(); },
-            [](DataObject& o, bool v) {
-                alive(o).set_target(v);
-                log_line(o, object_expr(o) + ".target = " + (v ? "True" : "False"));
-            })
+            "target", [](DataObject& o) { return alive(o).target(); }, [](DataObject& o, bool v) { set_property(o, "target", v); },
+            "Selections and algorithms of the app act on target objects.")
         .def_property(
-            "source", [](DataObject& o) { return alive(o).source(); },
-            [](DataObject& o, bool v) {
-                alive(o).set_source(v);
-                log_line(o, object_expr(o) + ".source = " + (v ? "True" : "False"));
-            })
+            "source", [](DataObject& o) { return alive(o).source(); }, [](DataObject& o, bool v) { set_property(o, "source", v); },
+            "The input of two-object algorithms.")
         .def_property(
-            "transform",
-            [](DataObject& o) {
-                auto& t = alive(o).transform();
-                py::array_t<double> a({4, 4});
-                for (int r = 0; r < 4; ++r)
-                    for (int c = 0; c < 4; ++c) a.mutable_at(r, c) = t[size_t(c * 4 + r)];
-                return a;
-            },
-            [](DataObject& o, py::array_t<double, py::array::c_style | py::array::forcecast> a) {
-                if (a.ndim() != 2 || a.shape(0) != 4 || a.shape(1) != 4)
-                    throw py::value_error("transform must be a 4x4 matrix");
-                std::array<double, 16> t;
-                std::string rows;
-                for (int r = 0; r < 4; ++r) {
-                    rows += r ? ", [" : "[";
-                    for (int c = 0; c < 4; ++c) {
-                        t[size_t(c * 4 + r)] = a.at(r, c);
-                        rows += (c ? ", " : "") + python_literal(Value(a.at(r, c)));
-                    }
-                    rows += "]";
-                }
-                alive(o).set_transform(t);
-                log_line(o, object_expr(o) + ".transform = [" + rows + "]");
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Transform);
-            },
+            "transform", [](DataObject& o) { return from_array(std::get<NdArray>(get_object_property(alive(o), "transform"))).attr("copy")(); },
+            [](DataObject& o, const py::object& a) { set_property(o, "transform", numbers_value(a, "transform")); },
             "4x4 model matrix (row-major numpy copy; OpenGL conventions).")
         .def_property_readonly("parent_id", [](DataObject& o) { return alive(o).parent(); }, "Id of the parent Group or -1.")
         .def_property_readonly("deleted", &DataObject::deleted, "True once removed from its scene.")
@@ -232,17 +198,18 @@ void bind_core(py::module_& m) {
                  return py::make_tuple(b.min, b.max);
              },
              "(min, max) corners in object space, or None when empty.")
-        .def("update",
-             [](DataObject& o, uint32_t t) {
-                 if (alive(o).scene()) o.scene()->updated(o.id(), UpdateType(t));
-                 else o.bump_versions(UpdateType(t));
-             },
-             py::arg("what"), "Announces a change made through a numpy view (Update.GEOMETRY, ...).")
-        .def("_log", [](DataObject& o, const std::string& line) { log_line(alive(o), line); },
-             "Appends a line to the script log of the object's scene.")
+        .def("update", [](DataObject& o, uint32_t t) { announce(o, UpdateType(t)); }, py::arg("what") = uint32_t(UpdateType::All),
+             "Announces a change made through numpy views (Update.GEOMETRY, ...); recorded. Meshes recompute their "
+             "normals after GEOMETRY unless NORMALS is announced with it (the same when the log is replayed).")
+        .def(
+            "set_array",
+            [](DataObject& o, const std::string& name, const py::array& values) { set_array(o, name, to_array(values)); },
+            py::arg("name"), py::arg("values"),
+            "Copies values (the array's dtype and shape exactly) into one of the object's arrays ('points', "
+            "'vertex_colors', 'selection.vertices', ...) and announces it; recorded. Nothing is derived (normals stay).")
         .def("__repr__", [](DataObject& o) {
             if (o.deleted()) return std::string("<deleted object>");
-            return "<" + o.type_name() + " '" + o.name() + "' id=" + std::to_string(o.id()) + ">";
+            return "<" + o.type_name() + " " + python_str_literal(o.name()) + " id=" + std::to_string(o.id()) + ">";
         });
 
     py::class_<GroupObject, DataObject, std::shared_ptr<GroupObject>>(m, "Group", "A named group of objects.")
@@ -250,7 +217,11 @@ void bind_core(py::module_& m) {
 
     py::class_<Scene, std::shared_ptr<Scene>>(m, "_Scene", "C++ scene; use openflipper.Scene.")
         .def(py::init<>())
-        .def("_add", [](Scene& s, std::shared_ptr<DataObject> o, ObjectId parent) { return s.add_shared(std::move(o), parent); },
+        .def("_add",
+             [](Scene& s, std::shared_ptr<DataObject> o, ObjectId parent) {
+                 py::gil_scoped_release nogil;  // encoding a big object for the log copies its arrays
+                 return s.add_shared(std::move(o), parent);
+             },
              py::arg("obj"), py::arg("parent") = kNoObject)
         .def("_remove", &Scene::remove)
         .def("_clear", &Scene::clear)
@@ -261,24 +232,26 @@ void bind_core(py::module_& m) {
         .def("children", &Scene::children)
         .def("_set_parent", &Scene::set_parent)
         .def("_load",
-             [](Scene& s, const std::string& path, bool force_triangles, const std::string& prefer) {
+             [](Scene& s, const py::object& path, bool force_triangles, const std::string& prefer) {
                  FileOptions opts;
                  opts.force_triangles = force_triangles;
                  opts.prefer_type = prefer;
+                 std::string p = fs_path(path);
                  ObjectId id;
                  {
                      py::gil_scoped_release nogil;
-                     id = s.load(path, opts);
+                     id = s.load(p, opts);
                  }
                  return s.shared(id);
              },
              py::arg("path"), py::arg("force_triangles") = false, py::arg("prefer_type") = "")
         .def("_save",
-             [](Scene& s, ObjectId id, const std::string& path, bool binary) {
+             [](Scene& s, ObjectId id, const py::object& path, bool binary) {
                  FileOptions opts;
                  opts.binary = binary;
+                 std::string p = fs_path(path);
                  py::gil_scoped_release nogil;
-                 s.save(id, path, opts);
+                 s.save(id, p, opts);
              },
              py::arg("id"), py::arg("path"), py::arg("binary") = true)
         .def("_updated", [](Scene& s, ObjectId id, uint32_t t) { s.updated(id, UpdateType(t)); })
@@ -288,12 +261,6 @@ void bind_core(py::module_& m) {
                  if (!b.valid) return py::none();
                  return py::make_tuple(b.min, b.max);
              })
-        .def("script_log", [](Scene& s) { return s.script_log().lines(); },
-             "The Python lines that reproduce every scene-changing call so far.")
-        .def("_log_command", [](Scene& s, const std::string& line) { s.script_log().append(line); })
-        .def("_suspend_log", [](Scene& s) { s.script_log().suspend(); })
-        .def("_resume_log", [](Scene& s) { s.script_log().resume(); })
-        .def("clear_script_log", [](Scene& s) { s.script_log().clear(); })
         .def("_call",
              [](Scene& s, const std::string& plugin, const std::string& name, py::args args, py::kwargs kwargs) {
                  std::vector<Value> positional;

@@ -89,28 +89,28 @@ void bind_jobs(py::module_& m) {
         .def(
             "_undo",
             [](Scene& s, py::handle obj) {
-                DataObject& o = object_of(s, obj);
+                ObjectId id = object_of(s, obj).id();
                 py::gil_scoped_release nogil;
-                s.backups().undo(o);
+                s.undo(id);
             },
             py::arg("obj"))
         .def(
             "_redo",
             [](Scene& s, py::handle obj) {
-                DataObject& o = object_of(s, obj);
+                ObjectId id = object_of(s, obj).id();
                 py::gil_scoped_release nogil;
-                s.backups().redo(o);
+                s.redo(id);
             },
             py::arg("obj"))
         .def(
             "backup",
             [](Scene& s, py::handle obj, const std::string& description) {
-                DataObject& o = object_of(s, obj);
+                ObjectId id = object_of(s, obj).id();
                 py::gil_scoped_release nogil;
-                s.backups().snapshot(o, description);
+                s.backup(id, description);
             },
             py::arg("obj"), py::arg("description") = "change",
-            "Records obj's current state (a copy) so that scene.undo(obj) returns to it.")
+            "Records obj's current state (a copy) so that scene.undo(obj) returns to it; recorded, so a replay can undo too.")
         .def("undo_count", [](Scene& s, py::handle obj) { return s.backups().undo_count(object_of(s, obj).id()); },
              py::arg("obj"), "How many steps scene.undo(obj) can go back.")
         .def("redo_count", [](Scene& s, py::handle obj) { return s.backups().redo_count(object_of(s, obj).id()); },

@@ -6,6 +6,7 @@ PYBIND11_MODULE(_core, m) {
     using namespace of::py_bind;
     m.doc() = "openflipper's C++ core (use the openflipper package, not this module)";
     bind_core(m);
+    bind_recorder(m);
     bind_plugins(m);
     bind_types(m);
     bind_point_cloud(m);

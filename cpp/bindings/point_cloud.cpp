@@ -50,33 +50,34 @@ void bind_point_cloud(py::module_& m) {
         .def_property_readonly("n_points", [](PC& o) { return alive(o).size(); })
         .def_property_readonly("points", [](std::shared_ptr<PC> s) {
             auto& o = alive(*s);
-            return view(o.positions.data(), {py::ssize_t(o.size()), 3}, py::cast(s));
+            return view(o.positions.data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "points", s));
         }, "Writable (n, 3) float64 view (no copy).")
         .def_property_readonly("normals", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_normals()) return py::none();
-            return view(o.normals.data(), {py::ssize_t(o.size()), 3}, py::cast(s));
+            return view(o.normals.data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "normals", s));
         }, "Writable (n, 3) view or None.")
         .def_property_readonly("colors", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_colors()) return py::none();
-            return view(o.colors.data(), {py::ssize_t(o.size()), 4}, py::cast(s));
+            return view(o.colors.data(), {py::ssize_t(o.size()), 4}, watched_owner(s, "colors", s));
         }, "Writable (n, 4) float32 RGBA view or None.")
         .def_property_readonly("radii", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_radii()) return py::none();
-            return view(o.radii.data(), {py::ssize_t(o.size())}, py::cast(s));
+            return view(o.radii.data(), {py::ssize_t(o.size())}, watched_owner(s, "radii", s));
         }, "Writable (n,) float32 view or None.")
         .def_property_readonly("selection_mask", [](std::shared_ptr<PC> s) {
             auto& o = alive(*s);
             o.selection.resize(o.size());
-            return bool_view(o.selection.data(), py::ssize_t(o.size()), py::cast(s));
+            return bool_view(o.selection.data(), py::ssize_t(o.size()), watched_owner(s, "selection_mask", s));
         }, "Writable (n,) bool view of the point selection.")
         .def("set_points", [](PC& o, py::array P) {
             alive(o);
-            assign_rows(o.positions, P, o.size(), 3, {3}, "points");
-            if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
-        }, py::arg("points"), "Copies (n, 3) positions in.")
+            PointBuffer p;
+            assign_rows(p, P, o.size(), 3, {3}, "points");
+            set_array(o, "points", NdArray::copy_of(p.data(), {int64_t(o.size()), 3}));
+        }, py::arg("points"), "Copies (n, 3) positions in (recorded).")
         .def("info", [](PC& o) {
             alive(o);
             py::dict d;

@@ -1,6 +1,7 @@
 // Selection bindings: picking and the metaphor kernels, as private
 // functions the Python layer (openflipper.selection / view_selection) wraps.
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/function_registry.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/selection/selector.h"
 
@@ -40,6 +41,34 @@ py::object hit_dict(const sel::PickHit& h) {
     return d;
 }
 
+sel::SelectionRequest make_request(const std::string& metaphor, const std::string& primitive, const sel::ViewParams& v,
+                                   const py::object& polygon, const py::object& point, const py::object& radius,
+                                   const py::object& max_angle) {
+    sel::SelectionRequest r;
+    r.metaphor = metaphor;
+    r.primitive = primitive;
+    r.view = &v;
+    if (!polygon.is_none()) {
+        py::array_t<double, py::array::c_style | py::array::forcecast> a = py::array::ensure(polygon);
+        if (!a || (a.size() > 0 && (a.ndim() != 2 || a.shape(1) != 2)))
+            throw py::value_error("polygon must be a sequence of (x, y) pairs, shape (n, 2)");
+        r.polygon.assign(a.data(), a.data() + a.size());
+    }
+    if (!point.is_none()) {
+        auto p = point.cast<std::vector<double>>();
+        if (p.size() != 2) throw py::value_error("point must be (x, y)");
+        r.point = std::array<double, 2>{p[0], p[1]};
+    }
+    if (!radius.is_none()) r.radius = radius.cast<double>();
+    if (!max_angle.is_none()) r.max_angle = max_angle.cast<double>();
+    return r;
+}
+
+std::string plural_of(const std::string& primitive) {
+    if (primitive == "vertex") return "vertices";
+    return primitive + "s";
+}
+
 }  // namespace
 
 void bind_selection(py::module_& m) {
@@ -63,23 +92,7 @@ void bind_selection(py::module_& m) {
            int width, int height, py::object polygon, py::object point, py::object radius, py::object max_angle) {
             alive(obj);
             auto v = make_view(view, proj, width, height);
-            sel::SelectionRequest r;
-            r.metaphor = metaphor;
-            r.primitive = primitive;
-            r.view = &v;
-            if (!polygon.is_none()) {
-                py::array_t<double, py::array::c_style | py::array::forcecast> a = py::array::ensure(polygon);
-                if (!a || (a.size() > 0 && (a.ndim() != 2 || a.shape(1) != 2)))
-                    throw py::value_error("polygon must be a sequence of (x, y) pairs, shape (n, 2)");
-                r.polygon.assign(a.data(), a.data() + a.size());
-            }
-            if (!point.is_none()) {
-                auto p = point.cast<std::vector<double>>();
-                if (p.size() != 2) throw py::value_error("point must be (x, y)");
-                r.point = std::array<double, 2>{p[0], p[1]};
-            }
-            if (!radius.is_none()) r.radius = radius.cast<double>();
-            if (!max_angle.is_none()) r.max_angle = max_angle.cast<double>();
+            sel::SelectionRequest r = make_request(metaphor, primitive, v, polygon, point, radius, max_angle);
             std::vector<int64_t> idx;
             {
                 py::gil_scoped_release release;
@@ -91,6 +104,31 @@ void bind_selection(py::module_& m) {
         py::arg("width"), py::arg("height"), py::arg("polygon") = py::none(), py::arg("point") = py::none(),
         py::arg("radius") = py::none(), py::arg("max_angle") = py::none(),
         "Indices (sorted int64) a metaphor chooses on obj; validates the request and changes nothing.");
+
+    m.def(
+        "_select",
+        [](Scene& scene, DataObject& obj, const std::string& metaphor, const std::string& primitive, const std::string& mode,
+           py::object view, py::object proj, int width, int height, py::object polygon, py::object point, py::object radius,
+           py::object max_angle) {
+            alive(obj);
+            const std::string function = mode + "_" + plural_of(primitive);
+            auto v = make_view(view, proj, width, height);
+            sel::SelectionRequest r = make_request(metaphor, primitive, v, polygon, point, radius, max_angle);
+            NdArray chosen;
+            {
+                py::gil_scoped_release release;
+                std::vector<int64_t> idx = sel::compute_selection(obj, r);
+                chosen = NdArray::copy_of(idx.data(), {int64_t(idx.size())});
+                if (!idx.empty())  // recorded as this call, with the indices (not the lasso)
+                    FunctionRegistry::instance().call(scene, "selection", function, {}, {{"obj", ObjectRef{obj.id()}}, {"indices", chosen}});
+            }
+            return from_array(chosen);
+        },
+        py::arg("scene"), py::arg("obj"), py::arg("metaphor"), py::arg("primitive"), py::arg("mode"), py::arg("view_matrix"),
+        py::arg("projection_matrix"), py::arg("width"), py::arg("height"), py::arg("polygon") = py::none(),
+        py::arg("point") = py::none(), py::arg("radius") = py::none(), py::arg("max_angle") = py::none(),
+        "Computes a metaphor's indices and applies them with the selection plug-in's <mode>_<primitives> function "
+        "(recorded); returns the indices (read-only int64).");
 
     m.def(
         "_selectors",

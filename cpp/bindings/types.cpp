@@ -107,11 +107,11 @@ struct SelectionView {
 
 // The owner of a view of a mesh's arrays: its storage, which the view keeps
 // alive, so a view held across a topology change (which gives the object
-// new storage) still reads valid memory, the old arrays.
+// new storage) still reads valid memory, the old arrays; and the
+// recorder's watch of the array, so writes through the view are recorded.
 template <class Obj>
-py::capsule storage_owner(const Obj& o) {
-    using Storage = std::shared_ptr<const typename Obj::Mesh>;
-    return py::capsule(new Storage(o.shared_mesh()), [](void* p) { delete static_cast<Storage*>(p); });
+py::capsule storage_owner(const std::shared_ptr<Obj>& o, const std::string& slot) {
+    return watched_owner(o, slot, o->shared_mesh());
 }
 
 // A read-only view of one of the cached index arrays, keeping the cache alive.
@@ -130,18 +130,35 @@ py::array cached_indices(std::shared_ptr<Obj> self, bool offsets) {
 }
 
 template <class Obj>
-void set_mask(Obj& o, uint8_t* dst, size_t n, py::array values, const char* what) {
+void set_mask(Obj& o, size_t n, py::array values, const char* part) {
     py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
     if (b.ndim() != 1 || size_t(b.shape(0)) != n)
-        throw py::value_error(std::string(what) + " mask must have shape (" + std::to_string(n) + ",)");
-    for (size_t i = 0; i < n; ++i) dst[i] = b.data()[i] ? 1 : 0;
-    // Logged as the explicit index list, so a replay reproduces the mask.
-    std::string idx;
-    for (size_t i = 0; i < n; ++i)
-        if (dst[i]) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
-    std::string part = std::string(what) == "vertex" ? "vertices" : std::string(what) + "s";
-    log_line(o, object_expr(o) + ".selection." + part + " = of._mask(" + std::to_string(n) + ", [" + idx + "])");
-    if (o.scene()) o.scene()->updated(o.id(), UpdateType::Selection);
+        throw py::value_error(std::string("selection.") + part + " mask must have shape (" + std::to_string(n) + ",)");
+    set_array(o, std::string("selection.") + part, to_array(b));  // recorded as the mask itself (encoded compactly)
+}
+
+// values as a C-contiguous array of T with `width` columns (forcecast), rows checked.
+template <class T>
+NdArray rows_of(const py::array& values, size_t rows, std::initializer_list<py::ssize_t> widths, const char* what) {
+    py::array_t<T, py::array::c_style | py::array::forcecast> a = values;
+    bool ok = a.ndim() == 2 && size_t(a.shape(0)) == rows && std::find(widths.begin(), widths.end(), a.shape(1)) != widths.end();
+    if (!ok) {
+        std::string w;
+        for (auto x : widths) w += (w.empty() ? "" : " or ") + std::to_string(x);
+        throw py::value_error(std::string(what) + " must have shape (" + std::to_string(rows) + ", " + w + "), got " +
+                              std::string(py::str(values.attr("shape"))));
+    }
+    return to_array(a);
+}
+
+// (n, 3) colors get alpha 1.
+NdArray rgba_of(const py::array& values, size_t rows, const char* what) {
+    NdArray c = rows_of<float>(values, rows, {3, 4}, what);
+    if (c.shape[1] == 4) return c;
+    auto v = c.values<float>();
+    std::vector<float> out(rows * 4, 1.0f);
+    for (size_t i = 0; i < rows; ++i) std::copy_n(&v[i * 3], 3, &out[i * 4]);
+    return NdArray::copy_of(out.data(), {int64_t(rows), 4});
 }
 
 // Face corners = halfedges with a face.
@@ -158,17 +175,17 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
     std::string sel_name = std::string(name) + "Selection";
     py::class_<Sel>(m, sel_name.c_str(), "Selection masks as writable numpy bool views of the mesh's own storage.")
         .def_property(
-            "vertices", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.vertex_selection_data(), py::ssize_t(o.mesh().n_vertices()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.vertex_selection_data(), o.mesh().n_vertices(), v, "vertex"); })
+            "vertices", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.vertex_selection_data(), py::ssize_t(o.mesh().n_vertices()), storage_owner(s.obj, "selection.vertices")); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.mesh().n_vertices(), v, "vertices"); })
         .def_property(
-            "edges", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.edge_selection_data(), py::ssize_t(o.mesh().n_edges()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.edge_selection_data(), o.mesh().n_edges(), v, "edge"); })
+            "edges", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.edge_selection_data(), py::ssize_t(o.mesh().n_edges()), storage_owner(s.obj, "selection.edges")); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.mesh().n_edges(), v, "edges"); })
         .def_property(
-            "halfedges", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.halfedge_selection_data(), py::ssize_t(o.mesh().n_halfedges()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.halfedge_selection_data(), o.mesh().n_halfedges(), v, "halfedge"); })
+            "halfedges", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.halfedge_selection_data(), py::ssize_t(o.mesh().n_halfedges()), storage_owner(s.obj, "selection.halfedges")); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.mesh().n_halfedges(), v, "halfedges"); })
         .def_property(
-            "faces", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.face_selection_data(), py::ssize_t(o.mesh().n_faces()), storage_owner(o)); },
-            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.face_selection_data(), o.mesh().n_faces(), v, "face"); });
+            "faces", [](Sel& s) { auto& o = built(*s.obj); return bool_view(o.face_selection_data(), py::ssize_t(o.mesh().n_faces()), storage_owner(s.obj, "selection.faces")); },
+            [](Sel& s, py::array v) { auto& o = built(*s.obj); set_mask(o, o.mesh().n_faces(), v, "faces"); });
 
     py::class_<Obj, DataObject, std::shared_ptr<Obj>> cls(m, name, doc);
     cls.def(py::init<>(), "An empty mesh.")
@@ -221,9 +238,10 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             [](std::shared_ptr<Obj> self) {
                 auto& mesh = built(*self).mesh();
                 double* p = mesh.n_vertices() ? const_cast<double*>(mesh.points()[0].data()) : nullptr;
-                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(*self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(self, "points"));
             },
-            "Writable (n, 3) float64 view of the vertex positions (no copy). Call update(Update.GEOMETRY) after writing. "
+            "Writable (n, 3) float64 view of the vertex positions (no copy). Writes are recorded (before the next "
+            "command); call update(Update.GEOMETRY) to announce them (renderers, normals). "
             "A topology change (decimation, subdivision, its undo) gives the mesh new arrays: a view taken before keeps "
             "the old ones (safe to read, no longer the mesh); take m.points again.")
         .def_property_readonly(
@@ -231,7 +249,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             [](std::shared_ptr<Obj> self) {
                 auto& mesh = built(*self).mesh();
                 double* p = mesh.n_vertices() ? const_cast<double*>(mesh.vertex_normals()[0].data()) : nullptr;
-                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(*self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 3}, storage_owner(self, "vertex_normals"));
             },
             "Writable (n, 3) float64 view of the vertex normals.")
         .def_property_readonly(
@@ -240,7 +258,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 auto& mesh = built(*self).mesh();
                 auto& vec = mesh.property(mesh.face_normals_pph()).data_vector();
                 double* p = vec.empty() ? nullptr : vec[0].data();
-                return view(p, {py::ssize_t(mesh.n_faces()), 3}, storage_owner(*self));
+                return view(p, {py::ssize_t(mesh.n_faces()), 3}, storage_owner(self, "face_normals"));
             },
             "Writable (f, 3) float64 view of the face normals.")
         .def_property_readonly(
@@ -249,7 +267,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 auto& mesh = built(*self).mesh();
                 if (!mesh.has_vertex_colors()) return py::none();
                 float* p = mesh.n_vertices() ? const_cast<float*>(mesh.vertex_colors()[0].data()) : nullptr;
-                return view(p, {py::ssize_t(mesh.n_vertices()), 4}, storage_owner(*self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 4}, storage_owner(self, "vertex_colors"));
             },
             "Writable (n, 4) float32 RGBA view, or None when the mesh has no vertex colors.")
         .def_property_readonly(
@@ -259,7 +277,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 if (!mesh.has_face_colors()) return py::none();
                 auto& vec = mesh.property(mesh.face_colors_pph()).data_vector();
                 float* p = vec.empty() ? nullptr : vec[0].data();
-                return view(p, {py::ssize_t(mesh.n_faces()), 4}, storage_owner(*self));
+                return view(p, {py::ssize_t(mesh.n_faces()), 4}, storage_owner(self, "face_colors"));
             },
             "Writable (f, 4) float32 RGBA view, or None when the mesh has no face colors.")
         .def_property_readonly(
@@ -269,20 +287,13 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
                 if (!mesh.has_vertex_texcoords2D()) return py::none();
                 auto& vec = mesh.property(mesh.vertex_texcoords2D_pph()).data_vector();
                 float* p = vec.empty() ? nullptr : vec[0].data();
-                return view(p, {py::ssize_t(mesh.n_vertices()), 2}, storage_owner(*self));
+                return view(p, {py::ssize_t(mesh.n_vertices()), 2}, storage_owner(self, "texcoords"));
             },
             "Writable (n, 2) float32 view of the vertex texture coordinates, or None when the mesh has none.")
         .def(
             "set_texcoords",
-            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> uv) {
-                auto& mesh = built(o).mesh();
-                if (uv.ndim() != 2 || size_t(uv.shape(0)) != mesh.n_vertices() || uv.shape(1) != 2)
-                    throw py::value_error("texcoords must have shape (" + std::to_string(mesh.n_vertices()) + ", 2)");
-                mesh.request_vertex_texcoords2D();
-                for (size_t v = 0; v < mesh.n_vertices(); ++v) mesh.set_texcoord2D(OpenMesh::VertexHandle(int(v)), {uv.at(v, 0), uv.at(v, 1)});
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
-            },
-            py::arg("uv"), "Copies (n, 2) vertex texture coordinates into the mesh.")
+            [](Obj& o, py::array uv) { set_array(o, "texcoords", rows_of<float>(uv, built(o).mesh().n_vertices(), {2}, "texcoords")); },
+            py::arg("uv"), "Copies (n, 2) vertex texture coordinates into the mesh (recorded).")
         .def_property_readonly(
             "corner_texcoords",
             [](std::shared_ptr<Obj> self) -> py::object {
@@ -298,63 +309,32 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             "texcoords), in the order of the faces' vertices (faces / face_indices), or None.")
         .def(
             "set_corner_texcoords",
-            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> uv) {
+            [](Obj& o, py::array uv) {
                 auto& mesh = built(o).mesh();
                 const size_t corners = mesh.n_halfedges() - boundary_halfedges(mesh);
-                if (uv.ndim() != 2 || size_t(uv.shape(0)) != corners || uv.shape(1) != 2)
-                    throw py::value_error("corner texcoords must have shape (" + std::to_string(corners) + ", 2): one row per face corner");
-                mesh.request_halfedge_texcoords2D();
-                const float* p = uv.data();
-                for (auto fh : mesh.faces())
-                    for (auto h : mesh.fh_range(fh)) mesh.set_texcoord2D(h, {p[0], p[1]}), p += 2;
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
+                set_array(o, "corner_texcoords", rows_of<float>(uv, corners, {2}, "corner texcoords (one row per face corner)"));
             },
-            py::arg("uv"), "Copies (corners, 2) per-corner texture coordinates, in the order of corner_texcoords, into the mesh.")
+            py::arg("uv"), "Copies (corners, 2) per-corner texture coordinates, in the order of corner_texcoords, into the mesh (recorded).")
         .def(
             "set_vertex_colors",
-            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {
-                auto& mesh = built(o).mesh();
-                if (c.ndim() != 2 || size_t(c.shape(0)) != mesh.n_vertices() || (c.shape(1) != 3 && c.shape(1) != 4))
-                    throw py::value_error("vertex colors must have shape (" + std::to_string(mesh.n_vertices()) + ", 3) or (n, 4)");
-                mesh.request_vertex_colors();
-                for (size_t v = 0; v < mesh.n_vertices(); ++v)
-                    mesh.set_color(OpenMesh::VertexHandle(int(v)), {c.at(v, 0), c.at(v, 1), c.at(v, 2), c.shape(1) == 4 ? c.at(v, 3) : 1.0f});
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
-            },
-            py::arg("colors"), "Copies (n, 3) or (n, 4) colors in 0..1 into the mesh.")
+            [](Obj& o, py::array c) { set_array(o, "vertex_colors", rgba_of(c, built(o).mesh().n_vertices(), "vertex colors")); },
+            py::arg("colors"), "Copies (n, 3) or (n, 4) colors in 0..1 into the mesh (recorded).")
         .def(
             "set_face_colors",
-            [](Obj& o, py::array_t<float, py::array::c_style | py::array::forcecast> c) {
-                auto& mesh = built(o).mesh();
-                if (c.ndim() != 2 || size_t(c.shape(0)) != mesh.n_faces() || (c.shape(1) != 3 && c.shape(1) != 4))
-                    throw py::value_error("face colors must have shape (" + std::to_string(mesh.n_faces()) + ", 3) or (f, 4)");
-                mesh.request_face_colors();
-                for (size_t f = 0; f < mesh.n_faces(); ++f)
-                    mesh.set_color(OpenMesh::FaceHandle(int(f)), {c.at(f, 0), c.at(f, 1), c.at(f, 2), c.shape(1) == 4 ? c.at(f, 3) : 1.0f});
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Color);
-            },
-            py::arg("colors"), "Copies (f, 3) or (f, 4) colors in 0..1 into the mesh.")
+            [](Obj& o, py::array c) { set_array(o, "face_colors", rgba_of(c, built(o).mesh().n_faces(), "face colors")); },
+            py::arg("colors"), "Copies (f, 3) or (f, 4) colors in 0..1 into the mesh (recorded).")
         .def(
             "set_points",
             [](Obj& o, py::array P) {
-                auto& mesh = built(o).mesh();
                 check_numeric(P, "points", false);
-                check_points(P, "points");
-                if (size_t(P.shape(0)) != mesh.n_vertices())
-                    throw py::value_error("points must have shape (" + std::to_string(mesh.n_vertices()) + ", 3)");
-                PointArray p = P;
-                if (mesh.n_vertices()) std::copy_n(p.data(), p.size(), const_cast<double*>(mesh.points()[0].data()));
-                mesh.update_normals();
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
+                set_array(o, "points", rows_of<double>(P, built(o).mesh().n_vertices(), {3}, "points"));
             },
-            py::arg("points"), "Copies (n, 3) positions into the mesh, recomputes normals and announces GEOMETRY.")
+            py::arg("points"),
+            "Copies (n, 3) positions into the mesh and announces GEOMETRY (recorded). The normals stay as they are: "
+            "update_normals() recomputes them.")
         .def(
-            "update_normals",
-            [](Obj& o) {
-                built(o).mesh().update_normals();
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Normals);
-            },
-            "Recomputes face and vertex normals from the positions.")
+            "update_normals", [](Obj& o) { announce(built(o), UpdateType::Geometry); },
+            "Recomputes face and vertex normals from the positions: the same as update(Update.GEOMETRY) (recorded as that).")
         .def_property_readonly(
             "face_offsets", [](std::shared_ptr<Obj> self) { return cached_indices(self, true); },
             "CSR offsets (f + 1,) int32 into face_indices; read-only, cached per topology version.")

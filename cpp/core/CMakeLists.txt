@@ -1,5 +1,11 @@
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(xxhash REQUIRED IMPORTED_TARGET libxxhash)
 openflipper_add_library(of_core
   SOURCES errors.cpp update_type.cpp data_object.cpp type_registry.cpp file_format_registry.cpp
-          logger.cpp array.cpp value.cpp progress.cpp function_registry.cpp event_bus.cpp script_log.cpp
-          scene.cpp plugin_api.cpp plugin_manager.cpp job.cpp backup.cpp
-  LIBS Threads::Threads ${CMAKE_DL_LIBS})
+          logger.cpp text.cpp array.cpp array_codec.cpp value.cpp progress.cpp function_registry.cpp event_bus.cpp
+          object_properties.cpp command.cpp command_script.cpp recorder.cpp replay.cpp scene.cpp
+          plugin_api.cpp plugin_manager.cpp job.cpp backup.cpp
+  LIBS Threads::Threads ${CMAKE_DL_LIBS} nlohmann_json::nlohmann_json  # json_fwd.hpp is in command.h
+  PRIVATE_LIBS ZLIB::ZLIB PkgConfig::xxhash)

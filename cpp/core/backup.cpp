@@ -37,6 +37,7 @@ std::recursive_mutex& BackupStore::change_mutex(ObjectId id) {
 void BackupStore::snapshot(const DataObject& obj, const std::string& description) {
     if (obj.id() == kNoObject) return;  // not in a scene: nothing to undo into
     push_undo(obj.id(), make_entry(obj, description, 0));
+    if (Scene* s = obj.scene()) s->recorder().note_backup(obj.id());
 }
 
 void BackupStore::apply(DataObject& obj, const std::string& description, UpdateType update,
@@ -58,7 +59,10 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
         e.state = std::move(work);
     }
     if (obj.id() != kNoObject) push_undo(obj.id(), std::move(e));
-    if (Scene* s = obj.scene()) s->updated(obj.id(), update);
+    if (Scene* s = obj.scene()) {
+        s->recorder().note_backup(obj.id());
+        s->updated(obj.id(), update);
+    }
 }
 
 void BackupStore::restore(DataObject& obj, bool is_undo) {
@@ -98,11 +102,7 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
         (is_undo ? h.redo : h.undo).push_back(std::move(current));
         enforce_limits();
     }
-    if (Scene* s = obj.scene()) {
-        s->updated(obj.id(), changed);
-        s->script_log().append(std::string("scene.") + (is_undo ? "undo" : "redo") + "(scene.object(" +
-                               std::to_string(obj.id()) + "))");
-    }
+    if (Scene* s = obj.scene()) s->updated(obj.id(), changed);
 }
 
 void BackupStore::undo(DataObject& obj) { restore(obj, true); }
@@ -124,6 +124,12 @@ std::string BackupStore::undo_description(ObjectId id) const {
     std::lock_guard lock(mutex_);
     auto it = histories_.find(id);
     return it == histories_.end() || it->second.undo.empty() ? std::string() : it->second.undo.back().description;
+}
+
+void BackupStore::set_label(ObjectId id, const std::string& label) {
+    std::lock_guard lock(mutex_);
+    auto it = histories_.find(id);
+    if (it != histories_.end() && !it->second.undo.empty()) it->second.undo.back().description = label;
 }
 
 void BackupStore::forget(ObjectId id) {

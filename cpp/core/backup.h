@@ -45,20 +45,22 @@ public:
                const std::function<void(DataObject& work)>& fn);
 
     // Restores the state before the last change (undo) or re-applies an
-    // undone one (redo), announces UpdateType::All and logs
-    // "scene.undo(scene.object(N))". Throws InvalidInput when there is nothing to do.
+    // undone one (redo) and announces what it changed (Scene::undo records
+    // it). Throws InvalidInput when there is nothing to do.
     void undo(DataObject& obj);
     void redo(DataObject& obj);
 
     // Holds off every other change of the object (apply, undo, redo,
     // another holder) for the lock's life; the same thread may nest. The
-    // function registry holds it over a call and its script-log line, so
-    // lines stay in the order the changes were made.
+    // function registry holds it over a call and its recording, so
+    // commands stay in the order the changes were made.
     std::unique_lock<std::recursive_mutex> lock_changes(ObjectId id) { return std::unique_lock(change_mutex(id)); }
 
     size_t undo_count(ObjectId id) const;
     size_t redo_count(ObjectId id) const;
     std::string undo_description(ObjectId id) const;  // of the next undo, or ""
+    // Names the last undo step of an object (the recorder gives it its command's label).
+    void set_label(ObjectId id, const std::string& label);
     void forget(ObjectId id);                           // drops an object's history
     void clear();
 

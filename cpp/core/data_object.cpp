@@ -4,6 +4,7 @@
 #include <bit>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/text.h"
 
 namespace of {
 
@@ -22,6 +23,8 @@ void BoundingBox::extend(const BoundingBox& b) {
 }
 
 DataObject::DataObject(std::string type_name) : type_name_(std::move(type_name)) {}
+
+void DataObject::set_name(std::string n) { name_ = is_utf8(n) ? std::move(n) : to_utf8(n); }
 
 uint64_t DataObject::version(UpdateType t) const {
     uint64_t v = 0;

@@ -43,7 +43,8 @@ public:
     const std::string& type_name() const { return type_name_; }  // as registered
 
     const std::string& name() const { return name_; }
-    void set_name(std::string n) { name_ = std::move(n); }
+    // Names are text: bytes that are not UTF-8 (a file name from another system) become U+FFFD.
+    void set_name(std::string n);
     const std::string& source_path() const { return source_path_; }
     void set_source_path(std::string p) { source_path_ = std::move(p); }
 
@@ -114,7 +115,7 @@ private:
     std::array<double, 16> transform_{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     Appearance appearance_;
     ObjectId parent_ = kNoObject;
-    std::array<uint64_t, 9> versions_{};
+    std::array<uint64_t, 11> versions_{};  // one per UpdateType bit
     std::atomic<bool> deleted_{false};
     Scene* scene_ = nullptr;
 };

@@ -29,10 +29,6 @@ struct ObjectUpdated {
     ObjectId id;
     UpdateType type;
 };
-struct ScriptCommand {
-    static constexpr const char* kName = "ScriptCommand";
-    std::string line;
-};
 struct JobProgressEvent {
     static constexpr const char* kName = "JobProgress";
     int job_id;

@@ -6,6 +6,7 @@
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/progress.h"
+#include "openflipper/core/recorder.h"
 #include "openflipper/core/scene.h"
 
 namespace of {
@@ -16,15 +17,41 @@ FunctionRegistry& FunctionRegistry::instance() {
 }
 
 void FunctionRegistry::add(FunctionSpec spec) {
-    std::lock_guard lock(mutex_);
-    std::string key = spec.qualified_name();
-    if (functions_.count(key)) throw PluginError("function '" + key + "' is already registered");
-    functions_.emplace(std::move(key), std::move(spec));
+    {
+        std::lock_guard lock(mutex_);
+        std::string key = spec.qualified_name();
+        if (functions_.count(key)) throw PluginError("function '" + key + "' is already registered");
+        functions_.emplace(std::move(key), std::move(spec));
+    }
+    notify();
 }
 
 void FunctionRegistry::remove_plugin(const std::string& plugin) {
+    {
+        std::lock_guard lock(mutex_);
+        std::erase_if(functions_, [&](auto& kv) { return kv.second.plugin == plugin; });
+    }
+    notify();
+}
+
+int FunctionRegistry::add_listener(std::function<void()> fn) {
     std::lock_guard lock(mutex_);
-    std::erase_if(functions_, [&](auto& kv) { return kv.second.plugin == plugin; });
+    listeners_[next_listener_] = std::move(fn);
+    return next_listener_++;
+}
+
+void FunctionRegistry::remove_listener(int id) {
+    std::lock_guard lock(mutex_);
+    listeners_.erase(id);
+}
+
+void FunctionRegistry::notify() const {
+    std::vector<std::function<void()>> fns;
+    {
+        std::lock_guard lock(mutex_);
+        for (auto& [_, fn] : listeners_) fns.push_back(fn);
+    }
+    for (auto& fn : fns) fn();
 }
 
 bool FunctionRegistry::has(const std::string& plugin, const std::string& name) const {
@@ -190,7 +217,7 @@ Args FunctionRegistry::bind(const FunctionSpec& spec, const std::vector<Value>& 
 namespace {
 
 // A changing call on an object waits for the object's running changes
-// (background jobs) and holds off new ones until its line is logged.
+// (background jobs) and holds off new ones until its command is recorded.
 std::vector<std::unique_lock<std::recursive_mutex>> lock_changed_objects(Scene& scene, const FunctionSpec& spec,
                                                                           const Args& bound) {
     std::vector<std::unique_lock<std::recursive_mutex>> locks;
@@ -218,32 +245,23 @@ Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std:
             throw InvalidInput(spec.qualified_name() + ": parameter '" + p.name + "' needs a " + p.object_type +
                                ", got a " + obj.type_name());
     }
-    // cppcheck-suppress unreadVariable ; held, not read: the locks last the call and its log line
+    // The call's command reproduces everything it does: changes made inside
+    // it (loads, adds, other calls) are part of it, not recorded again.
+    Recorder::Scope scope(scene.recorder());
+    // cppcheck-suppress unreadVariable ; held, not read: the locks last the call and its recording
     const auto changing = lock_changed_objects(scene, spec, bound);
     NullProgress null_progress;
     FunctionCall call{scene, bound, progress ? *progress : null_progress};
-    Value result;
-    {
-        // The call's own line reproduces everything it does: changes made
-        // inside it are not logged a second time.
-        ScriptLogPause pause(scene.script_log());
-        // cppcheck-suppress danglingTemporaryLifetime ; call.progress binds an lvalue (*progress or null_progress), no temporary
-        result = spec.fn(call);
+    // cppcheck-suppress danglingTemporaryLifetime ; call.progress binds an lvalue (*progress or null_progress), no temporary
+    Value result = spec.fn(call);
+    if (spec.changes_scene) {
+        Command c;
+        c.op = "call";
+        c.params = {{"plugin", spec.plugin}, {"function", spec.name}};
+        c.args = bound;
+        scope.record(std::move(c));
     }
-    if (spec.changes_scene) scene.script_log().append(script_line(spec, bound));
     return result;
-}
-
-std::string FunctionRegistry::script_line(const FunctionSpec& spec, const Args& bound) {
-    std::string line = "scene.plugins." + spec.plugin + "." + spec.name + "(";
-    bool first = true;
-    for (auto& p : spec.params) {
-        auto it = bound.find(p.name);
-        if (it == bound.end()) continue;
-        line += (first ? "" : ", ") + p.name + "=" + python_literal(it->second);
-        first = false;
-    }
-    return line + ")";
 }
 
 static const Value& arg(const FunctionCall& c, const std::string& name) {

@@ -2,7 +2,7 @@
 // FunctionRegistry: plug-ins register named functions with typed,
 // documented parameters. Python (scene.plugins.<plugin>.<fn>), the CLI, the
 // app's toolboxes and the network all call through here, and a call that
-// changes the scene is appended to the scene's script log.
+// changes the scene is recorded as one command of the scene (recorder.h).
 #include <functional>
 #include <map>
 #include <mutex>
@@ -71,7 +71,7 @@ struct FunctionSpec {
     std::string name;        // "decimate"
     std::string doc;
     std::vector<ParamSpec> params;
-    bool changes_scene = true;   // appended to the script log when called
+    bool changes_scene = true;   // recorded (and replayed) when called
     bool long_running = false;   // the app and Python run it as a job
     std::function<Value(FunctionCall&)> fn;
 
@@ -94,17 +94,24 @@ public:
     // naming the function and parameter.
     Args bind(const FunctionSpec& spec, const std::vector<Value>& positional, const Args& keywords) const;
 
-    // Binds, runs, and (for scene-changing functions) logs the call as the
-    // Python line that reproduces it.
+    // Binds, runs, and (for scene-changing functions) records the call as a
+    // command of the scene (op "call", with the bound arguments).
     Value call(Scene& scene, const std::string& plugin, const std::string& name,
                const std::vector<Value>& positional, const Args& keywords, Progress* progress = nullptr) const;
 
-    // The script-log line for a bound call: scene.plugins.p.f(a, k=v).
-    static std::string script_line(const FunctionSpec& spec, const Args& bound);
+    // fn runs after functions were added or a plug-in's removed (plug-ins
+    // loaded, reloaded or unloaded), on the thread that changed them: the
+    // app rebuilds its toolboxes and selection toolbar. Returns an id.
+    int add_listener(std::function<void()> fn);
+    void remove_listener(int id);
 
 private:
+    void notify() const;
+
     mutable std::mutex mutex_;
     std::map<std::string, FunctionSpec> functions_;  // key: plugin.name
+    std::map<int, std::function<void()>> listeners_;
+    int next_listener_ = 1;
 };
 
 }  // namespace of

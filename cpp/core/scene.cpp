@@ -1,14 +1,65 @@
 #include "openflipper/core/scene.h"
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/object_properties.h"
+#include "openflipper/core/type_registry.h"
 
 namespace of {
 
-Scene::Scene() {
-    script_log_.set_listener([this](const std::string& line) { events_.publish(ScriptCommand{line}); });
+namespace {
+
+// Groups are the core's own type, registered like any other so that they
+// are recorded and replayed the same way.
+void register_group_type() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        if (TypeRegistry::instance().has("Group")) return;
+        TypeInfo t;
+        t.name = "Group";
+        t.description = "a named group of objects";
+        t.hooks.create = [] { return std::make_unique<GroupObject>(); };
+        t.hooks.encode = [](const DataObject&) { return EncodedObject{"Group", {}, {}}; };
+        t.hooks.decode = [](const EncodedObject& e) -> std::unique_ptr<DataObject> {
+            if (!e.arrays.empty()) throw InvalidInput("a Group holds no arrays, the log gives '" + e.arrays.begin()->first + "'");
+            return std::make_unique<GroupObject>();
+        };
+        TypeRegistry::instance().add(std::move(t));
+    });
 }
 
-Scene::~Scene() {
+TypeHooks hooks_of(const DataObject& obj) {
+    if (!TypeRegistry::instance().has(obj.type_name())) return {};
+    return TypeRegistry::instance().get(obj.type_name()).hooks;
+}
+
+// The properties an added object has that a new one does not.
+Args added_properties(const DataObject& o) {
+    static const std::array<double, 16> identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+    Args p{{"name", o.name()}};
+    if (!o.visible()) p["visible"] = false;
+    if (!o.target()) p["target"] = false;
+    if (o.source()) p["source"] = true;
+    if (o.appearance().base_color) p["base_color"] = get_object_property(o, "base_color");
+    if (o.transform() != identity) p["transform"] = get_object_property(o, "transform");
+    if (o.appearance().texture) p["texture"] = get_object_property(o, "texture");
+    return p;
+}
+
+Command command(std::string op, Args params) {
+    Command c;
+    c.op = std::move(op);
+    c.params = std::move(params);
+    return c;
+}
+
+}  // namespace
+
+Scene::Scene() { register_group_type(); }
+
+Scene::~Scene() { detach_all(); }
+
+void Scene::detach_all() {
+    std::lock_guard lock(mutex_);
     for (auto& [_, obj] : objects_) {
         obj->deleted_ = true;
         obj->scene_ = nullptr;
@@ -19,25 +70,45 @@ ObjectId Scene::add(std::unique_ptr<DataObject> obj, ObjectId parent) {
     return add_shared(std::shared_ptr<DataObject>(std::move(obj)), parent);
 }
 
+void Scene::check_group(ObjectId id, ObjectId group) const {
+    if (group == kNoObject) return;
+    DataObject& g = object(group);
+    if (g.type_name() != "Group") throw InvalidInput("object " + std::to_string(group) + " is a " + g.type_name() + ", not a Group");
+    for (ObjectId p = group; p != kNoObject; p = object(p).parent_)
+        if (p == id) throw InvalidInput("setting the parent of " + std::to_string(id) + " to " + std::to_string(group) + " would make a cycle");
+}
+
 ObjectId Scene::add_shared(std::shared_ptr<DataObject> obj, ObjectId parent) {
     if (!obj) throw InvalidInput("Scene::add: null object");
     if (obj->scene_) throw InvalidInput("object '" + obj->name() + "' is already in a scene");
     if (obj->deleted_) throw ObjectDeletedError("object '" + obj->name() + "' was removed from its scene");
+    Recorder::Scope scope(recorder_);
+    Command c = command("add", {});
+    if (scope.outermost()) {  // nested adds are part of the outer command: no copy of the data
+        // A type without an encode hook is added all the same; its replay says the data is missing.
+        if (TypeHooks hooks = hooks_of(*obj); hooks.encode) c.object = hooks.encode(*obj);
+        c.params = added_properties(*obj);
+    }
     ObjectId id;
     {
         std::lock_guard lock(mutex_);
+        check_group(kNoObject, parent);  // before anything changes: a bad parent adds nothing
         id = next_id_++;
         obj->id_ = id;
         obj->scene_ = this;
+        obj->parent_ = parent;
         obj->bump_versions(UpdateType::All);
         objects_.emplace(id, std::move(obj));
     }
-    if (parent != kNoObject) set_parent(id, parent);
+    recorder_.note_created(id);
+    c.params["parent"] = parent == kNoObject ? Value{} : Value{ObjectRef{parent}};
     events_.publish(ObjectAdded{id});
+    scope.record(std::move(c));
     return id;
 }
 
 void Scene::remove(ObjectId id) {
+    Recorder::Scope scope(recorder_);
     std::vector<ObjectId> doomed;
     {
         std::lock_guard lock(mutex_);
@@ -54,11 +125,14 @@ void Scene::remove(ObjectId id) {
     }
     for (ObjectId d : doomed) backups_.forget(d);
     for (ObjectId d : doomed) events_.publish(ObjectRemoved{d});
+    scope.record(command("remove", {{"object", ObjectRef{id}}}));
 }
 
 void Scene::clear() {
+    Recorder::Scope scope(recorder_);
     for (ObjectId id : ids())
         if (contains(id)) remove(id);
+    scope.record(command("clear", {}));
 }
 
 bool Scene::contains(ObjectId id) const {
@@ -94,25 +168,79 @@ std::vector<ObjectId> Scene::children(ObjectId group) const {
 }
 
 void Scene::set_parent(ObjectId id, ObjectId group) {
-    std::lock_guard lock(mutex_);
-    DataObject& obj = object(id);
-    if (group != kNoObject) {
-        DataObject& g = object(group);
-        if (g.type_name() != "Group") throw InvalidInput("object " + std::to_string(group) + " is a " + g.type_name() + ", not a Group");
-        for (ObjectId p = group; p != kNoObject; p = object(p).parent_)
-            if (p == id) throw InvalidInput("setting the parent of " + std::to_string(id) + " to " + std::to_string(group) + " would make a cycle");
+    Recorder::Scope scope(recorder_);
+    {
+        std::lock_guard lock(mutex_);
+        DataObject& obj = object(id);
+        check_group(id, group);
+        obj.parent_ = group;
     }
-    obj.parent_ = group;
+    updated(id, UpdateType::Parent);
+    scope.record(command("set_parent", {{"object", ObjectRef{id}}, {"group", group == kNoObject ? Value{} : Value{ObjectRef{group}}}}));
 }
 
 ObjectId Scene::load(const std::string& path, const FileOptions& opts) {
+    Recorder::Scope scope(recorder_);
     // Read completely before adding, so a failed read leaves nothing behind.
     auto obj = FileFormatRegistry::instance().read(path, opts);
-    return add(std::move(obj));
+    ObjectId id = add(std::move(obj));
+    scope.record(command("load", {{"path", path}, {"force_triangles", opts.force_triangles}, {"as_type", opts.prefer_type}}));
+    return id;
 }
 
 void Scene::save(ObjectId id, const std::string& path, const FileOptions& opts) const {
     FileFormatRegistry::instance().write(object(id), path, opts);
+}
+
+void Scene::set_property(ObjectId id, const std::string& name, const Value& value) {
+    Recorder::Scope scope(recorder_);
+    DataObject& obj = object(id);
+    Value v = canonical_property(name, value);
+    UpdateType t = set_object_property(obj, name, v);
+    updated(id, t);
+    scope.record(command("set", {{"object", ObjectRef{id}}, {"property", name}, {"value", std::move(v)}}));
+}
+
+void Scene::set_array(ObjectId id, const std::string& name, const NdArray& value, const std::string& op) {
+    if (op != "set_array" && op != "write") throw InvalidInput("set_array: op must be 'set_array' or 'write', got '" + op + "'");
+    Recorder::Scope scope(recorder_);
+    DataObject& obj = object(id);
+    TypeHooks hooks = hooks_of(obj);
+    if (!hooks.assign_array) throw InvalidInput("objects of type " + obj.type_name() + " have no arrays that can be set");
+    hooks.assign_array(obj, name, value);
+    UpdateType t = UpdateType::Geometry;
+    if (hooks.arrays)
+        for (auto& s : hooks.arrays(obj))
+            if (s.name == name) t = s.update;
+    updated(id, t);
+    scope.record(command(op, {{"object", ObjectRef{id}}, {"name", name}, {"value", value}}));
+}
+
+void Scene::announce(ObjectId id, UpdateType what) {
+    Recorder::Scope scope(recorder_);  // first records what was written through views
+    DataObject& obj = object(id);
+    TypeHooks hooks = hooks_of(obj);
+    if (hooks.derive) hooks.derive(obj, what);
+    updated(id, what);
+    scope.record(command("update", {{"object", ObjectRef{id}}, {"what", int64_t(uint32_t(what))}}));
+}
+
+void Scene::undo(ObjectId id) {
+    Recorder::Scope scope(recorder_);
+    backups_.undo(object(id));
+    scope.record(command("undo", {{"object", ObjectRef{id}}}));
+}
+
+void Scene::redo(ObjectId id) {
+    Recorder::Scope scope(recorder_);
+    backups_.redo(object(id));
+    scope.record(command("redo", {{"object", ObjectRef{id}}}));
+}
+
+void Scene::backup(ObjectId id, const std::string& description) {
+    Recorder::Scope scope(recorder_);
+    backups_.snapshot(object(id), description);
+    scope.record(command("backup", {{"object", ObjectRef{id}}, {"description", description}}));
 }
 
 void Scene::updated(ObjectId id, UpdateType type) {

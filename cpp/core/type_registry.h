@@ -62,8 +62,13 @@ struct TypeHooks {
     // The arrays Python may write through views.
     std::function<std::vector<ArraySlot>(DataObject&)> arrays;
     // Replaces the contents of one named array (same shape and dtype as its
-    // slot; InvalidInput otherwise, nothing changed).
+    // slot; InvalidInput otherwise, nothing changed). A type may also accept
+    // names that are not slots (arrays it creates, or keeps as a copy).
     std::function<void(DataObject&, const std::string& name, const NdArray&)> assign_array;
+    // Recomputes what depends on a change announced by obj.update(what)
+    // (meshes: the normals after GEOMETRY, unless NORMALS is announced too).
+    // Live and replayed announcements run it alike.
+    std::function<void(DataObject&, UpdateType)> derive;
     // Draw modes the type supports ("points", "wireframe", "flat", ...).
     std::vector<std::string> draw_modes;
     std::shared_ptr<const NodeFactory> node;

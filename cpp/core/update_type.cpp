@@ -12,7 +12,8 @@ std::string update_type_names(UpdateType t) {
         {UpdateType::Selection, "SELECTION"}, {UpdateType::Color, "COLOR"},
         {UpdateType::Texture, "TEXTURE"},   {UpdateType::Visibility, "VISIBILITY"},
         {UpdateType::Transform, "TRANSFORM"}, {UpdateType::Name, "NAME"},
-        {UpdateType::Normals, "NORMALS"}};
+        {UpdateType::Normals, "NORMALS"},
+        {UpdateType::Flags, "FLAGS"},       {UpdateType::Parent, "PARENT"}};
     std::string out;
     for (auto& [bit, name] : names) {
         if (touches(t, bit)) out += (out.empty() ? "" : "|") + std::string(name);

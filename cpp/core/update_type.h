@@ -17,6 +17,8 @@ enum class UpdateType : uint32_t {
     Transform = 1u << 6,
     Name = 1u << 7,
     Normals = 1u << 8,
+    Flags = 1u << 9,       // target / source flags
+    Parent = 1u << 10,     // the parent group (regrouping)
     All = 0xffffffffu,
 };
 

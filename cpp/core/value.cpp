@@ -5,7 +5,9 @@
 #include <cstdio>
 #include <iterator>
 
+#include "openflipper/core/array_codec.h"
 #include "openflipper/core/errors.h"
+#include "openflipper/core/text.h"
 
 namespace of {
 
@@ -13,22 +15,6 @@ namespace {
 
 constexpr const char* kTypeNames[] = {"None", "bool", "int", "float", "str", "object", "list[int]", "list[float]", "dict", "array"};
 static_assert(std::size(kTypeNames) == std::variant_size_v<Value>);
-
-std::string base64(const std::byte* data, size_t n) {
-    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((n + 2) / 3 * 4);
-    for (size_t i = 0; i < n; i += 3) {
-        uint32_t w = uint32_t(data[i]) << 16;
-        if (i + 1 < n) w |= uint32_t(data[i + 1]) << 8;
-        if (i + 2 < n) w |= uint32_t(data[i + 2]);
-        out += digits[(w >> 18) & 63];
-        out += digits[(w >> 12) & 63];
-        out += i + 1 < n ? digits[(w >> 6) & 63] : '=';
-        out += i + 2 < n ? digits[w & 63] : '=';
-    }
-    return out;
-}
 
 }  // namespace
 
@@ -54,24 +40,7 @@ static std::string double_literal(double d) {
     return s;
 }
 
-std::string python_string_literal(const std::string& s) {
-    std::string out = "'";
-    for (unsigned char c : s) {
-        if (c == '\\' || c == '\'') {
-            out += '\\';
-            out += char(c);
-        } else if (c == '\n') {
-            out += "\\n";
-        } else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\x%02x", c);
-            out += buf;
-        } else {
-            out += char(c);
-        }
-    }
-    return out + "'";
-}
+std::string python_string_literal(const std::string& s) { return python_str_literal(s); }
 
 std::string python_literal(const Value& v) {
     struct Visitor {
@@ -100,12 +69,7 @@ std::string python_literal(const Value& v) {
             }
             return s + "}";
         }
-        std::string operator()(const NdArray& a) const {
-            std::string shape = "(";
-            for (size_t i = 0; i < a.shape.size(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape[i]);
-            shape += a.shape.size() == 1 ? ",)" : ")";
-            return "of.array('" + std::string(dtype_name(a.dtype)) + "', " + shape + ", '" + base64(a.data(), a.nbytes()) + "')";
-        }
+        std::string operator()(const NdArray& a) const { return array_literal(a); }
     };
     return std::visit(Visitor{}, v);
 }

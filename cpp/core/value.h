@@ -32,8 +32,9 @@ const char* value_type_name(ValueType t);  // "int", "float", "object", ..., "ar
 ValueType parse_value_type(const std::string& name);  // inverse; throws InvalidInput
 
 // The Python literal that reproduces v in the script log ("scene.object(3)",
-// "[1, 2]", "0.1"); doubles are written with 17 significant digits so a
-// replay is bit-exact.
+// "[1, 2]", "0.1", "of.array('float64', (740, 3), 'zlib+base64', '...')");
+// doubles are written in their shortest round-trip form, so a replay is
+// bit-exact; text that is not UTF-8 gets surrogate escapes (text.h).
 std::string python_literal(const Value& v);
 std::string python_literal(const Scalar& v);
 std::string python_string_literal(const std::string& s);

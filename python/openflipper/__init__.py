@@ -13,6 +13,7 @@ from __future__ import annotations
 from . import _core
 from ._core import (
     Cancelled,
+    Command,
     DataObject,
     FileFormatError,
     Group,
@@ -25,18 +26,18 @@ from ._core import (
     read_png,
     write_png,
 )
-from . import object_logging as _object_logging
 from .logging_bridge import install_log_bridge as _install_log_bridge
-from .object_logging import mask as _mask
 from .plugin import Param, Plugin, function
 from .plugins import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
-from .serialize import array, decode_array, decode_object
+from .script_log import ScriptLogError
+from .serialize import array, decode_array, decode_object, encode_array
 from .view import View
 from .sample import sample_path
 
 __all__ = [
     "Cancelled",
+    "Command",
     "DataObject",
     "FileFormatError",
     "Group",
@@ -47,11 +48,13 @@ __all__ = [
     "PointCloud",
     "PolyMesh",
     "Scene",
+    "ScriptLogError",
     "TriangleMesh",
     "Update",
     "array",
     "decode_array",
     "decode_object",
+    "encode_array",
     "default_scene",
     "function",
     "load",
@@ -66,4 +69,3 @@ __all__ = [
 __version__ = "0.1.0"
 
 _install_log_bridge()
-_object_logging.install()

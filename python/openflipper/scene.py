@@ -1,22 +1,20 @@
-"""Scene: the objects, their events and the script log.
+"""Scene: the objects, their events and their recorded commands.
 
-Every call here that changes the scene appends the exact Python line that
-reproduces it to ``scene.script_log()``; ``Scene().replay(lines)`` rebuilds
-the same scene bit for bit.
+Every call that changes the scene records one command in the scene's C++
+recorder (``scene.commands()``, typed and numbered; ``scene.script_log()``
+renders them as Python lines). ``Scene().replay(...)`` interprets them
+(never runs text) and rebuilds the same scene bit for bit.
 """
 from __future__ import annotations
 
 import os
-from typing import Iterable
-
-import numpy as np
 
 from . import _core
 from .history import HistoryMixin
 from .plugins import plugins as _plugin_manager
 from .rendering import RenderingMixin
 from .selection import SelectionMixin
-from .serialize import encode_object
+from .script_log import commands_from
 
 
 class _PluginFunction:
@@ -48,6 +46,9 @@ class _PluginNamespace:
         names = [f["name"] for f in _core.functions(self._plugin)]
         raise AttributeError(f"plug-in '{self._plugin}' has no function '{name}' (has: {', '.join(names) or 'none'})")
 
+    def __getitem__(self, name: str) -> _PluginFunction:
+        return self.__getattr__(name)
+
     def __dir__(self) -> list[str]:
         return [f["name"] for f in _core.functions(self._plugin)]
 
@@ -61,6 +62,10 @@ class _ScenePlugins:
     def __getattr__(self, plugin: str) -> _PluginNamespace:
         if plugin.startswith("_"):
             raise AttributeError(plugin)
+        return self[plugin]
+
+    def __getitem__(self, plugin: str) -> _PluginNamespace:
+        """``scene.plugins['my-plug in']``: plug-ins whose names are not identifiers."""
         _plugin_manager.ensure_loaded()
         if not _core.functions(plugin):
             known = sorted({f["plugin"] for f in _core.functions("")})
@@ -97,43 +102,27 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
         self.plugins = _ScenePlugins(self)
 
     # -- objects ------------------------------------------------------------
-    def load(self, path: str | os.PathLike, *, force_triangles: bool = False, as_type: str = "") -> _core.DataObject:
-        """Loads a file through the file plug-ins and adds it; raises FileFormatError on bad input."""
-        _plugin_manager.ensure_loaded()
-        path = os.fspath(path)
-        obj = self._load(path, force_triangles, as_type)
-        args = [repr(os.path.abspath(path))]
-        if force_triangles:
-            args.append("force_triangles=True")
-        if as_type:
-            args.append(f"as_type={as_type!r}")
-        self._log_command(f"scene.load({', '.join(args)})")
-        return obj
+    def load(self, path: str | bytes | os.PathLike, *, force_triangles: bool = False, as_type: str = "") -> _core.DataObject:
+        """Loads a file through the file plug-ins and adds it; raises FileFormatError on bad input.
 
-    def save(self, obj: _core.DataObject, path: str | os.PathLike, *, binary: bool = True) -> None:
+        Paths follow Python's filesystem encoding (a str from os.listdir, with surrogate escapes, works)."""
+        _plugin_manager.ensure_loaded()
+        return self._load(os.path.abspath(os.fspath(path)), force_triangles, as_type)
+
+    def save(self, obj: _core.DataObject, path: str | bytes | os.PathLike, *, binary: bool = True) -> None:
         """Writes obj atomically (temporary file + rename); the format follows the extension."""
         _plugin_manager.ensure_loaded()
         self._check_mine(obj)
         self._save(obj.id, os.fspath(path), binary)
 
     def add(self, obj: _core.DataObject, parent: _core.DataObject | None = None) -> _core.DataObject:
-        """Adds an object built in Python (e.g. TriangleMesh.from_arrays)."""
+        """Adds an object built in Python (e.g. TriangleMesh.from_arrays); recorded with its data.
+
+        A parent that is not a Group of this scene raises and adds nothing."""
         if not isinstance(obj, _core.DataObject):
             raise TypeError(f"scene.add needs an openflipper object, got {type(obj).__name__}")
-        if isinstance(obj, _core.Group):
-            expr = "of.Group()"
-            if obj.name:
-                expr = f"scene._named(of.Group(), {obj.name!r})"
-        else:
-            expr = encode_object(obj)
         parent_id = -1 if parent is None else self._check_mine(parent).id
         self._add(obj, parent_id)
-        self._log_command(f"scene.add({expr}{'' if parent is None else f', scene.object({parent_id})'})")
-        return obj
-
-    @staticmethod
-    def _named(obj: _core.DataObject, name: str) -> _core.DataObject:
-        obj.name = name
         return obj
 
     def add_group(self, name: str = "group", parent: _core.DataObject | None = None) -> _core.Group:
@@ -145,17 +134,13 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
     def set_parent(self, obj: _core.DataObject, group: _core.DataObject | None) -> None:
         gid = -1 if group is None else self._check_mine(group).id
         self._set_parent(self._check_mine(obj).id, gid)
-        self._log_command(f"scene.set_parent(scene.object({obj.id}), {'None' if group is None else f'scene.object({gid})'})")
 
     def remove(self, obj: _core.DataObject) -> None:
         """Removes obj (and a group's children); handles to it then raise ObjectDeletedError."""
-        oid = self._check_mine(obj).id
-        self._remove(oid)
-        self._log_command(f"scene.remove(scene.object({oid}))")
+        self._remove(self._check_mine(obj).id)
 
     def clear(self) -> None:
         self._clear()
-        self._log_command("scene.clear()")
 
     @property
     def objects(self) -> list[_core.DataObject]:
@@ -188,16 +173,28 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
         _plugin_manager.ensure_loaded()
         return super()._call(plugin, name, *args, **kwargs)
 
-    def replay(self, lines: Iterable[str]) -> None:
-        """Runs script-log lines on this scene (``scene`` and ``of`` are bound)."""
-        import openflipper
+    def replay(self, source) -> dict[int, int]:
+        """Replays recorded commands on this scene and returns {recorded id: id here} of the objects it created.
 
-        env = {"scene": self, "of": openflipper, "np": np}
-        for number, line in enumerate(lines, 1):
+        source: Command objects (``scene.commands()``), their JSON (dicts, a JSON list or
+        JSON-lines text) or script-log lines (a list of str, or one text). Replay interprets
+        the commands (registered functions with their parameters checked against this
+        process's specs, encoded arrays); it never runs text: a line that is not one of the
+        recorder's forms is refused with ScriptLogError naming it, before anything runs. The
+        objects a log created are mapped to the ones this replay creates, so a scene that
+        already holds objects keeps them untouched; a command naming any other object is
+        refused. A failing command raises its own exception type, with the line or command
+        number added, and leaves the commands before it applied.
+        """
+        _plugin_manager.ensure_loaded()
+        commands = commands_from(source)
+        replayer = _core._Replayer(self)
+        for where, command in commands:
             try:
-                exec(compile(line, f"<script line {number}>", "exec"), env)
+                replayer.run(command)
             except Exception as exc:
-                raise type(exc)(f"replaying line {number} ({line[:80]}...): {exc}") from exc
+                _raise_with_place(exc, where)
+        return dict(replayer.mapping)
 
     def run_script(self, path: str | os.PathLike, argv: list[str] | None = None) -> dict:
         """Runs a Python script with ``scene``, ``of`` and ``argv`` bound; returns its globals."""
@@ -212,6 +209,20 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
 
     def __repr__(self) -> str:
         return f"<openflipper.Scene with {len(self.ids())} objects>"
+
+
+def _raise_with_place(exc: Exception, where: str):
+    """Re-raises exc as its own type with the place added to the message (or as a note where the type takes other arguments)."""
+    message = f"replaying {where}: {exc}"
+    if not isinstance(exc, OSError) and len(exc.args) == 1 and isinstance(exc.args[0], str):
+        try:
+            again = type(exc)(message)
+        except Exception:
+            again = None
+        if again is not None and str(again) == message:
+            raise again from exc
+    exc.add_note(f"while replaying {where}")
+    raise exc
 
 
 _default: Scene | None = None

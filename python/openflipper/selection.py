@@ -2,8 +2,9 @@
 
 The metaphor kernels run in C++ (openflipper._core); the result is applied
 through the selection plug-in's registry functions (``select_vertices(obj,
-indices)``, ``deselect_faces``, ``toggle_edges``...), so the script log holds
-the explicit index list, never the lasso, and replays exactly.
+indices)``, ``deselect_faces``, ``toggle_edges``...), so the recorded command
+holds the explicit indices (an encoded array), never the lasso, and replays
+exactly.
 
 Window coordinates (polygons, points): (0, 0) is the top-left corner of the
 view, y points down, pixel (i, j) has its center at (i + 0.5, j + 0.5).
@@ -84,8 +85,9 @@ class SelectionMixin:
         ``polygon`` (>= 3 window points); the other metaphors ``point``
         (window point of the pick); sphere needs ``radius`` (object units),
         flood fill takes ``max_angle`` (degrees between neighbouring face
-        normals, default 30). The change is logged as the explicit
-        ``scene.plugins.selection.<mode>_<primitives>(obj, [indices])`` call.
+        normals, default 30). The change is recorded as the explicit
+        ``scene.plugins.selection.<mode>_<primitives>(obj, indices)`` call. Returns the
+        indices (read-only int64).
         Bad input raises ValueError / IndexError and leaves the selection unchanged.
         """
         from .plugins import plugins as _plugin_manager
@@ -105,12 +107,8 @@ class SelectionMixin:
                 if polygon.size < 6:
                     raise ValueError(f"a lasso polygon needs at least 3 (x, y) points, got {polygon.reshape(-1).size // 2}")
                 raise ValueError(f"polygon must have shape (n, 2), got {polygon.shape}")
-        idx = _core._compute_selection(obj, metaphor, primitive, vm, pm, w, h, polygon,
-                                       None if point is None else tuple(float(c) for c in point),
-                                       radius, max_angle)
-        if len(idx):
-            getattr(self.plugins.selection, f"{mode}_{_PLURAL[primitive]}")(obj, idx)
-        return idx
+        return _core._select(self, obj, metaphor, primitive, mode, vm, pm, w, h, polygon,
+                             None if point is None else tuple(float(c) for c in point), radius, max_angle)
 
     @staticmethod
     def selectors() -> dict:

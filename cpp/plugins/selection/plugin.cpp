@@ -1,8 +1,10 @@
 // selection: registers the mesh and point-cloud selectors and the direct,
 // scriptable selection functions (select_vertices(obj, indices),
 // invert_vertex_selection(obj), grow_face_selection(obj), ...).
-// Interfaces: Selection. Batch: yes. Every call logs itself, so interactive
-// selections (scene.select) replay as explicit index lists.
+// Interfaces: Selection. Batch: yes. Every call is recorded, so interactive
+// selections (scene.select) replay as the explicit indices (an encoded array).
+#include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,35 @@ std::shared_ptr<const sel::Selector> selector_of(DataObject& o) {
     return sel::SelectorRegistry::instance().get(o.type_name());
 }
 
+// The indices an "indices" argument names: int64 as given (no copy), other
+// integer dtypes and whole floats converted. A bool mask is not an index
+// list: refused, never read as indices 0 and 1.
+std::span<const int64_t> index_span(const std::string& function, const NdArray& a, std::vector<int64_t>& scratch) {
+    if (a.shape.size() != 1) throw InvalidInput(function + ": indices must be 1-D, got an array " + a.describe());
+    if (a.dtype == DType::Int64) return a.values<int64_t>();
+    if (a.dtype == DType::Bool)
+        throw InvalidInput(function + ": got a bool mask " + a.describe() +
+                           " where indices are expected (pass indices, e.g. numpy.flatnonzero(mask))");
+    auto add = [&](auto values) {
+        for (auto v : values) {
+            if constexpr (std::is_floating_point_v<decltype(v)>) {
+                if (!(std::floor(v) == v) || std::fabs(v) > 9.0e15)
+                    throw InvalidInput("indices must be integers, got " + python_literal(Value(double(v))));
+            }
+            scratch.push_back(int64_t(v));
+        }
+    };
+    switch (a.dtype) {
+        case DType::UInt8: add(a.values<uint8_t>()); break;
+        case DType::Int32: add(a.values<int32_t>()); break;
+        case DType::UInt32: add(a.values<uint32_t>()); break;
+        case DType::Float32: add(a.values<float>()); break;
+        case DType::Float64: add(a.values<double>()); break;
+        default: break;
+    }
+    return scratch;
+}
+
 void announce(FunctionCall& c, DataObject& o, UpdateType t) {
     if (any(t)) c.scene.updated(o.id(), t);
 }
@@ -62,10 +93,12 @@ void init(PluginContext& ctx) {
             ctx.add_function(spec(std::string(verb) + "_" + plural,
                                   std::string(verb == std::string("toggle") ? "Toggles" : verb == std::string("select") ? "Selects" : "Deselects") +
                                       " the " + plural + " with the given indices (all checked first: an out-of-range index raises IndexError and changes nothing).",
-                                  {obj_param(), required_param("indices", ValueType::IntList, std::string(p) + " indices")},
-                                  [p, md](FunctionCall& c) -> Value {
-                                      auto& idx = std::get<std::vector<int64_t>>(c.args.at("indices"));
-                                      return int64_t(sel::apply_selection(c.get_object("obj"), p, idx, md));
+                                  {obj_param(), required_param("indices", ValueType::Array, std::string(p) + " indices (an int array or list)")},
+                                  [p, md, name = std::string(verb) + "_" + plural](FunctionCall& c) -> Value {
+                                      DataObject& o = c.get_object("obj");
+                                      std::vector<int64_t> scratch;
+                                      auto idx = index_span("selection." + name, std::get<NdArray>(c.args.at("indices")), scratch);
+                                      return int64_t(sel::apply_selection(o, p, idx, md));
                                   }));
         }
 

@@ -1,6 +1,7 @@
 // type_mesh: registers the TriangleMesh and PolyMesh data types
 // (OpenMesh-backed, double precision). Interfaces: Type. Batch: yes.
 #include "openflipper/core/plugin_api.h"
+#include "openflipper/types/mesh_encoding.h"
 #include "openflipper/types/mesh_object.h"
 
 template <class Obj>
@@ -9,6 +10,7 @@ static of::TypeInfo mesh_type(std::string name, std::string description) {
     t.name = std::move(name);
     t.description = std::move(description);
     t.hooks.create = [] { return std::make_unique<Obj>(); };
+    of::set_mesh_recording_hooks<Obj>(t.hooks);
     return t;
 }
 

@@ -2,6 +2,7 @@
 // colors, radii). Interfaces: Type. Batch: yes.
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/types/point_cloud.h"
+#include "openflipper/types/point_cloud_encoding.h"
 
 static void init(of::PluginContext& ctx) {
     ctx.info().description = "Point clouds with optional normals, colors and radii";
@@ -10,6 +11,7 @@ static void init(of::PluginContext& ctx) {
     t.name = "PointCloud";
     t.description = "points with optional normals, colors and radii";
     t.hooks.create = [] { return std::make_unique<of::PointCloudObject>(); };
+    of::set_point_cloud_recording_hooks(t.hooks);
     ctx.add_type(std::move(t));
 }
 
