@@ -234,7 +234,10 @@ TEST(Replayer, MapsTheLogsObjectsAndNeverTouchesOthers) {
     Command rename;
     rename.op = "set";
     rename.params = {{"object", ObjectRef{mine}}, {"property", std::string("name")}, {"value", std::string("taken over")}};
-    EXPECT_THROW(r.run(rename), InvalidInput);  // not an object of the log
+    Replayer fresh(b);
+    EXPECT_THROW(fresh.run(rename), InvalidInput);  // a log naming an object it did not create: refused
+    rename.params["object"] = ObjectRef{77};
+    EXPECT_THROW(r.run(rename), InvalidInput);
     EXPECT_EQ(b.object(mine).name(), "mine");
 }
 

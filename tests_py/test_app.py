@@ -651,7 +651,7 @@ def test_object_list_edits_are_logged(features_run):
     for line in ["scene.object(1).name = 'bunny renamed'", "scene.object(1).visible = False", "scene.object(1).visible = True",
                  "scene.set_parent(scene.object(1), scene.object(3))", "scene.remove(scene.object(2))"]:
         assert line in log, line
-    assert any(line.startswith("scene.load(") and line.endswith("3holes.off')") for line in log)
+    assert any(line.startswith("scene.load(") and line.split("  # creates ")[0].endswith("3holes.off')") for line in log)
 
 
 def test_save_as_writes_the_object_and_records_recent_files(features_run, data_dir):

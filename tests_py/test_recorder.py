@@ -461,7 +461,7 @@ def test_each_command_publishes_one_event_in_order():
     s.subscribe("CommandRecorded", lambda e: seen.append((e["seq"], e["op"], e["command"].line())))
     m = s.add(grid_mesh(4))
     m.name = "grid"
-    s.plugins.selection.select_vertices(m, [1, 2])
+    s.plugins.selection.select_vertices(m, [0, 1, 4, 5])
     s.plugins.selection.new_object_from_selection(m, "vertex")
     assert [op for _, op, _ in seen] == ["add", "set", "call", "call"]
     assert [seq for seq, _, _ in seen] == [c.seq for c in s.commands()]
@@ -473,7 +473,7 @@ def test_each_command_publishes_one_event_in_order():
 def test_a_600k_element_selection_logs_in_a_few_bytes_per_thousand_elements():
     s = of.Scene()
     m = s.add(grid_mesh(800))  # 640000 vertices
-    idx = np.flatnonzero(np.linalg.norm(np.asarray(m.points)[:, :2] - 0.45, axis=1) < 0.49)
+    idx = np.flatnonzero(np.linalg.norm(np.asarray(m.points)[:, :2] - 0.45, axis=1) < 0.62)
     assert len(idx) > 600_000 - 40_000
     s.plugins.selection.select_vertices(m, idx)
     line = s.script_log()[-1]

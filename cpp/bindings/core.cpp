@@ -126,7 +126,8 @@ void bind_core(py::module_& m) {
     py::register_exception<PluginError>(m, "PluginError", PyExc_RuntimeError);
     py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
 
-    py::enum_<UpdateType>(m, "Update", py::arithmetic(), "What changed on an object (a bitmask).")
+    py::enum_<UpdateType> update(m, "Update", py::arithmetic(), "What changed on an object (a bitmask).");
+    update
         .value("NONE", UpdateType::None)
         .value("GEOMETRY", UpdateType::Geometry)
         .value("TOPOLOGY", UpdateType::Topology)
@@ -140,6 +141,12 @@ void bind_core(py::module_& m) {
         .value("FLAGS", UpdateType::Flags)
         .value("PARENT", UpdateType::Parent)
         .value("ALL", UpdateType::All);
+    // Flags combine with | and & (Update.GEOMETRY | Update.NORMALS), as an int bitmask.
+    auto bits = [](const py::object& h) -> uint32_t { return py::int_(h).cast<uint32_t>(); };
+    update.def("__or__", [bits](UpdateType a, const py::object& b) { return uint32_t(a) | bits(b); })
+        .def("__ror__", [bits](UpdateType a, const py::object& b) { return uint32_t(a) | bits(b); })
+        .def("__and__", [bits](UpdateType a, const py::object& b) { return uint32_t(a) & bits(b); })
+        .def("__rand__", [bits](UpdateType a, const py::object& b) { return uint32_t(a) & bits(b); });
     m.def("update_type_names", [](uint32_t t) { return update_type_names(UpdateType(t)); },
           "'GEOMETRY|SELECTION' style name of an update bitmask.");
 

@@ -311,12 +311,13 @@ std::string array_literal(const NdArray& a) {
     std::string shape = "(";
     for (size_t i = 0; i < a.shape.size(); ++i) shape += (i ? ", " : "") + std::to_string(a.shape[i]);
     shape += a.shape.size() == 1 ? ",)" : ")";
-    std::string data = j["data"].dump();
-    if (j["data"].is_string()) data = "'" + j["data"].get<std::string>() + "'";  // base64 needs no escapes
-    else if (a.dtype == DType::Bool) {  // JSON's true/false are Python's True/False
-        std::string py;
-        for (auto& v : j["data"]) py += (py.empty() ? "" : ", ") + std::string(v.is_boolean() ? (v.get<bool>() ? "True" : "False") : v.dump());
-        data = "[" + py + "]";
+    std::string data;
+    if (j["data"].is_string()) {
+        data = "'" + j["data"].get<std::string>() + "'";  // base64 needs no escapes
+    } else {  // a list, with JSON's true/false as Python's True/False
+        for (auto& v : j["data"])
+            data += (data.empty() ? "" : ", ") + std::string(v.is_boolean() ? (v.get<bool>() ? "True" : "False") : v.dump());
+        data = "[" + data + "]";
     }
     return "of.array('" + std::string(dtype_name(a.dtype)) + "', " + shape + ", '" + j["encoding"].get<std::string>() + "', " + data + ")";
 }

@@ -10,6 +10,10 @@ a registered plug-in function, an attribute the recorder does not write)
 is refused with :class:`ScriptLogError`, naming the line and the reason,
 before any line runs. The commands are then interpreted by the C++
 replayer; ``openflipper run`` is the way to run a Python script.
+
+A line's trailing ``# creates scene.object(N)`` names the objects it
+added (the replay maps them to the ones it creates). In a line written by
+hand without it, a load or an add creates the next id.
 """
 from __future__ import annotations
 
@@ -289,9 +293,9 @@ def _statement(stmt: ast.stmt) -> dict:
                 name, value = _literal(call.args[0]), _literal(call.args[1])
                 if type(name) is not str or not isinstance(value, _Array):
                     raise _Refused("set_array takes an array name and an of.array(...)")
-                return {"op": "set_array", "params": {"object": obj["object"], "name": name, "value": {"array": value.encoded}}}
+                return {"op": "set_array", "params": {"object": obj, "name": name, "value": {"array": value.encoded}}}
             if func.attr == "update" and len(call.args) == 1 and not call.keywords:
-                return {"op": "update", "params": {"object": obj["object"], "what": _update_bits(call.args[0])}}
+                return {"op": "update", "params": {"object": obj, "what": _update_bits(call.args[0])}}
             raise _Refused(f"objects are changed by set_array(...) and update(...) in a log, not {func.attr}(...)")
         path = _plugin_path(func)
         if path is not None:
@@ -322,18 +326,18 @@ def _statement(stmt: ast.stmt) -> dict:
     raise _Refused(f"a {type(stmt).__name__} statement is not a recorded command")
 
 
-def _split_comment(line: str) -> tuple[str, list[int]]:
-    """The code of a line and the ids its '# creates scene.object(N), ...' names."""
+def _split_comment(line: str) -> tuple[str, list[int] | None]:
+    """The code of a line and the ids its '# creates scene.object(N), ...' names (None without one)."""
     try:
         tokens = list(tokenize.generate_tokens(io.StringIO(line).readline))
     except (tokenize.TokenError, SyntaxError, IndentationError):
-        return line, []
+        return line, None
     for tok in tokens:
         if tok.type == tokenize.COMMENT:
             code = line[:tok.start[1]]
             m = _CREATES.match(tok.string)
-            return code, [int(x) for x in re.findall(r"\d+", m.group(1))] if m else []
-    return line, []
+            return code, [int(x) for x in re.findall(r"\d+", m.group(1))] if m else None
+    return line, None
 
 
 def parse_line(line: str, number: int = 1) -> dict | None:
@@ -352,7 +356,8 @@ def parse_line(line: str, number: int = 1) -> dict | None:
         command = _statement(tree.body[0])
     except _Refused as exc:
         raise ScriptLogError(number, line, str(exc)) from None
-    command["created"] = created
+    if created is not None:
+        command["created"] = created
     command["seq"] = number
     return command
 
@@ -389,6 +394,7 @@ def commands_from(source: Any) -> list[tuple[str, Any]]:
     else:
         items = list(source)
     out: list[tuple[str, Any]] = []
+    next_id = 1  # lines written by hand, without "# creates": a load or add creates the next id
     for number, item in enumerate(items, 1):
         if isinstance(item, _core.Command):
             out.append((f"command {number} (seq {item.seq}, {item.label})", item))
@@ -396,7 +402,10 @@ def commands_from(source: Any) -> list[tuple[str, Any]]:
             out.append((f"command {number} (seq {item.get('seq')}, {item.get('op')})", _core.Command.from_json(item)))
         elif isinstance(item, str):
             command = parse_line(item, number)
+            if command is not None and "created" not in command:
+                command["created"] = [next_id] if command["op"] in ("load", "add") else []
             if command is not None:
+                next_id = max([next_id - 1, *command["created"]]) + 1
                 try:
                     parsed = _core.Command.from_json(command)
                 except ValueError as exc:
