@@ -16,31 +16,12 @@ import pytest
 
 import openflipper as of
 from openflipper.selection import MatrixView
+from test_selection import look_at, perspective  # the camera matrices, built independently of the renderer
 
 W, H = 320, 240
 
 
 # -- helpers --------------------------------------------------------------------------
-def look_at(eye, target, up=(0.0, 1.0, 0.0)):
-    eye, target, up = (np.asarray(a, float) for a in (eye, target, up))
-    f = (target - eye) / np.linalg.norm(target - eye)
-    r = np.cross(f, up)
-    r /= np.linalg.norm(r)
-    u = np.cross(r, f)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = r, u, -f
-    m[:3, 3] = -m[:3, :3] @ eye
-    return m
-
-
-def perspective(fovy, aspect, near, far):
-    t = 1.0 / np.tan(np.radians(fovy) / 2)
-    p = np.zeros((4, 4))
-    p[0, 0], p[1, 1] = t / aspect, t
-    p[2, 2], p[2, 3], p[3, 2] = (far + near) / (near - far), 2 * far * near / (near - far), -1.0
-    return p
-
-
 def view_of(scene, mesh):
     pts = np.asarray(mesh.points)
     c, d = (pts.min(0) + pts.max(0)) / 2, np.linalg.norm(pts.max(0) - pts.min(0))

@@ -157,7 +157,10 @@ void set_property(DataObject& obj, const std::string& name, const Value& value) 
     set_object_property(obj, name, canonical_property(name, value));
 }
 
+// The hooks of obj's type. Types come with plug-ins, which load on first
+// use: an object built in Python before any (TriangleMesh.from_arrays) loads them.
 static TypeHooks hooks_of(const DataObject& obj) {
+    if (!TypeRegistry::instance().has(obj.type_name())) py::module_::import("openflipper").attr("plugins").attr("ensure_loaded")();
     if (!TypeRegistry::instance().has(obj.type_name())) return {};
     return TypeRegistry::instance().get(obj.type_name()).hooks;
 }
@@ -176,9 +179,13 @@ void set_array(DataObject& obj, const std::string& name, const NdArray& value) {
 
 void announce(DataObject& obj, UpdateType what) {
     alive(obj);
+    if (Scene* s = obj.scene()) {
+        py::gil_scoped_release nogil;
+        return s->announce(obj.id(), what);
+    }
+    TypeHooks hooks = hooks_of(obj);
     py::gil_scoped_release nogil;
-    if (Scene* s = obj.scene()) return s->announce(obj.id(), what);
-    if (TypeHooks hooks = hooks_of(obj); hooks.derive) hooks.derive(obj, what);
+    if (hooks.derive) hooks.derive(obj, what);
     obj.bump_versions(what);
 }
 

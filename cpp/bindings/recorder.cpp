@@ -34,6 +34,7 @@ py::dict params_dict(const Args& a) {
 }  // namespace
 
 void bind_recorder(py::module_& m) {
+    register_core_types();
     py::class_<Command, std::shared_ptr<Command>>(m, "Command",
                                                  "One recorded scene-changing call: op, typed parameters, sequence number.")
         .def_property_readonly("seq", [](const Command& c) { return c.seq; }, "1, 2, ... in the recording scene.")

@@ -128,6 +128,10 @@ static Value coerce_array(const std::string& where, ValueType want, const NdArra
     return convert(std::vector<int64_t>{});
 }
 
+std::vector<int64_t> int_list_of(const std::string& where, const NdArray& a) {
+    return std::get<std::vector<int64_t>>(coerce_array(where, ValueType::IntList, a));
+}
+
 // Converts v to the parameter's type where that is lossless (int -> float,
 // int list -> float list); throws otherwise.
 static Value coerce(const FunctionSpec& spec, const ParamSpec& p, const Value& v) {

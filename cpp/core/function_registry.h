@@ -78,6 +78,11 @@ struct FunctionSpec {
     std::string qualified_name() const { return plugin + "." + name; }
 };
 
+// A 1-D array as int64 indices (other integer dtypes and whole floats
+// converted). Throws InvalidInput naming `where` for a bool mask (never read
+// as indices 0 and 1), a fraction or another shape.
+std::vector<int64_t> int_list_of(const std::string& where, const NdArray& a);
+
 class FunctionRegistry {
 public:
     static FunctionRegistry& instance();

@@ -6,11 +6,7 @@
 
 namespace of {
 
-namespace {
-
-// Groups are the core's own type, registered like any other so that they
-// are recorded and replayed the same way.
-void register_group_type() {
+void register_core_types() {
     static std::once_flag once;
     std::call_once(once, [] {
         if (TypeRegistry::instance().has("Group")) return;
@@ -26,6 +22,8 @@ void register_group_type() {
         TypeRegistry::instance().add(std::move(t));
     });
 }
+
+namespace {
 
 TypeHooks hooks_of(const DataObject& obj) {
     if (!TypeRegistry::instance().has(obj.type_name())) return {};
@@ -54,7 +52,7 @@ Command command(std::string op, Args params) {
 
 }  // namespace
 
-Scene::Scene() { register_group_type(); }
+Scene::Scene() { register_core_types(); }
 
 Scene::~Scene() { detach_all(); }
 

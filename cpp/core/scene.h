@@ -23,6 +23,10 @@
 
 namespace of {
 
+// Registers the core's own types (Group) in the TypeRegistry, once, so that
+// they are recorded and replayed like any other; every Scene calls it.
+void register_core_types();
+
 class Scene {
 public:
     Scene();

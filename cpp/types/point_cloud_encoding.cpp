@@ -11,29 +11,22 @@ namespace of {
 
 namespace {
 
-struct Slot {
-    void* data;
-    DType dtype;
-    std::vector<int64_t> shape;
-    UpdateType update;
-};
-
 const char* const kNames[] = {"points", "normals", "colors", "radii", "selection_mask"};
 
-std::optional<Slot> slot_of(PointCloudObject& pc, const std::string& name) {
+std::optional<ArraySlot> slot_of(PointCloudObject& pc, const std::string& name) {
     const auto n = int64_t(pc.size());
-    if (name == "points") return Slot{pc.positions.data(), DType::Float64, {n, 3}, UpdateType::Geometry};
-    if (name == "normals" && pc.has_normals()) return Slot{pc.normals.data(), DType::Float64, {n, 3}, UpdateType::Normals};
-    if (name == "colors" && pc.has_colors()) return Slot{pc.colors.data(), DType::Float32, {n, 4}, UpdateType::Color};
-    if (name == "radii" && pc.has_radii()) return Slot{pc.radii.data(), DType::Float32, {n}, UpdateType::Geometry};
+    if (name == "points") return ArraySlot{name, pc.positions.data(), DType::Float64, {n, 3}, UpdateType::Geometry};
+    if (name == "normals" && pc.has_normals()) return ArraySlot{name, pc.normals.data(), DType::Float64, {n, 3}, UpdateType::Normals};
+    if (name == "colors" && pc.has_colors()) return ArraySlot{name, pc.colors.data(), DType::Float32, {n, 4}, UpdateType::Color};
+    if (name == "radii" && pc.has_radii()) return ArraySlot{name, pc.radii.data(), DType::Float32, {n}, UpdateType::Geometry};
     if (name == "selection_mask") {
         pc.selection.resize(pc.size());
-        return Slot{pc.selection.data(), DType::Bool, {n}, UpdateType::Selection};
+        return ArraySlot{name, pc.selection.data(), DType::Bool, {n}, UpdateType::Selection};
     }
     return std::nullopt;
 }
 
-size_t bytes_of(const Slot& s) {
+size_t bytes_of(const ArraySlot& s) {
     size_t n = dtype_size(s.dtype);
     for (int64_t d : s.shape) n *= size_t(d);
     return n;
@@ -41,10 +34,10 @@ size_t bytes_of(const Slot& s) {
 
 void assign(PointCloudObject& pc, const std::string& name, const NdArray& a) {
     const auto n = int64_t(pc.size());
-    std::optional<Slot> want;
-    if (name == "normals") want = Slot{nullptr, DType::Float64, {n, 3}, UpdateType::Normals};
-    else if (name == "colors") want = Slot{nullptr, DType::Float32, {n, 4}, UpdateType::Color};
-    else if (name == "radii") want = Slot{nullptr, DType::Float32, {n}, UpdateType::Geometry};
+    std::optional<ArraySlot> want;  // the shape it must have (normals, colors and radii may not exist yet)
+    if (name == "normals") want = ArraySlot{name, nullptr, DType::Float64, {n, 3}, UpdateType::Normals};
+    else if (name == "colors") want = ArraySlot{name, nullptr, DType::Float32, {n, 4}, UpdateType::Color};
+    else if (name == "radii") want = ArraySlot{name, nullptr, DType::Float32, {n}, UpdateType::Geometry};
     else want = slot_of(pc, name);
     if (!want) throw InvalidInput("PointCloud has no array '" + name + "' (arrays: points, normals, colors, radii, selection_mask)");
     if (a.dtype != want->dtype || a.shape != want->shape) {
@@ -96,7 +89,7 @@ std::vector<ArraySlot> view_slots(DataObject& obj) {
     auto& pc = dynamic_cast<PointCloudObject&>(obj);
     std::vector<ArraySlot> out;
     for (const char* name : kNames)
-        if (auto s = slot_of(pc, name)) out.push_back(ArraySlot{name, s->data, s->dtype, s->shape, s->update});
+        if (auto s = slot_of(pc, name)) out.push_back(*s);
     return out;
 }
 

@@ -121,6 +121,7 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
         A parent that is not a Group of this scene raises and adds nothing."""
         if not isinstance(obj, _core.DataObject):
             raise TypeError(f"scene.add needs an openflipper object, got {type(obj).__name__}")
+        _plugin_manager.ensure_loaded()  # the type's hooks encode it for the log
         parent_id = -1 if parent is None else self._check_mine(parent).id
         self._add(obj, parent_id)
         return obj

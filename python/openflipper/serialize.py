@@ -37,6 +37,9 @@ def decode_array(encoded: dict | str) -> np.ndarray:
 def decode_object(type_name: str, arrays: dict, attributes: dict | None = None, **properties) -> _core.DataObject:
     """An object (not yet in a scene) rebuilt from its encoded arrays by its type's decode hook,
     with the given properties (name, visible, base_color, transform, ...)."""
+    import openflipper
+
+    openflipper.plugins.ensure_loaded()  # the types come with plug-ins
     obj = _core.decode_object(type_name, {k: np.asarray(v) for k, v in arrays.items()}, dict(attributes or {}))
     for name, value in properties.items():
         if name not in _core.object_property_names():

@@ -3,7 +3,6 @@
 // invert_vertex_selection(obj), grow_face_selection(obj), ...).
 // Interfaces: Selection. Batch: yes. Every call is recorded, so interactive
 // selections (scene.select) replay as the explicit indices (an encoded array).
-#include <cmath>
 #include <span>
 #include <string>
 #include <vector>
@@ -38,32 +37,11 @@ std::shared_ptr<const sel::Selector> selector_of(DataObject& o) {
     return sel::SelectorRegistry::instance().get(o.type_name());
 }
 
-// The indices an "indices" argument names: int64 as given (no copy), other
-// integer dtypes and whole floats converted. A bool mask is not an index
-// list: refused, never read as indices 0 and 1.
+// The indices an "indices" argument names: int64 as given (no copy: a
+// lasso's indices), other dtypes converted by the registry's rules.
 std::span<const int64_t> index_span(const std::string& function, const NdArray& a, std::vector<int64_t>& scratch) {
-    if (a.shape.size() != 1) throw InvalidInput(function + ": indices must be 1-D, got an array " + a.describe());
-    if (a.dtype == DType::Int64) return a.values<int64_t>();
-    if (a.dtype == DType::Bool)
-        throw InvalidInput(function + ": got a bool mask " + a.describe() +
-                           " where indices are expected (pass indices, e.g. numpy.flatnonzero(mask))");
-    auto add = [&](auto values) {
-        for (auto v : values) {
-            if constexpr (std::is_floating_point_v<decltype(v)>) {
-                if (!(std::floor(v) == v) || std::fabs(v) > 9.0e15)
-                    throw InvalidInput("indices must be integers, got " + python_literal(Value(double(v))));
-            }
-            scratch.push_back(int64_t(v));
-        }
-    };
-    switch (a.dtype) {
-        case DType::UInt8: add(a.values<uint8_t>()); break;
-        case DType::Int32: add(a.values<int32_t>()); break;
-        case DType::UInt32: add(a.values<uint32_t>()); break;
-        case DType::Float32: add(a.values<float>()); break;
-        case DType::Float64: add(a.values<double>()); break;
-        default: break;
-    }
+    if (a.dtype == DType::Int64 && a.shape.size() == 1) return a.values<int64_t>();
+    scratch = int_list_of(function + "(indices=...)", a);
     return scratch;
 }
 
