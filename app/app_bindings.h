@@ -1,6 +1,6 @@
 #pragma once
-// Python bindings of the app's objects: viewports (ViewportCore, the `_v`
-// of openflipper.app.AppView), the window handle (of.app.window) and the
+// Python bindings of the app's objects: the window's view (WindowView, the
+// `_v` of of.app.view), the window handle (of.app.window) and the
 // test hooks (of.app.test). One bind_* per file.
 #include <pybind11/pybind11.h>
 
@@ -15,7 +15,7 @@ struct TestHooks {
     Application* app;
 };
 
-void bind_viewport_core(pybind11::module_& m);  // viewport_bindings.cpp
+void bind_window_view(pybind11::module_& m);    // window_view_bindings.cpp
 void bind_window(pybind11::module_& m);         // window_bindings.cpp
 void bind_test_hooks(pybind11::module_& m);     // test_hooks.cpp
 

@@ -14,16 +14,17 @@ namespace py = pybind11;
 PYBIND11_MODULE(_app, m) {
     m.doc() = "The openflipper desktop app (Qt 6); use openflipper.app";
     py::module_::import("openflipper._core");  // Scene, Camera, ... are its types
-    ofapp::bind_viewport_core(m);
+    ofapp::bind_window_view(m);
     ofapp::bind_window(m);
     ofapp::bind_test_hooks(m);
     py::class_<ofapp::Application>(m, "App", "The running desktop app: of.app inside it.")
         .def(py::init<py::object, py::object, py::object, int, int, const std::string&>(), py::arg("scene"), py::arg("console"),
-             py::arg("view_class"), py::arg("width") = 1200, py::arg("height") = 800, py::arg("layout") = "single")
+             py::arg("attach_view"), py::arg("width") = 1200, py::arg("height") = 800, py::arg("layout") = "single")
         .def("run", &ofapp::Application::run, py::arg("files"), py::arg("script") = "", py::arg("script_argv") = std::vector<std::string>{},
              py::arg("quit_after_script") = false, "Shows the window and runs until it closes; returns the exit code.")
         .def_property_readonly("scene", &ofapp::Application::scene, "The Scene the window shows.")
-        .def_property_readonly("views", &ofapp::Application::views, "One View per viewport (reading order).")
+        .def_property_readonly("view", &ofapp::Application::view,
+                               "The window's View: its layout and viewports are the window's (the same model as scene.view()).")
         // Handles keep the App alive: no dangling pointer if a script keeps one.
         .def_property_readonly("window", py::cpp_function([](ofapp::Application& a) { return ofapp::WindowHandle{&a}; }, py::keep_alive<0, 1>()),
                                "The main window.")

@@ -10,7 +10,7 @@
 #include "main_window.h"
 #include "openflipper/core/logger.h"
 #include "python_env.h"
-#include "viewport_core.h"
+#include "window_view.h"
 #include "viewport_widget.h"
 
 namespace ofapp {
@@ -21,11 +21,11 @@ char g_arg0[] = "openflipper-app";
 char* g_argv[] = {g_arg0, nullptr};
 }  // namespace
 
-Application::Application(py::object scene, py::object console, py::object view_class, int width, int height, const std::string& layout)
+Application::Application(py::object scene, py::object console, py::object attach_view, int width, int height, const std::string& layout)
     : scene_(scene.cast<std::shared_ptr<of::Scene>>()),
       py_scene_(std::move(scene)),
       console_(std::move(console)),
-      view_class_(std::move(view_class)),
+      attach_view_(std::move(attach_view)),
       width_(width),
       height_(height),
       layout_(layout) {
@@ -57,17 +57,10 @@ MainWindow& Application::window() {
     return *window_;
 }
 
-py::list Application::views() {
-    ViewportWidget& w = window().viewports();
-    for (auto it = views_.begin(); it != views_.end();)
-        it = it->first >= w.count() ? views_.erase(it) : std::next(it);
-    py::list out;
-    for (size_t i = 0; i < w.count(); ++i) {
-        auto& v = views_[i];
-        if (!v) v = view_class_(py_scene_, py::cast(ViewportCore{this, i}));
-        out.append(v);
-    }
-    return out;
+py::object Application::view() {
+    window();  // the GUI thread, a window: or a clear error
+    if (!view_) view_ = attach_view_(py_scene_, py::cast(WindowView{this}));
+    return view_;
 }
 
 void Application::quit(int code) {
@@ -137,7 +130,7 @@ int Application::run(const std::vector<std::string>& files, const std::string& s
         QApplication::exec();
     }
     window_.reset();
-    views_.clear();
+    view_ = py::object();
     size_t errors = of::log().count(of::LogLevel::Error);
     if (errors) std::fprintf(stderr, "openflipper-app: %zu error(s) were logged\n", errors);
     return exit_code_;

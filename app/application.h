@@ -6,7 +6,6 @@
 // on their threads). openflipper.app.main() creates it; Python sees it as
 // of.app.
 #include <QString>
-#include <map>
 #include <memory>
 #include <pybind11/pybind11.h>
 #include <string>
@@ -24,8 +23,9 @@ class MainWindow;
 
 class Application {
 public:
-    // scene: an openflipper.Scene; console: openflipper.app.Console; view_class: openflipper.app.AppView.
-    Application(py::object scene, py::object console, py::object view_class, int width, int height, const std::string& layout);
+    // scene: an openflipper.Scene; console: openflipper.app.Console; attach_view: openflipper.View.attached,
+    // called once with (scene, WindowView) to make of.app.view.
+    Application(py::object scene, py::object console, py::object attach_view, int width, int height, const std::string& layout);
     ~Application();
 
     // Shows the window, loads files, runs the script (if any) and the event loop; returns the exit code.
@@ -37,7 +37,7 @@ public:
     of::Scene& cpp_scene() { return *scene_; }
     MainWindow& window();         // throws std::runtime_error off the GUI thread or once the window is closed
     bool has_window() const { return window_ != nullptr; }
-    py::list views();             // openflipper.app.AppView per viewport, in reading order
+    py::object view();            // the window's openflipper.View (the same object every time)
     void quit(int code);
     // Runs the event loop for a while (at least once) without the GIL.
     void process_events(double seconds);
@@ -49,11 +49,11 @@ private:
 
     std::unique_ptr<QApplication> qapp_;
     std::shared_ptr<of::Scene> scene_;
-    py::object py_scene_, console_, view_class_;
+    py::object py_scene_, console_, attach_view_;
     int width_, height_;
     std::string layout_;
     std::unique_ptr<MainWindow> window_;
-    std::map<size_t, py::object> views_;  // stable AppView objects per viewport index
+    py::object view_;  // of.app.view, made on first use
     int exit_code_ = 0;
 };
 

@@ -53,7 +53,7 @@ PythonConsole::PythonConsole(py::object console, QWidget* parent) : QWidget(pare
     row->addWidget(prompt_);
     row->addWidget(input_, 1);
     lay->addLayout(row);
-    append("openflipper console: of (the package), scene (of.app.scene), np; of.app.views, of.app.window\n", QColor(0, 90, 170));
+    append("openflipper console: of (the package), scene (of.app.scene), np; of.app.view, of.app.window\n", QColor(0, 90, 170));
     connect(input_, &QLineEdit::returnPressed, this, &PythonConsole::on_return);
     connect(input_, &ConsoleInput::history_step, this, &PythonConsole::step_history);
     connect(input_, &ConsoleInput::complete_requested, this, &PythonConsole::complete);

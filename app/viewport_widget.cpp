@@ -217,16 +217,6 @@ std::vector<uint8_t> ViewportWidget::read_color(size_t i, int& w, int& h) {
     return out;
 }
 
-std::vector<float> ViewportWidget::read_depth(size_t i, int& w, int& h) {
-    const of::ViewportRect r = view_->viewport(i).rect;
-    std::vector<float> all = view_->read_depth(), out(size_t(r.width) * r.height);
-    for (int y = 0; y < r.height; ++y)
-        std::copy_n(&all[size_t(r.y + y) * view_->width() + r.x], size_t(r.width), &out[size_t(y) * r.width]);
-    w = r.width;
-    h = r.height;
-    return out;
-}
-
 // -- input --------------------------------------------------------------------
 
 void ViewportWidget::mousePressEvent(QMouseEvent* e) {

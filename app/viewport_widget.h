@@ -41,7 +41,6 @@ public:
     void render_now();
     // The last rendered pixels of viewport i: (h, w, 4) rows top first.
     std::vector<uint8_t> read_color(size_t i, int& w, int& h);
-    std::vector<float> read_depth(size_t i, int& w, int& h);
 
     void set_selection_tool(SelectionTool* tool) { tool_ = tool; }
     // While it returns true (a job runs and may be writing objects) the widget

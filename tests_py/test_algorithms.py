@@ -453,7 +453,7 @@ def test_smoothing_bad_parameters(scene):
         scene.plugins.smoother.smooth(m, iterations=-1)
     with pytest.raises(ValueError):
         scene.plugins.smoother.smooth(m, continuity="C7")
-    with pytest.raises(ValueError, match="no vertex is selected"):
+    with pytest.raises(ValueError, match="no face or vertex is selected"):
         scene.plugins.smoother.smooth(m, selection_only=True)
     assert scene.undo_count(m) == 0
 

@@ -121,7 +121,7 @@ try:
     out["python"] = {"prefix": sys.prefix, "package": of.__file__, "executable": sys.executable}
     app.window.view_size = VIEW_SIZE
     app.process_events(0.2)
-    v = app.views[0]
+    v = app.view.viewports[0]
     out["view_size"] = [v.width, v.height]
 
     # -- the viewport image, with a camera the test can reproduce headless
@@ -218,13 +218,13 @@ try:
     out["primitives_with_target"] = app.window.selection_primitives
     # misuse from scripts: clear errors, nothing breaks
     errors = {}
-    for name, fn in [("view index", lambda: app.views[7]), ("layout", lambda: setattr(app.window, "layout", "triple")),
-                     ("renderer", lambda: setattr(app.views[0], "renderer", "nope")),
-                     ("draw mode", lambda: setattr(app.views[0], "draw_mode", "glow")),
-                     ("resize", lambda: app.views[0].resize(10, 10)),
+    for name, fn in [("view index", lambda: app.view.viewports[7]), ("layout", lambda: setattr(app.window, "layout", "triple")),
+                     ("renderer", lambda: setattr(app.view.viewports[0], "renderer", "nope")),
+                     ("draw mode", lambda: setattr(app.view.viewports[0], "draw_mode", "glow")),
+                     ("resize", lambda: app.view.resize(10, 10)),
                      ("tool", lambda: app.window.set_selection_tool("face", "lasso")),
                      ("toolbox", lambda: app.test.run_toolbox("decimater", "decimate", {"vertices": "-5"})),
-                     ("thread", lambda: _in_thread(lambda: app.views[0].snapshot()))]:
+                     ("thread", lambda: _in_thread(lambda: app.view.viewports[0].snapshot()))]:
         try:
             fn()
             errors[name] = None
@@ -457,7 +457,7 @@ try:
     # -- quad split: each viewport its own camera, renderer and draw mode
     app.window.layout = "quad"
     app.process_events(0.1)
-    views = app.views
+    views = app.view.viewports
     out["quad_sizes"] = [[v.width, v.height] for v in views]
     for v in views:
         v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
@@ -475,7 +475,7 @@ try:
     app.process_events(0.1)
     np.save(f"{tmp}/quad_window.npy", app.window.snapshot())
     out["view_origin"] = list(app.window.view_origin)
-    out["quad_rects"] = [list(v._v.window_rect()) for v in views]
+    out["quad_rects"] = [list(v.rect) for v in views]
 
     # -- menus act on the active viewport
     app.window.active_view = 0
@@ -487,7 +487,7 @@ try:
     out["menu_ortho"] = views[0].camera.is_orthographic
     app.test.menu("View/Layout: single")
     out["layout_after_menu"] = app.window.layout
-    out["views_after_single"] = len(app.views)
+    out["views_after_single"] = len(app.view.viewports)
     stale = views[3]
     try:
         stale.snapshot()
@@ -498,7 +498,7 @@ try:
     # -- the object list: rename, hide, group, delete (all logged)
     app.test.object_list_rename(mesh.id, "bunny renamed")
     app.test.object_list_check(mesh.id, "visible", False)
-    out["hidden_image_max"] = int(255 - app.views[0].snapshot()[..., :3].min())
+    out["hidden_image_max"] = int(255 - app.view.viewports[0].snapshot()[..., :3].min())
     app.test.object_list_check(mesh.id, "visible", True)
     app.test.drop_files([DROPPED])
     out["after_drop"] = [o.name for o in scene.objects]
@@ -711,7 +711,7 @@ def test_openflipper_app_subcommand_starts_the_app(display, tmp_path, data_dir):
     script = tmp_path / "s.py"
     script.write_text("import json, sys\nimport openflipper as of\n"
                       "json.dump({'objects': [o.name for o in of.app.scene.objects], 'layout': of.app.window.layout,\n"
-                      "           'views': len(of.app.views), 'argv': sys.argv}, open(sys.argv[1], 'w'))\n")
+                      "           'views': len(of.app.view.viewports), 'argv': sys.argv}, open(sys.argv[1], 'w'))\n")
     out = tmp_path / "out.json"
     cmd = [sys.executable, "-m", "openflipper", "app", str(data_dir / "meshes" / "bunny.off"), "--layout", "horizontal",
            "--script", str(script), "--quit", "--", str(out)]

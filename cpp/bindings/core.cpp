@@ -45,8 +45,8 @@ py::dict param_to_dict(const ParamSpec& p) {
     d["doc"] = p.doc;
     d["default"] = from_value(p.default_value, nullptr);
     d["required"] = p.required;
-    d["min"] = p.min ? py::object(py::float_(*p.min)) : py::none();
-    d["max"] = p.max ? py::object(py::float_(*p.max)) : py::none();
+    d["min"] = p.min ? from_value(p.bound(*p.min), nullptr) : py::none();
+    d["max"] = p.max ? from_value(p.bound(*p.max), nullptr) : py::none();
     d["choices"] = p.choices;
     d["object_type"] = p.object_type;
     return d;

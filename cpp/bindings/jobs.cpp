@@ -111,6 +111,14 @@ void bind_jobs(py::module_& m) {
             },
             py::arg("obj"), py::arg("description") = "change",
             "Records obj's current state (a copy) so that scene.undo(obj) returns to it.")
+        .def(
+            "_revert_backup",
+            [](Scene& s, py::handle obj) {
+                DataObject& o = object_of(s, obj);
+                py::gil_scoped_release nogil;
+                s.backups().revert(o);
+            },
+            py::arg("obj"), "Restores obj to its last backup and drops that step (a change that failed).")
         .def("undo_count", [](Scene& s, py::handle obj) { return s.backups().undo_count(object_of(s, obj).id()); },
              py::arg("obj"), "How many steps scene.undo(obj) can go back.")
         .def("redo_count", [](Scene& s, py::handle obj) { return s.backups().redo_count(object_of(s, obj).id()); },

@@ -1,6 +1,7 @@
 // Bindings of the plug-in manager: C++ plug-ins load here; Python plug-ins
 // record themselves so every front end sees one list.
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/plugin_manager.h"
 
 namespace of::py_bind {
@@ -16,6 +17,7 @@ static py::dict record_to_dict(const PluginRecord& r) {
     d["language"] = r.language;
     d["status"] = plugin_status_name(r.status);
     d["reason"] = r.reason;
+    d["problems"] = r.problems;
     return d;
 }
 
@@ -53,9 +55,22 @@ void bind_plugins(py::module_& m) {
               std::string status = d.contains("status") ? d["status"].cast<std::string>() : "loaded";
               r.status = status == "loaded" ? PluginStatus::Loaded : status == "skipped" ? PluginStatus::Skipped : PluginStatus::Failed;
               r.reason = d.contains("reason") ? d["reason"].cast<std::string>() : "";
+              if (d.contains("problems")) r.problems = d["problems"].cast<std::vector<std::string>>();
               PluginManager::instance().record(r);
           },
           "Records a Python plug-in's load status.");
+    m.def("_record_registrations",
+          [](py::function fn) {
+              RegistrationRecorder rec;
+              fn();
+              py::dict out;
+              for (auto& [kind, names] : rec.registrations()) out[py::str(kind)] = names;
+              return out;
+          },
+          py::arg("fn"), "Calls fn() and returns what it registered: {kind: [names]} (function, file format, renderer...).");
+    m.def("interface_problems", &interface_problems, py::arg("interfaces"), py::arg("registrations"),
+          "What disagrees between declared interfaces and registrations ({kind: [names]}), one sentence each.");
+    m.def("known_interfaces", &known_interfaces, "The interface names a plug-in may declare.");
     m.def("forget_plugin", [](const std::string& name) { PluginManager::instance().forget(name); });
     m.def("plugin_loaded", [](const std::string& name) { return PluginManager::instance().is_loaded(name); });
 }

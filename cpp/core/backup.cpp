@@ -108,6 +108,13 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
 void BackupStore::undo(DataObject& obj) { restore(obj, true); }
 void BackupStore::redo(DataObject& obj) { restore(obj, false); }
 
+void BackupStore::revert(DataObject& obj) {
+    std::lock_guard one_at_a_time(change_mutex(obj.id()));
+    restore(obj, true);
+    std::lock_guard lock(mutex_);
+    histories_[obj.id()].redo.pop_back();
+}
+
 size_t BackupStore::undo_count(ObjectId id) const {
     std::lock_guard lock(mutex_);
     auto it = histories_.find(id);

@@ -49,6 +49,9 @@ public:
     // "scene.undo(scene.object(N))". Throws InvalidInput when there is nothing to do.
     void undo(DataObject& obj);
     void redo(DataObject& obj);
+    // Undoes the last step and forgets it (no redo step): for a change that
+    // failed half-way after snapshot(). Throws InvalidInput when there is none.
+    void revert(DataObject& obj);
 
     // Holds off every other change of the object (apply, undo, redo,
     // another holder) for the lock's life; the same thread may nest. The

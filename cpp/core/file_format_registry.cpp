@@ -6,6 +6,7 @@
 #include <set>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/plugin_interfaces.h"
 
 namespace of {
 
@@ -16,7 +17,10 @@ FileFormatRegistry& FileFormatRegistry::instance() {
     return registry;
 }
 
-void FileFormatRegistry::add(FileFormat format) { formats_.push_back(std::move(format)); }
+void FileFormatRegistry::add(FileFormat format) {
+    note_registration("file format", format.name);
+    formats_.push_back(std::move(format));
+}
 
 void FileFormatRegistry::remove_plugin(const std::string& plugin) {
     std::erase_if(formats_, [&](const FileFormat& f) { return f.plugin == plugin; });

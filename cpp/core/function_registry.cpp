@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/core/scene.h"
 
@@ -19,6 +20,7 @@ void FunctionRegistry::add(FunctionSpec spec) {
     std::lock_guard lock(mutex_);
     std::string key = spec.qualified_name();
     if (functions_.count(key)) throw PluginError("function '" + key + "' is already registered");
+    note_registration("function", key);
     functions_.emplace(std::move(key), std::move(spec));
 }
 
@@ -103,8 +105,8 @@ static void check_range(const FunctionSpec& spec, const ParamSpec& p, const Valu
         return;
     }
     if (std::isnan(x)) throw InvalidInput(where + " is NaN");
-    if (p.min && x < *p.min) throw InvalidInput(where + " = " + python_literal(v) + " is below its minimum " + std::to_string(*p.min));
-    if (p.max && x > *p.max) throw InvalidInput(where + " = " + python_literal(v) + " is above its maximum " + std::to_string(*p.max));
+    if (p.min && x < *p.min) throw InvalidInput(where + " = " + python_literal(v) + " is below its minimum " + python_literal(p.bound(*p.min)));
+    if (p.max && x > *p.max) throw InvalidInput(where + " = " + python_literal(v) + " is above its maximum " + python_literal(p.bound(*p.max)));
 }
 
 Args FunctionRegistry::bind(const FunctionSpec& spec, const std::vector<Value>& positional, const Args& keywords) const {

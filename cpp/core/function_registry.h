@@ -32,6 +32,12 @@ struct ParamSpec {
     ParamSpec& at_least(double lo) { min = lo; return *this; }
     ParamSpec& one_of(std::vector<std::string> c) { choices = std::move(c); return *this; }
     ParamSpec& of_type(std::string t) { object_type = std::move(t); return *this; }
+
+    // A range bound in the parameter's own type: an int for Int and IntList
+    // parameters, so messages and front ends show 0, not 0.0.
+    Value bound(double b) const {
+        return type == ValueType::Int || type == ValueType::IntList ? Value(int64_t(b)) : Value(b);
+    }
 };
 
 // An optional parameter (default_value monostate means "None").

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/plugin_interfaces.h"
 
 namespace of {
 
@@ -101,6 +102,7 @@ bool PluginManager::load_library(const std::string& path, bool batch_mode) {
         return fail(path, name, "a plug-in named '" + name + "' is already loaded", PluginStatus::Failed);
     }
     ctx->info().name = name;
+    RegistrationRecorder registrations;
     try {
         init(ctx.get());
     } catch (const std::exception& e) {
@@ -117,6 +119,8 @@ bool PluginManager::load_library(const std::string& path, bool batch_mode) {
     rec.info = ctx->info();
     rec.path = path;
     rec.status = PluginStatus::Loaded;
+    rec.problems = interface_problems(rec.info.interfaces, registrations.registrations());
+    for (auto& p : rec.problems) Logger::instance().warning("plugins", "plug-in " + name + " " + p);
     records_.push_back(rec);
     libraries_[name] = Library{handle, std::move(ctx)};
     Logger::instance().debug("plugins", "loaded " + name + " from " + path);
@@ -135,6 +139,7 @@ void PluginManager::unload(const std::string& name) {
 
 void PluginManager::record(PluginRecord rec) {
     std::lock_guard lock(mutex_);
+    for (auto& p : rec.problems) Logger::instance().warning("plugins", "plug-in " + rec.info.name + " " + p);
     if (rec.status == PluginStatus::Loaded) forget(rec.info.name);  // a reload replaces the old record
     records_.push_back(std::move(rec));
 }

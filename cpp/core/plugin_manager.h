@@ -2,7 +2,9 @@
 // PluginManager: finds and loads C++ plug-ins (shared libraries) from
 // search paths and keeps a record of every plug-in, C++ or Python, with its
 // load status. A plug-in that fails (missing symbol, ABI mismatch, exception
-// in init, duplicate name) is logged with the reason and skipped.
+// in init, duplicate name) is logged with the reason and skipped; one whose
+// declared interfaces and registrations disagree loads, with a warning per
+// problem in its record.
 #include <map>
 #include <memory>
 #include <mutex>
@@ -21,6 +23,7 @@ struct PluginRecord {
     std::string language = "C++";  // or "Python"
     PluginStatus status = PluginStatus::Failed;
     std::string reason;             // why it failed or was skipped
+    std::vector<std::string> problems;  // loaded, but its interfaces and registrations disagree (plugin_interfaces.h)
 };
 
 class PluginManager {

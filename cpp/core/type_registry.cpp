@@ -1,6 +1,7 @@
 #include "openflipper/core/type_registry.h"
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/plugin_interfaces.h"
 
 namespace of {
 
@@ -12,6 +13,7 @@ TypeRegistry& TypeRegistry::instance() {
 void TypeRegistry::add(TypeInfo info) {
     if (types_.count(info.name)) throw PluginError("data type '" + info.name + "' is already registered");
     std::string name = info.name;
+    note_registration("type", name);
     types_.emplace(std::move(name), std::move(info));
 }
 

@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/render/shader_gen.h"
 #include "openflipper/render/sort_key.h"
@@ -206,10 +207,12 @@ void Renderer::render(Frame& f) {
 void register_renderer(const std::string& name, RendererFactory fn) {
     std::lock_guard<std::mutex> l(registry().mutex);
     registry().renderers[name] = std::move(fn);
+    note_registration("renderer", name);
 }
 void register_post_processor(const std::string& name, PostProcessorFactory fn) {
     std::lock_guard<std::mutex> l(registry().mutex);
     registry().post[name] = std::move(fn);
+    note_registration("post-processor", name);
 }
 void unregister_renderer(const std::string& name) {
     std::lock_guard<std::mutex> l(registry().mutex);

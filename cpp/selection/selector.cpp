@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/selection/lasso.h"
 
@@ -52,6 +53,7 @@ SelectorRegistry& SelectorRegistry::instance() {
 }
 void SelectorRegistry::add(const std::string& type_name, std::shared_ptr<const Selector> s) {
     std::lock_guard lock(mutex_);
+    note_registration("selector", type_name);
     selectors_[type_name] = std::move(s);
 }
 void SelectorRegistry::remove(const std::string& type_name) {

@@ -29,7 +29,7 @@ from . import object_logging as _object_logging
 from .logging_bridge import install_log_bridge as _install_log_bridge
 from .object_logging import mask as _mask
 from .plugin import Param, Plugin, function
-from .plugins import plugins
+from .plugin_manager import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
 from .serialize import decode_array, decode_object
 from .view import View

@@ -6,8 +6,9 @@ Scripts that run in the app (``--script``, the Python console, the script
 editor) reach it as ``of.app``::
 
     of.app.scene                    # the Scene the window shows (of.default_scene())
-    of.app.views                    # one View per viewport: camera, renderer, draw_mode, snapshot, pick, select
-    of.app.window.layout = "quad"   # "single", "horizontal", "vertical", "quad"
+    of.app.view                     # the window's View (as scene.view()): layout, viewports, snapshot, pick, select
+    of.app.view.layout = "quad"     # "single", "horizontal", "vertical", "quad" (the same as of.app.window.layout)
+    of.app.view.viewports[1]        # a Viewport: camera, renderer, draw_mode, snapshot, pick, select
     of.app.window.snapshot("w.png") # the whole window, (H, W, 4) uint8 and a PNG
     of.app.process_events()         # lets the window repaint and deliver queued events
     of.app.quit(0)
@@ -28,10 +29,10 @@ import sys
 from typing import Sequence
 
 from . import _core
-from .view import View, Viewport
+from .view import View
 
 _instance = None  # the running native App (openflipper._app.App), set by main()
-_FORWARDED = ("scene", "views", "window", "test", "quit", "process_events", "wait_jobs")
+_FORWARDED = ("scene", "view", "window", "test", "quit", "process_events", "wait_jobs")
 
 
 def __getattr__(name: str):
@@ -46,40 +47,6 @@ def __getattr__(name: str):
 def running() -> bool:
     """True inside the desktop app."""
     return _instance is not None
-
-
-class AppView(View):
-    """One viewport of the app's window with the headless View's API.
-
-    Its image is the viewport: ``width``/``height`` are the viewport's size,
-    window coordinates start at its top-left corner; ``snapshot()`` renders
-    exactly what the window shows there (same renderer, same GL context).
-    """
-
-    def __init__(self, scene, core):  # noqa: D107 - no View.__init__: the window owns the C++ view
-        self.scene = scene
-        self._v = core
-        self._viewports = [Viewport(self, 0)]
-
-    @property
-    def index(self) -> int:
-        """Position of this viewport in the window's layout (reading order)."""
-        return self._v.index
-
-    @property
-    def layout(self) -> str:
-        return "single"
-
-    @layout.setter
-    def layout(self, name: str) -> None:
-        raise AttributeError("an app view is one viewport; set the split with of.app.window.layout = ...")
-
-    def resize(self, width: int, height: int) -> None:
-        raise AttributeError("an app view has the size of its viewport; resize the window with of.app.window.resize(w, h)")
-
-    def __repr__(self) -> str:
-        return (f"<openflipper.app view {self.index} {self.width}x{self.height} renderer={self.renderer!r} "
-                f"draw_mode={self.draw_mode!r}>")
 
 
 class Console:
@@ -136,7 +103,7 @@ def interactive_select(viewport: int, primitive: str, metaphor: str, mode: str, 
     metaphors), so the log holds the explicit index lists. Returns {object id: count}."""
     from .logging_bridge import log
 
-    view = _instance.views[viewport]
+    view = _instance.view.viewports[viewport]
     scene = view.scene
     kwargs = {"view": view, "mode": mode}
     if metaphor.endswith("lasso"):
@@ -237,7 +204,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     native = _native()
     scene = of.default_scene()
     namespace = {"__name__": "__console__", "of": of, "scene": scene, "np": __import__("numpy")}
-    app = native.App(scene, Console(namespace), AppView, args.width, args.height, args.layout)
+    app = native.App(scene, Console(namespace), View.attached, args.width, args.height, args.layout)
     _instance = app
     namespace["app"] = app
     try:

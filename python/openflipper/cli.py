@@ -98,6 +98,8 @@ def _cmd_plugins(args: argparse.Namespace) -> int:
         if r["reason"]:
             line += f"  ({r['reason']})"
         print(line)
+        for problem in r.get("problems", []):
+            print(f"{'':22s} warning: {problem}")
     return EXIT_OK
 
 

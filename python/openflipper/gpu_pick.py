@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _core
-from .selection import PickResult
+from .picking import PickResult, single_viewport
 
 
 def _decode(img: np.ndarray) -> np.ndarray:
@@ -21,7 +21,7 @@ def _decode(img: np.ndarray) -> np.ndarray:
 
 
 def id_buffers(view) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(object ids, primitive ids, depth) of the whole view: (H, W) int64, -1 where nothing, and float32 depth."""
+    """(object ids, primitive ids, depth) of a whole View: (H, W) int64, -1 where nothing, and float32 depth."""
     saved = [(vp, vp.renderer, vp.draw_mode, vp.post_processors, vp.background) for vp in view.viewports]
     samples = view.samples
     try:
@@ -43,23 +43,25 @@ def id_buffers(view) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return objects, primitives, depth
 
 
-def pick_gpu(view, x: float, y: float) -> PickResult | None:
-    """``view.pick(x, y)`` answered by the GPU id buffers (needs a GL context)."""
-    return pick_gpu_many(view, [(x, y)])[0]
+def pick_gpu(viewport, x: float, y: float) -> PickResult | None:
+    """``viewport.pick(x, y)`` answered by the GPU id buffers (needs a GL context)."""
+    return pick_gpu_many(viewport, [(x, y)])[0]
 
 
-def pick_gpu_many(view, points) -> list[PickResult | None]:
-    """GPU picks of many window points from one pair of id renders."""
-    objects, primitives, depth = id_buffers(view)
+def pick_gpu_many(viewport, points) -> list[PickResult | None]:
+    """GPU picks of many window points of a Viewport (or a single-viewport View) from one pair of id renders."""
+    viewport = single_viewport(viewport)
+    rx, ry, rw, rh = viewport.rect
+    objects, primitives, depth = (a[ry:ry + rh, rx:rx + rw] for a in id_buffers(viewport.view))
     faces_of: dict[int, np.ndarray] = {}  # object id -> drawn triangle -> face, fetched once per object
     out = []
     for x, y in points:
         i, j = int(np.floor(y)), int(np.floor(x))
-        if not (0 <= i < view.height and 0 <= j < view.width) or objects[i, j] < 0:
+        if not (0 <= i < rh and 0 <= j < rw) or objects[i, j] < 0:
             out.append(None)
             continue
-        obj = view.scene.object(int(objects[i, j]))
-        point = _unproject(view, x, y, float(depth[i, j]))
+        obj = viewport.scene.object(int(objects[i, j]))
+        point = _unproject(viewport, x, y, float(depth[i, j]))
         if obj.type_name == "PointCloud":
             out.append(PickResult(obj, -1, int(primitives[i, j]), -1, tuple(point), (1.0, 0.0, 0.0)))
             continue

@@ -28,7 +28,7 @@ class HistoryMixin:
 
     def start_job(self, plugin: str, name: str, *args, **kwargs) -> Job:
         """Runs ``scene.plugins.<plugin>.<name>(...)`` on a worker thread; returns its Job."""
-        from .plugins import plugins as _plugin_manager
+        from .plugin_manager import plugins as _plugin_manager
 
         _plugin_manager.ensure_loaded()
         return Job(self._start_job(plugin, name, *args, **kwargs))

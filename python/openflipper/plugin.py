@@ -10,9 +10,21 @@
             "Number of vertices."
             return obj.n_vertices
 
+    scene.plugins.stats.vertex_count(mesh)
+
+A class that sets its own ``name`` is registered when it is defined (in a
+script, a notebook cell, a module); defining it again (a cell run again)
+replaces the old one. Classes in plug-in files (``plugins_py/``,
+``OPENFLIPPER_PLUGIN_PATH``, entry points) are registered by the plug-in
+manager when it loads the file. ``class Base(of.Plugin, register=False)``
+opts out; ``of.plugins.register(cls)`` registers one explicitly.
+
 Functions are registered in the C++ function registry, so Python, the CLI,
 the app's toolboxes and the script log see them like C++ ones. Parameter
 types come from annotations; ranges and choices from ``of.Param`` defaults.
+A function that changes the scene (the default) backs up the objects passed
+to it before it runs (``backup=``), so ``scene.undo(obj)`` restores them,
+and restores them if it raises.
 """
 from __future__ import annotations
 
@@ -28,8 +40,8 @@ class Param:
     """Default value plus constraints for a plug-in function parameter."""
 
     default: Any = None
-    min: float | None = None
-    max: float | None = None
+    min: float | int | None = None
+    max: float | int | None = None
     choices: Sequence[str] = field(default_factory=tuple)
     doc: str = ""
     object_type: str = ""
@@ -50,6 +62,13 @@ class Plugin:
     interfaces: Sequence[str] = ()
     batch_ok: bool = True
 
+    def __init_subclass__(cls, register: bool | None = None, **kwargs) -> None:
+        super().__init_subclass__(**kwargs)
+        # Base classes (no name of their own) wait to be derived from.
+        if register or (register is None and "name" in cls.__dict__):
+            for hook in _class_defined:
+                hook(cls)
+
     def init(self) -> None:
         """Called once after the plug-in's functions are registered."""
 
@@ -57,11 +76,25 @@ class Plugin:
         """Called before the plug-in is unloaded or reloaded."""
 
 
-def function(fn: Callable | None = None, *, changes_scene: bool = True, long_running: bool = False, name: str = ""):
-    """Marks a Plugin method as a registered function."""
+# Called with each Plugin subclass that registers on definition (the plug-in
+# manager installs its hook here: this module does not import it).
+_class_defined: list[Callable[[type], None]] = []
+
+
+def function(fn: Callable | None = None, *, changes_scene: bool = True, long_running: bool = False, name: str = "",
+             backup: bool | Sequence[str] = True):
+    """Marks a Plugin method as a registered function.
+
+    changes_scene: the call is logged and undoable. backup (only with
+    changes_scene): which object parameters are backed up before the call,
+    so ``scene.undo(obj)`` restores them bit for bit: True every object
+    passed, a list of parameter names those, False none (the function calls
+    ``scene.backup(obj)`` itself).
+    """
 
     def mark(f: Callable) -> Callable:
-        f._of_function = {"changes_scene": changes_scene, "long_running": long_running, "name": name or f.__name__}
+        f._of_function = {"changes_scene": changes_scene, "long_running": long_running, "name": name or f.__name__,
+                          "backup": backup if changes_scene else False}
         return f
 
     return mark(fn) if fn is not None else mark
@@ -120,16 +153,51 @@ def function_specs(plugin: Plugin) -> list[tuple[dict, Callable]]:
             }
             params.append(spec)
         doc = inspect.getdoc(method) or ""
+        backed_up = _backed_up(plugin, attr, meta["backup"], params)
         out.append(({"name": meta["name"], "doc": doc, "params": params, "changes_scene": meta["changes_scene"],
-                     "long_running": meta["long_running"]}, method))
+                     "long_running": meta["long_running"], "backup": backed_up}, method))
     return out
+
+
+def _backed_up(plugin: Plugin, attr: str, backup: bool | Sequence[str], params: list[dict]) -> list[str]:
+    """The object parameters a call backs up."""
+    objects = [p["name"] for p in params if p["type"] == "object"]
+    if backup is True:
+        return objects
+    if backup is False:
+        return []
+    unknown = [n for n in backup if n not in objects]
+    if unknown:
+        raise TypeError(f"{plugin.name}.{attr}: backup names {', '.join(unknown)}, not object parameters "
+                        f"(object parameters: {', '.join(objects) or 'none'})")
+    return list(backup)
+
+
+def _with_backup(method: Callable, description: str, names: list[str]) -> Callable:
+    """method, backing up the objects passed as `names` first and restoring them if it raises."""
+
+    def run(scene, **kwargs):
+        objects = list({id(o): o for n in names if (o := kwargs.get(n)) is not None}.values())
+        done = []
+        try:
+            for obj in objects:
+                scene.backup(obj, description)
+                done.append(obj)
+            return method(scene, **kwargs)
+        except BaseException:
+            for obj in reversed(done):
+                scene._revert_backup(obj)
+            raise
+
+    return run
 
 
 def register_plugin_functions(plugin: Plugin) -> list[str]:
     """Registers every @function of a plug-in instance; returns their names."""
     names = []
     for spec, method in function_specs(plugin):
+        fn = _with_backup(method, f"{plugin.name}.{spec['name']}", spec["backup"]) if spec["backup"] else method
         _core.register_function(plugin.name, spec["name"], spec["doc"], spec["params"], spec["changes_scene"],
-                                spec["long_running"], method)
+                                spec["long_running"], fn)
         names.append(spec["name"])
     return names

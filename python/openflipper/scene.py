@@ -13,76 +13,11 @@ import numpy as np
 
 from . import _core
 from .history import HistoryMixin
-from .plugins import plugins as _plugin_manager
+from .plugin_functions import ScenePlugins
+from .plugin_manager import plugins as _plugin_manager
 from .rendering import RenderingMixin
 from .selection import SelectionMixin
 from .serialize import encode_object
-
-
-class _PluginFunction:
-    def __init__(self, scene: "Scene", plugin: str, spec: dict):
-        self._scene, self._plugin, self._spec = scene, plugin, spec
-        self.__doc__ = _docstring(spec)
-        self.__name__ = spec["name"]
-
-    def __call__(self, *args, background: bool = False, progress: bool | None = None, **kwargs):
-        # long_running functions go through the job system: background=True
-        # returns a Job at once; otherwise block with a progress bar.
-        if background or (self._spec.get("long_running") and progress is not False):
-            job = self._scene.start_job(self._plugin, self._spec["name"], *args, **kwargs)
-            return job if background else self._scene._job_result(job, progress)
-        return self._scene._call(self._plugin, self._spec["name"], *args, **kwargs)
-
-    def __repr__(self) -> str:
-        return f"<function {self._plugin}.{self._spec['name']}>"
-
-
-class _PluginNamespace:
-    def __init__(self, scene: "Scene", plugin: str):
-        self._scene, self._plugin = scene, plugin
-
-    def __getattr__(self, name: str) -> _PluginFunction:
-        for spec in _core.functions(self._plugin):
-            if spec["name"] == name:
-                return _PluginFunction(self._scene, self._plugin, spec)
-        names = [f["name"] for f in _core.functions(self._plugin)]
-        raise AttributeError(f"plug-in '{self._plugin}' has no function '{name}' (has: {', '.join(names) or 'none'})")
-
-    def __dir__(self) -> list[str]:
-        return [f["name"] for f in _core.functions(self._plugin)]
-
-
-class _ScenePlugins:
-    """``scene.plugins.<plugin>.<function>(...)``: registry functions bound to a scene."""
-
-    def __init__(self, scene: "Scene"):
-        self._scene = scene
-
-    def __getattr__(self, plugin: str) -> _PluginNamespace:
-        if plugin.startswith("_"):
-            raise AttributeError(plugin)
-        _plugin_manager.ensure_loaded()
-        if not _core.functions(plugin):
-            known = sorted({f["plugin"] for f in _core.functions("")})
-            raise AttributeError(f"no plug-in '{plugin}' with functions is loaded (loaded: {', '.join(known) or 'none'})")
-        return _PluginNamespace(self._scene, plugin)
-
-    def __dir__(self) -> list[str]:
-        _plugin_manager.ensure_loaded()
-        return sorted({f["plugin"] for f in _core.functions("")})
-
-
-def _docstring(spec: dict) -> str:
-    lines = [spec["doc"], "", "Parameters:"]
-    for p in spec["params"]:
-        extra = []
-        if p["min"] is not None or p["max"] is not None:
-            extra.append(f"range [{p['min']}, {p['max']}]")
-        if p["choices"]:
-            extra.append("one of " + ", ".join(p["choices"]))
-        default = "required" if p["required"] else f"default {p['default']!r}"
-        lines.append(f"  {p['name']} ({p['type']}, {default}{'; ' + '; '.join(extra) if extra else ''}): {p['doc']}")
-    return "\n".join(lines)
 
 
 class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
@@ -94,7 +29,7 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
 
     def __init__(self) -> None:
         super().__init__()
-        self.plugins = _ScenePlugins(self)
+        self.plugins = ScenePlugins(self)
 
     # -- objects ------------------------------------------------------------
     def load(self, path: str | os.PathLike, *, force_triangles: bool = False, as_type: str = "") -> _core.DataObject:

@@ -15,59 +15,19 @@ centroid; the surface lasso keeps only those visible from the view.
 """
 from __future__ import annotations
 
-from typing import NamedTuple, Sequence
+from typing import Sequence
 
 import numpy as np
 
 from . import _core
+from .picking import MatrixView, PickResult, view_args
+from .plugin_manager import plugins as _plugin_manager
 
 METAPHORS = ("toggle", "surface_lasso", "volume_lasso", "sphere", "flood_fill", "boundary", "component")
 PRIMITIVES = ("vertex", "edge", "halfedge", "face", "point")
 MODES = ("select", "deselect", "toggle")
+__all__ = ["METAPHORS", "MODES", "MatrixView", "PRIMITIVES", "PickResult", "SelectionMixin"]
 _PLURAL = {"vertex": "vertices", "edge": "edges", "halfedge": "halfedges", "face": "faces", "point": "points"}
-
-
-class PickResult(NamedTuple):
-    """What lies under a window point: the object, the hit face, the nearest
-    vertex and edge of that face (-1 where the type has none; point clouds
-    give the point as ``vertex``), the world-space hit point and its
-    barycentric coordinates in the hit triangle (polygons: the fan triangle)."""
-
-    object: _core.DataObject
-    face: int
-    vertex: int
-    edge: int
-    point: tuple
-    barycentric: tuple
-    halfedge: int = -1
-    t: float = 0.0
-
-
-class MatrixView:
-    """A view from explicit matrices: 4x4 view and projection matrices
-    (numpy, OpenGL conventions) and a size in pixels. Scripts without the
-    rendering module (and tests) pick and lasso through it."""
-
-    def __init__(self, scene, view_matrix, projection_matrix, width: int, height: int):
-        self.scene = scene
-        self.view_matrix = np.asarray(view_matrix, dtype=np.float64)
-        self.projection_matrix = np.asarray(projection_matrix, dtype=np.float64)
-        self.width, self.height = int(width), int(height)
-
-    def pick(self, x: float, y: float) -> PickResult | None:
-        from .view_selection import pick
-
-        return pick(self, x, y)
-
-
-def _view_args(view) -> tuple:
-    if view is None:
-        raise ValueError("this selection needs view= (a View or openflipper.selection.MatrixView)")
-    for attr in ("view_matrix", "projection_matrix", "width", "height"):
-        if not hasattr(view, attr):
-            raise TypeError(f"view has no attribute '{attr}' (pass a View or openflipper.selection.MatrixView)")
-    return (np.asarray(view.view_matrix, dtype=np.float64), np.asarray(view.projection_matrix, dtype=np.float64),
-            int(view.width), int(view.height))
 
 
 class SelectionMixin:
@@ -88,8 +48,6 @@ class SelectionMixin:
         ``scene.plugins.selection.<mode>_<primitives>(obj, [indices])`` call.
         Bad input raises ValueError / IndexError and leaves the selection unchanged.
         """
-        from .plugins import plugins as _plugin_manager
-
         _plugin_manager.ensure_loaded()
         self._check_mine(obj)
         if mode not in MODES:
@@ -98,7 +56,7 @@ class SelectionMixin:
             raise TypeError("metaphor must be a string")
         if primitive not in _PLURAL:
             raise ValueError(f"primitive must be one of {', '.join(PRIMITIVES)}; got {primitive!r}")
-        vm, pm, w, h = _view_args(view)
+        vm, pm, w, h = view_args(view)
         if polygon is not None:
             polygon = np.asarray(polygon, dtype=np.float64)
             if polygon.ndim != 2 or polygon.shape[1] != 2:
@@ -115,7 +73,5 @@ class SelectionMixin:
     @staticmethod
     def selectors() -> dict:
         """{type name: {primitive: [metaphors]}} of the registered type selectors."""
-        from .plugins import plugins as _plugin_manager
-
         _plugin_manager.ensure_loaded()
         return _core._selectors()

@@ -1,10 +1,17 @@
-"""View: a headless image of a scene, split into 1, 2 or 4 viewports.
+"""View: an image of a scene split into 1, 2 or 4 viewports, each with its
+own camera, renderer, draw modes and post-processors.
 
     view = scene.view(width=800, height=600)
     view.camera.look_at((0, 0, 5), (0, 0, 0), (0, 1, 0))
     view.renderer = "shaded"; view.draw_mode = "smooth"
     img = view.snapshot()          # (H, W, 4) uint8, row 0 is the top
     depth = view.snapshot_depth()  # (H, W) float32 window depth, 1 = background
+    left, right = scene.view(800, 400, layout="horizontal").viewports
+    left.pick(200, 200); right.snapshot()   # each viewport: its own coordinates and image
+
+One model for headless work and the desktop app: ``scene.view()`` is a View
+rendered offscreen; inside the app ``of.app.view`` is the window's View
+(its layout is the window's split, its viewports are the window's).
 
 Matrices follow OpenGL conventions (column vectors, clip depth [-1, 1]);
 pixel (0, 0) is the top-left corner, y points down, centers at +0.5.
@@ -17,8 +24,8 @@ from typing import Sequence
 import numpy as np
 
 from . import _core
-from .plugins import plugins as _plugin_manager
-from .view_selection import ViewSelectionMixin
+from .plugin_manager import plugins as _plugin_manager
+from .view_selection import ViewportSelectionMixin, ViewSelectionMixin
 
 
 class Camera:
@@ -89,17 +96,54 @@ class Camera:
     height = property(lambda self: self._cam.height)
 
 
-class Viewport:
-    """One viewport of a View: its camera, renderer, draw mode, post-processors."""
+class Viewport(ViewportSelectionMixin):
+    """One viewport of a View: its camera, renderer, draw mode, post-processors.
+
+    Window coordinates of a viewport start at its top-left corner; its
+    ``width`` and ``height`` are its size in pixels (``rect`` places it in
+    the view's image). ``pick``, ``select`` and ``snapshot`` work in them.
+    """
 
     def __init__(self, view: "View", index: int):
         self._view, self._index = view, index
         self.camera = Camera(view, index)
 
     @property
+    def view(self) -> "View":
+        return self._view
+
+    @property
+    def scene(self):
+        return self._view.scene
+
+    @property
+    def index(self) -> int:
+        """Position in the view's layout (reading order)."""
+        return self._index
+
+    @property
     def rect(self) -> tuple[int, int, int, int]:
         """(x, y, width, height) in pixels of the view's image, top-left origin."""
-        return self._view._v.rect(self._index)
+        return tuple(self._view._v.rect(self._index))
+
+    @property
+    def width(self) -> int:
+        return self.rect[2]
+
+    @property
+    def height(self) -> int:
+        return self.rect[3]
+
+    def view_all(self) -> "Viewport":
+        """Frames the whole scene in this viewport."""
+        self.camera.view_all()
+        return self
+
+    def snapshot(self, depth: bool = False):
+        """Renders the view; returns this viewport's part: (h, w, 4) uint8, and (h, w) float32 depth when depth=True."""
+        x, y, w, h = self.rect
+        out = self._view.snapshot(depth=depth)
+        return tuple(a[y:y + h, x:x + w] for a in out) if depth else out[y:y + h, x:x + w]
 
     @property
     def renderer(self) -> str:
@@ -148,17 +192,34 @@ class Viewport:
     def projection_matrix(self) -> np.ndarray:
         return self.camera.projection_matrix
 
+    def __repr__(self) -> str:
+        return (f"<openflipper.Viewport {self.index} of a {self.view.layout} view: {self.width}x{self.height} "
+                f"renderer={self.renderer!r} draw_mode={self.draw_mode!r}>")
+
 
 class View(ViewSelectionMixin):
-    """A headless view of a scene; properties without a viewport act on viewport 0."""
+    """A view of a scene split into viewports; properties without a viewport act on viewport 0.
+
+    ``scene.view(...)`` makes a headless one; ``of.app.view`` is the app window's.
+    """
 
     def __init__(self, scene, width: int = 800, height: int = 600, layout: str = "single", samples: int = 0):
         _check_size(width, height)
         _plugin_manager.ensure_loaded()
-        self.scene = scene
-        self._v = _core._View(scene, int(width), int(height), layout)
+        self._attach_core(scene, _core._View(scene, int(width), int(height), layout))
         self._v.samples = samples
-        self._viewports = [Viewport(self, i) for i in range(self._v.n_viewports())]
+
+    @classmethod
+    def attached(cls, scene, core) -> "View":
+        """A View over a C++ view someone else owns (the app window's), with the same interface as _core._View."""
+        view = cls.__new__(cls)
+        view._attach_core(scene, core)
+        return view
+
+    def _attach_core(self, scene, core) -> None:
+        self.scene = scene
+        self._v = core
+        self._viewport_cache: list[Viewport] = []
 
     # -- layout -------------------------------------------------------------
     @property
@@ -169,11 +230,15 @@ class View(ViewSelectionMixin):
     @layout.setter
     def layout(self, name: str) -> None:
         self._v.layout = name
-        self._viewports = [Viewport(self, i) for i in range(self._v.n_viewports())]
 
     @property
     def viewports(self) -> list[Viewport]:
-        return list(self._viewports)
+        """The viewports of the current layout, in reading order (the same objects while they exist)."""
+        n = self._v.n_viewports()
+        while len(self._viewport_cache) < n:
+            self._viewport_cache.append(Viewport(self, len(self._viewport_cache)))
+        del self._viewport_cache[n:]
+        return list(self._viewport_cache)
 
     @property
     def samples(self) -> int:
@@ -197,20 +262,20 @@ class View(ViewSelectionMixin):
         self._v.resize(int(width), int(height))
 
     # -- viewport 0 shortcuts -----------------------------------------------
-    camera = property(lambda self: self._viewports[0].camera)
-    view_matrix = property(lambda self: self._viewports[0].camera.view_matrix, doc="4x4 float64, OpenGL conventions.")
-    projection_matrix = property(lambda self: self._viewports[0].camera.projection_matrix, doc="4x4 float64, OpenGL conventions.")
+    camera = property(lambda self: self.viewports[0].camera)
+    view_matrix = property(lambda self: self.viewports[0].camera.view_matrix, doc="4x4 float64, OpenGL conventions.")
+    projection_matrix = property(lambda self: self.viewports[0].camera.projection_matrix, doc="4x4 float64, OpenGL conventions.")
 
     def _all(self, attr: str, value) -> None:
-        for vp in self._viewports:
+        for vp in self.viewports:
             setattr(vp, attr, value)
 
-    renderer = property(lambda self: self._viewports[0].renderer, lambda self, v: self._all("renderer", v),
+    renderer = property(lambda self: self.viewports[0].renderer, lambda self, v: self._all("renderer", v),
                         doc="Renderer of every viewport (set one through view.viewports[i]).")
-    draw_mode = property(lambda self: self._viewports[0].draw_mode, lambda self, v: self._all("draw_mode", v),
+    draw_mode = property(lambda self: self.viewports[0].draw_mode, lambda self, v: self._all("draw_mode", v),
                          doc="Draw mode(s), e.g. 'smooth' or 'flat+wireframe'.")
-    post_processors = property(lambda self: self._viewports[0].post_processors, lambda self, v: self._all("post_processors", v))
-    background = property(lambda self: self._viewports[0].background, lambda self, v: self._all("background", v))
+    post_processors = property(lambda self: self.viewports[0].post_processors, lambda self, v: self._all("post_processors", v))
+    background = property(lambda self: self.viewports[0].background, lambda self, v: self._all("background", v))
 
     def view_all(self) -> "View":
         self._v.refresh_bounds()
@@ -242,6 +307,7 @@ class View(ViewSelectionMixin):
 
     def __repr__(self) -> str:
         return f"<openflipper.View {self.width}x{self.height} {self.layout} renderer={self.renderer!r} draw_mode={self.draw_mode!r}>"
+
 
 
 def _check_size(width, height) -> None:

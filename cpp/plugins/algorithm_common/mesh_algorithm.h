@@ -2,7 +2,9 @@
 // Helpers shared by the algorithm plug-ins (decimater, smoother, ...):
 // argument checks with clear messages and the undoable "work on a clone,
 // swap in at the end" pattern. Header-only: each plug-in is its own library.
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "openflipper/core/backup.h"
 #include "openflipper/core/errors.h"
@@ -47,6 +49,45 @@ size_t selected_vertex_count(const MeshObj& obj) {
     size_t n = 0;
     for (auto vh : obj.mesh().vertices()) n += obj.mesh().property(obj.vertex_selection(), vh) != 0;
     return n;
+}
+
+// What `selection_only=True` works on, the same for every algorithm: the
+// selected faces or, when no face is selected, the faces whose vertices are
+// all selected (`faces`); and the vertices the algorithm may move or remove
+// (`vertices`): with a face selection those all of whose faces are selected,
+// with a vertex selection the selected vertices. So a vertex outside the
+// selection keeps its position and a face that is not selected (no vertex
+// of which is selected) stays as it is. Indexed by handle index.
+struct SelectedRegion {
+    std::vector<uint8_t> faces, vertices;
+    bool by_faces = false;  // the face selection defined it
+};
+
+// Throws InvalidInput when neither a face nor a vertex is selected.
+template <class MeshObj>
+SelectedRegion selected_region(const MeshObj& obj, const std::string& fn) {
+    const auto& mesh = obj.mesh();
+    SelectedRegion r;
+    r.faces.assign(mesh.n_faces(), 0);
+    r.vertices.assign(mesh.n_vertices(), 0);
+    for (auto f : mesh.faces())
+        if (mesh.property(obj.face_selection(), f)) r.faces[size_t(f.idx())] = 1, r.by_faces = true;
+    if (r.by_faces) {
+        for (auto v : mesh.vertices()) {
+            bool all = !mesh.is_isolated(v);
+            for (auto f : mesh.vf_range(v)) all = all && r.faces[size_t(f.idx())];
+            r.vertices[size_t(v.idx())] = all;
+        }
+        return r;
+    }
+    for (auto v : mesh.vertices()) r.vertices[size_t(v.idx())] = mesh.property(obj.vertex_selection(), v) != 0;
+    if (selected_vertex_count(obj) == 0) throw InvalidInput(fn + ": selection_only=True but no face or vertex is selected");
+    for (auto f : mesh.faces()) {
+        bool all = true;
+        for (auto v : mesh.fv_range(f)) all = all && r.vertices[size_t(v.idx())];
+        r.faces[size_t(f.idx())] = all;
+    }
+    return r;
 }
 
 // Updates normals after a change; after topology changes garbage-collects

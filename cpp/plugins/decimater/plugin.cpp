@@ -12,6 +12,7 @@
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <OpenMesh/Tools/Decimater/ModRoundnessT.hh>
 #include <OpenMesh/Tools/Decimater/Observer.hh>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -138,16 +139,24 @@ Value decimate(FunctionCall& c) {
     bool lock = c.get_bool("lock_selected");
     if (lock && algo::selected_vertex_count(obj) == 0)
         throw InvalidInput(fn + ": lock_selected=True but no vertex is selected");
+    if (lock && c.get_bool("selection_only"))
+        throw InvalidInput(fn + ": lock_selected and selection_only exclude each other (one keeps the selection, the "
+                                "other decimates only it)");
+    std::optional<algo::SelectedRegion> region;
+    if (c.get_bool("selection_only")) region = algo::selected_region(obj, fn);
 
     NumberDict out;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
-        // Vertices the user locks (lock_selected), kept apart from the locks
-        // ModIndependentSets sets around every collapse.
+        // Vertices the user locks (lock_selected, or all but the region's
+        // with selection_only), kept apart from the locks ModIndependentSets
+        // sets around every collapse. A locked vertex is never removed and
+        // never moved.
         OpenMesh::VPropHandleT<uint8_t> user_locked;
         mesh.add_property(user_locked);
         for (auto vh : mesh.vertices())
-            mesh.property(user_locked, vh) = mesh.status(vh).locked() || (lock && mesh.property(work.vertex_selection(), vh));
+            mesh.property(user_locked, vh) = mesh.status(vh).locked() || (lock && mesh.property(work.vertex_selection(), vh)) ||
+                                             (region && !region->vertices[size_t(vh.idx())]);
 
         const size_t nv = mesh.n_vertices(), nf = mesh.n_faces();
         const size_t tv = by_vertices ? size_t(c.get_int("vertices")) : 0;
@@ -258,6 +267,10 @@ void init(PluginContext& ctx) {
         param("samples", ValueType::Int, "multiple_choice: random candidates per collapse", int64_t(8)).range(1, 1000),
         param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
         param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),
+        param("selection_only", ValueType::Bool,
+              "decimate only the selected region: remove and move only the selected vertices, or with a face "
+              "selection the vertices all of whose faces are selected (the targets still count the whole mesh)",
+              false),
     };
     f.fn = decimate;
     ctx.add_function(std::move(f));

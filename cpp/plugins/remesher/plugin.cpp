@@ -3,6 +3,7 @@
 // mesh or the selection only. Interfaces: Algorithm. Batch: yes.
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
@@ -26,12 +27,6 @@ double area(const TriMesh& m) {
     return a;
 }
 
-size_t selected_faces(const TriangleMeshObject& obj) {
-    size_t n = 0;
-    for (auto f : obj.mesh().faces()) n += obj.mesh().property(obj.face_selection(), f) != 0;
-    return n;
-}
-
 Value isotropic(FunctionCall& c) {
     const std::string fn = "remesher.isotropic";
     auto& obj = algo::triangle_mesh_arg(c, fn);
@@ -50,24 +45,15 @@ Value isotropic(FunctionCall& c) {
     const bool selection_only = c.get_bool("selection_only"), preserve = c.get_bool("preserve_features");
     const bool by_angle = c.has("feature_angle");
     const double sharp = by_angle ? c.get_double("feature_angle") * std::numbers::pi / 180 : 0.0;
-    const bool by_faces = selection_only && selected_faces(obj) > 0;
-    if (selection_only && !by_faces && algo::selected_vertex_count(obj) == 0)
-        throw InvalidInput(fn + ": selection_only=True but no face or vertex is selected");
+    std::optional<algo::SelectedRegion> region;
+    if (selection_only) region = algo::selected_region(obj, fn);
 
     NumberDict out;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry | UpdateType::Selection, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         OpenMesh::FPropHandleT<uint8_t> in;
         mesh.add_property(in);
-        for (auto f : mesh.faces()) {
-            bool take = !selection_only;
-            if (by_faces) take = mesh.property(work.face_selection(), f);
-            else if (selection_only) {
-                take = true;
-                for (auto v : mesh.fv_range(f)) take = take && mesh.property(work.vertex_selection(), v);
-            }
-            mesh.property(in, f) = take;
-        }
+        for (auto f : mesh.faces()) mesh.property(in, f) = !region || region->faces[size_t(f.idx())];
         // Features to keep: the object's tags and/or edges sharper than feature_angle.
         OpenMesh::EPropHandleT<uint8_t> feature;
         if (preserve || by_angle) {
@@ -78,11 +64,12 @@ Value isotropic(FunctionCall& c) {
                                             (by_angle && !mesh.is_boundary(e) && std::abs(mesh.calc_dihedral_angle(e)) > sharp);
         }
         for (auto v : mesh.vertices()) mesh.status(v).set_locked(preserve && mesh.property(work.vertex_feature(), v) != 0);
-        algo::Region region{mesh, in, feature};
-        remesh::Stats st = remesh::isotropic(region, opt, c.progress);
+        algo::Region remeshed{mesh, in, feature};
+        remesh::Stats st = remesh::isotropic(remeshed, opt, c.progress);
         for (auto v : mesh.vertices()) mesh.status(v).set_locked(false);
         // The selection marks the remeshed part, in the kind it was given.
-        if (selection_only) {
+        if (region) {
+            const bool by_faces = region->by_faces;
             for (auto v : mesh.vertices()) mesh.property(work.vertex_selection(), v) = 0;
             for (auto f : mesh.faces()) {
                 mesh.property(work.face_selection(), f) = by_faces && mesh.property(in, f);

@@ -15,21 +15,23 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace {
 
 using namespace of;
 using Smoother = OpenMesh::Smoother::JacobiLaplaceSmootherT<TriMesh>;
 
-// Status selected/feature flags from the object's masks (all false: cleared), in parallel.
-void set_status_flags(TriangleMeshObject& work, bool selection, bool features) {
+// Status selected/feature flags from the region's vertices and the object's
+// feature masks (none, all false: cleared), in parallel.
+void set_status_flags(TriangleMeshObject& work, const std::vector<uint8_t>* movable, bool features) {
     TriMesh& mesh = work.mesh();
     detail::parallel_chunks(mesh.n_vertices(), 1 << 14, 4, [&](size_t, size_t b, size_t e) {
         for (size_t i = b; i < e; ++i) {
             const TriMesh::VertexHandle vh{int(i)};
             auto& st = mesh.status(vh);
             if (st.deleted()) continue;
-            st.set_selected(selection && mesh.property(work.vertex_selection(), vh));
+            st.set_selected(movable && (*movable)[i]);
             st.set_feature(features && mesh.property(work.vertex_feature(), vh));
         }
     });
@@ -47,9 +49,15 @@ Value smooth(FunctionCall& c) {
     int iterations = int(c.get_int("iterations"));
     const std::string comp = c.get_string("component"), cont = c.get_string("continuity");
     const bool use_openmesh = c.get_string("method") == "openmesh";
-    bool selection_only = c.get_bool("selection_only"), keep_features = c.get_bool("preserve_features");
-    if (selection_only && algo::selected_vertex_count(obj) == 0)
-        throw InvalidInput(fn + ": selection_only=True but no vertex is selected");
+    const bool keep_features = c.get_bool("preserve_features");
+    std::optional<algo::SelectedRegion> region;
+    if (c.get_bool("selection_only")) {
+        region = algo::selected_region(obj, fn);
+        // None movable would mean all to OpenMesh's smoother (no vertex selected).
+        if (std::find(region->vertices.begin(), region->vertices.end(), 1) == region->vertices.end())
+            throw InvalidInput(fn + ": selection_only=True but no vertex has all its faces selected (with a face selection "
+                                    "the vertices inside it move; select more faces)");
+    }
     const auto om_component = comp == "tangential" ? Smoother::Tangential
                                 : comp == "normal"   ? Smoother::Normal
                                                      : Smoother::Tangential_and_Normal;
@@ -62,7 +70,7 @@ Value smooth(FunctionCall& c) {
     algo::modify(c, obj, fn, UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         // The smoothers read OpenMesh status flags; set them from our masks on the copy only.
-        set_status_flags(work, selection_only, keep_features);
+        set_status_flags(work, region ? &region->vertices : nullptr, keep_features);
         if (continuity == Smoother::C2) {
             // OpenMesh's smoother has no C2 step (see tri_laplace.h): ours.
             smooth::TriLaplace smoother(mesh, component, keep_features);
@@ -99,7 +107,7 @@ Value smooth(FunctionCall& c) {
                 done += n;
             }
         }
-        set_status_flags(work, false, false);
+        set_status_flags(work, nullptr, false);
         algo::finish(work, false);
     });
     return ObjectRef{obj.id()};
@@ -125,7 +133,10 @@ void init(PluginContext& ctx) {
             .one_of({"tangential", "normal", "tangential_normal"}),
         param("continuity", ValueType::String, "C0: Laplacian, C1: bi-Laplacian, C2: tri-Laplacian", std::string("C0"))
             .one_of({"C0", "C1", "C2"}),
-        param("selection_only", ValueType::Bool, "move only the selected vertices", false),
+        param("selection_only", ValueType::Bool,
+              "move only the selected region: the selected vertices, or with a face selection the vertices all of "
+              "whose faces are selected",
+              false),
         param("preserve_features", ValueType::Bool, "keep feature vertices and edges fixed", false),
         param("max_distance", ValueType::Double,
               "C0/C1, normal or both components: largest distance a vertex may move along its normal "

@@ -1,1 +1,1 @@
-openflipper_add_plugin(subdivider SOURCES plugin.cpp LIBS of_types)
+openflipper_add_plugin(subdivider SOURCES plugin.cpp region_subdivision.cpp LIBS of_types)

@@ -1,11 +1,15 @@
 // subdivider: uniform subdivision with OpenMesh's Subdivider: Loop (1987),
 // sqrt3 (Kobbelt 2000), interpolating sqrt3 (Labsik & Greiner 2000),
 // modified butterfly (Zorin et al. 1996), Catmull-Clark (poly meshes),
-// longest-edge splitting and midpoint. Interfaces: Algorithm. Batch: yes.
+// longest-edge splitting and midpoint; Loop, midpoint and longest-edge also
+// on the selected region only (region_subdivision.h, remesh_ops.h).
+// Interfaces: Algorithm. Batch: yes.
 
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
+#include "openflipper/plugins/algorithm_common/remesh_ops.h"
+#include "openflipper/plugins/subdivider/region_subdivision.h"
 
 #include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/LongestEdgeT.hh>
@@ -14,6 +18,7 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/ModifiedButterFlyT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3InterpolatingSubdividerLabsikGreinerT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+#include <optional>
 
 namespace {
 
@@ -38,12 +43,38 @@ double mean_edge_length(const TriMesh& m) {
     return m.n_edges() ? sum / double(m.n_edges()) : 0.0;
 }
 
+// selection_only: `steps` steps on the selected region (algo::selected_region).
+void subdivide_selected(TriangleMeshObject& work, const algo::SelectedRegion& region, const std::string& algorithm, int steps,
+                        bool update_points, double max_edge_length, Progress& progress) {
+    TriMesh& mesh = work.mesh();
+    OpenMesh::FPropHandleT<uint8_t> in;
+    mesh.add_property(in);
+    for (auto f : mesh.faces()) mesh.property(in, f) = region.faces[size_t(f.idx())];
+    for (int i = 0; i < steps; ++i) {
+        progress.check_cancel();
+        progress.report(double(i) / steps, "step " + std::to_string(i + 1) + " of " + std::to_string(steps));
+        if (algorithm == "longest_edge") {
+            algo::Region r{mesh, in, OpenMesh::EPropHandleT<uint8_t>()};
+            algo::split_long_edges(r, max_edge_length, &progress);
+        } else {
+            subdivision::subdivide_region(mesh, in,
+                                          algorithm == "loop" ? subdivision::RegionScheme::Loop : subdivision::RegionScheme::Midpoint,
+                                          update_points);
+            mesh.garbage_collection();
+        }
+    }
+    mesh.remove_property(in);
+}
+
 Value subdivide(FunctionCall& c) {
     const std::string fn = "subdivider.subdivide";
     const std::string algorithm = c.get_string("algorithm");
     int steps = int(c.get_int("steps"));
     bool update_points = c.get_bool("update_points");
+    const bool selection_only = c.get_bool("selection_only");
     DataObject& o = c.get_object("obj");
+    if (selection_only && algorithm != "loop" && algorithm != "midpoint" && algorithm != "longest_edge")
+        throw InvalidInput(fn + ": selection_only=True works with algorithm loop, midpoint or longest_edge, not '" + algorithm + "'");
     if (algorithm == "catmull_clark") {
         auto* obj = as_poly_mesh(&o);
         if (!obj) throw InvalidInput(fn + ": catmull_clark needs a PolyMesh, got a " + o.type_name());
@@ -57,9 +88,14 @@ Value subdivide(FunctionCall& c) {
     auto& obj = algo::triangle_mesh_arg(c, fn);
     if (algorithm == "longest_edge" && c.has("max_edge_length") && c.get_double("max_edge_length") <= 0)
         throw InvalidInput(fn + ": max_edge_length must be positive");
+    std::optional<algo::SelectedRegion> region;
+    if (selection_only) region = algo::selected_region(obj, fn);
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
-        if (algorithm == "loop") {
+        const double max_edge = c.has("max_edge_length") ? c.get_double("max_edge_length") : 0.5 * mean_edge_length(mesh);
+        if (region) {
+            subdivide_selected(work, *region, algorithm, steps, update_points, max_edge, c.progress);
+        } else if (algorithm == "loop") {
             U::LoopT<TriMesh, double> sub;
             run_steps(sub, mesh, steps, update_points, c.progress);
         } else if (algorithm == "sqrt3") {
@@ -76,7 +112,7 @@ Value subdivide(FunctionCall& c) {
             run_steps(sub, mesh, steps, update_points, c.progress);
         } else if (algorithm == "longest_edge") {
             U::LongestEdgeT<TriMesh, double> sub;
-            sub.set_max_edge_length(c.has("max_edge_length") ? c.get_double("max_edge_length") : 0.5 * mean_edge_length(mesh));
+            sub.set_max_edge_length(max_edge);
             run_steps(sub, mesh, steps, update_points, c.progress);
         } else {
             throw InvalidInput(fn + ": unknown algorithm '" + algorithm + "'");
@@ -105,6 +141,11 @@ void init(PluginContext& ctx) {
         param("update_points", ValueType::Bool, "move the old vertices (False: topological refinement only)", true),
         param("max_edge_length", ValueType::Double,
               "longest_edge only: split edges longer than this (default: half the mean edge length)"),
+        param("selection_only", ValueType::Bool,
+              "subdivide only the selected region (loop, midpoint, longest_edge): the selected faces, or the faces whose "
+              "vertices are all selected; only edges inside it are split, so the other faces stay as they are and "
+              "the region's border faces are split in 2 or 3 to fit",
+              false),
     };
     f.fn = subdivide;
     ctx.add_function(std::move(f));

@@ -3,11 +3,18 @@
 C++ plug-ins come from the package's ``plugins/`` folder and from every
 folder in ``OPENFLIPPER_PLUGIN_PATH``. Python plug-ins come from the shipped
 ``plugins_py/`` folder, from ``OPENFLIPPER_PLUGIN_PATH`` and from the
-entry-point group ``openflipper.plugins``. A plug-in that fails to load is
-logged with the reason and skipped; the others keep working.
+entry-point group ``openflipper.plugins``; a Plugin class defined anywhere
+else (a script, a notebook) registers itself when it is defined
+(``openflipper.plugin``), or through ``of.plugins.register(cls)``. A
+plug-in that fails to load is logged with the reason and skipped; the
+others keep working. One whose declared interfaces and registrations
+disagree (declares Renderer, registers no renderer) loads and is reported:
+logged, and listed under ``problems`` by ``of.plugins.list()`` and
+``openflipper plugins``.
 """
 from __future__ import annotations
 
+import contextlib
 import importlib
 import importlib.metadata
 import importlib.util
@@ -20,6 +27,7 @@ from pathlib import Path
 from types import ModuleType
 
 from . import _core
+from . import plugin as _plugin_module
 from .plugin import Plugin, register_plugin_functions
 
 _log = logging.getLogger("openflipper.plugins")
@@ -31,9 +39,13 @@ def _search_dirs() -> list[Path]:
     return extra
 
 
+_DEFINED = "class "  # source of a plug-in registered on its class definition: "class module.Name"
+
+
 class _LoadedPython:
-    def __init__(self, plugin: Plugin, module: ModuleType, source: str):
+    def __init__(self, plugin: Plugin, cls: type, module: ModuleType | None, source: str):
         self.plugin = plugin
+        self.cls = cls
         self.module = module
         self.source = source
 
@@ -52,6 +64,7 @@ class PluginManager:
         self.batch_mode = True
         self.disabled: set[str] = set(filter(None, os.environ.get("OPENFLIPPER_DISABLE_PLUGINS", "").split(",")))
         self.only: set[str] | None = None
+        self._importing = threading.local()  # depth > 0 while this thread imports plug-in files: they are registered by the loader
 
     # -- loading --------------------------------------------------------
     def ensure_loaded(self) -> None:
@@ -107,7 +120,8 @@ class PluginManager:
             return
         for ep in eps:
             try:
-                obj = ep.load()
+                with self._importing_files():
+                    obj = ep.load()
             except Exception as exc:
                 self._fail(ep.name, f"entry point {ep.value}", f"import failed: {type(exc).__name__}: {exc}")
                 continue
@@ -127,7 +141,8 @@ class PluginManager:
                                                           submodule_search_locations=[str(path)] if path.is_dir() else None)
             module = importlib.util.module_from_spec(spec)
             sys.modules[mod_name] = module
-            spec.loader.exec_module(module)
+            with self._importing_files():
+                spec.loader.exec_module(module)
         except Exception as exc:
             sys.modules.pop(mod_name, None)
             self._fail(path.stem, str(path), f"import failed: {type(exc).__name__}: {exc}")
@@ -135,8 +150,40 @@ class PluginManager:
         for cls in _plugin_classes(module):
             self._start(cls, module, str(path))
 
+    @contextlib.contextmanager
+    def _importing_files(self):
+        self._importing.depth = getattr(self._importing, "depth", 0) + 1
+        try:
+            yield
+        finally:
+            self._importing.depth -= 1
+
+    def _class_defined(self, cls: type) -> None:
+        """Plugin.__init_subclass__'s hook: registers a class defined outside the plug-in files."""
+        if getattr(self._importing, "depth", 0):
+            return  # the file's loader registers it, with the file as its source
+        with self._lock:
+            self.register(cls)
+
+    def register(self, cls: type) -> None:
+        """Registers a Plugin class defined in a script or notebook (defining one with a name does it already).
+
+        A class registered so before under the same name (a notebook cell run again) is replaced.
+        """
+        if not (inspect.isclass(cls) and issubclass(cls, Plugin)):
+            raise TypeError(f"of.plugins.register needs a subclass of of.Plugin, got {cls!r}")
+        self.ensure_loaded()
+        name = _plugin_name(cls)
+        with self._lock:
+            old = self._python.get(name)
+            if old is not None and old.source.startswith(_DEFINED):
+                self._stop(name)
+            self._start(cls, sys.modules.get(cls.__module__), f"{_DEFINED}{cls.__module__}.{cls.__qualname__}")
+        if name not in self._python and self._wanted(name):
+            raise _core.PluginError(f"plug-in '{name}' not registered: {self._reason(name)}")
+
     def _start(self, cls: type, module: ModuleType | None, source: str) -> None:
-        name = getattr(cls, "name", "") or cls.__name__.lower()
+        name = _plugin_name(cls)
         if not self._wanted(name):
             return
         with self._lock:
@@ -147,19 +194,37 @@ class PluginManager:
                 _core.record_plugin({"name": name, "path": source, "status": "skipped", "reason": "needs a GUI (batch mode)",
                                      "interfaces": list(cls.interfaces), "batch_ok": False})
                 return
-            try:
+            plugin = None
+
+            def start() -> None:
+                nonlocal plugin
                 plugin = cls()
                 plugin.name = name
                 register_plugin_functions(plugin)
                 plugin.init()
+
+            try:
+                registered = _core._record_registrations(start)
             except Exception as exc:
                 _core.unregister_plugin_functions(name)
                 self._fail(name, source, f"exception in init: {type(exc).__name__}: {exc}")
                 return
-            self._python[name] = _LoadedPython(plugin, module, source)
+            self._python[name] = _LoadedPython(plugin, cls, module, source)
             _core.record_plugin({"name": name, "description": plugin.description, "version": plugin.version,
                                  "interfaces": list(plugin.interfaces), "batch_ok": plugin.batch_ok, "path": source,
-                                 "status": "loaded"})
+                                 "status": "loaded",
+                                 "problems": _core.interface_problems(list(plugin.interfaces), registered)})
+
+    def _stop(self, name: str) -> _LoadedPython:
+        """Shuts a Python plug-in down and unregisters it; returns what it was."""
+        entry = self._python.pop(name)
+        try:
+            entry.plugin.shutdown()
+        except Exception as exc:
+            _log.warning("shutdown of %s failed: %s", name, exc)
+        _core.unregister_plugin_functions(name)
+        _core.forget_plugin(name)
+        return entry
 
     def _fail(self, name: str, source: str, reason: str) -> None:
         _core.record_plugin({"name": name, "path": source, "status": "failed", "reason": reason})
@@ -177,25 +242,24 @@ class PluginManager:
             self._load_python_source(p)
 
     def reload(self, name: str) -> None:
-        """Re-imports a Python plug-in from its (changed) source and re-registers it, without restarting."""
+        """Re-imports a Python plug-in from its (changed) source and re-registers it, without restarting.
+
+        A plug-in registered on its class definition is started again from that class.
+        """
         self.ensure_loaded()
         with self._lock:
-            entry = self._python.get(name)
-            if entry is None:
+            if name not in self._python:
                 raise _core.PluginError(f"no Python plug-in named '{name}' is loaded")
-            try:
-                entry.plugin.shutdown()
-            except Exception as exc:
-                _log.warning("shutdown of %s failed: %s", name, exc)
-            _core.unregister_plugin_functions(name)
-            _core.forget_plugin(name)
-            del self._python[name]
+            entry = self._stop(name)
             source = Path(entry.source)
-            if source.exists():
+            if entry.source.startswith(_DEFINED):
+                self._start(entry.cls, entry.module, entry.source)
+            elif source.exists():
                 sys.modules.pop(self._module_name(source), None)
                 self._load_python_source(source)
             elif entry.module is not None:
-                module = importlib.reload(entry.module)
+                with self._importing_files():
+                    module = importlib.reload(entry.module)
                 for cls in _plugin_classes(module):
                     self._start(cls, module, entry.source)
             if name not in self._python:
@@ -231,6 +295,10 @@ class PluginManager:
         return f"<openflipper plug-ins: {', '.join(self.names())}>"
 
 
+def _plugin_name(cls: type) -> str:
+    return getattr(cls, "name", "") or cls.__name__.lower()
+
+
 def _plugin_classes(module: ModuleType) -> list[type]:
     return [obj for obj in vars(module).values()
             if inspect.isclass(obj) and issubclass(obj, Plugin) and obj is not Plugin
@@ -238,3 +306,4 @@ def _plugin_classes(module: ModuleType) -> list[type]:
 
 
 plugins = PluginManager()
+_plugin_module._class_defined.append(plugins._class_defined)

@@ -1,0 +1,112 @@
+// WindowView bindings: the `_v` interface of openflipper.view.View on the
+// window's view (see window_view.h). Viewport indices are the layout's
+// (reading order); a setter repaints the window.
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "app_bindings.h"
+#include "application.h"
+#include "main_window.h"
+#include "openflipper/bindings/frame_stats_dict.h"
+#include "openflipper/core/errors.h"
+#include "openflipper/render/renderer.h"
+#include "openflipper/scenegraph/draw_mode.h"
+#include "viewport_widget.h"
+#include "window_view.h"
+
+namespace ofapp {
+
+namespace py = pybind11;
+
+namespace {
+
+ViewportWidget& widget(const WindowView& c) { return c.app->window().viewports(); }
+
+of::Viewport& vp(const WindowView& c, size_t i) {
+    ViewportWidget& w = widget(c);
+    if (i >= w.count())
+        throw of::IndexOutOfRange("viewport " + std::to_string(i) + " no longer exists (the layout has " + std::to_string(w.count()) +
+                                  " viewport(s))");
+    return w.viewport(i);
+}
+
+void changed(const WindowView& c) { widget(c).update(); }
+
+template <class T>
+py::array_t<T> image(std::vector<T> px, int h, int w, int channels) {
+    std::vector<py::ssize_t> shape{h, w};
+    if (channels > 1) shape.push_back(channels);
+    py::array_t<T> a(shape);
+    std::copy(px.begin(), px.end(), a.mutable_data());
+    return a;
+}
+
+}  // namespace
+
+void bind_window_view(py::module_& m) {
+    py::class_<WindowView>(m, "_WindowView", "The window's view; use of.app.view.")
+        .def_property_readonly("width", [](const WindowView& c) { return widget(c).view().width(); })
+        .def_property_readonly("height", [](const WindowView& c) { return widget(c).view().height(); })
+        .def("resize", [](const WindowView&, int, int) {
+            throw py::attribute_error("the app's view has the size of the window's 3D area: set of.app.window.view_size = (w, h) "
+                                      "or resize the window with of.app.window.resize(w, h)");
+        })
+        .def_property("layout", [](const WindowView& c) { return std::string(of::layout_name(widget(c).view().layout())); },
+                      [](const WindowView& c, const std::string& l) { c.app->window().set_layout(of::parse_layout(l)); })
+        .def_property("samples", [](const WindowView& c) { return widget(c).view().samples(); },
+                      [](const WindowView& c, int s) {
+                          widget(c).view().set_samples(s);
+                          changed(c);
+                      })
+        .def_property("sorted", [](const WindowView& c) { return widget(c).view().sort_mode == of::SortMode::Sorted; },
+                      [](const WindowView& c, bool s) { widget(c).view().sort_mode = s ? of::SortMode::Sorted : of::SortMode::Unsorted; })
+        .def("n_viewports", [](const WindowView& c) { return widget(c).count(); })
+        .def("camera", [](const WindowView& c, size_t i) { return vp(c, i).camera; }, py::arg("viewport") = 0)
+        .def("rect", [](const WindowView& c, size_t i) {
+            auto& r = vp(c, i).rect;
+            return py::make_tuple(r.x, r.y, r.width, r.height);
+        }, py::arg("viewport") = 0, "(x, y, width, height) of viewport i in the window's 3D area, device pixels, top-left origin.")
+        .def("renderer", [](const WindowView& c, size_t i) { return vp(c, i).renderer; }, py::arg("viewport") = 0)
+        .def("set_renderer", [](const WindowView& c, size_t i, const std::string& n) {
+            vp(c, i);
+            widget(c).view().set_renderer(i, n);
+            changed(c);
+        })
+        .def("draw_mode", [](const WindowView& c, size_t i) { return of::draw_mode_to_string(vp(c, i).draw_mode); }, py::arg("viewport") = 0)
+        .def("set_draw_mode", [](const WindowView& c, size_t i, const std::string& n) {
+            vp(c, i).draw_mode = of::parse_draw_mode(n);
+            changed(c);
+        })
+        .def("post_processors", [](const WindowView& c, size_t i) { return vp(c, i).post_processors; }, py::arg("viewport") = 0)
+        .def("set_post_processors", [](const WindowView& c, size_t i, const std::vector<std::string>& n) {
+            vp(c, i);
+            widget(c).view().set_post_processors(i, n);
+            changed(c);
+        })
+        .def("background", [](const WindowView& c, size_t i) {
+            auto b = vp(c, i).background;
+            return py::make_tuple(b[0], b[1], b[2], b[3]);
+        }, py::arg("viewport") = 0)
+        .def("set_background", [](const WindowView& c, size_t i, std::array<float, 4> col) {
+            vp(c, i).background = col;
+            changed(c);
+        })
+        .def("view_all", [](const WindowView& c) { widget(c).view_all(-1); })
+        .def("refresh_bounds", [](const WindowView& c) {
+            auto b = c.app->cpp_scene().bounding_box();
+            for (auto& v : widget(c).view().viewports()) v.camera->set_scene_bounds(b);
+        })
+        .def("render", [](const WindowView& c) { widget(c).render_now(); }, "Renders the window's viewports now.")
+        .def("read_color", [](const WindowView& c) {
+            auto& v = widget(c).view();
+            return image(v.read_color(), v.height(), v.width(), 4);
+        }, "(H, W, 4) uint8 of the last render of the whole 3D area, row 0 at the top.")
+        .def("read_depth", [](const WindowView& c) {
+            auto& v = widget(c).view();
+            return image(v.read_depth(), v.height(), v.width(), 1);
+        }, "(H, W) float32 window depth of the last render, 1 = background.")
+        .def("stats", [](const WindowView& c) { return of::py_bind::frame_stats_dict(widget(c).view().last_stats()); },
+             "Counters of the window's last render (all its viewports).");
+}
+
+}  // namespace ofapp
