@@ -14,7 +14,7 @@ namespace ofapp {
 
 namespace {
 // Shown order; custom primitives and metaphors of later selectors follow.
-const std::vector<std::string> kPrimitiveOrder = {"vertex", "edge", "halfedge", "face", "point"};
+const std::vector<std::string> kPrimitiveOrder = {"vertex", "edge", "halfedge", "face"};
 const std::vector<std::string> kMetaphorOrder = {"toggle", "surface_lasso", "volume_lasso", "sphere", "flood_fill", "boundary", "component"};
 
 template <class Set>

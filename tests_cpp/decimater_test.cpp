@@ -1,4 +1,4 @@
-// Decimater plug-in: our inline halfedge collapse (decimater/collapse.h)
+// Decimater plug-in: our inline halfedge collapse (decimater/openmesh_inlined/collapse.h)
 // against OpenMesh's own mesh.collapse(), halfedge for halfedge, on meshes
 // with and without boundaries, through many random legal collapses.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <random>
 
-#include "decimater/collapse.h"
+#include "decimater/openmesh_inlined/collapse.h"
 #include "openflipper/types/mesh_traits.h"
 
 namespace fs = std::filesystem;

@@ -83,7 +83,7 @@ def test_decimate_agrees_with_openmesh_commandline(scene, data_dir, tmp_path):
     subprocess.run([exe, "-M", "Q", "-n", "-1000", "-i", str(src), "-o", str(out)], check=True, capture_output=True)
     ref = scene.load(out)
     m = scene.load(src)
-    scene.plugins.decimater.decimate(m, vertices=1000, prevent_flips=False)
+    scene.plugins.decimater.decimate(m, vertices=1000, method="openmesh", prevent_flips=False)
     assert m.n_vertices == ref.n_vertices == 1000
     diag = np.linalg.norm(np.subtract(*m.bounding_box()))
     assert hausdorff(scene, m, ref) < 0.01 * diag
@@ -104,7 +104,7 @@ def triangle_shape(m):
 def test_decimate_shape_modules_improve_triangles(scene, data_dir):
     plain = scene.load(data_dir / MESHES / "bunny.off")
     _, aspect0 = triangle_shape(plain)
-    scene.plugins.decimater.decimate(plain, vertices=500)
+    scene.plugins.decimater.decimate(plain, vertices=500, placement="vertex")  # as the modules need
     min_angle, aspect = triangle_shape(plain)
     m = scene.load(data_dir / MESHES / "bunny.off")
     assert scene.plugins.decimater.decimate(m, vertices=500, aspect_ratio=3.0)["vertices"] == 500
@@ -128,7 +128,8 @@ def test_decimate_normal_deviation_and_edge_length_stop_early(scene, data_dir):
 def test_decimate_multiple_choice_reaches_the_count(scene, data_dir):
     m = scene.load(data_dir / MESHES / "bunny.off")
     ref = scene.add(of.TriangleMesh.from_arrays(*arrays(m)))
-    r = scene.plugins.decimater.decimate(m, faces=2000, method="multiple_choice", samples=8, hausdorff=0.002)
+    r = scene.plugins.decimater.decimate(m, faces=2000, method="openmesh_multiple_choice", samples=8,
+                                         hausdorff=0.002)
     assert r["faces"] == m.n_faces == 2000 and m.info()["non_manifold_edges"] == 0
     assert hausdorff(scene, m, ref) <= 0.002 * 1.001
     with pytest.raises(ValueError, match="method"):
@@ -153,13 +154,14 @@ def test_decimate_independent_sets_reaches_the_target_in_rounds(scene, data_dir)
     ("camelhead.off", {"faces": 500}),
 ])
 def test_decimate_heap_makes_the_collapses_of_openmesh_decimater(scene, data_dir, name, kwargs):
-    """method='heap' (our engine on BaseDecimaterT) against OpenMesh's DecimaterT: the same collapses in the
-    same order, so bit-identical results, on closed meshes, boundaries and holes, with modules and locks."""
+    """method='heap' with placement='vertex' (our engine on BaseDecimaterT) against method='openmesh'
+    (OpenMesh's DecimaterT): the same collapses in the same order, so bit-identical results, on closed meshes,
+    boundaries and holes, with modules and locks."""
     out = []
-    for method in ("heap", "heap_openmesh"):
+    for method in ("heap", "openmesh"):
         m = scene.load(data_dir / MESHES / name)
         m.selection.vertices[::7] = True
-        r = scene.plugins.decimater.decimate(m, method=method, **kwargs)
+        r = scene.plugins.decimater.decimate(m, method=method, placement="vertex", **kwargs)
         out.append((r, *arrays(m)))
     (r0, V0, F0), (r1, V1, F1) = out
     assert r0 == r1 and r0["collapses"] > 0
@@ -174,7 +176,7 @@ def boundary_points(m):
     return V[np.unique(u[count == 1])]
 
 
-@pytest.mark.parametrize("method", ["heap", "fast"])
+@pytest.mark.parametrize("method", ["heap", "sweeps"])
 @pytest.mark.parametrize("name, target", [("bunny.off", 1000), ("camelhead.off", 800), ("fandisk.obj", 1200)])
 def test_decimate_optimal_placement_exact_count_and_smaller_error(scene, data_dir, name, target, method):
     """placement='optimal' reaches the exact count with a manifold result; measured on surface samples both
@@ -197,7 +199,7 @@ def test_decimate_optimal_placement_exact_count_and_smaller_error(scene, data_di
     assert err["optimal"]["hausdorff"] < min(1.05 * err["vertex"]["hausdorff"], 0.02 * diag)
 
 
-@pytest.mark.parametrize("method", ["heap", "fast"])
+@pytest.mark.parametrize("method", ["heap", "sweeps"])
 def test_decimate_optimal_placement_keeps_boundaries_and_locks(scene, data_dir, method):
     m = scene.load(data_dir / MESHES / "camelhead.off")
     V0, _ = arrays(m)
@@ -216,14 +218,14 @@ def test_decimate_optimal_placement_keeps_boundaries_and_locks(scene, data_dir, 
 
 
 @pytest.mark.parametrize("kwargs, needs", [
-    ({"method": "multiple_choice"}, "method='heap'"),
-    ({"method": "heap_openmesh"}, "method='heap'"),
+    ({"method": "openmesh_multiple_choice"}, "method='heap'"),
+    ({"method": "openmesh"}, "method='heap'"),
     ({"aspect_ratio": 3.0}, "aspect_ratio"),
     ({"hausdorff": 0.01}, "hausdorff"),
     ({"independent_sets": True}, "independent_sets"),
     ({"placement": "centroid"}, "placement"),
-    ({"method": "fast", "placement": "vertex"}, "fast"),
-    ({"method": "fast", "placement": "auto", "roundness": 10.0}, "roundness"),
+    ({"method": "sweeps", "placement": "vertex"}, "sweeps"),
+    ({"method": "sweeps", "placement": "auto", "roundness": 10.0}, "roundness"),
 ])
 def test_decimate_optimal_placement_bad_combinations_raise(scene, data_dir, kwargs, needs):
     m = scene.load(data_dir / MESHES / "bunny.off")
@@ -234,7 +236,7 @@ def test_decimate_optimal_placement_bad_combinations_raise(scene, data_dir, kwar
     assert np.array_equal(V0, V1) and np.array_equal(F0, F1) and scene.undo_count(m) == 0
 
 
-@pytest.mark.parametrize("method", ["heap", "fast"])
+@pytest.mark.parametrize("method", ["heap", "sweeps"])
 def test_decimate_optimal_placement_undo_redo(scene, data_dir, method):
     m = scene.load(data_dir / MESHES / "bunny.off")
     V0, F0 = arrays(m)
@@ -246,8 +248,8 @@ def test_decimate_optimal_placement_undo_redo(scene, data_dir, method):
     assert np.array_equal(np.array(m.points), V1) and np.array_equal(np.array(m.faces), F1)
 
 
-def test_decimate_fast_exact_counts_with_boundaries_and_max_error(scene, data_dir):
-    """method='fast' (optimal placement by default): exact face counts, odd ones too on a mesh with a boundary
+def test_decimate_sweeps_exact_counts_with_boundaries_and_max_error(scene, data_dir):
+    """method='sweeps' (optimal placement by default): exact face counts, odd ones too on a mesh with a boundary
     (one boundary collapse lands on them), exact vertex counts, and a max_error target that stops it early."""
     for name, kwargs, key, want in [("mesh_with_border.off", {"faces": 51}, "faces", 51),
                                     ("mesh_with_border.off", {"faces": 500}, "faces", 500),
@@ -255,16 +257,16 @@ def test_decimate_fast_exact_counts_with_boundaries_and_max_error(scene, data_di
                                     ("bunny.off", {"faces": 2000}, "faces", 2000)]:
         m = scene.load(data_dir / MESHES / name)
         loops = m.info()["boundary_loops"]
-        r = scene.plugins.decimater.decimate(m, method="fast", **kwargs)
+        r = scene.plugins.decimater.decimate(m, method="sweeps", **kwargs)
         assert r[key] == want and getattr(m, "n_" + key) == want, (name, kwargs, r)
         assert m.info()["non_manifold_edges"] == 0 and m.info()["boundary_loops"] == loops
     m = scene.load(data_dir / MESHES / "bunny.off")
     n0 = m.n_vertices
-    assert 0 < scene.plugins.decimater.decimate(m, method="fast", max_error=0.0005)["vertices"] < n0
+    assert 0 < scene.plugins.decimater.decimate(m, method="sweeps", max_error=0.0005)["vertices"] < n0
 
 
 @pytest.mark.parametrize("method, placement", [
-    ("heap", "vertex"), ("heap", "optimal"), ("fast", "auto"), ("heap_openmesh", "vertex"), ("multiple_choice", "vertex")])
+    ("heap", "vertex"), ("heap", "auto"), ("sweeps", "auto"), ("openmesh", "vertex"), ("openmesh_multiple_choice", "vertex")])
 def test_decimate_cancel_mid_job_leaves_the_input_untouched(scene, data_dir, method, placement):
     m = scene.load(data_dir / MESHES / "bunny.off")
     scene.plugins.subdivider.subdivide(m, steps=2)  # ~112k faces: long enough to cancel halfway

@@ -491,18 +491,40 @@ def test_point_cloud_selector():
     pc = s.add(of.PointCloud.from_arrays(pts) if hasattr(of.PointCloud, "from_arrays") else _pc(pts))
     view = MatrixView(s, look_at((0.5, 0.5, 3), (0.5, 0.5, 0.5)), perspective(40, W / H, 0.1, 10), W, H)
     x, y, w, _ = project(view, pts)
-    idx = s.select(pc, "volume_lasso", "point", view=view, polygon=STAR)
+    idx = s.select(pc, "volume_lasso", "vertex", view=view, polygon=STAR)
     assert idx.tolist() == np.flatnonzero(even_odd(x, y, STAR) & (w > 0)).tolist()
+    assert np.flatnonzero(pc.selection.vertices).tolist() == idx.tolist()
     i = int(np.argmin(np.hypot(x - 160, y - 120)))
     hit = view.pick(x[i], y[i])
     assert hit is not None and hit.vertex == i and hit.object.id == pc.id
     r = 0.2
-    got = s.select(pc, "sphere", "point", view=view, point=(x[i], y[i]), radius=r, mode="deselect")
+    got = s.select(pc, "sphere", "vertex", view=view, point=(x[i], y[i]), radius=r, mode="deselect")
     assert got.tolist() == np.flatnonzero(np.linalg.norm(pts - pts[i], axis=1) <= r).tolist()
     with pytest.raises(ValueError, match="flood_fill"):
-        s.select(pc, "flood_fill", "point", view=view, point=(x[i], y[i]))
+        s.select(pc, "flood_fill", "vertex", view=view, point=(x[i], y[i]))
     with pytest.raises(ValueError, match="no primitive type 'face'"):
         s.select(pc, "toggle", "face", view=view, point=(x[i], y[i]))
+
+
+def test_point_clouds_and_meshes_share_one_vocabulary(data_dir):
+    """points, n_vertices, selection.vertices and the primitive "vertex" mean the same on every type (README)."""
+    s = of.Scene()
+    pts = np.random.default_rng(2).random((50, 3))
+    pc = s.add(of.PointCloud.from_arrays(pts))
+    mesh = s.load(data_dir / "meshes" / "bunny.off")
+    for obj, n in ((pc, 50), (mesh, 3485)):
+        assert obj.n_vertices == len(obj.points) == len(obj.selection.vertices) == obj.info()["vertices"] == n
+        assert "vertex" in s.selectors()[obj.type_name]
+        s.plugins.selection.select_vertices(obj, [1, 3])
+        assert np.flatnonzero(obj.selection.vertices).tolist() == [1, 3]
+    assert s.selectors()["PointCloud"] == {"vertex": ["toggle", "sphere", "volume_lasso"]}
+    assert not any(hasattr(pc, old) for old in ("n_points", "selection_mask"))
+    mask = np.zeros(50, bool)
+    mask[[7, 9]] = True
+    pc.selection.vertices = mask  # assigning a mask is logged and replays
+    s2 = of.Scene()
+    s2.replay(s.script_log())
+    assert np.flatnonzero(s2.object(pc.id).selection.vertices).tolist() == [7, 9]
 
 
 def _pc(pts):
@@ -527,7 +549,7 @@ def test_bad_input_raises_and_leaves_selection_unchanged():
         sp.select_vertices(m, [1, m.n_vertices])
     with pytest.raises(IndexError, match="out of range"):
         sp.select_vertices(m, [-1])
-    with pytest.raises(ValueError, match="no primitive type 'point'"):
+    with pytest.raises(ValueError, match="primitive must be one of vertex, edge, halfedge, face; got 'point'"):
         s.select(m, "toggle", "point", view=view, point=(10, 10))
     with pytest.raises(ValueError, match="0x240"):
         s.select(m, "volume_lasso", "vertex", view=MatrixView(s, view.view_matrix, view.projection_matrix, 0, 240),

@@ -1,5 +1,6 @@
 // Bindings of PointCloud: numpy views of positions, normals, colors, radii
-// and the selection mask.
+// and the selection mask, in the vocabulary every type shares (README:
+// points, n_vertices, selection.vertices).
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/point_cloud.h"
@@ -23,10 +24,36 @@ void assign_rows(Array& dst, py::array src, size_t n, size_t width, std::initial
         for (size_t k = 0; k < w; ++k) dst[i * width + k] = a.data()[i * w + k];
 }
 
+// pc.selection: the masks of a point cloud's primitives (its vertices).
+struct PointCloudSelection {
+    std::shared_ptr<PointCloudObject> obj;
+};
+
 }  // namespace
 
 void bind_point_cloud(py::module_& m) {
     using PC = PointCloudObject;
+    py::class_<PointCloudSelection>(m, "PointCloudSelection", "Selection masks of a point cloud as writable numpy bool views.")
+        .def_property(
+            "vertices",
+            [](PointCloudSelection& s) {
+                auto& o = alive(*s.obj);
+                o.selection.resize(o.size());
+                return bool_view(o.selection.data(), py::ssize_t(o.size()), py::cast(s.obj));
+            },
+            [](PointCloudSelection& s, py::array values) {
+                auto& o = alive(*s.obj);
+                py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
+                if (b.ndim() != 1 || size_t(b.shape(0)) != o.size())
+                    throw py::value_error("vertex mask must have shape (" + std::to_string(o.size()) + ",)");
+                o.selection.assign(b.data(), b.data() + o.size());
+                std::string idx;
+                for (size_t i = 0; i < o.size(); ++i)
+                    if (o.selection[i]) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
+                log_line(o, object_expr(o) + ".selection.vertices = of._mask(" + std::to_string(o.size()) + ", [" + idx + "])");
+                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Selection);
+            },
+            "Writable (n,) bool view of the vertex (point) selection; assigning a mask is logged.");
     py::class_<PC, DataObject, std::shared_ptr<PC>>(m, "PointCloud", "Points with optional normals, colors and radii.")
         .def(py::init<>())
         .def_static(
@@ -47,7 +74,7 @@ void bind_point_cloud(py::module_& m) {
             },
             py::arg("points"), py::arg("normals") = py::none(), py::arg("colors") = py::none(), py::arg("radii") = py::none(),
             "Builds a point cloud (copies the data).")
-        .def_property_readonly("n_points", [](PC& o) { return alive(o).size(); })
+        .def_property_readonly("n_vertices", [](PC& o) { return alive(o).size(); }, "Number of vertices (points).")
         .def_property_readonly("points", [](std::shared_ptr<PC> s) {
             auto& o = alive(*s);
             return view(o.positions.data(), {py::ssize_t(o.size()), 3}, py::cast(s));
@@ -67,11 +94,8 @@ void bind_point_cloud(py::module_& m) {
             if (!o.has_radii()) return py::none();
             return view(o.radii.data(), {py::ssize_t(o.size())}, py::cast(s));
         }, "Writable (n,) float32 view or None.")
-        .def_property_readonly("selection_mask", [](std::shared_ptr<PC> s) {
-            auto& o = alive(*s);
-            o.selection.resize(o.size());
-            return bool_view(o.selection.data(), py::ssize_t(o.size()), py::cast(s));
-        }, "Writable (n,) bool view of the point selection.")
+        .def_property_readonly("selection", [](std::shared_ptr<PC> self) { alive(*self); return PointCloudSelection{self}; },
+                               "The vertex selection mask (pc.selection.vertices), as meshes have theirs.")
         .def("set_points", [](PC& o, py::array P) {
             alive(o);
             assign_rows(o.positions, P, o.size(), 3, {3}, "points");

@@ -1,4 +1,5 @@
-// The point-cloud selector: primitive "point"; metaphors toggle (the point
+// The point-cloud selector: primitive "vertex" (a point cloud's points are
+// its vertices, as every type names them); metaphors toggle (the point
 // whose projection lies nearest the click, within kPickRadiusPx pixels,
 // front-most on ties), sphere (points within the radius of the picked point)
 // and volume_lasso.
@@ -20,7 +21,7 @@ constexpr double kPickRadiusPx = 4.0;
 
 class PointCloudSelector final : public Selector {
 public:
-    std::vector<std::string> primitives() const override { return {"point"}; }
+    std::vector<std::string> primitives() const override { return {"vertex"}; }
     std::vector<std::string> metaphors(const std::string&) const override { return {"toggle", "sphere", "volume_lasso"}; }
 
     static PointCloudObject& cast(DataObject& o) { return static_cast<PointCloudObject&>(o); }

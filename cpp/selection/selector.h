@@ -48,8 +48,8 @@ struct SelectionRequest {
     std::optional<double> max_angle;    // flood fill, degrees
 };
 
-// Per-type selection work. Primitive names are singular ("vertex", "face",
-// "point"...). Methods throw InvalidInput for unsupported primitives.
+// Per-type selection work. Primitive names are singular and shared by every
+// type ("vertex", "edge", "face", "cell"...; a point cloud's are "vertex"). Methods throw InvalidInput for unsupported primitives.
 class Selector {
 public:
     virtual ~Selector() = default;

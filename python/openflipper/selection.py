@@ -24,10 +24,10 @@ from .picking import MatrixView, PickResult, view_args
 from .plugin_manager import plugins as _plugin_manager
 
 METAPHORS = ("toggle", "surface_lasso", "volume_lasso", "sphere", "flood_fill", "boundary", "component")
-PRIMITIVES = ("vertex", "edge", "halfedge", "face", "point")
+PRIMITIVES = ("vertex", "edge", "halfedge", "face")
 MODES = ("select", "deselect", "toggle")
 __all__ = ["METAPHORS", "MODES", "MatrixView", "PRIMITIVES", "PickResult", "SelectionMixin"]
-_PLURAL = {"vertex": "vertices", "edge": "edges", "halfedge": "halfedges", "face": "faces", "point": "points"}
+_PLURAL = {"vertex": "vertices", "edge": "edges", "halfedge": "halfedges", "face": "faces"}
 
 
 class SelectionMixin:
@@ -39,8 +39,9 @@ class SelectionMixin:
         """Selects with a metaphor and returns the chosen indices.
 
         metaphor: toggle, surface_lasso, volume_lasso, sphere, flood_fill,
-        boundary, component. primitive: vertex, edge, halfedge, face (meshes)
-        or point (point clouds). mode: select, deselect or toggle. Lassos need
+        boundary, component. primitive: vertex (every type; a point cloud's
+        points), edge, halfedge, face (meshes); ``scene.selectors()`` lists
+        what each type offers. mode: select, deselect or toggle. Lassos need
         ``polygon`` (>= 3 window points); the other metaphors ``point``
         (window point of the pick); sphere needs ``radius`` (object units),
         flood fill takes ``max_angle`` (degrees between neighbouring face

@@ -2,8 +2,9 @@
 // ModQuadricPlacementT: an OpenMesh decimater module with ModQuadricT's
 // area-weighted plane quadrics (Garland & Heckbert 1997) that also chooses
 // where the remaining vertex goes: the point minimising the summed quadric
-// (the error the priority reports there). FastDecimaterT asks placement()
-// before a candidate's priority and legality and moves v1 after collapsing.
+// (the error the priority reports there). HeapDecimaterT and
+// SweepDecimaterT ask placement() before a candidate's priority and
+// legality and move v1 after collapsing.
 // Boundary, locked and feature vertices stay where they are (the halfedge
 // collapse of ModQuadricT), so boundaries and locks keep their geometry.
 // With any other engine ci.p1 is v1's position: ModQuadricT's priority.

@@ -1,6 +1,11 @@
-// decimater: incremental decimation by halfedge collapses with OpenMesh's
-// Decimater (quadric error priority, Garland & Heckbert 1997) plus optional
-// binary modules. Interfaces: Algorithm. Batch: yes.
+// decimater: incremental decimation by edge collapses in order of quadric
+// error (Garland & Heckbert 1997), with OpenMesh's decimater modules as
+// constraints. Methods, each named for what runs: "heap" (HeapDecimaterT,
+// DecimaterT's algorithm with optimal placement; the default: the most
+// accurate in bench/bench_algorithms.py), "sweeps" (SweepDecimaterT,
+// threshold sweeps: fastest), "openmesh" (OpenMesh's DecimaterT) and
+// "openmesh_multiple_choice" (OpenMesh's McDecimaterT). Interfaces:
+// Algorithm. Batch: yes.
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/McDecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
@@ -16,8 +21,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "edge_decimater.h"
-#include "fast_decimater.h"
+#include "heap_decimater.h"
+#include "sweep_decimater.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
@@ -41,27 +46,47 @@ private:
     size_t total_, offset_;
 };
 
-// 'auto' resolved: 'optimal' for method='fast', 'vertex' otherwise.
-std::string placement(FunctionCall& c) {
-    const std::string p = c.get_string("placement");
-    return p != "auto" ? p : c.get_string("method") == "fast" ? "optimal" : "vertex";
+enum class Method { Heap, Sweeps, OpenMesh, OpenMeshMultipleChoice };
+
+Method method_of(FunctionCall& c) {
+    const std::string& m = c.get_string("method");
+    return m == "sweeps" ? Method::Sweeps : m == "openmesh" ? Method::OpenMesh
+                         : m == "openmesh_multiple_choice" ? Method::OpenMeshMultipleChoice : Method::Heap;
+}
+
+// The modules that assume the remaining vertex stays where it is.
+constexpr const char* kVertexPlacementModules[] = {"normal_deviation", "edge_length", "aspect_ratio", "roundness", "hausdorff"};
+
+bool needs_vertex_placement(FunctionCall& c) {
+    for (const char* p : kVertexPlacementModules)
+        if (c.has(p)) return true;
+    return c.get_bool("independent_sets");
+}
+
+// Whether the remaining vertex moves to its quadric's optimum. 'auto': where
+// the method can (heap, sweeps) and no module asked for needs it to stay.
+bool optimal_placement(FunctionCall& c) {
+    const std::string& p = c.get_string("placement");
+    if (p != "auto") return p == "optimal";
+    const Method m = method_of(c);
+    return (m == Method::Heap || m == Method::Sweeps) && !needs_vertex_placement(c);
 }
 
 // The quadric module (priority) plus the optional binary modules asked for.
 template <class Dec>
 void add_modules(Dec& dec, FunctionCall& c) {
-    if constexpr (std::is_same_v<Dec, decimation::FastDecimaterT<TriMesh>> ||
-                  std::is_same_v<Dec, decimation::EdgeDecimaterT<TriMesh>>) {
+    if constexpr (std::is_same_v<Dec, decimation::HeapDecimaterT<TriMesh>> ||
+                  std::is_same_v<Dec, decimation::SweepDecimaterT<TriMesh>>) {
         // Optimal placement: our quadric module, which places v1, and the
         // engine's flip test over both one-rings; no other module (checked).
-        if (placement(c) == "optimal") {
+        if (optimal_placement(c)) {
             decimation::ModQuadricPlacementT<TriMesh>::Handle hq;
             dec.add(hq);
             if (c.has("max_error")) dec.module(hq).set_max_err(c.get_double("max_error") * c.get_double("max_error"));
-            // 'fast': plain plane quadrics plus boundary planes (area weights
-            // let the fine parts of a mesh collapse further: Hausdorff 1.76e-4
-            // against 1.61e-4 on bench_algorithms' igea).
-            if constexpr (std::is_same_v<Dec, decimation::EdgeDecimaterT<TriMesh>>)
+            // Sweeps: plain plane quadrics plus boundary planes (area weights
+            // let the finely tessellated parts of a mesh collapse further:
+            // a larger Hausdorff distance in bench_algorithms).
+            if constexpr (std::is_same_v<Dec, decimation::SweepDecimaterT<TriMesh>>)
                 dec.module(hq).set_area_weighted(false);
             dec.set_placement(&dec.module(hq), c.get_bool("prevent_flips"));
             return;
@@ -122,19 +147,22 @@ Value decimate(FunctionCall& c) {
     if (by_faces && size_t(c.get_int("faces")) > m0.n_faces())
         throw InvalidInput(fn + ": target faces=" + std::to_string(c.get_int("faces")) + " is above the current count " +
                            std::to_string(m0.n_faces()));
-    const bool optimal = placement(c) == "optimal";
-    if (c.get_string("method") == "fast" && !optimal)
-        throw InvalidInput(fn + ": method='fast' places vertices optimally; placement='vertex' needs method='heap'");
+    const Method method = method_of(c);
+    const bool optimal = optimal_placement(c);
+    if (method == Method::Sweeps && !optimal)
+        throw InvalidInput(fn + ": method='sweeps' places vertices optimally: placement='vertex' and the modules "
+                                "normal_deviation, edge_length, aspect_ratio, roundness, hausdorff and independent_sets "
+                                "need method='heap' (or 'openmesh')");
     if (optimal) {
-        if (c.get_string("method") != "heap" && c.get_string("method") != "fast")
-            throw InvalidInput(fn + ": placement='optimal' needs method='heap' or 'fast', got method='" +
+        if (method != Method::Heap && method != Method::Sweeps)
+            throw InvalidInput(fn + ": placement='optimal' needs method='heap' or 'sweeps', got method='" +
                                c.get_string("method") + "'");
-        for (const char* p : {"normal_deviation", "edge_length", "aspect_ratio", "roundness", "hausdorff"})
+        for (const char* p : kVertexPlacementModules)
             if (c.has(p))
                 throw InvalidInput(fn + ": placement='optimal' cannot be combined with " + p +
-                                   " (its module assumes the remaining vertex stays put)");
+                                   " (its module assumes the remaining vertex stays put; use placement='vertex')");
         if (c.get_bool("independent_sets"))
-            throw InvalidInput(fn + ": placement='optimal' cannot be combined with independent_sets");
+            throw InvalidInput(fn + ": placement='optimal' cannot be combined with independent_sets (use placement='vertex')");
     }
     bool lock = c.get_bool("lock_selected");
     if (lock && algo::selected_vertex_count(obj) == 0)
@@ -163,8 +191,7 @@ Value decimate(FunctionCall& c) {
         const size_t tf = by_faces ? size_t(c.get_int("faces")) : 0;
         const size_t expected = nv - std::min(nv, std::max(tv, by_faces ? (nv * tf) / std::max<size_t>(nf, 1) : 0));
         const bool independent = c.get_bool("independent_sets");
-        const std::string method = c.get_string("method");
-        const bool multiple_choice = method == "multiple_choice";
+        const bool multiple_choice = method == Method::OpenMeshMultipleChoice;
         c.progress.report(0.0, "collapsing");
         size_t collapses = 0;
         // A round decimates until the target is met or no collapse is legal.
@@ -172,7 +199,7 @@ Value decimate(FunctionCall& c) {
         // rounds repeat, the module's locks lifted, until the target is met.
         while (true) {
             for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(mesh.property(user_locked, vh));
-            if (method != "fast") mesh.update_face_normals();  // the flip tests read them ('fast' does not)
+            if (method != Method::Sweeps) mesh.update_face_normals();  // the flip tests read them (the sweeps' does not)
             ProgressObserver observer(c.progress, std::max<size_t>(expected, 1), collapses);
             auto run = [&](auto& dec) -> size_t {
                 add_modules(dec, c);
@@ -186,28 +213,37 @@ Value decimate(FunctionCall& c) {
                 return n;
             };
             size_t done = 0;
-            if (multiple_choice) {
-                D::McDecimaterT<TriMesh> dec(mesh);
-                dec.set_samples(size_t(c.get_int("samples")));
-                done = run(dec);
-            } else if (method == "fast") {
-                decimation::EdgeDecimaterT<TriMesh> dec(mesh);
-                done = run(dec);
-            } else if (method == "heap_openmesh") {
-                D::DecimaterT<TriMesh> dec(mesh);
-                done = run(dec);
-            } else {
-                decimation::FastDecimaterT<TriMesh> dec(mesh);
-                done = run(dec);
+            switch (method) {
+                case Method::OpenMeshMultipleChoice: {
+                    D::McDecimaterT<TriMesh> dec(mesh);
+                    dec.set_samples(size_t(c.get_int("samples")));
+                    done = run(dec);
+                    break;
+                }
+                case Method::Sweeps: {
+                    decimation::SweepDecimaterT<TriMesh> dec(mesh);
+                    done = run(dec);
+                    break;
+                }
+                case Method::OpenMesh: {
+                    D::DecimaterT<TriMesh> dec(mesh);
+                    done = run(dec);
+                    break;
+                }
+                case Method::Heap: {
+                    decimation::HeapDecimaterT<TriMesh> dec(mesh);
+                    done = run(dec);
+                    break;
+                }
             }
             c.progress.check_cancel();
             mesh.garbage_collection();
             collapses += done;
             const bool reached = (by_vertices && mesh.n_vertices() <= tv) || (by_faces && mesh.n_faces() <= tf);
             // Multiple choice also stops when a round of random samples finds no
-            // legal collapse, fast when its heap runs dry while edges wait
-            // for a neighbour's collapse: go on while rounds make progress.
-            if ((!independent && !multiple_choice && method != "fast") || done == 0 || reached) break;
+            // legal collapse, the sweeps when edges wait for a neighbour's
+            // collapse: go on while rounds make progress.
+            if ((!independent && !multiple_choice && method != Method::Sweeps) || done == 0 || reached) break;
         }
         for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(false);
         mesh.remove_property(user_locked);
@@ -220,7 +256,7 @@ Value decimate(FunctionCall& c) {
 }
 
 void init(PluginContext& ctx) {
-    ctx.info().description = "Mesh decimation (OpenMesh Decimater: quadric error + optional modules)";
+    ctx.info().description = "Mesh decimation by quadric error (heap or threshold sweeps; OpenMesh's decimaters and modules)";
     ctx.info().interfaces = {"Algorithm"};
     ctx.info().batch_ok = true;
     FunctionSpec f;
@@ -249,22 +285,23 @@ void init(PluginContext& ctx) {
         param("independent_sets", ValueType::Bool,
               "collapse in rounds of independent sets (ModIndependentSets: no two collapses of a round touch)", false),
         param("method", ValueType::String,
-              "'heap': always the cheapest collapse next (DecimaterT's algorithm on OpenMesh's BaseDecimaterT with "
-              "the legality test inlined, several times faster); 'heap_openmesh': the same collapses by OpenMesh's "
-              "DecimaterT itself; 'fast': quadric-optimal edge collapses (Garland & Heckbert, plain plane quadrics) in "
-              "threshold sweeps over the edges (Forstmann's order, as fast-simplification; fastest, optimal placement "
-              "only, same restrictions); 'multiple_choice': the cheapest "
-              "of `samples` random ones (McDecimaterT, Wu & Kobbelt 2002; larger error)",
+              "'heap' (default, the most accurate): always the cheapest collapse next, a heap of vertices keyed by "
+              "their cheapest legal collapse (OpenMesh DecimaterT's algorithm in our engine, which can also move the "
+              "remaining vertex); 'sweeps': quadric-optimal edge collapses in threshold sweeps over the edges "
+              "(Forstmann's order, as fast-simplification; fastest, slightly larger error, optimal placement only); "
+              "'openmesh': OpenMesh's DecimaterT itself (the same collapses as 'heap' with placement='vertex'); "
+              "'openmesh_multiple_choice': OpenMesh's McDecimaterT, the cheapest of `samples` random collapses "
+              "(Wu & Kobbelt 2002; larger error)",
               std::string("heap"))
-            .one_of({"heap", "heap_openmesh", "fast", "multiple_choice"}),
+            .one_of({"heap", "sweeps", "openmesh", "openmesh_multiple_choice"}),
         param("placement", ValueType::String,
-              "'vertex': the remaining vertex stays where it is (halfedge collapse, as OpenMesh's DecimaterT); "
-              "'optimal': it moves to the point of least quadric error (Garland & Heckbert; smaller error; "
-              "method='heap' or 'fast', with max_error, prevent_flips and lock_selected but no other module; "
-              "boundary, locked and feature vertices stay put); 'auto': optimal for method='fast', vertex otherwise",
+              "'optimal': the remaining vertex moves to the point of least quadric error (Garland & Heckbert; "
+              "method 'heap' or 'sweeps', with max_error, prevent_flips, lock_selected and selection_only but no "
+              "other module; boundary, locked and feature vertices stay put); 'vertex': it stays where it is "
+              "(halfedge collapse, as OpenMesh's DecimaterT); 'auto': optimal where the method and modules allow it",
               std::string("auto"))
-            .one_of({"auto", "vertex", "optimal"}),
-        param("samples", ValueType::Int, "multiple_choice: random candidates per collapse", int64_t(8)).range(1, 1000),
+            .one_of({"auto", "optimal", "vertex"}),
+        param("samples", ValueType::Int, "openmesh_multiple_choice: random candidates per collapse", int64_t(8)).range(1, 1000),
         param("prevent_flips", ValueType::Bool, "forbid collapses that flip a face normal (ModNormalFlipping)", true),
         param("lock_selected", ValueType::Bool, "keep the selected vertices (needs a vertex selection)", false),
         param("selection_only", ValueType::Bool,

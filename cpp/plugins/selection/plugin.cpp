@@ -16,11 +16,11 @@ namespace {
 
 using namespace of;
 
-const std::vector<std::string> kPrimitives = {"vertex", "edge", "halfedge", "face", "point"};
+const std::vector<std::string> kPrimitives = {"vertex", "edge", "halfedge", "face"};
 
 ParamSpec obj_param() { return required_param("obj", ValueType::Object, "the object (mesh or point cloud)"); }
 ParamSpec prim_param(const std::string& def) {
-    return param("primitive", ValueType::String, "vertex, edge, halfedge, face or point", Value{def}).one_of(kPrimitives);
+    return param("primitive", ValueType::String, "vertex, edge, halfedge or face", Value{def}).one_of(kPrimitives);
 }
 
 FunctionSpec spec(std::string name, std::string doc, std::vector<ParamSpec> params, std::function<Value(FunctionCall&)> fn) {
@@ -52,7 +52,7 @@ void init(PluginContext& ctx) {
     });
 
     const std::pair<const char*, const char*> plurals[] = {
-        {"vertices", "vertex"}, {"edges", "edge"}, {"halfedges", "halfedge"}, {"faces", "face"}, {"points", "point"}};
+        {"vertices", "vertex"}, {"edges", "edge"}, {"halfedges", "halfedge"}, {"faces", "face"}};
     const std::pair<const char*, sel::Mode> modes[] = {
         {"select", sel::Mode::Select}, {"deselect", sel::Mode::Deselect}, {"toggle", sel::Mode::Toggle}};
     for (auto [plural, prim] : plurals)

@@ -1,20 +1,18 @@
 #pragma once
-// FastDecimaterT: the algorithm of OpenMesh's DecimaterT (a heap of
-// vertices, each keyed by its cheapest legal outgoing halfedge collapse, the
-// one-ring re-keyed after every collapse) on OpenMesh's BaseDecimaterT, so
-// every OpenMesh module, the observer and mesh.collapse() work unchanged.
+// HeapDecimaterT (method="heap", the default): the algorithm of OpenMesh's
+// DecimaterT (a heap of vertices, each keyed by its cheapest legal outgoing
+// halfedge collapse, the one-ring re-keyed after every collapse) on
+// OpenMesh's BaseDecimaterT, so every OpenMesh module, the observer and
+// mesh.collapse() work unchanged. With placement="vertex" it makes
+// DecimaterT's collapses in DecimaterT's order (tests_py compares the
+// results bit for bit), faster: its legality test is the inlined one
+// (openmesh_inlined/collapse_legality.h).
 //
-// Why not DecimaterT itself: its legality test calls
-// TriConnectivity::is_collapse_ok, compiled into Debian's libOpenMeshCore
-// with assertions on, where every status() access compares property type
-// names as freshly built strings. On 1.07M -> 100k faces that test took 54%
-// of the run (memcmp 13%, malloc/free 8%; perf). The same tests inlined here
-// give the same collapses in the same order (tests_py compares the results).
-//
-// With set_placement() the remaining vertex moves to the point its quadric
-// module chooses (ModQuadricPlacementT), so candidates are evaluated there,
-// both one-rings are checked for flips and the whole new one-ring of v1 is
-// re-keyed after a collapse.
+// What DecimaterT cannot do: with set_placement() the remaining vertex
+// moves to the point its quadric module chooses (ModQuadricPlacementT), so
+// candidates are evaluated there, both one-rings are checked for flips and
+// the whole new one-ring of v1 is re-keyed after a collapse. That is the
+// most accurate method (bench/bench_algorithms.py).
 #include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
 #include <OpenMesh/Tools/Utils/HeapT.hh>
 #include <algorithm>
@@ -26,14 +24,14 @@
 namespace of::decimation {
 
 template <class Mesh>
-class FastDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
+class HeapDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
     using Base = OpenMesh::Decimater::BaseDecimaterT<Mesh>;
     using CollapseInfo = typename Base::CollapseInfo;
     using VH = typename Mesh::VertexHandle;
     using HH = typename Mesh::HalfedgeHandle;
 
 public:
-    explicit FastDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) {}
+    explicit HeapDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) {}
 
     // Optimal placement: v1 moves where `p` says (p must be this
     // decimater's priority module and the only one); see CollapseTests.
@@ -57,7 +55,7 @@ public:
 
 private:
     struct HeapInterface {
-        FastDecimaterT* d;
+        HeapDecimaterT* d;
         bool less(VH a, VH b) const { return d->prio_[a.idx()] < d->prio_[b.idx()]; }
         bool greater(VH a, VH b) const { return d->prio_[a.idx()] > d->prio_[b.idx()]; }
         int get_heap_position(VH v) const { return d->pos_[v.idx()]; }

@@ -3,13 +3,10 @@
 // then collapse_loop on each side that became a 2-gon) written with the
 // mesh's inline low-level setters: the same handles change, in the same
 // order, and the same elements are marked deleted, so garbage collection
-// gives the same mesh (tests_py/test_decimater_fast.py compares the two
-// halfedge for halfedge).
-//
-// Why: Debian's libOpenMeshCore compiles collapse() with assertions on:
-// every status() access compares property type names, and the out-of-line
-// calls (collapse_loop, adjust_outgoing_halfedge, is_valid_handle) took
-// ~25% of a decimation (perf).
+// gives the same mesh (tests_cpp/decimater_test.cpp compares the two
+// halfedge for halfedge). Why a copy: see collapse_legality.h (Debian's
+// libOpenMeshCore runs collapse() with assertions on;
+// bench/decimater_inlined_bench.cpp times both).
 #include <OpenMesh/Core/Mesh/Handles.hh>
 
 namespace of::decimation {
@@ -104,5 +101,16 @@ void collapse_halfedge(Mesh& m, typename Mesh::HalfedgeHandle h0) {
     if (m.next_halfedge_handle(m.next_halfedge_handle(h1)) == h1) detail::collapse_loop(m, m.next_halfedge_handle(h1));
     if (m.next_halfedge_handle(m.next_halfedge_handle(o1)) == o1) detail::collapse_loop(m, o1);
 }
+
+// The collapse a decimation engine makes: this copy, or OpenMesh's own
+// (for bench/decimater_inlined_bench.cpp, which times the engine with each).
+struct InlinedCollapse {
+    template <class Mesh>
+    void operator()(Mesh& m, typename Mesh::HalfedgeHandle h) const { collapse_halfedge(m, h); }
+};
+struct OpenMeshCollapse {
+    template <class Mesh>
+    void operator()(Mesh& m, typename Mesh::HalfedgeHandle h) const { m.collapse(h); }
+};
 
 }  // namespace of::decimation

@@ -1,38 +1,33 @@
 #pragma once
-// EdgeDecimaterT: Garland & Heckbert's quadric-optimal edge collapses on
-// OpenMesh's BaseDecimaterT (modules, observer) and OpenMesh's
-// connectivity, in threshold sweeps (Forstmann's fast quadric
+// SweepDecimaterT (method="sweeps"): Garland & Heckbert's quadric-optimal
+// edge collapses on OpenMesh's BaseDecimaterT (modules, observer) and
+// OpenMesh's connectivity, in threshold sweeps (Forstmann's fast quadric
 // simplification, which fast-simplification implements): passes over the
 // edges in index order, each collapsing every legal edge below a threshold
-// that touches no vertex moved in the same pass. Memory order and no heap:
-// ~1.5 s against 3.1 s for a heap of edges on 1.07M -> 100k faces, with a
-// smaller Hausdorff distance (the collapses of a pass spread over the
-// surface).
+// that touches no vertex moved in the same pass. Memory order and no heap,
+// so faster than the heap (bench/bench_algorithms.py), with a slightly
+// larger mean error.
 //
-// Why besides FastDecimaterT (DecimaterT's algorithm): after each collapse
-// DecimaterT re-keys every neighbour vertex over all its outgoing
-// halfedges (~54 candidates with optimal placement) and tests legality
-// when keying; on 1.07M -> 100k faces that evaluation took ~57% of the run
-// (legality 17%, placement 16%, flips 12%, keying 8%, heap 4%; perf).
-// Here an edge is evaluated once when its quadrics change (~8 per
-// collapse), legality only when it is taken; an edge that is not legal
-// waits for the next pass (the plugin runs another round if the target is
-// not met). Collapses go through collapse_halfedge (OpenMesh's collapse,
-// inlined).
+// An edge is evaluated once when its quadrics change (~8 per collapse),
+// legality only when it is taken (the heap engine keys a vertex by all its
+// outgoing halfedges, legality included, after every collapse nearby); an
+// edge that is not legal waits for the next pass (the plug-in runs another
+// round if the target is not met). Collapses go through
+// openmesh_inlined/collapse.h.
 #include <OpenMesh/Tools/Decimater/BaseDecimaterT.hh>
 #include <algorithm>
 #include <cfloat>
 #include <cstdint>
 #include <vector>
 
-#include "collapse.h"
+#include "openmesh_inlined/collapse.h"
 #include "collapse_tests.h"
 #include "openflipper/types/parallel_chunks.h"
 
 namespace of::decimation {
 
-template <class Mesh>
-class EdgeDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
+template <class Mesh, class Collapse = InlinedCollapse>
+class SweepDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
     using Base = OpenMesh::Decimater::BaseDecimaterT<Mesh>;
     using CollapseInfo = typename Base::CollapseInfo;
     using VH = typename Mesh::VertexHandle;
@@ -40,7 +35,7 @@ class EdgeDecimaterT : public OpenMesh::Decimater::BaseDecimaterT<Mesh> {
     using EH = typename Mesh::EdgeHandle;
 
 public:
-    explicit EdgeDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) { tests_.set_normals_from_points(true); }
+    explicit SweepDecimaterT(Mesh& mesh) : Base(mesh), mesh_(mesh), tests_(mesh) { tests_.set_normals_from_points(true); }
 
     // p: this decimater's priority module (the only one), which places v1.
     // Face normals are left stale until the run ends (the flip test takes
@@ -113,7 +108,7 @@ private:
         for (auto e2 : mesh_.ve_range(ci.v0)) prio[e2.idx()] = FLT_MAX;
         CollapseInfo work = ci;
         this->preprocess_collapse(work);
-        collapse_halfedge(mesh_, h);
+        Collapse()(mesh_, h);
         mesh_.set_point(ci.v1, ci.p1);
         this->postprocess_collapse(work);
         for (auto e2 : mesh_.ve_range(ci.v1)) prio[e2.idx()] = evaluate(e2), moved_[e2.idx()] = pass;
