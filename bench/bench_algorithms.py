@@ -4,9 +4,14 @@ Open3D, fast-simplification, pymeshlab and trimesh, in one run.
 
 Input: ../shared/data/meshes/igea.ply after one Loop step (our subdivider),
 1.07M triangles. Tasks:
-  decimate  to 100k faces: decimater.decimate (heap, and multiple choice) vs Open3D
+  decimate  to 100k faces: decimater.decimate (each --methods entry) vs Open3D
             simplify_quadric_decimation, fast_simplification.simplify,
             pymeshlab meshing_decimation_quadric_edge_collapse
+  decimate_small
+            each of --small-meshes (../shared/data/meshes) to --small-faces
+            (2000) faces: every decimater method and the same peers; the
+            error and time of each, to choose the default (the most
+            accurate) and see what each costs
   loop      one Loop step of igea (269k -> 1.07M triangles): subdivider vs
             Open3D subdivide_loop, trimesh.remesh.subdivide_loop
   smooth    10 Laplacian iterations, lambda 0.5 (uniform weights):
@@ -14,11 +19,12 @@ Input: ../shared/data/meshes/igea.ply after one Loop step (our subdivider),
             method='openmesh', OpenMesh's JacobiLaplaceSmootherT: same bits)
             vs Open3D filter_smooth_laplacian, trimesh.smoothing.filter_laplacian
 
-Our decimation rows: method[:placement] of decimater.decimate, by default
-fast (quadric-optimal edge collapses in threshold sweeps), heap:optimal
-(the same placement in DecimaterT's vertex-heap algorithm), heap (halfedge
-collapses, DecimaterT's algorithm in our engine), heap_openmesh (OpenMesh's
-DecimaterT itself: same result as heap) and multiple_choice.
+Our decimation rows: method[:placement] of decimater.decimate: heap (the
+default: DecimaterT's vertex-heap algorithm in our engine, optimal
+placement), heap:vertex (halfedge collapses: DecimaterT's result), sweeps
+(the same quadrics in threshold sweeps), openmesh (OpenMesh's DecimaterT
+itself: heap:vertex's result, slower: the row that shows why the engine
+inlines OpenMesh's legality test) and openmesh_multiple_choice.
 fast-simplification runs at several aggressiveness values (--fs-agg; 7 is its
 default, lower values trade a little time for a much smaller error).
 
@@ -32,7 +38,8 @@ the test suite requires (pip install open3d fast-simplification pymeshlab;
 Open3D's wheel needs libusb-1.0-0 from apt).
 
     PYTHONPATH=<build>/pydev python bench/bench_algorithms.py [--repeat 1] [--samples 200000]
-        [--tasks loop,decimate,smooth] [--methods fast,heap:optimal] [--fs-agg 7,1]
+        [--tasks loop,decimate,smooth,decimate_small] [--methods heap,sweeps] [--fs-agg 7,1]
+        [--small-meshes bunny.off,fandisk.obj] [--small-faces 2000]
 """
 from __future__ import annotations
 
@@ -147,6 +154,58 @@ def bench_decimate(b, V1, F1, big, diag1, args, o3d_pair, fs_pair, pml_pair):
     peer("pymeshlab", pml_pair, meshlab)
 
 
+def bench_decimate_small(b, args, o3d_pair, fs_pair, pml_pair):
+    """Each small mesh to --small-faces faces by every method and the peers; ratios against the first method."""
+    sc, target = b.scene, args.small_faces
+    for name in args.small_meshes.split(","):
+        src = sc.load(str(DATA / "meshes" / name))
+        V, F = np.array(src.points), np.array(src.faces)
+        diag = float(np.linalg.norm(V.max(0) - V.min(0)))
+        task = f"dec {name}"
+        print(f"decimation of {name}: {len(F)} -> {target} faces", flush=True)
+        t_ref = q_ref = None
+        for spec in args.small_methods.split(","):
+            method, _, placement = spec.partition(":")
+            t = float("inf")
+            for _ in range(args.repeat):
+                m = b.mesh(V, F, "decimated")
+                start = time.perf_counter()
+                sc.plugins.decimater.decimate(m, faces=target, method=method, placement=placement or "auto",
+                                              progress=False)
+                t = min(t, time.perf_counter() - start)
+            q = b.quality(m, src, diag)
+            b.row(task, f"openflipper {spec}", t, m.n_faces, q, t_ref, ours_quality=q_ref)
+            if t_ref is None:
+                t_ref, q_ref = t, q
+            sc.remove(m)
+
+        def peer(label, pair, run):
+            module, err = pair
+            if module is None:
+                b.skip(task, label, err)
+                return
+            t, (v, f) = best_of(args.repeat, lambda: run(module))
+            res = b.mesh(v, f)
+            b.row(task, label, t, len(f), b.quality(res, src, diag), t_ref, ours_quality=q_ref)
+            sc.remove(res)
+
+        def open3d(o3d):
+            r = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V), o3d.utility.Vector3iVector(F)) \
+                .simplify_quadric_decimation(target_number_of_triangles=target)
+            return np.asarray(r.vertices), np.asarray(r.triangles)
+
+        def meshlab(pml):
+            ms = pml.MeshSet()
+            ms.add_mesh(pml.Mesh(V, F))
+            ms.meshing_decimation_quadric_edge_collapse(targetfacenum=target)
+            return ms.current_mesh().vertex_matrix(), ms.current_mesh().face_matrix()
+
+        peer("open3d", o3d_pair, open3d)
+        peer("fast-simplification agg=7", fs_pair, lambda fs: fs.simplify(V, F, target_reduction=1 - target / len(F)))
+        peer("pymeshlab", pml_pair, meshlab)
+        sc.remove(src)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=1)
@@ -154,7 +213,12 @@ def main() -> int:
     ap.add_argument("--faces", type=int, default=100000, help="decimation target")
     ap.add_argument("--tasks", default="loop,decimate,smooth",
                     help="comma-separated subset of loop,decimate,smooth (the Loop step always runs: it makes the input)")
-    ap.add_argument("--methods", default="fast,heap:optimal,heap,heap_openmesh,multiple_choice",
+    ap.add_argument("--small-meshes", default="bunny.off,fandisk.obj,cheburashka.off,armadillo.obj",
+                    help="decimate_small: meshes of ../shared/data/meshes")
+    ap.add_argument("--small-faces", type=int, default=2000, help="decimate_small: target faces")
+    ap.add_argument("--small-methods", default="heap,heap:vertex,sweeps,openmesh,openmesh_multiple_choice",
+                    help="decimate_small: our methods, METHOD[:PLACEMENT]; the first is the reference of the ratios")
+    ap.add_argument("--methods", default="heap,sweeps,heap:vertex,openmesh,openmesh_multiple_choice",
                     help="our decimater methods to time, METHOD[:PLACEMENT] comma-separated; the first is the "
                          "reference of the decimation ratios")
     ap.add_argument("--fs-agg", default="7,1,0.5",
@@ -180,6 +244,12 @@ def main() -> int:
     print(f"machine: {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.1f} (timings of one run share it); "
           f"peers: open3d {version(o3d, 'open3d', o3d_err)}, fast-simplification {version(fs, 'fast-simplification', fs_err)}, "
           f"pymeshlab {version(pml, 'pymeshlab', pml_err)}, trimesh {version(trimesh, 'trimesh', tm_err)}", flush=True)
+
+    if "decimate_small" in tasks:
+        bench_decimate_small(b, args, (o3d, o3d_err), (fs, fs_err), (pml, pml_err))
+    if not tasks & {"loop", "decimate", "smooth"}:
+        print_table(b)
+        return 0
 
     igea = sc.load(str(DATA / "meshes" / "igea.ply"))
     V0, F0 = np.array(igea.points), np.array(igea.faces)
@@ -259,15 +329,19 @@ def main() -> int:
         else:
             b.skip("smooth", "trimesh", tm_err)
 
+    print_table(b)
+    print(f"input: igea {len(F0)} triangles -> Loop {len(F1)}; diag {diag1:.4g}")
+    return 0
+
+
+def print_table(b) -> None:
     print()
     print("| task | implementation | seconds | time ratio (peer/ours) | faces | hausdorff / diag | mean / diag "
           "| error ratio (peer/ours) | note |")
     print("|---|---|---|---|---|---|---|---|---|")
     for r in b.rows:
         print("| " + " | ".join(r) + " |")
-    print(f"\ninput: igea {len(F0)} triangles -> Loop {len(F1)}; diag {diag1:.4g}; meshcompare samples {args.samples}; "
-          f"load average now {os.getloadavg()[0]:.1f}")
-    return 0
+    print(f"\nmeshcompare samples {b.samples}; load average now {os.getloadavg()[0]:.1f}")
 
 
 if __name__ == "__main__":

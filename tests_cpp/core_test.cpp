@@ -8,6 +8,7 @@
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/logger.h"
+#include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/plugin_manager.h"
 #include "openflipper/core/scene.h"
 
@@ -176,4 +177,44 @@ TEST(PluginManager, LoadsGoodPluginsAndRecordsEachFailure) {
     // The throwing plug-in's registration was rolled back; the good one still works.
     EXPECT_FALSE(FunctionRegistry::instance().has("throws", "never"));
     EXPECT_EQ(std::get<double>(FunctionRegistry::instance().call(s, "echo", "add", {1.0}, {})), 2.0);
+}
+
+TEST(PluginManager, ReportsInterfacesThatRegisterNothing) {
+    auto& pm = PluginManager::instance();
+    size_t warnings_before = log().count(LogLevel::Warning);
+    EXPECT_EQ(pm.load_directory(std::string(OF_TEST_PLUGIN_DIR) + "/mislabeled"), 1);  // it loads, reported
+    EXPECT_TRUE(pm.is_loaded("mislabeled"));
+    std::vector<std::string> problems;
+    for (auto& r : pm.records())
+        if (r.info.name == "mislabeled") problems = r.problems;
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[0], "declares Renderer but registered no renderer");
+    EXPECT_NE(problems[1].find("unknown interface 'Teleporter'"), std::string::npos);
+    EXPECT_NE(problems[1].find("PostProcessor"), std::string::npos);  // lists the known ones
+    EXPECT_EQ(log().count(LogLevel::Warning), warnings_before + 2);
+}
+
+TEST(PluginInterfaces, RecorderCollectsWhatRegistriesAddOnItsThread) {
+    FunctionSpec f;
+    f.plugin = "interfaces_test";
+    f.name = "f";
+    f.fn = [](FunctionCall&) -> Value { return {}; };
+    Registrations outer_seen, inner_seen;
+    {
+        RegistrationRecorder outer;
+        {
+            RegistrationRecorder inner;  // the innermost collects
+            FunctionRegistry::instance().add(f);
+            inner_seen = inner.registrations();
+        }
+        note_registration("renderer", "r");
+        outer_seen = outer.registrations();
+    }
+    note_registration("renderer", "nobody listens");
+    FunctionRegistry::instance().remove_plugin("interfaces_test");
+    EXPECT_EQ(inner_seen, (Registrations{{"function", {"interfaces_test.f"}}}));
+    EXPECT_EQ(outer_seen, (Registrations{{"renderer", {"r"}}}));
+    EXPECT_TRUE(interface_problems({"Algorithm", "Toolbox"}, inner_seen).empty());  // Toolbox: nothing to check
+    EXPECT_EQ(interface_problems({"File", "Renderer"}, outer_seen),
+              (std::vector<std::string>{"declares File but registered no file format"}));
 }

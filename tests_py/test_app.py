@@ -476,6 +476,14 @@ try:
     np.save(f"{tmp}/quad_window.npy", app.window.snapshot())
     out["view_origin"] = list(app.window.view_origin)
     out["quad_rects"] = [list(v.rect) for v in views]
+    # -- one model: of.app.view is an of.View like scene.view()'s, its viewports the window's
+    headless = of.Scene().view(16, 16, layout="quad")
+    out["one_model"] = {"view": type(app.view) is type(headless), "viewport": type(views[1]) is type(headless.viewports[1]),
+                        "layout": app.view.layout, "same_objects": app.view.viewports[2] is views[2],
+                        "size": [app.view.width, app.view.height]}
+    x, y, w, h = views[3].rect
+    hit, local = app.view.pick(x + w / 2, y + h / 2), views[3].pick(w / 2, h / 2)
+    out["one_model"]["pick"] = [None if p is None else p.face for p in (hit, local)]
 
     # -- menus act on the active viewport
     app.window.active_view = 0
@@ -623,6 +631,14 @@ def test_quad_window_shows_each_viewport(features_run):
     for i, (x, y, w, h) in enumerate(result["quad_rects"]):
         shown = win[oy + y + 2:oy + y + h - 2, ox + x + 2:ox + x + w - 2, :3]  # inside the 1-2 px viewport frames
         np.testing.assert_array_equal(shown, np.load(tmp / f"quad{i}.npy")[2:-2, 2:-2, :3])
+
+
+def test_the_app_view_is_the_headless_view_model(features_run):
+    _, result, _ = features_run
+    m = result["one_model"]
+    assert m["view"] and m["viewport"] and m["same_objects"] and m["layout"] == "quad"
+    assert m["size"] == [480, 360]
+    assert m["pick"][0] is not None and m["pick"][0] == m["pick"][1]
 
 
 def test_view_menus_act_on_the_active_viewport(features_run):

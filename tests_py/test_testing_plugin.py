@@ -1,6 +1,9 @@
 """The pytest plug-in end to end: a user's suite run with and without --of-accept."""
 from __future__ import annotations
 
+import os
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -101,3 +104,33 @@ def test_scene_view_data(of_scene, of_view, of_data_dir, of_reference_pool):
     missing = _run(pytester, "--of-data-dir=/nonexistent/data")
     missing.assert_outcomes(errors=1)
     missing.stdout.fnmatch_lines(["*the data folder /nonexistent/data does not exist*"])
+
+
+def test_a_spaced_folder_option_never_sends_results_outside(pytester, tmp_path_factory):
+    """`--of-data-dir DIR` (a space, no ini file): pytest counts DIR among the test paths and moves its rootdir
+    up to their common ancestor; our results still go below the working directory, and a warning says why
+    pytest's rootdir moved."""
+    data = tmp_path_factory.mktemp("data")  # beside the test folder: the rootdir becomes their parent
+    pytester.makepyfile(test_user=USER_TEST.format(channel=0))  # no reference yet: fails, writes its images
+    result = _run(pytester, "--of-data-dir", str(data))
+    result.assert_outcomes(failed=1)
+    actual = pytester.path / "test-results" / "test_render" / "cases" / "box" / "actual.png"
+    assert actual.is_file()
+    result.stdout.fnmatch_lines([f"*actual: {actual}*"])
+    above = Path(os.path.commonpath([pytester.path, data]))
+    assert above != pytester.path and not (above / "test-results").exists()
+    result.stdout.fnmatch_lines(["*pytest chose the rootdir*read*as test paths*--of-...-dir=DIR*"])
+
+
+def test_folders_come_from_the_ini_file_or_the_working_directory(pytester, monkeypatch):
+    """An ini key is relative to the ini file's folder, a command-line folder to the working directory, from
+    wherever pytest runs."""
+    pytester.makeini("[pytest]\nof_results_dir = out\n")
+    pytester.makepyfile(test_user=USER_TEST.format(channel=0))
+    sub = pytester.mkdir("sub")
+    monkeypatch.chdir(sub)
+    _run(pytester, str(pytester.path / "test_user.py")).assert_outcomes(failed=1)
+    assert (pytester.path / "out" / "test_render" / "cases" / "box" / "actual.png").is_file()
+    assert not (sub / "out").exists()
+    _run(pytester, str(pytester.path / "test_user.py"), "--of-results-dir", "mine").assert_outcomes(failed=1)
+    assert (sub / "mine" / "test_render" / "cases" / "box" / "actual.png").is_file()

@@ -112,13 +112,23 @@ void bind_jobs(py::module_& m) {
             py::arg("obj"), py::arg("description") = "change",
             "Records obj's current state (a copy) so that scene.undo(obj) returns to it.")
         .def(
-            "_revert_backup",
+            "_begin_change",
+            [](Scene& s, py::handle obj, const std::string& description) {
+                DataObject& o = object_of(s, obj);
+                py::gil_scoped_release nogil;
+                s.backups().begin_change(o, description);
+            },
+            py::arg("obj"), py::arg("description"), "Records obj's state before a change (keeps the redo history).")
+        .def("_commit_change", [](Scene& s, py::handle obj) { s.backups().commit_change(object_of(s, obj).id()); },
+             py::arg("obj"), "The change begun is made: drops obj's redo history.")
+        .def(
+            "_revert_change",
             [](Scene& s, py::handle obj) {
                 DataObject& o = object_of(s, obj);
                 py::gil_scoped_release nogil;
-                s.backups().revert(o);
+                s.backups().revert_change(o);
             },
-            py::arg("obj"), "Restores obj to its last backup and drops that step (a change that failed).")
+            py::arg("obj"), "The change begun failed: restores obj and forgets the step.")
         .def("undo_count", [](Scene& s, py::handle obj) { return s.backups().undo_count(object_of(s, obj).id()); },
              py::arg("obj"), "How many steps scene.undo(obj) can go back.")
         .def("redo_count", [](Scene& s, py::handle obj) { return s.backups().redo_count(object_of(s, obj).id()); },

@@ -18,11 +18,11 @@ BackupStore::Entry make_entry(const DataObject& obj, const std::string& descript
 
 }  // namespace
 
-void BackupStore::push_undo(ObjectId id, Entry e) {
+void BackupStore::push_undo(ObjectId id, Entry e, bool clear_redo) {
     std::lock_guard lock(mutex_);
     e.seq = ++clock_;
     History& h = histories_[id];
-    h.redo.clear();
+    if (clear_redo) h.redo.clear();
     h.undo.push_back(std::move(e));
     enforce_limits();
 }
@@ -108,7 +108,17 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
 void BackupStore::undo(DataObject& obj) { restore(obj, true); }
 void BackupStore::redo(DataObject& obj) { restore(obj, false); }
 
-void BackupStore::revert(DataObject& obj) {
+void BackupStore::begin_change(const DataObject& obj, const std::string& description) {
+    if (obj.id() == kNoObject) return;
+    push_undo(obj.id(), make_entry(obj, description, 0), false);
+}
+
+void BackupStore::commit_change(ObjectId id) {
+    std::lock_guard lock(mutex_);
+    histories_[id].redo.clear();
+}
+
+void BackupStore::revert_change(DataObject& obj) {
     std::lock_guard one_at_a_time(change_mutex(obj.id()));
     restore(obj, true);
     std::lock_guard lock(mutex_);

@@ -49,9 +49,14 @@ public:
     // "scene.undo(scene.object(N))". Throws InvalidInput when there is nothing to do.
     void undo(DataObject& obj);
     void redo(DataObject& obj);
-    // Undoes the last step and forgets it (no redo step): for a change that
-    // failed half-way after snapshot(). Throws InvalidInput when there is none.
-    void revert(DataObject& obj);
+    // A change made outside apply() (a Python plug-in function), in three
+    // steps: begin_change records obj's state and keeps the redo history;
+    // commit_change drops the redo history (the change is made); revert_change
+    // restores the state recorded and forgets that step (the change failed
+    // half-way), so the history is as before begin_change.
+    void begin_change(const DataObject& obj, const std::string& description);
+    void commit_change(ObjectId id);
+    void revert_change(DataObject& obj);
 
     // Holds off every other change of the object (apply, undo, redo,
     // another holder) for the lock's life; the same thread may nest. The
@@ -75,7 +80,7 @@ private:
     struct History {
         std::deque<Entry> undo, redo;
     };
-    void push_undo(ObjectId id, Entry e);  // clears the redo history
+    void push_undo(ObjectId id, Entry e, bool clear_redo = true);
     std::recursive_mutex& change_mutex(ObjectId id);
     void enforce_limits();  // mutex_ held
     void restore(DataObject& obj, bool is_undo);

@@ -181,13 +181,16 @@ def _with_backup(method: Callable, description: str, names: list[str]) -> Callab
         done = []
         try:
             for obj in objects:
-                scene.backup(obj, description)
+                scene._begin_change(obj, description)
                 done.append(obj)
-            return method(scene, **kwargs)
+            result = method(scene, **kwargs)
         except BaseException:
             for obj in reversed(done):
-                scene._revert_backup(obj)
+                scene._revert_change(obj)
             raise
+        for obj in objects:
+            scene._commit_change(obj)
+        return result
 
     return run
 

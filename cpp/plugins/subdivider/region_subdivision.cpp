@@ -90,8 +90,9 @@ void subdivide_region(TriMesh& mesh, OpenMesh::FPropHandleT<uint8_t> in, RegionS
         if (!splits(mesh, in, e)) continue;
         const VH a = mesh.to_vertex_handle(mesh.halfedge_handle(e, 0)), b = mesh.to_vertex_handle(mesh.halfedge_handle(e, 1));
         const VH x = mesh.add_vertex(edge_point(mesh, e, scheme));
-        mesh.copy_all_properties(a, x);
-        mesh.set_point(x, edge_point(mesh, e, scheme));
+        const Point p = mesh.point(x);
+        mesh.copy_all_properties(a, x, true);  // the object's "v:" properties (selection...) count as built in
+        mesh.set_point(x, p);
         if (mesh.has_vertex_colors()) mesh.set_color(x, 0.5f * (mesh.color(a) + mesh.color(b)));
         if (mesh.has_vertex_texcoords2D()) mesh.set_texcoord2D(x, 0.5f * (mesh.texcoord2D(a) + mesh.texcoord2D(b)));
         edge_vertex[size_t(e.idx())] = x;
@@ -116,8 +117,8 @@ void subdivide_region(TriMesh& mesh, OpenMesh::FPropHandleT<uint8_t> in, RegionS
         for (auto& t : tris) {
             const FH g = mesh.add_face(t[0], t[1], t[2]);
             if (!g.is_valid()) throw InvalidInput("the mesh is not manifold around the selected region: cannot subdivide it");
-            mesh.copy_all_properties(f, g);  // not the built-in ones (status, normal, color)
-            if (mesh.has_face_colors()) mesh.set_color(g, mesh.color(f));
+            mesh.copy_all_properties(f, g, true);  // as split_copy does: the object's "f:" properties too
+            mesh.status(g).set_deleted(false);     // (f's status came along)
         }
     for (auto& [v, p] : moved) mesh.set_point(v, p);
 }
