@@ -72,8 +72,8 @@ r.record("holefiller.non_manifold", after["non_manifold_edges"] + after["non_man
 r.record("holefiller.genus", after["genus"])
 
 # Isotropic remeshing: edge lengths near the target.
-target = 0.01 * np.linalg.norm(np.ptp(bunny.points, axis=0))
 remeshed = scene.load(str(DATA / "meshes" / "bunny.off"))  # noqa: F821
+target = 0.01 * np.linalg.norm(np.ptp(remeshed.points, axis=0))
 p.remesher.isotropic(remeshed, edge_length=target)
 E = np.array([[remeshed.faces[:, i], remeshed.faces[:, (i + 1) % 3]] for i in range(3)]).transpose(0, 2, 1).reshape(-1, 2)
 lengths = np.linalg.norm(remeshed.points[E[:, 0]] - remeshed.points[E[:, 1]], axis=1)
