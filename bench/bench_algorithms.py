@@ -107,103 +107,66 @@ class Bench:
         print(f"  {task:9s} {who:22s} skipped: {why}", flush=True)
 
 
-def bench_decimate(b, V1, F1, big, diag1, args, o3d_pair, fs_pair, pml_pair):
-    """Our methods (the first is the reference of the ratios) and the peers, same input, same target."""
-    sc, target = b.scene, args.faces
-    print(f"decimation {len(F1)} -> {target} faces", flush=True)
-    t_dec = q_dec = None
-    for spec in args.methods.split(","):
+def bench_decimate(b, task, V, F, reference, diag, target, methods, args, peers):
+    """Our methods (the first is the reference of the ratios) and the peers, same input, same target.
+    methods: METHOD[:PLACEMENT] comma-separated; peers: (module, why missing) of open3d, fast-simplification,
+    pymeshlab."""
+    sc = b.scene
+    print(f"{task}: {len(F)} -> {target} faces", flush=True)
+    t_ref = q_ref = None
+    for spec in methods.split(","):
         method, _, placement = spec.partition(":")
         t = float("inf")
         for _ in range(args.repeat):
-            m = b.mesh(V1, F1, "decimated")
+            m = b.mesh(V, F, "decimated")
             start = time.perf_counter()
             sc.plugins.decimater.decimate(m, faces=target, method=method, placement=placement or "auto",
                                           progress=False)
             t = min(t, time.perf_counter() - start)
-        q = b.quality(m, big, diag1)
-        b.row("decimate", f"openflipper {spec}", t, m.n_faces, q, t_dec, ours_quality=q_dec)
-        if t_dec is None:
-            t_dec, q_dec = t, q
+        q = b.quality(m, reference, diag)
+        b.row(task, f"openflipper {spec}", t, m.n_faces, q, t_ref, ours_quality=q_ref)
+        if t_ref is None:
+            t_ref, q_ref = t, q
         sc.remove(m)
 
     def peer(name, pair, run):
         module, err = pair
         if module is None:
-            b.skip("decimate", name, err)
+            b.skip(task, name, err)
             return
         t, (v, f) = best_of(args.repeat, lambda: run(module))
-        b.row("decimate", name, t, len(f), b.quality(b.mesh(v, f), big, diag1), t_dec, ours_quality=q_dec)
+        res = b.mesh(v, f)
+        b.row(task, name, t, len(f), b.quality(res, reference, diag), t_ref, ours_quality=q_ref)
+        sc.remove(res)
 
     def open3d(o3d):
-        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V1), o3d.utility.Vector3iVector(F1))
+        src = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V), o3d.utility.Vector3iVector(F))
         r = src.simplify_quadric_decimation(target_number_of_triangles=target)
         return np.asarray(r.vertices), np.asarray(r.triangles)
 
     def meshlab(pml):
         ms = pml.MeshSet()
-        ms.add_mesh(pml.Mesh(V1, F1))
+        ms.add_mesh(pml.Mesh(V, F))
         ms.meshing_decimation_quadric_edge_collapse(targetfacenum=target)
         out = ms.current_mesh()
         return out.vertex_matrix(), out.face_matrix()
 
+    o3d_pair, fs_pair, pml_pair = peers
     peer("open3d", o3d_pair, open3d)
     for agg in args.fs_agg.split(","):
         peer(f"fast-simplification agg={agg}", fs_pair,
-             lambda fs, a=float(agg): fs.simplify(V1, F1, target_reduction=1 - target / len(F1), agg=a))
+             lambda fs, a=float(agg): fs.simplify(V, F, target_reduction=1 - target / len(F), agg=a))
     peer("pymeshlab", pml_pair, meshlab)
 
 
-def bench_decimate_small(b, args, o3d_pair, fs_pair, pml_pair):
+def bench_decimate_small(b, args, peers):
     """Each small mesh to --small-faces faces by every method and the peers; ratios against the first method."""
-    sc, target = b.scene, args.small_faces
     for name in args.small_meshes.split(","):
-        src = sc.load(str(DATA / "meshes" / name))
+        src = b.scene.load(str(DATA / "meshes" / name))
         V, F = np.array(src.points), np.array(src.faces)
         diag = float(np.linalg.norm(V.max(0) - V.min(0)))
-        task = f"dec {name}"
-        print(f"decimation of {name}: {len(F)} -> {target} faces", flush=True)
-        t_ref = q_ref = None
-        for spec in args.small_methods.split(","):
-            method, _, placement = spec.partition(":")
-            t = float("inf")
-            for _ in range(args.repeat):
-                m = b.mesh(V, F, "decimated")
-                start = time.perf_counter()
-                sc.plugins.decimater.decimate(m, faces=target, method=method, placement=placement or "auto",
-                                              progress=False)
-                t = min(t, time.perf_counter() - start)
-            q = b.quality(m, src, diag)
-            b.row(task, f"openflipper {spec}", t, m.n_faces, q, t_ref, ours_quality=q_ref)
-            if t_ref is None:
-                t_ref, q_ref = t, q
-            sc.remove(m)
-
-        def peer(label, pair, run):
-            module, err = pair
-            if module is None:
-                b.skip(task, label, err)
-                return
-            t, (v, f) = best_of(args.repeat, lambda: run(module))
-            res = b.mesh(v, f)
-            b.row(task, label, t, len(f), b.quality(res, src, diag), t_ref, ours_quality=q_ref)
-            sc.remove(res)
-
-        def open3d(o3d):
-            r = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(V), o3d.utility.Vector3iVector(F)) \
-                .simplify_quadric_decimation(target_number_of_triangles=target)
-            return np.asarray(r.vertices), np.asarray(r.triangles)
-
-        def meshlab(pml):
-            ms = pml.MeshSet()
-            ms.add_mesh(pml.Mesh(V, F))
-            ms.meshing_decimation_quadric_edge_collapse(targetfacenum=target)
-            return ms.current_mesh().vertex_matrix(), ms.current_mesh().face_matrix()
-
-        peer("open3d", o3d_pair, open3d)
-        peer("fast-simplification agg=7", fs_pair, lambda fs: fs.simplify(V, F, target_reduction=1 - target / len(F)))
-        peer("pymeshlab", pml_pair, meshlab)
-        sc.remove(src)
+        bench_decimate(b, f"dec {name}", V, F, src, diag, args.small_faces, args.small_methods, args, peers)
+        b.scene.remove(src)
 
 
 def main() -> int:
@@ -246,7 +209,7 @@ def main() -> int:
           f"pymeshlab {version(pml, 'pymeshlab', pml_err)}, trimesh {version(trimesh, 'trimesh', tm_err)}", flush=True)
 
     if "decimate_small" in tasks:
-        bench_decimate_small(b, args, (o3d, o3d_err), (fs, fs_err), (pml, pml_err))
+        bench_decimate_small(b, args, ((o3d, o3d_err), (fs, fs_err), (pml, pml_err)))
     if not tasks & {"loop", "decimate", "smooth"}:
         print_table(b)
         return 0
@@ -286,7 +249,8 @@ def main() -> int:
 
     # -- Decimation of the 1M mesh to 100k faces
     if "decimate" in tasks:
-        bench_decimate(b, V1, F1, big, diag1, args, (o3d, o3d_err), (fs, fs_err), (pml, pml_err))
+        bench_decimate(b, "decimate", V1, F1, big, diag1, args.faces, args.methods, args,
+                       ((o3d, o3d_err), (fs, fs_err), (pml, pml_err)))
 
     # -- Laplacian smoothing of the 1M mesh
     if "smooth" in tasks:
