@@ -2,6 +2,8 @@
 // function registry, logger bridge, events.
 #include <pybind11/functional.h>
 
+#include <cmath>
+
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/logger.h"
@@ -63,12 +65,6 @@ py::dict function_to_dict(const FunctionSpec& f) {
     for (auto& p : f.params) params.append(param_to_dict(p));
     d["params"] = params;
     return d;
-}
-
-ValueType value_type_from_name(const std::string& n) {
-    for (int t = 0; t <= int(ValueType::Dict); ++t)
-        if (n == value_type_name(ValueType(t))) return ValueType(t);
-    throw InvalidInput("unknown parameter type '" + n + "'");
 }
 
 }  // namespace
@@ -348,7 +344,7 @@ void bind_core(py::module_& m) {
               spec.long_running = long_running;
               for (auto item : params) {
                   auto d = item.cast<py::dict>();
-                  ParamSpec p = param(d["name"].cast<std::string>(), value_type_from_name(d["type"].cast<std::string>()),
+                  ParamSpec p = param(d["name"].cast<std::string>(), parse_value_type(d["type"].cast<std::string>()),
                                       d.contains("doc") ? d["doc"].cast<std::string>() : "",
                                       d.contains("default") ? to_value(d["default"]) : Value{});
                   if (d.contains("required")) p.required = d["required"].cast<bool>();

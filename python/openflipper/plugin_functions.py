@@ -11,11 +11,13 @@ from __future__ import annotations
 import inspect
 from typing import Any, Callable, Literal
 
+import numpy as np
+
 from . import _core
 from .plugin_manager import plugins as _plugin_manager
 
 _ANNOTATIONS: dict[str, Any] = {"bool": bool, "int": int, "float": float, "str": str, "list[int]": list[int],
-                                "list[float]": list[float], "dict": dict, "none": None}
+                                "list[float]": list[float], "dict": dict, "array": np.ndarray, "None": None}
 
 
 def _annotation(p: dict) -> Any:

@@ -173,7 +173,7 @@ Value decimate(FunctionCall& c) {
     std::optional<algo::SelectedRegion> region;
     if (c.get_bool("selection_only")) region = algo::selected_region(obj, fn);
 
-    NumberDict out;
+    ValueDict out;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         // Vertices the user locks (lock_selected, or all but the region's
@@ -248,9 +248,9 @@ Value decimate(FunctionCall& c) {
         for (auto vh : mesh.vertices()) mesh.status(vh).set_locked(false);
         mesh.remove_property(user_locked);
         algo::finish(work, true);
-        out["vertices"] = double(mesh.n_vertices());
-        out["faces"] = double(mesh.n_faces());
-        out["collapses"] = double(collapses);
+        out["vertices"] = int64_t(mesh.n_vertices());
+        out["faces"] = int64_t(mesh.n_faces());
+        out["collapses"] = int64_t(collapses);
     });
     return out;
 }

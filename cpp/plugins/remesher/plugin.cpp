@@ -48,7 +48,7 @@ Value isotropic(FunctionCall& c) {
     std::optional<algo::SelectedRegion> region;
     if (selection_only) region = algo::selected_region(obj, fn);
 
-    NumberDict out;
+    ValueDict out;
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry | UpdateType::Selection, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         OpenMesh::FPropHandleT<uint8_t> in;
@@ -80,8 +80,8 @@ Value isotropic(FunctionCall& c) {
         mesh.remove_property(in);
         if (feature.is_valid()) mesh.remove_property(feature);
         algo::finish(work, true);
-        out = {{"vertices", double(mesh.n_vertices())}, {"faces", double(mesh.n_faces())}, {"splits", double(st.splits)},
-               {"collapses", double(st.collapses)}, {"flips", double(st.flips)}, {"edge_length", opt.edge_length}};
+        out = {{"vertices", int64_t(mesh.n_vertices())}, {"faces", int64_t(mesh.n_faces())}, {"splits", int64_t(st.splits)},
+               {"collapses", int64_t(st.collapses)}, {"flips", int64_t(st.flips)}, {"edge_length", opt.edge_length}};
     });
     return out;
 }
