@@ -47,7 +47,14 @@ def grid_mesh(n: int) -> of.TriangleMesh:
 
 MESH_ARRAYS = ("points", "vertex_normals", "face_normals", "vertex_colors", "face_colors", "texcoords", "face_indices",
                "face_offsets")
-CLOUD_ARRAYS = ("points", "normals", "colors", "radii", "selection_mask")
+CLOUD_ARRAYS = ("points", "normals", "colors", "radii", "selection.vertices")
+
+
+def array_of(obj, name: str):
+    """obj.<name> for a dotted name ('selection.vertices')."""
+    for part in name.split("."):
+        obj = getattr(obj, part)
+    return obj
 
 
 def state(scene: of.Scene) -> dict:
@@ -66,7 +73,7 @@ def state(scene: of.Scene) -> dict:
             d["corner_texcoords"] = None if o.corner_texcoords is None else o.corner_texcoords.tobytes()
         if isinstance(o, of.PointCloud):
             for name in CLOUD_ARRAYS:
-                a = getattr(o, name)
+                a = array_of(o, name)
                 d[name] = None if a is None else np.asarray(a).tobytes()
         out[o.id] = d
     return out
@@ -127,7 +134,7 @@ def session(of_data_dir):
     g = s.add_group("parts")
     cloud = s.add(of.PointCloud.from_arrays(rng.random((50, 3)), normals=rng.random((50, 3)), colors=np.ones((50, 3)),
                                             radii=np.full(50, 0.5)), parent=g)
-    cloud.selection_mask[::4] = True
+    cloud.selection.vertices[::4] = True
     cloud.colors[:3] = (0.5, 0.25, 0.125, 1.0)
     cloud.radii[5] = 2.0
     cloud.normals[7] = (1, 0, 0)
@@ -164,7 +171,7 @@ def test_the_session_log_holds_one_command_per_call(session):
     ops = [c.op for c in session.commands()]
     # the view writes are "write" commands, of their own array
     writes = [(c.params["name"]) for c in session.commands() if c.op == "write"]
-    for name in ("points", "vertex_colors", "vertex_normals", "selection.halfedges", "selection.edges", "selection_mask",
+    for name in ("points", "vertex_colors", "vertex_normals", "selection.halfedges", "selection.edges", "selection.vertices",
                  "colors", "radii", "normals", "face_colors", "texcoords"):
         assert name in writes, name
     assert ops.count("undo") == 2 and ops.count("redo") == 1 and ops.count("backup") == 1
@@ -237,12 +244,12 @@ def test_every_writable_point_cloud_view_reaches_the_log(name):
     rng = np.random.default_rng(1)
     pc = s.add(of.PointCloud.from_arrays(rng.random((20, 3)), normals=rng.random((20, 3)), colors=rng.random((20, 4)),
                                          radii=rng.random(20)))
-    view = getattr(pc, name)
+    view = array_of(pc, name)
     if view.dtype == bool:
         view[::2] = True
     else:
         view[3] = 0.125
-    s.plugins.selection.select_points(pc, [19])  # the next command: the write is recorded before it
+    s.plugins.selection.select_vertices(pc, [19])  # the next command: the write is recorded before it
     ops = [c.op for c in s.commands()]
     assert ops[-2:] == ["write", "call"] and s.commands()[-2].params["name"] == name
     assert_same(s, replayed(s.commands()))

@@ -11,7 +11,7 @@ namespace of {
 
 namespace {
 
-const char* const kNames[] = {"points", "normals", "colors", "radii", "selection_mask"};
+const char* const kNames[] = {"points", "normals", "colors", "radii", "selection.vertices"};
 
 std::optional<ArraySlot> slot_of(PointCloudObject& pc, const std::string& name) {
     const auto n = int64_t(pc.size());
@@ -19,7 +19,7 @@ std::optional<ArraySlot> slot_of(PointCloudObject& pc, const std::string& name) 
     if (name == "normals" && pc.has_normals()) return ArraySlot{name, pc.normals.data(), DType::Float64, {n, 3}, UpdateType::Normals};
     if (name == "colors" && pc.has_colors()) return ArraySlot{name, pc.colors.data(), DType::Float32, {n, 4}, UpdateType::Color};
     if (name == "radii" && pc.has_radii()) return ArraySlot{name, pc.radii.data(), DType::Float32, {n}, UpdateType::Geometry};
-    if (name == "selection_mask") {
+    if (name == "selection.vertices") {
         pc.selection.resize(pc.size());
         return ArraySlot{name, pc.selection.data(), DType::Bool, {n}, UpdateType::Selection};
     }
@@ -39,7 +39,7 @@ void assign(PointCloudObject& pc, const std::string& name, const NdArray& a) {
     else if (name == "colors") want = ArraySlot{name, nullptr, DType::Float32, {n, 4}, UpdateType::Color};
     else if (name == "radii") want = ArraySlot{name, nullptr, DType::Float32, {n}, UpdateType::Geometry};
     else want = slot_of(pc, name);
-    if (!want) throw InvalidInput("PointCloud has no array '" + name + "' (arrays: points, normals, colors, radii, selection_mask)");
+    if (!want) throw InvalidInput("PointCloud has no array '" + name + "' (arrays: points, normals, colors, radii, selection.vertices)");
     if (a.dtype != want->dtype || a.shape != want->shape) {
         std::string shape;
         for (size_t i = 0; i < want->shape.size(); ++i) shape += (i ? ", " : "") + std::to_string(want->shape[i]);

@@ -28,7 +28,7 @@ from ._core import (
 )
 from .logging_bridge import install_log_bridge as _install_log_bridge
 from .plugin import Param, Plugin, function
-from .plugins import plugins
+from .plugin_manager import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
 from .script_log import ScriptLogError
 from .serialize import array, decode_array, decode_object, encode_array

@@ -364,7 +364,7 @@ def parse_line(line: str, number: int = 1) -> dict | None:
 
 def check_calls(commands: Iterable[tuple[str, dict]]) -> None:
     """Refuses calls of functions this process has not registered (before anything runs)."""
-    from .plugins import plugins as _plugin_manager
+    from .plugin_manager import plugins as _plugin_manager
 
     _plugin_manager.ensure_loaded()
     known = {(f["plugin"], f["name"]): f for f in _core.functions("")}
