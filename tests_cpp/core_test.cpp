@@ -1,14 +1,17 @@
-// Core: scene, updates, event bus, logger, function registry, script log, plug-in manager.
+// Core: scene, updates, event bus, logger, function registry, script log, plug-in manager, printable text.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/core/plugin_manager.h"
+#include "openflipper/core/printable_text.h"
 #include "openflipper/core/scene.h"
 
 using namespace of;
@@ -176,4 +179,28 @@ TEST(PluginManager, LoadsGoodPluginsAndRecordsEachFailure) {
     // The throwing plug-in's registration was rolled back; the good one still works.
     EXPECT_FALSE(FunctionRegistry::instance().has("throws", "never"));
     EXPECT_EQ(std::get<double>(FunctionRegistry::instance().call(s, "echo", "add", {1.0}, {})), 2.0);
+}
+
+TEST(PrintableText, EscapesWhatIsNotPrintableUtf8) {
+    EXPECT_EQ(printable_text("plain ascii: 1.5e3"), "plain ascii: 1.5e3");
+    EXPECT_EQ(printable_text("format \xde" "ascii"), "format \\xdeascii");
+    EXPECT_EQ(printable_text("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82");  // é € 🙂
+    EXPECT_EQ(printable_text(std::string("a\0b\x7f", 4)), "a\\x00b\\x7f");
+    EXPECT_EQ(printable_text("\xc2\x85"), "\\xc2\\x85");           // U+0085, a C1 control
+    EXPECT_EQ(printable_text("\xc0\xaf"), "\\xc0\\xaf");           // overlong '/'
+    EXPECT_EQ(printable_text("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a UTF-16 surrogate
+    EXPECT_EQ(printable_text("\xe2\x82"), "\\xe2\\x82");           // cut short
+    EXPECT_EQ(printable_text("line\r\n\tnext"), "line\\r\\n\\tnext");
+    EXPECT_EQ(printable_text("line\r\n\tnext", true), "line\\r\n\tnext");
+}
+
+TEST(PrintableText, FileFormatErrorsAndLogRecordsAreText) {
+    const FileFormatError e("/tmp/a.ply", "line 2", "unknown format '\xde" "ascii\xff'");
+    EXPECT_STREQ(e.what(), "/tmp/a.ply:line 2: unknown format '\\xdeascii\\xff'");
+    std::vector<std::string> seen;
+    const int id = Logger::instance().add_sink([&](const LogRecord& r) { seen.push_back(r.message); });
+    Logger::instance().warning("test", "two\nlines \xff");
+    Logger::instance().remove_sink(id);
+    ASSERT_EQ(seen.size(), 1u);
+    EXPECT_EQ(seen[0], "two\nlines \\xff");
 }

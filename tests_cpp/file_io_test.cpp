@@ -1,6 +1,7 @@
 // File plug-ins (OBJ, OFF, PLY, STL, OM, XYZ, PTS) through the registry,
 // as Scene::load/save use them: real meshes and point clouds with known
 // counts, round trips, the malformed suite and truncated files.
+#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -325,7 +326,7 @@ struct MalformedCase {
 const MalformedCase kMalformed[] = {
     {"assimp_OutOfMemory.off", "353535235358 vertices"},
     {"assimp_box_UTF16BE.obj", "UTF-16"},
-    {"assimp_box_longline.obj", nullptr, 8, 5},  // the 936-corner face revisits vertices: skipped
+    {"assimp_box_longline.obj", nullptr, 8, 6},  // the 936-corner face revisits 1 2 3 4: kept once, as that quad
     {"assimp_box_without_lineending.obj", nullptr, 8, 6},
     {"assimp_empty.obj", "empty file"},
     {"assimp_empty.off", "empty file"},
@@ -564,12 +565,12 @@ TEST_F(FileIO, LargeMeshNonManifoldVerticesAndEdges) {
         for (uint32_t f : {apex[t], w + 1, w, apex[t], w, w + 2, apex[t], w + 2, w + 1, w, w + 1, w + 2}) a.face_indices.push_back(f);
         for (int f = 0; f < 4; ++f) a.face_offsets.push_back(uint32_t(a.face_indices.size() - 9 + 3 * f));
     }
-    BuildReport report;
+    LoadRepairs report;
     auto obj = build_triangle_mesh(a, &report);
     const auto& m = obj->mesh();
     ASSERT_EQ(m.n_vertices(), nv + 6 + 2);
     ASSERT_EQ(m.n_faces(), nf + 8);
-    EXPECT_EQ(report.duplicated_vertices, 2u);
+    EXPECT_EQ(report.split_vertices, 2u);
     for (int t = 0; t < 2; ++t) {
         const OpenMesh::VertexHandle copy{int(nv + 6 + t)}, orig{int(apex[t])};  // not (): a vexing parse
         EXPECT_EQ(m.property(obj->vertex_source_index(), copy), int(apex[t]) + 1);
@@ -586,11 +587,11 @@ TEST_F(FileIO, LargeMeshNonManifoldVerticesAndEdges) {
     MeshArrays b = horse;  // a second copy of face 0: its edges get three faces
     for (int i = 0; i < 3; ++i) b.face_indices.push_back(horse.face_indices[size_t(i)]);
     b.face_offsets.push_back(uint32_t(b.face_indices.size()));
-    BuildReport rb;
+    LoadRepairs rb;
     auto three = build_triangle_mesh(b, &rb);
     EXPECT_EQ(three->mesh().n_faces(), nf + 1);
     EXPECT_EQ(three->mesh().n_vertices(), nv + 3);
-    EXPECT_EQ(rb.duplicated_vertices, 3u);
+    EXPECT_EQ(rb.split_vertices, 3u);
 }
 
 // Two triangles touching at one vertex: two open fans, which OpenMesh
@@ -1398,4 +1399,59 @@ TEST_F(FileIO, RecycledBlocksDoNotShowThroughLoads) {
     for (size_t v = 0; v < ply.n_vertices(); ++v)
         for (int k = 0; k < 3; ++k) wrong += a.points[3 * v + size_t(k)] != ply.coordinate(v, k);
     EXPECT_EQ(wrong, 0u);
+}
+
+// An OM file (halfedge based) with a face that visits vertex 0 twice, a
+// quad and a triangle written as one polygon 0 1 2 3 0 4 5: OpenMesh's
+// low-level API builds it, its writer writes it. The reader keeps both.
+TEST_F(FileIO, OmPolygonThatRepeatsAVertexIsSplit) {
+    PolyMesh m;
+    const double xy[6][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {-1, 0}, {-1, -1}};
+    for (const auto& p : xy) m.add_vertex({p[0], p[1], 0});
+    const int corners[7] = {0, 1, 2, 3, 0, 4, 5};
+    std::vector<OpenMesh::HalfedgeHandle> inner, outer;
+    for (int k = 0; k < 7; ++k) {
+        const auto h = m.new_edge(OpenMesh::VertexHandle(corners[k]), OpenMesh::VertexHandle(corners[(k + 1) % 7]));
+        inner.push_back(h);
+        outer.push_back(m.opposite_halfedge_handle(h));
+    }
+    const auto f = m.new_face();
+    m.set_halfedge_handle(f, inner[0]);
+    for (int k = 0; k < 7; ++k) {
+        m.set_face_handle(inner[size_t(k)], f);
+        m.set_next_halfedge_handle(inner[size_t(k)], inner[size_t((k + 1) % 7)]);
+        m.set_next_halfedge_handle(outer[size_t((k + 1) % 7)], outer[size_t(k)]);  // the boundary runs the other way
+        m.set_halfedge_handle(OpenMesh::VertexHandle(corners[k]), outer[size_t((k + 6) % 7)]);  // outgoing, on the boundary
+    }
+    ASSERT_TRUE(OpenMesh::IO::write_mesh(m, (tmp_ / "repeat.om").string()));
+    auto obj = load(tmp_ / "repeat.om");
+    auto* poly = as_poly_mesh(obj.get());
+    ASSERT_NE(poly, nullptr);
+    EXPECT_EQ(poly->load_repairs(), (LoadRepairs{0, 0, 1}));
+    const MeshArrays a = arrays(*obj);
+    std::set<std::vector<uint32_t>> faces;  // each rotated to start at its smallest vertex
+    for (size_t i = 0; i < a.n_faces(); ++i) {
+        std::vector<uint32_t> v(a.face_indices.begin() + a.face_offsets[i], a.face_indices.begin() + a.face_offsets[i + 1]);
+        std::rotate(v.begin(), std::min_element(v.begin(), v.end()), v.end());
+        faces.insert(v);
+    }
+    EXPECT_EQ(faces, (std::set<std::vector<uint32_t>>{{0, 1, 2, 3}, {0, 4, 5}}));
+    EXPECT_EQ(a.n_vertices(), 6u);
+}
+
+// Writing to an extension whose writer does not take the object's type
+// says which types each writable extension takes.
+TEST_F(FileIO, RefusedWriteListsTheTypesOfEachExtension) {
+    auto mesh = load(kData / "meshes" / "torus_quad.off");
+    try {
+        save(*mesh, tmp_ / "points.xyz");
+        ADD_FAILURE() << "a PolyMesh written as .xyz";
+    } catch (const InvalidInput& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("cannot write a PolyMesh as '.xyz'"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("xyz (PointCloud)"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("ply (TriangleMesh, PolyMesh, PointCloud)"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("obj (TriangleMesh, PolyMesh)"), std::string::npos) << msg;
+    }
+    EXPECT_FALSE(fs::exists(tmp_ / "points.xyz"));
 }

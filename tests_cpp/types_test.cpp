@@ -1,6 +1,7 @@
 // The lazy build of loaded meshes (pending_mesh.h, MeshObject): the built
 // mesh equals one built at once, the file's point buffer becomes the
-// mesh's own, and concurrent first uses build once.
+// mesh's own, and concurrent first uses build once. The faces' cleaning
+// (face_clean.h) and what info() reports of a mesh object and its repairs.
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -8,6 +9,7 @@
 
 #include "openflipper/core/errors.h"
 #include "openflipper/types/mesh_build.h"
+#include "openflipper/types/mesh_object_info.h"
 
 using namespace of;
 
@@ -148,4 +150,96 @@ TEST(PendingMesh, FaceFactsChooseTheMeshType) {
     EXPECT_FALSE(scan_faces(far).in_range);
     EXPECT_NE(as_triangle_mesh(make_pending_mesh(std::move(repeated), false, "r.off", "test").get()), nullptr);
     EXPECT_NE(as_poly_mesh(make_pending_mesh(std::move(quad), false, "q.off", "test").get()), nullptr);
+}
+
+namespace {
+
+// The faces of a as vertex lists.
+std::vector<std::vector<uint32_t>> face_lists(const CleanFaces& c) {
+    std::vector<std::vector<uint32_t>> out;
+    for (size_t f = 0; f < c.size(); ++f) out.emplace_back(c.corners + c.offsets[f], c.corners + c.offsets[f + 1]);
+    return out;
+}
+
+MeshArrays one_polygon(size_t n_vertices, const std::vector<uint32_t>& corners) {
+    MeshArrays a;
+    a.points.assign(3 * n_vertices, 0.0);
+    a.face_indices.assign(corners.begin(), corners.end());
+    a.face_offsets = {0, uint32_t(corners.size())};
+    return a;
+}
+
+}  // namespace
+
+TEST(CleanFaces, PolygonsThatRepeatAVertexAreSplitThere) {
+    // A quad and a triangle through vertex 0, written as one polygon.
+    const MeshArrays a = one_polygon(6, {0, 1, 2, 3, 0, 4, 5});
+    CleanFaces c;
+    LoadRepairs r;
+    clean_faces(a, scan_faces(a), false, &r, c);
+    EXPECT_EQ(face_lists(c), (std::vector<std::vector<uint32_t>>{{0, 1, 2, 3}, {0, 4, 5}}));
+    EXPECT_EQ(r, (LoadRepairs{0, 0, 1}));
+    EXPECT_EQ(c.corner_source(0), 0u);  // vertex 0's corners: the first visit in the quad,
+    EXPECT_EQ(c.corner_source(4), 4u);  // the second in the triangle (whose edge 0 -> 4 starts there)
+    EXPECT_EQ(c.source(1), 0u);
+    CleanFaces t;  // triangulated: the pieces' fans
+    clean_faces(a, scan_faces(a), true, nullptr, t);
+    EXPECT_EQ(face_lists(t), (std::vector<std::vector<uint32_t>>{{0, 1, 2}, {0, 2, 3}, {0, 4, 5}}));
+}
+
+TEST(CleanFaces, RepeatedLoopsAreKeptOnceAndSpikesDropped) {
+    std::vector<uint32_t> quad_250;  // f 1 2 3 4 1 2 3 4 ... (1000 corners)
+    for (int i = 0; i < 250; ++i) quad_250.insert(quad_250.end(), {0, 1, 2, 3});
+    CleanFaces c;
+    LoadRepairs r;
+    const MeshArrays a = one_polygon(4, quad_250);
+    clean_faces(a, scan_faces(a), false, &r, c);
+    EXPECT_EQ(face_lists(c), (std::vector<std::vector<uint32_t>>{{0, 1, 2, 3}}));
+    EXPECT_EQ(r.split_polygons, 1u);
+    // A triangle with an edge walked out and back (2 -> 3 -> 2): the spike goes, the triangle stays.
+    CleanFaces s;
+    const MeshArrays b = one_polygon(4, {0, 1, 2, 3, 2});
+    clean_faces(b, scan_faces(b), false, &r, s);
+    EXPECT_EQ(face_lists(s), (std::vector<std::vector<uint32_t>>{{0, 1, 2}}));
+    // Nothing but a spike: dropped.
+    CleanFaces d;
+    LoadRepairs rd;
+    const MeshArrays e = one_polygon(2, {0, 1, 0, 1});
+    clean_faces(e, scan_faces(e), false, &rd, d);
+    EXPECT_EQ(d.size(), 0u);
+    EXPECT_EQ(rd, (LoadRepairs{0, 1, 0}));
+}
+
+TEST(MeshObjectInfo, AgreesWithTheMeshBeforeAndAfterTheBuild) {
+    auto o = make_pending_mesh(bowtie(), false, "bowtie.off", "test");
+    auto& m = tri(o);
+    const MeshInfo pending = mesh_object_info(m);  // only the build knows its splits: it builds
+    EXPECT_TRUE(m.is_built());
+    EXPECT_EQ(pending.vertices, m.mesh().n_vertices());
+    EXPECT_EQ(pending.vertices, 8u);
+    EXPECT_EQ(pending.components, 2u);  // the split vertex separates the tetrahedra
+    EXPECT_EQ(pending.non_manifold_vertices, 1u);  // of the file: vertex 0
+    EXPECT_EQ(pending.load_repairs, (LoadRepairs{1, 0, 0}));
+    EXPECT_EQ(pending.genus, 0);
+
+    auto clean = make_pending_mesh(octahedron(true), false, "octa.off", "test");
+    auto& c = tri(clean);
+    const MeshInfo kept = mesh_object_info(c);
+    EXPECT_FALSE(c.is_built());  // the build keeps these arrays: answered from them
+    EXPECT_EQ(kept.load_repairs, (LoadRepairs{0, 1, 0}));
+    EXPECT_EQ(kept.vertices, c.mesh().n_vertices());
+    const MeshInfo built = mesh_object_info(c);
+    EXPECT_EQ(built.faces, kept.faces);
+    EXPECT_EQ(built.edges, kept.edges);
+    EXPECT_EQ(built.load_repairs, kept.load_repairs);
+}
+
+TEST(MeshInfo, MisorientedEdgesMakeTheirVerticesNonManifold) {
+    MeshArrays a = octahedron();
+    std::swap(a.face_indices[0], a.face_indices[1]);  // face 0 flipped: its three edges run as their neighbours'
+    const MeshInfo i = compute_mesh_info(a);
+    EXPECT_EQ(i.non_manifold_edges, 0u);
+    EXPECT_EQ(i.non_manifold_vertices, 3u);
+    EXPECT_FALSE(i.volume.has_value());
+    EXPECT_EQ(compute_mesh_info(octahedron()).non_manifold_vertices, 0u);
 }

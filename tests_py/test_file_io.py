@@ -64,13 +64,16 @@ def test_mesh_counts(path: Path) -> None:
     m = scene.load(str(path))
     info = m.info()
     assert path.name in README, "no README entry"
-    assert (info["vertices"], info["faces"]) == README[path.name]
+    # info() counts the mesh as built: the file's vertices and the copies a non-manifold file needs
+    assert info["vertices"] == m.n_vertices
+    file_vertices = info["vertices"] - info["load_repairs"]["split_vertices"]
+    assert (file_vertices, info["faces"]) == README[path.name]
     if path.name in TRIMESH_CANNOT_READ:
         return
     tv, tf = trimesh_counts(path)
     assert triangle_count(m) == tf
     if path.name not in TRIMESH_VERTEX_COUNT_DIFFERS:
-        assert info["vertices"] == tv
+        assert file_vertices == tv
 
 
 @pytest.mark.parametrize("path", CLOUDS, ids=lambda p: p.name)
@@ -193,3 +196,15 @@ def test_obj_texture_seams_keep_per_corner_texcoords(tmp_path: Path, name: str) 
     flipped = m.corner_texcoords[:, ::-1].copy()
     m.set_corner_texcoords(flipped)
     assert np.array_equal(m.corner_texcoords, flipped)
+
+
+def test_refused_write_says_which_types_each_extension_takes(tmp_path: Path) -> None:
+    scene = of.Scene()
+    m = scene.load(str(DATA / "meshes" / "bunny.off"))
+    with pytest.raises(ValueError) as err:
+        scene.save(m, tmp_path / "bunny.xyz")
+    message = str(err.value)
+    assert "cannot write a TriangleMesh as '.xyz'" in message
+    assert "xyz (PointCloud)" in message and "pts (PointCloud)" in message
+    assert "ply (TriangleMesh, PolyMesh, PointCloud)" in message and "off (TriangleMesh, PolyMesh)" in message
+    assert not (tmp_path / "bunny.xyz").exists()

@@ -23,7 +23,13 @@ def test_pending_answers_equal_the_built_mesh(path):
     pending = scene.load(path)
     assert not pending.is_built
     answers = (pending.n_faces, scene.bounding_box(), pending.info())
-    assert not pending.is_built, "counts, box and info must not build the mesh"
+    # info() describes the mesh as built: it answers from the arrays when the
+    # build keeps them as they are, and builds first when it splits vertices.
+    info = answers[2]
+    needs_build = info["non_manifold_vertices"] > 0 or info["non_manifold_edges"] > 0
+    assert pending.is_built == needs_build, "counts, box and info build only a mesh whose build changes the file"
+    assert (info["load_repairs"]["split_vertices"] > 0) <= needs_build
+    assert info["vertices"] == pending.n_vertices
     built = scene.load(path)
     built.n_vertices  # builds
     assert built.is_built
@@ -61,11 +67,13 @@ def test_build_warnings_come_when_it_runs(caplog):
     scene = of.Scene()
     with caplog.at_level(logging.WARNING, logger="openflipper"):
         m = scene.load(DATA / "meshes" / "truck.obj")
+        m.n_faces
         assert not any("non-manifold" in r.getMessage() for r in caplog.records)
-        n_file = m.info()["vertices"]
-        assert m.n_vertices > n_file  # the split copies
-    assert any("truck.obj: non-manifold input" in r.getMessage() for r in caplog.records)
-    assert m.info()["vertices"] == n_file  # still counted as in the file
+        info = m.info()  # builds: only the build knows the vertices it splits
+    (warning,) = [r.getMessage() for r in caplog.records if "non-manifold" in r.getMessage()]
+    split = info["load_repairs"]["split_vertices"]
+    assert f"truck.obj: repaired while building the mesh (info()['load_repairs']): split_vertices={split}" in warning
+    assert info["vertices"] == m.n_vertices == 2956 + split  # the file's vertices and the split copies
 
 
 def test_concurrent_first_uses_build_once():

@@ -58,16 +58,30 @@ SMALL = ["decimated-knight.off", "bunny.off", "blobby_3cc.off", "bones.off", "tr
 
 @pytest.mark.parametrize("name", SMALL)
 def test_info_matches_reference(data_dir, name):
-    m = of.Scene().load(data_dir / "meshes" / name)
+    scene = of.Scene()
+    m = scene.load(data_dir / "meshes" / name)
     info = m.info()
-    # The reference works on the file's own connectivity, read independently.
-    V, faces = _read_faces(data_dir / "meshes" / name)
-    ref = reference_info(V, faces)
-    for key in ("vertices", "edges", "faces", "components", "boundary_loops", "non_manifold_edges"):
+    # info() is the mesh as built (a non-manifold file's vertices split): the reference reads its arrays.
+    off, idx = np.asarray(m.face_offsets), np.asarray(m.face_indices)
+    ref = reference_info(np.asarray(m.points), [idx[off[f]:off[f + 1]].tolist() for f in range(len(off) - 1)])
+    for key in ("vertices", "edges", "faces", "components", "boundary_loops"):
         assert info[key] == ref[key], (key, info[key], ref[key])
     assert info["area"] == pytest.approx(ref["area"], rel=1e-9)
     if info["genus"] is not None:
         assert 2 * ref["components"] - ref["chi"] - ref["boundary_loops"] == 2 * info["genus"]
+    # The file's own connectivity, read independently, against the statistics of its arrays; its
+    # non-manifold edges are what info() reports (the mesh itself cannot hold them).
+    V, faces = _read_faces(data_dir / "meshes" / name)
+    file_ref, file_info = reference_info(V, faces), _file_info(V, faces)
+    for key in ("vertices", "edges", "faces", "components", "boundary_loops", "non_manifold_edges"):
+        assert file_info[key] == file_ref[key], (key, file_info[key], file_ref[key])
+    assert info["non_manifold_edges"] == file_ref["non_manifold_edges"]
+    assert info["vertices"] - info["load_repairs"]["split_vertices"] == file_ref["vertices"]
+
+
+def _file_info(V, faces) -> dict:
+    offsets = np.cumsum([0] + [len(f) for f in faces])
+    return of._core.mesh_info_from_arrays(V, np.array([i for f in faces for i in f], dtype=np.int64), offsets)
 
 
 def _read_faces(path):
@@ -115,11 +129,16 @@ PUBLISHED = {
 
 @pytest.mark.parametrize("name", sorted(PUBLISHED))
 def test_info_matches_published_counts(data_dir, name):
-    info = of.Scene().load(data_dir / "meshes" / name).info()
+    # Published for the files: the statistics of the file's arrays, and of the mesh where the build keeps them.
     loops, comps, nm, genus = PUBLISHED[name]
-    assert (info["boundary_loops"], info["components"], info["non_manifold_edges"]) == (loops, comps, nm)
+    file_info = _file_info(*_read_faces(data_dir / "meshes" / name))
+    assert (file_info["boundary_loops"], file_info["components"], file_info["non_manifold_edges"]) == (loops, comps, nm)
+    info = of.Scene().load(data_dir / "meshes" / name).info()
+    assert info["non_manifold_edges"] == nm
+    if info["load_repairs"]["split_vertices"] == 0:
+        assert (info["boundary_loops"], info["components"]) == (loops, comps)
     if genus is not None:
-        assert info["genus"] == genus
+        assert info["genus"] == file_info["genus"] == genus
 
 
 def test_closed_volume_matches_trimesh(data_dir):
@@ -137,9 +156,12 @@ def test_open_mesh_has_no_volume(data_dir):
     assert of.Scene().load(data_dir / "meshes" / "camelhead.off").info()["volume"] is None
 
 
-def test_vertex_count_of_truck_counts_file_vertices(data_dir):
-    # The reader splits non-manifold vertices to keep OpenMesh manifold;
-    # info() still reports the file's vertices.
-    m = of.Scene().load(data_dir / "meshes" / "truck.obj")
-    assert m.info()["vertices"] == 2956
-    assert m.n_vertices >= 2956
+def test_vertex_count_of_truck_counts_the_mesh_and_its_repairs(data_dir):
+    # The build splits non-manifold vertices to keep OpenMesh manifold;
+    # info() reports the mesh's vertices and how many of them are copies.
+    scene = of.Scene()
+    m = scene.load(data_dir / "meshes" / "truck.obj")
+    info = m.info()
+    assert info["vertices"] == m.n_vertices == len(m.points)
+    assert info["load_repairs"]["split_vertices"] == m.n_vertices - 2956 > 0
+    assert info["non_manifold_vertices"] > 0

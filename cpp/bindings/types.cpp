@@ -4,6 +4,7 @@
 #include "openflipper/core/scene.h"
 #include "openflipper/types/mesh_build.h"
 #include "openflipper/types/mesh_info.h"
+#include "openflipper/types/mesh_object_info.h"
 #include "openflipper/types/mesh_object.h"
 
 namespace of::py_bind {
@@ -70,7 +71,8 @@ MeshArrays arrays_from_python(py::array V, py::object F, py::object offsets) {
     return a;
 }
 
-py::dict info_dict(const MeshInfo& i) {
+// with_repairs: an object's info, with what its load repaired.
+py::dict info_dict(const MeshInfo& i, bool with_repairs) {
     py::dict d;
     d["vertices"] = i.vertices;
     d["edges"] = i.edges;
@@ -85,6 +87,13 @@ py::dict info_dict(const MeshInfo& i) {
     d["non_manifold_edges"] = i.non_manifold_edges;
     d["non_manifold_vertices"] = i.non_manifold_vertices;
     d["unreferenced_vertices"] = i.unreferenced_vertices;
+    if (with_repairs) {
+        py::dict r;
+        r["split_vertices"] = i.load_repairs.split_vertices;
+        r["dropped_faces"] = i.load_repairs.dropped_faces;
+        r["split_polygons"] = i.load_repairs.split_polygons;
+        d["load_repairs"] = r;
+    }
     return d;
 }
 
@@ -382,16 +391,19 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "info",
             [](std::shared_ptr<Obj> self) {
-                MeshArrays a = to_source_geometry(alive(*self));
+                const Obj& o = alive(*self);
                 MeshInfo info;
                 {
-                    py::gil_scoped_release nogil;
-                    info = compute_mesh_info(a);
+                    py::gil_scoped_release nogil;  // may build a pending mesh
+                    info = mesh_object_info(o);
                 }
-                return info_dict(info);
+                return info_dict(info, true);
             },
-            "Counts, bbox, area, volume (closed meshes), components, boundary loops, genus, non-manifold counts. "
-            "Vertices split by the reader to keep the mesh manifold are counted as in the file.");
+            "The mesh as it is (vertices, edges, faces agree with n_vertices, n_edges, n_faces): bbox, area, volume "
+            "(closed meshes), components, boundary loops, genus; non-manifold edges and vertices of the file's "
+            "connectivity (vertices the load had to split count, see load_repairs); load_repairs: what reading "
+            "the file changed (split_vertices, dropped_faces, split_polygons). A pending mesh that its build keeps "
+            "as it is answers without building.");
 
     if constexpr (std::is_same_v<Obj, TriangleMeshObject>) {
         cls.def_property_readonly(
@@ -417,7 +429,7 @@ void bind_types(py::module_& m) {
                   py::gil_scoped_release nogil;
                   info = compute_mesh_info(a);
               }
-              return info_dict(info);
+              return info_dict(info, false);
           },
           py::arg("vertices"), py::arg("faces"), py::arg("face_offsets") = py::none(),
           "mesh info of raw arrays (faces (f,k), or CSR indices + offsets).");

@@ -19,7 +19,8 @@ public:
 };
 
 // A file that cannot be parsed. The message names the file, where (line or
-// byte offset) and what is wrong.
+// byte offset) and what is wrong, as printable text: bytes quoted from the
+// file that are not printable UTF-8 are escaped ('\xde').
 class FileFormatError : public std::runtime_error {
 public:
     FileFormatError(const std::string& path, const std::string& where, const std::string& what);

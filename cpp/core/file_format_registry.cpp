@@ -42,6 +42,23 @@ static std::string known_extensions_text(const FileFormatRegistry& r) {
     return s.empty() ? "none (no file plug-in loaded)" : s;
 }
 
+// "obj (TriangleMesh, PolyMesh), ply (TriangleMesh, PolyMesh, PointCloud), ..."
+static std::string writable_text(const FileFormatRegistry& r) {
+    std::string s;
+    for (auto& e : r.extensions()) {
+        std::vector<std::string> types;
+        for (const FileFormat* f : r.for_extension(e))
+            if (f->write)
+                for (auto& t : f->write_types)
+                    if (std::find(types.begin(), types.end(), t) == types.end()) types.push_back(t);
+        if (types.empty()) continue;
+        std::string list;
+        for (auto& t : types) list += (list.empty() ? "" : ", ") + t;
+        s += (s.empty() ? "" : ", ") + e + " (" + list + ")";
+    }
+    return s.empty() ? "none (no file plug-in with a writer loaded)" : s;
+}
+
 std::unique_ptr<DataObject> FileFormatRegistry::read(const std::string& path, const FileOptions& opts) const {
     std::string ext = file_extension(path);
     auto formats = for_extension(ext);
@@ -51,7 +68,16 @@ std::unique_ptr<DataObject> FileFormatRegistry::read(const std::string& path, co
     std::error_code ec;
     if (!fs::exists(path, ec)) throw FileFormatError(path, "", "file does not exist");
     if (fs::is_directory(path, ec)) throw FileFormatError(path, "", "is a directory, not a file");
-    auto obj = formats.front()->read(path, opts);
+    std::unique_ptr<DataObject> obj;
+    try {
+        obj = formats.front()->read(path, opts);
+    } catch (const std::invalid_argument& e) {  // checks of the arrays a reader made (InvalidInput)
+        throw FileFormatError(path, "", e.what());
+    } catch (const std::out_of_range& e) {
+        throw FileFormatError(path, "", e.what());
+    } catch (const std::length_error& e) {  // a size taken from the file
+        throw FileFormatError(path, "", e.what());
+    }
     if (!obj) throw FileFormatError(path, "", "reader returned nothing");
     obj->set_source_path(fs::absolute(path).string());
     if (obj->name().empty()) obj->set_name(fs::path(path).filename().string());
@@ -70,7 +96,7 @@ void FileFormatRegistry::write(const DataObject& obj, const std::string& path, c
     }
     if (!format)
         throw InvalidInput("cannot write a " + obj.type_name() + " as '." + ext + "' (" + path +
-                           "); writable extensions: " + known_extensions_text(*this));
+                           "); writable extensions and the types each takes: " + writable_text(*this));
     fs::path target(path);
     fs::path tmp = target;
     tmp += ".of-tmp";

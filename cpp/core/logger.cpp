@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "openflipper/core/printable_text.h"
+
 namespace of {
 
 Logger& Logger::instance() {
@@ -26,9 +28,9 @@ void Logger::log(LogLevel level, const std::string& source, const std::string& m
         if (level < level_) return;
         for (auto& [_, s] : sinks_) sinks.push_back(s);
     }
-    LogRecord rec{level, source, message};
+    LogRecord rec{level, printable_text(source, true), printable_text(message, true)};  // sinks take text
     if (sinks.empty()) {
-        if (level >= LogLevel::Warning) std::fprintf(stderr, "[openflipper:%s] %s\n", source.c_str(), message.c_str());
+        if (level >= LogLevel::Warning) std::fprintf(stderr, "[openflipper:%s] %s\n", rec.source.c_str(), rec.message.c_str());
         return;
     }
     // Called outside the lock so a sink may log again without deadlocking.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <unordered_map>
 
 #include "openflipper/types/parallel_chunks.h"
 
@@ -12,6 +13,45 @@ namespace {
 bool has_repeats(std::vector<uint32_t> v) {
     std::sort(v.begin(), v.end());
     return std::adjacent_find(v.begin(), v.end()) != v.end();
+}
+
+// The simple polygons of a cyclic polygon that repeats vertices (none twice
+// in a row, first != last), as positions into it: a walk keeps a stack of
+// corners, and a corner whose vertex is on the stack already closes the
+// loop above it, which leaves the stack as a piece. Every piece is a run
+// of the polygon's corners closed by one of its edges, so the pieces keep
+// its orientation and every corner. Pieces of fewer than 3 corners (an edge
+// walked there and back) and repeats of an earlier piece (f 1 2 3 4 1 2 3 4)
+// are left out.
+std::vector<std::vector<size_t>> split_at_repeats(const std::vector<uint32_t>& poly) {
+    std::vector<std::vector<size_t>> pieces;
+    std::vector<std::vector<uint32_t>> seen;  // each kept piece's vertices, rotated to start at the smallest
+    auto emit = [&](std::vector<size_t> piece) {
+        if (piece.size() < 3) return;
+        std::vector<uint32_t> key;
+        for (size_t i : piece) key.push_back(poly[i]);
+        std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+        if (std::find(seen.begin(), seen.end(), key) != seen.end()) return;
+        seen.push_back(std::move(key));
+        pieces.push_back(std::move(piece));
+    };
+    std::vector<size_t> stack;
+    std::unordered_map<uint32_t, size_t> depth;  // vertex -> its place on the stack
+    for (size_t i = 0; i < poly.size(); ++i) {
+        const auto at = depth.find(poly[i]);
+        if (at == depth.end()) {
+            depth.emplace(poly[i], stack.size());
+            stack.push_back(i);
+            continue;
+        }
+        const size_t d = at->second;
+        emit(std::vector<size_t>(stack.begin() + std::ptrdiff_t(d), stack.end()));
+        for (size_t k = d + 1; k < stack.size(); ++k) depth.erase(poly[stack[k]]);
+        stack.resize(d + 1);  // the repeated vertex stays for the walk on, as its corner there
+        stack[d] = i;
+    }
+    emit(std::move(stack));
+    return pieces;
 }
 
 }  // namespace
@@ -44,7 +84,7 @@ FaceFacts scan_faces(const MeshArrays& a) {
     return {a.face_indices.empty() || top.load() < a.n_vertices(), all_triangles && distinct.load(), all_triangles};
 }
 
-void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, size_t* skipped, CleanFaces& c) {
+void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, LoadRepairs* repairs, CleanFaces& c) {
     if (facts.clean_triangles) {
         c.offsets = a.face_offsets.data();
         c.corners = a.face_indices.data();
@@ -65,6 +105,16 @@ void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, 
         c.own_source.push_back(uint32_t(f));
         c.triangles &= n == 3;
     };
+    // The polygon at positions at (into poly) as face(s) of input face f.
+    auto add_polygon = [&](const std::vector<size_t>& at, size_t f) {
+        if (triangulate && at.size() > 3) {
+            for (size_t k = 1; k + 1 < at.size(); ++k) corner(at[0]), corner(at[k]), corner(at[k + 1]), end_face(3, f);
+            return;
+        }
+        for (size_t i : at) corner(i);
+        end_face(at.size(), f);
+    };
+    std::vector<size_t> all;
     for (size_t f = 0; f < a.n_faces(); ++f) {
         const uint32_t first = a.face_offsets[f];
         const uint32_t* idx = &a.face_indices[first];
@@ -74,16 +124,19 @@ void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, 
         for (size_t i = 0; i < n; ++i)
             if (poly.empty() || poly.back() != idx[i]) poly.push_back(idx[i]), from.push_back(uint32_t(first + i));
         while (poly.size() > 1 && poly.front() == poly.back()) poly.pop_back(), from.pop_back();
-        if (poly.size() < 3 || has_repeats(poly)) {
-            if (skipped) ++*skipped;
+        if (poly.size() < 3) {
+            if (repairs) ++repairs->dropped_faces;
             continue;
         }
-        if (triangulate && poly.size() > 3) {
-            for (size_t k = 1; k + 1 < poly.size(); ++k) corner(0), corner(k), corner(k + 1), end_face(3, f);
+        if (has_repeats(poly)) {
+            const auto pieces = split_at_repeats(poly);
+            if (repairs) ++(pieces.empty() ? repairs->dropped_faces : repairs->split_polygons);
+            for (const auto& piece : pieces) add_polygon(piece, f);
             continue;
         }
-        for (size_t i = 0; i < poly.size(); ++i) corner(i);
-        end_face(poly.size(), f);
+        all.resize(poly.size());
+        for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+        add_polygon(all, f);
     }
     c.offsets = c.own_offsets.data();
     c.corners = c.own_corners.data();

@@ -1,13 +1,14 @@
 #pragma once
 // Part of build_mesh (mesh_build.cpp): a reader's faces made fit for a
 // halfedge mesh. Consecutive repeated vertices are removed, faces with
-// fewer than 3 distinct vertices dropped, polygons fan-triangulated when
-// asked. A view on the input arrays when nothing needed cleaning (the
+// fewer than 3 distinct vertices dropped, polygons that repeat a vertex
+// split there into simple polygons, polygons fan-triangulated when asked. A view on the input arrays when nothing needed cleaning (the
 // common case), else owned copies.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "openflipper/types/load_repairs.h"
 #include "openflipper/types/mesh_arrays.h"
 
 namespace of {
@@ -44,7 +45,7 @@ struct FaceFacts {
 FaceFacts scan_faces(const MeshArrays& a);
 
 // Fills c from a, whose faces have the given facts (in range); counts
-// dropped faces in *skipped when given.
-void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, size_t* skipped, CleanFaces& c);
+// dropped faces and split polygons in *repairs when given.
+void clean_faces(const MeshArrays& a, const FaceFacts& facts, bool triangulate, LoadRepairs* repairs, CleanFaces& c);
 
 }  // namespace of

@@ -112,7 +112,7 @@ MeshArrays apply_splits(const MeshArrays& a, const CleanFaces& c, const FanSplit
 // (non-manifold edge or vertex) gets its own copies of its vertices,
 // remembering where they came from.
 template <class Obj>
-void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* report) {
+void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, LoadRepairs* repairs) {
     auto& mesh = obj.mesh();
     mesh.reserve(a.n_vertices(), c.n_corners(), c.size());
     mesh.resize(a.n_vertices(), 0, 0);
@@ -140,7 +140,7 @@ void build_incremental(Obj& obj, const MeshArrays& a, const CleanFaces& c, Build
                 if (mesh.has_vertex_texcoords2D()) mesh.set_texcoord2D(cv, mesh.texcoord2D(vh));
                 copies.push_back(cv);
             }
-            if (report) report->duplicated_vertices += copies.size();
+            if (repairs) repairs->split_vertices += copies.size();
             fh = mesh.add_face(copies);
             used = &copies;
         }
@@ -209,7 +209,7 @@ FaceFacts validate(const MeshArrays& a, const std::optional<FaceFacts>& known = 
 
 // Builds obj's empty mesh from validated arrays and their cleaned faces.
 template <class Obj>
-void fill(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* report, PointBuffer* adopt = nullptr) {
+void fill(Obj& obj, const MeshArrays& a, const CleanFaces& c, LoadRepairs* repairs, PointBuffer* adopt = nullptr) {
     const size_t nv = a.n_vertices();
     auto& mesh = obj.mesh();
     FanSplits splits;
@@ -221,7 +221,7 @@ void fill(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* repor
         clean_faces(b, {true, c.triangles && c.size() > 0, c.triangles}, false, nullptr, cb);
         FanSplits again;
         if (!build_direct(obj, b, cb, again)) {
-            build_incremental(obj, b, cb, report);
+            build_incremental(obj, b, cb, repairs);
             mesh.update_face_normals();
             if (b.vertex_normals.empty()) mesh.update_vertex_normals();
         }
@@ -231,20 +231,26 @@ void fill(Obj& obj, const MeshArrays& a, const CleanFaces& c, BuildReport* repor
             if (v < nv + splits.vertex_of.size()) src = int(splits.vertex_of[v - nv]) + 1;
             else if (src > int(nv)) src = int(splits.vertex_of[size_t(src - 1) - nv]) + 1;
         }
-        if (report) report->duplicated_vertices += splits.vertex_of.size();
+        if (repairs) repairs->split_vertices += splits.vertex_of.size();
         return;
     }
-    build_incremental(obj, a, c, report);
+    build_incremental(obj, a, c, repairs);
     mesh.update_face_normals();
     if (a.vertex_normals.empty()) mesh.update_vertex_normals();
 }
 
+// The faces of obj into a (which has its points; with per-corner texcoords
+// when corner_uv). source_indices: see to_source_arrays.
 template <class Obj>
-MeshArrays arrays_of(const Obj& obj, bool source_indices) {
+MeshArrays faces_of(const Obj& obj, bool source_indices, MeshArrays a, bool corner_uv);
+
+template <class Obj>
+MeshArrays arrays_of(const Obj& obj, bool source_indices, bool geometry_only = false) {
     const auto& mesh = obj.mesh();
     MeshArrays a;
     a.points.resize(3 * mesh.n_vertices());
     std::copy_n(mesh.points()[0].data(), a.points.size(), a.points.begin());
+    if (geometry_only) return faces_of(obj, source_indices, std::move(a), false);
     a.vertex_normals.resize(3 * mesh.n_vertices());
     std::copy_n(mesh.vertex_normals()[0].data(), a.vertex_normals.size(), a.vertex_normals.begin());
     if (mesh.has_vertex_colors()) {
@@ -255,12 +261,17 @@ MeshArrays arrays_of(const Obj& obj, bool source_indices) {
         a.vertex_texcoords.resize(2 * mesh.n_vertices());
         std::copy_n(mesh.texcoords2D()[0].data(), a.vertex_texcoords.size(), a.vertex_texcoords.begin());
     }
-    const bool corner_uv = mesh.has_halfedge_texcoords2D();
-    if (corner_uv) a.corner_texcoords.reserve(2 * mesh.n_halfedges());  // 2 per face corner
     if (mesh.has_face_colors()) {
         a.face_colors.resize(4 * mesh.n_faces());
         for (auto fh : mesh.faces()) std::copy_n(mesh.color(fh).data(), 4, &a.face_colors[4 * size_t(fh.idx())]);
     }
+    return faces_of(obj, source_indices, std::move(a), mesh.has_halfedge_texcoords2D());
+}
+
+template <class Obj>
+MeshArrays faces_of(const Obj& obj, bool source_indices, MeshArrays a, bool corner_uv) {
+    const auto& mesh = obj.mesh();
+    if (corner_uv) a.corner_texcoords.reserve(2 * mesh.n_halfedges());  // 2 per face corner
     a.face_offsets.reserve(mesh.n_faces() + 1);
     a.face_indices.reserve(mesh.n_halfedges() / 2 + mesh.n_faces());
     a.face_offsets.push_back(0);
@@ -287,40 +298,41 @@ MeshArrays arrays_of(const Obj& obj, bool source_indices) {
 }
 
 template <class Obj>
-std::unique_ptr<Obj> build_now(const MeshArrays& a, bool triangulate, BuildReport* report) {
+std::unique_ptr<Obj> build_now(const MeshArrays& a, bool triangulate, LoadRepairs* repairs) {
     const FaceFacts facts = validate(a);
     CleanFaces c;
-    clean_faces(a, facts, triangulate, report ? &report->skipped_faces : nullptr, c);
+    clean_faces(a, facts, triangulate, repairs, c);
     auto obj = std::make_unique<Obj>();
-    fill(*obj, a, c, report);
+    fill(*obj, a, c, repairs);
     return obj;
 }
 
 template <class Obj>
-void build_from_pending(Obj& obj, PendingMesh& p, BuildReport* report) {
+void build_from_pending(Obj& obj, PendingMesh& p, LoadRepairs* repairs) {
     const CleanFaces& c = pending_faces(p);
-    if (report) report->skipped_faces = p.skipped_faces;
-    fill(obj, p.arrays, c, report, &p.arrays.points);
+    if (repairs) *repairs += p.repairs;
+    fill(obj, p.arrays, c, repairs, &p.arrays.points);
 }
 
 }  // namespace
 
-std::unique_ptr<TriangleMeshObject> build_triangle_mesh(const MeshArrays& a, BuildReport* report) {
-    return build_now<TriangleMeshObject>(a, true, report);
+std::unique_ptr<TriangleMeshObject> build_triangle_mesh(const MeshArrays& a, LoadRepairs* repairs) {
+    return build_now<TriangleMeshObject>(a, true, repairs);
 }
 
-std::unique_ptr<PolyMeshObject> build_poly_mesh(const MeshArrays& a, BuildReport* report) {
-    return build_now<PolyMeshObject>(a, false, report);
+std::unique_ptr<PolyMeshObject> build_poly_mesh(const MeshArrays& a, LoadRepairs* repairs) {
+    return build_now<PolyMeshObject>(a, false, repairs);
 }
 
-std::unique_ptr<DataObject> build_mesh(const MeshArrays& a, bool force_triangles, BuildReport* report) {
-    if (force_triangles || a.all_triangles()) return build_triangle_mesh(a, report);
-    return build_poly_mesh(a, report);
+std::unique_ptr<DataObject> build_mesh(const MeshArrays& a, bool force_triangles, LoadRepairs* repairs) {
+    if (force_triangles || a.all_triangles()) return build_triangle_mesh(a, repairs);
+    return build_poly_mesh(a, repairs);
 }
 
 std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangles, std::string path, std::string plugin,
-                                              const std::optional<FaceFacts>& known) {
+                                              const std::optional<FaceFacts>& known, const LoadRepairs& by_reader) {
     auto p = std::make_shared<PendingMesh>();
+    p->repairs = by_reader;
     p->facts = validate(a, known);
     p->triangulate = force_triangles || p->facts.triangles;
     p->arrays = std::move(a);
@@ -331,19 +343,19 @@ std::unique_ptr<DataObject> make_pending_mesh(MeshArrays&& a, bool force_triangl
 }
 
 const CleanFaces& pending_faces(PendingMesh& p) {
-    if (!p.faces) clean_faces(p.arrays, p.facts, p.triangulate, &p.skipped_faces, p.faces.emplace());
+    if (!p.faces) clean_faces(p.arrays, p.facts, p.triangulate, &p.repairs, p.faces.emplace());
     return *p.faces;
 }
 
-void build_pending_mesh(TriangleMeshObject& obj, PendingMesh& p, BuildReport* report) { build_from_pending(obj, p, report); }
-void build_pending_mesh(PolyMeshObject& obj, PendingMesh& p, BuildReport* report) { build_from_pending(obj, p, report); }
+void build_pending_mesh(TriangleMeshObject& obj, PendingMesh& p, LoadRepairs* repairs) { build_from_pending(obj, p, repairs); }
+void build_pending_mesh(PolyMeshObject& obj, PendingMesh& p, LoadRepairs* repairs) { build_from_pending(obj, p, repairs); }
 
 namespace {
 
 // Pending: the file's points and the faces the mesh will have, which is
 // what the built mesh's source arrays hold.
 template <class Obj>
-MeshArrays source_geometry_of(const Obj& obj) {
+MeshArrays geometry_of(const Obj& obj, bool source_indices) {
     MeshArrays a;
     auto of_file = [&](PendingMesh& p) {
         const CleanFaces& c = pending_faces(p);
@@ -353,14 +365,15 @@ MeshArrays source_geometry_of(const Obj& obj) {
         a.face_indices.assign(c.corners, c.corners + c.n_corners());
     };
     if (obj.with_pending(of_file)) return a;
-    a = arrays_of(obj, true);
-    return {std::move(a.points), std::move(a.face_offsets), std::move(a.face_indices), {}, {}, {}, {}, {}};
+    return arrays_of(obj, source_indices, true);
 }
 
 }  // namespace
 
-MeshArrays to_source_geometry(const TriangleMeshObject& m) { return source_geometry_of(m); }
-MeshArrays to_source_geometry(const PolyMeshObject& m) { return source_geometry_of(m); }
+MeshArrays to_geometry(const TriangleMeshObject& m) { return geometry_of(m, false); }
+MeshArrays to_geometry(const PolyMeshObject& m) { return geometry_of(m, false); }
+MeshArrays to_source_geometry(const TriangleMeshObject& m) { return geometry_of(m, true); }
+MeshArrays to_source_geometry(const PolyMeshObject& m) { return geometry_of(m, true); }
 MeshArrays to_arrays(const TriangleMeshObject& m) { return arrays_of(m, false); }
 MeshArrays to_arrays(const PolyMeshObject& m) { return arrays_of(m, false); }
 MeshArrays to_source_arrays(const TriangleMeshObject& m) { return arrays_of(m, true); }

@@ -14,6 +14,7 @@ namespace {
 struct EdgeUse {
     uint64_t key;   // (min << 32) | max
     uint32_t face;
+    bool ascending;  // the face runs the edge from min to max
 };
 
 uint64_t edge_key(uint32_t a, uint32_t b) { return (uint64_t(std::min(a, b)) << 32) | std::max(a, b); }
@@ -43,7 +44,7 @@ MeshInfo compute_mesh_info(const MeshArrays& a) {
         size_t n = a.face_offsets[f + 1] - a.face_offsets[f];
         for (size_t k = 0; k < n; ++k) {
             referenced[idx[k]] = 1;
-            uses.push_back({edge_key(idx[k], idx[(k + 1) % n]), uint32_t(f)});
+            uses.push_back({edge_key(idx[k], idx[(k + 1) % n]), uint32_t(f), idx[k] < idx[(k + 1) % n]});
         }
         for (size_t k = 1; k + 1 < n; ++k) {
             const double *p0 = P(idx[0]), *p1 = P(idx[k]), *p2 = P(idx[k + 1]);
@@ -61,7 +62,7 @@ MeshInfo compute_mesh_info(const MeshArrays& a) {
         return x.key != y.key ? x.key < y.key : x.face < y.face;
     });
     UnionFind faces(nf), boundary(nv);
-    std::vector<uint8_t> on_boundary(nv, 0);
+    std::vector<uint8_t> on_boundary(nv, 0), misoriented(nv, 0);
     size_t boundary_edges = 0;
     // Per-vertex fans: faces around a vertex joined through edges at that
     // vertex. Collect (vertex, face_a, face_b) joins, then count fans.
@@ -79,6 +80,7 @@ MeshInfo compute_mesh_info(const MeshArrays& a) {
         }
         if (count > 2) ++info.non_manifold_edges;
         for (size_t k = i + 1; k < j; ++k) faces.unite(uses[i].face, uses[k].face);
+        if (count == 2 && uses[i].ascending == uses[i + 1].ascending) misoriented[v0] = misoriented[v1] = 1;
         if (count == 2) {
             fan_joins.push_back({v0, uses[i].face, uses[i + 1].face});
             fan_joins.push_back({v1, uses[i].face, uses[i + 1].face});
@@ -138,7 +140,7 @@ MeshInfo compute_mesh_info(const MeshArrays& a) {
             i = j;
         }
     }
-    for (size_t v = 0; v < nv; ++v) info.non_manifold_vertices += fans[v] > 1;
+    for (size_t v = 0; v < nv; ++v) info.non_manifold_vertices += fans[v] > 1 || misoriented[v];
 
     const bool manifold = info.non_manifold_edges == 0 && info.non_manifold_vertices == 0;
     if (manifold && boundary_edges == 0 && nf > 0) info.volume = std::abs(volume6) / 6.0;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "openflipper/types/load_repairs.h"
 #include "openflipper/types/mesh_arrays.h"
 
 namespace of {
@@ -20,8 +21,12 @@ struct MeshInfo {
     size_t boundary_loops = 0;       // connected sets of boundary edges
     std::optional<int> genus;        // from the Euler characteristic; manifold meshes only
     size_t non_manifold_edges = 0;   // edges with more than two faces
-    size_t non_manifold_vertices = 0;  // vertices whose faces form more than one fan
+    // Vertices whose faces do not form one consistently oriented fan (more
+    // than one fan, or two faces running an edge at it the same way): what
+    // a halfedge mesh cannot hold without copying the vertex.
+    size_t non_manifold_vertices = 0;
     size_t unreferenced_vertices = 0;
+    LoadRepairs load_repairs;  // of a mesh object: what its load repaired (mesh_object_info.h)
 };
 
 // a.face_indices must be < a.n_vertices(). O((V + F) log F).

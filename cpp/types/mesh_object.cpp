@@ -30,7 +30,7 @@ MeshObject<M>::~MeshObject() = default;
 template <class M>
 void MeshObject<M>::build_pending() const {
     if (builder_.load() == std::this_thread::get_id()) return;  // mesh() within the build itself
-    BuildReport report;
+    LoadRepairs repairs;
     std::shared_ptr<PendingMesh> built;
     {
         std::lock_guard lock(build_mutex_);
@@ -40,18 +40,23 @@ void MeshObject<M>::build_pending() const {
             const MeshObject* o;
             ~Done() { o->builder_.store(std::thread::id{}); }
         } done{this};
-        build_pending_mesh(const_cast<MeshObject&>(*this), *pending_, &report);
+        build_pending_mesh(const_cast<MeshObject&>(*this), *pending_, &repairs);
+        load_repairs_ = repairs;
         built = std::move(pending_);
         pending_flag_.store(false, std::memory_order_release);
     }
     // Logged after the lock: a log sink may wait for Python's GIL, whose
     // holder may be waiting for this lock.
-    if (report.duplicated_vertices)
-        Logger::instance().warning(built->plugin, built->path + ": non-manifold input, " + std::to_string(report.duplicated_vertices) +
-                                                      " vertices duplicated to keep the mesh manifold");
-    if (report.skipped_faces)
-        Logger::instance().warning(built->plugin, built->path + ": " + std::to_string(report.skipped_faces) +
-                                                      " degenerate faces (fewer than 3 distinct vertices) skipped");
+    if (repairs.any())
+        Logger::instance().warning(built->plugin, built->path + ": repaired while building the mesh (info()['load_repairs']): " +
+                                                      describe(repairs));
+}
+
+template <class M>
+LoadRepairs MeshObject<M>::load_repairs() const {
+    LoadRepairs r;
+    if (with_pending([&](PendingMesh& p) { pending_faces(p), r = p.repairs; })) return r;
+    return load_repairs_;
 }
 
 template <class M>
@@ -93,6 +98,7 @@ std::unique_ptr<DataObject> MeshObject<M>::clone() const {
     // OpenMesh's assignment copies connectivity and every property; the
     // property handles are the same because they were added in the same order.
     *copy->mesh_ = mesh();
+    copy->load_repairs_ = load_repairs();  // once built
     return copy;
 }
 

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "openflipper/core/data_object.h"
+#include "openflipper/types/load_repairs.h"
 #include "openflipper/types/mesh_traits.h"
 
 namespace of {
@@ -56,6 +57,10 @@ public:
     // will have them (degenerate ones dropped). The vertex count is not:
     // the build may split non-manifold vertices.
     size_t n_faces() const;
+    // What reading the file repaired (load_repairs.h): for a pending mesh,
+    // what the reader and the faces' cleaning did (the vertices the build
+    // will split are known once it ran); zero for a mesh not read from a file.
+    LoadRepairs load_repairs() const;
     // Runs f on the pending arrays, under the build lock, and returns true;
     // false, without calling f, once the mesh is built.
     template <class F>
@@ -128,6 +133,7 @@ private:
     mutable std::shared_ptr<PendingMesh> pending_;
     mutable std::atomic<bool> pending_flag_{false};
     mutable std::atomic<std::thread::id> builder_{};
+    mutable LoadRepairs load_repairs_;  // set by the build, under its lock
 };
 
 using TriangleMeshObject = MeshObject<TriMesh>;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "openflipper/types/face_clean.h"
+#include "openflipper/types/load_repairs.h"
 #include "openflipper/types/mesh_arrays.h"
 
 namespace of {
@@ -17,7 +18,7 @@ struct PendingMesh {
     std::string path, plugin;  // for the build's warnings
     FaceFacts facts;                  // of arrays' faces, found at load
     std::optional<CleanFaces> faces;  // the faces the mesh will have, made on first need (a view when clean)
-    size_t skipped_faces = 0;         // degenerate faces clean_faces dropped
+    LoadRepairs repairs;              // the reader's, then clean_faces' once faces is made
 };
 
 }  // namespace of

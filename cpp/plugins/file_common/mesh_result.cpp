@@ -15,12 +15,13 @@ std::unique_ptr<PointCloudObject> point_cloud_from_arrays(MeshArrays&& a) {
 }
 
 std::unique_ptr<DataObject> make_mesh_object(MeshArrays&& a, const FileOptions& opts, const std::string& path,
-                                             const std::string& plugin, const std::optional<FaceFacts>& known) {
+                                             const std::string& plugin, const std::optional<FaceFacts>& known,
+                                             const LoadRepairs& by_reader) {
     if (a.n_vertices() == 0) throw FileFormatError(path, "", "no vertices");
     if (opts.prefer_type == "PointCloud") return point_cloud_from_arrays(std::move(a));
     try {
         // Built on first use; its warnings (split vertices, skipped faces) come then.
-        return make_pending_mesh(std::move(a), opts.force_triangles, path, plugin, known);
+        return make_pending_mesh(std::move(a), opts.force_triangles, path, plugin, known, by_reader);
     } catch (const InvalidInput& e) {
         throw FileFormatError(path, "", e.what());
     }

@@ -12,30 +12,35 @@
 #include "openflipper/core/file_format_registry.h"
 #include "openflipper/plugins/file_common/mapped_file.h"
 #include "openflipper/types/face_clean.h"
+#include "openflipper/types/load_repairs.h"
 #include "openflipper/types/mesh_arrays.h"
 #include "openflipper/types/point_cloud.h"
 
 namespace of::io {
 
 // Throws FileFormatError when the arrays have no vertices or bad indices.
-// known: the faces' facts when the reader found them while parsing.
+// known: the faces' facts when the reader found them while parsing;
+// by_reader: what the reader repaired (faces of fewer than 3 vertices it skipped).
 std::unique_ptr<DataObject> make_mesh_object(MeshArrays&& a, const FileOptions& opts, const std::string& path,
-                                             const std::string& plugin, const std::optional<FaceFacts>& known = std::nullopt);
+                                             const std::string& plugin, const std::optional<FaceFacts>& known = std::nullopt,
+                                             const LoadRepairs& by_reader = {});
 
 // A mesh parsed by Reader (made on the mapped file; parse() gives the
-// arrays, face_facts() what it learnt of the faces), made into its object
-// once the file is unmapped.
+// arrays, face_facts() what it learnt of the faces, short_faces() the
+// faces it skipped), made into its object once the file is unmapped.
 template <class Reader>
 std::unique_ptr<DataObject> read_mapped_mesh(const std::string& path, const FileOptions& opts, const std::string& plugin) {
     MeshArrays a;
     std::optional<FaceFacts> facts;
+    LoadRepairs repairs;
     {
         const MappedFile file(path);
         Reader reader(file);
         a = reader.parse();
         facts = reader.face_facts();
+        repairs.dropped_faces = reader.short_faces();
     }
-    return make_mesh_object(std::move(a), opts, path, plugin, facts);
+    return make_mesh_object(std::move(a), opts, path, plugin, facts, repairs);
 }
 
 // The vertices (with normals and colors) of a as a point cloud.

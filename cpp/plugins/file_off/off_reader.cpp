@@ -22,6 +22,7 @@ public:
 
     // What the parallel records found of the faces (after parse).
     const std::optional<FaceFacts>& face_facts() const { return facts_; }
+    size_t short_faces() const { return short_faces_; }
 
     MeshArrays parse() {
         p_ = begin_ + check_text_encoding(path_, begin_, size_t(end_ - begin_));

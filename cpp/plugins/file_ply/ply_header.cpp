@@ -57,6 +57,13 @@ bool parse_type(std::string_view s, PlyType& t) {
     return false;
 }
 
+// The words a PLY header line may start with.
+bool is_keyword(std::string_view w) {
+    for (const char* k : {"ply", "format", "comment", "obj_info", "element", "property", "end_header"})
+        if (w == k) return true;
+    return false;
+}
+
 // Splits one header line into blank-separated words.
 std::vector<std::string_view> words(const char* p, const char* eol) {
     std::vector<std::string_view> w;
@@ -122,6 +129,12 @@ PlyHeader parse_ply_header(const std::string& path, const char* data, size_t siz
                 fail("malformed property line");
             }
             h.elements.back().properties.push_back(std::move(prop));
+        } else if (h.elements.empty() && !is_keyword(w[0])) {
+            if (h.stray_lines++ == 0) {
+                h.first_stray.assign(p, size_t(eol - p));
+                h.first_stray = h.first_stray.substr(0, 80);
+                h.first_stray_line = size_t(line) + 1;
+            }
         } else {
             fail("unexpected header line starting with '" + std::string(w[0]).substr(0, 40) + "'");
         }

@@ -31,6 +31,12 @@ struct PlyHeader {
     PlyFormat format = PlyFormat::Ascii;
     std::vector<PlyElement> elements;
     size_t data_offset = 0;  // first byte after "end_header\n"
+    // Lines before the first element that start with no PLY keyword, read
+    // as comments (Blender 2.4x writes "Created by Blender3D 247 ..."): how
+    // many, and the first with its line number, for the reader's warning.
+    size_t stray_lines = 0;
+    std::string first_stray;
+    size_t first_stray_line = 0;
 
     const PlyElement* find(const std::string& element) const;
 };

@@ -17,6 +17,12 @@ struct Parsed {
 Parsed parse(const std::string& path) {
     MappedFile file(path);
     const PlyHeader h = parse_ply_header(path, file.data(), file.size());
+    if (h.stray_lines)
+        Logger::instance().warning("file_ply", path + ":line " + std::to_string(h.first_stray_line) + ": " +
+                                                   std::to_string(h.stray_lines) +
+                                                   (h.stray_lines == 1 ? " header line" : " header lines") +
+                                                   " with no PLY keyword before the first element read as comments "
+                                                   "(as Blender 2.4x writes them), the first: '" + h.first_stray + "'");
     const PlyElement* v = h.find("vertex");
     if (!v) fail_file(path, "no vertex element in the PLY header");
     if (v->find("x") < 0 || v->find("y") < 0 || v->find("z") < 0) fail_file(path, "vertex element lacks x, y or z");
@@ -43,7 +49,9 @@ std::unique_ptr<DataObject> read_ply(const std::string& path, const FileOptions&
                                                    " face(s) with fewer than 3 vertices skipped");
     if (r.has_faces && opts.prefer_type != "PointCloud") {
         if (data.mesh.face_offsets.size() == 1) data.mesh.face_offsets.clear();
-        return make_mesh_object(std::move(data.mesh), opts, path, "file_ply", data.face_facts);
+        LoadRepairs repairs;
+        repairs.dropped_faces = data.short_faces;
+        return make_mesh_object(std::move(data.mesh), opts, path, "file_ply", data.face_facts, repairs);
     }
     auto pc = point_cloud_from_arrays(std::move(data.mesh));
     pc->radii = std::move(data.radii);

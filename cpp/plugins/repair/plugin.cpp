@@ -17,11 +17,11 @@ using namespace of;
 template <class Obj>
 size_t rebuild(Obj& work, MeshArrays& a) {
     a.vertex_normals.clear();  // stale after merging or flipping: recomputed from the faces
-    BuildReport report;
+    LoadRepairs report;
     // work takes the new mesh's storage (no copy); the temporary takes the old.
     if constexpr (std::is_same_v<Obj, TriangleMeshObject>) work.swap_data(*build_triangle_mesh(a, &report));
     else work.swap_data(*build_poly_mesh(a, &report));
-    return report.duplicated_vertices;
+    return report.split_vertices;
 }
 
 Value merge_duplicates(FunctionCall& c) {
