@@ -15,7 +15,7 @@ The fastest of --repeat loads runs on a warm heap: from the second load on,
 the raw read gets its buffer back from malloc already faulted in (igea_loop.ply:
 2 ms, against 12 ms for its first read; files over 32 MB are mapped afresh
 each time), and our readers get their big arrays back from recycled_blocks
-(cpp/types/recycled_blocks.h). `x raw cold` compares first loads instead
+(cpp/memory/recycled_blocks.h). `x raw cold` compares first loads instead
 (the load a script does once): the median over --cold fresh processes, each
 warmed up on the small file only, of our first scene.load and of the first
 raw read. The memory column counts the blocks kept for reuse.

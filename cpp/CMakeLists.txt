@@ -1,7 +1,8 @@
-# Module libraries, in dependency order: core <- types <- scenegraph <- render, types <- selection.
+# Module libraries, in dependency order: core <- types <- scenegraph <- render, types <- selection;
+# memory (big-array memory) stands alone, used by types and the file readers.
 # OF_SKIP_MODULES (a ;-list, for development builds) leaves modules out.
 set(OF_SKIP_MODULES "" CACHE STRING "modules and plug-ins to leave out of this build")
-foreach(module core types scenegraph render selection)
+foreach(module core memory types scenegraph render selection)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt AND NOT module IN_LIST OF_SKIP_MODULES)
     add_subdirectory(${module})
   endif()

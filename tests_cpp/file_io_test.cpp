@@ -22,7 +22,7 @@
 #include "openflipper/types/mesh_build.h"
 #include "openflipper/types/mesh_object.h"
 #include "openflipper/types/point_cloud.h"
-#include "openflipper/types/recycled_blocks.h"
+#include "openflipper/memory/recycled_blocks.h"
 
 namespace fs = std::filesystem;
 using namespace of;
@@ -1367,11 +1367,11 @@ TEST_F(FileIO, RecycledBlocksDoNotShowThroughLoads) {
         std::vector<std::pair<void*, size_t>> blocks;
         for (size_t mib : {2, 2, 4, 4, 6, 8, 10, 12, 16, 24}) {
             const size_t bytes = mib << 20;
-            void* p = recycled_blocks::take(bytes);
+            void* p = memory::recycled_blocks::take(bytes);
             std::memset(p, 0xAB, bytes);
             blocks.emplace_back(p, bytes);
         }
-        for (auto [p, bytes] : blocks) recycled_blocks::give_back(p, bytes);
+        for (auto [p, bytes] : blocks) memory::recycled_blocks::give_back(p, bytes);
     };
     TextGrid spec;
     spec.w = 300, spec.h = 300, spec.quads = false;  // 178,802 triangles: 2.1 MB of face indices

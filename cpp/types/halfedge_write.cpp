@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "openflipper/types/huge_pages.h"
+#include "openflipper/memory/huge_pages.h"
 #include "openflipper/types/parallel_chunks.h"
 
 namespace of {
@@ -51,7 +51,7 @@ Vec newell_normal(const Vec* pts, const uint32_t* k, uint32_t n) {
 template <class Mesh, class Handle>
 void advise_property(Mesh& mesh, Handle h, size_t n) {
     auto& v = mesh.property(h).data_vector();
-    advise_huge_pages(v.data(), n * sizeof(*v.data()));
+    memory::advise_huge_pages(v.data(), n * sizeof(*v.data()));
 }
 
 }  // namespace
@@ -71,11 +71,11 @@ void resize_on_huge_pages(Mesh& mesh, size_t nv, size_t ne, size_t nf) {
     mesh.resize(nv, std::max<size_t>(ne0, std::min<size_t>(ne, 1)), std::max<size_t>(nf0, std::min<size_t>(nf, 1)));
     if (ne > ne0) {
         auto* e = &mesh.edge(EH(0));
-        advise_huge_pages(e + ne0, (ne - ne0) * sizeof(*e));
+        memory::advise_huge_pages(e + ne0, (ne - ne0) * sizeof(*e));
     }
     if (nf > nf0) {
         auto* f = &mesh.face(FH(0));
-        advise_huge_pages(f + nf0, (nf - nf0) * sizeof(*f));
+        memory::advise_huge_pages(f + nf0, (nf - nf0) * sizeof(*f));
     }
     mesh.resize(nv, ne, nf);
 }

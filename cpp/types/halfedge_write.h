@@ -16,8 +16,8 @@ namespace of {
 // mesh.resize(nv, ne, nf) (no count may shrink), with transparent huge
 // pages asked for before the new storage is first written: the items' own
 // arrays (edges and faces; vertices are 4 bytes each) and the normal and
-// status properties. Fresh memory faulted in 4 KiB at a time was a third
-// of a 1M-triangle build.
+// status properties: fresh memory faulted in 4 KiB at a time is a large
+// part of a big build.
 template <class Mesh>
 void resize_on_huge_pages(Mesh& mesh, size_t nv, size_t ne, size_t nf);
 

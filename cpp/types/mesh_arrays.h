@@ -4,13 +4,14 @@
 #include <cstdint>
 #include <vector>
 
-#include "openflipper/types/array_allocator.h"
+#include "openflipper/memory/uninitialized_allocator.h"
 #include "openflipper/types/point_buffer.h"
 
 namespace of {
 
-// Face indices and offsets: resize(n) does not zero; big blocks are recycled.
-using IndexBuffer = std::vector<uint32_t, ArrayAllocator<uint32_t>>;
+// Face indices and offsets: resize(n) leaves them unset for the reader to
+// write; big blocks are recycled (memory/uninitialized_allocator.h).
+using IndexBuffer = memory::UninitializedVector<uint32_t>;
 
 struct MeshArrays {
     PointBuffer points;                  // 3 per vertex

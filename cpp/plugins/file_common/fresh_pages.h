@@ -1,22 +1,35 @@
 #pragma once
 // Fresh output memory for readers: a reader's big arrays are new, and are
-// best on huge pages and faulted in by all threads (huge_pages.h).
+// best on huge pages and faulted in by all threads (memory/huge_pages.h).
 // reserve_fresh and resize_fresh do both for a vector's new storage;
 // grow_points_fresh only advises.
+#include <algorithm>
 #include <cstddef>
 
-#include "openflipper/types/huge_pages.h"
+#include "openflipper/memory/huge_pages.h"
+#include "openflipper/types/parallel_chunks.h"
 #include "openflipper/types/point_buffer.h"
 
 namespace of::io {
 
-// v.reserve(n), the new storage on huge pages and faulted in by all
-// threads, so that the kernel's zeroing of fresh pages is shared too (a
-// 4 KiB fault at a time on one thread costs more than the parse).
+// prefault_pages over [p, p + bytes) by all threads, a huge page at a
+// time, so that the kernel's zeroing of fresh pages is shared too (one
+// thread taking every fault costs more than the parse). Below two huge
+// pages: nothing.
+inline void prefault_in_parallel(const void* p, size_t bytes) {
+    constexpr size_t kUnit = memory::kHugePage;
+    if (bytes < 2 * kUnit) return;
+    const char* c = static_cast<const char*>(p);
+    detail::parallel_chunks(bytes / kUnit + 1, 1, 1, [&](size_t, size_t b, size_t e) {
+        memory::prefault_pages(c + b * kUnit, std::min(bytes, e * kUnit) - std::min(bytes, b * kUnit));
+    });
+}
+
+// v.reserve(n), the new storage on huge pages and faulted in by all threads.
 template <class V>
 void reserve_fresh(V& v, size_t n) {
     v.reserve(n);
-    advise_huge_pages(v.data(), n * sizeof(*v.data()));
+    memory::advise_huge_pages(v.data(), n * sizeof(*v.data()));
     prefault_in_parallel(v.data(), n * sizeof(*v.data()));
 }
 
@@ -29,13 +42,13 @@ void resize_fresh(V& v, size_t n) {
 }
 
 // points grown by n vertices, on huge pages and left unset (PointBuffer
-// does not zero them): the reader writes every one. Not prefaulted: two
-// threads faulting the points in cost more faults than the parse's own
-// first writes (4.5k against 2k for igea_loop.ply).
+// does not zero them): the reader writes every one. Not prefaulted: the
+// parse's own first writes fault the points in with fewer faults than two
+// threads prefaulting them would take.
 inline void grow_points_fresh(PointBuffer& points, size_t n) {
     const size_t old = points.size() / 3;
     points.reserve(3 * (old + n));
-    advise_huge_pages(points.points().data() + old, n * sizeof(PointBuffer::Point));
+    memory::advise_huge_pages(points.points().data() + old, n * sizeof(PointBuffer::Point));
     points.resize(3 * (old + n));
 }
 

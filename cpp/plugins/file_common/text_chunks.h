@@ -27,8 +27,7 @@ namespace of::io {
 constexpr size_t kMinTextChunk = OF_IO_MIN_TEXT_CHUNK;
 
 // How many runs to cut a text of `bytes` bytes into (a few per thread, so a
-// thread slowed by other work does not hold up the rest: 4 per thread was
-// 1-2 ms faster than 2 or 1 on the 43 MB igea_loop.obj with 2 cores).
+// thread slowed by other work does not hold up the rest).
 inline size_t text_chunk_count(size_t bytes) { return of::detail::chunk_count(bytes, kMinTextChunk, 4); }
 
 // Cuts [begin, end) into `chunks` runs of whole lines: run c is

@@ -31,7 +31,7 @@ int color_component(const std::string& n) {
 template <class V, class T>
 void fresh(V& v, size_t n, T value) {
     v.reserve(n);
-    advise_huge_pages(v.data(), n * sizeof(T));
+    memory::advise_huge_pages(v.data(), n * sizeof(T));
     v.assign(n, value);
 }
 

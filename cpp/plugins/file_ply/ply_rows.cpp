@@ -99,7 +99,7 @@ bool triangle_chunk(const char* rows, size_t b, size_t e, uint32_t nv, uint32_t*
         if constexpr (Big == (__BYTE_ORDER__ == __ORDER_BIG_ENDIAN__)) {
             // A row as 16 bytes: its 3 indices and 4 bytes of the next row, whose store overwrites that
             // lane; so never the chunk's last row (the next chunk's first index, or the file's end).
-            // 1.39 ms instead of 1.75 for igea's 1M faces on one thread (memcpy of the bytes: 1.20).
+            // One load and one range check per row instead of three (bench/bench_io.py).
             using U4 = uint32_t __attribute__((vector_size(16)));
             const U4 limit = {nv, nv, nv, nv};
             U4 over = {0, 0, 0, 0}, eq = {0, 0, 0, 0};

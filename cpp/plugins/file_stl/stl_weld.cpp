@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "openflipper/plugins/file_common/binary_reader.h"
+#include "openflipper/memory/uninitialized_allocator.h"
 #include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/types/parallel_chunks.h"
 
@@ -14,8 +15,7 @@
 // depend on the thread count: one table over all corners misses the cache
 // on nearly every lookup (a 1M-triangle mesh: ~540k points, tables of
 // 8+ MB), so the corners are split by hash into kParts partitions whose
-// tables fit the L2 cache (64 partitions: ~0.5 MB tables for that mesh,
-// ~10% faster than 128 or 256 partitions, whose scatter in 1 writes to
+// tables fit the L2 cache (more partitions scatter step 1's writes to
 // more places at once).
 //  1. per chunk of corners: each corner's partition, and the chunk's
 //     corners copied into its own range of `keys` grouped by partition
@@ -75,11 +75,11 @@ struct Key {
 
 [[noreturn]] void too_many() { throw std::length_error("STL weld: more than 2^32 - 1 distinct points"); }
 
-// Storage that is written before it is read: an ArrayAllocator vector,
-// sized without a zero fill, its big blocks recycled on huge pages.
+// Storage that is written before it is read: sized without a zero fill,
+// its big blocks recycled on huge pages.
 template <class T>
-std::vector<T, ArrayAllocator<T>> scratch(size_t n) {
-    std::vector<T, ArrayAllocator<T>> v;
+memory::UninitializedVector<T> scratch(size_t n) {
+    memory::UninitializedVector<T> v;
     v.resize(n);
     return v;
 }
@@ -165,7 +165,7 @@ bool weld(size_t n, const Src& src, PointBuffer& points, IndexBuffer& indices) {
         for (size_t p = 0, s = b; p < kParts; ++p) a[p] = s, s += cnt[p];
         std::vector<size_t> w(a, a + kParts);
         src.visit(b, e, [&](size_t i, const T* v) { keys[w[part[i]]++] = Key<T>::of(v); });
-        prefault_pages(&lid[b], (e - b) * sizeof(uint32_t));  // written by all partitions in 2
+        memory::prefault_pages(&lid[b], (e - b) * sizeof(uint32_t));  // written by all partitions in 2
     });
 
     std::vector<std::vector<Key<T>>> unique(kParts);

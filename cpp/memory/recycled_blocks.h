@@ -1,17 +1,16 @@
 #pragma once
 // Big array blocks kept for reuse. A reader's arrays are new memory on
-// every load, and the kernel's zeroing of fresh pages costs as much as the
-// parse: igea_loop.ply (1M triangles) loads in 5.7-6.9 ms on fresh pages,
-// in 1.9-2.9 ms on kept ones. glibc keeps a freed block only while its heap
-// top stays under twice its mmap threshold (64 MiB at most), which one
-// 20 MB buffer does and a load's several arrays do not. So blocks of
+// every load, and the kernel zeroes every fresh page it maps, a cost of the
+// order of the parse itself (bench/bench_io.py). glibc keeps a freed block
+// only while its heap top stays under twice its mmap threshold, which one
+// big buffer may do and a load's several arrays do not. So blocks of
 // kMinBytes and more are mapped here, on 2 MiB boundaries (transparent huge
 // pages), and a freed one is kept for the next request it fits (the
-// smallest that fits, its surplus unmapped), up to kKeptBytes in all (the
-// STL weld's scratch at 1M triangles fits); the oldest go back first.
+// smallest that fits, its surplus unmapped), up to kKeptBytes in all; the
+// oldest go back first.
 #include <cstddef>
 
-namespace of::recycled_blocks {
+namespace of::memory::recycled_blocks {
 
 #if defined(__SANITIZE_ADDRESS__)
 inline constexpr bool kEnabled = false;  // AddressSanitizer checks heap blocks, not mapped ones
@@ -21,7 +20,7 @@ inline constexpr bool kEnabled = !__has_feature(address_sanitizer);
 inline constexpr bool kEnabled = true;
 #endif
 inline constexpr size_t kMinBytes = size_t(2) << 20;  // blocks are whole huge pages: at most half of one unused
-inline constexpr size_t kKeptBytes = size_t(128) << 20;
+inline constexpr size_t kKeptBytes = size_t(128) << 20;  // a 1M-triangle load's arrays and the STL weld's scratch
 
 // A block of at least bytes (>= kMinBytes); throws std::bad_alloc.
 void* take(size_t bytes);
@@ -32,4 +31,4 @@ size_t kept_bytes() noexcept;
 // Unmaps every kept block.
 void release_all() noexcept;
 
-}  // namespace of::recycled_blocks
+}  // namespace of::memory::recycled_blocks

@@ -1,4 +1,4 @@
-#include "openflipper/types/recycled_blocks.h"
+#include "openflipper/memory/recycled_blocks.h"
 
 #include <cstdint>
 #include <cstdlib>
@@ -11,7 +11,7 @@
 #include <sys/mman.h>
 #endif
 
-namespace of::recycled_blocks {
+namespace of::memory::recycled_blocks {
 
 namespace {
 
@@ -128,4 +128,4 @@ void release_all() noexcept {
     k.bytes = 0;
 }
 
-}  // namespace of::recycled_blocks
+}  // namespace of::memory::recycled_blocks

@@ -14,10 +14,10 @@
 #include <vector>
 
 #include "openflipper/types/mesh_arrays.h"
-#include "openflipper/types/recycled_blocks.h"
+#include "openflipper/memory/recycled_blocks.h"
 
 using namespace of;
-namespace rb = of::recycled_blocks;
+namespace rb = of::memory::recycled_blocks;
 
 namespace {
 
