@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <set>
 #include <unordered_map>
 
 #include "openflipper/types/parallel_chunks.h"
@@ -25,15 +26,13 @@ bool has_repeats(std::vector<uint32_t> v) {
 // are left out.
 std::vector<std::vector<size_t>> split_at_repeats(const std::vector<uint32_t>& poly) {
     std::vector<std::vector<size_t>> pieces;
-    std::vector<std::vector<uint32_t>> seen;  // each kept piece's vertices, rotated to start at the smallest
+    std::set<std::vector<uint32_t>> seen;  // each kept piece's vertices, rotated to start at the smallest
     auto emit = [&](std::vector<size_t> piece) {
         if (piece.size() < 3) return;
         std::vector<uint32_t> key;
         for (size_t i : piece) key.push_back(poly[i]);
         std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
-        if (std::find(seen.begin(), seen.end(), key) != seen.end()) return;
-        seen.push_back(std::move(key));
-        pieces.push_back(std::move(piece));
+        if (seen.insert(std::move(key)).second) pieces.push_back(std::move(piece));
     };
     std::vector<size_t> stack;
     std::unordered_map<uint32_t, size_t> depth;  // vertex -> its place on the stack
