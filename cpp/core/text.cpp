@@ -1,5 +1,6 @@
 #include "openflipper/core/text.h"
 
+#include <cstdint>
 #include <cstdio>
 
 namespace of {
@@ -26,6 +27,16 @@ size_t sequence_length(std::string_view s, size_t i) {
         return cont(i + 1) && cont(i + 2) && cont(i + 3) ? 4 : 0;
     }
     return 0;
+}
+
+// Length of the well-formed UTF-8 character at s[i] that is not a control
+// character (C0, DEL, C1), or 0.
+size_t printable_length(std::string_view s, size_t i) {
+    const size_t n = sequence_length(s, i);
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (n == 1 && (c < 0x20 || c == 0x7F)) return 0;
+    if (n == 2 && c == 0xC2 && static_cast<unsigned char>(s[i + 1]) < 0xA0) return 0;  // C1: C2 80..9F
+    return n;
 }
 
 }  // namespace
@@ -85,6 +96,26 @@ std::string python_str_literal(std::string_view s) {
         i += n;
     }
     return out + "'";
+}
+
+std::string printable_text(std::string_view text, bool keep_line_breaks) {
+    std::string out;
+    out.reserve(text.size());
+    static constexpr char kHex[] = "0123456789abcdef";
+    for (size_t i = 0; i < text.size();) {
+        if (const size_t n = printable_length(text, i)) {
+            out.append(text.data() + i, n);
+            i += n;
+            continue;
+        }
+        const char c = text[i++];
+        if (keep_line_breaks && (c == '\n' || c == '\t')) out += c;
+        else if (c == '\n') out += "\\n";
+        else if (c == '\t') out += "\\t";
+        else if (c == '\r') out += "\\r";
+        else out += {'\\', 'x', kHex[uint8_t(c) >> 4], kHex[uint8_t(c) & 15]};
+    }
+    return out;
 }
 
 }  // namespace of

@@ -192,11 +192,11 @@ std::unique_ptr<DataObject> decode(const EncodedObject& e) {
             throw InvalidInput(e.type + ": corner_texcoords must be float32 (" + std::to_string(idx.size()) + ", 2), got " + c->describe());
         a.corner_texcoords.assign(c->values<float>().begin(), c->values<float>().end());
     }
-    BuildReport report;
+    LoadRepairs repairs;
     std::unique_ptr<Obj> obj;
-    if constexpr (std::is_same_v<Obj, TriangleMeshObject>) obj = build_triangle_mesh(a, &report);
-    else obj = build_poly_mesh(a, &report);
-    if (report.duplicated_vertices || report.skipped_faces || obj->mesh().n_faces() + 1 != std::max<size_t>(off.size(), 1))
+    if constexpr (std::is_same_v<Obj, TriangleMeshObject>) obj = build_triangle_mesh(a, &repairs);
+    else obj = build_poly_mesh(a, &repairs);
+    if (repairs.any() || obj->mesh().n_faces() + 1 != std::max<size_t>(off.size(), 1))
         throw InvalidInput(e.type + ": the encoded faces do not make a clean manifold mesh (a log holds meshes as built)");
     for (auto& [name, arr] : e.arrays) {
         if (name == "points" || name == "face_offsets" || name == "face_indices" || name == "corner_texcoords") continue;
