@@ -170,14 +170,6 @@ NdArray rgba_of(const py::array& values, size_t rows, const char* what) {
     return NdArray::copy_of(out.data(), {int64_t(rows), 4});
 }
 
-// Face corners = halfedges with a face.
-template <class Mesh>
-size_t boundary_halfedges(const Mesh& mesh) {
-    size_t n = 0;
-    for (auto h : mesh.halfedges()) n += mesh.is_boundary(h);
-    return n;
-}
-
 template <class Obj>
 void bind_mesh(py::module_& m, const char* name, const char* doc) {
     using Sel = SelectionView<Obj>;
@@ -308,7 +300,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             [](std::shared_ptr<Obj> self) -> py::object {
                 auto& mesh = built(*self).mesh();
                 if (!mesh.has_halfedge_texcoords2D()) return py::none();
-                py::array_t<float> out({py::ssize_t(mesh.n_halfedges() - boundary_halfedges(mesh)), py::ssize_t(2)});
+                py::array_t<float> out({py::ssize_t(n_face_corners(mesh)), py::ssize_t(2)});
                 float* p = out.mutable_data();
                 for (auto fh : mesh.faces())
                     for (auto h : mesh.fh_range(fh)) *p++ = mesh.texcoord2D(h)[0], *p++ = mesh.texcoord2D(h)[1];
@@ -320,7 +312,7 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
             "set_corner_texcoords",
             [](Obj& o, py::array uv) {
                 auto& mesh = built(o).mesh();
-                const size_t corners = mesh.n_halfedges() - boundary_halfedges(mesh);
+                const size_t corners = n_face_corners(mesh);
                 set_array(o, "corner_texcoords", rows_of<float>(uv, corners, {2}, "corner texcoords (one row per face corner)"));
             },
             py::arg("uv"), "Copies (corners, 2) per-corner texture coordinates, in the order of corner_texcoords, into the mesh (recorded).")

@@ -72,13 +72,6 @@ size_t slot_bytes(const Slot& s) {
     return n;
 }
 
-template <class Mesh>
-size_t face_corners(const Mesh& m) {
-    size_t n = 0;
-    for (auto fh : m.faces()) n += m.valence(fh);
-    return n;
-}
-
 // Creates the arrays a mesh may lack, for an assignment.
 template <class Obj>
 void request(Obj& o, const std::string& name) {
@@ -92,7 +85,7 @@ template <class Obj>
 void assign(Obj& o, const std::string& name, const NdArray& a) {
     auto& m = o.mesh();
     if (name == "corner_texcoords") {  // kept per halfedge: copied corner by corner, in face order
-        const int64_t corners = int64_t(face_corners(m));
+        const int64_t corners = int64_t(n_face_corners(m));
         if (a.dtype != DType::Float32 || a.shape != std::vector<int64_t>{corners, 2})
             throw InvalidInput("corner_texcoords must be float32 (" + std::to_string(corners) + ", 2), got " + a.describe());
         m.request_halfedge_texcoords2D();

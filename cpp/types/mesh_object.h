@@ -155,4 +155,12 @@ PolyMeshObject* as_poly_mesh(DataObject* obj);
 const TriangleMeshObject* as_triangle_mesh(const DataObject* obj);
 const PolyMeshObject* as_poly_mesh(const DataObject* obj);
 
+// Face corners (halfedges with a face): the rows of per-corner arrays such as corner_texcoords.
+template <class Mesh>
+size_t n_face_corners(const Mesh& mesh) {
+    size_t boundary = 0;
+    for (auto h : mesh.halfedges()) boundary += mesh.is_boundary(h);
+    return mesh.n_halfedges() - boundary;
+}
+
 }  // namespace of
