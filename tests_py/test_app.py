@@ -121,7 +121,7 @@ try:
     out["python"] = {"prefix": sys.prefix, "package": of.__file__, "executable": sys.executable}
     app.window.view_size = VIEW_SIZE
     app.process_events(0.2)
-    v = app.views[0]
+    v = app.view.viewports[0]
     out["view_size"] = [v.width, v.height]
 
     # -- the viewport image, with a camera the test can reproduce headless
@@ -160,6 +160,8 @@ try:
     app.test.lasso(0, LASSO)
     out["lasso_faces"] = np.flatnonzero(mesh.selection.faces).tolist()
     out["log_after_lasso"] = scene.script_log()[-1]
+    last = scene.commands()[-1]
+    out["command_after_lasso"] = [last.label, last.args["obj"], np.asarray(last.args["indices"]).tolist()]
     app.test.lasso(0, LASSO, modifiers="ctrl")  # ctrl: the same lasso deselects
     out["faces_after_ctrl_lasso"] = int(mesh.selection.faces.sum())
 
@@ -218,13 +220,13 @@ try:
     out["primitives_with_target"] = app.window.selection_primitives
     # misuse from scripts: clear errors, nothing breaks
     errors = {}
-    for name, fn in [("view index", lambda: app.views[7]), ("layout", lambda: setattr(app.window, "layout", "triple")),
-                     ("renderer", lambda: setattr(app.views[0], "renderer", "nope")),
-                     ("draw mode", lambda: setattr(app.views[0], "draw_mode", "glow")),
-                     ("resize", lambda: app.views[0].resize(10, 10)),
+    for name, fn in [("view index", lambda: app.view.viewports[7]), ("layout", lambda: setattr(app.window, "layout", "triple")),
+                     ("renderer", lambda: setattr(app.view.viewports[0], "renderer", "nope")),
+                     ("draw mode", lambda: setattr(app.view.viewports[0], "draw_mode", "glow")),
+                     ("resize", lambda: app.view.resize(10, 10)),
                      ("tool", lambda: app.window.set_selection_tool("face", "lasso")),
                      ("toolbox", lambda: app.test.run_toolbox("decimater", "decimate", {"vertices": "-5"})),
-                     ("thread", lambda: _in_thread(lambda: app.views[0].snapshot()))]:
+                     ("thread", lambda: _in_thread(lambda: app.view.viewports[0].snapshot()))]:
         try:
             fn()
             errors[name] = None
@@ -348,8 +350,12 @@ def test_lasso_by_mouse_selects_the_faces_inside(bunny_run, data_dir):
     expected = np.flatnonzero(point_in_polygon(px, np.array(LASSO, float)))
     assert len(expected) > 200
     assert result["lasso_faces"] == expected.tolist()
-    # Logged as the explicit, replayable index list.
-    assert result["log_after_lasso"] == f"scene.plugins.selection.select_faces(obj=scene.object(1), indices={expected.tolist()})"
+    # Recorded as the explicit, replayable indices (an encoded array, not the lasso).
+    assert result["log_after_lasso"].startswith("scene.plugins.selection.select_faces(obj=scene.object(1), indices=of.array('int64', ")
+    assert result["command_after_lasso"] == ["selection.select_faces", 1, expected.tolist()]
+    replayed = of.Scene()
+    replayed.replay(["scene.load(" + repr(str(data_dir / "meshes" / "bunny.off")) + ")", result["log_after_lasso"]])
+    assert np.flatnonzero(replayed.object(1).selection.faces).tolist() == expected.tolist()
 
 
 def test_ctrl_lasso_deselects_and_clicks_toggle_the_picked_face(bunny_run):
@@ -372,7 +378,7 @@ def test_sphere_radius_by_wheel_and_click(bunny_run):
     got, kernel = result["sphere"]["got"], result["sphere"]["kernel"]
     assert len(kernel) > 3
     assert got == kernel
-    assert result["log_after_sphere"].startswith("scene.plugins.selection.select_vertices(obj=scene.object(1), indices=[")
+    assert result["log_after_sphere"].startswith("scene.plugins.selection.select_vertices(obj=scene.object(1), indices=of.array('int64', ")
 
 
 def test_toolbox_widgets_follow_the_registry(bunny_run):
@@ -457,7 +463,7 @@ try:
     # -- quad split: each viewport its own camera, renderer and draw mode
     app.window.layout = "quad"
     app.process_events(0.1)
-    views = app.views
+    views = app.view.viewports
     out["quad_sizes"] = [[v.width, v.height] for v in views]
     for v in views:
         v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
@@ -475,7 +481,15 @@ try:
     app.process_events(0.1)
     np.save(f"{tmp}/quad_window.npy", app.window.snapshot())
     out["view_origin"] = list(app.window.view_origin)
-    out["quad_rects"] = [list(v._v.window_rect()) for v in views]
+    out["quad_rects"] = [list(v.rect) for v in views]
+    # -- one model: of.app.view is an of.View like scene.view()'s, its viewports the window's
+    headless = of.Scene().view(16, 16, layout="quad")
+    out["one_model"] = {"view": type(app.view) is type(headless), "viewport": type(views[1]) is type(headless.viewports[1]),
+                        "layout": app.view.layout, "same_objects": app.view.viewports[2] is views[2],
+                        "size": [app.view.width, app.view.height]}
+    x, y, w, h = views[3].rect
+    hit, local = app.view.pick(x + w / 2, y + h / 2), views[3].pick(w / 2, h / 2)
+    out["one_model"]["pick"] = [None if p is None else p.face for p in (hit, local)]
 
     # -- menus act on the active viewport
     app.window.active_view = 0
@@ -487,7 +501,7 @@ try:
     out["menu_ortho"] = views[0].camera.is_orthographic
     app.test.menu("View/Layout: single")
     out["layout_after_menu"] = app.window.layout
-    out["views_after_single"] = len(app.views)
+    out["views_after_single"] = len(app.view.viewports)
     stale = views[3]
     try:
         stale.snapshot()
@@ -498,7 +512,7 @@ try:
     # -- the object list: rename, hide, group, delete (all logged)
     app.test.object_list_rename(mesh.id, "bunny renamed")
     app.test.object_list_check(mesh.id, "visible", False)
-    out["hidden_image_max"] = int(255 - app.views[0].snapshot()[..., :3].min())
+    out["hidden_image_max"] = int(255 - app.view.viewports[0].snapshot()[..., :3].min())
     app.test.object_list_check(mesh.id, "visible", True)
     app.test.drop_files([DROPPED])
     out["after_drop"] = [o.name for o in scene.objects]
@@ -625,6 +639,14 @@ def test_quad_window_shows_each_viewport(features_run):
         np.testing.assert_array_equal(shown, np.load(tmp / f"quad{i}.npy")[2:-2, 2:-2, :3])
 
 
+def test_the_app_view_is_the_headless_view_model(features_run):
+    _, result, _ = features_run
+    m = result["one_model"]
+    assert m["view"] and m["viewport"] and m["same_objects"] and m["layout"] == "quad"
+    assert m["size"] == [480, 360]
+    assert m["pick"][0] is not None and m["pick"][0] == m["pick"][1]
+
+
 def test_view_menus_act_on_the_active_viewport(features_run):
     _, result, _ = features_run
     assert result["menu_draw_mode"] == "wireframe+smooth"  # the menu adds a mode to the viewport's
@@ -645,7 +667,7 @@ def test_object_list_edits_are_logged(features_run):
     for line in ["scene.object(1).name = 'bunny renamed'", "scene.object(1).visible = False", "scene.object(1).visible = True",
                  "scene.set_parent(scene.object(1), scene.object(3))", "scene.remove(scene.object(2))"]:
         assert line in log, line
-    assert any(line.startswith("scene.load(") and line.endswith("3holes.off')") for line in log)
+    assert any(line.startswith("scene.load(") and line.split("  # creates ")[0].endswith("3holes.off')") for line in log)
 
 
 def test_save_as_writes_the_object_and_records_recent_files(features_run, data_dir):
@@ -711,7 +733,7 @@ def test_openflipper_app_subcommand_starts_the_app(display, tmp_path, data_dir):
     script = tmp_path / "s.py"
     script.write_text("import json, sys\nimport openflipper as of\n"
                       "json.dump({'objects': [o.name for o in of.app.scene.objects], 'layout': of.app.window.layout,\n"
-                      "           'views': len(of.app.views), 'argv': sys.argv}, open(sys.argv[1], 'w'))\n")
+                      "           'views': len(of.app.view.viewports), 'argv': sys.argv}, open(sys.argv[1], 'w'))\n")
     out = tmp_path / "out.json"
     cmd = [sys.executable, "-m", "openflipper", "app", str(data_dir / "meshes" / "bunny.off"), "--layout", "horizontal",
            "--script", str(script), "--quit", "--", str(out)]

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/function_registry.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/volume/cell_geometry.h"
 #include "openflipper/types/volume/volume_boundary.h"
@@ -104,10 +105,6 @@ std::shared_ptr<T> with_points_and_cells(py::handle P, py::handle cells, CellTyp
     return o;
 }
 
-void updated(VM& o, UpdateType t) {
-    if (o.scene()) o.scene()->updated(o.id(), t);
-}
-
 // vm.properties.<entity>: a dict-like view of one entity's properties.
 struct PropertyMap {
     std::shared_ptr<VM> obj;
@@ -131,6 +128,7 @@ struct Selection {
     std::shared_ptr<VM> obj;
 };
 
+// A writable view of a property, watched by the recorder as "property.<entity>.<name>".
 py::array property_view(const PropertyMap& m, Property& p) {
     std::vector<py::ssize_t> shape{py::ssize_t(p.count())};
     if (p.components != 1) shape.push_back(py::ssize_t(p.components));
@@ -138,8 +136,8 @@ py::array property_view(const PropertyMap& m, Property& p) {
     py::ssize_t step = py::ssize_t(dtype_size(p.dtype));
     for (size_t i = shape.size(); i-- > 0;) strides[i] = step, step *= shape[i];
     static std::byte dummy[8] = {};
-    return py::array(py::dtype(dtype_name(p.dtype)), shape, strides, p.bytes->empty() ? dummy : p.data(), owner_of(p.bytes));
-    (void)m;
+    return py::array(py::dtype(dtype_name(p.dtype)), shape, strides, p.bytes->empty() ? dummy : p.data(),
+                     watched_owner(m.obj, property_slot(m.entity, p.name), p.bytes));
 }
 
 py::dict info_dict(const VolumeInfo& i) {
@@ -163,19 +161,18 @@ void bind_volume(py::module_& m) {
         .def(
             "__setitem__",
             [](PropertyMap& pm, const std::string& name, py::array values) {
-                VM& o = live(*pm.obj);
-                const size_t n = o.entity_count(pm.entity);
-                NdArray a = to_array(values);
-                if (a.shape.empty() || a.shape.size() > 2 || size_t(a.shape[0]) != n)
-                    throw py::value_error("a " + std::string(entity_plural(pm.entity)) + " property needs " + std::to_string(n) +
-                                          " rows (shape (" + std::to_string(n) + ",) or (" + std::to_string(n) + ", k)), got " + a.describe());
-                o.properties().add(pm.entity, name, a);
-                updated(o, UpdateType::Color);
+                set_array(live(*pm.obj), property_slot(pm.entity, name), to_array(values));
             },
-            "Adds or replaces a property (copies the array).")
+            "Adds or replaces a property (copies the array; recorded).")
         .def("__delitem__", [](PropertyMap& pm, const std::string& name) {
             pm.get(name);
-            pm.obj->properties().remove(pm.entity, name);
+            if (Scene* s = pm.obj->scene()) {  // a registered function: recorded and undoable
+                py::gil_scoped_release nogil;
+                FunctionRegistry::instance().call(*s, "volume", "remove_property", {},
+                                                  {{"obj", ObjectRef{pm.obj->id()}}, {"entity", std::string(entity_plural(pm.entity))}, {"name", name}});
+            } else {
+                pm.obj->properties().remove(pm.entity, name);
+            }
         })
         .def("__contains__", [](PropertyMap& pm, const std::string& name) { return live(*pm.obj).properties().find(pm.entity, name) != nullptr; })
         .def("__len__", [](PropertyMap& pm) { return live(*pm.obj).properties().of(pm.entity).size(); })
@@ -210,7 +207,7 @@ void bind_volume(py::module_& m) {
                     py::gil_scoped_release nogil;
                     data = o.selection_data(e);
                 }
-                return bool_view(data, py::ssize_t(o.entity_count(e)), py::cast(s.obj));
+                return bool_view(data, py::ssize_t(o.entity_count(e)), watched_owner(s.obj, std::string("selection.") + entity_plural(e), s.obj));
             },
             [e](Selection& s, py::array v) {
                 VM& o = live(*s.obj);
@@ -218,9 +215,7 @@ void bind_volume(py::module_& m) {
                 py::array_t<bool, py::array::c_style | py::array::forcecast> b = v;
                 if (b.ndim() != 1 || size_t(b.shape(0)) != n)
                     throw py::value_error(std::string("the ") + entity_plural(e) + " selection needs " + std::to_string(n) + " bools");
-                uint8_t* dst = o.selection_data(e);
-                for (size_t i = 0; i < n; ++i) dst[i] = b.data()[i] ? 1 : 0;
-                updated(o, UpdateType::Selection);
+                set_array(o, std::string("selection.") + entity_plural(e), to_array(b));  // recorded as the mask itself
             });
     }
 
@@ -281,19 +276,19 @@ void bind_volume(py::module_& m) {
             "points",
             [](std::shared_ptr<VM> s) {
                 auto pts = live(*s).shared_points();
-                return view(pts->data(), {py::ssize_t(pts->size() / 3), 3}, owner_of(pts));
+                return view(pts->data(), {py::ssize_t(pts->size() / 3), 3}, watched_owner(s, "points", pts));
             },
-            "Writable (n, 3) float64 view of the vertex positions (no copy); call update(Update.GEOMETRY) after writing.")
+            "Writable (n, 3) float64 view of the vertex positions (no copy; writes are recorded); call "
+            "update(Update.GEOMETRY) after writing.")
         .def(
             "set_points",
             [](VM& o, py::object P) {
                 PointArray p = points_from(P);
                 if (p.size() != live(o).points().size())
                     throw py::value_error("points must have shape (" + std::to_string(o.n_vertices()) + ", 3)");
-                std::copy(p.begin(), p.end(), o.points().begin());
-                updated(o, UpdateType::Geometry);
+                set_array(o, "points", NdArray::copy_of(p.data(), {int64_t(o.n_vertices()), 3}));
             },
-            py::arg("points"), "Copies (n, 3) positions in and announces GEOMETRY.")
+            py::arg("points"), "Copies (n, 3) positions in and announces GEOMETRY (recorded).")
         .def_property_readonly("edges", [](VM& o) { auto e = edges_of(o); return index_view(e, e->edges, {py::ssize_t(e->n_edges()), 2}); },
                                "(e, 2) int32: each edge's from and to vertex; half-edge 2 e runs from -> to. Read-only.")
         .def_property_readonly("face_offsets", [](VM& o) { auto f = faces_of(o); return index_view(f, f->face_offsets, {py::ssize_t(f->face_offsets.size())}); },
@@ -401,7 +396,7 @@ void bind_volume(py::module_& m) {
             [](std::shared_ptr<VM> s) -> py::object {
                 auto& c = live(*s).cell_colors();
                 if (c.empty()) return py::none();
-                return view(c.data(), {py::ssize_t(c.size() / 4), 4}, py::cast(s));
+                return view(c.data(), {py::ssize_t(c.size() / 4), 4}, watched_owner(s, "cell_colors", s));
             },
             "(c, 4) float32 RGBA view of the cell colors, or None.")
         .def_property_readonly("colored_by", [](VM& o) { return live(o).colored_by(); }, "What the cell colors show ('quality:radius_ratio', ...).")
@@ -517,44 +512,6 @@ void bind_volume(py::module_& m) {
                 return index_view(cv, cv->vertices, {py::ssize_t(cv->n_cells()), 8});
             },
             "(c, 8) int32 vertex indices of the cells, read-only.");
-
-    // The encode/decode hooks for the script log's scene.add lines (serialize.py).
-    m.def(
-        "_volume_encode",
-        [](VM& o) {
-            const EncodedObject e = encode_volume_mesh(live(o));
-            py::dict arrays, attributes;
-            for (const auto& [k, a] : e.arrays) arrays[py::str(k)] = from_array(a);
-            for (const auto& [k, v] : e.attributes) attributes[py::str(k)] = from_value(std::visit([](const auto& x) { return Value(x); }, v), nullptr);
-            return py::make_tuple(e.type, arrays, attributes);
-        },
-        py::arg("obj"));
-    m.def(
-        "_volume_decode",
-        [](const std::string& type, py::dict arrays, py::dict attributes) {
-            EncodedObject e;
-            e.type = type;
-            for (auto [k, v] : arrays) e.arrays[k.cast<std::string>()] = to_array(py::array::ensure(v));
-            for (auto [k, v] : attributes) {
-                const Value x = to_value(v);
-                Scalar s;
-                std::visit([&](const auto& y) {
-                    using Y = std::decay_t<decltype(y)>;
-                    if constexpr (std::is_same_v<Y, bool> || std::is_same_v<Y, int64_t> || std::is_same_v<Y, double> ||
-                                  std::is_same_v<Y, std::string>)
-                        s = y;
-                }, x);
-                e.attributes[k.cast<std::string>()] = s;
-            }
-            std::unique_ptr<DataObject> obj;
-            try {
-                obj = decode_volume_mesh(e);
-            } catch (const InvalidInput& err) {
-                throw py::value_error(err.what());
-            }
-            return std::shared_ptr<DataObject>(std::move(obj));
-        },
-        py::arg("type"), py::arg("arrays"), py::arg("attributes"));
 }
 
 }  // namespace of::py_bind

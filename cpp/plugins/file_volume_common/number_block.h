@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "openflipper/types/array_allocator.h"
+#include "openflipper/memory/uninitialized_allocator.h"
 
 namespace of::io {
 
 template <class T>
-using NumberArray = std::vector<T, ArrayAllocator<T>>;
+using NumberArray = std::vector<T, memory::UninitializedAllocator<T>>;
 
 // How the tokens of a block are separated.
 struct NumberSyntax {

@@ -134,6 +134,18 @@ Value clear_colors(FunctionCall& c) {
     return ObjectRef{vm.id()};
 }
 
+Value remove_property(FunctionCall& c) {
+    VolumeMeshObject& vm = volume_arg(c, "volume.remove_property");
+    const Entity e = parse_entity(c.get_string("entity"));
+    const std::string name = c.get_string("name");
+    if (!vm.properties().find(e, name))
+        throw InvalidInput("volume.remove_property: no " + std::string(entity_plural(e)) + " property '" + name + "'");
+    // A property is no view-state part: the undo step keeps a copy of the mesh.
+    c.scene.backups().apply(vm, "volume.remove_property", UpdateType::All,
+                            [&](DataObject& work) { static_cast<VolumeMeshObject&>(work).properties().remove(e, name); });
+    return ObjectRef{vm.id()};
+}
+
 Value quality(FunctionCall& c) {
     const VolumeMeshObject& vm = volume_arg(c, "volume.quality");
     const Quality q = measure_arg(c, vm);
@@ -198,6 +210,11 @@ void init(PluginContext& ctx) {
                            param("min", ValueType::Double, "value shown darkest"), param("max", ValueType::Double, "value shown brightest")},
                           color_by_property));
     ctx.add_function(spec("clear_colors", "Removes the cell colors. Undoable.", {}, clear_colors));
+    ctx.add_function(spec("remove_property", "Removes a property of one entity kind (del vm.properties.cells[name] calls it). Undoable.",
+                          {required_param("entity", ValueType::String, "entity plural: vertices, edges, faces, cells, ...")
+                               .one_of({"vertices", "edges", "halfedges", "faces", "halffaces", "cells", "mesh", "surface_elements"}),
+                           required_param("name", ValueType::String, "property name")},
+                          remove_property));
     ctx.add_function(spec("quality",
                           "Statistics of a cell quality measure: min, mean, max over the cells it applies to (and how many "
                           "fall below threshold, when given).",

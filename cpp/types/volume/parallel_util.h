@@ -56,7 +56,7 @@ int64_t exclusive_scan(size_t n, Value&& value, IndexArray& out) {
 // Moving make(i) rather than i lets a pass over a key's items read them in
 // a row instead of jumping through the input.
 template <class T, class Key, class Make>
-void bucket_values(size_t n, size_t n_keys, Key&& key, Make&& make, IndexArray& start, std::vector<T, ArrayAllocator<T>>& out) {
+void bucket_values(size_t n, size_t n_keys, Key&& key, Make&& make, IndexArray& start, std::vector<T, memory::UninitializedAllocator<T>>& out) {
     // At most 2 counters per item in all (meshes with few items per key get fewer chunks).
     const size_t chunks = std::max<size_t>(1, std::min(of::detail::chunk_count(n, 1 << 15, 2), 2 * n / std::max<size_t>(n_keys, 1)));
     const auto chunk_of = [&](size_t c) { return std::pair{n * c / chunks, n * (c + 1) / chunks}; };

@@ -209,15 +209,43 @@ std::unique_ptr<DataObject> decode_volume_mesh(const EncodedObject& e) {
 std::vector<ArraySlot> volume_array_slots(VolumeMeshObject& vm) {
     std::vector<ArraySlot> slots;
     slots.push_back({"points", vm.points().data(), DType::Float64, {int64_t(vm.n_vertices()), 3}, UpdateType::Geometry});
-    for (Entity e : kSelectable)
-        slots.push_back({std::string("selection.") + entity_plural(e), vm.selection_data(e), DType::Bool,
-                         {int64_t(vm.entity_count(e))}, UpdateType::Selection});
+    // Edge and face masks only once sized: listing the slots builds no topology.
+    for (Entity e : kSelectable) {
+        const bool sized = e == Entity::Vertex || e == Entity::Cell || !vm.selection_mask(e).empty();
+        if (sized)
+            slots.push_back({std::string("selection.") + entity_plural(e), vm.selection_data(e), DType::Bool,
+                             {int64_t(vm.entity_count(e))}, UpdateType::Selection});
+    }
     if (!vm.cell_colors().empty())
         slots.push_back({"cell_colors", vm.cell_colors().data(), DType::Float32, {int64_t(vm.n_cells()), 4}, UpdateType::Color});
+    for (int i = 0; i < kEntityCount; ++i)
+        for (const std::string& n : vm.properties().names(Entity(i))) {
+            Property& p = *vm.properties().find(Entity(i), n);
+            std::vector<int64_t> shape{int64_t(p.count())};
+            if (p.components != 1) shape.push_back(int64_t(p.components));
+            slots.push_back({property_slot(Entity(i), p.name), p.data(), p.dtype, std::move(shape), UpdateType::Color});
+        }
     return slots;
 }
 
+std::string property_slot(Entity e, const std::string& name) { return std::string("property.") + entity_plural(e) + "." + name; }
+
 void assign_volume_array(VolumeMeshObject& vm, const std::string& name, const NdArray& a) {
+    if (name.rfind("property.", 0) == 0) {  // adds or replaces the property
+        const size_t dot = name.find('.', 9);
+        if (dot == std::string::npos) throw InvalidInput("'" + name + "' is not property.<entity plural>.<name>");
+        const Entity e = parse_entity(name.substr(9, dot - 9));
+        const size_t n = vm.entity_count(e);
+        if (a.shape.empty() || a.shape.size() > 2 || size_t(a.shape[0]) != n)
+            throw InvalidInput("a " + std::string(entity_plural(e)) + " property needs " + std::to_string(n) + " rows (shape (" +
+                               std::to_string(n) + ",) or (" + std::to_string(n) + ", k)), got " + a.describe());
+        Property* old = vm.properties().find(e, name.substr(dot + 1));
+        const std::string file_type = old ? old->file_type : std::string();
+        vm.properties().add(e, name.substr(dot + 1), a).file_type = file_type;
+        return;
+    }
+    for (Entity e : kSelectable)  // a mask not sized yet is sized (and its topology built) here
+        if (name == std::string("selection.") + entity_plural(e)) vm.selection_data(e);
     for (const ArraySlot& s : volume_array_slots(vm)) {
         if (s.name != name) continue;
         if (a.dtype != s.dtype || a.shape != s.shape)

@@ -23,8 +23,11 @@ EncodedObject encode_volume_mesh(const VolumeMeshObject& vm);
 // Throws InvalidInput naming the array that does not fit.
 std::unique_ptr<DataObject> decode_volume_mesh(const EncodedObject& e);
 
-// The writable arrays: points, the selection masks and the cell colors.
+// The writable arrays: points, the selection masks, the cell colors and
+// the properties ("property.cells.medit:ref"). Assigning a property name
+// adds or replaces that property (any dtype, one row per entity).
 std::vector<ArraySlot> volume_array_slots(VolumeMeshObject& vm);
+std::string property_slot(Entity e, const std::string& name);
 void assign_volume_array(VolumeMeshObject& vm, const std::string& name, const NdArray& a);
 
 // A new, empty object of a volume type name ("VolumeMesh", "TetrahedralMesh", "HexahedralMesh").

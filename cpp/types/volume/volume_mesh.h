@@ -33,7 +33,7 @@
 
 namespace of {
 
-using PointArray = std::vector<double, ArrayAllocator<double>>;
+using PointArray = std::vector<double, memory::UninitializedAllocator<double>>;
 
 // A named group of cells or surface elements (Gmsh physical names, Abaqus element sets).
 struct VolumeGroupName {

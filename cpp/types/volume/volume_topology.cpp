@@ -161,14 +161,14 @@ Faces faces_from_cells(const CellVertices& cells, size_t n_vertices) {
     const size_t n_slots = size_t(slots.cell_offsets[n_cells]);
 
     // Each slot's face key, once; then slots grouped by their lowest vertex, equal faces side by side.
-    std::vector<FaceKey, ArrayAllocator<FaceKey>> keys(n_slots);
+    std::vector<FaceKey, memory::UninitializedAllocator<FaceKey>> keys(n_slots);
     parallel_for_each(n_slots, [&](size_t s) { keys[s] = slots.key(s); });
     struct Keyed {
         FaceKey key;
         int32_t slot;
     };
     IndexArray start;
-    std::vector<Keyed, ArrayAllocator<Keyed>> bucketed;
+    std::vector<Keyed, memory::UninitializedAllocator<Keyed>> bucketed;
     bucket_values(n_slots, n_vertices, [&](size_t s) { return keys[s].lowest(); }, [&](size_t s) { return Keyed{keys[s], int32_t(s)}; },
                   start, bucketed);
     IndexArray owner(n_slots);  // the slot whose face a slot shares, or kNone for the face's first slot
@@ -314,7 +314,7 @@ Edges edges_from_faces(const Faces& faces, size_t n_vertices) {
     const auto to = [&](size_t p) { return faces.face_vertices[size_t(next[p])]; };
     // Corners grouped by their lowest vertex, with the other vertex for the grouping.
     IndexArray start;
-    std::vector<std::pair<int32_t, int32_t>, ArrayAllocator<std::pair<int32_t, int32_t>>> bucketed;  // (other vertex, corner)
+    std::vector<std::pair<int32_t, int32_t>, memory::UninitializedAllocator<std::pair<int32_t, int32_t>>> bucketed;  // (other vertex, corner)
     bucket_values(n_corners, n_vertices, [&](size_t p) { return std::min(from(p), to(p)); },
                   [&](size_t p) { return std::pair{std::max(from(p), to(p)), int32_t(p)}; }, start, bucketed);
     IndexArray owner(n_corners);  // the corner that opened a corner's edge, kNone for openers

@@ -21,13 +21,13 @@
 #include <span>
 #include <vector>
 
-#include "openflipper/types/array_allocator.h"
+#include "openflipper/memory/uninitialized_allocator.h"
 #include "openflipper/types/volume/cell_shapes.h"
 
 namespace of::volume {
 
 // Index arrays: resize() does not zero, big blocks are recycled.
-using IndexArray = std::vector<int32_t, ArrayAllocator<int32_t>>;
+using IndexArray = std::vector<int32_t, memory::UninitializedAllocator<int32_t>>;
 constexpr int32_t kNone = -1;
 
 // Cells given by their vertex tuples. Uniform meshes (all cells of one
