@@ -139,7 +139,7 @@ def test_remove_property_is_undoable_and_refuses_unknown_names(of_data_dir):
     with pytest.raises(KeyError, match="no cells property 'nope'"):
         del cube.properties.cells["nope"]
     with pytest.raises(ValueError, match="no cells property 'nope'"):
-        s.plugins.volume.remove_property(cube, entity="cells", name="nope")
+        s.plugins.volume.remove_property(cube, entity="cells", property="nope")
 
 
 def test_a_property_of_the_wrong_length_is_refused_and_not_recorded(of_data_dir):

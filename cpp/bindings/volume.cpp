@@ -169,7 +169,7 @@ void bind_volume(py::module_& m) {
             if (Scene* s = pm.obj->scene()) {  // a registered function: recorded and undoable
                 py::gil_scoped_release nogil;
                 FunctionRegistry::instance().call(*s, "volume", "remove_property", {},
-                                                  {{"obj", ObjectRef{pm.obj->id()}}, {"entity", std::string(entity_plural(pm.entity))}, {"name", name}});
+                                                  {{"obj", ObjectRef{pm.obj->id()}}, {"entity", std::string(entity_plural(pm.entity))}, {"property", name}});
             } else {
                 pm.obj->properties().remove(pm.entity, name);
             }

@@ -137,7 +137,7 @@ Value clear_colors(FunctionCall& c) {
 Value remove_property(FunctionCall& c) {
     VolumeMeshObject& vm = volume_arg(c, "volume.remove_property");
     const Entity e = parse_entity(c.get_string("entity"));
-    const std::string name = c.get_string("name");
+    const std::string name = c.get_string("property");
     if (!vm.properties().find(e, name))
         throw InvalidInput("volume.remove_property: no " + std::string(entity_plural(e)) + " property '" + name + "'");
     // A property is no view-state part: the undo step keeps a copy of the mesh.
@@ -213,7 +213,7 @@ void init(PluginContext& ctx) {
     ctx.add_function(spec("remove_property", "Removes a property of one entity kind (del vm.properties.cells[name] calls it). Undoable.",
                           {required_param("entity", ValueType::String, "entity plural: vertices, edges, faces, cells, ...")
                                .one_of({"vertices", "edges", "halfedges", "faces", "halffaces", "cells", "mesh", "surface_elements"}),
-                           required_param("name", ValueType::String, "property name")},
+                           required_param("property", ValueType::String, "property name")},
                           remove_property));
     ctx.add_function(spec("quality",
                           "Statistics of a cell quality measure: min, mean, max over the cells it applies to (and how many "
