@@ -1,5 +1,5 @@
 """The README's Python code blocks run as written, in order, in one fresh interpreter: a new user's first
-session. The working directory holds the files the README names (bunny.off, texture.png), as a user's
+session. The working directory holds the files the README names (bunny.off, bunny_tet.mesh, texture.png), as a user's
 would."""
 from __future__ import annotations
 
@@ -28,6 +28,7 @@ def test_the_readme_has_the_blocks_this_test_runs():
 
 def test_readme_python_blocks_run_as_written(tmp_path, data_dir):
     (tmp_path / "bunny.off").symlink_to(data_dir / "meshes" / "bunny.off")
+    (tmp_path / "bunny_tet.mesh").symlink_to(data_dir / "volume" / "bunny_tet.mesh")
     checker = (np.indices((64, 64)).sum(axis=0) // 8 % 2 * 255).astype(np.uint8)
     of.write_png(str(tmp_path / "texture.png"), np.dstack([checker] * 3 + [np.full_like(checker, 255)]))
     # What a user would look at after each block, checked at the end.
