@@ -274,8 +274,9 @@ private:
         for (const std::string& name : names) {
             const Property* sp = vm_.properties().find(Entity::SurfaceElement, name);
             const Property* cp = vm_.properties().find(Entity::Cell, name);
-            const Property* any_of = cp ? cp : sp;
-            const uint32_t comps = any_of->components;
+            const Property* either = cp ? cp : sp;  // names come from these properties: one exists
+            if (!either) continue;
+            const uint32_t comps = either->components;
             if (sp && cp && sp->components != cp->components)
                 throw InvalidInput("Gmsh .msh: the cell and surface element properties '" + name + "' differ in components");
             std::vector<size_t> rows;  // indices into order_

@@ -36,6 +36,7 @@ public:
         if (header_version != 1) r.fail("OVMB header version " + std::to_string(header_version) + " is not read (1 is)");
         const uint8_t dim = r.read<uint8_t>();
         topo_type_ = r.read<uint8_t>();
+        // cppcheck-suppress knownConditionTrueFalse ; dim is the file's byte (cppcheck misreads read<uint8_t>)
         if (dim != 3) r.fail("vertices of dimension " + std::to_string(dim) + " (3 is read)");
         if (topo_type_ > 2) r.fail("unknown topology type " + std::to_string(topo_type_));
         r.skip(4);
