@@ -395,6 +395,29 @@ void bind_core(py::module_& m) {
     m.def("log_count", [](int at_least) { return Logger::instance().count(LogLevel(at_least)); },
           "How many records at or above this level were logged since start.");
     m.def("type_names", [] { return TypeRegistry::instance().names(); }, "Registered data type names.");
+    // A type's encode/decode hooks, for the script log's exact `add` lines.
+    m.def("_has_codec", [](const std::string& type) {
+        if (!TypeRegistry::instance().has(type)) return false;
+        auto hooks = TypeRegistry::instance().get(type).hooks;
+        return bool(hooks.encode) && bool(hooks.decode);
+    });
+    m.def("_encode_object", [](DataObject& o) {
+        auto hooks = TypeRegistry::instance().get(alive(o).type_name()).hooks;
+        if (!hooks.encode) throw InvalidInput("the type " + o.type_name() + " has no encode hook");
+        EncodedObject e = hooks.encode(o);
+        py::dict arrays;
+        for (auto& [k, a] : e.arrays) arrays[py::str(k)] = from_array(a);
+        return py::make_tuple(e.type, arrays, from_value(e.attributes, nullptr));
+    }, "(type, arrays, attributes) of the object, through its type's encode hook.");
+    m.def("_decode_object", [](const std::string& type, py::dict arrays, py::dict attributes) {
+        auto hooks = TypeRegistry::instance().get(type).hooks;
+        if (!hooks.decode) throw InvalidInput("the type " + type + " has no decode hook");
+        EncodedObject e;
+        e.type = type;
+        for (auto [k, a] : arrays) e.arrays[py::str(k)] = to_array(py::array::ensure(a));
+        e.attributes = std::get<ValueDict>(to_value(attributes));
+        return std::shared_ptr<DataObject>(hooks.decode(e));
+    }, "The object an _encode_object result describes.");
 }
 
 }  // namespace of::py_bind

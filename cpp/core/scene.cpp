@@ -1,6 +1,7 @@
 #include "openflipper/core/scene.h"
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/loaded_group.h"
 
 namespace of {
 
@@ -108,7 +109,17 @@ void Scene::set_parent(ObjectId id, ObjectId group) {
 ObjectId Scene::load(const std::string& path, const FileOptions& opts) {
     // Read completely before adding, so a failed read leaves nothing behind.
     auto obj = FileFormatRegistry::instance().read(path, opts);
-    return add(std::move(obj));
+    std::vector<std::unique_ptr<DataObject>> members;
+    if (auto* group = dynamic_cast<LoadedGroup*>(obj.get())) {
+        members = std::move(group->members);
+        obj = group->clone();  // a plain Group
+    }
+    ObjectId id = add(std::move(obj));
+    for (auto& m : members) {
+        if (m->source_path().empty()) m->set_source_path(object(id).source_path());
+        add(std::move(m), id);
+    }
+    return id;
 }
 
 void Scene::save(ObjectId id, const std::string& path, const FileOptions& opts) const {

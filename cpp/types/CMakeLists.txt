@@ -1,6 +1,9 @@
 find_package(TBB REQUIRED)
+# B-spline curves and surfaces, primitive objects (their types are registered by plug-ins).
+set(OF_SPLINE_SOURCES bspline_basis.cpp bspline_curve.cpp bspline_surface.cpp bspline_refine.cpp bspline_edit.cpp
+    bspline_objects.cpp bspline_codec.cpp bspline_tessellate.cpp primitive_objects.cpp primitive_fields.cpp)
 openflipper_add_library(of_types
   SOURCES mesh_object.cpp point_cloud.cpp recycled_blocks.cpp mesh_build.cpp face_clean.cpp corner_topology.cpp halfedge_write.cpp mesh_info.cpp
-          mesh_normals.cpp
+          mesh_normals.cpp ${OF_SPLINE_SOURCES}
   LIBS of_core OpenMeshCore OpenMeshTools
   PRIVATE_LIBS TBB::tbb)

@@ -12,19 +12,26 @@ from __future__ import annotations
 
 from . import _core
 from ._core import (
+    BSplineCurve,
+    BSplineSurface,
     Cancelled,
+    Coordsys,
     DataObject,
     FileFormatError,
     Group,
+    Light,
     ObjectDeletedError,
+    Plane,
     PluginError,
     PointCloud,
     PolyMesh,
+    Sphere,
     TriangleMesh,
     Update,
     read_png,
     write_png,
 )
+from ._core import CameraObject as Camera
 from . import object_logging as _object_logging
 from .logging_bridge import install_log_bridge as _install_log_bridge
 from .object_logging import mask as _mask
@@ -36,12 +43,18 @@ from .view import View
 from .sample import sample_path
 
 __all__ = [
+    "BSplineCurve",
+    "BSplineSurface",
+    "Camera",
     "Cancelled",
+    "Coordsys",
     "DataObject",
     "FileFormatError",
     "Group",
+    "Light",
     "ObjectDeletedError",
     "Param",
+    "Plane",
     "Plugin",
     "PluginError",
     "PointCloud",
@@ -59,6 +72,7 @@ __all__ = [
     "read_png",
     "reset_default_scene",
     "sample_path",
+    "Sphere",
     "View",
     "write_png",
 ]

@@ -29,9 +29,15 @@ def _wrap_update(cls: type) -> None:
         if self.in_scene:
             if what & _GEOMETRY and hasattr(self, "set_points"):
                 self._log(f"{_expr(self)}.set_points({encode_array(np.asarray(self.points))})")
+            if what & _GEOMETRY and isinstance(self, _SPLINES):
+                _log_spline_arrays(self)
             if what & _COLOR and getattr(self, "vertex_colors", None) is not None:
                 self._log(f"{_expr(self)}.set_vertex_colors({encode_array(np.asarray(self.vertex_colors))})")
-            if what & _SELECTION and hasattr(self, "selection") and not isinstance(self, _core.PointCloud):
+            if what & _SELECTION and isinstance(self, _SPLINES):
+                for part in _spline_masks(self):
+                    idx = np.flatnonzero(getattr(self.selection, part)).tolist()
+                    self._log(f"{_expr(self)}.selection.{part} = of._mask({getattr(self.selection, part).size}, {idx})")
+            if what & _SELECTION and isinstance(self, (_core.TriangleMesh, _core.PolyMesh)):
                 sel = self.selection
                 for part in ("vertices", "edges", "faces"):
                     idx = np.flatnonzero(getattr(sel, part)).tolist()
@@ -44,11 +50,31 @@ def _wrap_update(cls: type) -> None:
     cls.update = update
 
 
+_SPLINES = (_core.BSplineCurve, _core.BSplineSurface)
+
+
+def _spline_masks(obj) -> tuple[str, ...]:
+    return ("control_points", "knots") if isinstance(obj, _core.BSplineCurve) else ("control_points", "knots_u", "knots_v")
+
+
+def _log_spline_arrays(obj) -> None:
+    # Knots first: the control points' setter checks them.
+    for name in ("knots",) if isinstance(obj, _core.BSplineCurve) else ():
+        obj._log(f"{_expr(obj)}.set_{name}({encode_array(np.asarray(getattr(obj, name)))})")
+    obj._log(f"{_expr(obj)}.set_control_points({encode_array(np.asarray(obj.control_points))})")
+    if obj.weights is not None:
+        obj._log(f"{_expr(obj)}.set_weights({encode_array(np.asarray(obj.weights))})")
+
+
 def _wrap_setter(cls: type, name: str) -> None:
     raw = getattr(cls, name)
     setattr(cls, f"_{name}_raw", raw)
 
     def setter(self, values):
+        if values is None:  # set_weights(None): back to a polynomial spline
+            if self.in_scene:
+                self._log(f"{_expr(self)}.{name}(None)")
+            return raw(self, None)
         values = np.asarray(values)
         if self.in_scene:
             self._log(f"{_expr(self)}.{name}({encode_array(values)})")
@@ -72,3 +98,7 @@ def install() -> None:
         for name in ("set_points", "set_vertex_colors", "set_face_colors", "set_texcoords", "set_corner_texcoords"):
             _wrap_setter(cls, name)
     _wrap_setter(_core.PointCloud, "set_points")
+    for name in ("set_control_points", "set_knots", "set_weights"):
+        _wrap_setter(_core.BSplineCurve, name)
+    for name in ("set_control_points", "set_weights"):
+        _wrap_setter(_core.BSplineSurface, name)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import base64
 import io
+import json
 import zlib
 
 import numpy as np
@@ -64,10 +65,26 @@ def _arrays_of(obj: _core.DataObject) -> dict[str, np.ndarray]:
     return out
 
 
+_ARRAY_TYPES = (_core.TriangleMesh, _core.PolyMesh, _core.PointCloud)
+
+
+def _hook_fields(obj: _core.DataObject) -> dict[str, np.ndarray]:
+    # Types registered with encode/decode hooks (B-splines, primitives): their arrays
+    # ("a:<name>") and scalar attributes (JSON, floats written exactly).
+    from .plugins import plugins
+
+    plugins.ensure_loaded()
+    type_name, arrays, attributes = _core._encode_object(obj)
+    out = {f"a:{k}": np.asarray(v) for k, v in arrays.items()}
+    out["attributes"] = np.array(json.dumps(attributes))
+    return out
+
+
 def encode_object(obj: _core.DataObject) -> str:
     """A Python expression that rebuilds ``obj``'s data exactly."""
     buf = io.BytesIO()
-    np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **_arrays_of(obj))
+    fields = _arrays_of(obj) if isinstance(obj, _ARRAY_TYPES) else _hook_fields(obj)
+    np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **fields)
     text = base64.b64encode(zlib.compress(buf.getvalue(), _LEVEL)).decode("ascii")
     return f"of.decode_object('{text}')"
 
@@ -77,7 +94,13 @@ def decode_object(text: str) -> _core.DataObject:
     raw = zlib.decompress(base64.b64decode(text))
     data = np.load(io.BytesIO(raw), allow_pickle=False)
     type_name = str(data["type"])
-    if type_name == "PointCloud":
+    if "attributes" in data:
+        from .plugins import plugins
+
+        plugins.ensure_loaded()
+        arrays = {k[2:]: data[k] for k in data.files if k.startswith("a:")}
+        obj = _core._decode_object(type_name, arrays, json.loads(str(data["attributes"])))
+    elif type_name == "PointCloud":
         obj = _core.PointCloud.from_arrays(
             data["points"],
             normals=data["normals"] if "normals" in data else None,

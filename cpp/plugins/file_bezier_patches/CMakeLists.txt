@@ -1,0 +1,4 @@
+add_library(of_file_bezier_patches_io STATIC bezier_patches.cpp)
+set_target_properties(of_file_bezier_patches_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(of_file_bezier_patches_io PUBLIC of_file_common PRIVATE of_warnings)
+openflipper_add_plugin(file_bezier_patches SOURCES plugin.cpp LIBS of_file_bezier_patches_io)

@@ -1,0 +1,5 @@
+find_package(nlohmann_json 3 REQUIRED)
+add_library(of_file_bspline_json_io STATIC bspline_json.cpp)
+set_target_properties(of_file_bspline_json_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(of_file_bspline_json_io PUBLIC of_types PRIVATE of_warnings nlohmann_json::nlohmann_json)
+openflipper_add_plugin(file_bspline_json SOURCES plugin.cpp LIBS of_file_bspline_json_io)

@@ -1,0 +1,36 @@
+// type_bspline: registers the BSplineCurve and BSplineSurface data types
+// (B-splines and NURBS, cpp/types/bspline_*.h) with their hooks: create,
+// info, encode/decode, array views and draw modes. Interfaces: Type. Batch: yes.
+#include "openflipper/core/plugin_api.h"
+#include "openflipper/types/bspline_codec.h"
+
+namespace {
+
+of::TypeInfo bspline_type(const char* name, const char* description, std::function<std::unique_ptr<of::DataObject>()> create,
+                          std::vector<std::string> draw_modes) {
+    of::TypeInfo t;
+    t.name = name;
+    t.description = description;
+    t.hooks.create = std::move(create);
+    t.hooks.info = of::bspline_info;
+    t.hooks.encode = of::encode_bspline;
+    t.hooks.decode = of::decode_bspline;
+    t.hooks.arrays = of::bspline_arrays;
+    t.hooks.assign_array = of::assign_bspline_array;
+    t.hooks.draw_modes = std::move(draw_modes);
+    return t;
+}
+
+void init(of::PluginContext& ctx) {
+    ctx.info().description = "B-spline and NURBS curves and surfaces";
+    ctx.info().interfaces = {"Type"};
+    ctx.add_type(bspline_type("BSplineCurve", "a B-spline or NURBS curve", [] { return std::make_unique<of::BSplineCurveObject>(); },
+                              {"curve", "control_polygon", "control_points", "knots"}));
+    ctx.add_type(bspline_type("BSplineSurface", "a tensor-product B-spline or NURBS surface",
+                              [] { return std::make_unique<of::BSplineSurfaceObject>(); },
+                              {"smooth", "flat", "wireframe", "points", "control_net", "control_points", "knots"}));
+}
+
+}  // namespace
+
+OF_PLUGIN(init)

@@ -1,0 +1,35 @@
+// type_primitives: registers the primitive object types Plane, Sphere,
+// Light, Camera and Coordsys (cpp/types/primitive_objects.h), each with
+// create, info and encode/decode derived from its field table
+// (primitive_fields.h). Interfaces: Type. Batch: yes.
+#include "openflipper/core/plugin_api.h"
+#include "openflipper/types/primitive_fields.h"
+
+namespace {
+
+std::vector<std::string> draw_modes(const std::string& type) {
+    if (type == "Plane" || type == "Sphere") return {"smooth", "flat", "wireframe"};
+    if (type == "Camera") return {"frustum"};
+    if (type == "Light") return {"glyph"};
+    return {"axes"};
+}
+
+void init(of::PluginContext& ctx) {
+    ctx.info().description = "Primitive objects: plane, sphere, light, camera, coordinate system";
+    ctx.info().interfaces = {"Type"};
+    for (const of::PrimitiveType& p : of::primitive_types()) {
+        of::TypeInfo t;
+        t.name = p.name;
+        t.description = p.description;
+        t.hooks.create = p.create;
+        t.hooks.info = of::primitive_info;
+        t.hooks.encode = of::encode_primitive;
+        t.hooks.decode = of::decode_primitive;
+        t.hooks.draw_modes = draw_modes(p.name);
+        ctx.add_type(std::move(t));
+    }
+}
+
+}  // namespace
+
+OF_PLUGIN(init)
