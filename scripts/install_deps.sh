@@ -9,7 +9,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 apt_packages=(
   build-essential cmake ninja-build ccache pkg-config
   libopenmesh-dev libopenmesh-apps libglm-dev libgtest-dev libmeshoptimizer-dev libfast-float-dev
-  libepoxy-dev libegl-dev libgbm-dev libgl1-mesa-dri libegl-mesa0 libpng-dev libembree-dev libtbb-dev libeigen3-dev
+  libepoxy-dev libegl-dev libgbm-dev libgl1-mesa-dri libegl-mesa0 libpng-dev libembree-dev libtbb-dev libeigen3-dev nlohmann-json3-dev
   libusb-1.0-0
   qt6-base-dev xvfb xauth cppcheck clang libclang-rt-14-dev
 )

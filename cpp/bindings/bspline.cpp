@@ -65,14 +65,19 @@ std::vector<double> clamped_uniform(size_t n, int p) {
     return U;
 }
 
-// Parameters as a flat vector, and the shape the result takes before its trailing axes.
+// Parameters (a contiguous float64 array, no copy when the input is one)
+// and the shape the result takes before its trailing axes.
 struct Params {
-    std::vector<double> t;
+    Doubles array;
+    std::span<const double> t;
     std::vector<py::ssize_t> shape;
 };
 Params params_of(const py::object& o, const char* what) {
-    Doubles a = numbers(o, what);
-    return {flat(a), std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim())};
+    Params p;
+    p.array = numbers(o, what);
+    p.t = {p.array.data(), size_t(p.array.size())};
+    p.shape.assign(p.array.shape(), p.array.shape() + p.array.ndim());
+    return p;
 }
 
 py::array shaped(std::vector<double>&& data, std::vector<py::ssize_t> shape) {

@@ -90,6 +90,72 @@ void derivs_at(const Kernel& k, double t, int order, double* out) {
     }
 }
 
+// A2.2 with the knot differences' reciprocals of one span precomputed:
+// inv[j (j - 1) / 2 + r] = 1 / (U[span + r + 1] - U[span + 1 - j + r]).
+template <int P>
+inline void span_reciprocals(const double* U, size_t span, double* inv) {
+    for (int j = 1; j <= P; ++j)
+        for (int r = 0; r < j; ++r) inv[j * (j - 1) / 2 + r] = 1.0 / (U[span + size_t(r) + 1] - U[span + 1 - size_t(j) + size_t(r)]);
+}
+
+template <int P>
+inline void basis_with(const double* U, size_t span, double t, const double* inv, double* N) {
+    double left[P + 1], right[P + 1];
+    N[0] = 1.0;
+    for (int j = 1; j <= P; ++j) {
+        left[j] = t - U[span + 1 - size_t(j)];
+        right[j] = U[span + size_t(j)] - t;
+        double saved = 0.0;
+        for (int r = 0; r < j; ++r) {
+            double temp = N[r] * inv[j * (j - 1) / 2 + r];
+            N[r] = saved + right[r + 1] * temp;
+            saved = left[j - r] * temp;
+        }
+        N[j] = saved;
+    }
+}
+
+// Points at t[lo..hi); sorted parameters reuse the previous span and its reciprocals.
+template <int D, int P>
+void points_fixed(const Kernel& k, const double* t, size_t lo, size_t hi, double* out) {
+    const double* U = k.U;
+    size_t span = bspline::find_span(U, P, k.n, t[lo]);
+    double N[P + 1], inv[P * (P + 1) / 2];
+    span_reciprocals<P>(U, span, inv);
+    for (size_t i = lo; i < hi; ++i) {
+        const double x = t[i];
+        if (!(x >= U[span] && x < U[span + 1])) {
+            size_t next = bspline::find_span(U, P, k.n, x);
+            if (next != span) span = next, span_reciprocals<P>(U, span, inv);
+        }
+        basis_with<P>(U, span, x, inv, N);
+        const double* row = k.P + (span - size_t(P)) * D;
+        double acc[D] = {};
+        for (int j = 0; j <= P; ++j)
+            for (int d = 0; d < D; ++d) acc[d] += N[j] * row[size_t(j) * D + size_t(d)];
+        double* o = out + 3 * i;
+        if constexpr (D == 4) {
+            const double w = 1.0 / acc[3];
+            o[0] = acc[0] * w, o[1] = acc[1] * w, o[2] = acc[2] * w;
+        } else {
+            o[0] = acc[0], o[1] = acc[1], o[2] = acc[2];
+        }
+    }
+}
+
+template <int D>
+void points_range(const Kernel& k, const double* t, size_t lo, size_t hi, double* out) {
+    switch (k.p) {
+        case 1: return points_fixed<D, 1>(k, t, lo, hi, out);
+        case 2: return points_fixed<D, 2>(k, t, lo, hi, out);
+        case 3: return points_fixed<D, 3>(k, t, lo, hi, out);
+        case 4: return points_fixed<D, 4>(k, t, lo, hi, out);
+        case 5: return points_fixed<D, 5>(k, t, lo, hi, out);
+        default:
+            for (size_t i = lo; i < hi; ++i) point_at<D>(k, t[i], out + 3 * i);
+    }
+}
+
 template <class F>
 void for_parameters(size_t m, F&& f, size_t grain = kGrain) {
     if (m < grain) {
@@ -99,11 +165,16 @@ void for_parameters(size_t m, F&& f, size_t grain = kGrain) {
     tbb::parallel_for(tbb::blocked_range<size_t>(0, m, grain), [&](const tbb::blocked_range<size_t>& r) { f(r.begin(), r.end()); });
 }
 
-// Checks every parameter first, so a bad one throws before any work.
-std::vector<double> checked(std::span<const double> t, std::pair<double, double> dom) {
-    std::vector<double> out(t.begin(), t.end());
-    for (double& x : out) x = bspline::checked_parameter(x, dom, "parameter");
-    return out;
+// Checks every parameter first, so a bad one throws before any work; the
+// parameters themselves unless some need clamping onto the domain (then a
+// clamped copy in `storage`).
+std::span<const double> checked(std::span<const double> t, std::pair<double, double> dom, std::vector<double>& storage) {
+    bool inside = true;
+    for (double x : t) inside &= x >= dom.first && x <= dom.second;
+    if (inside) return t;
+    storage.assign(t.begin(), t.end());
+    for (double& x : storage) x = bspline::checked_parameter(x, dom, "parameter");
+    return storage;
 }
 
 struct Prepared {
@@ -147,20 +218,20 @@ double adaptive_length(const Kernel& k, bool rational, double a, double b, doubl
 
 void evaluate(const BSplineCurve& c, std::span<const double> t, double* out) {
     Prepared prep(c);
-    std::vector<double> ts = checked(t, prep.k.dom);
+    std::vector<double> storage;
+    std::span<const double> ts = checked(t, prep.k.dom, storage);
     const bool rational = c.rational();
     for_parameters(ts.size(), [&](size_t lo, size_t hi) {
-        for (size_t i = lo; i < hi; ++i) {
-            if (rational) point_at<4>(prep.k, ts[i], out + 3 * i);
-            else point_at<3>(prep.k, ts[i], out + 3 * i);
-        }
-    });
+        if (rational) points_range<4>(prep.k, ts.data(), lo, hi, out);
+        else points_range<3>(prep.k, ts.data(), lo, hi, out);
+    }, 16384);
 }
 
 void derivatives(const BSplineCurve& c, std::span<const double> t, int order, double* out) {
     if (order < 0 || order > kMaxDegree) throw InvalidInput("derivative order must be in 0.." + std::to_string(kMaxDegree));
     Prepared prep(c);
-    std::vector<double> ts = checked(t, prep.k.dom);
+    std::vector<double> storage;
+    std::span<const double> ts = checked(t, prep.k.dom, storage);
     const bool rational = c.rational();
     const size_t stride = size_t(order + 1) * 3;
     for_parameters(ts.size(), [&](size_t lo, size_t hi) {

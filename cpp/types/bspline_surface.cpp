@@ -142,6 +142,40 @@ void finish_point(const double* acc, double* out) {
     }
 }
 
+// One row of the grid: the v basis (compile-time degree Q) against the
+// net contracted with the row's u basis.
+template <size_t D, int Q>
+void grid_row(const double* temp, const Basis& bv, size_t nv, double* o) {
+    for (size_t j = 0; j < nv; ++j) {
+        const double* Nv = &bv.N[j * size_t(Q + 1)];
+        const double* t = temp + (bv.span[j] - size_t(Q)) * D;
+        double acc[D] = {};
+        for (int s = 0; s <= Q; ++s)
+            for (size_t d = 0; d < D; ++d) acc[d] += Nv[s] * t[size_t(s) * D + d];
+        finish_point<D>(acc, o + j * 3);
+    }
+}
+
+template <size_t D>
+void grid_row_any(const double* temp, const Basis& bv, int q, size_t nv, double* o) {
+    switch (q) {
+        case 1: return grid_row<D, 1>(temp, bv, nv, o);
+        case 2: return grid_row<D, 2>(temp, bv, nv, o);
+        case 3: return grid_row<D, 3>(temp, bv, nv, o);
+        case 4: return grid_row<D, 4>(temp, bv, nv, o);
+        case 5: return grid_row<D, 5>(temp, bv, nv, o);
+        default: break;
+    }
+    for (size_t j = 0; j < nv; ++j) {
+        const double* Nv = &bv.N[j * size_t(q + 1)];
+        const double* t = temp + (bv.span[j] - size_t(q)) * D;
+        double acc[D] = {};
+        for (int s = 0; s <= q; ++s)
+            for (size_t d = 0; d < D; ++d) acc[d] += Nv[s] * t[size_t(s) * D + d];
+        finish_point<D>(acc, o + j * 3);
+    }
+}
+
 template <size_t D>
 void grid_rows(const Kernel& k, const Basis& bu, const Basis& bv, size_t nu, size_t nv, double* out) {
     const int p = k.s->degree_u, q = k.s->degree_v;
@@ -158,15 +192,7 @@ void grid_rows(const Kernel& k, const Basis& bu, const Basis& bv, size_t nu, siz
                 const double a = Nu[r];
                 for (size_t c = 0; c < cols * D; ++c) temp[c] += a * row[c];
             }
-            double* o = out + i * nv * 3;
-            for (size_t j = 0; j < nv; ++j) {
-                const double* Nv = &bv.N[j * size_t(q + 1)];
-                const double* t = &temp[(bv.span[j] - size_t(q)) * D];
-                double acc[D] = {};
-                for (int s = 0; s <= q; ++s)
-                    for (size_t d = 0; d < D; ++d) acc[d] += Nv[s] * t[size_t(s) * D + d];
-                finish_point<D>(acc, o + j * 3);
-            }
+            grid_row_any<D>(temp.data(), bv, q, nv, out + i * nv * 3);
         }
     });
 }
