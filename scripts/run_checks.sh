@@ -75,6 +75,9 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   rm -rf "$seeds"
   mapfile -t files < <(find "$data/meshes" "$data/malformed" "$data/pointclouds" -type f -size -64k | sort)
   "$build/fuzz/of_make_seeds" "$seeds" 32768 "${files[@]}" 2>/dev/null
+  mkdir -p "$seeds/bspline_json" "$seeds/bezier_patches"
+  cp "$data"/nurbs/*.json "$seeds/bspline_json/"
+  cp "$data"/nurbs/teapot "$data"/nurbs/teacup "$data"/nurbs/teaspoon "$seeds/bezier_patches/"
   mkdir -p "$build/fuzz-artifacts" "$build/fuzz-logs"
   fuzz_one() {
     local name=$1 corpus=$build/fuzz-corpus/$1 dict=()
@@ -95,7 +98,7 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   }
   failed=0
   pids=()
-  for name in obj off ply stl om xyz pts; do
+  for name in obj off ply stl om xyz pts bspline_json bezier_patches; do
     fuzz_one "$name" &
     pids+=($!)
     if [ ${#pids[@]} -ge "$jobs" ]; then

@@ -172,7 +172,10 @@ def test_malformed_patch_files(scene, tmp_path):
     with pytest.raises(of.FileFormatError, match=r"line 2.*vertex 4; the file has 1\.\.3"):
         scene.load(bad)
     bad.write_text("1\n" + ",".join(str(i) for i in range(1, 17)) + "\n16\n0,0,0\n")
-    with pytest.raises(of.FileFormatError, match=r"line 5.*coordinate"):
+    with pytest.raises(of.FileFormatError, match=r"line 3: a vertex count 16 is not in 1\.\.1 \(what the file can hold\)"):
+        scene.load(bad)
+    bad.write_text("1\n" + ",".join(str(i) for i in range(1, 17)) + "\n3\n0,0,0\n1,0,0\n0,x,0\n")
+    with pytest.raises(of.FileFormatError, match=r"line 6: expected a coordinate"):
         scene.load(bad)
     other = tmp_path / "README"
     other.write_text("not a patch file\n")

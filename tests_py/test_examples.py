@@ -16,3 +16,13 @@ def test_tour_runs_and_replays_exactly(tmp_path):
     assert "replayed scene matches bit for bit: True" in r.stdout
     for ext in ("ply", "obj", "off", "stl", "om"):
         assert (tmp_path / f"spot.{ext}").stat().st_size > 0
+
+
+def test_bspline_tour_runs(of_data_dir):
+    r = subprocess.run([sys.executable, str(EXAMPLES / "bspline_tour.py"), str(of_data_dir)], capture_output=True, text=True,
+                       timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "after insert_knot: 7 control points, same curve: True" in r.stdout
+    assert "after elevate_degree: degree 4, same curve: True" in r.stdout
+    assert "teapot: 32 patches, grid (5, 5, 3)" in r.stdout
+    assert "replayed scene matches bit for bit: True" in r.stdout

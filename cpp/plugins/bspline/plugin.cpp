@@ -147,7 +147,7 @@ Value to_mesh_fn(FunctionCall& c) {
         append_welded(all, tessellate(surfaces[i]->surface(), tol));
     }
     auto mesh = build_triangle_mesh(all);
-    mesh->set_name(c.has("name") ? c.get_string("name") : (o.name().empty() ? o.type_name() : o.name()) + " mesh");
+    mesh->set_name(c.has("result_name") ? c.get_string("result_name") : (o.name().empty() ? o.type_name() : o.name()) + " mesh");
     mesh->set_transform(o.transform());
     return ObjectRef{c.scene.add(std::move(mesh))};
 }
@@ -160,7 +160,7 @@ Value fit_fn(FunctionCall& c) {
     else if (a.dtype == DType::Float32) pts.assign(a.values<float>().begin(), a.values<float>().end());
     else throw InvalidInput("bspline.fit_curve: points must be float32 or float64, got " + a.describe());
     auto curve = std::make_unique<BSplineCurveObject>(fit_curve(pts, int(c.get_int("degree")), int(c.get_int("count"))));
-    curve->set_name(c.get_string("name"));
+    curve->set_name(c.get_string("result_name"));
     return ObjectRef{c.scene.add(std::move(curve))};
 }
 
@@ -216,7 +216,7 @@ void init(PluginContext& ctx) {
                              "derivatives); normals from the derivatives. Returns the mesh.",
                              {required_param("obj", ValueType::Object, "BSplineSurface or Group of them"),
                               param("tolerance", ValueType::Double, "max deviation (default: 1e-3 of the bounding box diagonal)"),
-                              param("name", ValueType::String, "name of the mesh (default: the object's name + ' mesh')")},
+                              param("result_name", ValueType::String, "name of the mesh (default: the object's name + ' mesh')")},
                              to_mesh_fn);
     mesh.long_running = true;
     ctx.add_function(std::move(mesh));
@@ -226,7 +226,7 @@ void init(PluginContext& ctx) {
                           {required_param("points", ValueType::Array, "(m, 3) points in order"),
                            param("degree", ValueType::Int, "degree", int64_t(3)).range(1, 31),
                            param("count", ValueType::Int, "number of control points (> degree, <= m)", int64_t(10)).at_least(2),
-                           param("name", ValueType::String, "name of the new curve", std::string("fit"))},
+                           param("result_name", ValueType::String, "name of the new curve", std::string("fit"))},
                           fit_fn));
 }
 

@@ -1,5 +1,6 @@
 #include "openflipper/plugins/file_bezier_patches/bezier_patches.h"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -50,9 +51,13 @@ struct Cursor {
         p = q;
         return v;
     }
-    int64_t count(const char* what) {
+    // A count of items that take at least min_chars characters each: no
+    // more than the rest of the file can hold.
+    int64_t count(const char* what, int64_t min_chars) {
         int64_t n = integer(what);
-        if (n < 1 || n > kMaxCount) fail(std::string(what) + " " + std::to_string(n) + " is not in 1.." + std::to_string(kMaxCount));
+        const int64_t room = std::min<int64_t>(kMaxCount, int64_t(end - p) / min_chars);
+        if (n < 1 || n > room)
+            fail(std::string(what) + " " + std::to_string(n) + " is not in 1.." + std::to_string(room) + " (what the file can hold)");
         return n;
     }
 };
@@ -61,7 +66,7 @@ struct Cursor {
 
 std::unique_ptr<DataObject> parse_bezier_patches(std::string_view text, const std::string& path) {
     Cursor c{text.data(), text.data(), text.data() + text.size(), path};
-    const int64_t n_patches = c.count("a patch count");
+    const int64_t n_patches = c.count("a patch count", 31);  // "1,2,...,16" is at least 31 characters
     std::vector<std::array<int64_t, 16>> patches(static_cast<size_t>(n_patches));
     std::vector<const char*> patch_at(static_cast<size_t>(n_patches));
     for (auto& patch : patches) {
@@ -72,7 +77,7 @@ std::unique_ptr<DataObject> parse_bezier_patches(std::string_view text, const st
             patch[size_t(k)] = c.integer("a control point index (16 per patch)");
         }
     }
-    const int64_t n_vertices = c.count("a vertex count");
+    const int64_t n_vertices = c.count("a vertex count", 5);  // "0,0,0"
     std::vector<double> vertices;
     vertices.reserve(size_t(n_vertices) * 3);
     for (int64_t v = 0; v < n_vertices; ++v)
