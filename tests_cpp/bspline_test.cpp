@@ -51,7 +51,7 @@ BSplineCurve random_curve(std::mt19937& rng, int p, size_t n, bool clamped, bool
     if (clamped) {
         U.assign(size_t(p) + 1, 0.0);
         size_t inner = n - size_t(p) - 1;
-        for (size_t i = 1; i <= inner; ++i) U.push_back(double(i) / double(inner + 1) + (repeats && i == 2 && i > 1 ? 0 : 0));
+        for (size_t i = 1; i <= inner; ++i) U.push_back(double(i) / double(inner + 1));
         if (repeats && inner >= 3) U[size_t(p) + 2] = U[size_t(p) + 1];  // a double interior knot
         U.insert(U.end(), size_t(p) + 1, 1.0);
     } else {
@@ -239,7 +239,7 @@ TEST(BSplineEdit, BadInsertionsAreRefused) {
 }
 
 TEST(BSplineCurve, BadDefinitionsNameTheProblem) {
-    auto message = [](BSplineCurve c) {
+    auto message = [](const BSplineCurve& c) {
         try {
             c.validate();
         } catch (const InvalidInput& e) {

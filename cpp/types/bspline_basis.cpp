@@ -10,14 +10,26 @@ namespace of::bspline {
 
 namespace {
 
-std::string num(double v) {
+std::string num(double v) { return number_text(v); }
+
+}  // namespace
+
+std::string number_text(double v) {
     std::ostringstream s;
     s.precision(17);
     s << v;
     return s.str();
 }
 
-}  // namespace
+std::vector<double> homogeneous(const std::vector<double>& points, const std::vector<double>& weights) {
+    if (weights.empty()) return points;
+    std::vector<double> pw(weights.size() * 4);
+    for (size_t i = 0; i < weights.size(); ++i) {
+        for (size_t d = 0; d < 3; ++d) pw[i * 4 + d] = points[i * 3 + d] * weights[i];
+        pw[i * 4 + 3] = weights[i];
+    }
+    return pw;
+}
 
 void check_knots(std::span<const double> U, int p, size_t n, const std::string& what) {
     if (p < 1) throw InvalidInput("degree must be at least 1, got " + std::to_string(p));

@@ -7,6 +7,7 @@
 #include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace of::bspline {
 
@@ -51,5 +52,12 @@ bool is_clamped(std::span<const double> knots, int degree);
 
 // Binomial coefficient as a double (small arguments).
 double binomial(int n, int k);
+
+// Points (3 per point) as homogeneous rows (w x, w y, w z, w), or a copy
+// of the points when weights is empty.
+std::vector<double> homogeneous(const std::vector<double>& points, const std::vector<double>& weights);
+
+// v with 17 significant digits, for messages.
+std::string number_text(double v);
 
 }  // namespace of::bspline

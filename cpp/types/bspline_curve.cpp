@@ -22,25 +22,22 @@ void BSplineCurve::validate() const {
     if (rational()) bspline::check_weights(weights, size(), "weights");
 }
 
-std::vector<double> BSplineCurve::homogeneous() const {
-    if (!rational()) return points;
-    std::vector<double> pw(size() * 4);
-    for (size_t i = 0; i < size(); ++i) {
-        for (int d = 0; d < 3; ++d) pw[i * 4 + size_t(d)] = points[i * 3 + size_t(d)] * weights[i];
-        pw[i * 4 + 3] = weights[i];
-    }
-    return pw;
-}
+std::vector<double> BSplineCurve::homogeneous() const { return bspline::homogeneous(points, weights); }
 
 namespace {
 
 constexpr size_t kGrain = 2048;  // parameters per parallel task
 
 // The curve's data for the kernels: knots, homogeneous rows, degree.
+// cppcheck does not follow the member uses inside the kernel templates.
 struct Kernel {
+    // cppcheck-suppress unusedStructMember
     const double* U;
+    // cppcheck-suppress unusedStructMember
     const double* P;  // dim doubles per control point
+    // cppcheck-suppress unusedStructMember
     int p;
+    // cppcheck-suppress unusedStructMember
     size_t n;
     std::pair<double, double> dom;
 };

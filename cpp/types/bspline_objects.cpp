@@ -44,9 +44,9 @@ bool fits(const std::vector<uint8_t>& mask, size_t n) { return mask.size() == n;
 
 }  // namespace
 
-BSplineCurveObject::BSplineCurveObject(BSplineCurve c) : DataObject(kTypeName) { set_curve(std::move(c)); }
+BSplineCurveObject::BSplineCurveObject(const BSplineCurve& c) : DataObject(kTypeName) { set_curve(c); }
 
-void BSplineCurveObject::set_curve(BSplineCurve c) {
+void BSplineCurveObject::set_curve(const BSplineCurve& c) {
     c.validate();
     assign_curve(curve_, c);
     fit_selection();
@@ -98,9 +98,9 @@ size_t BSplineCurveObject::data_bytes() const {
            s.control_points.size() + s.knots.size();
 }
 
-BSplineSurfaceObject::BSplineSurfaceObject(BSplineSurface s) : DataObject(kTypeName) { set_surface(std::move(s)); }
+BSplineSurfaceObject::BSplineSurfaceObject(const BSplineSurface& s) : DataObject(kTypeName) { set_surface(s); }
 
-void BSplineSurfaceObject::set_surface(BSplineSurface s) {
+void BSplineSurfaceObject::set_surface(const BSplineSurface& s) {
     s.validate();
     assign_surface(surface_, s);
     fit_selection();

@@ -36,12 +36,12 @@ class BSplineCurveObject : public DataObject {
 public:
     static constexpr const char* kTypeName = "BSplineCurve";
     BSplineCurveObject() : DataObject(kTypeName) {}
-    explicit BSplineCurveObject(BSplineCurve c);  // validates (InvalidInput)
+    explicit BSplineCurveObject(const BSplineCurve& c);  // validates (InvalidInput)
 
     const BSplineCurve& curve() const { return *curve_; }
     // Replaces the geometry (validated first: on InvalidInput nothing
     // changes). Selections that no longer fit the counts are cleared.
-    void set_curve(BSplineCurve c);
+    void set_curve(const BSplineCurve& c);
     // Direct access for numpy views and changes that keep counts.
     BSplineCurve& mutable_curve() { return *curve_; }
     std::shared_ptr<BSplineCurve> shared_curve() const { return curve_; }  // keeps a view's arrays alive
@@ -65,10 +65,10 @@ class BSplineSurfaceObject : public DataObject {
 public:
     static constexpr const char* kTypeName = "BSplineSurface";
     BSplineSurfaceObject() : DataObject(kTypeName) {}
-    explicit BSplineSurfaceObject(BSplineSurface s);  // validates (InvalidInput)
+    explicit BSplineSurfaceObject(const BSplineSurface& s);  // validates (InvalidInput)
 
     const BSplineSurface& surface() const { return *surface_; }
-    void set_surface(BSplineSurface s);  // as BSplineCurveObject::set_curve
+    void set_surface(const BSplineSurface& s);  // as BSplineCurveObject::set_curve
     BSplineSurface& mutable_surface() { return *surface_; }
     std::shared_ptr<BSplineSurface> shared_surface() const { return surface_; }
 

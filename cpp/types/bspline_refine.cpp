@@ -1,7 +1,6 @@
 #include "openflipper/types/bspline_refine.h"
 
 #include <algorithm>
-#include <sstream>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/types/bspline_basis.h"
@@ -10,12 +9,7 @@ namespace of::bspline {
 
 namespace {
 
-std::string num(double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-}
+std::string num(double v) { return number_text(v); }
 
 // dst = a * x + (1 - a) * y, rows of width w.
 void blend(double* dst, double a, const double* x, const double* y, size_t w) {
@@ -140,7 +134,8 @@ KnotRows elevate_degree(const KnotRows& in, int t) {
     for (size_t i = 1; i < U.size(); ++i) distinct += U[i] != U[i - 1];
     std::vector<double> Uh(U.size() + distinct * size_t(t) + 1);
     std::vector<double> Qw((n + distinct * size_t(t) + 1) * w);
-    std::vector<double> bpts(size_t(p + 1) * w), ebpts(size_t(ph + 1) * w), next(size_t(std::max(p - 1, 1)) * w);
+    std::vector<double> bpts(size_t(p + 1) * w), ebpts(size_t(ph + 1) * w);
+    std::vector<double> next_bpts(size_t(std::max(p - 1, 1)) * w);
     std::vector<double> alfs(size_t(std::max(p - 1, 1)));
     auto Q = [&](size_t i) { return &Qw[i * w]; };
     auto B = [&](size_t i) { return &bpts[i * w]; };
@@ -169,7 +164,7 @@ KnotRows elevate_degree(const KnotRows& in, int t) {
             for (int j = 1; j <= r; ++j) {
                 int save = r - j, s = mul + j;
                 for (int k = p; k >= s; --k) blend(B(size_t(k)), alfs[size_t(k - s)], B(size_t(k)), B(size_t(k - 1)), w);
-                std::copy_n(B(size_t(p)), w, &next[size_t(save) * w]);
+                std::copy_n(B(size_t(p)), w, &next_bpts[size_t(save) * w]);
             }
         }
         for (int i = lbz; i <= ph; ++i) {  // elevate the Bezier segment
@@ -206,7 +201,7 @@ KnotRows elevate_degree(const KnotRows& in, int t) {
             for (int i = 0; i < ph - oldr; ++i) Uh[size_t(kind++)] = ua;
         for (int j = lbz; j <= rbz; ++j) std::copy_n(E(size_t(j)), w, Q(cind++));
         if (b < m) {
-            for (int j = 0; j < r; ++j) std::copy_n(&next[size_t(j) * w], w, B(size_t(j)));
+            for (int j = 0; j < r; ++j) std::copy_n(&next_bpts[size_t(j) * w], w, B(size_t(j)));
             for (int j = r; j <= p; ++j) std::copy_n(P(b - size_t(p) + size_t(j)), w, B(size_t(j)));
             a = b++;
             ua = ub;

@@ -26,15 +26,7 @@ void BSplineSurface::validate() const {
     if (rational()) bspline::check_weights(weights, size(), "weights");
 }
 
-std::vector<double> BSplineSurface::homogeneous() const {
-    if (!rational()) return points;
-    std::vector<double> pw(size() * 4);
-    for (size_t i = 0; i < size(); ++i) {
-        for (int d = 0; d < 3; ++d) pw[i * 4 + size_t(d)] = points[i * 3 + size_t(d)] * weights[i];
-        pw[i * 4 + 3] = weights[i];
-    }
-    return pw;
-}
+std::vector<double> BSplineSurface::homogeneous() const { return bspline::homogeneous(points, weights); }
 
 bspline::KnotRows BSplineSurface::as_rows(int direction) const {
     const size_t D = dimension();
