@@ -1,14 +1,19 @@
-// Core: scene, updates, event bus, logger, function registry, script log, plug-in manager.
+// Core: scene, updates, event bus, logger, function registry, script log, plug-in manager, printable text.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <string>
 #include <thread>
+#include <vector>
 
+#include "openflipper/core/command_script.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/logger.h"
+#include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/plugin_manager.h"
+#include "openflipper/core/text.h"
 #include "openflipper/core/scene.h"
 
 using namespace of;
@@ -138,10 +143,35 @@ TEST(FunctionRegistry, BindsDefaultsChecksRangesAndChoices) {
     EXPECT_THROW(reg.call(s, "testing_core", "scale", {3.0}, {{"nope", 1.0}}), InvalidInput);
     EXPECT_THROW(reg.call(s, "testing_core", "scale", {std::string("a")}, {}), InvalidInput);
     EXPECT_THROW(reg.get("testing_core", "missing"), InvalidInput);
-    // Each successful call was logged, exactly reproducible.
-    auto lines = s.script_log().lines();
-    ASSERT_EQ(lines.size(), 2u);
-    EXPECT_EQ(lines[1], "scene.plugins.testing_core.scale(x=3.0, factor=0.5, mode='fast')");
+    // Each successful call was recorded (the failed ones not), exactly reproducible.
+    auto commands = s.recorder().commands();
+    ASSERT_EQ(commands.size(), 2u);
+    EXPECT_EQ(commands[1]->seq, 2u);
+    EXPECT_EQ(script_line(*commands[1]), "scene.plugins.testing_core.scale(x=3.0, factor=0.5, mode='fast')");
+    reg.remove_plugin("testing_core");
+}
+
+TEST(FunctionRegistry, RefusesParameterNamesOfTheCallMachinery) {
+    auto& reg = FunctionRegistry::instance();
+    reg.remove_plugin("testing_core");
+    for (const char* reserved : {"name", "plugin", "background", "progress"}) {
+        FunctionSpec f = scale_spec();
+        f.params.push_back(param(reserved, ValueType::String, "collides"));
+        try {
+            reg.add(f);
+            FAIL() << "a parameter called '" << reserved << "' was registered";
+        } catch (const PluginError& e) {
+            const std::string msg = e.what();
+            EXPECT_NE(msg.find("testing_core.scale"), std::string::npos) << msg;
+            EXPECT_NE(msg.find(std::string("'") + reserved + "'"), std::string::npos) << msg;
+            EXPECT_NE(msg.find("reserved"), std::string::npos) << msg;
+        }
+        EXPECT_FALSE(reg.has("testing_core", "scale"));  // nothing half-registered
+    }
+    FunctionSpec ok = scale_spec();
+    ok.params.push_back(param("result_name", ValueType::String, "fine"));
+    reg.add(ok);
+    EXPECT_TRUE(reg.has("testing_core", "scale"));
     reg.remove_plugin("testing_core");
 }
 
@@ -223,4 +253,68 @@ TEST(PluginManager, LoadsGoodPluginsAndRecordsEachFailure) {
     // The throwing plug-in's registration was rolled back; the good one still works.
     EXPECT_FALSE(FunctionRegistry::instance().has("throws", "never"));
     EXPECT_EQ(std::get<double>(FunctionRegistry::instance().call(s, "echo", "add", {1.0}, {})), 2.0);
+}
+
+TEST(PrintableText, EscapesWhatIsNotPrintableUtf8) {
+    EXPECT_EQ(printable_text("plain ascii: 1.5e3"), "plain ascii: 1.5e3");
+    EXPECT_EQ(printable_text("format \xde" "ascii"), "format \\xdeascii");
+    EXPECT_EQ(printable_text("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x99\x82");  // é € 🙂
+    EXPECT_EQ(printable_text(std::string("a\0b\x7f", 4)), "a\\x00b\\x7f");
+    EXPECT_EQ(printable_text("\xc2\x85"), "\\xc2\\x85");           // U+0085, a C1 control
+    EXPECT_EQ(printable_text("\xc0\xaf"), "\\xc0\\xaf");           // overlong '/'
+    EXPECT_EQ(printable_text("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a UTF-16 surrogate
+    EXPECT_EQ(printable_text("\xe2\x82"), "\\xe2\\x82");           // cut short
+    EXPECT_EQ(printable_text("line\r\n\tnext"), "line\\r\\n\\tnext");
+    EXPECT_EQ(printable_text("line\r\n\tnext", true), "line\\r\n\tnext");
+}
+
+TEST(PrintableText, FileFormatErrorsAndLogRecordsAreText) {
+    const FileFormatError e("/tmp/a.ply", "line 2", "unknown format '\xde" "ascii\xff'");
+    EXPECT_STREQ(e.what(), "/tmp/a.ply:line 2: unknown format '\\xdeascii\\xff'");
+    std::vector<std::string> seen;
+    const int id = Logger::instance().add_sink([&](const LogRecord& r) { seen.push_back(r.message); });
+    Logger::instance().warning("test", "two\nlines \xff");
+    Logger::instance().remove_sink(id);
+    ASSERT_EQ(seen.size(), 1u);
+    EXPECT_EQ(seen[0], "two\nlines \\xff");
+}
+
+TEST(PluginManager, ReportsInterfacesThatRegisterNothing) {
+    auto& pm = PluginManager::instance();
+    size_t warnings_before = log().count(LogLevel::Warning);
+    EXPECT_EQ(pm.load_directory(std::string(OF_TEST_PLUGIN_DIR) + "/mislabeled"), 1);  // it loads, reported
+    EXPECT_TRUE(pm.is_loaded("mislabeled"));
+    std::vector<std::string> problems;
+    for (auto& r : pm.records())
+        if (r.info.name == "mislabeled") problems = r.problems;
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_EQ(problems[0], "declares Renderer but registered no renderer");
+    EXPECT_NE(problems[1].find("unknown interface 'Teleporter'"), std::string::npos);
+    EXPECT_NE(problems[1].find("PostProcessor"), std::string::npos);  // lists the known ones
+    EXPECT_EQ(log().count(LogLevel::Warning), warnings_before + 2);
+}
+
+TEST(PluginInterfaces, RecorderCollectsWhatRegistriesAddOnItsThread) {
+    FunctionSpec f;
+    f.plugin = "interfaces_test";
+    f.name = "f";
+    f.fn = [](FunctionCall&) -> Value { return {}; };
+    Registrations outer_seen, inner_seen;
+    {
+        RegistrationRecorder outer;
+        {
+            RegistrationRecorder inner;  // the innermost collects
+            FunctionRegistry::instance().add(f);
+            inner_seen = inner.registrations();
+        }
+        note_registration("renderer", "r");
+        outer_seen = outer.registrations();
+    }
+    note_registration("renderer", "nobody listens");
+    FunctionRegistry::instance().remove_plugin("interfaces_test");
+    EXPECT_EQ(inner_seen, (Registrations{{"function", {"interfaces_test.f"}}}));
+    EXPECT_EQ(outer_seen, (Registrations{{"renderer", {"r"}}}));
+    EXPECT_TRUE(interface_problems({"Algorithm", "Toolbox"}, inner_seen).empty());  // Toolbox: nothing to check
+    EXPECT_EQ(interface_problems({"File", "Renderer"}, outer_seen),
+              (std::vector<std::string>{"declares File but registered no file format"}));
 }

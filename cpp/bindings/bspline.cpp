@@ -16,20 +16,22 @@ using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using Curve = BSplineCurveObject;
 using Surface = BSplineSurfaceObject;
 
-// A view of data inside a shared block, keeping the block alive.
-template <class Block, class T>
-py::array block_view(std::shared_ptr<Block> block, T* data, std::vector<py::ssize_t> shape, bool writable = true) {
-    py::capsule owner(new std::shared_ptr<Block>(std::move(block)), [](void* p) { delete static_cast<std::shared_ptr<Block>*>(p); });
-    return view(data, std::move(shape), owner, writable);
+// A writable view of one of the object's arrays (slot of its type's arrays
+// hook), keeping its block alive; the recorder watches it for writes.
+template <class Obj, class Block, class T>
+py::array slot_view(const std::shared_ptr<Obj>& obj, const std::string& slot, std::shared_ptr<Block> block, T* data,
+                    std::vector<py::ssize_t> shape) {
+    return view(data, std::move(shape), watched_owner(obj, slot, std::move(block)));
 }
 
-template <class Block>
-py::array mask_view(std::shared_ptr<Block> block, std::vector<uint8_t>& mask, std::vector<py::ssize_t> shape) {
-    py::capsule owner(new std::shared_ptr<Block>(std::move(block)), [](void* p) { delete static_cast<std::shared_ptr<Block>*>(p); });
+template <class Obj, class Block>
+py::array mask_view(const std::shared_ptr<Obj>& obj, const std::string& part, std::shared_ptr<Block> block, std::vector<uint8_t>& mask,
+                    std::vector<py::ssize_t> shape) {
     std::vector<py::ssize_t> strides(shape.size(), 1);
     for (size_t i = shape.size() - 1; i-- > 0;) strides[i] = strides[i + 1] * shape[i + 1];
     static uint8_t dummy = 0;
-    return py::array(py::dtype("bool"), shape, strides, mask.empty() ? &dummy : mask.data(), owner);
+    return py::array(py::dtype("bool"), shape, strides, mask.empty() ? &dummy : mask.data(),
+                     watched_owner(obj, "selection." + part, std::move(block)));
 }
 
 Doubles numbers(const py::object& o, const char* what) {
@@ -92,30 +94,15 @@ std::vector<py::ssize_t> with(std::vector<py::ssize_t> shape, Extra... extra) {
     return shape;
 }
 
-void announce(DataObject& o, UpdateType t) {
-    if (o.scene()) o.scene()->updated(o.id(), t);
-}
+NdArray doubles_array(const std::vector<double>& v, std::vector<int64_t> shape) { return NdArray::copy_of(v.data(), std::move(shape)); }
 
-std::string index_list(const std::vector<uint8_t>& m) {
-    std::string idx;
-    for (size_t i = 0; i < m.size(); ++i)
-        if (m[i]) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
-    return idx;
-}
-
-void set_mask(DataObject& o, std::vector<uint8_t>& dst, const py::object& values, const std::string& part) {
+// Assigns a mask (recorded as the mask itself, compactly encoded).
+void set_mask(DataObject& o, size_t n, const py::object& values, const std::string& part) {
     py::array_t<bool, py::array::c_style | py::array::forcecast> b = py::array::ensure(values);
-    if (!b || size_t(b.size()) != dst.size())
-        throw py::value_error(part + " mask must have " + std::to_string(dst.size()) + " entries");
-    for (size_t i = 0; i < dst.size(); ++i) dst[i] = b.data()[i] ? 1 : 0;
-    log_line(o, object_expr(o) + ".selection." + part + " = of._mask(" + std::to_string(dst.size()) + ", [" + index_list(dst) + "])");
-    announce(o, UpdateType::Selection);
-}
-
-std::string literal_list(const std::vector<double>& v) {
-    std::string s = "[";
-    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + python_literal(Value(v[i]));
-    return s + "]";
+    if (!b || size_t(b.size()) != n) throw py::value_error(part + " mask must have " + std::to_string(n) + " entries");
+    NdArray a = NdArray::copy_of(reinterpret_cast<const uint8_t*>(b.data()), {int64_t(n)});
+    a.dtype = DType::Bool;
+    set_array(o, "selection." + part, a);
 }
 
 struct CurveSelectionView {
@@ -135,11 +122,11 @@ std::pair<int, int> degree_pair(const py::object& d) {
 void bind_curve(py::module_& m) {
     py::class_<CurveSelectionView>(m, "BSplineCurveSelection", "Selected control points and knots (writable bool views) and points on the curve (parameters).")
         .def_property(
-            "control_points", [](CurveSelectionView& s) { auto& o = alive(*s.obj); return mask_view(o.shared_selection(), o.selection().control_points, {py::ssize_t(o.curve().size())}); },
-            [](CurveSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->selection().control_points, v, "control_points"); })
+            "control_points", [](CurveSelectionView& s) { auto& o = alive(*s.obj); return mask_view(s.obj, "control_points", o.shared_selection(), o.selection().control_points, {py::ssize_t(o.curve().size())}); },
+            [](CurveSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->curve().size(), v, "control_points"); })
         .def_property(
-            "knots", [](CurveSelectionView& s) { auto& o = alive(*s.obj); return mask_view(o.shared_selection(), o.selection().knots, {py::ssize_t(o.curve().knots.size())}); },
-            [](CurveSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->selection().knots, v, "knots"); })
+            "knots", [](CurveSelectionView& s) { auto& o = alive(*s.obj); return mask_view(s.obj, "knots", o.shared_selection(), o.selection().knots, {py::ssize_t(o.curve().knots.size())}); },
+            [](CurveSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->curve().knots.size(), v, "knots"); })
         .def_property(
             "parameters",
             [](CurveSelectionView& s) {
@@ -147,14 +134,10 @@ void bind_curve(py::module_& m) {
                 return shaped(std::move(p), {py::ssize_t(s.obj->selection().parameters.size())});
             },
             [](CurveSelectionView& s, py::object v) {
-                auto& o = alive(*s.obj);
                 std::vector<double> t = flat(numbers(v, "parameters"));
-                for (double& x : t) x = bspline::checked_parameter(x, o.curve().domain(), "parameter");
-                o.selection().parameters = t;
-                log_line(o, object_expr(o) + ".selection.parameters = " + literal_list(t));
-                announce(o, UpdateType::Selection);
+                set_array(alive(*s.obj), "selection.parameters", doubles_array(t, {int64_t(t.size())}));
             },
-            "Parameters of the selected points on the curve, (k,) float64 (a copy; assign to change).");
+            "Parameters of the selected points on the curve, (k,) float64 (a copy; assign to change: recorded).");
 
     py::class_<Curve, DataObject, std::shared_ptr<Curve>>(m, "BSplineCurve", "A B-spline or NURBS curve in 3D.")
         .def(py::init([](int degree, py::object control_points, py::object knots, py::object weights) {
@@ -179,38 +162,32 @@ void bind_curve(py::module_& m) {
         .def_property_readonly("domain", [](Curve& o) { return alive(o).curve().domain(); }, "(start, end) of the parameter domain.")
         .def_property_readonly("control_points", [](std::shared_ptr<Curve> s) {
             auto& o = alive(*s);
-            return block_view(o.shared_curve(), o.mutable_curve().points.data(), {py::ssize_t(o.curve().size()), 3});
-        }, "Writable (n, 3) float64 view (no copy); call update(Update.GEOMETRY) after writing.")
+            return slot_view(s, "control_points", o.shared_curve(), o.mutable_curve().points.data(), {py::ssize_t(o.curve().size()), 3});
+        }, "Writable (n, 3) float64 view (no copy); writes are recorded; call update(Update.GEOMETRY) to announce them.")
         .def_property_readonly("knots", [](std::shared_ptr<Curve> s) {
             auto& o = alive(*s);
-            return block_view(o.shared_curve(), o.mutable_curve().knots.data(), {py::ssize_t(o.curve().knots.size())});
+            return slot_view(s, "knots", o.shared_curve(), o.mutable_curve().knots.data(), {py::ssize_t(o.curve().knots.size())});
         }, "Writable (n + p + 1,) float64 view; kernels check it stays non-decreasing.")
         .def_property_readonly("weights", [](std::shared_ptr<Curve> s) -> py::object {
             auto& o = alive(*s);
             if (!o.curve().rational()) return py::none();
-            return block_view(o.shared_curve(), o.mutable_curve().weights.data(), {py::ssize_t(o.curve().size())});
+            return slot_view(s, "weights", o.shared_curve(), o.mutable_curve().weights.data(), {py::ssize_t(o.curve().size())});
         }, "Writable (n,) view of the weights, or None for a polynomial curve.")
         .def_property_readonly("selection", [](std::shared_ptr<Curve> s) { alive(*s); return CurveSelectionView{s}; })
         .def("set_control_points", [](Curve& o, py::object P) {
             size_t n = 0;
-            BSplineCurve c = alive(o).curve();
-            c.points = points_of(P, "control_points", n);
-            if (n != o.curve().size()) throw py::value_error("control_points must keep the count " + std::to_string(o.curve().size()));
-            o.set_curve(std::move(c));
-            announce(o, UpdateType::Geometry);
-        }, py::arg("control_points"), "Copies (n, 3) control points in (same count).")
+            std::vector<double> points = points_of(P, "control_points", n);
+            if (n != alive(o).curve().size()) throw py::value_error("control_points must keep the count " + std::to_string(o.curve().size()));
+            set_array(o, "control_points", doubles_array(points, {int64_t(n), 3}));
+        }, py::arg("control_points"), "Copies (n, 3) control points in (same count; recorded).")
         .def("set_knots", [](Curve& o, py::object U) {
-            BSplineCurve c = alive(o).curve();
-            c.knots = flat(numbers(U, "knots"));
-            o.set_curve(std::move(c));
-            announce(o, UpdateType::Geometry);
-        }, py::arg("knots"), "Replaces the knot vector (same length; validated).")
+            std::vector<double> knots = flat(numbers(U, "knots"));
+            set_array(o, "knots", doubles_array(knots, {int64_t(knots.size())}));
+        }, py::arg("knots"), "Replaces the knot vector (same length; validated; recorded).")
         .def("set_weights", [](Curve& o, py::object w) {
-            BSplineCurve c = alive(o).curve();
-            c.weights = w.is_none() ? std::vector<double>{} : flat(numbers(w, "weights"));
-            o.set_curve(std::move(c));
-            announce(o, UpdateType::Geometry);
-        }, py::arg("weights"), "Sets the weights (n positive values) or None for a polynomial curve.")
+            std::vector<double> weights = w.is_none() ? std::vector<double>{} : flat(numbers(w, "weights"));
+            set_array(o, "weights", doubles_array(weights, {int64_t(weights.size())}));
+        }, py::arg("weights"), "Sets the weights (n positive values) or None for a polynomial curve (recorded).")
         .def("evaluate", [](Curve& o, py::object t) {
             Params p = params_of(t, "t");
             py::array_t<double> out(with(p.shape, 3));
@@ -251,14 +228,14 @@ void bind_curve(py::module_& m) {
 void bind_surface(py::module_& m) {
     py::class_<SurfaceSelectionView>(m, "BSplineSurfaceSelection", "Selected control points and knots (writable bool views) and points on the surface ((u, v) parameters).")
         .def_property(
-            "control_points", [](SurfaceSelectionView& s) { auto& o = alive(*s.obj); return mask_view(o.shared_selection(), o.selection().control_points, {py::ssize_t(o.surface().n_u), py::ssize_t(o.surface().n_v)}); },
-            [](SurfaceSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->selection().control_points, v, "control_points"); })
+            "control_points", [](SurfaceSelectionView& s) { auto& o = alive(*s.obj); return mask_view(s.obj, "control_points", o.shared_selection(), o.selection().control_points, {py::ssize_t(o.surface().n_u), py::ssize_t(o.surface().n_v)}); },
+            [](SurfaceSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->surface().size(), v, "control_points"); })
         .def_property(
-            "knots_u", [](SurfaceSelectionView& s) { auto& o = alive(*s.obj); return mask_view(o.shared_selection(), o.selection().knots_u, {py::ssize_t(o.surface().knots_u.size())}); },
-            [](SurfaceSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->selection().knots_u, v, "knots_u"); })
+            "knots_u", [](SurfaceSelectionView& s) { auto& o = alive(*s.obj); return mask_view(s.obj, "knots_u", o.shared_selection(), o.selection().knots_u, {py::ssize_t(o.surface().knots_u.size())}); },
+            [](SurfaceSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->surface().knots_u.size(), v, "knots_u"); })
         .def_property(
-            "knots_v", [](SurfaceSelectionView& s) { auto& o = alive(*s.obj); return mask_view(o.shared_selection(), o.selection().knots_v, {py::ssize_t(o.surface().knots_v.size())}); },
-            [](SurfaceSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->selection().knots_v, v, "knots_v"); })
+            "knots_v", [](SurfaceSelectionView& s) { auto& o = alive(*s.obj); return mask_view(s.obj, "knots_v", o.shared_selection(), o.selection().knots_v, {py::ssize_t(o.surface().knots_v.size())}); },
+            [](SurfaceSelectionView& s, py::object v) { set_mask(alive(*s.obj), s.obj->surface().knots_v.size(), v, "knots_v"); })
         .def_property(
             "parameters",
             [](SurfaceSelectionView& s) {
@@ -267,20 +244,12 @@ void bind_surface(py::module_& m) {
                 return shaped(std::move(p), {k, 2});
             },
             [](SurfaceSelectionView& s, py::object v) {
-                auto& o = alive(*s.obj);
                 Doubles a = numbers(v, "parameters");
                 if (!(a.ndim() == 2 && a.shape(1) == 2) && a.size() != 0) throw py::value_error("parameters must have shape (k, 2)");
                 std::vector<double> t = flat(a);
-                for (size_t i = 0; i < t.size(); ++i)
-                    t[i] = bspline::checked_parameter(t[i], i % 2 ? o.surface().domain_v() : o.surface().domain_u(), i % 2 ? "v" : "u");
-                o.selection().parameters = t;
-                std::string rows = "[";
-                for (size_t i = 0; i + 1 < t.size(); i += 2)
-                    rows += (i ? ", [" : "[") + python_literal(Value(t[i])) + ", " + python_literal(Value(t[i + 1])) + "]";
-                log_line(o, object_expr(o) + ".selection.parameters = " + rows + "]");
-                announce(o, UpdateType::Selection);
+                set_array(alive(*s.obj), "selection.parameters", doubles_array(t, {int64_t(t.size() / 2), 2}));
             },
-            "(u, v) of the selected points on the surface, (k, 2) float64 (a copy; assign to change).");
+            "(u, v) of the selected points on the surface, (k, 2) float64 (a copy; assign to change: recorded).");
 
     py::class_<Surface, DataObject, std::shared_ptr<Surface>>(m, "BSplineSurface", "A tensor-product B-spline or NURBS surface.")
         .def(py::init([](py::object degree, py::object control_points, py::object knots, py::object weights) {
@@ -315,37 +284,36 @@ void bind_surface(py::module_& m) {
         .def_property_readonly("domain_v", [](Surface& o) { return alive(o).surface().domain_v(); })
         .def_property_readonly("control_points", [](std::shared_ptr<Surface> s) {
             auto& o = alive(*s);
-            return block_view(o.shared_surface(), o.mutable_surface().points.data(), {py::ssize_t(o.surface().n_u), py::ssize_t(o.surface().n_v), 3});
+            return slot_view(s, "control_points", o.shared_surface(), o.mutable_surface().points.data(), {py::ssize_t(o.surface().n_u), py::ssize_t(o.surface().n_v), 3});
         }, "Writable (n_u, n_v, 3) float64 view (no copy).")
         .def_property_readonly("knots_u", [](std::shared_ptr<Surface> s) {
             auto& o = alive(*s);
-            return block_view(o.shared_surface(), o.mutable_surface().knots_u.data(), {py::ssize_t(o.surface().knots_u.size())});
+            return slot_view(s, "knots_u", o.shared_surface(), o.mutable_surface().knots_u.data(), {py::ssize_t(o.surface().knots_u.size())});
         })
         .def_property_readonly("knots_v", [](std::shared_ptr<Surface> s) {
             auto& o = alive(*s);
-            return block_view(o.shared_surface(), o.mutable_surface().knots_v.data(), {py::ssize_t(o.surface().knots_v.size())});
+            return slot_view(s, "knots_v", o.shared_surface(), o.mutable_surface().knots_v.data(), {py::ssize_t(o.surface().knots_v.size())});
         })
         .def_property_readonly("weights", [](std::shared_ptr<Surface> s) -> py::object {
             auto& o = alive(*s);
             if (!o.surface().rational()) return py::none();
-            return block_view(o.shared_surface(), o.mutable_surface().weights.data(), {py::ssize_t(o.surface().n_u), py::ssize_t(o.surface().n_v)});
+            return slot_view(s, "weights", o.shared_surface(), o.mutable_surface().weights.data(), {py::ssize_t(o.surface().n_u), py::ssize_t(o.surface().n_v)});
         }, "Writable (n_u, n_v) view of the weights, or None.")
         .def_property_readonly("selection", [](std::shared_ptr<Surface> s) { alive(*s); return SurfaceSelectionView{s}; })
         .def("set_control_points", [](Surface& o, py::object P) {
-            BSplineSurface g = alive(o).surface();
+            const BSplineSurface& g = alive(o).surface();
             Doubles a = numbers(P, "control_points");
             if (a.ndim() != 3 || size_t(a.shape(0)) != g.n_u || size_t(a.shape(1)) != g.n_v || a.shape(2) != 3)
                 throw py::value_error("control_points must have shape (" + std::to_string(g.n_u) + ", " + std::to_string(g.n_v) + ", 3)");
-            g.points = flat(a);
-            o.set_surface(std::move(g));
-            announce(o, UpdateType::Geometry);
-        }, py::arg("control_points"), "Copies (n_u, n_v, 3) control points in.")
+            set_array(o, "control_points", doubles_array(flat(a), {int64_t(g.n_u), int64_t(g.n_v), 3}));
+        }, py::arg("control_points"), "Copies (n_u, n_v, 3) control points in (recorded).")
         .def("set_weights", [](Surface& o, py::object w) {
-            BSplineSurface g = alive(o).surface();
-            g.weights = w.is_none() ? std::vector<double>{} : flat(numbers(w, "weights"));
-            o.set_surface(std::move(g));
-            announce(o, UpdateType::Geometry);
-        }, py::arg("weights"), "Sets the (n_u, n_v) weights, or None for a polynomial surface.")
+            const BSplineSurface& g = alive(o).surface();
+            if (w.is_none()) return set_array(o, "weights", doubles_array({}, {0}));
+            Doubles a = numbers(w, "weights");
+            if (a.size() != py::ssize_t(g.size())) throw py::value_error("weights must have shape (" + std::to_string(g.n_u) + ", " + std::to_string(g.n_v) + ")");
+            set_array(o, "weights", doubles_array(flat(a), {int64_t(g.n_u), int64_t(g.n_v)}));
+        }, py::arg("weights"), "Sets the (n_u, n_v) weights, or None for a polynomial surface (recorded).")
         .def("evaluate", [](Surface& o, py::object u, py::object v) {
             Params pu = params_of(u, "u"), pv = params_of(v, "v");
             if (pu.shape != pv.shape) throw py::value_error("u and v must have the same shape");

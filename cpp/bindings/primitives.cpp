@@ -1,8 +1,12 @@
 // Bindings of the primitive objects (Plane, Sphere, Light, Camera,
 // Coordsys): keyword constructors and properties generated from their
 // field table (types/primitive_fields.h); setting a property validates
-// (ValueError, nothing changed), logs the assignment and announces it.
+// (ValueError, nothing changed); on an object in a scene it is a call of
+// the primitive_objects plug-in's set_<type> (recorded, undoable).
+#include <cctype>
+
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/function_registry.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/primitive_fields.h"
 #include "openflipper/types/primitive_objects.h"
@@ -16,13 +20,15 @@ py::object field_value(const Value& v) {
     return from_value(v, nullptr);
 }
 
-std::string literal(const Value& v) {
-    if (auto* d = std::get_if<std::vector<double>>(&v)) {
-        std::string s = "(";
-        for (size_t i = 0; i < d->size(); ++i) s += (i ? ", " : "") + python_literal(Value((*d)[i]));
-        return s + ")";
-    }
-    return python_literal(v);
+// obj.<field> = value: in a scene through the registry (one recorded, undoable command).
+void set_field(DataObject& o, const std::string& type, const std::string& field, const Value& value) {
+    Scene* scene = alive(o).scene();
+    if (!scene) return set_primitive_fields(o, {{field, value}});
+    py::module_::import("openflipper").attr("plugins").attr("ensure_loaded")();
+    std::string fn = "set_" + type;
+    for (char& ch : fn) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    py::gil_scoped_release nogil;
+    FunctionRegistry::instance().call(*scene, "primitive_objects", fn, {}, {{"obj", ObjectRef{o.id()}}, {field, value}});
 }
 
 template <class T>
@@ -45,12 +51,7 @@ py::class_<T, DataObject, std::shared_ptr<T>> bind_primitive(py::module_& m) {
         std::string name = f.name;
         cls.def_property(
             name.c_str(), [name](T& o) { return field_value(primitive_type(T::kTypeName)->field(name).get(alive(o))); },
-            [name](T& o, py::object v) {
-                Value value = to_value(v);
-                set_primitive_fields(alive(o), {{name, value}});
-                log_line(o, object_expr(o) + "." + name + " = " + literal(primitive_type(T::kTypeName)->field(name).get(o)));
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
-            },
+            [name](T& o, py::object v) { set_field(o, T::kTypeName, name, to_value(v)); },
             f.doc.c_str());
     }
     cls.def("info", [](T& o) { return from_value(primitive_info(alive(o)), nullptr); }, "The parameters as a dict.");

@@ -2,7 +2,8 @@
 // FunctionRegistry: plug-ins register named functions with typed,
 // documented parameters. Python (scene.plugins.<plugin>.<fn>), the CLI, the
 // app's toolboxes and the network all call through here, and a call that
-// changes the scene is appended to the scene's script log.
+// changes the scene is recorded as one command of the scene (recorder.h).
+#include <cmath>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -32,6 +33,13 @@ struct ParamSpec {
     ParamSpec& at_least(double lo) { min = lo; return *this; }
     ParamSpec& one_of(std::vector<std::string> c) { choices = std::move(c); return *this; }
     ParamSpec& of_type(std::string t) { object_type = std::move(t); return *this; }
+
+    // A range bound in the parameter's own type: an int for Int and IntList
+    // parameters, so messages and front ends show 0, not 0.0.
+    Value bound(double b) const {
+        const bool ints = type == ValueType::Int || type == ValueType::IntList;
+        return ints && std::floor(b) == b && std::fabs(b) < 9.0e15 ? Value(int64_t(b)) : Value(b);
+    }
 };
 
 // An optional parameter (default_value monostate means "None").
@@ -71,18 +79,25 @@ struct FunctionSpec {
     std::string name;        // "decimate"
     std::string doc;
     std::vector<ParamSpec> params;
-    bool changes_scene = true;   // appended to the script log when called
+    bool changes_scene = true;   // recorded (and replayed) when called
     bool long_running = false;   // the app and Python run it as a job
     std::function<Value(FunctionCall&)> fn;
 
     std::string qualified_name() const { return plugin + "." + name; }
 };
 
+// A 1-D array as int64 indices (other integer dtypes and whole floats
+// converted). Throws InvalidInput naming `where` for a bool mask (never read
+// as indices 0 and 1), a fraction or another shape.
+std::vector<int64_t> int_list_of(const std::string& where, const NdArray& a);
+
 class FunctionRegistry {
 public:
     static FunctionRegistry& instance();
 
-    void add(FunctionSpec spec);  // throws PluginError on a duplicate name
+    // Throws PluginError on a duplicate name, or a parameter named name,
+    // plugin, background or progress (the call machinery's own).
+    void add(FunctionSpec spec);
     void remove_plugin(const std::string& plugin);
     bool has(const std::string& plugin, const std::string& name) const;
     const FunctionSpec& get(const std::string& plugin, const std::string& name) const;
@@ -94,17 +109,24 @@ public:
     // naming the function and parameter.
     Args bind(const FunctionSpec& spec, const std::vector<Value>& positional, const Args& keywords) const;
 
-    // Binds, runs, and (for scene-changing functions) logs the call as the
-    // Python line that reproduces it.
+    // Binds, runs, and (for scene-changing functions) records the call as a
+    // command of the scene (op "call", with the bound arguments).
     Value call(Scene& scene, const std::string& plugin, const std::string& name,
                const std::vector<Value>& positional, const Args& keywords, Progress* progress = nullptr) const;
 
-    // The script-log line for a bound call: scene.plugins.p.f(a, k=v).
-    static std::string script_line(const FunctionSpec& spec, const Args& bound);
+    // fn runs after functions were added or a plug-in's removed (plug-ins
+    // loaded, reloaded or unloaded), on the thread that changed them: the
+    // app rebuilds its toolboxes and selection toolbar. Returns an id.
+    int add_listener(std::function<void()> fn);
+    void remove_listener(int id);
 
 private:
+    void notify() const;
+
     mutable std::mutex mutex_;
     std::map<std::string, FunctionSpec> functions_;  // key: plugin.name
+    std::map<int, std::function<void()>> listeners_;
+    int next_listener_ = 1;
 };
 
 }  // namespace of

@@ -1,5 +1,7 @@
 #include "openflipper/types/bspline_codec.h"
 
+#include <algorithm>
+
 #include "openflipper/core/errors.h"
 #include "openflipper/types/bspline_basis.h"
 
@@ -73,6 +75,53 @@ void copy_mask(std::vector<uint8_t>& dst, const NdArray& a, const std::string& n
     for (size_t i = 0; i < dst.size(); ++i) dst[i] = v[i] ? 1 : 0;
 }
 
+bool any(const std::vector<uint8_t>& m) { return std::find(m.begin(), m.end(), uint8_t(1)) != m.end(); }
+
+NdArray mask_array(const std::vector<uint8_t>& m, std::vector<int64_t> shape) {
+    NdArray a = NdArray::copy_of(m.data(), std::move(shape));
+    a.dtype = DType::Bool;  // 0/1 bytes, as numpy's bool
+    return a;
+}
+
+// The selection travels with the object when any of it is set, so an added
+// object replays with the selection it had.
+void encode_selection(EncodedObject& e, const std::vector<std::pair<std::string, const std::vector<uint8_t>*>>& masks,
+                      const std::vector<double>& parameters, int64_t parameter_width) {
+    for (auto& [name, m] : masks)
+        if (any(*m)) e.arrays["selection." + name] = mask_array(*m, {int64_t(m->size())});
+    if (!parameters.empty())
+        e.arrays["selection.parameters"] =
+            parameter_width == 1 ? array_of(parameters, {int64_t(parameters.size())})
+                                 : array_of(parameters, {int64_t(parameters.size()) / parameter_width, parameter_width});
+}
+
+void decode_selection(DataObject& obj, const EncodedObject& e) {
+    for (auto& [name, a] : e.arrays)
+        if (name.starts_with("selection.")) assign_bspline_array(obj, name, a);
+}
+
+// Selected points on the curve (width 1: t) or surface (width 2: u, v), checked against the domains.
+std::vector<double> parameters_of(const NdArray& a, const std::string& type, int64_t width,
+                                  const std::vector<std::pair<double, double>>& domains) {
+    const bool shape_ok = a.size() == 0 || (width == 1 ? a.shape.size() == 1 : a.shape.size() == 2 && a.shape[1] == width);
+    if (!shape_ok || (a.dtype != DType::Float64 && a.size() != 0))
+        throw InvalidInput(type + ": selection.parameters must be float64 of shape " + (width == 1 ? "(k,)" : "(k, 2)") + ", got " +
+                           a.describe());
+    std::vector<double> t(a.size());
+    if (a.size()) t.assign(a.values<double>().begin(), a.values<double>().end());
+    static const char* const kNames[] = {"u", "v"};
+    for (size_t i = 0; i < t.size(); ++i)
+        t[i] = bspline::checked_parameter(t[i], domains[i % domains.size()], width == 1 ? "parameter" : kNames[i % 2]);
+    return t;
+}
+
+// Weights: n positive values (rational), or none (an empty array: polynomial).
+void set_weights(std::vector<double>& w, size_t n, const NdArray& a, const std::string& type) {
+    if (a.size() == 0) return w.clear();
+    w.assign(n, 1.0);
+    copy_into(w, a, type + " weights");
+}
+
 }  // namespace
 
 ValueDict bspline_info(const DataObject& obj) {
@@ -122,6 +171,8 @@ EncodedObject encode_bspline(const DataObject& obj) {
         e.arrays["knots"] = array_of(g.knots, {int64_t(g.knots.size())});
         e.arrays["control_points"] = array_of(g.points, {int64_t(g.size()), 3});
         if (g.rational()) e.arrays["weights"] = array_of(g.weights, {int64_t(g.size())});
+        const CurveSelection& sel = c->selection();
+        encode_selection(e, {{"control_points", &sel.control_points}, {"knots", &sel.knots}}, sel.parameters, 1);
         return e;
     }
     auto* s = as_bspline_surface(&obj);
@@ -133,6 +184,9 @@ EncodedObject encode_bspline(const DataObject& obj) {
     e.arrays["knots_v"] = array_of(g.knots_v, {int64_t(g.knots_v.size())});
     e.arrays["control_points"] = array_of(g.points, {int64_t(g.n_u), int64_t(g.n_v), 3});
     if (g.rational()) e.arrays["weights"] = array_of(g.weights, {int64_t(g.n_u), int64_t(g.n_v)});
+    const SurfaceSelection& sel = s->selection();
+    encode_selection(e, {{"control_points", &sel.control_points}, {"knots_u", &sel.knots_u}, {"knots_v", &sel.knots_v}},
+                     sel.parameters, 2);
     return e;
 }
 
@@ -145,7 +199,9 @@ std::unique_ptr<DataObject> decode_bspline(const EncodedObject& e) {
         auto& shape = shape_of(e, "control_points");
         if (shape.size() != 2 || shape[1] != 3) throw InvalidInput("BSplineCurve: control_points must have shape (n, 3)");
         c.weights = doubles(e, "weights", false);
-        return std::make_unique<BSplineCurveObject>(std::move(c));
+        auto obj = std::make_unique<BSplineCurveObject>(std::move(c));
+        decode_selection(*obj, e);
+        return obj;
     }
     if (e.type != BSplineSurfaceObject::kTypeName) throw InvalidInput("decode_bspline: '" + e.type + "' is not a B-spline type");
     BSplineSurface s;
@@ -158,7 +214,9 @@ std::unique_ptr<DataObject> decode_bspline(const EncodedObject& e) {
     if (shape.size() != 3 || shape[2] != 3) throw InvalidInput("BSplineSurface: control_points must have shape (n_u, n_v, 3)");
     s.n_u = size_t(shape[0]), s.n_v = size_t(shape[1]);
     s.weights = doubles(e, "weights", false);
-    return std::make_unique<BSplineSurfaceObject>(std::move(s));
+    auto obj = std::make_unique<BSplineSurfaceObject>(std::move(s));
+    decode_selection(*obj, e);
+    return obj;
 }
 
 std::vector<ArraySlot> bspline_arrays(DataObject& obj) {
@@ -188,10 +246,14 @@ void assign_bspline_array(DataObject& obj, const std::string& name, const NdArra
     if (auto* c = as_bspline_curve(&obj)) {
         if (name == "selection.control_points") return copy_mask(c->selection().control_points, a, name);
         if (name == "selection.knots") return copy_mask(c->selection().knots, a, name);
+        if (name == "selection.parameters") {
+            c->selection().parameters = parameters_of(a, "BSplineCurve", 1, {c->curve().domain()});
+            return;
+        }
         BSplineCurve g = c->curve();
         if (name == "control_points") copy_into(g.points, a, name);
         else if (name == "knots") copy_into(g.knots, a, name);
-        else if (name == "weights" && g.rational()) copy_into(g.weights, a, name);
+        else if (name == "weights") set_weights(g.weights, g.size(), a, "BSplineCurve");
         else throw InvalidInput("BSplineCurve has no array '" + name + "'");
         c->set_curve(std::move(g));
         return;
@@ -201,11 +263,15 @@ void assign_bspline_array(DataObject& obj, const std::string& name, const NdArra
     if (name == "selection.control_points") return copy_mask(s->selection().control_points, a, name);
     if (name == "selection.knots_u") return copy_mask(s->selection().knots_u, a, name);
     if (name == "selection.knots_v") return copy_mask(s->selection().knots_v, a, name);
+    if (name == "selection.parameters") {
+        s->selection().parameters = parameters_of(a, "BSplineSurface", 2, {s->surface().domain_u(), s->surface().domain_v()});
+        return;
+    }
     BSplineSurface g = s->surface();
     if (name == "control_points") copy_into(g.points, a, name);
     else if (name == "knots_u") copy_into(g.knots_u, a, name);
     else if (name == "knots_v") copy_into(g.knots_v, a, name);
-    else if (name == "weights" && g.rational()) copy_into(g.weights, a, name);
+    else if (name == "weights") set_weights(g.weights, g.size(), a, "BSplineSurface");
     else throw InvalidInput("BSplineSurface has no array '" + name + "'");
     s->set_surface(std::move(g));
 }

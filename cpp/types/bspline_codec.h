@@ -7,7 +7,10 @@
 // Encoded arrays: BSplineCurve "knots" (m), "control_points" (n, 3),
 // optional "weights" (n), attribute "degree"; BSplineSurface "knots_u",
 // "knots_v", "control_points" (n_u, n_v, 3), optional "weights" (n_u, n_v),
-// attributes "degree_u", "degree_v".
+// attributes "degree_u", "degree_v". The selection, where any is set:
+// "selection.control_points", "selection.knots" (curves) or
+// "selection.knots_u"/"selection.knots_v" (surfaces), bool masks, and
+// "selection.parameters", (k,) or (k, 2) float64.
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,8 +26,10 @@ EncodedObject encode_bspline(const DataObject& obj);
 std::unique_ptr<DataObject> decode_bspline(const EncodedObject& e);
 
 std::vector<ArraySlot> bspline_arrays(DataObject& obj);
-// Replaces one array (same shape; knots and weights must stay valid: on
-// InvalidInput nothing changes).
+// Replaces one array (a slot, or "selection.parameters"; knots and weights
+// must stay valid: on InvalidInput nothing changes). "weights" may also be
+// set on a polynomial spline (making it rational) or emptied (making it
+// polynomial).
 void assign_bspline_array(DataObject& obj, const std::string& name, const NdArray& a);
 
 }  // namespace of

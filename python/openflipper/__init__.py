@@ -15,6 +15,7 @@ from ._core import (
     BSplineCurve,
     BSplineSurface,
     Cancelled,
+    Command,
     Coordsys,
     DataObject,
     FileFormatError,
@@ -32,13 +33,12 @@ from ._core import (
     write_png,
 )
 from ._core import CameraObject as Camera
-from . import object_logging as _object_logging
 from .logging_bridge import install_log_bridge as _install_log_bridge
-from .object_logging import mask as _mask
 from .plugin import Param, Plugin, function
-from .plugins import plugins
+from .plugin_manager import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
-from .serialize import array, decode_array, decode_object
+from .script_log import ScriptLogError
+from .serialize import array, decode_array, decode_object, encode_array
 from .view import View
 from .sample import sample_path
 
@@ -47,6 +47,7 @@ __all__ = [
     "BSplineSurface",
     "Camera",
     "Cancelled",
+    "Command",
     "Coordsys",
     "DataObject",
     "FileFormatError",
@@ -60,11 +61,13 @@ __all__ = [
     "PointCloud",
     "PolyMesh",
     "Scene",
+    "ScriptLogError",
     "TriangleMesh",
     "Update",
     "array",
     "decode_array",
     "decode_object",
+    "encode_array",
     "default_scene",
     "function",
     "load",
@@ -80,4 +83,3 @@ __all__ = [
 __version__ = "0.1.0"
 
 _install_log_bridge()
-_object_logging.install()

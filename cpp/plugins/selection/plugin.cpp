@@ -1,8 +1,9 @@
 // selection: registers the mesh and point-cloud selectors and the direct,
 // scriptable selection functions (select_vertices(obj, indices),
 // invert_vertex_selection(obj), grow_face_selection(obj), ...).
-// Interfaces: Selection. Batch: yes. Every call logs itself, so interactive
-// selections (scene.select) replay as explicit index lists.
+// Interfaces: Selection. Batch: yes. Every call is recorded, so interactive
+// selections (scene.select) replay as the explicit indices (an encoded array).
+#include <span>
 #include <string>
 #include <vector>
 
@@ -16,11 +17,11 @@ namespace {
 
 using namespace of;
 
-const std::vector<std::string> kPrimitives = {"vertex", "edge", "halfedge", "face", "point"};
+const std::vector<std::string> kPrimitives = {"vertex", "edge", "halfedge", "face"};
 
 ParamSpec obj_param() { return required_param("obj", ValueType::Object, "the object (mesh or point cloud)"); }
 ParamSpec prim_param(const std::string& def) {
-    return param("primitive", ValueType::String, "vertex, edge, halfedge, face or point", Value{def}).one_of(kPrimitives);
+    return param("primitive", ValueType::String, "vertex, edge, halfedge or face", Value{def}).one_of(kPrimitives);
 }
 
 FunctionSpec spec(std::string name, std::string doc, std::vector<ParamSpec> params, std::function<Value(FunctionCall&)> fn) {
@@ -34,6 +35,14 @@ FunctionSpec spec(std::string name, std::string doc, std::vector<ParamSpec> para
 
 std::shared_ptr<const sel::Selector> selector_of(DataObject& o) {
     return sel::SelectorRegistry::instance().get(o.type_name());
+}
+
+// The indices an "indices" argument names: int64 as given (no copy: a
+// lasso's indices), other dtypes converted by the registry's rules.
+std::span<const int64_t> index_span(const std::string& function, const NdArray& a, std::vector<int64_t>& scratch) {
+    if (a.dtype == DType::Int64 && a.shape.size() == 1) return a.values<int64_t>();
+    scratch = int_list_of(function + "(indices=...)", a);
+    return scratch;
 }
 
 void announce(FunctionCall& c, DataObject& o, UpdateType t) {
@@ -52,7 +61,7 @@ void init(PluginContext& ctx) {
     });
 
     const std::pair<const char*, const char*> plurals[] = {
-        {"vertices", "vertex"}, {"edges", "edge"}, {"halfedges", "halfedge"}, {"faces", "face"}, {"points", "point"}};
+        {"vertices", "vertex"}, {"edges", "edge"}, {"halfedges", "halfedge"}, {"faces", "face"}};
     const std::pair<const char*, sel::Mode> modes[] = {
         {"select", sel::Mode::Select}, {"deselect", sel::Mode::Deselect}, {"toggle", sel::Mode::Toggle}};
     for (auto [plural, prim] : plurals)
@@ -62,10 +71,12 @@ void init(PluginContext& ctx) {
             ctx.add_function(spec(std::string(verb) + "_" + plural,
                                   std::string(verb == std::string("toggle") ? "Toggles" : verb == std::string("select") ? "Selects" : "Deselects") +
                                       " the " + plural + " with the given indices (all checked first: an out-of-range index raises IndexError and changes nothing).",
-                                  {obj_param(), required_param("indices", ValueType::IntList, std::string(p) + " indices")},
-                                  [p, md](FunctionCall& c) -> Value {
-                                      auto& idx = std::get<std::vector<int64_t>>(c.args.at("indices"));
-                                      return int64_t(sel::apply_selection(c.get_object("obj"), p, idx, md));
+                                  {obj_param(), required_param("indices", ValueType::Array, std::string(p) + " indices (an int array or list)")},
+                                  [p, md, name = std::string(verb) + "_" + plural](FunctionCall& c) -> Value {
+                                      DataObject& o = c.get_object("obj");
+                                      std::vector<int64_t> scratch;
+                                      auto idx = index_span("selection." + name, std::get<NdArray>(c.args.at("indices")), scratch);
+                                      return int64_t(sel::apply_selection(o, p, idx, md));
                                   }));
         }
 

@@ -1,0 +1,1 @@
+openflipper_add_plugin(primitive_objects SOURCES plugin.cpp LIBS of_types)
