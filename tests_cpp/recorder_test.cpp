@@ -42,10 +42,10 @@ void add_group_function() {
     FunctionSpec f;
     f.plugin = "testing_recorder";
     f.name = "make_group";
-    f.params = {param("name", ValueType::String, "name", std::string("g"))};
+    f.params = {param("group_name", ValueType::String, "name of the group", std::string("g"))};
     f.fn = [](FunctionCall& c) -> Value {
         ObjectId id = c.scene.add(std::make_unique<GroupObject>());
-        c.scene.set_property(id, "name", c.get_string("name"));
+        c.scene.set_property(id, "name", c.get_string("group_name"));
         return ObjectRef{id};
     };
     FunctionRegistry::instance().remove_plugin("testing_recorder");
@@ -163,7 +163,7 @@ TEST(Recorder, NestedCallsRecordOnlyTheOuterCommandWithWhatItCreated) {
     std::vector<uint64_t> events;
     s.events().subscribe<CommandRecorded>([&](const CommandRecorded& e) { events.push_back(e.command->seq); });
     ObjectId outer = s.add(std::make_unique<GroupObject>());
-    FunctionRegistry::instance().call(s, "testing_recorder", "make_group", {}, {{"name", std::string("inner")}});
+    FunctionRegistry::instance().call(s, "testing_recorder", "make_group", {}, {{"group_name", std::string("inner")}});
     auto cs = s.recorder().commands();
     ASSERT_EQ(cs.size(), 2u);
     EXPECT_EQ(cs[0]->op, "add");
