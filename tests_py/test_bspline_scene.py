@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import openflipper as of
+from test_recorder import assert_same as recorder_assert_same, replayed
 
 SPLINES = (of.BSplineCurve, of.BSplineSurface)
 PRIMITIVES = (of.Plane, of.Sphere, of.Light, of.Camera, of.Coordsys)
@@ -47,18 +48,7 @@ def state(scene: of.Scene) -> dict:
 
 
 def assert_same(a: of.Scene, b: of.Scene) -> None:
-    sa, sb = state(a), state(b)
-    assert sa.keys() == sb.keys()
-    for oid in sa:
-        assert sa[oid].keys() == sb[oid].keys(), oid
-        for key in sa[oid]:
-            assert sa[oid][key] == sb[oid][key], (oid, key)
-
-
-def replayed(source) -> of.Scene:
-    s = of.Scene()
-    s.replay(source)
-    return s
+    recorder_assert_same(a, b, state)
 
 
 @pytest.fixture(scope="module")

@@ -79,8 +79,9 @@ def state(scene: of.Scene) -> dict:
     return out
 
 
-def assert_same(a: of.Scene, b: of.Scene) -> None:
-    sa, sb = state(a), state(b)
+def assert_same(a: of.Scene, b: of.Scene, state_of=None) -> None:
+    """The scenes hold the same objects, equal key by key in state_of (default: state)."""
+    sa, sb = (state_of or state)(a), (state_of or state)(b)
     assert sa.keys() == sb.keys()
     for oid in sa:
         for key in sa[oid]:
