@@ -151,6 +151,30 @@ TEST(FunctionRegistry, BindsDefaultsChecksRangesAndChoices) {
     reg.remove_plugin("testing_core");
 }
 
+TEST(FunctionRegistry, RefusesParameterNamesOfTheCallMachinery) {
+    auto& reg = FunctionRegistry::instance();
+    reg.remove_plugin("testing_core");
+    for (const char* reserved : {"name", "plugin", "background", "progress"}) {
+        FunctionSpec f = scale_spec();
+        f.params.push_back(param(reserved, ValueType::String, "collides"));
+        try {
+            reg.add(f);
+            FAIL() << "a parameter called '" << reserved << "' was registered";
+        } catch (const PluginError& e) {
+            const std::string msg = e.what();
+            EXPECT_NE(msg.find("testing_core.scale"), std::string::npos) << msg;
+            EXPECT_NE(msg.find(std::string("'") + reserved + "'"), std::string::npos) << msg;
+            EXPECT_NE(msg.find("reserved"), std::string::npos) << msg;
+        }
+        EXPECT_FALSE(reg.has("testing_core", "scale"));  // nothing half-registered
+    }
+    FunctionSpec ok = scale_spec();
+    ok.params.push_back(param("result_name", ValueType::String, "fine"));
+    reg.add(ok);
+    EXPECT_TRUE(reg.has("testing_core", "scale"));
+    reg.remove_plugin("testing_core");
+}
+
 TEST(Value, PythonLiteralsRoundTripDoubles) {
     EXPECT_EQ(python_literal(Value(0.1)), "0.1");
     EXPECT_EQ(python_literal(Value(1.0 / 3.0)), "0.3333333333333333");

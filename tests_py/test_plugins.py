@@ -231,6 +231,28 @@ def test_backup_names_only_object_parameters():
     assert "backup names factor, not object parameters (object parameters: obj)" in r.stdout + r.stderr
 
 
+def test_parameters_named_like_the_call_machinery_are_refused():
+    """scene.plugins.<p>.<f>(...) hands plugin and name to Scene._call and keeps background and
+    progress for itself: a parameter of one of those names could never be passed, so registering
+    one fails, naming the function and the parameter."""
+    r = run_python("""
+        import openflipper as of
+        of.Scene()
+
+        class Clash(of.Plugin):
+            name = "clash"
+
+            @of.function
+            def rename(self, scene, obj: of.DataObject, name: str = "x"):
+                pass
+
+    """)
+    out = r.stdout + r.stderr
+    assert r.returncode != 0 and "PluginError: plug-in 'clash' not registered" in out, out
+    assert "function 'clash.rename': a parameter may not be called 'name'" in out, out
+    assert "reserved by the call machinery" in out, out
+
+
 def test_plugin_functions_have_their_real_signatures_and_int_ranges():
     """inspect.signature and help() show the parameters of the specs: names, defaults, annotations, choices as
     Literal, background/progress keyword-only; Int ranges are ints in the specs, docstrings and messages."""

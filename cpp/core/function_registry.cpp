@@ -17,7 +17,21 @@ FunctionRegistry& FunctionRegistry::instance() {
     return registry;
 }
 
+// Names the callers' own machinery takes: scene.plugins.<p>.<f>(...) passes
+// plugin and name to Scene._call and keeps background and progress for
+// itself, so a parameter of one of these names could never be given.
+static void check_parameter_names(const FunctionSpec& spec) {
+    static const char* const kReserved[] = {"name", "plugin", "background", "progress"};
+    for (const ParamSpec& p : spec.params)
+        for (const char* r : kReserved)
+            if (p.name == r)
+                throw PluginError("function '" + spec.qualified_name() + "': a parameter may not be called '" + p.name +
+                                  "' (reserved by the call machinery: name, plugin, background, progress); rename it, "
+                                  "e.g. 'result_" + p.name + "'");
+}
+
 void FunctionRegistry::add(FunctionSpec spec) {
+    check_parameter_names(spec);
     {
         std::lock_guard lock(mutex_);
         std::string key = spec.qualified_name();

@@ -95,7 +95,9 @@ class FunctionRegistry {
 public:
     static FunctionRegistry& instance();
 
-    void add(FunctionSpec spec);  // throws PluginError on a duplicate name
+    // Throws PluginError on a duplicate name, or a parameter named name,
+    // plugin, background or progress (the call machinery's own).
+    void add(FunctionSpec spec);
     void remove_plugin(const std::string& plugin);
     bool has(const std::string& plugin, const std::string& name) const;
     const FunctionSpec& get(const std::string& plugin, const std::string& name) const;

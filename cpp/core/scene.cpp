@@ -1,6 +1,7 @@
 #include "openflipper/core/scene.h"
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/loaded_group.h"
 #include "openflipper/core/object_properties.h"
 #include "openflipper/core/type_registry.h"
 
@@ -181,7 +182,16 @@ ObjectId Scene::load(const std::string& path, const FileOptions& opts) {
     Recorder::Scope scope(recorder_);
     // Read completely before adding, so a failed read leaves nothing behind.
     auto obj = FileFormatRegistry::instance().read(path, opts);
+    std::vector<std::unique_ptr<DataObject>> members;
+    if (auto* group = dynamic_cast<LoadedGroup*>(obj.get())) {
+        members = std::move(group->members);
+        obj = group->clone();  // a plain Group
+    }
     ObjectId id = add(std::move(obj));
+    for (auto& m : members) {
+        if (m->source_path().empty()) m->set_source_path(object(id).source_path());
+        add(std::move(m), id);
+    }
     scope.record(command("load", {{"path", path}, {"force_triangles", opts.force_triangles}, {"as_type", opts.prefer_type}}));
     return id;
 }

@@ -12,23 +12,30 @@ from __future__ import annotations
 
 from . import _core
 from ._core import (
+    BSplineCurve,
+    BSplineSurface,
     Cancelled,
     Command,
+    Coordsys,
     DataObject,
     FileFormatError,
     Group,
     HexahedralMesh,
+    Light,
     ObjectDeletedError,
+    Plane,
     PluginError,
     PointCloud,
     PolyMesh,
     TetrahedralMesh,
+    Sphere,
     TriangleMesh,
     Update,
     VolumeMesh,
     read_png,
     write_png,
 )
+from ._core import CameraObject as Camera
 from .logging_bridge import install_log_bridge as _install_log_bridge
 from .plugin import Param, Plugin, function
 from .plugin_manager import plugins
@@ -39,14 +46,20 @@ from .view import View
 from .sample import sample_path
 
 __all__ = [
+    "BSplineCurve",
+    "BSplineSurface",
+    "Camera",
     "Cancelled",
     "Command",
+    "Coordsys",
     "DataObject",
     "FileFormatError",
     "Group",
     "HexahedralMesh",
+    "Light",
     "ObjectDeletedError",
     "Param",
+    "Plane",
     "Plugin",
     "PluginError",
     "PointCloud",
@@ -67,6 +80,7 @@ __all__ = [
     "read_png",
     "reset_default_scene",
     "sample_path",
+    "Sphere",
     "View",
     "VolumeMesh",
     "write_png",
