@@ -16,6 +16,7 @@ void bind_core(py::module_& m);
 void bind_plugins(py::module_& m);
 void bind_types(py::module_& m);
 void bind_point_cloud(py::module_& m);
+void bind_skeleton(py::module_& m);     // skeleton.cpp: skeletons, animations, skinning kernels
 void bind_jobs(py::module_& m);         // jobs.cpp: jobs, progress, undo/redo
 void bind_scenegraph(py::module_& m);   // scenegraph.cpp: cameras, nodes (OF_HAVE_scenegraph)
 void bind_render(py::module_& m);       // render.cpp: GL context, renderers, snapshots (OF_HAVE_render)

@@ -395,6 +395,38 @@ void bind_core(py::module_& m) {
     m.def("log_count", [](int at_least) { return Logger::instance().count(LogLevel(at_least)); },
           "How many records at or above this level were logged since start.");
     m.def("type_names", [] { return TypeRegistry::instance().names(); }, "Registered data type names.");
+    m.def(
+        "_encode_object",
+        [](DataObject& o) -> py::object {
+            alive(o);
+            if (!TypeRegistry::instance().has(o.type_name())) return py::none();
+            const TypeInfo t = TypeRegistry::instance().get(o.type_name());
+            if (!t.hooks.encode || !t.hooks.decode) return py::none();
+            EncodedObject e = t.hooks.encode(o);
+            py::dict arrays;
+            for (auto& [name, a] : e.arrays) arrays[py::str(name)] = from_array(a);
+            py::dict d;
+            d["type"] = e.type;
+            d["arrays"] = arrays;
+            d["attributes"] = from_value(Value(e.attributes), nullptr);
+            return d;
+        },
+        py::arg("obj"),
+        "The object's data through its type's encode hook: {'type', 'arrays', 'attributes'}; None when the type has no "
+        "encode and decode hooks.");
+    m.def(
+        "_decode_object",
+        [](const std::string& type, py::dict arrays, py::dict attributes) {
+            EncodedObject e;
+            e.type = type;
+            for (auto [k, v] : arrays) e.arrays[py::str(k)] = to_array(py::array::ensure(v));
+            Value attrs = to_value(attributes);
+            if (auto* d = std::get_if<ValueDict>(&attrs)) e.attributes = *d;
+            const TypeInfo t = TypeRegistry::instance().get(type);
+            if (!t.hooks.decode) throw InvalidInput("type '" + type + "' has no decode hook");
+            return std::shared_ptr<DataObject>(t.hooks.decode(e));
+        },
+        py::arg("type"), py::arg("arrays"), py::arg("attributes"), "An object of a type from its encoded data (the decode hook).");
 }
 
 }  // namespace of::py_bind

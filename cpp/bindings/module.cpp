@@ -9,6 +9,7 @@ PYBIND11_MODULE(_core, m) {
     bind_plugins(m);
     bind_types(m);
     bind_point_cloud(m);
+    bind_skeleton(m);
     bind_jobs(m);
 #ifdef OF_HAVE_scenegraph
     bind_scenegraph(m);

@@ -4,3 +4,7 @@ openflipper_add_library(of_types
           mesh_normals.cpp
   LIBS of_core OpenMeshCore OpenMeshTools
   PRIVATE_LIBS TBB::tbb)
+# Skeletons and skeletal animation (issue 20).
+target_sources(of_types PRIVATE skeleton.cpp skeleton_pose.cpp skeleton_binding.cpp skeleton_retarget.cpp skeleton_codec.cpp
+                                skinning.cpp skin_weights.cpp)
+target_link_libraries(of_types PUBLIC glm::glm)

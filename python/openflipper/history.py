@@ -26,14 +26,14 @@ class HistoryMixin:
         """Re-applies the last undone change of obj; raises ValueError if there is none."""
         self._redo(obj)
 
-    def start_job(self, plugin: str, name: str, *args, **kwargs) -> Job:
+    def start_job(self, plugin: str, name: str, /, *args, **kwargs) -> Job:
         """Runs ``scene.plugins.<plugin>.<name>(...)`` on a worker thread; returns its Job."""
         from .plugins import plugins as _plugin_manager
 
         _plugin_manager.ensure_loaded()
         return Job(self._start_job(plugin, name, *args, **kwargs))
 
-    def run_job(self, plugin: str, name: str, *args, progress: bool | None = None, **kwargs) -> Any:
+    def run_job(self, plugin: str, name: str, /, *args, progress: bool | None = None, **kwargs) -> Any:
         """Runs a function as a job and waits, with a progress bar where one can show; Ctrl-C cancels."""
         return run_blocking(self.start_job(plugin, name, *args, **kwargs), progress)
 

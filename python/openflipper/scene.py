@@ -12,6 +12,7 @@ from typing import Iterable
 import numpy as np
 
 from . import _core
+from .animation import AnimationMixin
 from .history import HistoryMixin
 from .plugins import plugins as _plugin_manager
 from .rendering import RenderingMixin
@@ -85,7 +86,7 @@ def _docstring(spec: dict) -> str:
     return "\n".join(lines)
 
 
-class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
+class Scene(RenderingMixin, SelectionMixin, HistoryMixin, AnimationMixin, _core._Scene):
     """A set of objects with its own events and script log.
 
     Several scenes may live in one process; ``openflipper.default_scene()``
@@ -184,7 +185,7 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
         return obj
 
     # -- functions and scripts ----------------------------------------------
-    def _call(self, plugin: str, name: str, *args, **kwargs):
+    def _call(self, plugin: str, name: str, /, *args, **kwargs):  # positional-only: a function may have a 'name' parameter
         _plugin_manager.ensure_loaded()
         return super()._call(plugin, name, *args, **kwargs)
 

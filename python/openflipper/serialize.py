@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import base64
 import io
+import json
 import zlib
 
 import numpy as np
@@ -64,10 +65,27 @@ def _arrays_of(obj: _core.DataObject) -> dict[str, np.ndarray]:
     return out
 
 
+def _hooked(obj: _core.DataObject) -> dict | None:
+    """The savez fields of a type that encodes itself (its TypeRegistry encode hook), or None."""
+    from .plugins import plugins
+
+    plugins.ensure_loaded()
+    encoded = _core._encode_object(obj)
+    if encoded is None:
+        return None
+    names = sorted(encoded["arrays"])
+    fields = {f"array_{i}": encoded["arrays"][n] for i, n in enumerate(names)}
+    fields["hooks"] = np.array(json.dumps({"arrays": names, "attributes": encoded["attributes"]}))
+    return fields
+
+
 def encode_object(obj: _core.DataObject) -> str:
     """A Python expression that rebuilds ``obj``'s data exactly."""
     buf = io.BytesIO()
-    np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **_arrays_of(obj))
+    fields = _hooked(obj)
+    if fields is None:
+        fields = _arrays_of(obj)
+    np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **fields)
     text = base64.b64encode(zlib.compress(buf.getvalue(), _LEVEL)).decode("ascii")
     return f"of.decode_object('{text}')"
 
@@ -77,7 +95,14 @@ def decode_object(text: str) -> _core.DataObject:
     raw = zlib.decompress(base64.b64decode(text))
     data = np.load(io.BytesIO(raw), allow_pickle=False)
     type_name = str(data["type"])
-    if type_name == "PointCloud":
+    if "hooks" in data:
+        from .plugins import plugins
+
+        plugins.ensure_loaded()
+        meta = json.loads(str(data["hooks"]))
+        arrays = {name: data[f"array_{i}"] for i, name in enumerate(meta["arrays"])}
+        obj = _core._decode_object(type_name, arrays, meta["attributes"])
+    elif type_name == "PointCloud":
         obj = _core.PointCloud.from_arrays(
             data["points"],
             normals=data["normals"] if "normals" in data else None,

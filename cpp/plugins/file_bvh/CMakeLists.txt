@@ -1,0 +1,4 @@
+add_library(of_file_bvh_io STATIC bvh_reader.cpp bvh_writer.cpp)
+set_target_properties(of_file_bvh_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(of_file_bvh_io PUBLIC of_file_common PRIVATE of_warnings)
+openflipper_add_plugin(file_bvh SOURCES plugin.cpp LIBS of_file_bvh_io)

@@ -1,0 +1,1 @@
+openflipper_add_plugin(skeleton SOURCES plugin.cpp LIBS of_types)
