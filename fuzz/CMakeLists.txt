@@ -5,13 +5,13 @@
 # Coverage instrumentation only where the fuzzers run (core, types, the
 # readers): the rest of the sanitizer build compiles faster without it.
 foreach(lib of_core of_types of_file_common of_file_obj_io of_file_off_io of_file_ply_io of_file_stl_io of_file_om_io
-            of_file_xyz_io)
+            of_file_xyz_io of_file_bvh_io)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
 endforeach()
 
-foreach(reader obj off ply stl om xyz pts)
+foreach(reader obj off ply stl om xyz pts bvh)
   set(lib of_file_${reader}_io)
   if(reader STREQUAL "pts")
     set(lib of_file_xyz_io)

@@ -3,9 +3,9 @@
 // repository. Each FILE is copied to OUT/<its extension>/ as it is (malformed
 // files too), then, when it loads, written by our writers in every format
 // its type has (OBJ, OFF, PLY binary and ASCII, STL binary and ASCII, OM;
-// XYZ, PTS and PLY for point clouds, and for a mesh's vertices) into
-// OUT/<format>/. Seeds larger than MAX_BYTES are left out: small inputs
-// make fast fuzzing.
+// XYZ, PTS and PLY for point clouds, and for a mesh's vertices; BVH with
+// its first few frames for a motion capture) into OUT/<format>/. Seeds
+// larger than MAX_BYTES are left out: small inputs make fast fuzzing.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/plugins/file_bvh/bvh_io.h"
 #include "openflipper/plugins/file_obj/obj_io.h"
 #include "openflipper/plugins/file_off/off_io.h"
 #include "openflipper/plugins/file_om/om_io.h"
@@ -25,6 +26,7 @@
 #include "openflipper/plugins/file_stl/stl_io.h"
 #include "openflipper/plugins/file_xyz/xyz_io.h"
 #include "openflipper/types/point_cloud.h"
+#include "openflipper/types/skeleton.h"
 
 namespace fs = std::filesystem;
 using namespace of;
@@ -36,7 +38,7 @@ using Writer = void (*)(const DataObject&, const std::string&, const FileOptions
 
 const std::map<std::string, Reader> kReaders = {{"obj", io::read_obj}, {"off", io::read_off}, {"ply", io::read_ply},
                                                 {"stl", io::read_stl}, {"om", io::read_om},   {"xyz", io::read_xyz},
-                                                {"pts", io::read_pts}};
+                                                {"pts", io::read_pts}, {"bvh", io::read_bvh}};
 
 struct Output {
     const char* ext;
@@ -54,6 +56,18 @@ bool keep(const fs::path& file, uintmax_t max_bytes) {
     if (fs::file_size(file) <= max_bytes) return true;
     fs::remove(file);
     return false;
+}
+
+// The capture's hierarchy with its first frames only, as BVH.
+bool keep_short_capture(const SkeletonObject& s, const fs::path& file, uintmax_t max_bytes) {
+    auto copy = s.clone();
+    auto& shortened = *as_skeleton(copy.get());
+    for (const auto& [name, a] : s.animations()) {
+        const size_t n = std::min<size_t>(a.n_frames(s.n_channels()), 4) * s.n_channels();
+        shortened.set_animation(name, Animation(a.frame_time, {a.values().begin(), a.values().begin() + std::ptrdiff_t(n)}));
+    }
+    io::write_bvh(shortened, file.string());
+    return keep(file, max_bytes);
 }
 
 }  // namespace
@@ -81,6 +95,10 @@ int main(int argc, char** argv) {
             obj = reader->second(in.string(), {});
         } catch (const FileFormatError&) {
             continue;  // a malformed seed: kept as it is
+        }
+        if (const auto* skel = as_skeleton(obj.get())) {
+            seeds += keep_short_capture(*skel, out / ext / (stem + "_short." + ext), max_bytes);
+            continue;
         }
         const bool cloud = as_point_cloud(obj.get()) != nullptr;
         std::vector<std::pair<const DataObject*, Output>> outputs;

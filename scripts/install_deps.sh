@@ -11,6 +11,7 @@ apt_packages=(
   libopenmesh-dev libopenmesh-apps libglm-dev libgtest-dev libmeshoptimizer-dev libfast-float-dev
   libepoxy-dev libegl-dev libgbm-dev libgl1-mesa-dri libegl-mesa0 libpng-dev libembree-dev libtbb-dev libeigen3-dev
   libusb-1.0-0
+  libsleef-dev
   qt6-base-dev xvfb xauth cppcheck clang libclang-rt-14-dev
 )
 missing=()

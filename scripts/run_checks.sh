@@ -73,7 +73,8 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   # conversions into every format); the corpora grow across runs.
   seeds=$build/fuzz-seeds
   rm -rf "$seeds"
-  mapfile -t files < <(find "$data/meshes" "$data/malformed" "$data/pointclouds" -type f -size -64k | sort)
+  mapfile -t files < <({ find "$data/meshes" "$data/malformed" "$data/pointclouds" -type f -size -64k;
+                        find "$data/animation" -type f -name '*.bvh'; } | sort)  # captures: seeds of a few frames
   "$build/fuzz/of_make_seeds" "$seeds" 32768 "${files[@]}" 2>/dev/null
   mkdir -p "$build/fuzz-artifacts" "$build/fuzz-logs"
   fuzz_one() {
@@ -95,7 +96,7 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   }
   failed=0
   pids=()
-  for name in obj off ply stl om xyz pts; do
+  for name in obj off ply stl om xyz pts bvh; do
     fuzz_one "$name" &
     pids+=($!)
     if [ ${#pids[@]} -ge "$jobs" ]; then

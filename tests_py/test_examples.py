@@ -16,3 +16,15 @@ def test_tour_runs_and_replays_exactly(tmp_path):
     assert "replayed scene matches bit for bit: True" in r.stdout
     for ext in ("ply", "obj", "off", "stl", "om"):
         assert (tmp_path / f"spot.{ext}").stat().st_size > 0
+
+
+def test_skeleton_animation_runs_and_replays(tmp_path):
+    bvh = Path(__file__).resolve().parents[2] / "shared" / "data" / "animation" / "01_01.bvh"
+    r = subprocess.run([sys.executable, str(EXAMPLES / "skeleton_animation.py"), str(bvh), str(tmp_path)],
+                       capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stderr
+    assert "loaded 01_01.bvh: 31 joints, frames (2752, 96), 120 fps" in r.stdout
+    assert "played 688 samples at 30 fps" in r.stdout
+    assert "reads back bit for bit: True" in r.stdout
+    assert "replayed scene matches: True" in r.stdout
+    assert (tmp_path / "walk.bvh").stat().st_size > 0

@@ -132,7 +132,7 @@ void bind_animation(py::module_& m) {
         .def_property_readonly(
             "transforms",
             [](const AnimationRef& a) {
-                std::shared_ptr<const std::vector<double>> t;
+                std::shared_ptr<const TransformBuffer> t;
                 {
                     py::gil_scoped_release nogil;
                     t = alive(*a.skel).frame_transforms(a.name);

@@ -4,7 +4,9 @@ openflipper_add_library(of_types
           mesh_normals.cpp
   LIBS of_core OpenMeshCore OpenMeshTools
   PRIVATE_LIBS TBB::tbb)
-# Skeletons and skeletal animation (issue 20).
+# Skeletons and skeletal animation (issue 20); SLEEF for the vectorized sines and cosines of posing.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 target_sources(of_types PRIVATE skeleton.cpp skeleton_pose.cpp skeleton_binding.cpp skeleton_retarget.cpp skeleton_codec.cpp
-                                skinning.cpp skin_weights.cpp)
-target_link_libraries(of_types PUBLIC glm::glm)
+                                skinning.cpp skin_weights.cpp batch_trig.cpp)
+target_link_libraries(of_types PUBLIC glm::glm PRIVATE PkgConfig::SLEEF)

@@ -164,13 +164,14 @@ const SkinBinding* SkeletonObject::binding_of(ObjectId mesh) const {
     return nullptr;
 }
 
-std::shared_ptr<const std::vector<double>> SkeletonObject::frame_transforms(const std::string& name) const {
+std::shared_ptr<const TransformBuffer> SkeletonObject::frame_transforms(const std::string& name) const {
     const Animation& a = require_animation(name);
     const uint64_t version = this->version(UpdateType::Geometry);
     std::lock_guard lock(cache_mutex_);
     for (auto& c : cache_)
         if (c.animation == name && c.geometry_version == version) return c.transforms;
-    auto t = std::make_shared<std::vector<double>>(a.n_frames(n_channels()) * n_joints() * 16);
+    auto t = std::make_shared<TransformBuffer>();
+    t->resize(a.n_frames(n_channels()) * n_joints() * 16);
     pose_all_frames(*this, a, t->data());
     std::erase_if(cache_, [&](auto& c) { return c.animation == name; });
     cache_.push_back({name, version, t});

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "openflipper/core/data_object.h"
+#include "openflipper/types/array_allocator.h"
 
 namespace of {
 
@@ -91,6 +92,9 @@ struct SkinBinding {
     size_t n_vertices() const { return rest_points ? rest_points->size() / 3 : 0; }
 };
 
+// World transforms of many poses, filled by the kernels (no zero fill first).
+using TransformBuffer = std::vector<double, ArrayAllocator<double>>;
+
 class SkeletonObject : public DataObject {
 public:
     static constexpr const char* kTypeName = "Skeleton";
@@ -150,7 +154,7 @@ public:
     // World transforms of every frame of an animation, (frames, joints, 4, 4)
     // row-major, computed on first use and kept until the data changes
     // (a setter here, or an announced Geometry update after a view write).
-    std::shared_ptr<const std::vector<double>> frame_transforms(const std::string& animation) const;
+    std::shared_ptr<const TransformBuffer> frame_transforms(const std::string& animation) const;
     // Call after writing through offsets_data() or an animation's values
     // without announcing Geometry (Scene::updated, DataObject::bump_versions).
     void data_changed() { clear_cache(); }
@@ -187,7 +191,7 @@ private:
     struct CachedTransforms {
         std::string animation;
         uint64_t geometry_version = 0;
-        std::shared_ptr<const std::vector<double>> transforms;
+        std::shared_ptr<const TransformBuffer> transforms;
     };
     void clear_cache();
     mutable std::mutex cache_mutex_;

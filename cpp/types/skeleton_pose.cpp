@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "openflipper/types/batch_trig.h"
 #include "openflipper/types/parallel_chunks.h"
 
 namespace of {
@@ -19,30 +20,66 @@ struct Rigid {
     double t[3] = {0, 0, 0};
 };
 
-// r = r * R_axis(angle): the two columns the axis does not keep mix.
-inline void rotate_columns(Rigid& m, int axis, double degrees) {
-    const double a = degrees * kRadians, c = std::cos(a), s = std::sin(a);
-    // R_x: columns (1, 2); R_y: (2, 0); R_z: (0, 1); each pair (u, v) becomes
-    // (c u + s v, -s u + c v).
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+// Columns (u, v) become (c u + s v, -s u + c v): r * R_x mixes columns
+// (1, 2), r * R_y (2, 0), r * R_z (0, 1). Fixed indices keep the columns
+// in registers.
+template <int U, int V>
+inline void mix_columns(Rigid& m, double c, double s) {
     for (int k = 0; k < 3; ++k) {
-        const double cu = m.r[u][k], cv = m.r[v][k];
-        m.r[u][k] = c * cu + s * cv;
-        m.r[v][k] = -s * cu + c * cv;
+        const double cu = m.r[U][k], cv = m.r[V][k];
+        m.r[U][k] = c * cu + s * cv;
+        m.r[V][k] = -s * cu + c * cv;
     }
 }
 
-// The local transform of joint j from its channel values (nullptr: rest).
-inline Rigid local_rigid(const SkeletonObject& s, size_t j, const double* row) {
-    Rigid m;
-    const double* off = s.offsets_data() + 3 * j;
-    m.t[0] = off[0], m.t[1] = off[1], m.t[2] = off[2];
-    if (!row) return m;
-    const auto& ch = s.channels();
-    for (size_t c = s.channel_offsets()[j]; c < s.channel_offsets()[j + 1]; ++c) {
-        if (is_rotation(ch[c])) rotate_columns(m, channel_axis(ch[c]), row[c]);
-        else m.t[channel_axis(ch[c])] += row[c];
+// r = r * R_axis(angle), given the angle's cosine and sine.
+inline void rotate_columns(Rigid& m, int axis, double c, double s) {
+    switch (axis) {
+        case 0: return mix_columns<1, 2>(m, c, s);
+        case 1: return mix_columns<2, 0>(m, c, s);
+        default: return mix_columns<0, 1>(m, c, s);
     }
+}
+
+// A motion row with the sines and cosines of its values (all of them: the
+// few position channels cost less than picking the rotations out).
+struct Row {
+    const double* values = nullptr;  // nullptr: the rest pose
+    const double* sines = nullptr;
+    const double* cosines = nullptr;
+};
+
+// Row for values, its trigonometry computed into scratch (2 * n_channels).
+Row trig_row(const SkeletonObject& s, const double* values, double* scratch) {
+    if (!values) return {};
+    const size_t n = s.n_channels();
+    sincos_degrees(values, n, scratch, scratch + n);
+    return {values, scratch, scratch + n};
+}
+
+// Joint j's translation from its parent: offset + position channels.
+inline void local_translation(const SkeletonObject& s, size_t j, const Row& row, double* t) {
+    const double* off = s.offsets_data() + 3 * j;
+    t[0] = off[0], t[1] = off[1], t[2] = off[2];
+    if (!row.values) return;
+    const auto& ch = s.channels();
+    for (size_t c = s.channel_offsets()[j]; c < s.channel_offsets()[j + 1]; ++c)
+        if (!is_rotation(ch[c])) t[channel_axis(ch[c])] += row.values[c];
+}
+
+// m.r = m.r * (joint j's rotation channels, in order).
+inline void apply_rotations(const SkeletonObject& s, size_t j, const Row& row, Rigid& m) {
+    if (!row.values) return;
+    const auto& ch = s.channels();
+    for (size_t c = s.channel_offsets()[j]; c < s.channel_offsets()[j + 1]; ++c)
+        if (is_rotation(ch[c])) rotate_columns(m, channel_axis(ch[c]), row.cosines[c], row.sines[c]);
+}
+
+// The local transform of joint j.
+inline Rigid local_rigid(const SkeletonObject& s, size_t j, const Row& row) {
+    Rigid m;
+    local_translation(s, j, row, m.t);
+    apply_rotations(s, j, row, m);
     return m;
 }
 
@@ -67,12 +104,26 @@ inline void store(const Rigid& m, double* out) {
 }
 
 // One pose into out, with `world` as scratch (n_joints entries).
-void pose_into(const SkeletonObject& s, const double* row, Rigid* world, double* out) {
+// world = parent * T(t) * R: the parent's rotation takes the translation,
+// then the joint's rotations act on the parent's columns directly (no
+// separate local matrix to multiply).
+void pose_into(const SkeletonObject& s, const Row& row, Rigid* world, double* out) {
     for (size_t j = 0; j < s.n_joints(); ++j) {
-        const Rigid local = local_rigid(s, j, row);
+        Rigid& w = world[j];
         const int p = s.parent(j);
-        world[j] = p < 0 ? local : compose(world[p], local);
-        store(world[j], out + 16 * j);
+        if (p < 0) {
+            w = Rigid{};
+            local_translation(s, j, row, w.t);
+        } else {
+            const Rigid& pw = world[p];
+            double t[3];
+            local_translation(s, j, row, t);
+            for (int c = 0; c < 3; ++c)
+                for (int k = 0; k < 3; ++k) w.r[c][k] = pw.r[c][k];
+            for (int k = 0; k < 3; ++k) w.t[k] = pw.r[0][k] * t[0] + pw.r[1][k] * t[1] + pw.r[2][k] * t[2] + pw.t[k];
+        }
+        apply_rotations(s, j, row, w);
+        store(w, out + 16 * j);
     }
 }
 
@@ -86,20 +137,25 @@ glm::dquat axis_quat(int axis, double degrees) {
 
 void pose_row(const SkeletonObject& s, const double* row, double* out) {
     std::vector<Rigid> world(s.n_joints());
-    pose_into(s, row, world.data(), out);
+    std::vector<double> trig(2 * s.n_channels());
+    pose_into(s, trig_row(s, row, trig.data()), world.data(), out);
 }
 
 void pose_all_frames(const SkeletonObject& s, const Animation& a, double* out) {
     const size_t n = a.n_frames(s.n_channels()), stride = 16 * s.n_joints(), channels = s.n_channels();
     detail::parallel_chunks(n, 32, 4, [&](size_t, size_t b, size_t e) {
         std::vector<Rigid> world(s.n_joints());
-        for (size_t f = b; f < e; ++f) pose_into(s, a.values().data() + f * channels, world.data(), out + f * stride);
+        std::vector<double> trig(2 * channels);
+        for (size_t f = b; f < e; ++f)
+            pose_into(s, trig_row(s, a.values().data() + f * channels, trig.data()), world.data(), out + f * stride);
     });
 }
 
 void local_transforms(const SkeletonObject& s, const double* row, LocalTransform* out) {
+    std::vector<double> trig(2 * s.n_channels());
+    const Row motion = trig_row(s, row, trig.data());
     for (size_t j = 0; j < s.n_joints(); ++j) {
-        const Rigid m = local_rigid(s, j, row);
+        const Rigid m = local_rigid(s, j, motion);
         glm::dmat3 r;
         for (int c = 0; c < 3; ++c)
             for (int k = 0; k < 3; ++k) r[c][k] = m.r[c][k];

@@ -7,4 +7,4 @@ target_link_libraries(of_file_common PUBLIC of_types PRIVATE of_warnings)
 # All format readers/writers as plain functions, for tests and tools that
 # call them without loading the plug-ins.
 add_library(of_file_io INTERFACE)
-target_link_libraries(of_file_io INTERFACE of_file_obj_io of_file_off_io of_file_ply_io of_file_stl_io of_file_om_io of_file_xyz_io)
+target_link_libraries(of_file_io INTERFACE of_file_obj_io of_file_off_io of_file_ply_io of_file_stl_io of_file_om_io of_file_xyz_io of_file_bvh_io)
