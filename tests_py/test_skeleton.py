@@ -327,6 +327,11 @@ def test_lbs_matches_numpy_on_a_small_mesh(scene):
     # Undoing the pose moves the mesh back.
     scene.undo(skel)
     np.testing.assert_allclose(mesh.points, expected, atol=1e-12)
+    # The log (the skeleton added through its type's encoding, the weights, the poses) replays exactly.
+    other = of.Scene()
+    other.replay(scene.script_log())
+    np.testing.assert_array_equal(other.object(mesh.id).points, mesh.points)
+    assert other.object(skel.id).joint_names == skel.joint_names
 
 
 def capped_cylinder(radius=0.25, length=2.0, rings=81, segments=48):

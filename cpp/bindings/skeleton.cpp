@@ -116,8 +116,8 @@ void bind_animation(py::module_& m) {
         .def_property_readonly(
             "frames",
             [](const AnimationRef& a) {
-                Animation* anim = alive(*a.skel).animation(a.name);
-                if (!anim) a.get();  // raises, naming the animations there are
+                a.get();  // raises for a removed animation, naming the animations there are
+                Animation* anim = a.skel->animation(a.name);
                 const size_t c = a.skel->n_channels();
                 return view(anim->values().data(), {py::ssize_t(anim->n_frames(c)), py::ssize_t(c)}, keep(anim->storage()));
             },

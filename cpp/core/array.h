@@ -3,6 +3,7 @@
 // immutable bytes shared between its copies. The data that values and
 // commands carry (points, masks, index lists) without a copy per reader;
 // the bindings convert it to and from numpy.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -55,6 +56,22 @@ struct NdArray {
     std::span<const T> values() const {
         check_dtype(dtype_of<T>());
         return {reinterpret_cast<const T*>(data()), size()};
+    }
+    // The elements converted to T, whatever the dtype (bools as 0 and 1).
+    template <class T>
+    std::vector<T> converted() const {
+        std::vector<T> out(size());
+        auto fill = [&](auto span) { std::copy(span.begin(), span.end(), out.begin()); };
+        switch (dtype) {
+            case DType::Bool: fill(values<bool>()); break;
+            case DType::UInt8: fill(values<uint8_t>()); break;
+            case DType::Int32: fill(values<int32_t>()); break;
+            case DType::UInt32: fill(values<uint32_t>()); break;
+            case DType::Int64: fill(values<int64_t>()); break;
+            case DType::Float32: fill(values<float>()); break;
+            case DType::Float64: fill(values<double>()); break;
+        }
+        return out;
     }
     std::string describe() const;  // "float64 (740, 3)"
     bool operator==(const NdArray& o) const;  // same dtype, shape and bytes

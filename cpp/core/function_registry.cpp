@@ -72,23 +72,9 @@ static Value coerce_array(const std::string& where, ValueType want, const NdArra
     if (a.dtype == DType::Bool)
         throw InvalidInput(where + ": got a bool mask " + a.describe() + " where " + value_type_name(want) +
                            " is expected (pass indices, e.g. numpy.flatnonzero(mask))");
-    auto convert = [&](auto out) {
-        out.resize(a.size());
-        auto fill = [&](auto span) { std::copy(span.begin(), span.end(), out.begin()); };
-        switch (a.dtype) {
-            case DType::UInt8: fill(a.values<uint8_t>()); break;
-            case DType::Int32: fill(a.values<int32_t>()); break;
-            case DType::UInt32: fill(a.values<uint32_t>()); break;
-            case DType::Int64: fill(a.values<int64_t>()); break;
-            case DType::Float32: fill(a.values<float>()); break;
-            case DType::Float64: fill(a.values<double>()); break;
-            case DType::Bool: break;
-        }
-        return out;
-    };
-    if (want == ValueType::DoubleList) return convert(std::vector<double>{});
+    if (want == ValueType::DoubleList) return a.converted<double>();
     if (a.dtype == DType::Float32 || a.dtype == DType::Float64) {
-        std::vector<double> d = convert(std::vector<double>{});
+        std::vector<double> d = a.converted<double>();
         std::vector<int64_t> out(d.size());
         for (size_t i = 0; i < d.size(); ++i) {
             if (!(std::floor(d[i]) == d[i]) || std::fabs(d[i]) > 9.0e15)
@@ -98,7 +84,7 @@ static Value coerce_array(const std::string& where, ValueType want, const NdArra
         }
         return out;
     }
-    return convert(std::vector<int64_t>{});
+    return a.converted<int64_t>();
 }
 
 // Converts v to the parameter's type where that is lossless (int -> float,

@@ -13,8 +13,14 @@ namespace {
 // Calls fn(MeshObject&) for a TriangleMesh or PolyMesh; false for other types.
 template <class Obj, class F>
 bool visit_mesh(Obj& o, F&& fn) {
-    if (auto* t = as_triangle_mesh(&o)) return fn(*t), true;
-    if (auto* p = as_poly_mesh(&o)) return fn(*p), true;
+    if (auto* t = as_triangle_mesh(&o)) {
+        fn(*t);
+        return true;
+    }
+    if (auto* p = as_poly_mesh(&o)) {
+        fn(*p);
+        return true;
+    }
     return false;
 }
 

@@ -27,18 +27,8 @@ std::vector<T> elements(const NdArray& a, const std::string& what, size_t rows, 
     if (a.shape.size() != 2 || size_t(a.shape[0]) != rows || (cols && size_t(a.shape[1]) != cols))
         throw InvalidInput(what + " must have shape (" + std::to_string(rows) + ", " + (cols ? std::to_string(cols) : "k") +
                            "), got " + a.describe());
-    std::vector<T> out(a.size());
-    auto fill = [&](auto span) { std::copy(span.begin(), span.end(), out.begin()); };
-    switch (a.dtype) {
-        case DType::UInt8: fill(a.values<uint8_t>()); break;
-        case DType::Int32: fill(a.values<int32_t>()); break;
-        case DType::UInt32: fill(a.values<uint32_t>()); break;
-        case DType::Int64: fill(a.values<int64_t>()); break;
-        case DType::Float32: fill(a.values<float>()); break;
-        case DType::Float64: fill(a.values<double>()); break;
-        case DType::Bool: throw InvalidInput(what + " must be numbers, got a bool array");
-    }
-    return out;
+    if (a.dtype == DType::Bool) throw InvalidInput(what + " must be numbers, got a bool array");
+    return a.converted<T>();
 }
 
 // The animation a call names, or the pose's, or the first; throws if there is none.
