@@ -118,7 +118,8 @@ SkinWeights compute_skin_weights(const SkeletonObject& s, const double* world, c
             double sum = 0;
             for (size_t i = 0; i < k; ++i) {
                 out.joints[v * k + i] = order[i];
-                sum += out.weights[v * k + i] = g(order[i]) - floor;
+                out.weights[v * k + i] = g(order[i]) - floor;
+                sum += out.weights[v * k + i];
             }
             if (!(sum > 0))  // ties with the first left out: share equally
                 for (size_t i = 0; i < k; ++i) out.weights[v * k + i] = 1.0;

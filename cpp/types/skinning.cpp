@@ -18,6 +18,7 @@ struct DualQuat {
     double r[4], d[4];
 };
 
+// m: a rigid 3x4 row-major matrix.
 DualQuat to_dual_quat(const double* m) {
     glm::dmat3 rot;
     for (int c = 0; c < 3; ++c)
@@ -76,11 +77,7 @@ void linear_blend_skinning(const double* points, size_t n, const int32_t* joints
 void dual_quaternion_skinning(const double* points, size_t n, const int32_t* joints, const double* weights, size_t k,
                               const double* skin, size_t n_joints, double* out) {
     std::vector<DualQuat> dq(n_joints);
-    for (size_t j = 0; j < n_joints; ++j) {
-        double m[16] = {};
-        for (int c = 0; c < 12; ++c) m[c] = skin[12 * j + size_t(c)];
-        dq[j] = to_dual_quat(m);
-    }
+    for (size_t j = 0; j < n_joints; ++j) dq[j] = to_dual_quat(skin + 12 * j);
     detail::parallel_chunks(n, kMinChunk, 4, [&](size_t, size_t b, size_t e) {
         for (size_t v = b; v < e; ++v) {
             double r[4] = {}, d[4] = {};
