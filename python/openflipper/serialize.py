@@ -67,7 +67,7 @@ def _arrays_of(obj: _core.DataObject) -> dict[str, np.ndarray]:
 
 def _hooked(obj: _core.DataObject) -> dict | None:
     """The savez fields of a type that encodes itself (its TypeRegistry encode hook), or None."""
-    from .plugins import plugins
+    from .plugin_manager import plugins
 
     plugins.ensure_loaded()
     encoded = _core._encode_object(obj)
@@ -96,7 +96,7 @@ def decode_object(text: str) -> _core.DataObject:
     data = np.load(io.BytesIO(raw), allow_pickle=False)
     type_name = str(data["type"])
     if "hooks" in data:
-        from .plugins import plugins
+        from .plugin_manager import plugins
 
         plugins.ensure_loaded()
         meta = json.loads(str(data["hooks"]))
