@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "openflipper/core/data_object.h"
-#include "openflipper/types/array_allocator.h"
+#include "openflipper/memory/uninitialized_allocator.h"
 
 namespace of {
 
@@ -93,7 +93,7 @@ struct SkinBinding {
 };
 
 // World transforms of many poses, filled by the kernels (no zero fill first).
-using TransformBuffer = std::vector<double, ArrayAllocator<double>>;
+using TransformBuffer = memory::UninitializedVector<double>;
 
 class SkeletonObject : public DataObject {
 public:
