@@ -119,10 +119,11 @@ void bind_animation(py::module_& m) {
                 a.get();  // raises for a removed animation, naming the animations there are
                 Animation* anim = a.skel->animation(a.name);
                 const size_t c = a.skel->n_channels();
-                return view(anim->values().data(), {py::ssize_t(anim->n_frames(c)), py::ssize_t(c)}, keep(anim->storage()));
+                return view(anim->values().data(), {py::ssize_t(anim->n_frames(c)), py::ssize_t(c)},
+                            watched_owner(a.skel, animation_slot(a.name), anim->storage()));
             },
-            "Writable (n_frames, n_channels) float64 view of the channel values (degrees for rotations; no copy). "
-            "Announce writes with skel.update(Update.GEOMETRY); replacing the animation gives it a new array.")
+            "Writable (n_frames, n_channels) float64 view of the channel values (degrees for rotations; no copy; writes are "
+            "recorded). Announce writes with skel.update(Update.GEOMETRY); replacing the animation gives it a new array.")
         .def_property_readonly("frame_time", [](const AnimationRef& a) { return a.get().frame_time; }, "Seconds per frame.")
         .def_property_readonly("fps", [](const AnimationRef& a) { return 1.0 / a.get().frame_time; }, "Frames per second.")
         .def_property_readonly("n_frames", [](const AnimationRef& a) { return a.get().n_frames(a.skel->n_channels()); })
@@ -222,9 +223,10 @@ void bind_skeleton(py::module_& m) {
             "rest_offsets",
             [](SkelPtr s) {
                 alive(*s);
-                return view(s->offsets_data(), {py::ssize_t(s->n_joints()), 3}, keep(s->offsets_storage()));
+                return view(s->offsets_data(), {py::ssize_t(s->n_joints()), 3}, watched_owner(s, "rest_offsets", s->offsets_storage()));
             },
-            "Writable (n_joints, 3) float64 view of the rest offsets from each parent (no copy); announce writes with "
+            "Writable (n_joints, 3) float64 view of the rest offsets from each parent (no copy; writes are recorded); announce "
+            "writes with "
             "update(Update.GEOMETRY).")
         .def_property_readonly(
             "end_sites",

@@ -134,14 +134,13 @@ std::string line_without_comment(const Command& c, bool summary) {
         const std::string& name = command_string(c, "property");
         return ref_or_none(param(c, "object")) + "." + name + " = " + property_literal(name, param(c, "value"), summary);
     }
-    if (op == "set_array")
+    // A write to an array whose slot name is no attribute path ('animations/take') is
+    // written as set_array, which changes and announces the array the same way.
+    if (op == "set_array" || (op == "write" && !is_dotted_identifier(command_string(c, "name"))))
         return ref_or_none(param(c, "object")) + ".set_array(" + python_literal(param(c, "name")) + ", " +
                literal(param(c, "value"), summary) + ")";
-    if (op == "write") {
-        const std::string& name = command_string(c, "name");
-        if (!is_dotted_identifier(name)) throw InvalidInput("write command of an array named " + python_str_literal(name));
-        return ref_or_none(param(c, "object")) + "." + name + "[:] = " + literal(param(c, "value"), summary);
-    }
+    if (op == "write")
+        return ref_or_none(param(c, "object")) + "." + command_string(c, "name") + "[:] = " + literal(param(c, "value"), summary);
     if (op == "update") {
         auto* bits = std::get_if<int64_t>(&param(c, "what"));
         return ref_or_none(param(c, "object")) + ".update(" + (bits ? update_expr(*bits) : python_literal(param(c, "what"))) + ")";

@@ -5,6 +5,7 @@
 //   scene.object(1).name = 'tet'                   (every object property)
 //   scene.object(1).set_array('points', of.array('float64', (4, 3), 'list', [...]))
 //   scene.object(1).selection.vertices[:] = of.array('bool', (740,), 'ranges', [0, 10])
+//                                                  (a write; set_array where the slot is no attribute path)
 //   scene.object(1).update(of.Update.GEOMETRY)
 //   scene.undo(scene.object(1))   scene.redo(...)   scene.backup(scene.object(1), 'change')
 //   scene.remove(scene.object(1))   scene.clear()   scene.set_parent(scene.object(2), None)

@@ -9,9 +9,10 @@
 
 namespace of {
 
+std::string animation_slot(const std::string& animation) { return "animations/" + animation; }
+
 namespace {
 
-const std::string kAnimationPrefix = "animations/";
 const std::string kFrameTimePrefix = "frame_time/";
 
 std::string join_lines(const std::vector<std::string>& items) {
@@ -94,7 +95,7 @@ EncodedObject encode_skeleton(const SkeletonObject& s) {
     std::vector<std::string> names;
     for (auto& [name, a] : s.animations()) {
         names.push_back(name);
-        e.arrays[kAnimationPrefix + name] = NdArray::copy_of(a.values().data(), {int64_t(a.n_frames(size_t(C))), C});
+        e.arrays[animation_slot(name)] = NdArray::copy_of(a.values().data(), {int64_t(a.n_frames(size_t(C))), C});
         e.attributes[kFrameTimePrefix + name] = a.frame_time;
     }
     e.attributes["joint_names"] = join_lines(s.joint_names());
@@ -132,9 +133,9 @@ std::unique_ptr<SkeletonObject> decode_skeleton(const EncodedObject& e) {
     auto s = std::make_unique<SkeletonObject>();
     s->set_joints(joints);
     for (const std::string& name : split_lines(attribute<std::string>(e, "animation_names"))) {
-        auto it = e.arrays.find(kAnimationPrefix + name);
+        auto it = e.arrays.find(animation_slot(name));
         if (it == e.arrays.end() || it->second.dtype != DType::Float64 || it->second.shape.size() != 2 || it->second.shape[1] != C)
-            throw InvalidInput("Skeleton: array '" + kAnimationPrefix + name + "' is missing or not float64 (frames, " +
+            throw InvalidInput("Skeleton: array '" + animation_slot(name) + "' is missing or not float64 (frames, " +
                                std::to_string(C) + ")");
         auto v = it->second.values<double>();
         s->set_animation(name, Animation(attribute<double>(e, kFrameTimePrefix + name), {v.begin(), v.end()}));
@@ -148,7 +149,7 @@ std::vector<ArraySlot> skeleton_arrays(SkeletonObject& s) {
     out.push_back({"rest_offsets", s.offsets_data(), DType::Float64, {int64_t(s.n_joints()), 3}, UpdateType::Geometry});
     for (auto& [name, a] : s.animations()) {
         Animation* anim = s.animation(name);
-        out.push_back({kAnimationPrefix + name, anim->values().data(), DType::Float64,
+        out.push_back({animation_slot(name), anim->values().data(), DType::Float64,
                        {int64_t(a.n_frames(s.n_channels())), int64_t(s.n_channels())}, UpdateType::Geometry});
     }
     return out;

@@ -27,6 +27,9 @@ EncodedObject encode_skeleton(const SkeletonObject& s);
 // Throws InvalidInput naming the array or attribute that does not fit.
 std::unique_ptr<SkeletonObject> decode_skeleton(const EncodedObject& e);
 
+// The array slot of an animation's values: "animations/<name>".
+std::string animation_slot(const std::string& animation);
+
 // "rest_offsets" (J, 3) and "animations/<name>" (F, C), both float64, Geometry.
 std::vector<ArraySlot> skeleton_arrays(SkeletonObject& s);
 // Copies a into the named slot (same shape; InvalidInput otherwise).
