@@ -152,6 +152,13 @@ TEST(ScriptLine, FormsNamesAndCreatedObjects) {
     l.op = "load";
     l.params = {{"path", std::string("/d/caf\xff.off")}, {"force_triangles", false}, {"as_type", std::string()}};
     EXPECT_EQ(script_line(l), "scene.load('/d/caf\\udcff.off')");  // a surrogate escape, as os.fsdecode gives it
+    Command w;
+    w.op = "write";
+    w.params = {{"object", ObjectRef{3}}, {"name", std::string("selection.vertices")}, 
+                {"value", NdArray::copy_of(std::vector<double>{1, 0}.data(), {2})}};
+    EXPECT_EQ(script_line(w).substr(0, 41), "scene.object(3).selection.vertices[:] = o");
+    w.params["name"] = std::string("animations/take");  // a slot that is no attribute path
+    EXPECT_EQ(script_line(w).substr(0, 46), "scene.object(3).set_array('animations/take', o");
     EXPECT_FALSE(is_python_identifier("class"));
     EXPECT_FALSE(is_python_identifier("my-plug"));
     EXPECT_TRUE(is_python_identifier("selection"));
