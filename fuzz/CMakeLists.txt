@@ -6,7 +6,8 @@
 # readers): the rest of the sanitizer build compiles faster without it.
 foreach(lib of_core of_memory of_types of_file_common of_file_obj_io of_file_off_io of_file_ply_io of_file_stl_io of_file_om_io
             of_file_xyz_io of_volume of_file_volume_common of_file_medit_io of_file_gmsh_io of_file_vtk_io of_file_ovm_io
-            of_file_hedra_io of_file_abaqus_io of_file_bspline_json_io of_file_bezier_patches_io)
+            of_file_hedra_io of_file_abaqus_io of_file_bspline_json_io of_file_bezier_patches_io
+            of_file_bvh_io)
   if(TARGET ${lib})
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
   endif()
@@ -14,7 +15,7 @@ endforeach()
 
 # Volume readers: the target is named for the extension (its seeds' folder).
 set(volume_readers mesh:medit msh:gmsh vtk:vtk ovm:ovm ovmb:ovm hedra:hedra inp:abaqus)
-foreach(reader obj off ply stl om xyz pts mesh msh vtk ovm ovmb hedra inp bspline_json bezier_patches)
+foreach(reader obj off ply stl om xyz pts mesh msh vtk ovm ovmb hedra inp bspline_json bezier_patches bvh)
   set(lib of_file_${reader}_io)
   if(reader STREQUAL "pts")
     set(lib of_file_xyz_io)

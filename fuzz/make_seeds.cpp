@@ -4,9 +4,9 @@
 // files too), then, when it loads, written by our writers in every format
 // its type has (OBJ, OFF, PLY binary and ASCII, STL binary and ASCII, OM;
 // XYZ, PTS and PLY for point clouds, and for a mesh's vertices; the volume
-// formats for volume meshes) into
-// OUT/<format>/. Seeds larger than MAX_BYTES are left out: small inputs
-// make fast fuzzing.
+// formats for volume meshes; BVH with
+// its first few frames for a motion capture) into OUT/<format>/. Seeds
+// larger than MAX_BYTES are left out: small inputs make fast fuzzing.
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/plugins/file_bvh/bvh_io.h"
 #include "openflipper/plugins/file_obj/obj_io.h"
 #include "openflipper/plugins/file_off/off_io.h"
 #include "openflipper/plugins/file_om/om_io.h"
@@ -33,6 +34,7 @@
 #include "openflipper/plugins/file_vtk/vtk_io.h"
 #include "openflipper/types/volume/volume_mesh.h"
 #include "openflipper/types/point_cloud.h"
+#include "openflipper/types/skeleton.h"
 
 namespace fs = std::filesystem;
 using namespace of;
@@ -46,7 +48,8 @@ const std::map<std::string, Reader> kReaders = {{"obj", io::read_obj}, {"off", i
                                                 {"stl", io::read_stl}, {"om", io::read_om},   {"xyz", io::read_xyz},
                                                 {"pts", io::read_pts},   {"mesh", io::read_medit}, {"msh", io::read_msh},
                                                 {"vtk", io::read_vtk},   {"ovm", io::read_ovm},    {"ovmb", io::read_ovmb},
-                                                {"hedra", io::read_hedra}, {"inp", io::read_inp}};
+                                                {"hedra", io::read_hedra}, {"inp", io::read_inp},
+                                                {"bvh", io::read_bvh}};
 
 struct Output {
     const char* ext;
@@ -67,6 +70,18 @@ bool keep(const fs::path& file, uintmax_t max_bytes) {
     if (fs::file_size(file) <= max_bytes) return true;
     fs::remove(file);
     return false;
+}
+
+// The capture's hierarchy with its first frames only, as BVH.
+bool keep_short_capture(const SkeletonObject& s, const fs::path& file, uintmax_t max_bytes) {
+    auto copy = s.clone();
+    auto& shortened = *as_skeleton(copy.get());
+    for (const auto& [name, a] : s.animations()) {
+        const size_t n = std::min<size_t>(a.n_frames(s.n_channels()), 4) * s.n_channels();
+        shortened.set_animation(name, Animation(a.frame_time, {a.values().begin(), a.values().begin() + std::ptrdiff_t(n)}));
+    }
+    io::write_bvh(shortened, file.string());
+    return keep(file, max_bytes);
 }
 
 }  // namespace
@@ -94,6 +109,10 @@ int main(int argc, char** argv) {
             obj = reader->second(in.string(), {});
         } catch (const FileFormatError&) {
             continue;  // a malformed seed: kept as it is
+        }
+        if (const auto* skel = as_skeleton(obj.get())) {
+            seeds += keep_short_capture(*skel, out / ext / (stem + "_short." + ext), max_bytes);
+            continue;
         }
         const bool cloud = as_point_cloud(obj.get()) != nullptr;
         if (as_volume_mesh(obj.get())) {  // volume meshes: every volume format that holds their cells

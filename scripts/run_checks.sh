@@ -73,7 +73,8 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   # conversions into every format); the corpora grow across runs.
   seeds=$build/fuzz-seeds
   rm -rf "$seeds"
-  mapfile -t files < <(find "$data/meshes" "$data/malformed" "$data/pointclouds" "$data/volume" -type f -size -64k | sort)
+  mapfile -t files < <({ find "$data/meshes" "$data/malformed" "$data/pointclouds" "$data/volume" -type f -size -64k;
+                        find "$data/animation" -type f -name '*.bvh'; } | sort)  # captures: seeds of a few frames
   "$build/fuzz/of_make_seeds" "$seeds" 32768 "${files[@]}" 2>/dev/null
   mkdir -p "$seeds/bspline_json" "$seeds/bezier_patches"
   cp "$data"/nurbs/*.json "$seeds/bspline_json/"
@@ -98,7 +99,7 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   }
   failed=0
   pids=()
-  for name in obj off ply stl om xyz pts mesh msh vtk ovm ovmb hedra inp bspline_json bezier_patches; do
+  for name in obj off ply stl om xyz pts mesh msh vtk ovm ovmb hedra inp bspline_json bezier_patches bvh; do
     fuzz_one "$name" &
     pids+=($!)
     if [ ${#pids[@]} -ge "$jobs" ]; then

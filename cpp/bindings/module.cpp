@@ -13,6 +13,7 @@ PYBIND11_MODULE(_core, m) {
     bind_volume(m);
     bind_bspline(m);
     bind_primitives(m);
+    bind_skeleton(m);
     bind_jobs(m);
 #ifdef OF_HAVE_scenegraph
     bind_scenegraph(m);

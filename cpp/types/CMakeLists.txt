@@ -8,3 +8,9 @@ openflipper_add_library(of_types
   LIBS of_core of_memory OpenMeshCore OpenMeshTools
   PRIVATE_LIBS TBB::tbb)
 add_subdirectory(volume)
+# Skeletons and skeletal animation (issue 20); SLEEF for the vectorized sines and cosines of posing.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+target_sources(of_types PRIVATE skeleton.cpp skeleton_pose.cpp skeleton_binding.cpp skeleton_retarget.cpp skeleton_codec.cpp
+                                skinning.cpp skin_weights.cpp batch_trig.cpp)
+target_link_libraries(of_types PUBLIC glm::glm PRIVATE PkgConfig::SLEEF)

@@ -10,6 +10,7 @@ from __future__ import annotations
 import os
 
 from . import _core
+from .animation import AnimationMixin
 from .history import HistoryMixin
 from .plugin_functions import ScenePlugins
 from .plugin_manager import plugins as _plugin_manager
@@ -18,7 +19,7 @@ from .selection import SelectionMixin
 from .script_log import commands_from
 
 
-class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
+class Scene(RenderingMixin, SelectionMixin, HistoryMixin, AnimationMixin, _core._Scene):
     """A set of objects with its own events and script log.
 
     Several scenes may live in one process; ``openflipper.default_scene()``
@@ -98,7 +99,7 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
         return obj
 
     # -- functions and scripts ----------------------------------------------
-    def _call(self, plugin: str, name: str, *args, **kwargs):
+    def _call(self, plugin: str, name: str, /, *args, **kwargs):  # positional-only: a function may have a 'name' parameter
         _plugin_manager.ensure_loaded()
         return super()._call(plugin, name, *args, **kwargs)
 
