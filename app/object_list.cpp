@@ -17,13 +17,14 @@ constexpr int kRoleId = Qt::UserRole;
 
 ObjectList::ObjectList(of::Scene& scene, py::object py_scene, QWidget* parent)
     : QTreeWidget(parent), scene_(scene), py_scene_(std::move(py_scene)) {
-    setColumnCount(4);
-    setHeaderLabels({"Object", "Vis", "Tgt", "Src"});
+    setColumnCount(5);
+    setHeaderLabels({"Object", "Type", "Vis", "Tgt", "Src"});
     headerItem()->setToolTip(kVisible, "visible");
     headerItem()->setToolTip(kTarget, "target: selections and algorithms act on it");
     headerItem()->setToolTip(kSource, "source: the input of two-object algorithms");
     header()->setStretchLastSection(false);
     header()->setSectionResizeMode(kName, QHeaderView::Stretch);
+    header()->setSectionResizeMode(kType, QHeaderView::ResizeToContents);
     for (int c = kVisible; c <= kSource; ++c) header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
     setSelectionMode(QAbstractItemView::ExtendedSelection);
     setContextMenuPolicy(Qt::CustomContextMenu);
@@ -62,6 +63,7 @@ void ObjectList::refresh(bool force) {
         auto* item = new QTreeWidgetItem;
         item->setData(kName, kRoleId, id);
         item->setText(kName, QString::fromStdString(o.name()));
+        item->setText(kType, QString::fromStdString(o.type_name()));
         item->setToolTip(kName, QString("%1, id %2\n%3").arg(QString::fromStdString(o.type_name())).arg(id).arg(QString::fromStdString(o.source_path())));
         item->setFlags(item->flags() | Qt::ItemIsEditable);
         item->setCheckState(kVisible, o.visible() ? Qt::Checked : Qt::Unchecked);
@@ -154,6 +156,10 @@ void ObjectList::on_item_changed(QTreeWidgetItem* item, int column) {
 void ObjectList::keyPressEvent(QKeyEvent* e) {
     if (e->key() == Qt::Key_Delete) return remove_selected();
     QTreeWidget::keyPressEvent(e);
+}
+
+bool ObjectList::edit(const QModelIndex& index, EditTrigger trigger, QEvent* event) {
+    return index.column() == kName && QTreeWidget::edit(index, trigger, event);
 }
 
 void ObjectList::context_menu(const QPoint& pos) {

@@ -1,7 +1,7 @@
 #pragma once
 // ObjectList: the scene's objects as a tree (groups hold their children)
-// with check boxes for visible / target / source, inline rename, delete,
-// group and ungroup. Every change goes through the Python Scene API, so it
+// with their type names (any registered type, C++ or Python), check boxes
+// for visible / target / source, inline rename, delete, group and ungroup. Every change goes through the Python Scene API, so it
 // lands in the script log exactly as a script would have done it.
 #include <QTreeWidget>
 #include <functional>
@@ -17,7 +17,7 @@ namespace py = pybind11;
 class ObjectList : public QTreeWidget {
     Q_OBJECT
 public:
-    enum Column { kName, kVisible, kTarget, kSource };
+    enum Column { kName, kType, kVisible, kTarget, kSource };
     ObjectList(of::Scene& scene, py::object py_scene, QWidget* parent = nullptr);
     ~ObjectList() override;
 
@@ -41,6 +41,7 @@ Q_SIGNALS:
 
 protected:
     void keyPressEvent(QKeyEvent* e) override;
+    bool edit(const QModelIndex& index, EditTrigger trigger, QEvent* event) override;  // only names are edited
 
 private:
     std::string signature() const;

@@ -174,6 +174,14 @@ void bind_window(py::module_& m) {
             }
             return out;
         }, "(name, visible, target, parent name) of each row of the object list.")
+        .def("object_types", [](const WindowHandle& h) {
+            py::list out;
+            auto& l = win(h).objects();
+            l.refresh();
+            for (QTreeWidgetItemIterator it(&l); *it; ++it)
+                out.append(py::make_tuple((*it)->text(ObjectList::kName).toStdString(), (*it)->text(ObjectList::kType).toStdString()));
+            return out;
+        }, "(name, type name) of each row of the object list, as its Type column shows them.")
         .def("show_dock", [](const WindowHandle& h, const std::string& title) {
             for (QDockWidget* d : win(h).findChildren<QDockWidget*>())
                 if (d->windowTitle().toStdString() == title) {

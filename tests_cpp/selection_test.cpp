@@ -30,11 +30,10 @@ const fs::path kData = OF_DATA_DIR;
 class Selection : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        for (const char* p : {"file_off", "file_obj"})
+        // The type plug-ins put the mesh and point-cloud selectors in their types' hooks.
+        for (const char* p : {"type_mesh", "type_pointcloud", "file_off", "file_obj"})
             if (!PluginManager::instance().is_loaded(p))
                 PluginManager::instance().load_library(std::string(OF_PLUGIN_BUILD_DIR) + "/of_plugin_" + p + ".so");
-        register_mesh_selectors();
-        register_point_cloud_selector();
     }
     TriangleMeshObject& load(const char* name) {
         FileOptions o;

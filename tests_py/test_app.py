@@ -510,6 +510,16 @@ try:
     app.test.object_list_action("delete")
     out["after_delete"] = [o.name for o in scene.objects]
 
+    # -- a type defined wholly in Python (plugins_py/polyline.py): listed with its type name and drawn
+    view = app.views[0]
+    without = view.snapshot()
+    line = scene.plugins.polyline.circle(n=24, radius=0.05)
+    app.process_events(0.1)
+    out["object_types"] = app.window.object_types()
+    out["mesh_type"] = mesh.type_name
+    out["polyline_pixels"] = int(np.any(view.snapshot() != without, axis=-1).sum())
+    scene.remove(line)
+
     # -- save / save as, recent files
     saved = f"{tmp}/saved.ply"
     out["saved"] = app.window.save(mesh, saved)
@@ -646,6 +656,13 @@ def test_object_list_edits_are_logged(features_run):
                  "scene.set_parent(scene.object(1), scene.object(3))", "scene.remove(scene.object(2))"]:
         assert line in log, line
     assert any(line.startswith("scene.load(") and line.endswith("3holes.off')") for line in log)
+
+
+def test_object_list_shows_a_type_defined_in_python_and_the_view_draws_it(features_run):
+    _, result, _ = features_run
+    assert ["circle", "Polyline"] in result["object_types"]
+    assert ["bunny renamed", result["mesh_type"]] in result["object_types"]
+    assert result["polyline_pixels"] > 20
 
 
 def test_save_as_writes_the_object_and_records_recent_files(features_run, data_dir):

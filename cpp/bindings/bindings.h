@@ -20,6 +20,7 @@ void bind_jobs(py::module_& m);         // jobs.cpp: jobs, progress, undo/redo
 void bind_scenegraph(py::module_& m);   // scenegraph.cpp: cameras, nodes (OF_HAVE_scenegraph)
 void bind_render(py::module_& m);       // render.cpp: GL context, renderers, snapshots (OF_HAVE_render)
 void bind_selection(py::module_& m);    // selection.cpp: picking, metaphors (OF_HAVE_selection)
+void bind_type_hooks(py::module_& m);   // type_hooks.cpp: ArrayObject, types defined in Python, info(), encode/decode
 
 // Value <-> Python object. Objects become ObjectRefs (their id) and back.
 Value to_value(const py::handle& h);
@@ -52,6 +53,11 @@ py::array_t<T> view(T* data, std::vector<py::ssize_t> shape, py::handle owner, b
 
 // A (shape) array of dtype bool viewing uint8 storage.
 py::array bool_view(uint8_t* data, py::ssize_t n, py::handle owner);
+
+// A Python object (a callable) that C++ may copy and destroy from any
+// thread: the last copy takes the GIL to release it (or leaks it once the
+// interpreter is gone).
+std::shared_ptr<py::object> hold(py::object fn);
 
 // Appends a line to the object's scene's script log (if it is in a scene).
 void log_line(const DataObject& obj, const std::string& line);

@@ -139,6 +139,14 @@ py::array bool_view(uint8_t* data, py::ssize_t n, py::handle owner) {
     return py::array(py::dtype("bool"), {n}, {py::ssize_t(1)}, data ? data : &dummy, owner);
 }
 
+std::shared_ptr<py::object> hold(py::object fn) {
+    return std::shared_ptr<py::object>(new py::object(std::move(fn)), [](py::object* o) {
+        if (!Py_IsInitialized()) return;  // interpreter gone: leak rather than crash
+        py::gil_scoped_acquire gil;
+        delete o;
+    });
+}
+
 std::string object_expr(const DataObject& obj) { return "scene.object(" + std::to_string(obj.id()) + ")"; }
 
 void log_line(const DataObject& obj, const std::string& line) {

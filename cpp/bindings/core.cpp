@@ -14,15 +14,6 @@ namespace of::py_bind {
 
 namespace {
 
-// A Python callable that may be destroyed from any thread.
-std::shared_ptr<py::object> hold(py::object fn) {
-    return std::shared_ptr<py::object>(new py::object(std::move(fn)), [](py::object* o) {
-        if (!Py_IsInitialized()) return;  // interpreter gone: leak rather than crash
-        py::gil_scoped_acquire gil;
-        delete o;
-    });
-}
-
 py::object event_to_python(const std::string& name, const std::any& e) {
     py::dict d;
     d["type"] = name;

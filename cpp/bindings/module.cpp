@@ -19,4 +19,5 @@ PYBIND11_MODULE(_core, m) {
 #ifdef OF_HAVE_selection
     bind_selection(m);
 #endif
+    bind_type_hooks(m);
 }

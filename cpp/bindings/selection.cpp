@@ -37,6 +37,7 @@ py::object hit_dict(const sel::PickHit& h) {
     d["t"] = h.t;
     d["point"] = py::make_tuple(h.point[0], h.point[1], h.point[2]);
     d["barycentric"] = py::make_tuple(h.barycentric[0], h.barycentric[1], h.barycentric[2]);
+    d["elements"] = h.elements;
     return d;
 }
 

@@ -1,24 +1,19 @@
 #pragma once
-// GpuCache: GPU buffers built from the data types, one entry per object,
-// updated by what changed (compared through DataObject::version):
-//   topology  -> everything (indices re-optimized with meshoptimizer)
-//   geometry  -> positions + normals
-//   selection -> the per-triangle selection bytes only
-//   color     -> vertex colors + face colors
-// Counts bytes uploaded per update so tests and the benchmark can see it.
+// GpuCache: GPU buffers of the scene's objects, one entry per object,
+// built by the GpuGeometryBuilder of the object's type (TypeHooks::gpu)
+// and updated by what changed (compared through DataObject::version; see
+// gpu_geometry.h). Counts bytes uploaded per update so tests and the
+// benchmark can see it. An object whose type has no builder gets empty
+// geometry (nothing drawn) and one warning naming the type.
 #include <map>
 #include <memory>
 #include <vector>
 
 #include "openflipper/render/backend.h"
+#include "openflipper/render/gpu_geometry.h"
 #include "openflipper/scenegraph/node.h"
 
 namespace of {
-
-struct IndexStats {
-    double acmr_before = 0, acmr_after = 0;  // average cache miss ratio (32-entry FIFO)
-    double overdraw_before = 0, overdraw_after = 0;
-};
 
 class GpuCache {
 public:
@@ -33,7 +28,7 @@ public:
     // Bytes the last update of obj uploaded (0 if nothing was stale).
     uint64_t last_upload_bytes(const DataObject& obj) const;
     IndexStats index_stats(const DataObject& obj) const;
-    // Drawn triangle -> face of obj, in the uploaded (optimized) order: decodes gl_PrimitiveID (GPU picking).
+    // Drawn triangle -> face (the type's primitive) of obj, in the uploaded order: decodes gl_PrimitiveID (GPU picking).
     std::vector<uint32_t> triangle_faces(const DataObject& obj) const;
     void forget(const DataObject& obj);
     void set_optimize(bool on) { optimize_ = on; }  // meshoptimizer index reordering (default on)

@@ -6,7 +6,8 @@
 #include <string>
 
 #include "openflipper/core/scene.h"
-#include "openflipper/types/point_cloud.h"
+#include "openflipper/core/type_registry.h"
+#include "openflipper/scenegraph/node_factory.h"
 
 namespace of {
 
@@ -73,85 +74,6 @@ RenderObject base_object(const std::string& name, const TraversalState& st) {
 }
 
 }  // namespace
-
-ObjectNode::ObjectNode(std::shared_ptr<const DataObject> obj)
-    : BaseNode(obj->name()), object_(std::move(obj)), is_point_cloud_(as_point_cloud(object_.get()) != nullptr) {}
-
-void ObjectNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode modes) const {
-    GpuGeometry g = sink.geometry(*object_);
-    if (g.n_vertices == 0) return;
-    VertexAttrib pos{0, g.positions, 3, false};
-    if (is_point_cloud_ || g.n_triangle_indices == 0 || has(modes, DrawMode::Points)) {
-        RenderObject ro = base_object(object_->name() + ":points", st);
-        ro.object_id = object_->id();
-        ro.primitive = Primitive::Points;
-        ro.attribs = {pos};
-        ro.count = g.n_vertices;
-        ro.shader.shading = "unlit";
-        ro.shader.points = true;
-        if (g.has_vertex_colors && (is_point_cloud_ || has(modes, DrawMode::VertexColors))) {
-            ro.attribs.push_back({2, g.colors, 4, true});
-            ro.shader.vertex_colors = true;
-        }
-        if (!is_point_cloud_ && g.n_triangle_indices != 0) ro.material.base_color = st.material.line_color;
-        sink.add(std::move(ro));
-        if (is_point_cloud_ || g.n_triangle_indices == 0) return;
-    }
-    bool lines = has(modes, DrawMode::Wireframe) || has(modes, DrawMode::HiddenLine);
-    bool fill = has(modes, DrawMode::Flat) || has(modes, DrawMode::Smooth) || has(modes, DrawMode::VertexColors) ||
-                has(modes, DrawMode::FaceColors) || has(modes, DrawMode::Textured);
-    if (fill || has(modes, DrawMode::HiddenLine)) {
-        RenderObject ro = base_object(object_->name() + ":faces", st);
-        ro.object_id = object_->id();
-        ro.primitive = Primitive::Triangles;
-        ro.attribs = {pos, {1, g.normals, 3, false}};
-        ro.index_buffer = g.triangles;
-        ro.count = g.n_triangle_indices;
-        bool flat = has(modes, DrawMode::Flat) || has(modes, DrawMode::FaceColors);
-        ro.shader.shading = flat ? "flat" : "blinn_phong";
-        if (has(modes, DrawMode::VertexColors) && g.has_vertex_colors) {
-            ro.attribs.push_back({2, g.colors, 4, true});
-            ro.shader.vertex_colors = true;
-        }
-        if (has(modes, DrawMode::Textured) && g.has_texcoords && st.texture) {
-            ro.attribs.push_back({3, g.texcoords, 2, false});
-            ro.textures = {sink.texture(*st.texture)};
-            ro.shader.textured = true;
-        }
-        bool face_colors = has(modes, DrawMode::FaceColors) && g.has_face_colors;
-        if (face_colors || g.has_selection) {
-            ro.face_data = g.face_data;
-            ro.face_selection = g.face_selection;
-            ro.shader.face_data = true;
-            ro.shader.face_colors = face_colors;
-            ro.shader.selection = g.has_selection;
-        }
-        if (!fill) {  // hidden line: depth only
-            ro.shader = ShaderDesc{};
-            ro.shader.shading = "unlit";
-            ro.state.color_write = false;
-        }
-        if (lines) {
-            ro.state.polygon_offset = true;
-            ro.state.offset_factor = 1.0f;
-            ro.state.offset_units = 1.0f;
-        }
-        sink.add(std::move(ro));
-    }
-    if (lines && g.n_edge_indices) {
-        RenderObject ro = base_object(object_->name() + ":edges", st);
-        ro.primitive = Primitive::Lines;
-        ro.attribs = {pos};
-        ro.index_buffer = g.edges;
-        ro.count = g.n_edge_indices;
-        ro.shader.shading = "unlit";
-        ro.material.base_color = st.material.line_color;
-        if (!fill && !has(modes, DrawMode::HiddenLine)) ro.material.base_color = st.material.base_color;
-        ro.state.depth_func = DepthFunc::LessEqual;
-        ro.priority = 1;
-        sink.add(std::move(ro));
-    }
-}
 
 LinesNode::LinesNode(std::vector<float> xyz, Vec4f color, std::string name)
     : BaseNode(std::move(name)), xyz_(std::move(xyz)), color_(color) {}
@@ -240,6 +162,16 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
     for (ObjectId id : scene.ids()) {
         auto obj = scene.shared(id);
         if (!obj || !obj->visible() || obj->type_name() == "Group") continue;
+        const std::string& type = obj->type_name();
+        if (!TypeRegistry::instance().has(type)) {
+            warn_once("node " + type, "objects of type " + type + " are not drawn: the type is not registered");
+            continue;
+        }
+        TypeHooks hooks = TypeRegistry::instance().get(type).hooks;
+        if (!hooks.node) {
+            warn_once("node " + type, "objects of type " + type + " are not drawn: the type has no scene-graph node (TypeHooks::node)");
+            continue;
+        }
         // Hidden groups hide their children.
         bool hidden = false;
         for (ObjectId p = obj->parent(); p != kNoObject && scene.contains(p); p = scene.object(p).parent())
@@ -251,7 +183,7 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
         if (look.base_color) material.base_color = *look.base_color;
         BaseNode* parent = &t.add_child<MaterialNode>(material, obj->name() + ":material");
         if (look.texture) parent = &parent->add_child<TextureNode>(look.texture, obj->name() + ":texture");
-        parent->add_child<ObjectNode>(std::shared_ptr<const DataObject>(obj));
+        parent->adopt_child(hooks.node->make_node(std::shared_ptr<const DataObject>(obj), hooks.draw_modes));
     }
     return root;
 }

@@ -58,6 +58,12 @@ public:
         children_.push_back(std::move(n));
         return r;
     }
+    // Takes a node made elsewhere (a type's NodeFactory) as the last child.
+    BaseNode& adopt_child(std::unique_ptr<BaseNode> n) {
+        n->parent_ = this;
+        children_.push_back(std::move(n));
+        return *children_.back();
+    }
     const std::vector<std::unique_ptr<BaseNode>>& children() const { return children_; }
     BaseNode* parent() const { return parent_; }
     const std::string& name() const { return name_; }
@@ -139,19 +145,6 @@ private:
     std::shared_ptr<const TextureImage> image_;
 };
 
-// Mesh (triangle or poly) or point cloud object; draws the modes it supports.
-class ObjectNode : public BaseNode {
-public:
-    explicit ObjectNode(std::shared_ptr<const DataObject> obj);
-    BoundingBox own_bounding_box() const override { return object_->bounding_box(); }
-    void emit(GeometrySink& sink, const TraversalState& st, DrawMode modes) const override;
-    const DataObject& object() const { return *object_; }
-
-private:
-    std::shared_ptr<const DataObject> object_;
-    bool is_point_cloud_;
-};
-
 class LinesNode : public BaseNode {
 public:
     LinesNode(std::vector<float> xyz_pairs, Vec4f color, std::string name = "lines");
@@ -190,7 +183,9 @@ private:
 };
 
 // A graph mirroring a Scene: per visible object a transform node (its
-// transform), a material node and the object node.
+// transform), a material node and the node its type's NodeFactory makes
+// (TypeHooks::node). Objects of a type without one are left out, with one
+// warning naming the type.
 class Scene;
 std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene);
 

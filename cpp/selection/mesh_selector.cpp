@@ -514,14 +514,7 @@ private:
 
 }  // namespace
 
-void register_mesh_selectors() {
-    SelectorRegistry::instance().add(TriangleMeshObject::kTypeName, std::make_shared<MeshSelector<TriangleMeshObject>>());
-    SelectorRegistry::instance().add(PolyMeshObject::kTypeName, std::make_shared<MeshSelector<PolyMeshObject>>());
-}
-
-void unregister_mesh_selectors() {
-    SelectorRegistry::instance().remove(TriangleMeshObject::kTypeName);
-    SelectorRegistry::instance().remove(PolyMeshObject::kTypeName);
-}
+std::shared_ptr<const Selector> triangle_mesh_selector() { return std::make_shared<MeshSelector<TriangleMeshObject>>(); }
+std::shared_ptr<const Selector> poly_mesh_selector() { return std::make_shared<MeshSelector<PolyMeshObject>>(); }
 
 }  // namespace of::sel

@@ -123,9 +123,6 @@ public:
 
 }  // namespace
 
-void register_point_cloud_selector() {
-    SelectorRegistry::instance().add(PointCloudObject::kTypeName, std::make_shared<PointCloudSelector>());
-}
-void unregister_point_cloud_selector() { SelectorRegistry::instance().remove(PointCloudObject::kTypeName); }
+std::shared_ptr<const Selector> point_cloud_selector() { return std::make_shared<PointCloudSelector>(); }
 
 }  // namespace of::sel

@@ -5,6 +5,7 @@
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/scene.h"
+#include "openflipper/core/type_registry.h"
 #include "openflipper/selection/lasso.h"
 
 namespace of::sel {
@@ -45,38 +46,34 @@ std::unique_ptr<DataObject> Selector::extract(const DataObject& obj, const std::
 }
 
 SelectorRegistry& SelectorRegistry::instance() {
-    // Leaked on purpose: plug-ins unregister from the plug-in manager's
-    // destructor, which may run after this library's static destructors.
-    static auto* r = new SelectorRegistry;
-    return *r;
+    static SelectorRegistry r;  // stateless: the slots live in the TypeRegistry
+    return r;
 }
 void SelectorRegistry::add(const std::string& type_name, std::shared_ptr<const Selector> s) {
-    std::lock_guard lock(mutex_);
-    selectors_[type_name] = std::move(s);
+    TypeRegistry::instance().set_selector(type_name, std::move(s));
 }
 void SelectorRegistry::remove(const std::string& type_name) {
-    std::lock_guard lock(mutex_);
-    selectors_.erase(type_name);
+    if (TypeRegistry::instance().has(type_name)) TypeRegistry::instance().set_selector(type_name, nullptr);
 }
 bool SelectorRegistry::has(const std::string& type_name) const {
-    std::lock_guard lock(mutex_);
-    return selectors_.count(type_name) > 0;
+    auto& types = TypeRegistry::instance();
+    return types.has(type_name) && types.get(type_name).hooks.selector != nullptr;
 }
 std::shared_ptr<const Selector> SelectorRegistry::get(const std::string& type_name) const {
-    std::lock_guard lock(mutex_);
-    auto it = selectors_.find(type_name);
-    if (it == selectors_.end()) {
-        std::vector<std::string> known;
-        for (auto& [k, v] : selectors_) known.push_back(k);
+    auto& types = TypeRegistry::instance();
+    std::shared_ptr<const Selector> s;
+    if (types.has(type_name)) s = types.get(type_name).hooks.selector;
+    if (!s) {
+        std::vector<std::string> known = this->types();
         throw InvalidInput("no selector for objects of type " + type_name + " (selectable types: " +
-                           (known.empty() ? "none; is the selection plug-in loaded?" : join(known)) + ")");
+                           (known.empty() ? "none; are the type plug-ins loaded?" : join(known)) + ")");
     }
-    return it->second;
+    return s;
 }
 std::vector<std::string> SelectorRegistry::types() const {
-    std::lock_guard lock(mutex_);
     std::vector<std::string> t;
-    for (auto& [k, v] : selectors_) t.push_back(k);
+    for (auto& name : TypeRegistry::instance().names())
+        if (has(name)) t.push_back(name);
     return t;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 // The selection base layer. It owns the metaphors and the modes and knows
-// no data type: type selectors register, per object type name, their
-// primitive types, the metaphors each supports (standard or custom) and
-// the operations. An input event goes base -> the selector of the object's
-// type -> indices -> the object's mask, then Scene::updated(SELECTION).
+// no data type: a type's selector (its TypeHooks::selector slot in the type
+// table) says which primitive types it has, the metaphors each supports
+// (standard or custom) and the operations. An input event goes base -> the
+// selector of the object's type -> indices -> the object's mask, then
+// Scene::updated(SELECTION).
 //
 // Standard metaphors: "toggle" (click), "surface_lasso" (visible only),
 // "volume_lasso" (through), "sphere", "flood_fill", "boundary", "component".
@@ -12,7 +13,6 @@
 #include <cstdint>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -36,6 +36,7 @@ struct PickHit {
     int64_t face = -1, vertex = -1, edge = -1, halfedge = -1;
     Vec3 point{0, 0, 0};                // world space
     Vec3 barycentric{0, 0, 0};          // in the hit triangle (PolyMesh: the fan triangle)
+    std::map<std::string, int64_t> elements;  // by primitive name, for types beyond the fields above ("segment": 3)
 };
 
 struct SelectionRequest {
@@ -75,19 +76,17 @@ public:
     virtual std::unique_ptr<DataObject> extract(const DataObject& obj, const std::string& primitive) const;
 };
 
+// The selector slots of the type table (TypeRegistry), seen by type name.
 class SelectorRegistry {
 public:
     static SelectorRegistry& instance();
+    // Sets / clears a registered type's selector (InvalidInput naming the known types if it is not registered).
     void add(const std::string& type_name, std::shared_ptr<const Selector> s);
     void remove(const std::string& type_name);
     // The selector of obj's type; throws InvalidInput naming the type if none.
     std::shared_ptr<const Selector> get(const std::string& type_name) const;
     bool has(const std::string& type_name) const;
-    std::vector<std::string> types() const;
-
-private:
-    mutable std::mutex mutex_;
-    std::map<std::string, std::shared_ptr<const Selector>> selectors_;
+    std::vector<std::string> types() const;  // the types that have a selector
 };
 
 // Checks the primitive exists on obj's type (InvalidInput naming the choices).

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from . import _core
 from ._core import (
+    ArrayObject,
     Cancelled,
     DataObject,
     FileFormatError,
@@ -28,6 +29,7 @@ from ._core import (
 from . import object_logging as _object_logging
 from .logging_bridge import install_log_bridge as _install_log_bridge
 from .object_logging import mask as _mask
+from .data_types import ObjectType, object_type, register_type
 from .plugin import Param, Plugin, function
 from .plugins import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
@@ -36,11 +38,13 @@ from .view import View
 from .sample import sample_path
 
 __all__ = [
+    "ArrayObject",
     "Cancelled",
     "DataObject",
     "FileFormatError",
     "Group",
     "ObjectDeletedError",
+    "ObjectType",
     "Param",
     "Plugin",
     "PluginError",
@@ -55,8 +59,10 @@ __all__ = [
     "default_scene",
     "function",
     "load",
+    "object_type",
     "plugins",
     "read_png",
+    "register_type",
     "reset_default_scene",
     "sample_path",
     "View",

@@ -26,7 +26,9 @@ def _wrap_update(cls: type) -> None:
     def update(self, what=_core.Update.ALL):
         """Announces a change made through a numpy view (Update.GEOMETRY, ...) and logs it for replay."""
         what = int(what)
-        if self.in_scene:
+        if self.in_scene and isinstance(self, _core.ArrayObject):
+            _log_arrays(self, what)
+        elif self.in_scene:
             if what & _GEOMETRY and hasattr(self, "set_points"):
                 self._log(f"{_expr(self)}.set_points({encode_array(np.asarray(self.points))})")
             if what & _COLOR and getattr(self, "vertex_colors", None) is not None:
@@ -42,6 +44,17 @@ def _wrap_update(cls: type) -> None:
         raw(self, what)
 
     cls.update = update
+
+
+def _log_arrays(obj: _core.ArrayObject, what: int) -> None:
+    """The arrays an update of an ArrayObject stands for, logged as set_array lines with their data."""
+    covered = 0
+    for name, update in obj.array_updates.items():
+        if update & what:
+            obj._log(f"{_expr(obj)}.set_array({name!r}, {encode_array(np.asarray(obj.array(name)))})")
+            covered |= update
+    if what & ~covered:
+        obj._log(f"{_expr(obj)}.update({what & ~covered})")
 
 
 def _wrap_setter(cls: type, name: str) -> None:
@@ -72,3 +85,17 @@ def install() -> None:
         for name in ("set_points", "set_vertex_colors", "set_face_colors", "set_texcoords", "set_corner_texcoords"):
             _wrap_setter(cls, name)
     _wrap_setter(_core.PointCloud, "set_points")
+    _wrap_array_setter(_core.ArrayObject)
+
+
+def _wrap_array_setter(cls: type) -> None:
+    raw = cls.set_array
+
+    def set_array(self, name, values):
+        values = np.asarray(values)
+        raw(self, name, values)
+        if self.in_scene:
+            self._log(f"{_expr(self)}.set_array({name!r}, {encode_array(np.asarray(self.array(name)))})")
+
+    set_array.__doc__ = raw.__doc__
+    cls.set_array = set_array

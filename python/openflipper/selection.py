@@ -22,7 +22,7 @@ import numpy as np
 from . import _core
 
 METAPHORS = ("toggle", "surface_lasso", "volume_lasso", "sphere", "flood_fill", "boundary", "component")
-PRIMITIVES = ("vertex", "edge", "halfedge", "face", "point")
+PRIMITIVES = ("vertex", "edge", "halfedge", "face", "point")  # of the built-in types; other types name their own
 MODES = ("select", "deselect", "toggle")
 _PLURAL = {"vertex": "vertices", "edge": "edges", "halfedge": "halfedges", "face": "faces", "point": "points"}
 
@@ -41,6 +41,7 @@ class PickResult(NamedTuple):
     barycentric: tuple
     halfedge: int = -1
     t: float = 0.0
+    elements: dict = {}  # by primitive name, for types with primitives beyond these fields ({"segment": 3})
 
 
 class MatrixView:
@@ -79,13 +80,15 @@ class SelectionMixin:
         """Selects with a metaphor and returns the chosen indices.
 
         metaphor: toggle, surface_lasso, volume_lasso, sphere, flood_fill,
-        boundary, component. primitive: vertex, edge, halfedge, face (meshes)
-        or point (point clouds). mode: select, deselect or toggle. Lassos need
+        boundary, component. primitive: vertex, edge, halfedge, face (meshes),
+        point (point clouds), or one the object's type names (see
+        ``selectors()``). mode: select, deselect or toggle. Lassos need
         ``polygon`` (>= 3 window points); the other metaphors ``point``
         (window point of the pick); sphere needs ``radius`` (object units),
         flood fill takes ``max_angle`` (degrees between neighbouring face
         normals, default 30). The change is logged as the explicit
-        ``scene.plugins.selection.<mode>_<primitives>(obj, [indices])`` call.
+        ``scene.plugins.selection.<mode>_<primitives>(obj, [indices])`` call
+        (other types' primitives: ``<mode>_elements(obj, primitive, [indices])``).
         Bad input raises ValueError / IndexError and leaves the selection unchanged.
         """
         from .plugins import plugins as _plugin_manager
@@ -96,8 +99,8 @@ class SelectionMixin:
             raise ValueError(f"mode must be one of {', '.join(MODES)}; got {mode!r}")
         if metaphor not in METAPHORS and not isinstance(metaphor, str):
             raise TypeError("metaphor must be a string")
-        if primitive not in _PLURAL:
-            raise ValueError(f"primitive must be one of {', '.join(PRIMITIVES)}; got {primitive!r}")
+        if not isinstance(primitive, str):
+            raise TypeError(f"primitive must be a string, got {type(primitive).__name__}")
         vm, pm, w, h = _view_args(view)
         if polygon is not None:
             polygon = np.asarray(polygon, dtype=np.float64)
@@ -108,8 +111,10 @@ class SelectionMixin:
         idx = _core._compute_selection(obj, metaphor, primitive, vm, pm, w, h, polygon,
                                        None if point is None else tuple(float(c) for c in point),
                                        radius, max_angle)
-        if len(idx):
+        if len(idx) and primitive in _PLURAL:
             getattr(self.plugins.selection, f"{mode}_{_PLURAL[primitive]}")(obj, idx)
+        elif len(idx):
+            getattr(self.plugins.selection, f"{mode}_elements")(obj, primitive, idx)
         return idx
 
     @staticmethod

@@ -67,7 +67,14 @@ def _arrays_of(obj: _core.DataObject) -> dict[str, np.ndarray]:
 def encode_object(obj: _core.DataObject) -> str:
     """A Python expression that rebuilds ``obj``'s data exactly."""
     buf = io.BytesIO()
-    np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **_arrays_of(obj))
+    if isinstance(obj, _core.ArrayObject):  # any type made of arrays: its own encode hook
+        encoded = _core._type_encode(obj)
+        if encoded["attributes"]:
+            raise ValueError(f"{obj.type_name} attributes are not logged yet: {sorted(encoded['attributes'])}")
+        arrays = {f"array:{k}": v for k, v in encoded["arrays"].items()}
+        np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **arrays)
+    else:
+        np.savez(buf, type=np.array(obj.type_name), name=np.array(obj.name), **_arrays_of(obj))
     text = base64.b64encode(zlib.compress(buf.getvalue(), _LEVEL)).decode("ascii")
     return f"of.decode_object('{text}')"
 
@@ -77,7 +84,13 @@ def decode_object(text: str) -> _core.DataObject:
     raw = zlib.decompress(base64.b64decode(text))
     data = np.load(io.BytesIO(raw), allow_pickle=False)
     type_name = str(data["type"])
-    if type_name == "PointCloud":
+    array_keys = [k for k in data.files if k.startswith("array:")]
+    if array_keys:  # an ArrayObject type: its decode hook (a Python-defined type's plug-in loads first)
+        from .plugins import plugins as _plugin_manager
+
+        _plugin_manager.ensure_loaded()
+        obj = _core._type_decode({"type": type_name, "arrays": {k[len("array:"):]: data[k] for k in array_keys}})
+    elif type_name == "PointCloud":
         obj = _core.PointCloud.from_arrays(
             data["points"],
             normals=data["normals"] if "normals" in data else None,

@@ -19,7 +19,7 @@ def pick(view, x: float, y: float) -> PickResult | None:
     if hit is None:
         return None
     return PickResult(view.scene.object(hit["object"]), hit["face"], hit["vertex"], hit["edge"], hit["point"],
-                      hit["barycentric"], hit["halfedge"], hit["t"])
+                      hit["barycentric"], hit["halfedge"], hit["t"], hit["elements"])
 
 
 class ViewSelectionMixin:

@@ -1,6 +1,7 @@
-// selection: registers the mesh and point-cloud selectors and the direct,
-// scriptable selection functions (select_vertices(obj, indices),
-// invert_vertex_selection(obj), grow_face_selection(obj), ...).
+// selection: the direct, scriptable selection functions
+// (select_vertices(obj, indices), invert_vertex_selection(obj),
+// grow_face_selection(obj), select_elements(obj, "segment", indices), ...)
+// over the selectors the types put in their TypeHooks::selector slot.
 // Interfaces: Selection. Batch: yes. Every call logs itself, so interactive
 // selections (scene.select) replay as explicit index lists.
 #include <string>
@@ -10,7 +11,6 @@
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/selection/selector.h"
-#include "openflipper/selection/selectors.h"
 
 namespace {
 
@@ -18,9 +18,11 @@ using namespace of;
 
 const std::vector<std::string> kPrimitives = {"vertex", "edge", "halfedge", "face", "point"};
 
-ParamSpec obj_param() { return required_param("obj", ValueType::Object, "the object (mesh or point cloud)"); }
+ParamSpec obj_param() { return required_param("obj", ValueType::Object, "the object (any type with a selector)"); }
+// The standard names are choices for forms; the object's selector has the last word (other types name their own).
 ParamSpec prim_param(const std::string& def) {
-    return param("primitive", ValueType::String, "vertex, edge, halfedge, face or point", Value{def}).one_of(kPrimitives);
+    return param("primitive", ValueType::String, "vertex, edge, halfedge, face, point, or a primitive type of the object's type",
+                 Value{def});
 }
 
 FunctionSpec spec(std::string name, std::string doc, std::vector<ParamSpec> params, std::function<Value(FunctionCall&)> fn) {
@@ -41,15 +43,9 @@ void announce(FunctionCall& c, DataObject& o, UpdateType t) {
 }
 
 void init(PluginContext& ctx) {
-    ctx.info().description = "Selection: mesh and point-cloud selectors, scriptable selection functions";
+    ctx.info().description = "Selection: scriptable selection functions over the types' selectors";
     ctx.info().interfaces = {"Selection"};
     ctx.info().batch_ok = true;
-    sel::register_mesh_selectors();
-    sel::register_point_cloud_selector();
-    ctx.on_shutdown([] {
-        sel::unregister_mesh_selectors();
-        sel::unregister_point_cloud_selector();
-    });
 
     const std::pair<const char*, const char*> plurals[] = {
         {"vertices", "vertex"}, {"edges", "edge"}, {"halfedges", "halfedge"}, {"faces", "face"}, {"points", "point"}};
@@ -68,6 +64,19 @@ void init(PluginContext& ctx) {
                                       return int64_t(sel::apply_selection(c.get_object("obj"), p, idx, md));
                                   }));
         }
+
+    for (auto [verb, mode] : modes) {
+        sel::Mode md = mode;
+        ctx.add_function(spec(std::string(verb) + "_elements",
+                              std::string("Applies '") + verb + "' to the elements of any primitive type with the given indices "
+                                  "(all checked first: an out-of-range index raises IndexError and changes nothing).",
+                              {obj_param(), required_param("primitive", ValueType::String, "a primitive type of the object's type"),
+                               required_param("indices", ValueType::IntList, "element indices")},
+                              [md](FunctionCall& c) -> Value {
+                                  auto& idx = std::get<std::vector<int64_t>>(c.args.at("indices"));
+                                  return int64_t(sel::apply_selection(c.get_object("obj"), c.get_string("primitive"), idx, md));
+                              }));
+    }
 
     ctx.add_function(spec("select_all", "Selects every element of a primitive type.", {obj_param(), prim_param("vertex")},
                           [](FunctionCall& c) -> Value {

@@ -1,1 +1,1 @@
-openflipper_add_plugin(type_pointcloud SOURCES plugin.cpp LIBS of_types)
+openflipper_add_plugin(type_pointcloud SOURCES plugin.cpp LIBS of_types of_scenegraph of_render of_selection)

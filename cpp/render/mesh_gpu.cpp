@@ -1,0 +1,190 @@
+#include "openflipper/render/mesh_gpu.h"
+
+#include <meshoptimizer.h>
+
+#include <cmath>
+#include <unordered_map>
+
+#include "openflipper/core/errors.h"
+#include "openflipper/render/seam_split.h"
+#include "openflipper/types/mesh_object.h"
+
+namespace of {
+
+namespace {
+
+struct MeshGpuState : GpuBuilderState {
+    std::vector<uint32_t> tris;  // triangle corners in the uploaded (optimized) order
+    SeamSplit seams;             // meshes with halfedge texcoords
+};
+
+uint32_t pack(const OpenMesh::Vec4f& c) { return pack_rgba8(c[0], c[1], c[2], c[3]); }
+
+// Texcoords per halfedge only (vertex texcoords win when a mesh has both).
+template <class Mesh>
+bool has_corner_texcoords(const Mesh& mesh) {
+    return mesh.has_halfedge_texcoords2D() && !mesh.has_vertex_texcoords2D();
+}
+
+// Builds/updates the buffers of a mesh; b's stale parts as widened by the caller.
+template <class MO>
+void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
+    GpuGeometry& g = b.geometry;
+    std::vector<uint32_t>& tris = st.tris;
+    std::vector<uint32_t>& tri_face = b.triangle_primitive;
+    SeamSplit& seams = st.seams;
+    IndexStats& stats = b.stats;
+    const bool topo = b.topology, geom = b.geometry_changed, sel = b.selection, color = b.color, optimize = b.optimize;
+    const auto& mesh = obj.mesh();
+    const size_t n_mesh_vertices = mesh.n_vertices();
+    const bool corner_uv = has_corner_texcoords(mesh);
+    // Float positions per render vertex, made once per update: the index
+    // optimizer and the geometry upload both read them (after the seams are known).
+    std::vector<float> pos;
+    auto positions = [&]() -> const std::vector<float>& {
+        if (pos.empty()) {
+            pos.resize(n_mesh_vertices * 3);
+            for (auto v : mesh.vertices())
+                for (int k = 0; k < 3; ++k) pos[size_t(v.idx()) * 3 + k] = float(mesh.point(v)[k]);
+            seams.extend(pos, 3);
+        }
+        return pos;
+    };
+    if (topo) {
+        tris.clear();
+        tri_face.clear();
+        std::vector<float> uv;  // per corner, with corner_uv
+        auto corner = [&](auto h) {
+            tris.push_back(uint32_t(mesh.to_vertex_handle(h).idx()));
+            if (corner_uv) uv.insert(uv.end(), mesh.texcoord2D(h).data(), mesh.texcoord2D(h).data() + 2);
+        };
+        for (auto f : mesh.faces()) {
+            auto h0 = mesh.halfedge_handle(f);
+            auto h = mesh.next_halfedge_handle(h0);
+            for (auto hn = mesh.next_halfedge_handle(h); hn != h0; h = hn, hn = mesh.next_halfedge_handle(hn)) {
+                corner(h0), corner(h), corner(hn);
+                tri_face.push_back(uint32_t(f.idx()));
+            }
+        }
+        seams = corner_uv ? split_seams(tris, uv, n_mesh_vertices) : SeamSplit{};
+        const size_t nv = seams.render_vertices(n_mesh_vertices);  // more than the mesh's at texture seams
+        stats.acmr_before = stats.acmr_after = tris.empty() ? 0 : meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
+        if (optimize && !tris.empty() && nv > 0) {
+            std::vector<uint32_t> opt(tris.size());
+            meshopt_optimizeVertexCache(opt.data(), tris.data(), tris.size(), nv);
+            std::vector<uint32_t> od(tris.size());
+            meshopt_optimizeOverdraw(od.data(), opt.data(), opt.size(), positions().data(), nv, 12, 1.05f);
+            // Recover triangle -> face for the new order (triangles keep their vertex order).
+            std::unordered_map<uint64_t, uint32_t> face_of;
+            face_of.reserve(tri_face.size() * 2);
+            auto key = [&](uint32_t a, uint32_t c, uint32_t d) { return (uint64_t(a) * nv + c) * nv + d; };
+            for (size_t t = 0; t < tri_face.size(); ++t) face_of.emplace(key(tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]), tri_face[t]);
+            for (size_t t = 0; t < tri_face.size(); ++t) {
+                // meshoptimizer may rotate a triangle's vertices; try the three rotations.
+                uint32_t a = od[3 * t], c = od[3 * t + 1], d = od[3 * t + 2];
+                auto it = face_of.find(key(a, c, d));
+                if (it == face_of.end()) it = face_of.find(key(c, d, a));
+                if (it == face_of.end()) it = face_of.find(key(d, a, c));
+                tri_face[t] = it == face_of.end() ? 0 : it->second;
+            }
+            tris.swap(od);
+            stats.acmr_after = meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
+        }
+        b.upload(g.triangles, tris);
+        std::vector<uint32_t> edges;
+        edges.reserve(mesh.n_edges() * 2);
+        for (auto e : mesh.edges()) {
+            auto h = mesh.halfedge_handle(e, 0);
+            edges.push_back(uint32_t(mesh.from_vertex_handle(h).idx()));
+            edges.push_back(uint32_t(mesh.to_vertex_handle(h).idx()));
+        }
+        b.upload(g.edges, edges);
+        g.n_triangle_indices = uint32_t(tris.size());
+        g.n_edge_indices = uint32_t(edges.size());
+        g.n_vertices = uint32_t(n_mesh_vertices);  // points and edges: the mesh's own vertices
+    }
+    const size_t nv = seams.render_vertices(n_mesh_vertices);
+    // A render vertex's mesh vertex (copies at seams share their original's position and normal).
+    auto mesh_vertex = [&](uint32_t r) { return r < n_mesh_vertices ? r : seams.source[r - n_mesh_vertices]; };
+    if (geom) {
+        std::vector<float> nrm(n_mesh_vertices * 3, 0.f);
+        std::vector<double> acc(n_mesh_vertices * 3, 0.0);
+        for (size_t t = 0; t + 2 < tris.size(); t += 3) {
+            const uint32_t c[3] = {mesh_vertex(tris[t]), mesh_vertex(tris[t + 1]), mesh_vertex(tris[t + 2])};
+            const auto& p0 = mesh.point(typename MO::Mesh::VertexHandle(int(c[0])));
+            const auto& p1 = mesh.point(typename MO::Mesh::VertexHandle(int(c[1])));
+            const auto& p2 = mesh.point(typename MO::Mesh::VertexHandle(int(c[2])));
+            auto n = OpenMesh::cross(p1 - p0, p2 - p0);  // area weighted
+            for (int i = 0; i < 3; ++i)
+                for (int k = 0; k < 3; ++k) acc[size_t(c[i]) * 3 + k] += n[k];
+        }
+        for (size_t v = 0; v < n_mesh_vertices; ++v) {
+            double l = std::sqrt(acc[3 * v] * acc[3 * v] + acc[3 * v + 1] * acc[3 * v + 1] + acc[3 * v + 2] * acc[3 * v + 2]);
+            if (l > 0)
+                for (int k = 0; k < 3; ++k) nrm[3 * v + k] = float(acc[3 * v + k] / l);
+        }
+        seams.extend(nrm, 3);
+        b.upload(g.positions, positions());
+        b.upload(g.normals, nrm);
+        g.has_texcoords = mesh.has_vertex_texcoords2D() || corner_uv;
+        if (corner_uv) {
+            b.upload(g.texcoords, seams.uv);
+        } else if (g.has_texcoords) {
+            std::vector<float> uv(nv * 2);
+            for (auto v : mesh.vertices())
+                for (int k = 0; k < 2; ++k) uv[size_t(v.idx()) * 2 + k] = mesh.texcoord2D(v)[k];
+            b.upload(g.texcoords, uv);
+        }
+    }
+    if (sel) {
+        auto& o = const_cast<MO&>(obj);
+        const uint8_t* fs = o.face_selection_data();
+        std::vector<uint32_t> packed((tri_face.size() + 3) / 4, 0u);
+        bool selected = false;
+        for (size_t t = 0; t < tri_face.size(); ++t)
+            if (fs && fs[tri_face[t]]) {
+                packed[t >> 2] |= 1u << ((t & 3) * 8);
+                selected = true;
+            }
+        g.has_selection = selected;
+        b.upload(g.face_selection, packed);
+    }
+    if (color) {
+        g.has_vertex_colors = obj.has_vertex_colors();
+        g.has_face_colors = obj.has_face_colors();
+        std::vector<uint32_t> vc, fc;
+        if (g.has_vertex_colors) {
+            vc.resize(n_mesh_vertices);
+            for (auto v : mesh.vertices()) vc[size_t(v.idx())] = pack(mesh.color(v));
+            seams.extend(vc, 1);
+        }
+        if (g.has_face_colors) {
+            fc.resize(tri_face.size());
+            for (size_t t = 0; t < tri_face.size(); ++t) fc[t] = pack(mesh.color(typename MO::Mesh::FaceHandle(int(tri_face[t]))));
+        }
+        b.upload(g.colors, vc);
+        b.upload(g.face_data, fc);
+    }
+}
+
+template <class MO>
+class MeshGpu final : public GpuGeometryBuilder {
+public:
+    void update(const DataObject& obj, GpuBuild& b) const override {
+        const auto* mesh = dynamic_cast<const MO*>(&obj);
+        if (!mesh) throw InvalidInput(std::string(MO::kTypeName) + " GPU geometry cannot draw a " + obj.type_name());
+        if (!b.state) b.state = std::make_unique<MeshGpuState>();
+        auto& st = static_cast<MeshGpuState&>(*b.state);
+        // Halfedge texcoords change with geometry updates, and the seams decide the triangles' render vertices.
+        if (b.geometry_changed && !b.topology && (!st.seams.source.empty() || has_corner_texcoords(mesh->mesh())))
+            b.topology = b.selection = b.color = true;
+        update_mesh(b, st, *mesh);
+    }
+};
+
+}  // namespace
+
+std::shared_ptr<const GpuGeometryBuilder> triangle_mesh_gpu() { return std::make_shared<MeshGpu<TriangleMeshObject>>(); }
+std::shared_ptr<const GpuGeometryBuilder> poly_mesh_gpu() { return std::make_shared<MeshGpu<PolyMeshObject>>(); }
+
+}  // namespace of

@@ -1,0 +1,12 @@
+#pragma once
+// GPU geometry of PointCloud objects (their TypeHooks::gpu): positions and,
+// when the cloud has them, colors.
+#include <memory>
+
+#include "openflipper/render/gpu_geometry.h"
+
+namespace of {
+
+std::shared_ptr<const GpuGeometryBuilder> point_cloud_gpu();
+
+}  // namespace of

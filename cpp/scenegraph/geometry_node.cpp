@@ -1,0 +1,35 @@
+#include "openflipper/scenegraph/geometry_node.h"
+
+namespace of {
+
+void GeometryNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMode modes) const {
+    GpuGeometry g = sink.geometry(object());
+    if (g.n_vertices == 0) return;
+    const bool faces = g.n_triangle_indices != 0 &&
+                       (has(modes, DrawMode::Flat) || has(modes, DrawMode::Smooth) || has(modes, DrawMode::VertexColors));
+    if (faces) {
+        RenderObject ro = render_object("faces", st);
+        ro.primitive = Primitive::Triangles;
+        ro.attribs = {{0, g.positions, 3, false}, {1, g.normals, 3, false}};
+        ro.index_buffer = g.triangles;
+        ro.count = g.n_triangle_indices;
+        ro.shader.shading = has(modes, DrawMode::Flat) ? "flat" : "blinn_phong";
+        if (g.has_vertex_colors) {
+            ro.attribs.push_back({2, g.colors, 4, true});
+            ro.shader.vertex_colors = true;
+        }
+        sink.add(std::move(ro));
+    }
+    if (g.n_edge_indices != 0 && (has(modes, DrawMode::Wireframe) || has(modes, DrawMode::HiddenLine))) {
+        RenderObject ro = edges_object(g, st);
+        ro.material.base_color = faces ? st.material.line_color : st.material.base_color;
+        if (g.has_vertex_colors) {
+            ro.attribs.push_back({2, g.colors, 4, true});
+            ro.shader.vertex_colors = true;
+        }
+        sink.add(std::move(ro));
+    }
+    if (has(modes, DrawMode::Points)) sink.add(points_object(g, st, true));
+}
+
+}  // namespace of
