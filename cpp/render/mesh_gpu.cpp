@@ -33,7 +33,6 @@ void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
     std::vector<uint32_t>& tris = st.tris;
     std::vector<uint32_t>& tri_face = b.triangle_primitive;
     SeamSplit& seams = st.seams;
-    IndexStats& stats = b.stats;
     const bool topo = b.topology, geom = b.geometry_changed, sel = b.selection, color = b.color, optimize = b.optimize;
     const auto& mesh = obj.mesh();
     const size_t n_mesh_vertices = mesh.n_vertices();
@@ -68,7 +67,7 @@ void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
         }
         seams = corner_uv ? split_seams(tris, uv, n_mesh_vertices) : SeamSplit{};
         const size_t nv = seams.render_vertices(n_mesh_vertices);  // more than the mesh's at texture seams
-        stats.acmr_before = stats.acmr_after = tris.empty() ? 0 : meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
+        b.stats.acmr_before = b.stats.acmr_after = tris.empty() ? 0 : meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         if (optimize && !tris.empty() && nv > 0) {
             std::vector<uint32_t> opt(tris.size());
             meshopt_optimizeVertexCache(opt.data(), tris.data(), tris.size(), nv);
@@ -88,7 +87,7 @@ void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
                 tri_face[t] = it == face_of.end() ? 0 : it->second;
             }
             tris.swap(od);
-            stats.acmr_after = meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
+            b.stats.acmr_after = meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         }
         b.upload(g.triangles, tris);
         std::vector<uint32_t> edges;

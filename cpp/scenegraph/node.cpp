@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -157,21 +158,36 @@ FrustumNode::FrustumNode(const Camera& cam, Vec4f color) : LinesNode(frustum_lin
 PointerNode::PointerNode(const Vec3& p, double size, Vec4f color) : LinesNode(cross_lines(p, size), color, "pointer"), size_(size) {}
 void PointerNode::set_position(const Vec3& p) { set_lines(cross_lines(p, size_)); }
 
+namespace {
+
+// A type's node factory and parsed draw modes, looked up once per graph (null factory: not drawn).
+struct NodeMaker {
+    std::shared_ptr<const NodeFactory> factory;
+    TypeDrawModes modes;
+};
+
+NodeMaker node_maker(const std::string& type) {
+    if (!TypeRegistry::instance().has(type)) {
+        warn_once("node " + type, "objects of type " + type + " are not drawn: the type is not registered");
+        return {};
+    }
+    TypeHooks hooks = TypeRegistry::instance().get(type).hooks;
+    if (!hooks.node)
+        warn_once("node " + type, "objects of type " + type + " are not drawn: the type has no scene-graph node (TypeHooks::node)");
+    return {hooks.node, TypeDrawModes::parse(hooks.draw_modes)};
+}
+
+}  // namespace
+
 std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
     auto root = std::make_unique<BaseNode>("root");
+    std::map<std::string, NodeMaker> makers;
     for (ObjectId id : scene.ids()) {
         auto obj = scene.shared(id);
         if (!obj || !obj->visible() || obj->type_name() == "Group") continue;
-        const std::string& type = obj->type_name();
-        if (!TypeRegistry::instance().has(type)) {
-            warn_once("node " + type, "objects of type " + type + " are not drawn: the type is not registered");
-            continue;
-        }
-        TypeHooks hooks = TypeRegistry::instance().get(type).hooks;
-        if (!hooks.node) {
-            warn_once("node " + type, "objects of type " + type + " are not drawn: the type has no scene-graph node (TypeHooks::node)");
-            continue;
-        }
+        auto maker = makers.find(obj->type_name());
+        if (maker == makers.end()) maker = makers.emplace(obj->type_name(), node_maker(obj->type_name())).first;
+        if (!maker->second.factory) continue;
         // Hidden groups hide their children.
         bool hidden = false;
         for (ObjectId p = obj->parent(); p != kNoObject && scene.contains(p); p = scene.object(p).parent())
@@ -183,7 +199,7 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
         if (look.base_color) material.base_color = *look.base_color;
         BaseNode* parent = &t.add_child<MaterialNode>(material, obj->name() + ":material");
         if (look.texture) parent = &parent->add_child<TextureNode>(look.texture, obj->name() + ":texture");
-        parent->adopt_child(hooks.node->make_node(std::shared_ptr<const DataObject>(obj), hooks.draw_modes));
+        parent->adopt_child(maker->second.factory->make_node(std::shared_ptr<const DataObject>(obj), maker->second.modes));
     }
     return root;
 }

@@ -4,9 +4,6 @@
 // visible object's type for its node; a type without one is not drawn
 // (with one warning naming the type).
 #include <memory>
-#include <string>
-#include <vector>
-
 #include "openflipper/scenegraph/object_node.h"
 
 namespace of {
@@ -14,18 +11,16 @@ namespace of {
 class NodeFactory {
 public:
     virtual ~NodeFactory() = default;
-    // The node drawing obj; draw_modes are the type's (see ObjectNode).
-    virtual std::unique_ptr<ObjectNode> make_node(std::shared_ptr<const DataObject> obj,
-                                                  const std::vector<std::string>& draw_modes) const = 0;
+    // The node drawing obj in the type's draw modes (see ObjectNode).
+    virtual std::unique_ptr<ObjectNode> make_node(std::shared_ptr<const DataObject> obj, const TypeDrawModes& modes) const = 0;
 };
 
 // The factory of a node class constructed from (object, draw modes).
 template <class Node>
 class NodeFactoryFor final : public NodeFactory {
 public:
-    std::unique_ptr<ObjectNode> make_node(std::shared_ptr<const DataObject> obj,
-                                          const std::vector<std::string>& draw_modes) const override {
-        return std::make_unique<Node>(std::move(obj), draw_modes);
+    std::unique_ptr<ObjectNode> make_node(std::shared_ptr<const DataObject> obj, const TypeDrawModes& modes) const override {
+        return std::make_unique<Node>(std::move(obj), modes);
     }
 };
 

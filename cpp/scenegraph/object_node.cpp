@@ -1,5 +1,6 @@
 #include "openflipper/scenegraph/object_node.h"
 
+#include <map>
 #include <mutex>
 #include <set>
 
@@ -21,39 +22,55 @@ Mat4f to_float(const Mat4& m) {
 
 void warn_once(const std::string& key, const std::string& message) {
     static std::mutex mutex;
-    static std::set<std::string> seen;
     {
         std::lock_guard lock(mutex);
+        static std::set<std::string> seen;  // guarded by mutex
         if (!seen.insert(key).second) return;
     }
     log().warning("scenegraph", message);
 }
 
-ObjectNode::ObjectNode(std::shared_ptr<const DataObject> obj, const std::vector<std::string>& draw_modes)
-    : BaseNode(obj->name()), object_(std::move(obj)), supported_(draw_modes.empty() ? kEveryMode : DrawMode::None) {
-    for (const std::string& m : draw_modes) {
-        DrawMode mode = parse_draw_mode(m);
-        supported_ = supported_ | mode;
-        if (fallback_ == DrawMode::None) fallback_ = mode;
+TypeDrawModes TypeDrawModes::parse(const std::vector<std::string>& names) {
+    TypeDrawModes m;
+    if (names.empty()) return m;
+    m.supported = DrawMode::None;
+    for (const std::string& name : names) {
+        DrawMode mode = parse_draw_mode(name);
+        m.supported = m.supported | mode;
+        if (m.fallback == DrawMode::None) m.fallback = mode;
     }
+    return m;
 }
 
+ObjectNode::ObjectNode(std::shared_ptr<const DataObject> obj, const TypeDrawModes& modes)
+    : BaseNode(obj->name()), object_(std::move(obj)), modes_(modes) {}
+
 DrawMode ObjectNode::drawn_modes(DrawMode requested) const {
-    DrawMode drawn = DrawMode(uint32_t(requested) & uint32_t(supported_));
-    DrawMode missing = DrawMode(uint32_t(requested) & ~uint32_t(supported_));
-    if (missing != DrawMode::None) {
-        const std::string& type = object_->type_name();
-        std::string listed;
-        for (const std::string& name : draw_mode_names())
-            if (has(supported_, parse_draw_mode(name))) listed += (listed.empty() ? "" : ", ") + name;
-        for (const std::string& name : draw_mode_names()) {
-            if (!has(missing, parse_draw_mode(name))) continue;
-            warn_once("draw mode " + type + " " + name,
-                      type + " has no draw mode '" + name + "' (has: " + listed + "); its objects draw " +
-                          draw_mode_to_string(drawn == DrawMode::None ? fallback_ : drawn) + " instead");
-        }
+    DrawMode drawn = DrawMode(uint32_t(requested) & uint32_t(modes_.supported));
+    if (drawn == DrawMode::None) drawn = modes_.fallback;
+    DrawMode missing = DrawMode(uint32_t(requested) & ~uint32_t(modes_.supported));
+    if (missing != DrawMode::None) warn_missing(missing, drawn);
+    return drawn;
+}
+
+void ObjectNode::warn_missing(DrawMode missing, DrawMode drawn) const {
+    static std::mutex mutex;
+    const std::string& type = object_->type_name();
+    uint32_t fresh;
+    {
+        std::lock_guard lock(mutex);
+        static std::map<std::string, uint32_t> warned;  // type -> modes warned about; guarded by mutex
+        uint32_t& w = warned[type];
+        fresh = uint32_t(missing) & ~w;
+        w |= uint32_t(missing);
     }
-    return drawn == DrawMode::None ? fallback_ : drawn;
+    if (!fresh) return;
+    std::string listed = draw_mode_to_string(modes_.supported);
+    for (size_t p = listed.find('+'); p != std::string::npos; p = listed.find('+', p)) listed.replace(p, 1, ", ");
+    for (uint32_t bit = 1; bit; bit <<= 1)
+        if (fresh & bit)
+            log().warning("scenegraph", type + " has no draw mode '" + draw_mode_to_string(DrawMode(bit)) + "' (has: " + listed +
+                                            "); its objects draw " + draw_mode_to_string(drawn) + " instead");
 }
 
 void ObjectNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode modes) const {

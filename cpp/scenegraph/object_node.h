@@ -14,12 +14,18 @@
 
 namespace of {
 
+// The draw modes of a type, parsed once from its TypeHooks::draw_modes.
+struct TypeDrawModes {
+    DrawMode supported = DrawMode(~0u);  // every mode when the type lists none
+    DrawMode fallback = DrawMode::None;  // drawn when a view asks for none of the supported ones
+    // names: single-mode names ("points", "wireframe"...), the first is the
+    // fallback. Throws InvalidInput for an unknown name.
+    static TypeDrawModes parse(const std::vector<std::string>& names);
+};
+
 class ObjectNode : public BaseNode {
 public:
-    // draw_modes: the type's single-mode names ("points", "wireframe"...),
-    // the first one drawn when a view asks for none of them; empty: every
-    // mode. Throws InvalidInput for an unknown name.
-    ObjectNode(std::shared_ptr<const DataObject> obj, const std::vector<std::string>& draw_modes);
+    ObjectNode(std::shared_ptr<const DataObject> obj, const TypeDrawModes& modes);
 
     BoundingBox own_bounding_box() const override { return object_->bounding_box(); }
     void emit(GeometrySink& sink, const TraversalState& st, DrawMode modes) const final;
@@ -38,9 +44,10 @@ protected:
     RenderObject edges_object(const GpuGeometry& g, const TraversalState& st) const;
 
 private:
+    void warn_missing(DrawMode missing, DrawMode drawn) const;  // once per type and mode
+
     std::shared_ptr<const DataObject> object_;
-    DrawMode supported_;
-    DrawMode fallback_ = DrawMode::None;
+    TypeDrawModes modes_;
 };
 
 // Logs a warning the first time a key is seen in this process (per-type notes such as a missing draw mode).

@@ -56,13 +56,13 @@ void SelectorRegistry::remove(const std::string& type_name) {
     if (TypeRegistry::instance().has(type_name)) TypeRegistry::instance().set_selector(type_name, nullptr);
 }
 bool SelectorRegistry::has(const std::string& type_name) const {
-    auto& types = TypeRegistry::instance();
-    return types.has(type_name) && types.get(type_name).hooks.selector != nullptr;
+    auto& table = TypeRegistry::instance();
+    return table.has(type_name) && table.get(type_name).hooks.selector != nullptr;
 }
 std::shared_ptr<const Selector> SelectorRegistry::get(const std::string& type_name) const {
-    auto& types = TypeRegistry::instance();
+    auto& table = TypeRegistry::instance();
     std::shared_ptr<const Selector> s;
-    if (types.has(type_name)) s = types.get(type_name).hooks.selector;
+    if (table.has(type_name)) s = table.get(type_name).hooks.selector;
     if (!s) {
         std::vector<std::string> known = this->types();
         throw InvalidInput("no selector for objects of type " + type_name + " (selectable types: " +
