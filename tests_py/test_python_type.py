@@ -297,3 +297,19 @@ def test_misuse_is_refused_with_clear_errors(scene, polyline):
         scene.snapshot(W, H, draw_mode="wireframe")
     with pytest.raises(IndexError, match="'segments' row 0 refers to point 99 of 9"):
         scene.select(line, "volume_lasso", "segment", view=scene.view(W, H), polygon=[(0, 0), (W, 0), (W, H)])
+
+
+def test_failing_hooks_raise_naming_the_type_and_the_hook(scene):
+    def geometry(obj):
+        raise RuntimeError("no geometry today")
+
+    t = of.register_type("FailingType", arrays={"points": ("float64", (3,))}, geometry=geometry,
+                         info=lambda obj: {"corners": [1, 2]})
+    try:
+        obj = scene.add(t(points=np.eye(3)))
+        with pytest.raises(ValueError, match="^FailingType geometry hook failed: RuntimeError: no geometry today$"):
+            scene.snapshot(W, H)
+        with pytest.raises(ValueError, match="FailingType info hook failed: dict value 'corners' is a list"):
+            obj.info()
+    finally:
+        t.unregister()

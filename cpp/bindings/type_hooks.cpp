@@ -43,8 +43,9 @@ auto call_hook(const DataObject& obj, const char* hook, F&& f) {
     py::gil_scoped_acquire gil;
     try {
         return f(python_object(obj));
-    } catch (py::error_already_set& e) {
-        throw InvalidInput(obj.type_name() + " " + hook + " hook failed: " + e.what());
+    } catch (py::error_already_set& e) {  // the exception's type and message, not pybind11's traceback
+        std::string what = py::str(e.type().attr("__name__")).cast<std::string>() + ": " + py::str(e.value()).cast<std::string>();
+        throw InvalidInput(obj.type_name() + " " + hook + " hook failed: " + what);
     } catch (py::builtin_exception& e) {
         throw InvalidInput(obj.type_name() + " " + hook + " hook failed: " + e.what());
     }
