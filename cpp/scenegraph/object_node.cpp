@@ -10,8 +10,6 @@ namespace of {
 
 namespace {
 
-constexpr DrawMode kEveryMode = DrawMode(~0u);
-
 Mat4f to_float(const Mat4& m) {
     Mat4f r;
     for (int i = 0; i < 16; ++i) r[i] = float(m[i]);
