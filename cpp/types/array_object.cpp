@@ -103,7 +103,7 @@ void ArrayObject::resize(const std::string& name, size_t n) {
     auto fresh = std::make_shared<Buffer>();
     const size_t row_bytes = row_size(name) * dtype_size(spec(name).dtype);
     fresh->bytes.assign(n * row_bytes, std::byte{0});
-    std::memcpy(fresh->bytes.data(), b.bytes.data(), std::min(n, b.rows) * row_bytes);
+    if (const size_t kept = std::min(n, b.rows) * row_bytes) std::memcpy(fresh->bytes.data(), b.bytes.data(), kept);
     fresh->rows = n;
     buffers_[index(name)] = std::move(fresh);
 }
