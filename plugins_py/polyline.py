@@ -1,6 +1,6 @@
 """Polyline: a data type defined wholly in Python (no C++), through of.register_type.
 
-Implements "Type" and "Algorithm": a polyline is points (n, 3) float64 and
+Implements "Type", "Selection" and "Algorithm": a polyline is points (n, 3) float64 and
 segments (m, 2) int32 (pairs of point indices; any graph of segments, open
 or closed), with vertex and segment selections. It draws as lines in its
 points' colors (selected vertices and the ends of selected segments red),
@@ -42,7 +42,7 @@ def info(line: of.ArrayObject) -> dict:
 class PolylinePlugin(of.Plugin):
     name = "polyline"
     description = "Polylines: a data type written in Python"
-    interfaces = ("Type", "Algorithm")
+    interfaces = ("Type", "Selection", "Algorithm")
 
     def init(self) -> None:
         of.register_type(
@@ -72,8 +72,7 @@ class PolylinePlugin(of.Plugin):
     @of.function
     def smooth(self, scene, obj: of.DataObject = of.Param(object_type=TYPE, doc="the polyline"),
                iterations: int = of.Param(1, min=1, doc="smoothing steps")) -> None:
-        """Moves each vertex halfway to the mean of its segment neighbours (undoable)."""
-        scene.backup(obj, "polyline.smooth")
+        """Moves each vertex halfway to the mean of its segment neighbours (undoable: the plug-in manager backs obj up)."""
         p, s = obj.points, obj.segments
         for _ in range(iterations):
             total = np.zeros_like(p)

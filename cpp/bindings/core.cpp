@@ -38,14 +38,8 @@ py::dict param_to_dict(const ParamSpec& p) {
     d["doc"] = p.doc;
     d["default"] = from_value(p.default_value, nullptr);
     d["required"] = p.required;
-    // Bounds of an int parameter are ints.
-    auto bound = [&](const std::optional<double>& b) -> py::object {
-        if (!b) return py::none();
-        if (p.type == ValueType::Int && std::floor(*b) == *b && std::fabs(*b) < 9.0e15) return py::int_(int64_t(*b));
-        return py::float_(*b);
-    };
-    d["min"] = bound(p.min);
-    d["max"] = bound(p.max);
+    d["min"] = p.min ? from_value(p.bound(*p.min), nullptr) : py::none();
+    d["max"] = p.max ? from_value(p.bound(*p.max), nullptr) : py::none();
     d["choices"] = p.choices;
     d["object_type"] = p.object_type;
     return d;

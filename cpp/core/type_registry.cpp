@@ -1,6 +1,7 @@
 #include "openflipper/core/type_registry.h"
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/plugin_interfaces.h"
 
 namespace of {
 
@@ -13,6 +14,8 @@ void TypeRegistry::add(TypeInfo info) {
     std::lock_guard lock(mutex_);
     if (types_.count(info.name)) throw PluginError("data type '" + info.name + "' is already registered");
     std::string name = info.name;
+    note_registration("type", name);
+    if (info.hooks.selector) note_registration("selector", name);  // the Selection interface
     types_.emplace(std::move(name), std::move(info));
 }
 
@@ -65,11 +68,13 @@ void TypeRegistry::set_gpu(const std::string& name, std::shared_ptr<const GpuGeo
 
 void TypeRegistry::set_selector(const std::string& name, std::shared_ptr<const sel::Selector> selector) {
     std::lock_guard lock(mutex_);
+    if (selector) note_registration("selector", name);
     entry(name).hooks.selector = std::move(selector);
 }
 
 void TypeRegistry::set_hooks(const std::string& name, TypeHooks hooks) {
     std::lock_guard lock(mutex_);
+    if (hooks.selector) note_registration("selector", name);
     entry(name).hooks = std::move(hooks);
 }
 

@@ -139,7 +139,7 @@ def register_type(name: str, *, arrays: Mapping[str, tuple], geometry: Callable 
 
 def object_type(name: str) -> ObjectType:
     """The type registered in Python under this name (plug-ins load first): ``of.object_type("Polyline")(points=P)``."""
-    from .plugins import plugins as _plugin_manager
+    from .plugin_manager import plugins as _plugin_manager
 
     _plugin_manager.ensure_loaded()
     if name not in _registered:

@@ -86,7 +86,7 @@ def decode_object(text: str) -> _core.DataObject:
     type_name = str(data["type"])
     array_keys = [k for k in data.files if k.startswith("array:")]
     if array_keys:  # an ArrayObject type: its decode hook (a Python-defined type's plug-in loads first)
-        from .plugins import plugins as _plugin_manager
+        from .plugin_manager import plugins as _plugin_manager
 
         _plugin_manager.ensure_loaded()
         obj = _core._type_decode({"type": type_name, "arrays": {k[len("array:"):]: data[k] for k in array_keys}})

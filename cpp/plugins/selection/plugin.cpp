@@ -2,7 +2,7 @@
 // (select_vertices(obj, indices), invert_vertex_selection(obj),
 // grow_face_selection(obj), select_elements(obj, "segment", indices), ...)
 // over the selectors the types put in their TypeHooks::selector slot.
-// Interfaces: Selection. Batch: yes. Every call logs itself, so interactive
+// Interfaces: Script. Batch: yes. Every call logs itself, so interactive
 // selections (scene.select) replay as explicit index lists.
 #include <string>
 #include <vector>
@@ -16,12 +16,12 @@ namespace {
 
 using namespace of;
 
-const std::vector<std::string> kPrimitives = {"vertex", "edge", "halfedge", "face", "point"};
+const std::vector<std::string> kPrimitives = {"vertex", "edge", "halfedge", "face"};
 
 ParamSpec obj_param() { return required_param("obj", ValueType::Object, "the object (any type with a selector)"); }
 // The standard names are choices for forms; the object's selector has the last word (other types name their own).
 ParamSpec prim_param(const std::string& def) {
-    return param("primitive", ValueType::String, "vertex, edge, halfedge, face, point, or a primitive type of the object's type",
+    return param("primitive", ValueType::String, "vertex, edge, halfedge, face, or a primitive type of the object's type",
                  Value{def});
 }
 
@@ -44,11 +44,11 @@ void announce(FunctionCall& c, DataObject& o, UpdateType t) {
 
 void init(PluginContext& ctx) {
     ctx.info().description = "Selection: scriptable selection functions over the types' selectors";
-    ctx.info().interfaces = {"Selection"};
+    ctx.info().interfaces = {"Script"};  // the selectors come with their types
     ctx.info().batch_ok = true;
 
     const std::pair<const char*, const char*> plurals[] = {
-        {"vertices", "vertex"}, {"edges", "edge"}, {"halfedges", "halfedge"}, {"faces", "face"}, {"points", "point"}};
+        {"vertices", "vertex"}, {"edges", "edge"}, {"halfedges", "halfedge"}, {"faces", "face"}};
     const std::pair<const char*, sel::Mode> modes[] = {
         {"select", sel::Mode::Select}, {"deselect", sel::Mode::Deselect}, {"toggle", sel::Mode::Toggle}};
     for (auto [plural, prim] : plurals)

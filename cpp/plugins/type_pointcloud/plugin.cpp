@@ -1,7 +1,7 @@
 // type_pointcloud: registers the PointCloud data type (positions, normals,
 // colors, radii) with its hooks: info, the draw modes "points" and
 // "vertex_colors", the scene-graph node (PointCloudNode), GPU geometry and
-// the selector (points). Interfaces: Type. Batch: yes.
+// the selector (points). Interfaces: Type, Selection. Batch: yes.
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/render/point_cloud_gpu.h"
 #include "openflipper/scenegraph/node_factory.h"
@@ -23,7 +23,7 @@ ValueDict point_cloud_info(const DataObject& obj) {
 
 void init(PluginContext& ctx) {
     ctx.info().description = "Point clouds with optional normals, colors and radii";
-    ctx.info().interfaces = {"Type"};
+    ctx.info().interfaces = {"Type", "Selection"};
     TypeInfo t;
     t.name = PointCloudObject::kTypeName;
     t.description = "points with optional normals, colors and radii";
