@@ -241,3 +241,18 @@ def test_clean_file_reports_no_repairs(scene, tmp_path):
     path = write(tmp_path / "quad.obj", obj_text([(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0)], [[0, 1, 2, 3]]))
     m = scene.load(path)
     assert m.info()["load_repairs"] == {"split_vertices": 0, "dropped_faces": 0, "split_polygons": 0}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_the_type_tables_info_hook_gives_the_same_answer(scene, tmp_path, case):
+    """The TriangleMesh type's info hook (what C++ callers of the type table
+    see) is m.info(), flattened: the same counts and repairs, pending or built."""
+    V, F, repairs = CASES[case]
+    m = scene.load(write(tmp_path / f"{case}.off", off_text(V, F)))
+    for _ in ("pending", "built"):
+        hook, full = of._core.DataObject.info(m), m.info()
+        assert {k: hook[k] for k in full if k not in ("bbox", "load_repairs")} == \
+            {k: v for k, v in full.items() if k not in ("bbox", "load_repairs")}
+        assert {k: hook[f"load_repairs.{k}"] for k in repairs} == full["load_repairs"] == repairs
+        assert isinstance(hook["vertices"], int) and hook["vertices"] == m.n_vertices
+        m.points  # builds the mesh
