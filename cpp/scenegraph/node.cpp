@@ -187,7 +187,8 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
         if (!obj || !obj->visible() || obj->type_name() == "Group") continue;
         auto maker = makers.find(obj->type_name());
         if (maker == makers.end()) maker = makers.emplace(obj->type_name(), node_maker(obj->type_name())).first;
-        if (!maker->second.factory) continue;
+        const NodeMaker& make = maker->second;
+        if (!make.factory) continue;
         // Hidden groups hide their children.
         bool hidden = false;
         for (ObjectId p = obj->parent(); p != kNoObject && scene.contains(p); p = scene.object(p).parent())
@@ -199,7 +200,7 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
         if (look.base_color) material.base_color = *look.base_color;
         BaseNode* parent = &t.add_child<MaterialNode>(material, obj->name() + ":material");
         if (look.texture) parent = &parent->add_child<TextureNode>(look.texture, obj->name() + ":texture");
-        parent->adopt_child(maker->second.factory->make_node(std::shared_ptr<const DataObject>(obj), maker->second.modes));
+        parent->adopt_child(make.factory->make_node(std::shared_ptr<const DataObject>(obj), make.modes));
     }
     return root;
 }
