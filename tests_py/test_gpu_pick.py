@@ -86,3 +86,23 @@ def test_gpu_pick_restores_the_view_and_misses_background(data_dir):
     assert view.pick_gpu(0.5, 0.5) is None and view.pick(0.5, 0.5) is None
     assert (view.renderer, view.draw_mode, view.post_processors) == settings
     assert np.array_equal(view.snapshot(), before)
+
+
+def test_gpu_pick_of_a_point_cloud_gives_the_drawn_point():
+    """A point cloud's GPU cache has no triangle order: the drawn primitive is
+    the point, the one a brute-force projection puts under the pixel."""
+    scene = of.Scene()
+    g = np.linspace(-0.8, 0.8, 5)
+    P = np.array([(x, y, 0.0) for y in g for x in g])
+    pc = scene.add(of.PointCloud.from_arrays(P))
+    view = scene.view(W, H)
+    view.camera.look_at((0, 0, 4), (0, 0, 0), (0, 1, 0))
+    view.camera.orthographic()
+    view.draw_mode = "points"
+    M = np.asarray(view.projection_matrix) @ np.asarray(view.view_matrix)
+    h = np.c_[P, np.ones(len(P))] @ M.T
+    win = np.stack([(h[:, 0] / h[:, 3] + 1) * 0.5 * W, (1 - h[:, 1] / h[:, 3]) * 0.5 * H], axis=1)
+    picks = pick_gpu_many(view, [tuple(w) for w in win])
+    assert [p.vertex if p is not None and p.object is pc else None for p in picks] == list(range(len(P)))
+    assert all(p.face == -1 and p.edge == -1 for p in picks)
+    assert view.pick_gpu(0.5, 0.5) is None

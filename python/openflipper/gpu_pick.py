@@ -62,11 +62,11 @@ def pick_gpu_many(viewport, points) -> list[PickResult | None]:
             continue
         obj = viewport.scene.object(int(objects[i, j]))
         point = _unproject(viewport, x, y, float(depth[i, j]))
-        if obj.type_name == "PointCloud":
-            out.append(PickResult(obj, -1, int(primitives[i, j]), -1, tuple(point), (1.0, 0.0, 0.0)))
-            continue
         if obj.id not in faces_of:
             faces_of[obj.id] = _core.gpu_triangle_faces(obj)
+        if len(faces_of[obj.id]) == 0:  # drawn as points (a point cloud): the primitive is the vertex
+            out.append(PickResult(obj, -1, int(primitives[i, j]), -1, tuple(point), (1.0, 0.0, 0.0)))
+            continue
         out.append(_mesh_result(obj, int(faces_of[obj.id][primitives[i, j]]), point))
     return out
 
