@@ -4,7 +4,9 @@ Two renders of the view with the "pick_objects" and "pick_faces" renderers
 (plug-in render_picking) write object id + 1 and drawn primitive + 1 as
 RGBA8 colors; the drawn triangle maps back to its face through the GPU
 cache. The hit point comes from the depth buffer, the nearest vertex and
-edge and the barycentrics from that point in the hit triangle.
+edge and the barycentrics from that point in the hit triangle. Only
+triangles and points are drawn into the id buffers: types drawn as lines
+(a Python Polyline) are picked by the CPU ray cast (``view.pick``).
 """
 from __future__ import annotations
 
