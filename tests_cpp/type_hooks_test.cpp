@@ -218,7 +218,10 @@ TEST(ArrayObject, EncodeDecodeRoundTripIsBitExact) {
     const std::vector<double> q(6, 2.5);
     h.assign_array(o, "points", NdArray::copy_of(q.data(), {2, 3}));
     EXPECT_EQ(o.values<double>("points")[5], 2.5);
-    EXPECT_THROW(h.assign_array(o, "points", NdArray::copy_of(q.data(), {1, 3})), InvalidInput);  // assign keeps the rows
+    h.assign_array(o, "points", NdArray::copy_of(q.data(), {1, 3}));  // a new row count: new storage
+    EXPECT_EQ(o.rows("points"), 1u);
+    EXPECT_THROW(h.assign_array(o, "points", NdArray::copy_of(q.data(), {3, 2})), InvalidInput);  // the row shape stays
+    EXPECT_EQ(o.rows("points"), 1u);
 
     // Data that does not fit the schema is refused, naming the array.
     EncodedObject bad = e;

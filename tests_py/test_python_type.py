@@ -245,7 +245,7 @@ def test_encode_decode_round_trip_is_bit_exact(polyline):
     line.selection.vertices = np.arange(9) % 3 == 0
     encoded = _core._type_encode(line)
     assert encoded["type"] == "Polyline" and set(encoded["arrays"]) == set(line.array_names)
-    back = _core._type_decode(encoded)
+    back = of.decode_object(encoded["type"], encoded["arrays"], encoded["attributes"])
     assert type(back) is of.ArrayObject and back.type_name == "Polyline"
     for name in line.array_names:
         a, b = line.array(name), back.array(name)
@@ -253,23 +253,40 @@ def test_encode_decode_round_trip_is_bit_exact(polyline):
     again = _core._type_encode(back)
     assert all(again["arrays"][k].tobytes() == v.tobytes() for k, v in encoded["arrays"].items())
     with pytest.raises(ValueError, match="Polyline array 'segments' must be int32"):
-        _core._type_decode({"type": "Polyline", "arrays": {"segments": np.zeros((2, 3), dtype=np.int32)}})
+        of.decode_object("Polyline", {"segments": np.zeros((2, 3), dtype=np.int32)})
 
 
-def test_the_script_log_replays_the_session(setup, polyline):
+def test_the_recorder_replays_the_session_bit_for_bit(setup, polyline):
+    """Added, lasso-selected, written through a view (announced and not), smoothed, undone and
+    redone, regrown: the script log and the commands' JSON both rebuild every array exactly."""
     scene, line, view = setup
     scene.select(line, "volume_lasso", "segment", view=view, polygon=[(0, 0), (80, 0), (80, 120), (0, 120)])
+    scene.select(line, "toggle", "vertex", view=view, point=tuple(project(view, line.points)[4] + (0.6, -0.4)))
+    assert line.selection.vertices[4]
     line.points[2] += (0.0, 0.125, 0.0)
     line.update(of.Update.GEOMETRY)
-    scene.plugins.polyline.smooth(line)
+    scene.plugins.polyline.smooth(line, iterations=2)
+    scene.undo(line)
+    scene.redo(line)
+    line.points[5] *= 1.0 / 3.0  # written through the view, never announced: recorded as a write
     circle = scene.plugins.polyline.circle(n=12, radius=0.5)
-    replayed = of.Scene()
-    replayed.replay(scene.script_log())
-    for original in (line, circle):
-        copy = replayed.object(original.id)
-        assert copy.type_name == "Polyline" and copy.name == original.name
-        for name in original.array_names:
-            assert copy.array(name).tobytes() == original.array(name).tobytes(), name
+    circle.set_array("segments", circle.segments[:-1])  # a new row count (the circle opened)
+    circle.set_array("selection.segments", np.ones(11, dtype=bool))
+    ops = [c.op for c in scene.commands()]
+    assert {"add", "call", "update", "undo", "redo", "write", "set_array"} <= set(ops), ops
+    assert any("select_elements(" in text and "'segment'" in text for text in scene.script_log())
+    json_lines = "\n".join(c.to_json_text() for c in scene.commands())
+    for source in (scene.script_log(), json_lines):
+        replayed = of.Scene()
+        mapping = replayed.replay(source)
+        for original in (line, circle):
+            copy = replayed.object(mapping[original.id])
+            assert copy.type_name == "Polyline" and copy.name == original.name
+            assert copy.array_names == original.array_names
+            for name in original.array_names:
+                a, b = original.array(name), copy.array(name)
+                assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes(), name
+    assert len(circle.segments) == 11 and circle.selection.segments.all()
 
 
 def test_misuse_is_refused_with_clear_errors(scene, polyline):

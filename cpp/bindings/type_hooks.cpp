@@ -2,9 +2,10 @@
 // info hook, the ArrayObject class (named arrays as writable numpy views),
 // types defined wholly in Python (_register_type: an ArrayObject schema
 // plus Python info and geometry functions, drawn by GeometryNode and the
-// array GPU builder, selected by the array selector) and the encode /
-// decode hooks (_type_encode, _type_decode). openflipper/types.py wraps
-// them as of.register_type.
+// array GPU builder, selected by the array selector) and the encode hook
+// (_type_encode; of.decode_object decodes). openflipper/data_types.py wraps
+// them as of.register_type. Writes go through the scene while the object is
+// in one (set_array, update, writes through views: recorded, recorder.h).
 #include <pybind11/functional.h>
 
 #include "openflipper/bindings/bindings.h"
@@ -53,8 +54,7 @@ auto call_hook(const DataObject& obj, const char* hook, F&& f) {
 
 py::array array_view(const std::shared_ptr<ArrayObject>& self, const std::string& name) {
     ArrayObject& o = alive(*self);
-    using Storage = std::shared_ptr<const void>;
-    py::capsule owner(new Storage(o.storage(name)), [](void* p) { delete static_cast<Storage*>(p); });
+    py::capsule owner = watched_owner(self, name, o.storage(name));  // writes through the view are recorded
     auto shape = o.shape(name);
     std::vector<py::ssize_t> dims(shape.begin(), shape.end()), strides(dims.size());
     py::ssize_t step = py::ssize_t(dtype_size(o.spec(name).dtype));
@@ -67,12 +67,9 @@ py::array array_view(const std::shared_ptr<ArrayObject>& self, const std::string
     return py::array(py::dtype(dtype_name(o.spec(name).dtype)), dims, strides, data ? data : dummy, owner);
 }
 
-void announce(DataObject& o, UpdateType t) {
-    if (o.scene()) o.scene()->updated(o.id(), t);
-    else o.bump_versions(t);
-}
-
-void set_array(ArrayObject& o, const std::string& name, py::handle values) {
+// obj.set_array(name, values): values cast to the array's dtype (no lossy
+// casts), then set as any object's array is (recorded in a scene).
+void set_array_from_python(ArrayObject& o, const std::string& name, py::handle values) {
     const ArraySpec& spec = o.spec(name);
     py::module_ np = py::module_::import("numpy");
     py::array a;
@@ -81,9 +78,7 @@ void set_array(ArrayObject& o, const std::string& name, py::handle values) {
     } catch (py::error_already_set& e) {
         throw py::type_error(o.type_name() + " array '" + name + "' holds " + dtype_name(spec.dtype) + ": " + e.what());
     }
-    size_t before = o.rows(name);
-    o.set_array(name, to_array(a));
-    announce(o, o.rows(name) == before ? spec.update : spec.update | UpdateType::Topology);
+    set_array(o, name, to_array(a));
 }
 
 // obj.selection.<part>: the arrays named "selection.<part>".
@@ -134,14 +129,6 @@ py::dict encoded_to_python(const EncodedObject& e) {
     return d;
 }
 
-EncodedObject encoded_from_python(const py::dict& d) {
-    EncodedObject e;
-    e.type = d["type"].cast<std::string>();
-    for (auto [name, a] : d["arrays"].cast<py::dict>()) e.arrays.emplace(py::str(name), to_array(py::array::ensure(a)));
-    if (d.contains("attributes")) e.attributes = std::get<ValueDict>(to_value(d["attributes"]));
-    return e;
-}
-
 void bind_array_object(py::module_& m) {
     py::class_<ArraySelection>(m, "ArraySelection", "Selection masks of an ArrayObject (its arrays named 'selection.<part>').")
         .def("__getattr__",
@@ -152,7 +139,7 @@ void bind_array_object(py::module_& m) {
              })
         .def("__setattr__", [](ArraySelection& s, const std::string& part, py::object values) {
             alive(*s.obj).spec(kSelectionPrefix + part);  // refuses an unknown mask, naming the arrays
-            py::cast(s.obj).attr("set_array")(kSelectionPrefix + part, values);  // as obj.set_array does (and logs)
+            py::cast(s.obj).attr("set_array")(kSelectionPrefix + part, values);  // as obj.set_array does (recorded)
         })
         .def("__dir__", [](ArraySelection& s) {
             std::vector<std::string> parts;
@@ -177,14 +164,19 @@ void bind_array_object(py::module_& m) {
             return d;
         }, "{array name: the Update a write through its view stands for}.")
         .def("array", &array_view, py::arg("name"), "Writable view of one array, shape (rows, *row_shape), no copy.")
-        .def("set_array", [](ArrayObject& o, const std::string& name, py::object values) { set_array(alive(o), name, values); },
+        .def("set_array", [](ArrayObject& o, const std::string& name, py::object values) { set_array_from_python(alive(o), name, values); },
              py::arg("name"), py::arg("values"),
              "Copies values in (cast to the array's dtype, refusing lossy casts); a new row count gives the array new "
-             "storage (views taken before keep the old). Announces the array's update (and TOPOLOGY for a new row count).")
+             "storage (views taken before keep the old). Announces the array's update (and TOPOLOGY for a new row count); "
+             "recorded while the object is in a scene.")
         .def_property(
             "attributes", [](ArrayObject& o) { return from_value(Value(alive(o).attributes), nullptr); },
-            [](ArrayObject& o, py::dict d) { alive(o).attributes = std::get<ValueDict>(to_value(d)); },
-            "Small scalars kept with the arrays (a copy; assign a dict to replace them).")
+            [](ArrayObject& o, py::dict d) {
+                if (alive(o).scene())  // no command records them: a replay would miss them
+                    throw InvalidInput(o.type_name() + " attributes are set before the object is added to a scene (they are encoded with it)");
+                o.attributes = std::get<ValueDict>(to_value(d));
+            },
+            "Small scalars kept with the arrays (a copy; assign a dict to replace them, before scene.add).")
         .def("__getattr__", [](std::shared_ptr<ArrayObject> self, const std::string& name) -> py::object {
             if (alive(*self).has_array(name)) return array_view(self, name);
             for (auto& s : self->schema())
@@ -225,13 +217,6 @@ void bind_type_hooks(py::module_& m) {
         return encoded_to_python(h.encode(o));
     }, py::arg("obj"), "{'type', 'arrays', 'attributes'}: the object's whole data, from its type's encode hook (copies).");
 
-    m.def("_type_decode", [](py::dict d) -> std::shared_ptr<DataObject> {
-        EncodedObject e = encoded_from_python(d);
-        TypeHooks h = hooks_of(e.type);
-        if (!h.decode) throw InvalidInput(e.type + " objects cannot be decoded (its type has no decode hook)");
-        return std::shared_ptr<DataObject>(h.decode(e));
-    }, py::arg("encoded"), "The object _type_encode described, rebuilt by its type's decode hook.");
-
     m.def("_type_info", [](const std::string& name) {
         TypeInfo t = TypeRegistry::instance().get(name);
         py::dict d;
@@ -242,7 +227,7 @@ void bind_type_hooks(py::module_& m) {
         const std::pair<const char*, bool> slots[] = {
             {"create", bool(t.hooks.create)}, {"info", bool(t.hooks.info)},     {"encode", bool(t.hooks.encode)},
             {"decode", bool(t.hooks.decode)}, {"arrays", bool(t.hooks.arrays)}, {"assign_array", bool(t.hooks.assign_array)},
-            {"node", bool(t.hooks.node)},     {"gpu", bool(t.hooks.gpu)},       {"selector", bool(t.hooks.selector)}};
+            {"derive", bool(t.hooks.derive)}, {"node", bool(t.hooks.node)},     {"gpu", bool(t.hooks.gpu)},       {"selector", bool(t.hooks.selector)}};
         for (auto [slot, set] : slots)
             if (set) hooks.append(slot);
         d["hooks"] = hooks;

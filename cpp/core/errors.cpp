@@ -1,6 +1,6 @@
 #include "openflipper/core/errors.h"
 
-#include "openflipper/core/printable_text.h"
+#include "openflipper/core/text.h"
 
 namespace of {
 

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "openflipper/core/printable_text.h"
+#include "openflipper/core/text.h"
 
 namespace of {
 

@@ -216,12 +216,8 @@ TypeHooks array_object_hooks(const std::string& type_name, std::vector<ArraySpec
         for (const ArraySpec& s : o.schema()) slots.push_back({s.name, o.data(s.name), s.dtype, o.shape(s.name), s.update});
         return slots;
     };
-    h.assign_array = [type_name](DataObject& obj, const std::string& name, const NdArray& a) {
-        auto& o = const_cast<ArrayObject&>(checked(obj, type_name));
-        if (a.shape.empty() || size_t(a.shape[0]) != o.rows(name))
-            throw InvalidInput(type_name + " array '" + name + "' has " + std::to_string(o.rows(name)) + " rows, got " +
-                               a.describe());
-        o.set_array(name, a);
+    h.assign_array = [type_name](DataObject& obj, const std::string& name, const NdArray& a) {  // any row count
+        const_cast<ArrayObject&>(checked(obj, type_name)).set_array(name, a);
     };
     return h;
 }

@@ -14,6 +14,7 @@ from . import _core
 from ._core import (
     ArrayObject,
     Cancelled,
+    Command,
     DataObject,
     FileFormatError,
     Group,
@@ -26,20 +27,20 @@ from ._core import (
     read_png,
     write_png,
 )
-from . import object_logging as _object_logging
 from .logging_bridge import install_log_bridge as _install_log_bridge
-from .object_logging import mask as _mask
 from .data_types import ObjectType, object_type, register_type
 from .plugin import Param, Plugin, function
 from .plugin_manager import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
-from .serialize import array, decode_array, decode_object
+from .script_log import ScriptLogError
+from .serialize import array, decode_array, decode_object, encode_array
 from .view import View
 from .sample import sample_path
 
 __all__ = [
     "ArrayObject",
     "Cancelled",
+    "Command",
     "DataObject",
     "FileFormatError",
     "Group",
@@ -51,11 +52,13 @@ __all__ = [
     "PointCloud",
     "PolyMesh",
     "Scene",
+    "ScriptLogError",
     "TriangleMesh",
     "Update",
     "array",
     "decode_array",
     "decode_object",
+    "encode_array",
     "default_scene",
     "function",
     "load",
@@ -72,4 +75,3 @@ __all__ = [
 __version__ = "0.1.0"
 
 _install_log_bridge()
-_object_logging.install()

@@ -1,13 +1,16 @@
 // type_mesh: registers the TriangleMesh and PolyMesh data types
-// (OpenMesh-backed, double precision) with their hooks: info, every draw
-// mode, the scene-graph node (MeshNode), GPU geometry (render/mesh_gpu.h)
-// and the selector (vertices, edges, halfedges, faces). Interfaces: Type, Selection.
+// (OpenMesh-backed, double precision) with their hooks: info, the
+// recorder's encode / decode / arrays / assign_array / derive
+// (types/mesh_encoding.h), every draw mode, the scene-graph node (MeshNode),
+// GPU geometry (render/mesh_gpu.h) and the selector (vertices, edges,
+// halfedges, faces). Interfaces: Type, Selection.
 // Batch: yes.
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/render/mesh_gpu.h"
 #include "openflipper/scenegraph/mesh_node.h"
 #include "openflipper/scenegraph/node_factory.h"
 #include "openflipper/selection/selectors.h"
+#include "openflipper/types/mesh_encoding.h"
 #include "openflipper/types/mesh_object.h"
 #include "openflipper/types/mesh_object_info.h"
 
@@ -49,6 +52,7 @@ TypeInfo mesh_type(std::string name, std::string description, std::shared_ptr<co
     t.hooks.node = node_factory<MeshNode>();
     t.hooks.gpu = std::move(gpu);
     t.hooks.selector = std::move(selector);
+    set_mesh_recording_hooks<Obj>(t.hooks);
     return t;
 }
 

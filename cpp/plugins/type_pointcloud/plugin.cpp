@@ -1,5 +1,6 @@
 // type_pointcloud: registers the PointCloud data type (positions, normals,
-// colors, radii) with its hooks: info, the draw modes "points" and
+// colors, radii) with its hooks: info, the recorder's encode / decode /
+// arrays / assign_array (types/point_cloud_encoding.h), the draw modes "points" and
 // "vertex_colors", the scene-graph node (PointCloudNode), GPU geometry and
 // the selector (points). Interfaces: Type, Selection. Batch: yes.
 #include "openflipper/core/plugin_api.h"
@@ -8,6 +9,7 @@
 #include "openflipper/scenegraph/point_cloud_node.h"
 #include "openflipper/selection/selectors.h"
 #include "openflipper/types/point_cloud.h"
+#include "openflipper/types/point_cloud_encoding.h"
 
 namespace {
 
@@ -33,6 +35,7 @@ void init(PluginContext& ctx) {
     t.hooks.node = node_factory<PointCloudNode>();
     t.hooks.gpu = point_cloud_gpu();
     t.hooks.selector = sel::point_cloud_selector();
+    set_point_cloud_recording_hooks(t.hooks);
     ctx.add_type(std::move(t));
 }
 
