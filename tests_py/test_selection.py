@@ -549,7 +549,7 @@ def test_bad_input_raises_and_leaves_selection_unchanged():
         sp.select_vertices(m, [1, m.n_vertices])
     with pytest.raises(IndexError, match="out of range"):
         sp.select_vertices(m, [-1])
-    with pytest.raises(ValueError, match="primitive must be one of vertex, edge, halfedge, face; got 'point'"):
+    with pytest.raises(ValueError, match=r"TriangleMesh has no primitive type 'point' \(has: vertex, edge, halfedge, face\)"):
         s.select(m, "toggle", "point", view=view, point=(10, 10))
     with pytest.raises(ValueError, match="0x240"):
         s.select(m, "volume_lasso", "vertex", view=MatrixView(s, view.view_matrix, view.projection_matrix, 0, 240),

@@ -147,6 +147,14 @@ py::array bool_view(uint8_t* data, py::ssize_t n, py::handle owner) {
     return py::array(py::dtype("bool"), {n}, {py::ssize_t(1)}, data ? data : &dummy, owner);
 }
 
+std::shared_ptr<py::object> hold(py::object fn) {
+    return std::shared_ptr<py::object>(new py::object(std::move(fn)), [](py::object* o) {
+        if (!Py_IsInitialized()) return;  // interpreter gone: leak rather than crash
+        py::gil_scoped_acquire gil;
+        delete o;
+    });
+}
+
 py::capsule watched_owner(const std::shared_ptr<DataObject>& obj, const std::string& slot, std::shared_ptr<const void> storage) {
     struct Owner {
         std::shared_ptr<const void> storage;

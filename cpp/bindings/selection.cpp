@@ -38,6 +38,7 @@ py::object hit_dict(const sel::PickHit& h) {
     d["t"] = h.t;
     d["point"] = py::make_tuple(h.point[0], h.point[1], h.point[2]);
     d["barycentric"] = py::make_tuple(h.barycentric[0], h.barycentric[1], h.barycentric[2]);
+    d["elements"] = h.elements;
     return d;
 }
 
@@ -64,9 +65,13 @@ sel::SelectionRequest make_request(const std::string& metaphor, const std::strin
     return r;
 }
 
-std::string plural_of(const std::string& primitive) {
-    if (primitive == "vertex") return "vertices";
-    return primitive + "s";
+// The selection plug-in function that applies indices of a primitive:
+// <mode>_<primitives> for the standard four, <mode>_elements (which also
+// takes the primitive) for the primitives other types name.
+std::string function_for(const std::string& mode, const std::string& primitive) {
+    if (primitive == "vertex") return mode + "_vertices";
+    if (primitive == "edge" || primitive == "halfedge" || primitive == "face") return mode + "_" + primitive + "s";
+    return mode + "_elements";
 }
 
 }  // namespace
@@ -111,7 +116,7 @@ void bind_selection(py::module_& m) {
            py::object view, py::object proj, int width, int height, py::object polygon, py::object point, py::object radius,
            py::object max_angle) {
             alive(obj);
-            const std::string function = mode + "_" + plural_of(primitive);
+            const std::string function = function_for(mode, primitive);
             auto v = make_view(view, proj, width, height);
             sel::SelectionRequest r = make_request(metaphor, primitive, v, polygon, point, radius, max_angle);
             NdArray chosen;
@@ -119,8 +124,11 @@ void bind_selection(py::module_& m) {
                 py::gil_scoped_release release;
                 std::vector<int64_t> idx = sel::compute_selection(obj, r);
                 chosen = NdArray::copy_of(idx.data(), {int64_t(idx.size())});
-                if (!idx.empty())  // recorded as this call, with the indices (not the lasso)
-                    FunctionRegistry::instance().call(scene, "selection", function, {}, {{"obj", ObjectRef{obj.id()}}, {"indices", chosen}});
+                if (!idx.empty()) {  // recorded as this call, with the indices (not the lasso)
+                    Args args{{"obj", ObjectRef{obj.id()}}, {"indices", chosen}};
+                    if (function.ends_with("_elements")) args["primitive"] = primitive;
+                    FunctionRegistry::instance().call(scene, "selection", function, {}, args);
+                }
             }
             return from_array(chosen);
         },
@@ -128,6 +136,7 @@ void bind_selection(py::module_& m) {
         py::arg("projection_matrix"), py::arg("width"), py::arg("height"), py::arg("polygon") = py::none(),
         py::arg("point") = py::none(), py::arg("radius") = py::none(), py::arg("max_angle") = py::none(),
         "Computes a metaphor's indices and applies them with the selection plug-in's <mode>_<primitives> function "
+        "(<mode>_elements for other types' primitives) "
         "(recorded); returns the indices (read-only int64).");
 
     m.def(

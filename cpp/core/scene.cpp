@@ -215,11 +215,21 @@ void Scene::set_array(ObjectId id, const std::string& name, const NdArray& value
     DataObject& obj = object(id);
     TypeHooks hooks = hooks_of(obj);
     if (!hooks.assign_array) throw InvalidInput("objects of type " + obj.type_name() + " have no arrays that can be set");
+    auto slot_of = [&](std::vector<int64_t>* shape) {
+        UpdateType t = UpdateType::Geometry;
+        if (hooks.arrays)
+            for (auto& s : hooks.arrays(obj))
+                if (s.name == name) {
+                    t = s.update;
+                    if (shape) *shape = s.shape;
+                }
+        return t;
+    };
+    std::vector<int64_t> before, after;
+    slot_of(&before);
     hooks.assign_array(obj, name, value);
-    UpdateType t = UpdateType::Geometry;
-    if (hooks.arrays)
-        for (auto& s : hooks.arrays(obj))
-            if (s.name == name) t = s.update;
+    UpdateType t = slot_of(&after);
+    if (!before.empty() && before != after) t = t | UpdateType::Topology;  // a new row count (types that allow one)
     updated(id, t);
     scope.record(command(op, {{"object", ObjectRef{id}}, {"name", name}, {"value", value}}));
 }

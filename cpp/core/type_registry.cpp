@@ -15,6 +15,7 @@ void TypeRegistry::add(TypeInfo info) {
     if (types_.count(info.name)) throw PluginError("data type '" + info.name + "' is already registered");
     std::string name = info.name;
     note_registration("type", name);
+    if (info.hooks.selector) note_registration("selector", name);  // the Selection interface
     types_.emplace(std::move(name), std::move(info));
 }
 
@@ -67,11 +68,13 @@ void TypeRegistry::set_gpu(const std::string& name, std::shared_ptr<const GpuGeo
 
 void TypeRegistry::set_selector(const std::string& name, std::shared_ptr<const sel::Selector> selector) {
     std::lock_guard lock(mutex_);
+    if (selector) note_registration("selector", name);
     entry(name).hooks.selector = std::move(selector);
 }
 
 void TypeRegistry::set_hooks(const std::string& name, TypeHooks hooks) {
     std::lock_guard lock(mutex_);
+    if (hooks.selector) note_registration("selector", name);
     entry(name).hooks = std::move(hooks);
 }
 

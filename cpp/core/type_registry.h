@@ -63,7 +63,8 @@ struct TypeHooks {
     std::function<std::vector<ArraySlot>(DataObject&)> arrays;
     // Replaces the contents of one named array (same shape and dtype as its
     // slot; InvalidInput otherwise, nothing changed). A type may also accept
-    // names that are not slots (arrays it creates, or keeps as a copy).
+    // names that are not slots (arrays it creates, or keeps as a copy), or
+    // a new row count (ArrayObject: the scene then announces TOPOLOGY too).
     std::function<void(DataObject&, const std::string& name, const NdArray&)> assign_array;
     // Recomputes what depends on a change announced by obj.update(what)
     // (meshes: the normals after GEOMETRY, unless NORMALS is announced too).

@@ -14,6 +14,7 @@ from . import _core
 from ._core import (
     BSplineCurve,
     BSplineSurface,
+    ArrayObject,
     Cancelled,
     Command,
     Coordsys,
@@ -38,6 +39,7 @@ from ._core import (
 )
 from ._core import CameraObject as Camera
 from .logging_bridge import install_log_bridge as _install_log_bridge
+from .data_types import ObjectType, object_type, register_type
 from .plugin import Param, Plugin, function
 from .plugin_manager import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
@@ -50,6 +52,7 @@ __all__ = [
     "BSplineCurve",
     "BSplineSurface",
     "Camera",
+    "ArrayObject",
     "Cancelled",
     "Command",
     "Coordsys",
@@ -59,6 +62,7 @@ __all__ = [
     "HexahedralMesh",
     "Light",
     "ObjectDeletedError",
+    "ObjectType",
     "Param",
     "Plane",
     "Plugin",
@@ -78,8 +82,10 @@ __all__ = [
     "default_scene",
     "function",
     "load",
+    "object_type",
     "plugins",
     "read_png",
+    "register_type",
     "reset_default_scene",
     "sample_path",
     "Sphere",

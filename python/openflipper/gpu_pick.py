@@ -4,7 +4,9 @@ Two renders of the view with the "pick_objects" and "pick_faces" renderers
 (plug-in render_picking) write object id + 1 and drawn primitive + 1 as
 RGBA8 colors; the drawn triangle maps back to its face through the GPU
 cache. The hit point comes from the depth buffer, the nearest vertex and
-edge and the barycentrics from that point in the hit triangle.
+edge and the barycentrics from that point in the hit triangle. Only
+triangles and points are drawn into the id buffers: types drawn as lines
+(a Python Polyline) are picked by the CPU ray cast (``view.pick``).
 """
 from __future__ import annotations
 
@@ -62,11 +64,11 @@ def pick_gpu_many(viewport, points) -> list[PickResult | None]:
             continue
         obj = viewport.scene.object(int(objects[i, j]))
         point = _unproject(viewport, x, y, float(depth[i, j]))
-        if obj.type_name == "PointCloud":
-            out.append(PickResult(obj, -1, int(primitives[i, j]), -1, tuple(point), (1.0, 0.0, 0.0)))
-            continue
         if obj.id not in faces_of:
             faces_of[obj.id] = _core.gpu_triangle_faces(obj)
+        if len(faces_of[obj.id]) == 0:  # drawn as points (a point cloud): the primitive is the vertex
+            out.append(PickResult(obj, -1, int(primitives[i, j]), -1, tuple(point), (1.0, 0.0, 0.0)))
+            continue
         out.append(_mesh_result(obj, int(faces_of[obj.id][primitives[i, j]]), point))
     return out
 

@@ -31,6 +31,7 @@ class PickResult(NamedTuple):
     barycentric: tuple
     halfedge: int = -1
     t: float = 0.0
+    elements: dict = {}  # by primitive name, for types with primitives beyond these fields ({"segment": 3})
 
 
 class MatrixView:
@@ -80,4 +81,4 @@ def pick(view, x: float, y: float) -> PickResult | None:
     if hit is None:
         return None
     return PickResult(view.scene.object(hit["object"]), hit["face"], hit["vertex"], hit["edge"], hit["point"],
-                      hit["barycentric"], hit["halfedge"], hit["t"])
+                      hit["barycentric"], hit["halfedge"], hit["t"], hit["elements"])

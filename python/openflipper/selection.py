@@ -25,10 +25,9 @@ from .picking import MatrixView, PickResult, view_args
 from .plugin_manager import plugins as _plugin_manager
 
 METAPHORS = ("toggle", "surface_lasso", "volume_lasso", "sphere", "flood_fill", "boundary", "component")
-PRIMITIVES = ("vertex", "edge", "halfedge", "face")
+PRIMITIVES = ("vertex", "edge", "halfedge", "face")  # of the built-in types; other types name their own
 MODES = ("select", "deselect", "toggle")
 __all__ = ["METAPHORS", "MODES", "MatrixView", "PRIMITIVES", "PickResult", "SelectionMixin"]
-_PLURAL = {"vertex": "vertices", "edge": "edges", "halfedge": "halfedges", "face": "faces"}
 
 
 class SelectionMixin:
@@ -41,13 +40,15 @@ class SelectionMixin:
 
         metaphor: toggle, surface_lasso, volume_lasso, sphere, flood_fill,
         boundary, component. primitive: vertex (every type; a point cloud's
-        points), edge, halfedge, face (meshes); ``scene.selectors()`` lists
-        what each type offers. mode: select, deselect or toggle. Lassos need
+        points), edge, halfedge, face (meshes), or one the object's type
+        names; ``scene.selectors()`` lists what each type offers. mode:
+        select, deselect or toggle. Lassos need
         ``polygon`` (>= 3 window points); the other metaphors ``point``
         (window point of the pick); sphere needs ``radius`` (object units),
         flood fill takes ``max_angle`` (degrees between neighbouring face
         normals, default 30). The change is recorded as the explicit
-        ``scene.plugins.selection.<mode>_<primitives>(obj, indices)`` call. Returns the
+        ``scene.plugins.selection.<mode>_<primitives>(obj, indices)`` call (other types'
+        primitives: ``<mode>_elements(obj, primitive, indices)``). Returns the
         indices (read-only int64).
         Bad input raises ValueError / IndexError and leaves the selection unchanged.
         """
@@ -57,8 +58,8 @@ class SelectionMixin:
             raise ValueError(f"mode must be one of {', '.join(MODES)}; got {mode!r}")
         if metaphor not in METAPHORS and not isinstance(metaphor, str):
             raise TypeError("metaphor must be a string")
-        if primitive not in _PLURAL:
-            raise ValueError(f"primitive must be one of {', '.join(PRIMITIVES)}; got {primitive!r}")
+        if not isinstance(primitive, str):
+            raise TypeError(f"primitive must be a string, got {type(primitive).__name__}")
         vm, pm, w, h = view_args(view)
         if polygon is not None:
             polygon = np.asarray(polygon, dtype=np.float64)
