@@ -18,5 +18,6 @@ struct TestHooks {
 void bind_viewport_core(pybind11::module_& m);  // viewport_bindings.cpp
 void bind_window(pybind11::module_& m);         // window_bindings.cpp
 void bind_test_hooks(pybind11::module_& m);     // test_hooks.cpp
+void bind_device_input(pybind11::module_& m);   // device_input.cpp: synthetic mouse and key input
 
 }  // namespace ofapp

@@ -12,6 +12,8 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "devices_panel.h"
+#include "event_pump.h"
 #include "job_tracker.h"
 #include "log_widget.h"
 #include "object_list.h"
@@ -57,6 +59,7 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     setWindowTitle("openflipper");
     setAcceptDrops(true);
     events_ = new SceneEvents(scene, this);
+    new EventPump(scene, this);  // queued events (devices, jobs) reach their subscribers on this thread
     jobs_ = new JobTracker(scene, this);
 
     viewports_ = new ViewportWidget(scene, layout, this);
@@ -79,6 +82,8 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
 
     auto* d_objects = dock(this, "Objects", objects_, Qt::LeftDockWidgetArea);
     auto* d_tools = dock(this, "Toolboxes", toolboxes_, Qt::RightDockWidgetArea);
+    tabifyDockWidget(d_tools, dock(this, "Devices", new DevicesPanel(*viewports_, this), Qt::RightDockWidgetArea));
+    d_tools->raise();
     auto* d_log = dock(this, "Log", log_, Qt::BottomDockWidgetArea);
     auto* d_console = dock(this, "Python console", console_, Qt::BottomDockWidgetArea);
     auto* d_editor = dock(this, "Script editor", editor_, Qt::BottomDockWidgetArea);

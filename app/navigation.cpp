@@ -1,45 +1,53 @@
 #include "navigation.h"
 
-#include <cmath>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QWheelEvent>
 
 namespace ofapp {
 
 namespace {
-constexpr double kDegPerPixel = 0.4;
-constexpr double kZoomPerPixel = 0.01;
-constexpr double kZoomPerStep = 1.15;
+thread_local const std::string* synthetic_source = nullptr;
+std::string source_of(const QInputEvent&, const char* person) { return synthetic_source ? *synthetic_source : person; }
 }  // namespace
 
-DragKind drag_kind(Qt::MouseButton button, Qt::KeyboardModifiers mods) {
-    if (button == Qt::LeftButton) return (mods & Qt::ShiftModifier) ? DragKind::Pan : DragKind::Orbit;
-    if (button == Qt::MiddleButton) return DragKind::Pan;
-    if (button == Qt::RightButton) return DragKind::Zoom;
-    return DragKind::None;
+SyntheticSource::SyntheticSource(const std::string& source) : source_(source), previous_(synthetic_source) { synthetic_source = &source_; }
+SyntheticSource::~SyntheticSource() { synthetic_source = previous_; }
+
+of::InputEvent input_event(of::InputEvent::Type type, const QMouseEvent& e, int viewport, QPointF pos) {
+    of::InputEvent out;
+    out.type = type;
+    out.viewport = viewport;
+    out.x = pos.x();
+    out.y = pos.y();
+    out.button = of::MouseButton(int(e.button()));
+    out.buttons = unsigned(e.buttons().toInt());
+    out.modifiers = unsigned(e.modifiers().toInt());
+    out.source = source_of(e, "mouse");
+    return out;
 }
 
-void apply_drag(of::Camera& cam, DragKind kind, QPointF d) {
-    switch (kind) {
-        case DragKind::Orbit: cam.orbit(d.x() * kDegPerPixel, d.y() * kDegPerPixel); break;
-        case DragKind::Pan: cam.pan(d.x(), d.y()); break;
-        case DragKind::Zoom: cam.zoom(std::exp(-d.y() * kZoomPerPixel)); break;
-        case DragKind::None: break;
-    }
+of::InputEvent input_event(const QWheelEvent& e, int viewport, QPointF pos) {
+    of::InputEvent out;
+    out.type = of::InputEvent::Type::Wheel;
+    out.viewport = viewport;
+    out.x = pos.x();
+    out.y = pos.y();
+    out.buttons = unsigned(e.buttons().toInt());
+    out.modifiers = unsigned(e.modifiers().toInt());
+    out.wheel_steps = e.angleDelta().y() / 120.0;
+    out.source = source_of(e, "mouse");
+    return out;
 }
 
-void apply_wheel(of::Camera& cam, double steps) { cam.zoom(std::pow(kZoomPerStep, steps)); }
-
-bool apply_key(of::Camera& cam, int key, Qt::KeyboardModifiers mods) {
-    bool shift = mods & Qt::ShiftModifier;
-    switch (key) {
-        case Qt::Key_Left: shift ? cam.pan(-20, 0) : cam.orbit(-10, 0); return true;
-        case Qt::Key_Right: shift ? cam.pan(20, 0) : cam.orbit(10, 0); return true;
-        case Qt::Key_Up: shift ? cam.pan(0, -20) : cam.orbit(0, -10); return true;
-        case Qt::Key_Down: shift ? cam.pan(0, 20) : cam.orbit(0, 10); return true;
-        case Qt::Key_Plus:
-        case Qt::Key_Equal: cam.zoom(kZoomPerStep); return true;
-        case Qt::Key_Minus: cam.zoom(1.0 / kZoomPerStep); return true;
-        default: return false;
-    }
+of::InputEvent input_event(of::InputEvent::Type type, const QKeyEvent& e, int viewport) {
+    of::InputEvent out;
+    out.type = type;
+    out.viewport = viewport;
+    out.key = e.key();
+    out.modifiers = unsigned(e.modifiers().toInt());
+    out.source = source_of(e, "keyboard");
+    return out;
 }
 
 }  // namespace ofapp

@@ -229,9 +229,12 @@ std::vector<float> ViewportWidget::read_depth(size_t i, int& w, int& h) {
 
 // -- input --------------------------------------------------------------------
 
+bool ViewportWidget::intercepted(const of::InputEvent& e) const { return of::input_interceptors().offer(e); }
+
 void ViewportWidget::mousePressEvent(QMouseEvent* e) {
     int vp = viewport_at(e->position());
     if (vp < 0) return;
+    if (intercepted(input_event(of::InputEvent::Type::MousePress, *e, vp, to_viewport(size_t(vp), e->position())))) return;
     set_active(vp);
     last_pos_ = e->position();
     if (tool_ && tool_->active() && e->button() == Qt::LeftButton && !(e->modifiers() & Qt::AltModifier)) {
@@ -245,6 +248,10 @@ void ViewportWidget::mousePressEvent(QMouseEvent* e) {
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
+    int at = drag_viewport_ >= 0 ? drag_viewport_ : viewport_at(e->position());
+    if (at >= 0 && size_t(at) < count() &&
+        intercepted(input_event(of::InputEvent::Type::MouseMove, *e, at, to_viewport(size_t(at), e->position()))))
+        return;
     if (tool_drag_) {
         tool_->move(drag_viewport_, to_viewport(size_t(drag_viewport_), e->position()));
         update();
@@ -265,6 +272,12 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
 }
 
 void ViewportWidget::mouseReleaseEvent(QMouseEvent* e) {
+    int at = drag_viewport_ >= 0 ? drag_viewport_ : viewport_at(e->position());
+    if (at >= 0 && size_t(at) < count() &&
+        intercepted(input_event(of::InputEvent::Type::MouseRelease, *e, at, to_viewport(size_t(at), e->position())))) {
+        drag_ = DragKind::None;
+        return;
+    }
     if (tool_drag_) {
         tool_drag_ = false;
         tool_->release(drag_viewport_, to_viewport(size_t(drag_viewport_), e->position()));
@@ -278,6 +291,7 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* e) {
 void ViewportWidget::wheelEvent(QWheelEvent* e) {
     int vp = viewport_at(e->position());
     if (vp < 0) return;
+    if (intercepted(input_event(*e, vp, to_viewport(size_t(vp), e->position())))) return;
     double steps = e->angleDelta().y() / 120.0;
     if (tool_ && tool_->active() && tool_->metaphor() == "sphere") {
         tool_->wheel(steps);  // the wheel sizes the selection sphere
@@ -289,6 +303,7 @@ void ViewportWidget::wheelEvent(QWheelEvent* e) {
 }
 
 void ViewportWidget::keyPressEvent(QKeyEvent* e) {
+    if (intercepted(input_event(of::InputEvent::Type::KeyPress, *e, active_))) return;
     if (e->key() == Qt::Key_A && !(e->modifiers() & (Qt::ControlModifier | Qt::AltModifier))) {
         view_all(active_);
         return;

@@ -67,6 +67,7 @@ protected:
 
 private:
     void refresh_bounds();
+    bool intercepted(const of::InputEvent& e) const;  // an interceptor consumed it (openflipper/core/input_event.h)
     void paint_overlay();
     std::string state_signature() const;  // cameras, renderers, modes: repaint when it changes
     void watch();

@@ -17,6 +17,7 @@ void bind_plugins(py::module_& m);
 void bind_types(py::module_& m);
 void bind_point_cloud(py::module_& m);
 void bind_jobs(py::module_& m);         // jobs.cpp: jobs, progress, undo/redo
+void bind_input(py::module_& m);        // input.cpp: input events, interceptors, navigation
 void bind_scenegraph(py::module_& m);   // scenegraph.cpp: cameras, nodes (OF_HAVE_scenegraph)
 void bind_render(py::module_& m);       // render.cpp: GL context, renderers, snapshots (OF_HAVE_render)
 void bind_selection(py::module_& m);    // selection.cpp: picking, metaphors (OF_HAVE_selection)

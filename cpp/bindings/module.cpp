@@ -13,6 +13,7 @@ PYBIND11_MODULE(_core, m) {
 #ifdef OF_HAVE_scenegraph
     bind_scenegraph(m);
 #endif
+    bind_input(m);  // after the scene graph: Navigator takes a Camera
 #ifdef OF_HAVE_render
     bind_render(m);
 #endif

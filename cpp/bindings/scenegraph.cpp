@@ -2,6 +2,7 @@
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/scenegraph/camera.h"
 #include "openflipper/scenegraph/draw_mode.h"
+#include "openflipper/scenegraph/off_axis.h"
 #include "openflipper/scenegraph/viewport.h"
 
 namespace of::py_bind {
@@ -19,6 +20,8 @@ Vec3 vec3(const py::handle& h) {
     if (!a || a.size() != 3) throw InvalidInput("expected 3 numbers (x, y, z)");
     return {a.at(0), a.at(1), a.at(2)};
 }
+py::tuple tup(const Vec3& v) { return py::make_tuple(v[0], v[1], v[2]); }
+Screen screen(const py::handle& ll, const py::handle& lr, const py::handle& ul) { return Screen{vec3(ll), vec3(lr), vec3(ul)}; }
 }  // namespace
 
 py::array_t<double> mat4_to_numpy(const Mat4& m) { return mat(m); }
@@ -50,7 +53,33 @@ void bind_scenegraph(py::module_& m) {
         .def_property_readonly("far", &Camera::far_plane)
         .def_property_readonly("width", &Camera::width)
         .def_property_readonly("height", &Camera::height)
-        .def_property_readonly("is_orthographic", [](const Camera& c) { return c.projection() == Camera::Projection::Orthographic; });
+        .def_property_readonly("is_orthographic", [](const Camera& c) { return c.projection() == Camera::Projection::Orthographic; })
+        .def("off_axis", [](Camera& c, py::object ll, py::object lr, py::object ul, py::object nominal_eye) {
+            c.off_axis(screen(ll, lr, ul), vec3(nominal_eye));
+        }, py::arg("lower_left"), py::arg("lower_right"), py::arg("upper_left"), py::arg("nominal_eye"),
+           "Head-tracked projection through a screen rectangle (room coordinates), placed at the center.")
+        .def("set_tracked_eye", [](Camera& c, py::object eye) { c.set_tracked_eye(vec3(eye)); }, py::arg("eye"),
+             "The eye (room coordinates) the off-axis matrices are for.")
+        .def_property_readonly("tracked_eye", [](const Camera& c) { return tup(c.tracked_eye()); })
+        .def_property_readonly("is_off_axis", [](const Camera& c) { return c.projection() == Camera::Projection::OffAxis; })
+        .def_property_readonly("screen", [](const Camera& c) {
+            const Screen& s = c.screen();
+            return py::make_tuple(tup(s.lower_left), tup(s.lower_right), tup(s.upper_left));
+        }, "(lower_left, lower_right, upper_left) of the off-axis screen, room coordinates.")
+        .def_property_readonly("world_from_room", [](const Camera& c) { return mat(c.world_from_room()); },
+                               "4x4 float64: room (screen, tracker) coordinates -> world.")
+        .def("view_matrix_for_eye", [](const Camera& c, py::object eye) { return mat(c.view_matrix_for_eye(vec3(eye))); },
+             py::arg("eye"), "The view matrix for an eye in room coordinates (stereo: once per eye).")
+        .def("projection_matrix_for_eye", [](const Camera& c, py::object eye) { return mat(c.projection_matrix_for_eye(vec3(eye))); },
+             py::arg("eye"), "The projection matrix for an eye in room coordinates (stereo: once per eye).");
+    m.def("off_axis_view", [](py::object ll, py::object lr, py::object ul, py::object eye) {
+        return mat(off_axis_view(screen(ll, lr, ul), vec3(eye)));
+    }, py::arg("lower_left"), py::arg("lower_right"), py::arg("upper_left"), py::arg("eye"),
+       "Room -> eye space for an eye before a screen (Kooima's generalized perspective projection).");
+    m.def("off_axis_projection", [](py::object ll, py::object lr, py::object ul, py::object eye, double n, double f) {
+        return mat(off_axis_projection(screen(ll, lr, ul), vec3(eye), n, f));
+    }, py::arg("lower_left"), py::arg("lower_right"), py::arg("upper_left"), py::arg("eye"), py::arg("near"), py::arg("far"),
+       "The frustum through the screen's corners for the eye, OpenGL clip conventions.");
     m.def("draw_mode_names", &draw_mode_names, "The valid draw mode names (combine with '+').");
 }
 

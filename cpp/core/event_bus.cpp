@@ -34,8 +34,18 @@ void EventBus::dispatch(const std::string& name, const std::any& event) {
 }
 
 void EventBus::enqueue(std::string name, std::any event) {
+    std::function<void()> notify;
+    {
+        std::lock_guard lock(mutex_);
+        queue_.emplace_back(std::move(name), std::move(event));
+        notify = notifier_;
+    }
+    if (notify) notify();
+}
+
+void EventBus::set_post_notifier(std::function<void()> fn) {
     std::lock_guard lock(mutex_);
-    queue_.emplace_back(std::move(name), std::move(event));
+    notifier_ = std::move(fn);
 }
 
 size_t EventBus::process_events() {

@@ -74,6 +74,9 @@ public:
     // Dispatches queued events in posting order; returns how many.
     size_t process_events();
     size_t pending() const;
+    // Called on the posting thread after each post (outside the lock), so an
+    // event loop can wake and drain the queue at once; empty to stop. The app sets it.
+    void set_post_notifier(std::function<void()> fn);
 
 private:
     void dispatch(const std::string& name, const std::any& event);
@@ -82,6 +85,7 @@ private:
     mutable std::mutex mutex_;
     std::vector<std::pair<SubscriptionId, std::pair<std::string, RawHandler>>> handlers_;
     std::vector<std::pair<std::string, std::any>> queue_;
+    std::function<void()> notifier_;
     SubscriptionId next_id_ = 1;
 };
 

@@ -1,5 +1,5 @@
 # of_scenegraph: cameras, viewport layouts, scene graph nodes, render object
 # descriptions. No OpenGL here.
 openflipper_add_library(of_scenegraph
-  SOURCES camera.cpp draw_mode.cpp viewport.cpp node.cpp
+  SOURCES camera.cpp off_axis.cpp navigation.cpp draw_mode.cpp viewport.cpp node.cpp
   LIBS of_types glm::glm)

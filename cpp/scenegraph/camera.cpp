@@ -45,7 +45,7 @@ void Camera::perspective(double fovy_deg) {
 }
 
 void Camera::orthographic() {
-    if (projection_ == Projection::Perspective)
+    if (projection_ != Projection::Orthographic)
         ortho_half_height_ = glm::length(g(center_) - g(eye_)) * std::tan(fovy_deg_ * kPi / 360.0);
     projection_ = Projection::Orthographic;
 }
@@ -129,15 +129,72 @@ void Camera::fit_near_far() {
     near_ = std::max(d - r, far_ * 1e-4);
 }
 
-Mat4 Camera::view_matrix() const { return to_array(glm::lookAt(g(eye_), g(center_), g(up_))); }
+Mat4 Camera::view_matrix() const {
+    if (projection_ == Projection::OffAxis) return view_matrix_for_eye(tracked_eye_);
+    return to_array(glm::lookAt(g(eye_), g(center_), g(up_)));
+}
 
 Mat4 Camera::projection_matrix() const {
+    if (projection_ == Projection::OffAxis) return projection_matrix_for_eye(tracked_eye_);
     double aspect = double(width_) / double(height_);
     if (projection_ == Projection::Orthographic) {
         double h = ortho_half_height_, w = h * aspect;
         return to_array(glm::ortho(-w, w, -h, h, near_, far_));
     }
     return to_array(glm::perspective(fovy_deg_ * kPi / 180.0, aspect, near_, far_));
+}
+
+void Camera::off_axis(const Screen& screen, const Vec3& nominal_eye) {
+    ScreenFrame f = screen_frame(screen);  // validates
+    double d = eye_distance(screen, nominal_eye);
+    if (!(d > 0)) throw InvalidInput("off_axis: the nominal eye must be in front of the screen (distance " + std::to_string(d) + ")");
+    screen_ = screen;
+    nominal_eye_ = tracked_eye_ = nominal_eye;
+    // Pan and view_all use the field of view: the screen's, seen from the nominal eye.
+    fovy_deg_ = 2 * std::atan(0.5 * f.height / d) * 180.0 / kPi;
+    projection_ = Projection::OffAxis;
+}
+
+void Camera::set_tracked_eye(const Vec3& room_eye) {
+    double d = eye_distance(screen_, room_eye);
+    if (!(d > 1e-9)) throw InvalidInput("set_tracked_eye: the eye is not in front of the screen (distance " + std::to_string(d) + ")");
+    tracked_eye_ = room_eye;
+}
+
+Mat4 Camera::world_from_room() const {
+    ScreenFrame f = screen_frame(screen_);
+    glm::dvec3 c = g(center_), back = g(eye_) - c;
+    double dist = glm::length(back);
+    back /= dist;
+    glm::dvec3 right = glm::normalize(glm::cross(g(up_), back)), up = glm::cross(back, right);
+    double scale = dist / eye_distance(screen_, nominal_eye_);
+    // Screen axes onto the camera's right, up and back; the screen center onto the camera's center.
+    glm::dmat3 world_axes(right, up, back), room_axes(g(f.right), g(f.up), g(f.normal));
+    glm::dmat3 rot = world_axes * glm::transpose(room_axes);
+    glm::dmat4 m(glm::dmat3(rot * scale));
+    m[3] = glm::dvec4(c - rot * g(f.center) * scale, 1.0);
+    return to_array(m);
+}
+
+Mat4 Camera::view_matrix_for_eye(const Vec3& room_eye) const {
+    if (projection_ != Projection::OffAxis) return view_matrix();
+    return to_array(to_glm(off_axis_view(screen_, room_eye)) * glm::inverse(to_glm(world_from_room())));
+}
+
+Mat4 Camera::projection_matrix_for_eye(const Vec3& room_eye) const {
+    if (projection_ != Projection::OffAxis) return projection_matrix();
+    glm::dmat4 wfr = to_glm(world_from_room());
+    double scale = glm::length(glm::dvec3(wfr[0]));
+    double n = near_ / scale, f = far_ / scale;
+    if (bounds_.valid) {  // fit near/far to the scene as seen from this eye, in room units
+        glm::dvec3 lo = g(bounds_.min), hi = g(bounds_.max);
+        double r = std::max(0.5 * glm::length(hi - lo), 1e-9) * 1.05 / scale;
+        glm::dvec4 c = to_glm(view_matrix_for_eye(room_eye)) * glm::dvec4(0.5 * (lo + hi), 1.0);
+        double d = -c.z;
+        f = std::max(d + r, r * 1e-3);
+        n = std::max(d - r, f * 1e-4);
+    }
+    return off_axis_projection(screen_, room_eye, n, f);
 }
 
 Vec3 Camera::project(const Vec3& world) const {

@@ -6,15 +6,13 @@
 #include <array>
 
 #include "openflipper/core/data_object.h"
+#include "openflipper/scenegraph/off_axis.h"
 
 namespace of {
 
-using Mat4 = std::array<double, 16>;  // column-major
-using Vec3 = std::array<double, 3>;
-
 class Camera {
 public:
-    enum class Projection { Perspective, Orthographic };
+    enum class Projection { Perspective, Orthographic, OffAxis };
 
     void look_at(const Vec3& eye, const Vec3& center, const Vec3& up);  // keeps projection, refits near/far
     void perspective(double fovy_deg = 45.0);                           // throws InvalidInput outside (0, 180)
@@ -27,6 +25,22 @@ public:
     void zoom(double factor);                      // factor > 1 moves closer / magnifies
     void set_near_far(double near_plane, double far_plane);  // throws InvalidInput unless 0 < near < far
     void set_viewport(int width, int height);      // for aspect and pixel mapping
+    // Head-tracked (off-axis) projection: the screen rectangle (room coordinates,
+    // e.g. meters) is placed in the world at the camera's center, facing the
+    // camera, scaled so that nominal_eye's distance from the screen maps to the
+    // camera's distance; the view is the one the tracked eye sees through it.
+    // Orbit, pan and zoom keep moving the camera (and the room with it);
+    // perspective() or orthographic() switch back. Throws InvalidInput for a
+    // degenerate screen or a nominal eye that is not in front of it.
+    void off_axis(const Screen& screen, const Vec3& nominal_eye);
+    void set_tracked_eye(const Vec3& room_eye);  // throws InvalidInput unless in front of the screen
+    const Vec3& tracked_eye() const { return tracked_eye_; }
+    const Screen& screen() const { return screen_; }
+    Mat4 world_from_room() const;  // a rigid motion times a uniform scale
+    // The matrices for any eye in room coordinates (stereo: one call per eye);
+    // without an off-axis projection they equal view_matrix() / projection_matrix().
+    Mat4 view_matrix_for_eye(const Vec3& room_eye) const;
+    Mat4 projection_matrix_for_eye(const Vec3& room_eye) const;
     // Scene bounds used to refit near/far on look_at / orbit / zoom.
     void set_scene_bounds(const BoundingBox& bbox) { bounds_ = bbox; }
 
@@ -56,6 +70,8 @@ private:
     Projection projection_ = Projection::Perspective;
     int width_ = 1, height_ = 1;
     BoundingBox bounds_;
+    Screen screen_;
+    Vec3 nominal_eye_{0, 0, 1}, tracked_eye_{0, 0, 1};
 };
 
 }  // namespace of

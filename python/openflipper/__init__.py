@@ -67,3 +67,12 @@ __version__ = "0.1.0"
 
 _install_log_bridge()
 _object_logging.install()
+
+
+def __getattr__(name: str):
+    # of.devices and of.input load on first use (pyserial, python-evdev, libspnav stay out of `import openflipper`).
+    if name in ("devices", "input"):
+        import importlib
+
+        return importlib.import_module(f".{name}", __name__)
+    raise AttributeError(f"module 'openflipper' has no attribute {name!r}")

@@ -77,6 +77,12 @@ class AppView(View):
     def resize(self, width: int, height: int) -> None:
         raise AttributeError("an app view has the size of its viewport; resize the window with of.app.window.resize(w, h)")
 
+    def send_input(self, event) -> None:
+        """Delivers the InputEvent to this viewport as Qt mouse / key input: interceptors, the
+        selection tools and navigation see it as they see a mouse's (its viewport is this view)."""
+        event.viewport = self.index
+        _native().send_input(_instance, event)
+
     def __repr__(self) -> str:
         return (f"<openflipper.app view {self.index} {self.width}x{self.height} renderer={self.renderer!r} "
                 f"draw_mode={self.draw_mode!r}>")

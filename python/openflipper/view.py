@@ -69,6 +69,36 @@ class Camera:
         self._cam.set_near_far(near, far)
         return self
 
+    # -- head-tracked (off-axis) projection ------------------------------------
+    def off_axis(self, lower_left: Sequence[float], lower_right: Sequence[float], upper_left: Sequence[float],
+                 nominal_eye: Sequence[float]) -> "Camera":
+        """Head-tracked projection through a physical screen (Kooima's generalized perspective):
+        the corners and eyes are in room (tracker) coordinates, e.g. meters. The screen sits
+        at the camera's center, facing it, scaled so nominal_eye's distance maps to the
+        camera's; orbit, pan and zoom still move the camera. perspective() switches back."""
+        self._view._v.refresh_bounds()
+        self._cam.off_axis(lower_left, lower_right, upper_left, nominal_eye)
+        return self
+
+    def set_tracked_eye(self, eye: Sequence[float]) -> "Camera":
+        """The eye (room coordinates) the off-axis image is for; ValueError behind the screen."""
+        self._view._v.refresh_bounds()
+        self._cam.set_tracked_eye(eye)
+        return self
+
+    def view_matrix_for_eye(self, eye: Sequence[float]) -> np.ndarray:
+        """The view matrix for an eye in room coordinates (stereo: once per eye)."""
+        return self._cam.view_matrix_for_eye(eye)
+
+    def projection_matrix_for_eye(self, eye: Sequence[float]) -> np.ndarray:
+        self._view._v.refresh_bounds()
+        return self._cam.projection_matrix_for_eye(eye)
+
+    is_off_axis = property(lambda self: self._cam.is_off_axis)
+    tracked_eye = property(lambda self: self._cam.tracked_eye)
+    screen = property(lambda self: self._cam.screen, doc="(lower_left, lower_right, upper_left), room coordinates.")
+    world_from_room = property(lambda self: self._cam.world_from_room, doc="4x4: room coordinates -> world.")
+
     def project(self, point: Sequence[float]) -> tuple[float, float, float]:
         """World point -> (x_px, y_px, window depth), pixel (0, 0) top-left."""
         return self._cam.project(point)
@@ -216,6 +246,25 @@ class View(ViewSelectionMixin):
         self._v.refresh_bounds()
         self._v.view_all()
         return self
+
+    # -- input --------------------------------------------------------------
+    def send_input(self, event: "_core.InputEvent") -> bool | None:
+        """Delivers mouse, wheel or key input (an ``of.input.InputEvent``, viewport pixels) as
+        the app's viewports do: the interceptors first, then the viewport's navigation (left
+        drag orbits, middle pans, right or the wheel zooms, A views all, arrows orbit).
+        Returns True when an interceptor consumed it."""
+        if _core.offer_input(event):
+            return True
+        i = event.viewport
+        if not 0 <= i < len(self._viewports):
+            raise IndexError(f"input for viewport {i}; this view has {len(self._viewports)}")
+        if event.type == "key_press" and event.key == 0x41 and not event.modifiers:
+            self._viewports[i].camera.view_all()
+            return False
+        navigators = self.__dict__.setdefault("_navigators", {})
+        self._v.refresh_bounds()
+        navigators.setdefault(i, _core.Navigator()).handle(self._v.camera(i), event)
+        return False
 
     # -- images -------------------------------------------------------------
     def render(self) -> None:

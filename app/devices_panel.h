@@ -1,0 +1,45 @@
+#pragma once
+// DevicesPanel: the Devices dock. Lists the device kinds, the devices found
+// on this machine and the open ones (state, counters); shows the window's
+// device mapping (openflipper.devices.app_panel) with load / save, adding a
+// binding as JSON, removing one, and starting it on the active viewport.
+// While a mapping runs, a timer advances its speed-controlled actions.
+#include <QTimer>
+#include <QWidget>
+
+class QLabel;
+class QLineEdit;
+class QTableWidget;
+class QTreeWidget;
+
+namespace ofapp {
+
+class ViewportWidget;
+
+class DevicesPanel : public QWidget {
+    Q_OBJECT
+public:
+    DevicesPanel(ViewportWidget& viewports, QWidget* parent = nullptr);
+
+    void refresh();  // both lists and the status line
+    // Runs openflipper.devices.app_panel.<fn>(args...) on the GUI thread; false (logged) on an exception.
+    bool call(const char* fn, const QString& arg = QString(), int index = -1);
+
+protected:
+    void showEvent(QShowEvent* e) override;
+    void hideEvent(QHideEvent* e) override;
+
+private:
+    void refresh_devices();
+    void refresh_bindings();
+    void tick();
+
+    ViewportWidget& viewports_;
+    QTreeWidget* devices_ = nullptr;
+    QTableWidget* bindings_ = nullptr;
+    QLineEdit* new_binding_ = nullptr;
+    QLabel* status_ = nullptr;
+    QTimer tick_timer_, refresh_timer_;
+};
+
+}  // namespace ofapp

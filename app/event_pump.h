@@ -1,0 +1,26 @@
+#pragma once
+// EventPump: delivers the scene's queued events (EventBus::post from device
+// threads, jobs, network) on the GUI thread as soon as they are posted: the
+// bus's post notifier schedules one drain at a time on the event loop, so
+// subscribers (device mappings, plug-ins) run there, never on the posting thread.
+#include <QObject>
+#include <atomic>
+
+#include "openflipper/core/scene.h"
+
+namespace ofapp {
+
+class EventPump : public QObject {
+    Q_OBJECT
+public:
+    EventPump(of::Scene& scene, QObject* parent = nullptr);
+    ~EventPump() override;
+
+private:
+    void drain();
+
+    of::Scene& scene_;
+    std::atomic<bool> scheduled_{false};
+};
+
+}  // namespace ofapp
