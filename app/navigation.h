@@ -23,8 +23,8 @@ inline DragKind drag_kind(Qt::MouseButton button, Qt::KeyboardModifiers mods) {
 }
 // Applies a drag step of delta pixels (y down).
 inline void apply_drag(of::Camera& cam, DragKind kind, QPointF d) { of::apply_drag(cam, kind, d.x(), d.y()); }
-// Wheel steps (angleDelta / 120, positive away from the user: zoom in).
-inline void apply_wheel(of::Camera& cam, double steps) { of::apply_wheel(cam, steps); }
+// Wheel steps (angleDelta / 120, positive away from the user: zoom in): of::apply_wheel.
+using of::apply_wheel;
 // A navigation key; false when the key is not one (A is handled by the caller: view all needs bounds).
 inline bool apply_key(of::Camera& cam, int key, Qt::KeyboardModifiers mods) { return of::apply_key(cam, key, unsigned(mods.toInt())); }
 

@@ -10,7 +10,7 @@ apt_packages=(
   build-essential cmake ninja-build ccache pkg-config
   libopenmesh-dev libopenmesh-apps libglm-dev libgtest-dev libmeshoptimizer-dev libfast-float-dev
   libepoxy-dev libegl-dev libgbm-dev libgl1-mesa-dri libegl-mesa0 libpng-dev libembree-dev libtbb-dev libeigen3-dev
-  libusb-1.0-0
+  libusb-1.0-0 libspnav-dev linux-libc-dev
   qt6-base-dev xvfb xauth cppcheck clang libclang-rt-14-dev
 )
 missing=()

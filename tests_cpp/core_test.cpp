@@ -7,6 +7,7 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/function_registry.h"
+#include "openflipper/core/input_event.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/core/plugin_manager.h"
 #include "openflipper/core/scene.h"
@@ -223,4 +224,42 @@ TEST(PluginManager, LoadsGoodPluginsAndRecordsEachFailure) {
     // The throwing plug-in's registration was rolled back; the good one still works.
     EXPECT_FALSE(FunctionRegistry::instance().has("throws", "never"));
     EXPECT_EQ(std::get<double>(FunctionRegistry::instance().call(s, "echo", "add", {1.0}, {})), 2.0);
+}
+
+TEST(InputInterceptors, HigherPriorityFirstAndConsumingStops) {
+    InputInterceptors chain;
+    std::vector<std::string> order;
+    int low = chain.add([&](const InputEvent&) { order.push_back("low"); return false; }, -5);
+    chain.add([&](const InputEvent& e) { order.push_back("high"); return e.button == MouseButton::Right; }, 10);
+    chain.add([&](const InputEvent&) -> bool { throw std::runtime_error("broken"); }, 0);
+    InputEvent e;
+    e.type = InputEvent::Type::MousePress;
+    e.button = MouseButton::Left;
+    EXPECT_FALSE(chain.offer(e));
+    EXPECT_EQ(order, (std::vector<std::string>{"high", "low"}));  // the broken one is logged and skipped
+    e.button = MouseButton::Right;
+    order.clear();
+    EXPECT_TRUE(chain.offer(e));
+    EXPECT_EQ(order, (std::vector<std::string>{"high"}));
+    chain.remove(low);
+    EXPECT_EQ(chain.size(), 2u);
+    EXPECT_EQ(parse_input_type("wheel"), InputEvent::Type::Wheel);
+    EXPECT_THROW(parse_input_type("double_click"), InvalidInput);
+}
+
+TEST(EventBus, PostNotifierWakesTheDrainingLoop) {
+    EventBus bus;
+    std::atomic<int> wakes{0};
+    bus.set_post_notifier([&] { ++wakes; });
+    int got = 0;
+    bus.subscribe<ScriptCommand>([&](const ScriptCommand&) { ++got; });
+    std::thread t([&] { for (int i = 0; i < 5; ++i) bus.post(ScriptCommand{"x"}); });
+    t.join();
+    EXPECT_EQ(wakes, 5);
+    EXPECT_EQ(got, 0);
+    EXPECT_EQ(bus.process_events(), 5u);
+    EXPECT_EQ(got, 5);
+    bus.set_post_notifier({});
+    bus.post(ScriptCommand{"y"});
+    EXPECT_EQ(wakes, 5);
 }

@@ -3,7 +3,10 @@
 #include <cmath>
 
 #include "openflipper/scenegraph/camera.h"
+#include "openflipper/core/errors.h"
 #include "openflipper/scenegraph/draw_mode.h"
+#include "openflipper/scenegraph/navigation.h"
+#include "openflipper/scenegraph/off_axis.h"
 #include "openflipper/scenegraph/node.h"
 #include "openflipper/scenegraph/viewport.h"
 
@@ -86,4 +89,65 @@ TEST(Nodes, BoundingBoxesPropagateWithTransforms) {
     EXPECT_DOUBLE_EQ(r.min[0], 10);
     EXPECT_DOUBLE_EQ(r.max[0], 12);
     EXPECT_DOUBLE_EQ(r.max[2], 2);
+}
+
+// A 2 x 1 screen in the z = 0 plane; an eye right in front of its center sees
+// a symmetric frustum, an eye off to the side an asymmetric one whose edges
+// still pass through the corners.
+TEST(OffAxis, FrustumThroughTheCorners) {
+    Screen s{{-1, -0.5, 0}, {1, -0.5, 0}, {-1, 0.5, 0}};
+    Mat4 p = off_axis_projection(s, {0, 0, 2}, 1.0, 10.0);
+    EXPECT_NEAR(p[0], 2.0 * 1 / 1.0, 1e-12);   // 2n / (r - l) with l, r = -0.5, 0.5 at n = 1
+    EXPECT_NEAR(p[5], 2.0 * 1 / 0.5, 1e-12);   // 2n / (t - b) with b, t = -0.25, 0.25
+    EXPECT_NEAR(p[8], 0.0, 1e-12);             // symmetric
+    Vec3 eye{0.7, -0.2, 1.5};
+    Mat4 v = off_axis_view(s, eye), q = off_axis_projection(s, eye, 0.1, 10.0);
+    for (const Vec3& corner : {s.lower_left, s.lower_right, s.upper_left}) {
+        double ec[4];  // eye coordinates of the corner, then clip = q * ec
+        for (int r = 0; r < 4; ++r)
+            ec[r] = v[size_t(r)] * corner[0] + v[size_t(4 + r)] * corner[1] + v[size_t(8 + r)] * corner[2] + v[size_t(12 + r)];
+        double x = q[0] * ec[0] + q[4] * ec[1] + q[8] * ec[2] + q[12] * ec[3];
+        double y = q[1] * ec[0] + q[5] * ec[1] + q[9] * ec[2] + q[13] * ec[3];
+        double w = q[3] * ec[0] + q[7] * ec[1] + q[11] * ec[2] + q[15] * ec[3];
+        EXPECT_NEAR(std::fabs(x / w), 1.0, 1e-12);
+        EXPECT_NEAR(std::fabs(y / w), 1.0, 1e-12);
+    }
+    EXPECT_THROW(off_axis_projection(s, {0, 0, -1}, 0.1, 10.0), InvalidInput);
+    EXPECT_THROW(screen_frame(Screen{{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}}), InvalidInput);
+}
+
+TEST(OffAxis, CameraKeepsItsImageAtTheNominalEye) {
+    Camera c;
+    c.set_viewport(200, 100);
+    c.look_at({0, 0, 4}, {0, 0, 0}, {0, 1, 0});
+    Screen s{{-1, -0.5, 0}, {1, -0.5, 0}, {-1, 0.5, 0}};
+    c.perspective(2 * std::atan(0.5 / 2.0) * 180.0 / 3.14159265358979323846);
+    Vec3 a = c.project({0.3, -0.2, 0.5});
+    c.off_axis(s, {0, 0, 2});
+    Vec3 b = c.project({0.3, -0.2, 0.5});
+    EXPECT_NEAR(a[0], b[0], 1e-9);
+    EXPECT_NEAR(a[1], b[1], 1e-9);
+    EXPECT_THROW(c.set_tracked_eye({0, 0, -0.5}), InvalidInput);
+}
+
+TEST(Navigation, DragsAndKeysMoveTheCamera) {
+    Camera c;
+    c.set_viewport(100, 100);
+    c.look_at({0, 0, 4}, {0, 0, 0}, {0, 1, 0});
+    Navigator nav;
+    InputEvent press;
+    press.type = InputEvent::Type::MousePress;
+    press.button = MouseButton::Right;
+    press.x = press.y = 50;
+    EXPECT_TRUE(nav.handle(c, press));
+    EXPECT_EQ(nav.dragging(), DragKind::Zoom);
+    InputEvent move = press;
+    move.type = InputEvent::Type::MouseMove;
+    move.y = 40;  // up by 10 px: zoom in by e^0.1
+    EXPECT_TRUE(nav.handle(c, move));
+    EXPECT_NEAR(c.eye()[2], 4 / std::exp(0.1), 1e-12);
+    InputEvent key;
+    key.type = InputEvent::Type::KeyPress;
+    key.key = 0x123;
+    EXPECT_FALSE(nav.handle(c, key));
 }

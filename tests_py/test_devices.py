@@ -232,3 +232,62 @@ def test_bad_mapping_files_are_refused_with_the_reason(tmp_path):
         with pytest.raises(of.FileFormatError, match=message):
             dv.Mapping.load(path)
         assert str(path) in str(pytest.raises(of.FileFormatError, dv.Mapping.load, path).value)
+
+
+def test_a_plugin_adds_a_device_kind_and_an_action(tmp_path):
+    src = tmp_path / "knob_plugin.py"
+    src.write_text('''
+import openflipper as of
+from openflipper import devices as dv
+
+
+class Knob(dv.InputDevice):
+    kind = "knob-test"
+    description = "a test knob"
+
+    def read(self, timeout):
+        import time
+        time.sleep(min(timeout, 0.01))
+        return [dv.DeviceEvent("axis", time.monotonic(), value=0.5)]
+
+
+class Count(dv.Action):
+    name = "count-test"
+    kinds = ("axis",)
+
+    def __init__(self, scale: float = 1.0):
+        self.scale, self.total = scale, 0.0
+
+    def handle(self, event):
+        self.total += self.scale * event.value
+
+
+class KnobPlugin(of.Plugin):
+    name = "knob_test"
+    interfaces = ("InputDevice",)
+
+    def init(self):
+        dv.register_kind(Knob)
+        dv.register_action(Count)
+
+    def shutdown(self):
+        dv.unregister_kind("knob-test")
+''')
+    of.plugins.load(src)
+    try:
+        assert "knob_test" in of.plugins and "knob-test" in {k["kind"] for k in dv.kinds()}
+        rec = [r for r in of.plugins.list() if r["name"] == "knob_test"][0]
+        assert rec["interfaces"] == ["InputDevice"]
+        action = dv.action_from_dict({"action": "count-test", "scale": 2.0})
+        scene = of.Scene()
+        m = dv.Mapping()
+        m.bind(action, device="knob")
+        m.attach(scene.view(32, 32))
+        with dv.open("knob-test", name="knob", wait=5).attach(scene) as dev:
+            while dev.counters.get("events", 0) < 3:
+                time.sleep(0.01)
+        scene.process_events()
+        assert action.total >= 3.0 and action.total == 2.0 * 0.5 * dev.counters["events"]
+    finally:
+        dv.ACTIONS.pop("count-test", None)
+        dv.unregister_kind("knob-test")

@@ -19,7 +19,6 @@ the devices found on this machine.
 """
 from __future__ import annotations
 
-from . import recording as _recording  # registers "replay"
 from .action import ACTIONS, Action, action_from_dict, register_action
 from .camera_actions import CameraAction, ObjectAction
 from .device import DeviceError, DeviceInfo, DeviceLost, DeviceUnavailable, InputDevice, VirtualDevice

@@ -13,6 +13,7 @@ from __future__ import annotations
 import inspect
 from typing import ClassVar
 
+from ._named import build, register
 from .events import DeviceEvent
 
 ACTIONS: dict[str, type["Action"]] = {}
@@ -58,19 +59,9 @@ def register_action(cls: type[Action]) -> type[Action]:
     """Registers an action class by its ``name`` (a class decorator)."""
     if not cls.name:
         raise TypeError(f"{cls.__name__} needs a `name`")
-    other = ACTIONS.get(cls.name)
-    if other is not None and other is not cls:
-        raise ValueError(f"action {cls.name!r} is already registered by {other.__module__}.{other.__name__}")
-    ACTIONS[cls.name] = cls
-    return cls
+    return register(ACTIONS, cls.name, cls, "action")
 
 
 def action_from_dict(d: dict) -> Action:
-    d = dict(d)
-    name = d.pop("action", None)
-    if name not in ACTIONS:
-        raise ValueError(f"action {name!r} is not one of {', '.join(sorted(ACTIONS))}")
-    try:
-        return ACTIONS[name](**d)
-    except TypeError as exc:
-        raise ValueError(f"action {name!r}: {exc}") from None
+    """An action from its ``to_dict()`` form; ValueError names the valid actions or the bad parameter."""
+    return build(ACTIONS, d, "action", "action")

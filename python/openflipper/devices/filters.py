@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from typing import Callable, Sequence
 
+from ._named import build
 from .events import DeviceEvent
 
 Filter = Callable[[DeviceEvent], "DeviceEvent | None"]
@@ -127,11 +128,4 @@ FILTERS: dict[str, type] = {cls.name: cls for cls in (DeadZone, Gain, Smooth)}
 
 def filter_from_dict(d: dict) -> Filter:
     """A filter from its ``to_dict()`` form; ValueError names the valid filters."""
-    d = dict(d)
-    name = d.pop("filter", None)
-    if name not in FILTERS:
-        raise ValueError(f"filter {name!r} is not one of {', '.join(sorted(FILTERS))}")
-    try:
-        return FILTERS[name](**d)
-    except TypeError as exc:
-        raise ValueError(f"filter {name!r}: {exc}") from None
+    return build(FILTERS, d, "filter", "filter")

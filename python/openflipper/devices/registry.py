@@ -14,6 +14,7 @@ import logging
 import threading
 import weakref
 
+from ._named import register
 from .device import DeviceError, DeviceInfo, InputDevice
 
 _log = logging.getLogger("openflipper.devices")
@@ -28,11 +29,7 @@ def register_kind(cls: type[InputDevice]) -> type[InputDevice]:
     if not (isinstance(cls, type) and issubclass(cls, InputDevice)) or not cls.kind:
         raise TypeError(f"register_kind needs an InputDevice subclass with a `kind` name, got {cls!r}")
     with _lock:
-        other = _kinds.get(cls.kind)
-        if other is not None and other is not cls:
-            raise ValueError(f"device kind {cls.kind!r} is already registered by {other.__module__}.{other.__name__}")
-        _kinds[cls.kind] = cls
-    return cls
+        return register(_kinds, cls.kind, cls, "device kind")
 
 
 def unregister_kind(kind: str) -> None:
