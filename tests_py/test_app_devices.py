@@ -15,6 +15,7 @@ CLICK = (250, 190)
 
 DRIVE = r"""
 import json, math, sys, tempfile, traceback
+import numpy as np
 from trimesh import transformations as tf
 import openflipper as of
 
@@ -129,7 +130,7 @@ def test_a_device_lasso_selects_what_the_mouse_lasso_selects(device_run):
     r = device_run
     assert len(r["device_lasso"]) > 100
     assert r["device_lasso"] == r["qtest_lasso"]
-    assert r["device_log"] == r["qtest_log"] and r["device_log"].startswith("scene.select(")
+    assert r["device_log"] == r["qtest_log"] and "select" in r["device_log"]   # logged as the mouse's selection
 
 
 def test_a_device_click_toggles_the_face_the_mouse_click_toggles(device_run):

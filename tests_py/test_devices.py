@@ -112,10 +112,10 @@ def test_the_thread_reconnects_after_unplugs_and_survives_driver_bugs():
     dev = Flaky(retry_interval=0.01)
     with dev.open():
         deadline = time.monotonic() + 10
-        while dev.counters.get("connects", 0) < 4 and time.monotonic() < deadline:
+        while (dev.counters.get("connects", 0) < 5 or not dev.counters.get("errors")) and time.monotonic() < deadline:
             time.sleep(0.01)
     c = dev.counters
-    assert c["connects"] >= 4 and c["disconnects"] >= 3 and c.get("errors", 0) >= 1
+    assert c["connects"] >= 5 and c["disconnects"] >= 3 and c["errors"] >= 1   # connected again after the bug
     assert {e.id for e in dev.drain()} >= {2, 4, 6}
 
 

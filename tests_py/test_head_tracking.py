@@ -173,7 +173,7 @@ def test_stereo_eyes_each_see_the_screen_plane_in_place(view):
 
 def bvh_root_channels(path, frames):
     """The root's 6 channels (X/Y/Zposition, then rotations in file order) of the first frames."""
-    text = open(path).read()
+    text = path.read_text()
     head, motion = text.split("MOTION", 1)
     root = head.split("CHANNELS", 1)[1].split("\n", 1)[0].split()
     lines = motion.strip().splitlines()

@@ -50,11 +50,12 @@ def _cmd_devices(args: argparse.Namespace) -> int:
         print("openflipper devices record: give the recording's file with -o", file=sys.stderr)
         return 2
     try:
-        dev = devices.open(args.kind, args.address)
+        dev = devices.create(args.kind, args.address)
+        recorder = dev.record(args.output) if args.action == "record" else None  # before the first event
+        dev.open()
     except (devices.DeviceError, ValueError, OSError) as exc:
         print(f"openflipper: error: {exc}", file=sys.stderr)
         return 1
-    recorder = dev.record(args.output) if args.action == "record" else None
     end = time.monotonic() + args.seconds
     try:
         while time.monotonic() < end:

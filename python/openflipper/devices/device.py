@@ -111,15 +111,14 @@ class InputDevice:
         ok, reason = self.available()
         if not ok:
             raise DeviceError(f"{self.name}: the {self.kind} device kind cannot run here: {reason}")
-        if self._thread is not None and self._thread.is_alive():
-            return self
-        self._stop.clear()
-        self._set_state("connecting")
-        self._thread = threading.Thread(target=self._run, name=f"openflipper device {self.name}", daemon=True)
-        self._thread.start()
-        from .registry import _opened
+        if self._thread is None or not self._thread.is_alive():
+            self._stop.clear()
+            self._set_state("connecting")
+            self._thread = threading.Thread(target=self._run, name=f"openflipper device {self.name}", daemon=True)
+            self._thread.start()
+            from .registry import _opened
 
-        _opened(self)
+            _opened(self)
         if wait is not None and not self.wait_state("open", wait):
             raise DeviceUnavailable(f"{self.name}: not connected after {wait} s ({self._last_error or 'no answer'})")
         return self
