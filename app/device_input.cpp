@@ -7,6 +7,7 @@
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
+#include <cmath>
 #include <pybind11/pybind11.h>
 
 #include "app_bindings.h"

@@ -4,7 +4,7 @@
 // bus's post notifier schedules one drain at a time on the event loop, so
 // subscribers (device mappings, plug-ins) run there, never on the posting thread.
 #include <QObject>
-#include <atomic>
+#include <memory>
 
 #include "openflipper/core/scene.h"
 
@@ -17,10 +17,11 @@ public:
     ~EventPump() override;
 
 private:
+    struct Shared;  // what the posting threads reach: the pump (until it goes) and the scheduled flag
     void drain();
 
     of::Scene& scene_;
-    std::atomic<bool> scheduled_{false};
+    std::shared_ptr<Shared> shared_;
 };
 
 }  // namespace ofapp
