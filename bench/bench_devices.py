@@ -98,13 +98,21 @@ def throughput(n_lines: int):
 
     # ours: the device thread reads, parses, filters nothing, queues
     master, slave, name = pty_pair()
-    dev = dv.SerialTracker(name, queue_size=n_lines + 10).open(wait=5)
+    dev = dv.SerialTracker(name, queue_size=n_lines + 10)
+    seen, all_seen = [0], threading.Event()
+
+    def on_event(e):  # what the peer's handle_packet does: count, and say when all arrived
+        seen[0] += 1
+        if seen[0] == n_lines:
+            all_seen.set()
+
+    dev.add_listener(on_event)
+    dev.open(wait=5)
     os.close(slave)
     t0 = time.perf_counter()
     writer = threading.Thread(target=feed, args=(master,))
     writer.start()
-    while dev.counters.get("events", 0) < n_lines and time.perf_counter() - t0 < 120:
-        time.sleep(0.001)
+    all_seen.wait(120)
     ours = time.perf_counter() - t0
     writer.join()
     got = dev.counters.get("events", 0)

@@ -236,35 +236,48 @@ class InputDevice:
             return out
 
     def emit(self, event: DeviceEvent) -> None:
-        """Filters and forwards one event (the device thread calls it; so may a Python driver)."""
-        if not event.device or not event.received:
-            event = event.with_(device=event.device or self.name, received=event.received or time.monotonic())
-        for f in self.filters:
-            try:
-                event = f(event)
-            except Exception as exc:  # a filter's bug must not stop the stream
-                self.count("filter_errors")
-                self._last_error = f"filter {getattr(f, 'name', f)!r}: {exc}"
-                return
-            if event is None:
-                return
+        """Filters and forwards one event (a Python driver may call it from any thread)."""
+        self.emit_many((event,))
+
+    def emit_many(self, events: Iterable[DeviceEvent]) -> None:
+        """Filters and forwards events in order: queue, listeners, the attached scenes' buses."""
+        kept = []
+        for event in events:
+            if not event.device or not event.received:
+                event = event.with_(device=event.device or self.name, received=event.received or time.monotonic())
+            for f in self.filters:
+                try:
+                    event = f(event)
+                except Exception as exc:  # a filter's bug must not stop the stream
+                    self.count("filter_errors")
+                    self._last_error = f"filter {getattr(f, 'name', f)!r}: {exc}"
+                    event = None
+                if event is None:
+                    break
+            if event is not None:
+                kept.append(event)
+        if not kept:
+            return
         with self._lock:
-            self._counters["events"] += 1
+            self._counters["events"] += len(kept)
             listeners, scenes = list(self._listeners), list(self._scenes)
         with self._queue_cv:
-            if len(self._queue) >= self._queue_size:
+            dropped = max(0, len(self._queue) + len(kept) - self._queue_size)
+            for _ in range(min(dropped, len(self._queue))):
                 self._queue.popleft()
-                self.count("dropped")
-            self._queue.append(event)
-            self._queue_cv.notify()
-        for fn in listeners:
-            try:
-                fn(event)
-            except Exception as exc:
-                self.count("listener_errors")
-                _log.error("%s: a listener failed: %s", self.name, exc)
-        for scene in scenes:
-            scene.post(EVENT_NAME, event)
+            self._queue.extend(kept[-self._queue_size:])
+            self._queue_cv.notify_all()
+        if dropped:
+            self.count("dropped", dropped)
+        for event in kept:
+            for fn in listeners:
+                try:
+                    fn(event)
+                except Exception as exc:
+                    self.count("listener_errors")
+                    _log.error("%s: a listener failed: %s", self.name, exc)
+            for scene in scenes:
+                scene.post(EVENT_NAME, event)
 
     # -- the thread ---------------------------------------------------------
     def _run(self) -> None:
@@ -285,8 +298,9 @@ class InputDevice:
             self._set_state("open")
             try:
                 while not self._stop.is_set():
-                    for event in self.read(0.1):
-                        self.emit(event)
+                    events = self.read(0.1)
+                    if events:
+                        self.emit_many(events)
             except (DeviceLost, OSError) as exc:
                 self.count("disconnects")
                 self._last_error = str(exc)

@@ -20,7 +20,7 @@ longer than ``max_line``); a port that vanishes is reconnected.
 from __future__ import annotations
 
 import math
-from functools import reduce
+import time
 
 from .device import DeviceInfo, DeviceUnavailable, InputDevice
 from .events import DeviceEvent, normalized_quaternion
@@ -38,7 +38,13 @@ _FIELDS = {"P": 10, "B": 4, "A": 4}
 def checksum(body: str | bytes) -> int:
     """XOR of the bytes of a line's body (between the start and '*')."""
     data = body.encode("ascii") if isinstance(body, str) else body
-    return reduce(lambda a, b: a ^ b, data, 0)
+    # The bytes as one integer, folded in halves: a few big-integer operations instead of one per byte.
+    x, width = int.from_bytes(data, "little"), len(data)
+    while width > 1:
+        half = (width + 1) // 2
+        x = (x & ((1 << (8 * half)) - 1)) ^ (x >> (8 * half))
+        width = half
+    return x
 
 
 def _line(body: str) -> str:
@@ -66,8 +72,9 @@ class LineError(ValueError):
         self.counter = counter
 
 
-def parse_line(line: bytes, device: str = "", require_checksum: bool = True) -> DeviceEvent:
-    """One line (without its end) -> DeviceEvent; LineError(counter, why) when it cannot be used."""
+def parse_line(line: bytes, device: str = "", require_checksum: bool = True, received: float = 0.0) -> DeviceEvent:
+    """One line (without its end) -> DeviceEvent (arrived at `received`, host monotonic seconds);
+    LineError(counter, why) when it cannot be used."""
     try:
         text = line.decode("ascii")
     except UnicodeDecodeError:
@@ -99,10 +106,10 @@ def parse_line(line: bytes, device: str = "", require_checksum: bool = True) -> 
     try:
         if fields[0] == "P":
             return DeviceEvent("pose", t, device, ident, position=tuple(values[:3]),
-                               orientation=normalized_quaternion(values[3:]))
+                               orientation=normalized_quaternion(values[3:]), received=received)
         if fields[0] == "B":
-            return DeviceEvent("button", t, device, ident, value=1.0 if values[0] > 0.5 else 0.0)
-        return DeviceEvent("axis", t, device, ident, value=values[0])
+            return DeviceEvent("button", t, device, ident, value=1.0 if values[0] > 0.5 else 0.0, received=received)
+        return DeviceEvent("axis", t, device, ident, value=values[0], received=received)
     except ValueError as exc:  # e.g. a zero quaternion
         raise LineError("garbage", str(exc)) from None
 
@@ -158,6 +165,7 @@ class SerialTracker(InputDevice):
         chunk = port.read(max(1, port.in_waiting))  # SerialException (an OSError) when the port vanished
         if not chunk:
             return []
+        now = time.monotonic()  # the lines of one read arrived together
         self._buffer += chunk
         *lines, self._buffer = self._buffer.split(b"\n")
         if self._discarding and lines:
@@ -177,7 +185,7 @@ class SerialTracker(InputDevice):
                 self.count("partial")
                 continue
             try:
-                out.append(parse_line(raw, self.name, self.require_checksum))
+                out.append(parse_line(raw, self.name, self.require_checksum, now))
             except LineError as exc:
                 # The first line after connecting may be the tail of one sent before.
                 self.count("partial" if first else exc.counter)
