@@ -19,7 +19,7 @@ class ViewportWidget;
 class DevicesPanel : public QWidget {
     Q_OBJECT
 public:
-    DevicesPanel(ViewportWidget& viewports, QWidget* parent = nullptr);
+    explicit DevicesPanel(ViewportWidget& viewports, QWidget* parent = nullptr);
 
     void refresh();  // both lists and the status line
     // Runs openflipper.devices.app_panel.<fn>(args...) on the GUI thread; false (logged) on an exception.

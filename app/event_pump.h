@@ -13,7 +13,7 @@ namespace ofapp {
 class EventPump : public QObject {
     Q_OBJECT
 public:
-    EventPump(of::Scene& scene, QObject* parent = nullptr);
+    explicit EventPump(of::Scene& scene, QObject* parent = nullptr);
     ~EventPump() override;
 
 private:

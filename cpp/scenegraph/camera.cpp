@@ -166,10 +166,10 @@ Mat4 Camera::world_from_room() const {
     glm::dvec3 c = g(center_), back = g(eye_) - c;
     double dist = glm::length(back);
     back /= dist;
-    glm::dvec3 right = glm::normalize(glm::cross(g(up_), back)), up = glm::cross(back, right);
+    glm::dvec3 right = glm::normalize(glm::cross(g(up_), back)), upward = glm::cross(back, right);
     double scale = dist / eye_distance(screen_, nominal_eye_);
     // Screen axes onto the camera's right, up and back; the screen center onto the camera's center.
-    glm::dmat3 world_axes(right, up, back), room_axes(g(f.right), g(f.up), g(f.normal));
+    glm::dmat3 world_axes(right, upward, back), room_axes(g(f.right), g(f.up), g(f.normal));
     glm::dmat3 rot = world_axes * glm::transpose(room_axes);
     glm::dmat4 m(glm::dmat3(rot * scale));
     m[3] = glm::dvec4(c - rot * g(f.center) * scale, 1.0);

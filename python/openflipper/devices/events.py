@@ -2,7 +2,7 @@
 
 Kinds:
     "button"  id = button number, value = 1 pressed / 0 released
-    "axis"    id = axis number, value = the axis, normalized to [-1, 1] (or [0, 1] for triggers)
+    "axis"    id = axis number, value = the axis, normalized to [-1, 1] (evdev: its [min, max])
     "pose"    id = sensor / marker number, position (x, y, z) in meters and orientation as a
               unit quaternion (w, x, y, z): an absolute 6-DOF pose (trackers)
     "motion"  id = 0, position = translation (x, y, z) and orientation = rotation (rx, ry, rz),
