@@ -31,7 +31,10 @@ unsigned parse_modifiers(const std::string& s) {
 std::string modifier_names(unsigned m) {
     std::string s;
     for (auto [bit, name] : {std::pair{modifier::kShift, "shift"}, {modifier::kCtrl, "ctrl"}, {modifier::kAlt, "alt"}})
-        if (m & bit) s += (s.empty() ? "" : "+") + std::string(name);
+        if (m & bit) {
+            if (!s.empty()) s += '+';
+            s += name;
+        }
     return s;
 }
 
