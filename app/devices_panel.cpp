@@ -52,7 +52,8 @@ DevicesPanel::DevicesPanel(ViewportWidget& viewports, QWidget* parent) : QWidget
         buttons->addWidget(b);
     };
     button("Add", [this] {
-        if (call("add_binding", new_binding_->text())) new_binding_->clear();
+        QString text = new_binding_->text().trimmed();
+        if (!text.isEmpty() && call("add_binding", text)) new_binding_->clear();
     });
     button("Remove", [this] {
         int row = bindings_->currentRow();
@@ -79,9 +80,9 @@ DevicesPanel::DevicesPanel(ViewportWidget& viewports, QWidget* parent) : QWidget
 
     tick_timer_.setInterval(16);
     connect(&tick_timer_, &QTimer::timeout, this, &DevicesPanel::tick);
-    // Counters and plugged devices change by themselves: refresh while the panel is shown.
+    // Counters, plugged devices and scripted mapping edits change by themselves: refresh while shown.
     refresh_timer_.setInterval(1000);
-    connect(&refresh_timer_, &QTimer::timeout, this, &DevicesPanel::refresh_devices);
+    connect(&refresh_timer_, &QTimer::timeout, this, &DevicesPanel::refresh);
 }
 
 bool DevicesPanel::call(const char* fn, const QString& arg, int index) {
@@ -120,6 +121,8 @@ void DevicesPanel::refresh_devices() {
 void DevicesPanel::refresh_bindings() {
     with_python("devices: bindings", [this] {
         auto rows = panel().attr("binding_rows")().cast<std::vector<std::vector<std::string>>>();
+        if (rows == shown_bindings_) return;  // unchanged: keep the selection
+        shown_bindings_ = rows;
         bindings_->setRowCount(int(rows.size()));
         for (int r = 0; r < int(rows.size()); ++r)
             for (int c = 0; c < 5 && c < int(rows[size_t(r)].size()); ++c)

@@ -6,6 +6,8 @@
 // While a mapping runs, a timer advances its speed-controlled actions.
 #include <QTimer>
 #include <QWidget>
+#include <string>
+#include <vector>
 
 class QLabel;
 class QLineEdit;
@@ -40,6 +42,7 @@ private:
     QLineEdit* new_binding_ = nullptr;
     QLabel* status_ = nullptr;
     QTimer tick_timer_, refresh_timer_;
+    std::vector<std::vector<std::string>> shown_bindings_;
 };
 
 }  // namespace ofapp
