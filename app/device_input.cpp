@@ -1,16 +1,11 @@
-// Synthetic input: an of::InputEvent (a device mapped to mouse and keys, a
-// script) delivered to the viewports as the Qt event a mouse or keyboard
-// would give, so interceptors, the selection tools and navigation see it
-// exactly as they see a person's input. The source travels with it
-// (SyntheticSource), so interceptors can tell a device from the mouse.
+#include "device_input.h"
+
 #include <QApplication>
 #include <QKeyEvent>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <cmath>
-#include <pybind11/pybind11.h>
 
-#include "app_bindings.h"
 #include "application.h"
 #include "main_window.h"
 #include "navigation.h"
@@ -19,13 +14,11 @@
 
 namespace ofapp {
 
-namespace py = pybind11;
-
 namespace {
-
 Qt::MouseButtons held;  // buttons pressed by synthetic events (the GUI thread only)
+}  // namespace
 
-void deliver(Application& app, const of::InputEvent& e) {
+void deliver_input(Application& app, const of::InputEvent& e) {
     ViewportWidget& w = app.window().viewports();
     if (e.viewport < 0 || size_t(e.viewport) >= w.count())
         throw of::IndexOutOfRange("input for viewport " + std::to_string(e.viewport) + "; the window has " + std::to_string(w.count()));
@@ -67,13 +60,6 @@ void deliver(Application& app, const of::InputEvent& e) {
             break;
         }
     }
-}
-
-}  // namespace
-
-void bind_device_input(py::module_& m) {
-    m.def("send_input", [](Application& app, const of::InputEvent& e) { deliver(app, e); }, py::arg("app"), py::arg("event"),
-          "Delivers an InputEvent to the window's viewports as Qt mouse / key input (openflipper.app.AppView.send_input).");
 }
 
 }  // namespace ofapp

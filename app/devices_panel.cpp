@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "python_env.h"
-#include "viewport_widget.h"
 
 namespace ofapp {
 
@@ -24,7 +23,7 @@ namespace {
 py::object panel() { return py::module_::import("openflipper.devices.app_panel"); }
 }  // namespace
 
-DevicesPanel::DevicesPanel(ViewportWidget& viewports, QWidget* parent) : QWidget(parent), viewports_(viewports) {
+DevicesPanel::DevicesPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     devices_ = new QTreeWidget(this);
     devices_->setObjectName("device_list");
@@ -68,7 +67,7 @@ DevicesPanel::DevicesPanel(ViewportWidget& viewports, QWidget* parent) : QWidget
         if (!p.isEmpty()) call("save", p);
     });
     button("Start", [this] {
-        if (call("start", QString(), viewports_.active())) tick_timer_.start();
+        if (call("start")) tick_timer_.start();
     });
     button("Stop", [this] {
         tick_timer_.stop();

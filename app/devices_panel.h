@@ -2,7 +2,7 @@
 // DevicesPanel: the Devices dock. Lists the device kinds, the devices found
 // on this machine and the open ones (state, counters); shows the window's
 // device mapping (openflipper.devices.app_panel) with load / save, adding a
-// binding as JSON, removing one, and starting it on the active viewport.
+// binding as JSON, removing one, and starting it on the window's view.
 // While a mapping runs, a timer advances its speed-controlled actions.
 #include <QTimer>
 #include <QWidget>
@@ -16,12 +16,10 @@ class QTreeWidget;
 
 namespace ofapp {
 
-class ViewportWidget;
-
 class DevicesPanel : public QWidget {
     Q_OBJECT
 public:
-    explicit DevicesPanel(ViewportWidget& viewports, QWidget* parent = nullptr);
+    explicit DevicesPanel(QWidget* parent = nullptr);
 
     void refresh();  // both lists and the status line
     // Runs openflipper.devices.app_panel.<fn>(args...) on the GUI thread; false (logged) on an exception.
@@ -36,7 +34,6 @@ private:
     void refresh_bindings();
     void tick();
 
-    ViewportWidget& viewports_;
     QTreeWidget* devices_ = nullptr;
     QTableWidget* bindings_ = nullptr;
     QLineEdit* new_binding_ = nullptr;

@@ -49,7 +49,7 @@ def play(path, view, start):
     m = of.devices.Mapping()
     m.bind(of.devices.MouseMove(px_per_degree=K, start=start), device="wand", kind="pose")
     m.bind(of.devices.MouseButton("left"), device="wand", id=1)
-    of.devices.pointer(view).x, of.devices.pointer(view).y = 5.0, 5.0
+    of.devices.pointer(view).x, of.devices.pointer(view).y = 5.0, 5.0   # viewport 0's pointer
     m.attach(view)
     with of.devices.ReplayDevice(str(path)).attach(app.scene) as dev:   # at its original timing
         while not dev.wait_finished(0.01):
@@ -63,9 +63,9 @@ try:
     mesh = scene.objects[0]
     app.window.view_size = (480, 360)
     app.process_events(0.2)
-    v = app.views[0]
+    v = app.view                     # the window's View; its viewport 0 is the one the bindings act on
     v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
-    v.view_all()
+    v.viewports[0].view_all()
     sources = []
     spy = of.input.intercept(lambda e: sources.append((e.type, e.source)) and False)
     tmp = tempfile.mkdtemp()

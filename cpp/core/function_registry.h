@@ -3,6 +3,7 @@
 // documented parameters. Python (scene.plugins.<plugin>.<fn>), the CLI, the
 // app's toolboxes and the network all call through here, and a call that
 // changes the scene is appended to the scene's script log.
+#include <cmath>
 #include <functional>
 #include <map>
 #include <mutex>
@@ -32,6 +33,13 @@ struct ParamSpec {
     ParamSpec& at_least(double lo) { min = lo; return *this; }
     ParamSpec& one_of(std::vector<std::string> c) { choices = std::move(c); return *this; }
     ParamSpec& of_type(std::string t) { object_type = std::move(t); return *this; }
+
+    // A range bound in the parameter's own type: an int for Int and IntList
+    // parameters, so messages and front ends show 0, not 0.0.
+    Value bound(double b) const {
+        const bool ints = type == ValueType::Int || type == ValueType::IntList;
+        return ints && std::floor(b) == b && std::fabs(b) < 9.0e15 ? Value(int64_t(b)) : Value(b);
+    }
 };
 
 // An optional parameter (default_value monostate means "None").

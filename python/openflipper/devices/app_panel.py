@@ -10,7 +10,7 @@ import json
 from .mapping import Binding, Mapping
 from .registry import listing
 
-_state = {"mapping": Mapping(), "path": "", "view": -1}
+_state = {"mapping": Mapping(), "path": "", "running": False}
 
 
 def mapping() -> Mapping:
@@ -65,15 +65,16 @@ def remove_binding(index: int) -> None:
     m.unbind(m.bindings[index])
 
 
-def start(view_index: int) -> int:
-    """Opens the mapping's devices and attaches it to the app's viewport; returns how many devices opened."""
+def start() -> int:
+    """Opens the mapping's devices and attaches it to the window's view (each action acts on
+    the viewport its ``viewport`` parameter names); returns how many devices opened."""
     from .. import app
 
     stop()
     m = mapping()
-    m.attach(app.views[view_index])
+    m.attach(app.view)
     devs = m.open_devices()
-    _state["view"] = view_index
+    _state["running"] = True
     return len(devs)
 
 
@@ -81,11 +82,11 @@ def stop() -> None:
     m = mapping()
     m.detach()
     m.close_devices()
-    _state["view"] = -1
+    _state["running"] = False
 
 
 def running() -> bool:
-    return _state["view"] >= 0
+    return _state["running"]
 
 
 def tick() -> None:
@@ -96,5 +97,5 @@ def tick() -> None:
 
 def status() -> str:
     m = mapping()
-    where = f"running on viewport {_state['view']}" if running() else "stopped"
+    where = "running" if running() else "stopped"
     return f"{len(m.bindings)} bindings, {len(m.devices)} devices, {where}" + (f" ({_state['path']})" if _state["path"] else "")

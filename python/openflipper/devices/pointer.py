@@ -2,8 +2,8 @@
 
 The events go through ``view.send_input``, so interceptors, navigation and
 (in the app) the selection tools see them exactly as they see a mouse's;
-their ``source`` is "device:<name>". The pointer's position is shared by the
-bindings of one view: a MouseMove moves it, a MouseButton clicks where it is.
+their ``source`` is "device:<name>". Each viewport has one pointer, shared by
+the bindings on it: a MouseMove moves it, a MouseButton clicks where it is.
 """
 from __future__ import annotations
 
@@ -19,23 +19,25 @@ _pointers: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
 class Pointer:
-    """The synthetic cursor of one view: viewport pixels, held buttons."""
+    """The synthetic cursor of one viewport: its pixels (top-left origin), held buttons."""
 
-    def __init__(self, view):
-        self.x, self.y = view.width / 2.0, view.height / 2.0
+    def __init__(self, width: float, height: float):
+        self.x, self.y = width / 2.0, height / 2.0
         self.buttons: set[str] = set()
 
 
-def pointer(view) -> Pointer:
-    """The view's synthetic pointer (created centered)."""
-    p = _pointers.get(view)
+def pointer(view, viewport: int = 0) -> Pointer:
+    """A viewport's synthetic pointer (created at its center)."""
+    per_view = _pointers.setdefault(view, {})
+    p = per_view.get(viewport)
     if p is None:
-        p = _pointers[view] = Pointer(view)
+        vp = view.viewports[viewport]
+        p = per_view[viewport] = Pointer(vp.width, vp.height)
     return p
 
 
 def _send(view, e: DeviceEvent, type_: str, viewport: int, **kw) -> None:
-    p = pointer(view)
+    p = pointer(view, viewport)
     view.send_input(_core.InputEvent(type_, viewport, p.x, p.y, source=f"device:{e.device}", **kw))
 
 
@@ -55,8 +57,9 @@ class MouseMove(Action):
         self._origin = None
 
     def handle(self, e: DeviceEvent) -> None:
-        p = pointer(self.view)
-        w, h = self.view.width, self.view.height
+        p = pointer(self.view, self.viewport)
+        vp = self.view.viewports[self.viewport]
+        w, h = vp.width, vp.height
         if e.kind == "pose":
             yaw, pitch = yaw_pitch_deg(e.orientation)
             if self._origin is None:
@@ -93,7 +96,7 @@ class MouseButton(Action):
         self.button, self.modifiers, self.viewport = button, str(modifiers), int(viewport)
 
     def handle(self, e: DeviceEvent) -> None:
-        p = pointer(self.view)
+        p = pointer(self.view, self.viewport)
         if e.pressed and self.button not in p.buttons:
             p.buttons.add(self.button)
             _send(self.view, e, "mouse_press", self.viewport, button=self.button, modifiers=self.modifiers)
