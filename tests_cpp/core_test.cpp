@@ -263,6 +263,7 @@ TEST(EventBus, PostNotifierWakesTheDrainingLoop) {
     bus.set_post_notifier({});
     bus.post(ScriptCommand{"y"});
     EXPECT_EQ(wakes, 5);
+}
 
 TEST(PluginManager, ReportsInterfacesThatRegisterNothing) {
     auto& pm = PluginManager::instance();
