@@ -149,6 +149,25 @@ def test_move_object_turns_the_targets_about_their_center_and_logs_once(view):
     assert len(scene.script_log()) == n_log
     m.detach()
     assert len(scene.script_log()) == n_log + 1 and ".transform = " in scene.script_log()[-1]
+    assert scene.commands()[-1].op == "set" and scene.commands()[-1].params["property"] == "transform"
+    for source in (scene.script_log(), scene.commands()):      # the log replays the device's result bit for bit
+        again = of.Scene()
+        ids = again.replay(source)
+        moved = again.object(ids[mesh.id])
+        assert np.array_equal(moved.transform, mesh.transform)
+        assert np.array_equal(moved.points, mesh.points)
+
+
+def test_unrecorded_is_per_scope_and_records_again_after(view):
+    scene = view.scene
+    mesh = scene.objects[0]
+    n = len(scene.commands())
+    with scene._unrecorded():
+        mesh.name = "quiet"
+        mesh.transform = np.diag([2.0, 2.0, 2.0, 1.0])
+    assert len(scene.commands()) == n and mesh.name == "quiet"
+    mesh.name = "loud"
+    assert len(scene.commands()) == n + 1 and scene.commands()[-1].params["value"] == "loud"
 
 
 def test_a_device_mapped_to_the_mouse_navigates_like_a_mouse(view):

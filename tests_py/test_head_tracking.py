@@ -214,3 +214,6 @@ def test_an_object_follows_a_recorded_marker(tmp_path, data_dir):
     assert len(scene.script_log()) == log_before          # not logged per pose ...
     m.detach()
     assert scene.script_log()[-1].startswith(f"scene.object({mesh.id}).transform = ")   # ... but once at the end
+    again = of.Scene()
+    ids = again.replay(scene.script_log())
+    assert np.array_equal(again.object(ids[mesh.id]).transform, mesh.transform)   # the log replays the last pose

@@ -94,6 +94,10 @@ class PluginNamespace:
         names = [f["name"] for f in _core.functions(self._plugin)]
         raise AttributeError(f"plug-in '{self._plugin}' has no function '{name}' (has: {', '.join(names) or 'none'})")
 
+    def __getitem__(self, name: str) -> Callable:
+        """``scene.plugins['p']['f']``: functions whose names are not identifiers."""
+        return self.__getattr__(name)
+
     def __dir__(self) -> list[str]:
         return [f["name"] for f in _core.functions(self._plugin)]
 
@@ -110,6 +114,10 @@ class ScenePlugins:
     def __getattr__(self, plugin: str) -> PluginNamespace:
         if plugin.startswith("_"):
             raise AttributeError(plugin)
+        return self[plugin]
+
+    def __getitem__(self, plugin: str) -> PluginNamespace:
+        """``scene.plugins['my-plug in']``: plug-ins whose names are not identifiers (the script log writes them so)."""
         _plugin_manager.ensure_loaded()
         if not _core.functions(plugin):
             known = sorted({f["plugin"] for f in _core.functions("")})

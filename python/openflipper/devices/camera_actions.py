@@ -10,7 +10,6 @@ the cap right and the scene moves right, twist it and the scene turns).
 """
 from __future__ import annotations
 
-import contextlib
 import math
 
 import numpy as np
@@ -84,15 +83,10 @@ class CameraAction(_SpeedControl):
             cam.zoom(math.exp(self.zoom_speed * v["zoom"] * dt))
 
 
-@contextlib.contextmanager
 def unlogged(scene):
-    """Device-driven changes are not logged one by one (hundreds a second); the action logs
-    the result once when it is detached."""
-    scene._suspend_log()
-    try:
-        yield
-    finally:
-        scene._resume_log()
+    """Device-driven changes are not recorded one by one (hundreds a second); the action records
+    the result once, as one command, when it is detached."""
+    return scene._unrecorded()
 
 
 @register_action
