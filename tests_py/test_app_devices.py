@@ -49,7 +49,7 @@ def play(path, view, start):
     m = of.devices.Mapping()
     m.bind(of.devices.MouseMove(px_per_degree=K, start=start), device="wand", kind="pose")
     m.bind(of.devices.MouseButton("left"), device="wand", id=1)
-    of.devices.pointer(view).x, of.devices.pointer(view).y = 5.0, 5.0   # viewport 0's pointer
+    of.devices.view_pointer(view).x, of.devices.view_pointer(view).y = 5.0, 5.0   # viewport 0's pointer
     m.attach(view)
     with of.devices.ReplayDevice(str(path)).attach(app.scene) as dev:   # at its original timing
         while not dev.wait_finished(0.01):

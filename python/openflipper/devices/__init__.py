@@ -27,7 +27,7 @@ from .evdev_device import EvdevDevice, read_evemu
 from .filters import DeadZone, Gain, Smooth, filter_from_dict
 from .head_tracking import HeadTracking, MarkerAttach, Screen, eye_positions
 from .mapping import Binding, DeviceSpec, Mapping
-from .pointer import KeyAction, MouseButton, MouseMove, WheelAction, pointer
+from .pointer import KeyAction, MouseButton, MouseMove, WheelAction, view_pointer
 from .recording import Recorder, ReplayDevice, read_recording, record, write_recording
 from .registry import close_all, create, discover, kind, kinds, listing, open, open_devices, register_kind, unregister_kind
 from .serial_tracker import SerialTracker, format_axis, format_button, format_pose, parse_line
@@ -55,6 +55,6 @@ __all__ = [
     "Recorder", "ReplayDevice", "Screen", "SerialTracker", "Smooth", "SpaceNavigator", "VirtualDevice",
     "WheelAction", "action_from_dict", "close_all", "create", "discover", "eye_positions", "filter_from_dict",
     "format_axis", "format_button", "format_pose", "kind", "kinds", "listing", "open", "open_devices", "parse_line",
-    "pointer", "read_evemu", "read_recording", "record", "register_action", "register_kind", "subscribe",
-    "unregister_kind", "write_recording",
+    "read_evemu", "read_recording", "record", "register_action", "register_kind", "subscribe",
+    "unregister_kind", "view_pointer", "write_recording",
 ]

@@ -26,11 +26,16 @@ import collections
 import logging
 import threading
 import time
+import weakref
 from dataclasses import dataclass
 from typing import Callable, ClassVar, Iterable, Iterator, Sequence
 
 from .events import EVENT_NAME, DeviceEvent
 from .filters import Filter, filter_from_dict
+from .stream_recorder import Recorder
+
+_started: "weakref.WeakSet[InputDevice]" = weakref.WeakSet()  # opened in this process (registry.open_devices)
+_started_lock = threading.Lock()
 
 _log = logging.getLogger("openflipper.devices")
 
@@ -116,9 +121,8 @@ class InputDevice:
             self._set_state("connecting")
             self._thread = threading.Thread(target=self._run, name=f"openflipper device {self.name}", daemon=True)
             self._thread.start()
-            from .registry import _opened
-
-            _opened(self)
+            with _started_lock:
+                _started.add(self)
         if wait is not None and not self.wait_state("open", wait):
             raise DeviceUnavailable(f"{self.name}: not connected after {wait} s ({self._last_error or 'no answer'})")
         return self
@@ -179,8 +183,6 @@ class InputDevice:
 
     def record(self, path):
         """Starts recording this device's (filtered) events to a file; returns the Recorder (stop() it)."""
-        from .recording import Recorder
-
         return Recorder(self, path)
 
     def info(self) -> dict:
@@ -351,3 +353,9 @@ class VirtualDevice(InputDevice):
         while self._pending:
             out.append(self._pending.popleft())
         return out
+
+
+def started_devices() -> list[InputDevice]:
+    """The devices opened in this process that are still alive (closed ones included)."""
+    with _started_lock:
+        return list(_started)

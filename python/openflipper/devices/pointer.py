@@ -26,7 +26,7 @@ class Pointer:
         self.buttons: set[str] = set()
 
 
-def pointer(view, viewport: int = 0) -> Pointer:
+def view_pointer(view, viewport: int = 0) -> Pointer:
     """A viewport's synthetic pointer (created at its center)."""
     per_view = _pointers.setdefault(view, {})
     p = per_view.get(viewport)
@@ -37,7 +37,7 @@ def pointer(view, viewport: int = 0) -> Pointer:
 
 
 def _send(view, e: DeviceEvent, type_: str, viewport: int, **kw) -> None:
-    p = pointer(view, viewport)
+    p = view_pointer(view, viewport)
     view.send_input(_core.InputEvent(type_, viewport, p.x, p.y, source=f"device:{e.device}", **kw))
 
 
@@ -57,7 +57,7 @@ class MouseMove(Action):
         self._origin = None
 
     def handle(self, e: DeviceEvent) -> None:
-        p = pointer(self.view, self.viewport)
+        p = view_pointer(self.view, self.viewport)
         vp = self.view.viewports[self.viewport]
         w, h = vp.width, vp.height
         if e.kind == "pose":
@@ -96,7 +96,7 @@ class MouseButton(Action):
         self.button, self.modifiers, self.viewport = button, str(modifiers), int(viewport)
 
     def handle(self, e: DeviceEvent) -> None:
-        p = pointer(self.view, self.viewport)
+        p = view_pointer(self.view, self.viewport)
         if e.pressed and self.button not in p.buttons:
             p.buttons.add(self.button)
             _send(self.view, e, "mouse_press", self.viewport, button=self.button, modifiers=self.modifiers)

@@ -12,14 +12,12 @@ import dataclasses
 import importlib.metadata
 import logging
 import threading
-import weakref
 
 from ._named import register
-from .device import DeviceError, DeviceInfo, InputDevice
+from .device import DeviceError, DeviceInfo, InputDevice, started_devices
 
 _log = logging.getLogger("openflipper.devices")
 _kinds: dict[str, type[InputDevice]] = {}
-_open: "weakref.WeakSet[InputDevice]" = weakref.WeakSet()
 _lock = threading.Lock()
 _entry_points_loaded = False
 
@@ -98,16 +96,9 @@ def open(kind_name: str, address: str = "", *, wait: float | None = None, **opti
     return create(kind_name, address, **options).open(wait=wait)
 
 
-def _opened(device: InputDevice) -> None:
-    with _lock:
-        _open.add(device)
-
-
 def open_devices() -> list[InputDevice]:
     """Devices started in this process and not closed, by name."""
-    with _lock:
-        devs = list(_open)
-    return sorted((d for d in devs if d.state != "closed"), key=lambda d: d.name)
+    return sorted((d for d in started_devices() if d.state != "closed"), key=lambda d: d.name)
 
 
 def close_all() -> None:
