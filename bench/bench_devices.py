@@ -96,6 +96,16 @@ def throughput(n_lines: int):
             k = os.write(master, view[:65536])
             view = view[k:]
 
+    def timed_feed(master, arrived: threading.Event) -> float:
+        """Seconds from the first byte written until `arrived` is set (every line parsed)."""
+        t0 = time.perf_counter()
+        writer = threading.Thread(target=feed, args=(master,))
+        writer.start()
+        arrived.wait(120)
+        elapsed = time.perf_counter() - t0
+        writer.join()
+        return elapsed
+
     # ours: the device thread reads, parses, filters nothing, queues
     master, slave, name = pty_pair()
     dev = dv.SerialTracker(name, queue_size=n_lines + 10)
@@ -109,12 +119,7 @@ def throughput(n_lines: int):
     dev.add_listener(on_event)
     dev.open(wait=5)
     os.close(slave)
-    t0 = time.perf_counter()
-    writer = threading.Thread(target=feed, args=(master,))
-    writer.start()
-    all_seen.wait(120)
-    ours = time.perf_counter() - t0
-    writer.join()
+    ours = timed_feed(master, all_seen)
     got = dev.counters.get("events", 0)
     dev.close()
     os.close(master)
@@ -139,12 +144,7 @@ def throughput(n_lines: int):
     port = serial.serial_for_url(name, baudrate=115200, timeout=0.1)
     os.close(slave)
     with serial.threaded.ReaderThread(port, Lines):
-        t0 = time.perf_counter()
-        writer = threading.Thread(target=feed, args=(master,))
-        writer.start()
-        done.wait(120)
-        peer = time.perf_counter() - t0
-        writer.join()
+        peer = timed_feed(master, done)
     os.close(master)
     return got / ours, count[0] / peer, got, count[0]
 
