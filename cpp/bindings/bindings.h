@@ -22,6 +22,7 @@ void bind_bspline(py::module_& m);      // bspline.cpp: B-spline curves and surf
 void bind_primitives(py::module_& m);   // primitives.cpp: Plane, Sphere, Light, Camera, Coordsys
 void bind_skeleton(py::module_& m);     // skeleton.cpp: skeletons, animations, skinning kernels
 void bind_jobs(py::module_& m);         // jobs.cpp: jobs, progress, undo/redo
+void bind_input(py::module_& m);        // input.cpp: input events, interceptors, navigation
 void bind_scenegraph(py::module_& m);   // scenegraph.cpp: cameras, nodes (OF_HAVE_scenegraph)
 void bind_render(py::module_& m);       // render.cpp: GL context, renderers, snapshots (OF_HAVE_render)
 void bind_selection(py::module_& m);    // selection.cpp: picking, metaphors (OF_HAVE_selection)

@@ -1,5 +1,8 @@
 // Bindings of the recorder: Command, the scene's command stream and script
 // log, replay (commands, their JSON), and the array codec behind of.array.
+#include <memory>
+#include <thread>
+
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/core/array_codec.h"
 #include "openflipper/core/command_script.h"
@@ -30,6 +33,28 @@ py::dict params_dict(const Args& a) {
     for (auto& [k, v] : a) d[py::str(k)] = from_value(v, nullptr);
     return d;
 }
+
+// `with scene._unrecorded():` a Scope that records nothing, so the changes inside it record nothing
+// either (Recorder::Scope is per thread: entered and left on one thread).
+class UnrecordedScope {
+public:
+    explicit UnrecordedScope(std::shared_ptr<Scene> s) : scene_(std::move(s)) {}
+    void enter() {
+        if (scope_) throw InvalidInput("scene._unrecorded(): already entered");
+        scope_ = std::make_unique<Recorder::Scope>(scene_->recorder());
+        thread_ = std::this_thread::get_id();
+    }
+    void exit() {
+        if (!scope_) return;
+        if (thread_ != std::this_thread::get_id()) throw InvalidInput("scene._unrecorded(): left on another thread than it was entered");
+        scope_.reset();
+    }
+
+private:
+    std::shared_ptr<Scene> scene_;
+    std::unique_ptr<Recorder::Scope> scope_;
+    std::thread::id thread_;
+};
 
 }  // namespace
 
@@ -65,6 +90,10 @@ void bind_recorder(py::module_& m) {
             },
             py::arg("command"))
         .def_property_readonly("mapping", &Replayer::mapping, "{recorded id: this scene's id} of the objects the replay created.");
+
+    py::class_<UnrecordedScope>(m, "_UnrecordedScope", "Changes made inside it are not recorded; use Scene._unrecorded().")
+        .def("__enter__", [](UnrecordedScope& u) { u.enter(); })
+        .def("__exit__", [](UnrecordedScope& u, const py::args&) { u.exit(); });
 
     auto scene = py::reinterpret_borrow<py::class_<Scene, std::shared_ptr<Scene>>>(m.attr("_Scene"));
     scene
@@ -106,6 +135,8 @@ void bind_recorder(py::module_& m) {
              "The recorder's memory: commands, bytes in memory, limit, commands spilled and the spill file.")
         .def("_set_property",
              [](Scene& s, ObjectId id, const std::string& name, const py::object& v) { s.set_property(id, name, to_value(v)); })
+        .def("_unrecorded", [](std::shared_ptr<Scene> s) { return UnrecordedScope(std::move(s)); },
+             "A context in which this thread's changes to the scene are not recorded (the caller records their result).")
         .def("_flush_writes", [](Scene& s) { s.recorder().flush_writes(); },
              "Records what was written through numpy views since the last command.");
 
