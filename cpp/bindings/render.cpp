@@ -97,7 +97,13 @@ void bind_render(py::module_& m) {
             v.view->read_depth(out);
             return a;
         }, "(H, W) float32 copy of the window depth, 1 = background.")
-        .def("stats", [](PyView& v) { return frame_stats_dict(v.view->last_stats()); });
+        .def("stats", [](PyView& v) { return frame_stats_dict(v.view->last_stats()); })
+        .def("set_frustum", [](PyView& v, const std::string& name, const Camera& cam, std::array<float, 4> color) {
+            v.view->set_frustum(name, cam, color);
+        }, py::arg("name"), py::arg("camera"), py::arg("color") = std::array<float, 4>{0, 1, 1, 1},
+           "Draws camera's view volume as a named overlay in every viewport (a copy of the camera is kept).")
+        .def("remove_overlay", [](PyView& v, const std::string& name) { v.view->remove_overlay(name); }, py::arg("name"))
+        .def("overlay_names", [](PyView& v) { return v.view->overlay_names(); });
 
     m.def("renderer_names", &renderer_names, "Registered renderers (after plug-ins are loaded).");
     m.def("post_processor_names", &post_processor_names, "Registered post-processors.");

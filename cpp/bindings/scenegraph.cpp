@@ -36,6 +36,7 @@ void bind_scenegraph(py::module_& m) {
         .def("pan", &Camera::pan, py::arg("dx_px"), py::arg("dy_px"), "Moves eye and center by pixels.")
         .def("zoom", &Camera::zoom, py::arg("factor"), "factor > 1 moves closer (magnifies).")
         .def("set_near_far", &Camera::set_near_far, py::arg("near"), py::arg("far"))
+        .def("set_viewport", &Camera::set_viewport, py::arg("width"), py::arg("height"), "Pixel size (aspect and pixel mapping).")
         .def("project", [](const Camera& c, py::object p) { auto r = c.project(vec3(p)); return py::make_tuple(r[0], r[1], r[2]); },
              py::arg("point"), "World point -> (x_px, y_px, window depth); (0,0) top-left, y down.")
         .def("unproject", [](const Camera& c, double x, double y, double z) { auto r = c.unproject({x, y, z}); return py::make_tuple(r[0], r[1], r[2]); },

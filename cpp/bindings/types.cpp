@@ -5,6 +5,7 @@
 #include "openflipper/types/mesh_build.h"
 #include "openflipper/types/mesh_info.h"
 #include "openflipper/types/mesh_object.h"
+#include "openflipper/types/thread_limit.h"
 
 namespace of::py_bind {
 
@@ -421,6 +422,9 @@ void bind_types(py::module_& m) {
           },
           py::arg("vertices"), py::arg("faces"), py::arg("face_offsets") = py::none(),
           "mesh info of raw arrays (faces (f,k), or CSR indices + offsets).");
+    m.def("set_thread_limit", &set_thread_limit, py::arg("n"),
+          "Caps the threads of the parallel kernels (TBB) in this process at n; 0 lifts the cap.");
+    m.def("thread_limit", &thread_limit, "The threads the parallel kernels may use now.");
 }
 
 }  // namespace of::py_bind

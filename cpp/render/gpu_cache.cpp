@@ -288,8 +288,8 @@ std::vector<uint32_t> GpuCache::triangle_faces(const DataObject& obj) const {
     return it == entries_.end() ? std::vector<uint32_t>{} : it->second->tri_face;
 }
 
-void GpuCache::forget(const DataObject& obj) {
-    auto it = entries_.find(&obj);
+void GpuCache::forget(const void* key) {
+    auto it = entries_.find(key);
     if (it == entries_.end()) return;
     destroy_buffers(backend_, it->second->g);
     entries_.erase(it);

@@ -35,7 +35,8 @@ public:
     IndexStats index_stats(const DataObject& obj) const;
     // Drawn triangle -> face of obj, in the uploaded (optimized) order: decodes gl_PrimitiveID (GPU picking).
     std::vector<uint32_t> triangle_faces(const DataObject& obj) const;
-    void forget(const DataObject& obj);
+    void forget(const DataObject& obj) { forget(static_cast<const void*>(&obj)); }
+    void forget(const void* key);  // an object's or a set of lines' buffers
     void set_optimize(bool on) { optimize_ = on; }  // meshoptimizer index reordering (default on)
 
 private:

@@ -1,6 +1,7 @@
 #include "openflipper/render/view.h"
 
 #include <algorithm>
+#include <atomic>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
@@ -21,7 +22,9 @@ View::View(Scene& scene, int width, int height, Layout layout) : scene_(scene), 
 }
 
 View::~View() {
-    if (target_.valid() && render_context_exists()) render_context().backend.destroy_target(target_);
+    if (!render_context_exists()) return;
+    if (target_.valid()) render_context().backend.destroy_target(target_);
+    for (auto& [name, o] : overlays_) render_context().buffers.forget(static_cast<const void*>(o.get()));
 }
 
 void View::resize(int w, int h) {
@@ -98,6 +101,7 @@ void View::render() {
         target_samples_ = samples_;
     }
     std::unique_ptr<BaseNode> root = build_scene_graph(scene_);
+    for (auto& [name, o] : overlays_) root->add_child<FrustumNode>(o->camera, o->color, name).set_cache_key(o.get(), o->version);
     BoundingBox bounds = scene_.bounding_box();
     stats_ = {};
     for (auto& v : viewports_) {
@@ -132,6 +136,26 @@ void View::render() {
         }
     }
     (void)bounds;
+}
+
+void View::set_frustum(const std::string& name, const Camera& camera, Vec4f color) {
+    auto& slot = overlays_[name];
+    if (!slot) slot = std::make_unique<Overlay>();
+    static std::atomic<uint64_t> versions{0};  // unique across views: a freed overlay's address may come back
+    *slot = {camera, color, ++versions};
+}
+
+void View::remove_overlay(const std::string& name) {
+    auto it = overlays_.find(name);
+    if (it == overlays_.end()) return;
+    if (render_context_exists()) render_context().buffers.forget(static_cast<const void*>(it->second.get()));
+    overlays_.erase(it);
+}
+
+std::vector<std::string> View::overlay_names() const {
+    std::vector<std::string> names;
+    for (auto& [name, o] : overlays_) names.push_back(name);
+    return names;
 }
 
 std::vector<uint8_t> View::read_color() {

@@ -1,6 +1,7 @@
 #pragma once
 // View: a headless image of a Scene split into 1, 2 or 4 viewports, each
 // with its own camera, renderer, draw modes and post-processors.
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +49,12 @@ public:
     void read_color(uint8_t* out);      // the same into caller memory (H*W*4 bytes): no extra copy
     void read_depth(float* out);        // H*W floats
     const FrameStats& last_stats() const { return stats_; }
+
+    // Overlays drawn in every viewport with the scene: named frustums of other
+    // cameras (a peer's view). Setting a name again moves its frustum.
+    void set_frustum(const std::string& name, const Camera& camera, Vec4f color = {0, 1, 1, 1});
+    void remove_overlay(const std::string& name);  // no-op for an unknown name
+    std::vector<std::string> overlay_names() const;
     TargetHandle target() const { return target_; }  // what the last render drew into (the app blits it)
     Scene& scene() { return scene_; }
 
@@ -61,6 +68,12 @@ private:
     TargetHandle target_;
     int target_w_ = 0, target_h_ = 0, target_samples_ = 0;
     FrameStats stats_;
+    struct Overlay {
+        Camera camera;
+        Vec4f color;
+        uint64_t version;
+    };
+    std::map<std::string, std::unique_ptr<Overlay>> overlays_;  // stable addresses: the GPU cache's keys
 };
 
 }  // namespace of

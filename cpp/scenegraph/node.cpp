@@ -167,7 +167,7 @@ BoundingBox LinesNode::own_bounding_box() const {
 
 void LinesNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode) const {
     if (xyz_.size() < 6) return;
-    GpuGeometry g = sink.lines(this, xyz_, version_);
+    GpuGeometry g = sink.lines(cache_key_ ? cache_key_ : this, xyz_, version_);
     RenderObject ro = base_object(name(), st);
     ro.primitive = Primitive::Lines;
     ro.attribs = {{0, g.positions, 3, false}};
@@ -230,7 +230,7 @@ std::vector<float> cross_lines(const Vec3& p, double s) {
 }
 }  // namespace
 
-FrustumNode::FrustumNode(const Camera& cam, Vec4f color) : LinesNode(frustum_lines(cam), color, "frustum") {}
+FrustumNode::FrustumNode(const Camera& cam, Vec4f color, std::string name) : LinesNode(frustum_lines(cam), color, std::move(name)) {}
 
 PointerNode::PointerNode(const Vec3& p, double size, Vec4f color) : LinesNode(cross_lines(p, size), color, "pointer"), size_(size) {}
 void PointerNode::set_position(const Vec3& p) { set_lines(cross_lines(p, size_)); }

@@ -158,11 +158,15 @@ public:
     BoundingBox own_bounding_box() const override;
     void emit(GeometrySink& sink, const TraversalState& st, DrawMode modes) const override;
     void set_lines(std::vector<float> xyz_pairs) { xyz_ = std::move(xyz_pairs); ++version_; }
+    // Lines rebuilt every frame from data that outlives them (a view's overlays) keep
+    // their GPU buffer under the data's key and version instead of the node's address.
+    void set_cache_key(const void* key, uint64_t version) { cache_key_ = key, version_ = version; }
 
 protected:
     std::vector<float> xyz_;
     Vec4f color_;
     uint64_t version_ = 1;
+    const void* cache_key_ = nullptr;
 };
 
 class BoundingBoxNode : public LinesNode {  // the 12 edges of a box
@@ -175,9 +179,9 @@ public:
     explicit CoordsysNode(double size = 1.0);
 };
 
-class FrustumNode : public LinesNode {  // a camera's view volume (remote views)
+class FrustumNode : public LinesNode {  // a camera's view volume (remote views): its 12 edges
 public:
-    explicit FrustumNode(const Camera& cam, Vec4f color = {0, 1, 1, 1});
+    explicit FrustumNode(const Camera& cam, Vec4f color = {0, 1, 1, 1}, std::string name = "frustum");
 };
 
 class PointerNode : public LinesNode {  // a 3D cross drawn at a surface point

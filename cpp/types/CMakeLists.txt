@@ -1,6 +1,6 @@
 find_package(TBB REQUIRED)
 openflipper_add_library(of_types
   SOURCES mesh_object.cpp point_cloud.cpp recycled_blocks.cpp mesh_build.cpp face_clean.cpp corner_topology.cpp halfedge_write.cpp mesh_info.cpp
-          mesh_normals.cpp
+          mesh_normals.cpp thread_limit.cpp
   LIBS of_core OpenMeshCore OpenMeshTools
   PRIVATE_LIBS TBB::tbb)

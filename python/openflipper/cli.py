@@ -4,6 +4,9 @@
     openflipper convert IN OUT        load IN, save OUT (format from the extension)
     openflipper run SCRIPT [ARGS...]  batch mode: run a script on the default scene
     openflipper plugins               every plug-in, its interfaces and load status
+    openflipper batch SCRIPT FILES... -o OUTDIR   a script per file (process pool or Dask)
+    openflipper keys DIR              a CURVE key pair and trust file for the network
+    openflipper discover              instances announcing themselves by UDP beacons
 """
 from __future__ import annotations
 
@@ -131,7 +134,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=_cmd_plugins)
 
     # Commands contributed by other modules, present once those modules exist.
-    for module in ("cli_render", "cli_app"):
+    for module in ("cli_render", "cli_app", "cli_batch", "cli_net"):
         if importlib.util.find_spec(f"openflipper.{module}") is not None:
             importlib.import_module(f"openflipper.{module}").add_parser(sub)
     return parser

@@ -210,6 +210,15 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, _core._Scene):
         exec(code, env)
         return env
 
+    @property
+    def network(self):
+        """This scene's network: ``scene.network.start(role=..., bind=..., connect=[...], keys=...)``.
+
+        pyzmq loads on first use (openflipper.net)."""
+        from .net import scene_network
+
+        return scene_network(self)
+
     def __repr__(self) -> str:
         return f"<openflipper.Scene with {len(self.ids())} objects>"
 

@@ -233,6 +233,11 @@ class View(ViewSelectionMixin):
         self.render()
         return self._v.read_depth()
 
+    @property
+    def overlays(self) -> list[str]:
+        """Names of the overlays drawn in every viewport (peers' views as frustums, openflipper.net)."""
+        return self._v.overlay_names()
+
     def stats(self) -> dict:
         """Counters of the last render: objects, draw calls, program switches, collect/sort/submit ms."""
         return self._v.stats()

@@ -1,0 +1,50 @@
+"""Synchronized instances on ZeroMQ: CURVE-authenticated links, view sync, discovery.
+
+    import openflipper as of
+    net = scene.network.start(role="both", bind=5899, keys="~/.openflipper/keys")
+    net.share_view(view)
+    net.process_events()
+
+Modules: keys (key pairs, trust file), messages (the wire format and its
+limits), transport (sockets and peers on an I/O thread), network (roles,
+filters, process_events), view_sync, discovery, stable_ids.
+"""
+from __future__ import annotations
+
+from .discovery import BEACON_ADDRESS, BEACON_PORT, Discovery, Heard, discover
+from .filters import Filter
+from .keys import Keys, KeyFileError, fingerprint
+from .messages import MAX_HEADER_BYTES, MAX_MESSAGE_BYTES, Message, MessageError, register_kind
+from .network import Network, PeerInfo
+from .stable_ids import StableIds
+
+
+class SceneNetwork:
+    """``scene.network``: starts this scene's network and names its objects across instances."""
+
+    def __init__(self, scene):
+        self._scene = scene
+        self.active: Network | None = None
+        self.ids = StableIds(scene)
+
+    def start(self, role: str = "both", bind=None, connect=(), keys=None, **options) -> Network:
+        """Starts the network (see Network); one per scene at a time."""
+        if self.active is not None:
+            raise RuntimeError(f"{self.active!r} is running; stop it first")
+        self.active = Network(self._scene, role=role, bind=bind, connect=connect, keys=keys, **options)
+        return self.active
+
+    def __repr__(self) -> str:
+        return f"<scene.network {self.active!r}>" if self.active else "<scene.network (not started)>"
+
+
+def scene_network(scene) -> SceneNetwork:
+    access = scene.__dict__.get("_network_access")
+    if access is None:
+        access = scene.__dict__["_network_access"] = SceneNetwork(scene)
+    return access
+
+
+__all__ = ["BEACON_ADDRESS", "BEACON_PORT", "Discovery", "Filter", "Heard", "KeyFileError", "Keys", "MAX_HEADER_BYTES",
+           "MAX_MESSAGE_BYTES", "Message", "MessageError", "Network", "PeerInfo", "SceneNetwork", "StableIds",
+           "discover", "fingerprint", "register_kind", "scene_network"]
