@@ -162,7 +162,10 @@ def test_cli_batch_prints_a_table_and_fails_for_a_failed_file(tmp_path, script):
     run = subprocess.run([sys.executable, "-m", "openflipper", "batch", script, *files, "-o", str(tmp_path / "o"),
                           "--workers", "1", "-q"], capture_output=True, text=True, env=env, timeout=300)
     assert run.returncode == 1, run.stderr
-    assert "torus_quad.off  ok" in run.stdout and "assimp_invalid.off  error" in run.stdout
+    import re
+
+    assert re.search(r"^torus_quad\.off +ok +[0-9.]+ +counts\.txt, mesh\.ply$", run.stdout, re.M), run.stdout
+    assert re.search(r"^assimp_invalid\.off +error +[0-9.]+ +FileFormatError: .*assimp_invalid\.off", run.stdout, re.M)
     assert "2 files: 1 ok, 0 skipped (complete), 1 failed" in run.stdout
     again = subprocess.run([sys.executable, "-m", "openflipper", "batch", script, files[0], "-o", str(tmp_path / "o"),
                             "--json", "-q"], capture_output=True, text=True, env=env, timeout=300)

@@ -136,3 +136,22 @@ def test_stable_ids_name_objects_across_scenes(scene):
     other.remove(copy)
     with pytest.raises(KeyError, match="no object here"):
         other_ids.object(sid)
+
+
+def test_cli_keys_makes_a_pair_and_trusts_another(tmp_path):
+    import subprocess
+    import sys
+
+    def keys(*args):
+        return subprocess.run([sys.executable, "-m", "openflipper", "keys", *args], capture_output=True, text=True,
+                              timeout=120)
+
+    made = keys(str(tmp_path / "a"), "--name", "alice")
+    assert made.returncode == 0, made.stderr
+    assert "fingerprint" in made.stdout and (tmp_path / "a" / "alice.key_secret").exists()
+    assert keys(str(tmp_path / "b"), "--name", "bob").returncode == 0
+    trusted = keys(str(tmp_path / "a"), "--trust", str(tmp_path / "b" / "bob.key"))
+    assert trusted.returncode == 0, trusted.stderr
+    assert set(Keys.load(tmp_path / "a").trusted.values()) == {"alice", "bob"}
+    again = keys(str(tmp_path / "a"), "--name", "alice")
+    assert again.returncode == 1 and "not overwriting" in again.stderr

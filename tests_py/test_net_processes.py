@@ -76,8 +76,8 @@ def test_kill_9_of_a_peer_leaves_the_others_working(shared_keys):
         assert sorted(view.overlays) == ["p1:main", "p2:main"]
         peers["p1"].proc.send_signal(signal.SIGKILL)
         peers["p1"].proc.wait(timeout=10)
-        pump(net, lambda: [p.name for p in net.peers] == ["p2"])  # dropped after its silence
-        assert view.overlays == ["p2:main"]
+        # Dropped after its silence, and its frustum with it.
+        pump(net, lambda: [p.name for p in net.peers] == ["p2"] and view.overlays == ["p2:main"])
         # p2 still sends to the hub, and the hub's views still reach p2.
         received = shared.received
         pump(net, lambda: shared.received > received + 5)

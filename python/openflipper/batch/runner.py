@@ -81,7 +81,7 @@ def _run_local(tasks: list[BatchTask], workers: int, done: Callable[[dict], None
                     done(fut.result())
                 except BrokenProcessPool:
                     broken.append(task)
-        finished = {t for t in futures} - set(broken)
+        finished = set(futures.values()) - set(broken)
         if alone and broken:
             done(_crash_record(broken[0], "the worker process died while running this file (a crash or a kill)"))
             finished |= set(broken)
@@ -95,7 +95,7 @@ def _run_dask(tasks: list[BatchTask], scheduler: str, done: Callable[[dict], Non
     with Client(scheduler, set_as_default=False) as client:
         futures = client.map(run_task, tasks, pure=False)
         by_key = {f.key: t for f, t in zip(futures, tasks)}
-        for fut in dask_completed(futures):
+        for fut in dask_completed(futures, loop=client.loop):
             try:
                 done(fut.result())
             except Exception as exc:  # noqa: BLE001 - KilledWorker, lost connection: this file failed
@@ -109,7 +109,9 @@ def run_batch(script: str, files: Sequence[str], outdir: str, *, workers: int | 
 
     workers: local processes (default: the CPU count); scheduler: a Dask scheduler address
     instead; threads: the kernels' threads per worker (default: CPUs / workers, at least 1);
-    force: rerun files whose outputs are complete (otherwise they are skipped)."""
+    force: rerun files whose outputs are complete (otherwise they are skipped).
+    The local pool starts its workers with "spawn": a script that calls run_batch needs
+    the ``if __name__ == "__main__":`` guard (as for any multiprocessing pool)."""
     cpus = os.cpu_count() or 1
     workers = max(1, workers or cpus)
     if threads is None:
