@@ -121,7 +121,7 @@ try:
     out["python"] = {"prefix": sys.prefix, "package": of.__file__, "executable": sys.executable}
     app.window.view_size = VIEW_SIZE
     app.process_events(0.2)
-    v = app.views[0]
+    v = app.view.viewports[0]
     out["view_size"] = [v.width, v.height]
 
     # -- the viewport image, with a camera the test can reproduce headless
@@ -218,13 +218,13 @@ try:
     out["primitives_with_target"] = app.window.selection_primitives
     # misuse from scripts: clear errors, nothing breaks
     errors = {}
-    for name, fn in [("view index", lambda: app.views[7]), ("layout", lambda: setattr(app.window, "layout", "triple")),
-                     ("renderer", lambda: setattr(app.views[0], "renderer", "nope")),
-                     ("draw mode", lambda: setattr(app.views[0], "draw_mode", "glow")),
-                     ("resize", lambda: app.views[0].resize(10, 10)),
+    for name, fn in [("view index", lambda: app.view.viewports[7]), ("layout", lambda: setattr(app.window, "layout", "triple")),
+                     ("renderer", lambda: setattr(app.view.viewports[0], "renderer", "nope")),
+                     ("draw mode", lambda: setattr(app.view.viewports[0], "draw_mode", "glow")),
+                     ("resize", lambda: app.view.resize(10, 10)),
                      ("tool", lambda: app.window.set_selection_tool("face", "lasso")),
                      ("toolbox", lambda: app.test.run_toolbox("decimater", "decimate", {"vertices": "-5"})),
-                     ("thread", lambda: _in_thread(lambda: app.views[0].snapshot()))]:
+                     ("thread", lambda: _in_thread(lambda: app.view.viewports[0].snapshot()))]:
         try:
             fn()
             errors[name] = None
@@ -457,7 +457,7 @@ try:
     # -- quad split: each viewport its own camera, renderer and draw mode
     app.window.layout = "quad"
     app.process_events(0.1)
-    views = app.views
+    views = app.view.viewports
     out["quad_sizes"] = [[v.width, v.height] for v in views]
     for v in views:
         v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
@@ -475,7 +475,15 @@ try:
     app.process_events(0.1)
     np.save(f"{tmp}/quad_window.npy", app.window.snapshot())
     out["view_origin"] = list(app.window.view_origin)
-    out["quad_rects"] = [list(v._v.window_rect()) for v in views]
+    out["quad_rects"] = [list(v.rect) for v in views]
+    # -- one model: of.app.view is an of.View like scene.view()'s, its viewports the window's
+    headless = of.Scene().view(16, 16, layout="quad")
+    out["one_model"] = {"view": type(app.view) is type(headless), "viewport": type(views[1]) is type(headless.viewports[1]),
+                        "layout": app.view.layout, "same_objects": app.view.viewports[2] is views[2],
+                        "size": [app.view.width, app.view.height]}
+    x, y, w, h = views[3].rect
+    hit, local = app.view.pick(x + w / 2, y + h / 2), views[3].pick(w / 2, h / 2)
+    out["one_model"]["pick"] = [None if p is None else p.face for p in (hit, local)]
 
     # -- menus act on the active viewport
     app.window.active_view = 0
@@ -487,7 +495,7 @@ try:
     out["menu_ortho"] = views[0].camera.is_orthographic
     app.test.menu("View/Layout: single")
     out["layout_after_menu"] = app.window.layout
-    out["views_after_single"] = len(app.views)
+    out["views_after_single"] = len(app.view.viewports)
     stale = views[3]
     try:
         stale.snapshot()
@@ -498,7 +506,7 @@ try:
     # -- the object list: rename, hide, group, delete (all logged)
     app.test.object_list_rename(mesh.id, "bunny renamed")
     app.test.object_list_check(mesh.id, "visible", False)
-    out["hidden_image_max"] = int(255 - app.views[0].snapshot()[..., :3].min())
+    out["hidden_image_max"] = int(255 - app.view.viewports[0].snapshot()[..., :3].min())
     app.test.object_list_check(mesh.id, "visible", True)
     app.test.drop_files([DROPPED])
     out["after_drop"] = [o.name for o in scene.objects]
@@ -625,6 +633,14 @@ def test_quad_window_shows_each_viewport(features_run):
         np.testing.assert_array_equal(shown, np.load(tmp / f"quad{i}.npy")[2:-2, 2:-2, :3])
 
 
+def test_the_app_view_is_the_headless_view_model(features_run):
+    _, result, _ = features_run
+    m = result["one_model"]
+    assert m["view"] and m["viewport"] and m["same_objects"] and m["layout"] == "quad"
+    assert m["size"] == [480, 360]
+    assert m["pick"][0] is not None and m["pick"][0] == m["pick"][1]
+
+
 def test_view_menus_act_on_the_active_viewport(features_run):
     _, result, _ = features_run
     assert result["menu_draw_mode"] == "wireframe+smooth"  # the menu adds a mode to the viewport's
@@ -711,7 +727,7 @@ def test_openflipper_app_subcommand_starts_the_app(display, tmp_path, data_dir):
     script = tmp_path / "s.py"
     script.write_text("import json, sys\nimport openflipper as of\n"
                       "json.dump({'objects': [o.name for o in of.app.scene.objects], 'layout': of.app.window.layout,\n"
-                      "           'views': len(of.app.views), 'argv': sys.argv}, open(sys.argv[1], 'w'))\n")
+                      "           'views': len(of.app.view.viewports), 'argv': sys.argv}, open(sys.argv[1], 'w'))\n")
     out = tmp_path / "out.json"
     cmd = [sys.executable, "-m", "openflipper", "app", str(data_dir / "meshes" / "bunny.off"), "--layout", "horizontal",
            "--script", str(script), "--quit", "--", str(out)]
