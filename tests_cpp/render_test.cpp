@@ -9,6 +9,7 @@
 #include "openflipper/render/shader_cache.h"
 #include "openflipper/render/shader_gen.h"
 #include "openflipper/render/sort_key.h"
+#include "openflipper/render/view.h"
 
 using namespace of;
 
@@ -142,4 +143,19 @@ TEST(Renderer, RefusesAGlVersionTheContextCannotRun) {
     log().remove_sink(sink);
     ASSERT_EQ(errors.size(), 1u);
     EXPECT_NE(errors[0].find("needs OpenGL 4.3"), std::string::npos);
+}
+
+TEST(View, NamedFrustumOverlaysAreSetMovedAndRemoved) {
+    Scene scene;
+    View view(scene, 32, 32);
+    Camera cam;
+    cam.look_at({0, 0, 4}, {0, 0, 0}, {0, 1, 0});
+    view.set_frustum("bob:main", cam);
+    view.set_frustum("carol:main", cam, {1, 0, 0, 1});
+    cam.orbit(30, 0);
+    view.set_frustum("bob:main", cam);  // moves bob's, adds nothing
+    EXPECT_EQ(view.overlay_names(), (std::vector<std::string>{"bob:main", "carol:main"}));
+    view.remove_overlay("bob:main");
+    view.remove_overlay("nobody");
+    EXPECT_EQ(view.overlay_names(), (std::vector<std::string>{"carol:main"}));
 }

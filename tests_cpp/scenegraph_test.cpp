@@ -87,3 +87,63 @@ TEST(Nodes, BoundingBoxesPropagateWithTransforms) {
     EXPECT_DOUBLE_EQ(r.max[0], 12);
     EXPECT_DOUBLE_EQ(r.max[2], 2);
 }
+
+namespace {
+struct RecordingSink : GeometrySink {
+    struct Lines {
+        const void* key;
+        uint64_t version;
+        std::vector<float> xyz;
+    };
+    std::vector<Lines> lines_seen;
+    std::vector<RenderObject> added;
+    GpuGeometry geometry(const DataObject&) override { return {}; }
+    GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version) override {
+        lines_seen.push_back({key, version, xyz});
+        GpuGeometry g;
+        g.n_vertices = uint32_t(xyz.size() / 3);
+        return g;
+    }
+    TextureHandle texture(const TextureImage&) override { return {}; }
+    void add(RenderObject ro) override { added.push_back(std::move(ro)); }
+};
+}  // namespace
+
+TEST(Nodes, FrustumHasTwelveEdgesThroughTheCameraCornersAndItsName) {
+    Camera cam;
+    cam.set_viewport(40, 20);
+    cam.look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
+    cam.set_near_far(1, 10);
+    FrustumNode f(cam, {0, 1, 1, 1}, "bob:main");
+    RecordingSink sink;
+    f.emit(sink, TraversalState{}, DrawMode::Smooth);
+    ASSERT_EQ(sink.lines_seen.size(), 1u);
+    const auto& xyz = sink.lines_seen[0].xyz;
+    ASSERT_EQ(xyz.size(), 12u * 2u * 3u);
+    EXPECT_EQ(sink.lines_seen[0].key, &f);  // its own address unless told otherwise
+    ASSERT_EQ(sink.added.size(), 1u);
+    EXPECT_EQ(sink.added[0].count, 24u);
+    EXPECT_EQ(f.name(), "bob:main");
+    // Every corner of the view volume is an end of exactly three edges.
+    for (int i = 0; i < 8; ++i) {
+        Vec3 c = cam.unproject({(i & 1) ? 40.0 : 0.0, (i & 2) ? 20.0 : 0.0, (i & 4) ? 1.0 : 0.0});
+        int ends = 0;
+        for (size_t p = 0; p < xyz.size(); p += 3)
+            if (std::abs(xyz[p] - c[0]) < 1e-4 && std::abs(xyz[p + 1] - c[1]) < 1e-4 && std::abs(xyz[p + 2] - c[2]) < 1e-4) ++ends;
+        EXPECT_EQ(ends, 3) << "corner " << i;
+    }
+    // The far plane's half height is far * tan(fovy / 2).
+    Vec3 top = cam.unproject({20.0, 0.0, 1.0});
+    EXPECT_NEAR(top[1], 10 * std::tan(22.5 * M_PI / 180.0), 1e-6);
+}
+
+TEST(Nodes, LinesMadePerFrameKeepTheirCacheKey) {
+    int owner = 0;
+    LinesNode a(std::vector<float>{0, 0, 0, 1, 1, 1}, {1, 1, 1, 1});
+    a.set_cache_key(&owner, 42);
+    RecordingSink sink;
+    a.emit(sink, TraversalState{}, DrawMode::Smooth);
+    ASSERT_EQ(sink.lines_seen.size(), 1u);
+    EXPECT_EQ(sink.lines_seen[0].key, &owner);
+    EXPECT_EQ(sink.lines_seen[0].version, 42u);
+}

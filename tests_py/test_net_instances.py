@@ -95,6 +95,14 @@ def test_two_instances_connect_encrypted_and_list_each_other(keys, nets):
     assert (pb.name, pb.direction, pb.fingerprint, pb.endpoint) == ("alice", "out", keys["alice"].fingerprint, a.address)
     assert a.address.startswith("tcp://127.0.0.1:")  # loopback unless told otherwise
     assert pa.instance == b.instance and pb.instance == a.instance
+    with pytest.raises(RuntimeError, match="stop it first"):
+        a.scene.network.start(keys=keys["alice"])
+    b.disconnect(a.address)  # says bye: alice drops bob at once
+    pump([a, b], lambda: a.peers == [] and b.peers == [])
+    b.connect(f"alice@{a.address}")
+    pump([a, b], lambda: len(a.peers) == 1 and len(b.peers) == 1)
+    with pytest.raises(ValueError, match="no trusted key is named 'carol'"):
+        b.connect(f"carol@{a.address}")
 
 
 def test_an_untrusted_key_is_refused_before_any_message_is_read(keys, nets, caplog):

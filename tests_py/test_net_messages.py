@@ -155,3 +155,13 @@ def test_cli_keys_makes_a_pair_and_trusts_another(tmp_path):
     assert set(Keys.load(tmp_path / "a").trusted.values()) == {"alice", "bob"}
     again = keys(str(tmp_path / "a"), "--name", "alice")
     assert again.returncode == 1 and "not overwriting" in again.stderr
+
+
+def test_import_openflipper_loads_neither_zmq_nor_dask():
+    import subprocess
+    import sys
+
+    code = ("import sys, openflipper as of; s = of.Scene(); "
+            "assert not {'zmq', 'distributed', 'dask'} & set(sys.modules), sorted(sys.modules)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr[-2000:]

@@ -158,4 +158,4 @@ def as_keys(keys) -> Keys:
         return keys
     if keys is None:
         keys = Path.home() / ".openflipper" / "keys"
-    return Keys.load(keys)
+    return Keys.load(Path(keys).expanduser())

@@ -159,10 +159,6 @@ class Transport:
         self._op(("send", links, frames))
         return seq
 
-    def send_raw(self, links: list[str], frames: list[bytes]) -> None:
-        """Sends frames as they are (tests of what a receiver refuses)."""
-        self._op(("send", links, frames))
-
     def peers(self) -> list[Peer]:
         with self._lock:
             return [p for p in self._peers.values() if p.ready]
@@ -257,7 +253,7 @@ class Transport:
                 s.disable_monitor()
                 monitor.close(linger=0)
         poller.unregister(s)
-        s.close(linger=0)
+        s.close(linger=200)
         with self._lock:
             self._peers.pop(f"out:{endpoint}", None)
 
@@ -395,10 +391,10 @@ class Transport:
         with self._wake_lock:
             for s in (self._wake_tx, self._wake_rx):
                 s.close(linger=0)
-        for s in [*getattr(self, "_dealers", {}).values(), *getattr(self, "_monitors", {})]:
+        for s in getattr(self, "_monitors", {}):
             s.close(linger=0)
-        if self.router is not None:
-            self.router.close(linger=0)
+        for s in [*getattr(self, "_dealers", {}).values(), *([self.router] if self.router is not None else [])]:
+            s.close(linger=200)  # ms: time for the last bye to leave
         self._auth.stop()
         self.ctx.destroy(linger=0)
 
