@@ -39,21 +39,16 @@ void bind_point_cloud(py::module_& m) {
             [](PointCloudSelection& s) {
                 auto& o = alive(*s.obj);
                 o.selection.resize(o.size());
-                return bool_view(o.selection.data(), py::ssize_t(o.size()), py::cast(s.obj));
+                return bool_view(o.selection.data(), py::ssize_t(o.size()), watched_owner(s.obj, "selection.vertices", s.obj));
             },
             [](PointCloudSelection& s, py::array values) {
                 auto& o = alive(*s.obj);
                 py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
                 if (b.ndim() != 1 || size_t(b.shape(0)) != o.size())
                     throw py::value_error("vertex mask must have shape (" + std::to_string(o.size()) + ",)");
-                o.selection.assign(b.data(), b.data() + o.size());
-                std::string idx;
-                for (size_t i = 0; i < o.size(); ++i)
-                    if (o.selection[i]) idx += (idx.empty() ? "" : ", ") + std::to_string(i);
-                log_line(o, object_expr(o) + ".selection.vertices = of._mask(" + std::to_string(o.size()) + ", [" + idx + "])");
-                if (o.scene()) o.scene()->updated(o.id(), UpdateType::Selection);
+                set_array(o, "selection.vertices", to_array(b));  // recorded as the mask itself (encoded compactly)
             },
-            "Writable (n,) bool view of the vertex (point) selection; assigning a mask is logged.");
+            "Writable (n,) bool view of the vertex (point) selection; writes through it and assigned masks are recorded.");
     py::class_<PC, DataObject, std::shared_ptr<PC>>(m, "PointCloud", "Points with optional normals, colors and radii.")
         .def(py::init<>())
         .def_static(
@@ -77,30 +72,31 @@ void bind_point_cloud(py::module_& m) {
         .def_property_readonly("n_vertices", [](PC& o) { return alive(o).size(); }, "Number of vertices (points).")
         .def_property_readonly("points", [](std::shared_ptr<PC> s) {
             auto& o = alive(*s);
-            return view(o.positions.data(), {py::ssize_t(o.size()), 3}, py::cast(s));
+            return view(o.positions.data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "points", s));
         }, "Writable (n, 3) float64 view (no copy).")
         .def_property_readonly("normals", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_normals()) return py::none();
-            return view(o.normals.data(), {py::ssize_t(o.size()), 3}, py::cast(s));
+            return view(o.normals.data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "normals", s));
         }, "Writable (n, 3) view or None.")
         .def_property_readonly("colors", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_colors()) return py::none();
-            return view(o.colors.data(), {py::ssize_t(o.size()), 4}, py::cast(s));
+            return view(o.colors.data(), {py::ssize_t(o.size()), 4}, watched_owner(s, "colors", s));
         }, "Writable (n, 4) float32 RGBA view or None.")
         .def_property_readonly("radii", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_radii()) return py::none();
-            return view(o.radii.data(), {py::ssize_t(o.size())}, py::cast(s));
+            return view(o.radii.data(), {py::ssize_t(o.size())}, watched_owner(s, "radii", s));
         }, "Writable (n,) float32 view or None.")
         .def_property_readonly("selection", [](std::shared_ptr<PC> self) { alive(*self); return PointCloudSelection{self}; },
                                "The vertex selection mask (pc.selection.vertices), as meshes have theirs.")
         .def("set_points", [](PC& o, py::array P) {
             alive(o);
-            assign_rows(o.positions, P, o.size(), 3, {3}, "points");
-            if (o.scene()) o.scene()->updated(o.id(), UpdateType::Geometry);
-        }, py::arg("points"), "Copies (n, 3) positions in.")
+            PointBuffer p;
+            assign_rows(p, P, o.size(), 3, {3}, "points");
+            set_array(o, "points", NdArray::copy_of(p.data(), {int64_t(o.size()), 3}));
+        }, py::arg("points"), "Copies (n, 3) positions in (recorded).")
         .def("info", [](PC& o) {
             alive(o);
             py::dict d;

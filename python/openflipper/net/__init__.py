@@ -7,7 +7,8 @@
 
 Modules: keys (key pairs, trust file), messages (the wire format and its
 limits), transport (sockets and peers on an I/O thread), network (roles,
-filters, process_events), view_sync, discovery, stable_ids.
+filters, process_events), commands (recorded commands to and from peers),
+view_sync, discovery, stable_ids.
 """
 from __future__ import annotations
 

@@ -26,6 +26,7 @@ import uuid
 from dataclasses import dataclass
 from typing import Iterable
 
+from .commands import CommandSync, command_kind
 from .discovery import BEACON_ADDRESS, BEACON_PORT, Discovery, Heard, beacon_bytes
 from .filters import Filter, FilterRules, Patterns
 from .keys import Keys, as_keys
@@ -72,6 +73,7 @@ class Network:
         self.filters = FilterRules()
         self.shared_views: list[SharedView] = []
         self.dropped: dict[str, int] = {}  # message kinds not taken (role or filter), by kind
+        self.refused: dict[str, int] = {}  # peers' commands this instance's replay refused, by op
         self._inbox: queue.SimpleQueue = queue.SimpleQueue()
         self._clock = time.monotonic
         connect = list(connect or ())
@@ -82,6 +84,7 @@ class Network:
                                    hello=self._hello, deliver=lambda p, m: self._inbox.put((p, m)),
                                    max_message_bytes=max_message_bytes, heartbeat_s=heartbeat_s, timeout_s=timeout_s)
         self.discovery: Discovery | None = None
+        self.commands = CommandSync(self)
         try:
             for target in connect:
                 self.connect(target)
@@ -90,6 +93,7 @@ class Network:
                 self.discovery = Discovery(port=beacon_port, address=address, interval_s=beacon_interval_s,
                                            announce=self._beacon(), own_instance=self.instance)
         except BaseException:
+            self.commands.close()
             self.transport.stop()
             raise
         log(logging.INFO, f"instance {self.name} ({self.keys.fingerprint}) started as {role}"
@@ -184,17 +188,18 @@ class Network:
         return self.peers
 
     # -- messages --------------------------------------------------------------
-    def send(self, kind: str, body: dict, blobs: list[bytes] | None = None) -> int:
+    def send(self, kind: str, body: dict, blobs: list[bytes] | None = None, filter_kind: str | None = None) -> int:
         """Sends a message to every peer whose filter lets it through; returns the peers reached.
 
-        A client sends no scene messages (control messages excepted)."""
+        Filters match filter_kind (default: kind). A client sends no scene messages (control
+        messages excepted)."""
         if kind not in VALIDATORS:
             raise ValueError(f"unknown message kind {kind!r} (known: {', '.join(sorted(VALIDATORS))})")
         if self._role == "client" and kind not in CONTROL_KINDS:
             return 0
         targets: dict[str, str] = {}
         for p in sorted(self.transport.peers(), key=lambda p: p.direction != "out"):
-            if p.instance not in targets and self._filter_of(p).sends(kind):
+            if p.instance not in targets and self._filter_of(p).sends(filter_kind or kind):
                 targets[p.instance] = p.link
         if targets:
             self.transport.send(list(targets.values()), kind, body, blobs)
@@ -229,12 +234,20 @@ class Network:
             return 0
         if msg.kind == "hello":
             return 0
-        if self._role == "server" or not self._filter_of(peer).takes(msg.kind):
-            self.dropped[msg.kind] = self.dropped.get(msg.kind, 0) + 1
+        kind, command = msg.kind, None
+        if msg.kind == "command":
+            command = self.commands.parse(peer, msg)
+            if command is None:
+                return 0
+            kind = command_kind(command.op, command.label)
+        if self._role == "server" or not self._filter_of(peer).takes(kind):
+            self.dropped[kind] = self.dropped.get(kind, 0) + 1
             return 0
         if msg.kind == "view":
             for shared in self.shared_views:
                 shared.receive(peer, msg.body)
+        elif msg.kind == "command":
+            return int(self.commands.apply(peer, command, msg.body))
         return 1
 
     # -- views -----------------------------------------------------------------
@@ -275,6 +288,7 @@ class Network:
             return
         if self.discovery is not None:
             self.discovery.stop()
+        self.commands.close()
         self.transport.stop()
         self.transport = None
         for shared in self.shared_views:

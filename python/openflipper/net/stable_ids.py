@@ -23,7 +23,10 @@ class StableIds:
 
     def of(self, obj) -> str:
         """The stable id of obj (made here on first use when obj came from no message)."""
-        oid = self._scene._check_mine(obj).id
+        return self.of_id(self._scene._check_mine(obj).id)
+
+    def of_id(self, oid: int) -> str:
+        """The stable id of this scene's object oid (also once it is removed: a removal names it)."""
         sid = self._by_local.get(oid)
         if sid is None:
             sid = f"{self.prefix}:{oid}"
