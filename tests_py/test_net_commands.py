@@ -61,11 +61,11 @@ def test_filters_by_command_kind(nets, keys):
     a.scene.plugins.smoother.smooth(mesh, iterations=2)
     mesh.visible = False                              # a set, also dropped
     a.filter("*", send="command.update")
-    mesh.target = True                                # not sent at all
+    mesh.name = "not sent"                            # not sent at all
     mesh.update(of.Update.GEOMETRY)
     pump([a, b], lambda: b.dropped.get("command.set", 0) == 2 and b.scene.commands()[-1].op == "update")
     copy = b.scene.objects[0]
-    assert copy.name != "not taken" and copy.visible and not copy.target
+    assert copy.name == "" and copy.visible
     assert b.dropped == {"command.set": 2, "command.algorithm.smoother.smooth": 1}
     assert not np.array_equal(copy.points, mesh.points)   # the smoothing stayed on a
 
