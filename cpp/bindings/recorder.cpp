@@ -89,6 +89,8 @@ void bind_recorder(py::module_& m) {
                 r.run(c);
             },
             py::arg("command"))
+        .def("bind", &Replayer::bind, py::arg("recorded"), py::arg("local"),
+             "Lets the commands name `local`, an object of this scene, as `recorded`.")
         .def_property_readonly("mapping", &Replayer::mapping, "{recorded id: this scene's id} of the objects the replay created.");
 
     py::class_<UnrecordedScope>(m, "_UnrecordedScope", "Changes made inside it are not recorded; use Scene._unrecorded().")

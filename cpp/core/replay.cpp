@@ -51,6 +51,11 @@ ObjectId Replayer::map(ObjectId recorded) const {
     return it->second;
 }
 
+void Replayer::bind(ObjectId recorded, ObjectId local) {
+    if (!scene_.contains(local)) throw InvalidInput("replay: this scene holds no object " + std::to_string(local) + " to pair with");
+    ids_[recorded] = local;
+}
+
 Value Replayer::mapped(const Value& v) const {
     if (auto* r = std::get_if<ObjectRef>(&v)) return ObjectRef{map(r->id)};
     return v;
