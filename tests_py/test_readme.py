@@ -40,7 +40,7 @@ assert "stats" in of.plugins and scene.plugins.stats.vertex_count(mesh) == mesh.
 print("README-CHECK", json.dumps({"vertices": mesh.n_vertices, "faces": mesh.n_faces,
                                   "saved": __import__("os").path.getsize("bunny.ply") > 0,
                                   "walk": of.Scene().load("walk.bvh").animations["take"].n_frames,
-                                  "retargeted": "walk" in other.animations and abs(skel.frame - 2748.01) < 0.01,
+                                  "retargeted": "walk" in other_skel.animations and abs(skel.frame - 2748.01) < 0.01,
                                   "undo": scene.undo_count(mesh)}))
 """
     script = tmp_path / "readme_session.py"
