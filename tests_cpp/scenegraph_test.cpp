@@ -73,6 +73,20 @@ TEST(DrawMode, ParseAndList) {
     }
 }
 
+TEST(DrawMode, TypesRegisterTheirOwnModes) {
+    const DrawMode a = register_draw_mode("test_mode_a");
+    const DrawMode b = register_draw_mode("test_mode_b");
+    EXPECT_EQ(register_draw_mode("test_mode_a"), a);  // the same bit for the same name
+    EXPECT_NE(a, b);
+    for (const std::string& name : builtin_draw_mode_names()) EXPECT_FALSE(has(parse_draw_mode(name), a | b)) << name;
+    EXPECT_EQ(parse_draw_mode("flat+test_mode_b"), DrawMode::Flat | b);
+    EXPECT_EQ(draw_mode_to_string(a | DrawMode::Points), "points+test_mode_a");
+    const auto names = draw_mode_names();
+    EXPECT_EQ(names.size(), builtin_draw_mode_names().size() + 2);
+    EXPECT_THROW(register_draw_mode("a+b"), std::invalid_argument);
+    EXPECT_THROW(register_draw_mode(""), std::invalid_argument);
+}
+
 TEST(Nodes, BoundingBoxesPropagateWithTransforms) {
     BaseNode root;
     auto& t = root.add_child<TransformNode>(Mat4{2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 10, 0, 0, 1});

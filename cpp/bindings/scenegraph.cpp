@@ -52,6 +52,9 @@ void bind_scenegraph(py::module_& m) {
         .def_property_readonly("height", &Camera::height)
         .def_property_readonly("is_orthographic", [](const Camera& c) { return c.projection() == Camera::Projection::Orthographic; });
     m.def("draw_mode_names", &draw_mode_names, "The valid draw mode names (combine with '+').");
+    m.def(
+        "register_draw_mode", [](const std::string& name) { return uint32_t(register_draw_mode(name)); }, py::arg("name"),
+        "Registers a type's own draw mode name (its bit; the same for the same name).");
 }
 
 }  // namespace of::py_bind

@@ -68,7 +68,8 @@ GpuGeometry GpuCache::geometry(const DataObject& obj) {
     if (!slot) slot = std::make_unique<Entry>();
     Entry& e = *slot;
     uint64_t topo = obj.version(UpdateType::Topology), geom = obj.version(UpdateType::Geometry) + obj.version(UpdateType::Normals),
-             sel = obj.version(UpdateType::Selection), col = obj.version(UpdateType::Color);
+             sel = obj.version(UpdateType::Selection),
+             col = obj.version(UpdateType::Color) + obj.version(UpdateType::Visibility);
     bool t = topo != e.topo || e.id != obj.id(), gm = t || geom != e.geom, s = t || sel != e.sel, c = t || col != e.color;
     e.last_bytes = 0;
     if (!(t || gm || s || c)) return e.g;

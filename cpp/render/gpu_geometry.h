@@ -7,7 +7,8 @@
 //   topology  -> everything (index buffers, primitive order)
 //   geometry  -> positions and normals (geometry or normals versions)
 //   selection -> what shows the selection
-//   color     -> colors
+//   color     -> colors (also after a visibility change: what an object shows of
+//                itself, such as a volume mesh's cut, may go with it)
 // A builder may widen the set (a mesh with texture seams rebuilds
 // everything when its geometry changes).
 #include <cstdint>

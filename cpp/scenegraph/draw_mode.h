@@ -1,6 +1,8 @@
 #pragma once
 // Draw modes: a bitmask a node draws itself for (classical interface) and
 // a view asks for. Names are "points", "wireframe", ... joined by '+'.
+// A type may register modes of its own ("cells_shrunk"): they take the
+// free bits above the built-in ones and parse like them.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,7 +25,12 @@ enum class DrawMode : uint32_t {
 constexpr DrawMode operator|(DrawMode a, DrawMode b) { return DrawMode(uint32_t(a) | uint32_t(b)); }
 constexpr bool has(DrawMode set, DrawMode m) { return (uint32_t(set) & uint32_t(m)) != 0; }
 
-const std::vector<std::string>& draw_mode_names();       // the single-mode names
+std::vector<std::string> draw_mode_names();              // the single-mode names, registered ones last
+const std::vector<std::string>& builtin_draw_mode_names();  // the single-mode names of the built-in modes
+// The mode named `name`, registered on first use (the same bit for the same
+// name); throws InvalidInput for a name with '+' or an empty one, and when
+// the free bits are used up.
+DrawMode register_draw_mode(const std::string& name);
 DrawMode parse_draw_mode(const std::string& text);       // "smooth+wireframe"; throws InvalidInput listing valid names
 std::string draw_mode_to_string(DrawMode m);
 

@@ -4,6 +4,7 @@
 // Two ways to draw: the classical draw(sink, modes) of every node, and the
 // advanced emit(sink, state, modes) producing RenderObjects for sorting.
 // Both go through a GeometrySink the renderer implements (GPU buffers).
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +17,11 @@
 namespace of {
 
 // GPU geometry of one object, built and cached by the renderer.
+// A range [first, first + count) of an index buffer.
+struct IndexRange {
+    uint32_t first = 0, count = 0;
+};
+
 struct GpuGeometry {
     BufferHandle positions, normals, colors;  // float3, float3, ubyte4
     BufferHandle texcoords;                   // float2 per vertex (when the mesh has them)
@@ -24,6 +30,8 @@ struct GpuGeometry {
     BufferHandle face_selection;              // per triangle selection byte (4 per uint32)
     uint32_t n_vertices = 0, n_triangle_indices = 0, n_edge_indices = 0;
     bool has_vertex_colors = false, has_face_colors = false, has_selection = false, has_texcoords = false;
+    // Named parts of the index buffers that a type's builder lays out and its node draws ("surface", "shrunk").
+    std::map<std::string, IndexRange> triangle_ranges, edge_ranges;
 };
 
 // What nodes emit into; the renderer implements it.

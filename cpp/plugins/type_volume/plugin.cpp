@@ -1,10 +1,13 @@
 // type_volume: registers the volume mesh types VolumeMesh (polyhedral),
 // TetrahedralMesh and HexahedralMesh with their hooks (create, info,
-// encode/decode, writable arrays, draw modes). Interfaces: Type. Batch: yes.
+// encode/decode, writable arrays, draw modes, scene-graph node, GPU
+// geometry, selector). Interfaces: Type. Batch: yes.
 #include "openflipper/core/errors.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/types/volume/volume_encode.h"
 #include "openflipper/types/volume/volume_info.h"
+#include "volume_render.h"
+#include "volume_selector.h"
 
 namespace {
 
@@ -29,7 +32,12 @@ TypeInfo volume_type(const char* name, const char* description) {
     t.hooks.decode = [](const EncodedObject& e) { return volume::decode_volume_mesh(e); };
     t.hooks.arrays = [](DataObject& o) { return volume::volume_array_slots(volume_of(o)); };
     t.hooks.assign_array = [](DataObject& o, const std::string& n, const NdArray& a) { volume::assign_volume_array(volume_of(o), n, a); };
-    t.hooks.draw_modes = {"points", "wireframe", "hidden_line", "flat", "smooth", "cells_shrunk", "cells_colored", "cut"};
+    volume::cells_shrunk_mode();  // registers the type's own draw modes before they are named
+    volume::cells_colored_mode();
+    t.hooks.draw_modes = {"flat", "smooth", "wireframe", "hidden_line", "points", "cells_shrunk", "cells_colored"};
+    t.hooks.node = volume::volume_node_factory();
+    t.hooks.gpu = volume::volume_gpu();
+    t.hooks.selector = volume::volume_selector();
     return t;
 }
 
