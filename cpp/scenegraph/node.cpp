@@ -172,8 +172,10 @@ NodeMaker node_maker(const std::string& type) {
         return {};
     }
     TypeHooks hooks = TypeRegistry::instance().get(type).hooks;
-    if (!hooks.node)
+    if (!hooks.node) {  // its draw modes are not parsed: a type not drawn may name modes no one registered
         warn_once("node " + type, "objects of type " + type + " are not drawn: the type has no scene-graph node (TypeHooks::node)");
+        return {};
+    }
     return {hooks.node, TypeDrawModes::parse(hooks.draw_modes)};
 }
 
