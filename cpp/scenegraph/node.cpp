@@ -172,7 +172,7 @@ NodeMaker node_maker(const std::string& type) {
         return {};
     }
     TypeHooks hooks = TypeRegistry::instance().get(type).hooks;
-    if (!hooks.node) {  // its draw modes are not parsed: a type not drawn may name modes no one registered
+    if (!hooks.node) {  // not drawn, so its draw modes (which may name modes of its own) are not parsed either
         warn_once("node " + type, "objects of type " + type + " are not drawn: the type has no scene-graph node (TypeHooks::node)");
         return {};
     }
