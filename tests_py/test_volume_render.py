@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import openflipper as of
+from test_python_type import project  # window coordinates from the view's matrices (numpy)
 
 W, H = 160, 120
 BG = 255
@@ -25,12 +26,12 @@ def hex_grid(n: int, offset=(0.0, 0.0, 0.0)):
     return points, np.array(cells)
 
 
-def project(view, points):
-    """Window coordinates (x right, y down, pixel centers at +0.5) from the view's matrices."""
-    P = np.asarray(view.projection_matrix) @ np.asarray(view.view_matrix)
-    h = np.c_[points, np.ones(len(points))] @ P.T
-    ndc = h[:, :3] / h[:, 3:4]
-    return np.stack([(ndc[:, 0] + 1) * 0.5 * view.width, (1 - ndc[:, 1]) * 0.5 * view.height], axis=1)
+def ortho_view(scene, eye, center=(0.5, 0.5, 0.5), up=(0, 1, 0), mode="flat"):
+    view = scene.view(W, H)
+    view.camera.look_at(eye, center, up)
+    view.camera.orthographic()
+    view.draw_mode = mode
+    return view
 
 
 def rasterize(view, points, triangles):
@@ -63,11 +64,7 @@ def lit(img):
 def grid(scene):
     points, cells = hex_grid(2)
     vm = scene.add(of.HexahedralMesh.from_arrays(points, cells))
-    view = scene.view(W, H)
-    view.camera.look_at((0.5, 0.5, 5), (0.5, 0.5, 0.5), (0, 1, 0))
-    view.camera.orthographic()
-    view.draw_mode = "flat"
-    return scene, vm, view
+    return scene, vm, ortho_view(scene, (0.5, 0.5, 5))
 
 
 def test_the_type_draws_and_selects_through_its_hooks(grid):
@@ -132,10 +129,7 @@ def test_shrunk_cells_are_scaled_about_their_centroids(grid):
 def test_a_cut_removes_cells_in_front_and_shows_the_cut_ones(scene):
     points, cells = hex_grid(4)
     vm = scene.add(of.HexahedralMesh.from_arrays(points, cells))
-    view = scene.view(W, H)
-    view.camera.look_at((0.5, 0.5, 5), (0.5, 0.5, 0.5), (0, 1, 0))
-    view.camera.orthographic()
-    view.draw_mode = "flat"
+    view = ortho_view(scene, (0.5, 0.5, 5))
     before = lit(view.snapshot())
     counts = scene.plugins.volume.cut(vm, plane=((0.4, 0, 0), (1, 0, 0)))
     assert counts == {"kept": 16, "cut": 16, "removed": 32}
@@ -187,11 +181,7 @@ def test_selected_cells_show_in_the_selection_color(grid):
 def oblique(scene):
     points, cells = hex_grid(3)
     vm = scene.add(of.HexahedralMesh.from_arrays(points, cells))
-    view = scene.view(W, H)
-    view.camera.look_at((3.5, 4.5, 5.5), (0.5, 0.5, 0.5), (0, 0, 1))
-    view.camera.orthographic()
-    view.draw_mode = "flat"
-    return scene, vm, view
+    return scene, vm, ortho_view(scene, (3.5, 4.5, 5.5), up=(0, 0, 1))
 
 
 def representatives(vm, primitive):
@@ -239,13 +229,6 @@ def test_surface_lasso_selects_the_vertices_and_cells_facing_the_eye(oblique):
     assert np.array_equal(np.asarray(cells), np.flatnonzero(np.any(ijk == 2, axis=1)))
 
 
-def top_view(scene, vm):
-    view = scene.view(W, H)
-    view.camera.look_at((0.5, 0.5, 5), (0.5, 0.5, 0.5), (0, 1, 0))
-    view.camera.orthographic()
-    return view
-
-
 def test_toggle_picks_the_face_and_cell_under_the_click_and_a_second_toggle_clears_them(grid):
     scene, vm, view = grid
     top = np.array([[0.75, 0.25, 1.0]])  # over cell 5 (i = 1, j = 0, k = 1)
@@ -274,8 +257,7 @@ def test_component_selects_the_cells_connected_to_the_hit_one(scene):
     a, ca = hex_grid(2)
     b, cb = hex_grid(1, offset=(2.0, 0.0, 0.0))
     vm = scene.add(of.HexahedralMesh.from_arrays(np.concatenate([a, b]), np.concatenate([ca, cb + len(a)])))
-    view = top_view(scene, vm)
-    view.camera.look_at((1.5, 0.5, 5), (1.5, 0.5, 0.5), (0, 1, 0))
+    view = ortho_view(scene, (1.5, 0.5, 5), center=(1.5, 0.5, 0.5))
     got = scene.select(vm, "component", "cell", view=view, point=tuple(project(view, np.array([[2.5, 0.5, 1.0]]))[0]))
     assert np.asarray(got).tolist() == [8]
     got = scene.select(vm, "component", "vertex", view=view, point=tuple(project(view, np.array([[0.2, 0.5, 1.0]]))[0]))
