@@ -82,6 +82,9 @@ void bind_scenegraph(py::module_& m) {
     }, py::arg("lower_left"), py::arg("lower_right"), py::arg("upper_left"), py::arg("eye"), py::arg("near"), py::arg("far"),
        "The frustum through the screen's corners for the eye, OpenGL clip conventions.");
     m.def("draw_mode_names", &draw_mode_names, "The valid draw mode names (combine with '+').");
+    m.def(
+        "register_draw_mode", [](const std::string& name) { return uint32_t(register_draw_mode(name)); }, py::arg("name"),
+        "Registers a type's own draw mode name (its bit; the same for the same name).");
 }
 
 }  // namespace of::py_bind
