@@ -240,7 +240,7 @@ void closest_points(const BSplineCurve& c, std::span<const double> queries, doub
     Prepared prep(c);
     const Kernel& k = prep.k;
     const bool rational = c.rational();
-    auto [a, b] = k.dom;
+    const double a = k.dom.first, b = k.dom.second;  // not a structured binding: clang 14 cannot capture one
     // Start values: samples spread over every non-empty span.
     std::vector<double> st, sp;
     const int per_span = std::max(8, 4 * (c.degree + 1));

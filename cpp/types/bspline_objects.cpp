@@ -62,7 +62,8 @@ void BSplineCurveObject::fit_selection() {
         selection_ = std::move(fresh);
     }
     if (!curve_->knots.empty()) {
-        auto [a, b] = curve_->domain();
+        const auto domain = curve_->domain();
+        const double a = domain.first, b = domain.second;  // a lambda captures them (clang 14: not a structured binding)
         std::erase_if(selection_->parameters, [&](double t) { return t < a || t > b; });
     }
 }
