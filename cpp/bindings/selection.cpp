@@ -74,6 +74,13 @@ std::string function_for(const std::string& mode, const std::string& primitive) 
     return mode + "_elements";
 }
 
+// The function applying a value primitive's selection (Selector::value_function), if primitive is one.
+std::optional<sel::Selector::ValueFunction> value_function(const DataObject& obj, const std::string& primitive) {
+    auto& reg = sel::SelectorRegistry::instance();
+    if (!reg.has(obj.type_name())) return std::nullopt;
+    return reg.get(obj.type_name())->value_function(primitive);
+}
+
 }  // namespace
 
 void bind_selection(py::module_& m) {
@@ -98,12 +105,20 @@ void bind_selection(py::module_& m) {
             alive(obj);
             auto v = make_view(view, proj, width, height);
             sel::SelectionRequest r = make_request(metaphor, primitive, v, polygon, point, radius, max_angle);
+            if (value_function(obj, primitive)) {
+                NdArray values;
+                {
+                    py::gil_scoped_release release;
+                    values = sel::compute_values(obj, r);
+                }
+                return py::array(from_array(values));
+            }
             std::vector<int64_t> idx;
             {
                 py::gil_scoped_release release;
                 idx = sel::compute_selection(obj, r);
             }
-            return py::array_t<int64_t>(py::ssize_t(idx.size()), idx.data());
+            return py::array(py::array_t<int64_t>(py::ssize_t(idx.size()), idx.data()));
         },
         py::arg("obj"), py::arg("metaphor"), py::arg("primitive"), py::arg("view_matrix"), py::arg("projection_matrix"),
         py::arg("width"), py::arg("height"), py::arg("polygon") = py::none(), py::arg("point") = py::none(),
@@ -120,6 +135,14 @@ void bind_selection(py::module_& m) {
             auto v = make_view(view, proj, width, height);
             sel::SelectionRequest r = make_request(metaphor, primitive, v, polygon, point, radius, max_angle);
             NdArray chosen;
+            if (auto vf = value_function(obj, primitive)) {  // recorded as the type's function, with the values
+                py::gil_scoped_release release;
+                chosen = sel::compute_values(obj, r);
+                if (chosen.size() != 0)
+                    FunctionRegistry::instance().call(scene, vf->plugin, vf->function, {},
+                                                      Args{{"obj", ObjectRef{obj.id()}}, {"values", chosen}, {"mode", mode}});
+                return from_array(chosen);
+            }
             {
                 py::gil_scoped_release release;
                 std::vector<int64_t> idx = sel::compute_selection(obj, r);
@@ -136,7 +159,7 @@ void bind_selection(py::module_& m) {
         py::arg("projection_matrix"), py::arg("width"), py::arg("height"), py::arg("polygon") = py::none(),
         py::arg("point") = py::none(), py::arg("radius") = py::none(), py::arg("max_angle") = py::none(),
         "Computes a metaphor's indices and applies them with the selection plug-in's <mode>_<primitives> function "
-        "(<mode>_elements for other types' primitives) "
+        "(<mode>_elements for other types' primitives; a value primitive's own function with the values) "
         "(recorded); returns the indices (read-only int64).");
 
     m.def(

@@ -45,6 +45,11 @@ std::unique_ptr<DataObject> Selector::extract(const DataObject& obj, const std::
     return nullptr;
 }
 
+NdArray Selector::select_values(DataObject& obj, const SelectionRequest& r) const {
+    unsupported(obj, "values of " + r.primitive + " selections");
+    return {};
+}
+
 SelectorRegistry& SelectorRegistry::instance() {
     static SelectorRegistry r;  // stateless: the slots live in the TypeRegistry
     return r;
@@ -83,7 +88,9 @@ void check_primitive(const Selector& s, const DataObject& obj, const std::string
         throw InvalidInput(obj.type_name() + " has no primitive type '" + primitive + "' (has: " + join(prims) + ")");
 }
 
-std::vector<int64_t> compute_selection(DataObject& obj, const SelectionRequest& r) {
+namespace {
+// The selector of obj's type, once the request is valid for it.
+std::shared_ptr<const Selector> checked_selector(DataObject& obj, const SelectionRequest& r) {
     auto s = SelectorRegistry::instance().get(obj.type_name());
     check_primitive(*s, obj, r.primitive);
     auto ms = s->metaphors(r.primitive);
@@ -105,7 +112,22 @@ std::vector<int64_t> compute_selection(DataObject& obj, const SelectionRequest& 
         throw InvalidInput("metaphor 'sphere' needs a finite radius >= 0");
     if (r.metaphor == "flood_fill" && r.max_angle && !(*r.max_angle >= 0 && *r.max_angle <= 180))
         throw InvalidInput("max_angle must be in [0, 180] degrees");
+    return s;
+}
+}  // namespace
+
+std::vector<int64_t> compute_selection(DataObject& obj, const SelectionRequest& r) {
+    auto s = checked_selector(obj, r);
+    if (s->value_function(r.primitive))
+        throw InvalidInput(obj.type_name() + " " + r.primitive + " selections are values, not indices (use compute_values)");
     return s->select(obj, r);
+}
+
+NdArray compute_values(DataObject& obj, const SelectionRequest& r) {
+    auto s = checked_selector(obj, r);
+    if (!s->value_function(r.primitive))
+        throw InvalidInput(obj.type_name() + " " + r.primitive + " selections are indices, not values");
+    return s->select_values(obj, r);
 }
 
 size_t apply_selection(DataObject& obj, const std::string& primitive, std::span<const int64_t> indices, Mode mode) {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "openflipper/core/array.h"
 #include "openflipper/core/data_object.h"
 #include "openflipper/selection/view_math.h"
 
@@ -66,6 +67,18 @@ public:
     // The selection mask of a primitive (one byte per element, 0/1).
     virtual std::span<uint8_t> mask(DataObject& obj, const std::string& primitive) const = 0;
 
+    // A primitive whose selection is a list of values the metaphors compute,
+    // not a mask over existing elements (the parameters of points picked on
+    // a curve): the registered function (plug-in, name) that applies them,
+    // called with obj, values (what select_values returns) and mode; none
+    // for mask primitives.
+    struct ValueFunction {
+        std::string plugin, function;
+    };
+    virtual std::optional<ValueFunction> value_function(const std::string&) const { return std::nullopt; }
+    // The values a metaphor chooses for such a primitive (float64 rows); the base validated the request.
+    virtual NdArray select_values(DataObject& obj, const SelectionRequest& r) const;
+
     // Operations; each changes masks (or data) and returns what changed.
     virtual void grow(DataObject& obj, const std::string& primitive) const;
     virtual void shrink(DataObject& obj, const std::string& primitive) const;
@@ -95,6 +108,8 @@ void check_primitive(const Selector& s, const DataObject& obj, const std::string
 // Validates the request (metaphor supported for the primitive, view size,
 // polygon, parameters) and returns the chosen indices. Changes nothing.
 std::vector<int64_t> compute_selection(DataObject& obj, const SelectionRequest& r);
+// The same for a value primitive (Selector::value_function): the values chosen.
+NdArray compute_values(DataObject& obj, const SelectionRequest& r);
 
 // Applies a mode to indices of obj's primitive mask. Checks every index
 // first (IndexOutOfRange naming the bound), so a bad list changes nothing;

@@ -49,7 +49,10 @@ class SelectionMixin:
         normals, default 30). The change is recorded as the explicit
         ``scene.plugins.selection.<mode>_<primitives>(obj, indices)`` call (other types'
         primitives: ``<mode>_elements(obj, primitive, indices)``). Returns the
-        indices (read-only int64).
+        indices (read-only int64). A value primitive (a B-spline's ``point`` and
+        ``parameter``: points on the curve or surface kept as parameters) is
+        applied and recorded through its type's own function
+        (``bspline.select_parameters(obj, values, mode)``) and returns the values.
         Bad input raises ValueError / IndexError and leaves the selection unchanged.
         """
         _plugin_manager.ensure_loaded()

@@ -1,7 +1,8 @@
 // bspline: operations on B-spline curves and surfaces through the function
 // registry (so they are logged and, where they change an object, undoable):
 // knot insertion, refinement, degree elevation, moving a control point,
-// surface to TriangleMesh at a tolerance, least-squares curve fit.
+// surface to TriangleMesh at a tolerance, least-squares curve fit, and
+// the selection of points by parameter (parameter_selection.h).
 // Interfaces: Algorithm. Batch: yes.
 #include <cmath>
 
@@ -10,6 +11,7 @@
 #include "openflipper/core/progress.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/plugins/bspline/curve_fit.h"
+#include "openflipper/plugins/bspline/parameter_selection.h"
 #include "openflipper/types/bspline_edit.h"
 #include "openflipper/types/bspline_objects.h"
 #include "openflipper/types/bspline_tessellate.h"
@@ -228,6 +230,14 @@ void init(PluginContext& ctx) {
                            param("count", ValueType::Int, "number of control points (> degree, <= m)", int64_t(10)).at_least(2),
                            param("result_name", ValueType::String, "name of the new curve", std::string("fit"))},
                           fit_fn));
+    ctx.add_function(spec("select_parameters",
+                          "Selects, deselects or toggles points on a curve or surface by parameter (selection.parameters; "
+                          "curves: (k,) values, surfaces: (k, 2) (u, v) pairs, inside the domain). Returns the count given.",
+                          {required_param("obj", ValueType::Object, "curve or surface"),
+                           required_param("values", ValueType::Array, "parameters: (k,) or (k, 2) float64"),
+                           param("mode", ValueType::String, "select, deselect or toggle", std::string("select"))
+                               .one_of({"select", "deselect", "toggle"})},
+                          bspline_ops::select_parameters));
 }
 
 }  // namespace

@@ -1,1 +1,1 @@
-openflipper_add_plugin(type_primitives SOURCES plugin.cpp LIBS of_types)
+openflipper_add_plugin(type_primitives SOURCES plugin.cpp primitive_drawing.cpp LIBS of_types of_scenegraph of_render)

@@ -1,17 +1,19 @@
 // type_primitives: registers the primitive object types Plane, Sphere,
 // Light, Camera and Coordsys (cpp/types/primitive_objects.h), each with
 // create, info and encode/decode derived from its field table
-// (primitive_fields.h). Interfaces: Type. Batch: yes.
+// (primitive_fields.h), drawn as arrays (primitive_drawing.h) by
+// GeometryNode. Interfaces: Type. Batch: yes.
 #include "openflipper/core/plugin_api.h"
+#include "openflipper/scenegraph/geometry_node.h"
+#include "openflipper/scenegraph/node_factory.h"
 #include "openflipper/types/primitive_fields.h"
+#include "primitive_drawing.h"
 
 namespace {
 
 std::vector<std::string> draw_modes(const std::string& type) {
     if (type == "Plane" || type == "Sphere") return {"smooth", "flat", "wireframe"};
-    if (type == "Camera") return {"frustum"};
-    if (type == "Light") return {"glyph"};
-    return {"axes"};
+    return {"wireframe"};  // a camera's frustum, a light's glyph, a frame's axes
 }
 
 void init(of::PluginContext& ctx) {
@@ -26,6 +28,8 @@ void init(of::PluginContext& ctx) {
         t.hooks.encode = of::encode_primitive;
         t.hooks.decode = of::decode_primitive;
         t.hooks.draw_modes = draw_modes(p.name);
+        t.hooks.node = of::node_factory<of::GeometryNode>();
+        t.hooks.gpu = of::array_gpu(of::primitive_draw_arrays);
         ctx.add_type(std::move(t));
     }
 }
