@@ -136,11 +136,13 @@ void bind_selection(py::module_& m) {
             sel::SelectionRequest r = make_request(metaphor, primitive, v, polygon, point, radius, max_angle);
             NdArray chosen;
             if (auto vf = value_function(obj, primitive)) {  // recorded as the type's function, with the values
-                py::gil_scoped_release release;
-                chosen = sel::compute_values(obj, r);
-                if (chosen.size() != 0)
-                    FunctionRegistry::instance().call(scene, vf->plugin, vf->function, {},
-                                                      Args{{"obj", ObjectRef{obj.id()}}, {"values", chosen}, {"mode", mode}});
+                {
+                    py::gil_scoped_release release;
+                    chosen = sel::compute_values(obj, r);
+                    if (chosen.size() != 0)
+                        FunctionRegistry::instance().call(scene, vf->plugin, vf->function, {},
+                                                          Args{{"obj", ObjectRef{obj.id()}}, {"values", chosen}, {"mode", mode}});
+                }
                 return from_array(chosen);
             }
             {
