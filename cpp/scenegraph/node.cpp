@@ -172,8 +172,10 @@ NodeMaker node_maker(const std::string& type) {
         return {};
     }
     TypeHooks hooks = TypeRegistry::instance().get(type).hooks;
-    if (!hooks.node)
+    if (!hooks.node) {  // not drawn: its draw modes need not name modes the scene graph knows
         warn_once("node " + type, "objects of type " + type + " are not drawn: the type has no scene-graph node (TypeHooks::node)");
+        return {};
+    }
     return {hooks.node, TypeDrawModes::parse(hooks.draw_modes)};
 }
 
