@@ -8,12 +8,7 @@ void GeometryNode::emit_object(GeometrySink& sink, const TraversalState& st, Dra
     const bool faces = g.n_triangle_indices != 0 &&
                        (has(modes, DrawMode::Flat) || has(modes, DrawMode::Smooth) || has(modes, DrawMode::VertexColors));
     if (faces) {
-        RenderObject ro = render_object("faces", st);
-        ro.primitive = Primitive::Triangles;
-        ro.attribs = {{0, g.positions, 3, false}, {1, g.normals, 3, false}};
-        ro.index_buffer = g.triangles;
-        ro.count = g.n_triangle_indices;
-        ro.shader.shading = has(modes, DrawMode::Flat) ? "flat" : "blinn_phong";
+        RenderObject ro = faces_object(g, st, has(modes, DrawMode::Flat));
         if (g.has_vertex_colors) {
             ro.attribs.push_back({2, g.colors, 4, true});
             ro.shader.vertex_colors = true;

@@ -100,6 +100,16 @@ RenderObject ObjectNode::points_object(const GpuGeometry& g, const TraversalStat
     return ro;
 }
 
+RenderObject ObjectNode::faces_object(const GpuGeometry& g, const TraversalState& st, bool flat) const {
+    RenderObject ro = render_object("faces", st);
+    ro.primitive = Primitive::Triangles;
+    ro.attribs = {{0, g.positions, 3, false}, {1, g.normals, 3, false}};
+    ro.index_buffer = g.triangles;
+    ro.count = g.n_triangle_indices;
+    ro.shader.shading = flat ? "flat" : "blinn_phong";
+    return ro;
+}
+
 RenderObject ObjectNode::edges_object(const GpuGeometry& g, const TraversalState& st) const {
     RenderObject ro = render_object("edges", st, false);
     ro.primitive = Primitive::Lines;

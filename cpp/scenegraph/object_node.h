@@ -40,6 +40,8 @@ protected:
     RenderObject render_object(const std::string& part, const TraversalState& st, bool with_id = true) const;
     // g's vertices as round unlit points ("<name>:points"), in their colors when `colors` and g has them.
     RenderObject points_object(const GpuGeometry& g, const TraversalState& st, bool colors) const;
+    // g's triangles lit ("<name>:faces"): flat shading, or Blinn-Phong with the vertex normals.
+    RenderObject faces_object(const GpuGeometry& g, const TraversalState& st, bool flat) const;
     // g's edge index buffer as unlit lines ("<name>:edges", no object id), over the faces (drawn after them, depth <=).
     RenderObject edges_object(const GpuGeometry& g, const TraversalState& st) const;
 

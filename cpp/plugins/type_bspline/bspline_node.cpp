@@ -42,15 +42,7 @@ void BSplineNode::emit_object(GeometrySink& sink, const TraversalState& st, Draw
     if (g.n_vertices == 0) return;
     const bspline_draw::Counts n = bspline_draw::counts(object());
     const bool faces = g.n_triangle_indices != 0 && (has(modes, DrawMode::Flat) || has(modes, DrawMode::Smooth));
-    if (faces) {
-        RenderObject ro = render_object("faces", st);
-        ro.primitive = Primitive::Triangles;
-        ro.attribs = {{0, g.positions, 3, false}, {1, g.normals, 3, false}};
-        ro.index_buffer = g.triangles;
-        ro.count = g.n_triangle_indices;
-        ro.shader.shading = has(modes, DrawMode::Flat) ? "flat" : "blinn_phong";
-        sink.add(std::move(ro));
-    }
+    if (faces) sink.add(faces_object(g, st, has(modes, DrawMode::Flat)));
     const uint32_t net = uint32_t(n.net_line_indices);
     if (has(modes, DrawMode::Wireframe) && g.n_edge_indices > net)
         sink.add(lines_part(render_object("lines", st), g, net, g.n_edge_indices - net,
