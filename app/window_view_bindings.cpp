@@ -6,6 +6,7 @@
 
 #include "app_bindings.h"
 #include "application.h"
+#include "device_input.h"
 #include "main_window.h"
 #include "openflipper/bindings/frame_stats_dict.h"
 #include "openflipper/core/errors.h"
@@ -106,7 +107,9 @@ void bind_window_view(py::module_& m) {
             return image(v.read_depth(), v.height(), v.width(), 1);
         }, "(H, W) float32 window depth of the last render, 1 = background.")
         .def("stats", [](const WindowView& c) { return of::py_bind::frame_stats_dict(widget(c).view().last_stats()); },
-             "Counters of the window's last render (all its viewports).");
+             "Counters of the window's last render (all its viewports).")
+        .def("send_input", [](const WindowView& c, const of::InputEvent& e) { deliver_input(*c.app, e); }, py::arg("event"),
+             "Delivers an InputEvent to its viewport as Qt mouse / key input (device_input.h).");
 }
 
 }  // namespace ofapp

@@ -9,7 +9,8 @@
 // object a command created to the object its replay creates, so a log
 // replays into a scene that already holds objects, and never touches
 // those: a command that names an object this replay did not create is
-// refused (InvalidInput) before it changes anything.
+// refused (InvalidInput) before it changes anything, unless the caller
+// paired it first (bind: the network pairs the objects instances share).
 #include <map>
 
 #include "openflipper/core/command.h"
@@ -28,6 +29,8 @@ public:
     // The scene's id of a recorded object (InvalidInput if this replay did not create it).
     ObjectId map(ObjectId recorded) const;
     const std::map<ObjectId, ObjectId>& mapping() const { return ids_; }
+    // Lets commands name `local`, an object this scene holds, as `recorded` (InvalidInput if it holds none).
+    void bind(ObjectId recorded, ObjectId local);
 
 private:
     Value mapped(const Value& v) const;
