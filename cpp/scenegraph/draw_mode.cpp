@@ -21,12 +21,7 @@ std::vector<std::pair<std::string, DrawMode>>& table() {
         {"hidden_line", DrawMode::HiddenLine}, {"flat", DrawMode::Flat},
         {"smooth", DrawMode::Smooth},          {"vertex_colors", DrawMode::VertexColors},
         {"face_colors", DrawMode::FaceColors}, {"textured", DrawMode::Textured},
-        {"selection", DrawMode::SelectionOverlay},
-        // Modes of types defined by control points (B-splines, Bezier patches); their
-        // nodes look the bits up by name (parse_draw_mode), so the enum stays the core's.
-        {"control_net", DrawMode(1u << 9)},    // the control polygon / net as lines
-        {"control_points", DrawMode(1u << 10)},  // the control points, selected ones highlighted
-        {"knots", DrawMode(1u << 11)}};          // markers at the knots' points
+        {"selection", DrawMode::SelectionOverlay}};
     return t;
 }
 size_t table_builtin_count() { return kFirstFreeBit; }

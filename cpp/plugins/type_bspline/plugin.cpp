@@ -6,6 +6,7 @@
 #include "bspline_render.h"
 #include "bspline_selector.h"
 #include "openflipper/core/plugin_api.h"
+#include "openflipper/scenegraph/draw_mode.h"
 #include "openflipper/scenegraph/node_factory.h"
 #include "openflipper/types/bspline_codec.h"
 
@@ -32,6 +33,8 @@ of::TypeInfo bspline_type(const char* name, const char* description, std::functi
 void init(of::PluginContext& ctx) {
     ctx.info().description = "B-spline and NURBS curves and surfaces";
     ctx.info().interfaces = {"Type", "Selection"};
+    // The type's own draw modes, registered as a third party's would be (the node looks them up by name).
+    for (const char* mode : {"control_net", "control_points", "knots"}) of::register_draw_mode(mode);
     ctx.add_type(bspline_type("BSplineCurve", "a B-spline or NURBS curve", [] { return std::make_unique<of::BSplineCurveObject>(); },
                               {"wireframe", "control_net", "control_points", "knots"}, false));
     ctx.add_type(bspline_type("BSplineSurface", "a tensor-product B-spline or NURBS surface",
