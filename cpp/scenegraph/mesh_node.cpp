@@ -1,5 +1,7 @@
 #include "openflipper/scenegraph/mesh_node.h"
 
+#include "openflipper/scenegraph/fill_pass.h"
+
 namespace of {
 
 void MeshNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMode modes) const {
@@ -40,16 +42,7 @@ void MeshNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMod
             ro.shader.face_colors = face_colors;
             ro.shader.selection = g.has_selection;
         }
-        if (!fill) {  // hidden line: depth only
-            ro.shader = ShaderDesc{};
-            ro.shader.shading = "unlit";
-            ro.state.color_write = false;
-        }
-        if (lines) {
-            ro.state.polygon_offset = true;
-            ro.state.offset_factor = 1.0f;
-            ro.state.offset_units = 1.0f;
-        }
+        set_fill_pass_state(ro, fill, lines);
         sink.add(std::move(ro));
     }
     if (lines && g.n_edge_indices) {

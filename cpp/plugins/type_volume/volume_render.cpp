@@ -1,6 +1,7 @@
 #include "volume_render.h"
 
 #include "openflipper/core/errors.h"
+#include "openflipper/scenegraph/fill_pass.h"
 #include "volume_draw.h"
 
 namespace of::volume {
@@ -92,16 +93,7 @@ protected:
                 ro.attribs.push_back({2, g.colors, 4, true});
                 ro.shader.vertex_colors = true;
             }
-            if (!fill) {  // hidden line: depth only
-                ro.shader = ShaderDesc{};
-                ro.shader.shading = "unlit";
-                ro.state.color_write = false;
-            }
-            if (lines) {
-                ro.state.polygon_offset = true;
-                ro.state.offset_factor = 1.0f;
-                ro.state.offset_units = 1.0f;
-            }
+            set_fill_pass_state(ro, fill, lines);
             if (r.count) sink.add(std::move(ro));
         }
         if (lines) {
