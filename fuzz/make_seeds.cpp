@@ -136,8 +136,10 @@ int main(int argc, char** argv) {
         // A mesh's vertices as a point cloud too: seeds for XYZ, PTS and point-cloud PLY.
         FileOptions as_points;
         as_points.prefer_type = "PointCloud";
+        // (Readers whose format holds no point clouds, such as a surface read
+        // from a volume format, give their usual type: no cloud seeds then.)
         const auto points = cloud ? nullptr : reader->second(in.string(), as_points);
-        if (points)
+        if (as_point_cloud(points.get()))
             for (const Output& o : kCloudOutputs) outputs.push_back({points.get(), o});
         for (const auto& output : outputs) {
             const DataObject* source = output.first;

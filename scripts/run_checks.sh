@@ -75,7 +75,13 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   rm -rf "$seeds"
   mapfile -t files < <({ find "$data/meshes" "$data/malformed" "$data/pointclouds" "$data/volume" -type f -size -64k;
                         find "$data/animation" -type f -name '*.bvh'; } | sort)  # captures: seeds of a few frames
-  "$build/fuzz/of_make_seeds" "$seeds" 32768 "${files[@]}" 2>/dev/null
+  mkdir -p "$build/fuzz-logs"
+  "$build/fuzz/of_make_seeds" "$seeds" 32768 "${files[@]}" >"$build/fuzz-logs/make_seeds.log" 2>&1 || {
+    echo "of_make_seeds failed, the end of $build/fuzz-logs/make_seeds.log:" >&2
+    tail -n 5 "$build/fuzz-logs/make_seeds.log" >&2
+    exit 1
+  }
+  tail -n 1 "$build/fuzz-logs/make_seeds.log"
   mkdir -p "$seeds/bspline_json" "$seeds/bezier_patches"
   cp "$data"/nurbs/*.json "$seeds/bspline_json/"
   cp "$data"/nurbs/teapot "$data"/nurbs/teacup "$data"/nurbs/teaspoon "$seeds/bezier_patches/"
