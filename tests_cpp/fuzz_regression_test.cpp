@@ -39,12 +39,14 @@ const std::map<std::string, std::string> kExpected = {
     // OM: a custom property chunk of an unregistered type (OpenMesh threw std::logic_error).
     {"om_custom_property_unknown_type.om", "byte 7218: OM chunk (entity 0, type 7): a name on a standard chunk"},
     {"om_position_chunk_1d.om", "byte 210: OM chunk (entity 0, type 0): 1 component(s), expected 3"},
+    // MSH 4.1: a bounding-entity count of -1 in $Entities (its cast to size_t was UB).
+    {"msh_entities_negative_count.msh", "$Entities: a bounding-entity count -1"},
 };
 
 class FuzzRegressions : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        for (const char* p : {"file_obj", "file_off", "file_ply", "file_stl", "file_om", "file_xyz"})
+        for (const char* p : {"file_obj", "file_off", "file_ply", "file_stl", "file_om", "file_xyz", "file_gmsh"})
             if (!PluginManager::instance().is_loaded(p))
                 PluginManager::instance().load_library(std::string(OF_PLUGIN_BUILD_DIR) + "/of_plugin_" + p + ".so");
     }

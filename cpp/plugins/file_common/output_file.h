@@ -21,6 +21,7 @@ public:
     OutputFile& operator=(const OutputFile&) = delete;
 
     void put(std::string_view s) {
+        if (s.empty()) return;  // an empty view may hold no pointer: memcpy must not see it
         reserve(s.size());
         std::memcpy(buf_.data() + used_, s.data(), s.size());
         used_ += s.size();

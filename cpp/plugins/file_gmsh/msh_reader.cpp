@@ -231,16 +231,25 @@ void MshReader::entities_ascii(const char* b, const char* e) {
         if (i >= nums.size()) fail(e, "$Entities: the counts run past the section's end");
         return nums[i++];
     };
+    // Counts and tags are whole numbers in range: a cast of anything else is undefined.
+    const auto take_int = [&](const char* what, double lo, double hi) {
+        const double x = take();
+        if (x != std::floor(x) || x < lo || x > hi)
+            fail(b, std::string("$Entities: ") + what + " " + std::to_string(x) + " is not a whole number in range");
+        return int64_t(x);
+    };
+    const auto take_count = [&](const char* what) { return size_t(take_int(what, 0, double(nums.size()))); };
+    constexpr double kIntMax = 2147483647.0;
     size_t counts[4];
-    for (auto& c : counts) c = size_t(take());
+    for (auto& c : counts) c = take_count("an entity count");
     for (int dim = 0; dim < 4; ++dim)
         for (size_t k = 0; k < counts[dim]; ++k) {
-            const int tag = int(take());
+            const int tag = int(take_int("an entity tag", -kIntMax, kIntMax));
             i += dim == 0 ? 3 : 6;  // point coordinates or bounding box
-            const size_t np = size_t(take());
+            const size_t np = take_count("a physical-tag count");
             std::vector<int32_t> phys;
-            for (size_t j = 0; j < np; ++j) phys.push_back(int32_t(take()));
-            if (dim > 0) i += size_t(take());  // bounding entities
+            for (size_t j = 0; j < np; ++j) phys.push_back(int32_t(take_int("a physical tag", -kIntMax, kIntMax)));
+            if (dim > 0) i += take_count("a bounding-entity count");
             entity_physicals_[{dim, tag}] = std::move(phys);
         }
 }
@@ -282,12 +291,14 @@ void MshReader::nodes_ascii(const char* b, const char* e) {
     if (nums.size() < 4) fail(e, "$Nodes: the header needs 4 numbers");
     const size_t blocks = size_t(as_tag(nums[0], "the block count")), total = size_t(as_tag(nums[1], "the node count"));
     const int64_t max_tag = as_tag(nums[3], "the largest node tag");
+    if (total > nums.size() / 4) fail(b, "$Nodes: the header says " + std::to_string(total) + " nodes, the section holds only " + std::to_string(nums.size()) + " numbers");
     if (nodes_.dense_for(max_tag, total)) nodes_.reserve_dense(max_tag);
     d_.points.resize(3 * total);
     size_t i = 4, at = 0;
     for (size_t blk = 0; blk < blocks; ++blk) {
         if (i + 4 > nums.size()) fail(e, "$Nodes: block " + std::to_string(blk + 1) + " of " + std::to_string(blocks) + " is missing");
-        const int dim = int(nums[i]);
+        const int dim = int(as_tag(nums[i], "the block's dimension"));
+        if (dim > 3) fail(token_position(b, e, i), "$Nodes: block " + std::to_string(blk + 1) + " has dimension " + std::to_string(dim));
         const bool parametric = nums[i + 2] != 0;
         const size_t n = size_t(as_tag(nums[i + 3], "the block's node count"));
         i += 4;
@@ -370,6 +381,7 @@ void MshReader::elements_ascii(const char* b, const char* e) {
     for (size_t blk = 0; blk < blocks; ++blk) {
         if (i + 4 > nums.size()) fail(e, "$Elements: block " + std::to_string(blk + 1) + " of " + std::to_string(blocks) + " is missing");
         const int dim = int(nums[i]), entity = int(nums[i + 1]), code = int(nums[i + 2]);
+        if (nums[i + 3] < 0 || size_t(nums[i + 3]) > nums.size()) fail(at(i + 3), "$Elements: block " + std::to_string(blk + 1) + " has an impossible element count");
         const size_t n = size_t(nums[i + 3]);
         const ElementType* t = element_type(code);
         if (!t) fail(at(i + 2), "$Elements: block " + std::to_string(blk + 1) + " has the unknown element type " + std::to_string(code));
