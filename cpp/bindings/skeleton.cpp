@@ -180,10 +180,46 @@ void bind_animation(py::module_& m) {
         });
 }
 
+// skel.selection: the joint and bone masks.
+struct SkeletonSelection {
+    SkelPtr skel;
+};
+
+// A writable view of one of them ("joints" or "bones"), watched for writes.
+py::array mask_view(const SkelPtr& s, const std::string& part) {
+    auto& o = alive(*s);
+    const bool joints = part == "joints";
+    std::vector<uint8_t>& m = joints ? o.joint_selection : o.bone_selection;
+    m.resize(joints ? o.n_joints() : o.n_bones(), 0);
+    return bool_view(m.data(), py::ssize_t(m.size()), watched_owner(s, "selection." + part, s));
+}
+
+void set_mask(const SkelPtr& s, const std::string& part, py::array values) {
+    auto& o = alive(*s);
+    const size_t n = part == "joints" ? o.n_joints() : o.n_bones();
+    py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
+    if (b.ndim() != 1 || size_t(b.shape(0)) != n)
+        throw py::value_error(part + " mask must have shape (" + std::to_string(n) + ",)");
+    set_array(o, "selection." + part, to_array(b));  // recorded as the mask itself
+}
+
+void bind_selection_masks(py::module_& m) {
+    py::class_<SkeletonSelection>(m, "SkeletonSelection", "Joint and bone selection masks of a skeleton (writable numpy bool views).")
+        .def_property(
+            "joints", [](SkeletonSelection& s) { return mask_view(s.skel, "joints"); },
+            [](SkeletonSelection& s, py::array v) { set_mask(s.skel, "joints", v); },
+            "Writable (n_joints,) bool view of the joint selection; writes through it and assigned masks are recorded.")
+        .def_property(
+            "bones", [](SkeletonSelection& s) { return mask_view(s.skel, "bones"); },
+            [](SkeletonSelection& s, py::array v) { set_mask(s.skel, "bones", v); },
+            "Writable (n_bones,) bool view of the bone selection (bone b joins bones[b]); recorded like the joints'.");
+}
+
 }  // namespace
 
 void bind_skeleton(py::module_& m) {
     bind_animation(m);
+    bind_selection_masks(m);
     py::class_<Skel, DataObject, SkelPtr>(m, "Skeleton",
                                           "A joint hierarchy with named animations; poses by forward kinematics (BVH conventions: "
                                           "local = T(offset + positions) R(rotations in channel order), degrees).")
@@ -264,6 +300,20 @@ void bind_skeleton(py::module_& m) {
                 return out;
             },
             "Per joint, its rotation channels' axes in order ('ZXY': R = Rz Rx Ry), '' for none.")
+        .def_property_readonly("n_bones", [](Skel& s) { return alive(s).n_bones(); }, "Number of bones (joints with a parent).")
+        .def_property_readonly(
+            "bones",
+            [](Skel& s) {
+                py::array_t<int32_t> a({py::ssize_t(alive(s).n_bones()), py::ssize_t(2)});
+                for (size_t b = 0; b < s.n_bones(); ++b) {
+                    a.mutable_at(b, 0) = s.parent(size_t(s.bone_joints()[b]));
+                    a.mutable_at(b, 1) = s.bone_joints()[b];
+                }
+                return a;
+            },
+            "(n_bones, 2) int32 (a copy): bone b joins joint bones[b, 0] (the parent) to joint bones[b, 1].")
+        .def_property_readonly("selection", [](SkelPtr s) { alive(*s); return SkeletonSelection{s}; },
+                               "The joint and bone selection masks: skel.selection.joints, skel.selection.bones.")
         .def_property_readonly("animations", [](SkelPtr s) { alive(*s); return Animations{s}; },
                                "The animations by name: skel.animations['take'].frames, .frame_time, .transforms.")
         .def_property_readonly(

@@ -1,13 +1,18 @@
 #include "openflipper/scenegraph/draw_mode.h"
 
+#include <mutex>
 #include <sstream>
+#include <utility>
 
 #include "openflipper/core/errors.h"
 
 namespace of {
 namespace {
-const std::vector<std::pair<std::string, DrawMode>>& table() {
-    static const std::vector<std::pair<std::string, DrawMode>> t = {
+
+using Table = std::vector<std::pair<std::string, DrawMode>>;
+
+const Table& standard() {
+    static const Table t = {
         {"points", DrawMode::Points},          {"wireframe", DrawMode::Wireframe},
         {"hidden_line", DrawMode::HiddenLine}, {"flat", DrawMode::Flat},
         {"smooth", DrawMode::Smooth},          {"vertex_colors", DrawMode::VertexColors},
@@ -15,31 +20,74 @@ const std::vector<std::pair<std::string, DrawMode>>& table() {
         {"selection", DrawMode::SelectionOverlay}};
     return t;
 }
+
+// The standard modes followed by the registered ones.
+struct Modes {
+    std::mutex mutex;
+    Table table = standard();
+};
+
+Modes& modes() {
+    static Modes m;
+    return m;
+}
+
+Table snapshot() {
+    Modes& m = modes();
+    std::lock_guard lock(m.mutex);
+    return m.table;
+}
+
 }  // namespace
 
-const std::vector<std::string>& draw_mode_names() {
+const std::vector<std::string>& standard_draw_mode_names() {
     static const std::vector<std::string> names = [] {
         std::vector<std::string> n;
-        for (auto& [k, v] : table()) n.push_back(k);
+        for (auto& [k, v] : standard()) n.push_back(k);
         return n;
     }();
     return names;
 }
 
+std::vector<std::string> draw_mode_names() {
+    std::vector<std::string> n;
+    for (auto& [k, v] : snapshot()) n.push_back(k);
+    return n;
+}
+
+DrawMode register_draw_mode(const std::string& name) {
+    bool valid = !name.empty();
+    for (char c : name) valid = valid && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_');
+    if (!valid) throw InvalidInput("draw mode name '" + name + "' must be lower-case letters, digits and '_'");
+    Modes& m = modes();
+    std::lock_guard lock(m.mutex);
+    uint32_t used = 0;
+    for (auto& [k, v] : m.table) {
+        if (k == name) return v;
+        used |= uint32_t(v);
+    }
+    if (used == ~0u) throw InvalidInput("cannot register draw mode '" + name + "': all 32 draw mode bits are taken");
+    uint32_t bit = 1;
+    while (used & bit) bit <<= 1;
+    m.table.emplace_back(name, DrawMode(bit));
+    return DrawMode(bit);
+}
+
 DrawMode parse_draw_mode(const std::string& text) {
+    const Table table = snapshot();
     DrawMode m = DrawMode::None;
     std::stringstream ss(text);
     std::string part;
     while (std::getline(ss, part, '+')) {
         bool found = false;
-        for (auto& [k, v] : table())
+        for (auto& [k, v] : table)
             if (k == part) {
                 m = m | v;
                 found = true;
             }
         if (!found) {
             std::string valid;
-            for (auto& n : draw_mode_names()) valid += (valid.empty() ? "" : ", ") + n;
+            for (auto& [k, v] : table) valid += (valid.empty() ? "" : ", ") + k;
             throw InvalidInput("unknown draw mode '" + part + "' (valid: " + valid + "; combine with '+')");
         }
     }
@@ -49,7 +97,7 @@ DrawMode parse_draw_mode(const std::string& text) {
 
 std::string draw_mode_to_string(DrawMode m) {
     std::string s;
-    for (auto& [k, v] : table())
+    for (auto& [k, v] : snapshot())
         if (has(m, v)) s += (s.empty() ? "" : "+") + k;
     return s;
 }

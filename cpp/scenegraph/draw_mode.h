@@ -1,6 +1,8 @@
 #pragma once
 // Draw modes: a bitmask a node draws itself for (classical interface) and
 // a view asks for. Names are "points", "wireframe", ... joined by '+'.
+// The standard modes have fixed bits; a type with modes of its own
+// ("bone_lines") registers their names, which take the free bits.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -23,7 +25,12 @@ enum class DrawMode : uint32_t {
 constexpr DrawMode operator|(DrawMode a, DrawMode b) { return DrawMode(uint32_t(a) | uint32_t(b)); }
 constexpr bool has(DrawMode set, DrawMode m) { return (uint32_t(set) & uint32_t(m)) != 0; }
 
-const std::vector<std::string>& draw_mode_names();       // the single-mode names
+const std::vector<std::string>& standard_draw_mode_names();  // the modes with fixed bits
+std::vector<std::string> draw_mode_names();                 // every single-mode name, registered ones last
+// The bit of a type's own mode, registering the name the first time (the
+// same bit for every later call). Throws InvalidInput for a name that is
+// not lower-case letters, digits and '_', or when all 32 bits are taken.
+DrawMode register_draw_mode(const std::string& name);
 DrawMode parse_draw_mode(const std::string& text);       // "smooth+wireframe"; throws InvalidInput listing valid names
 std::string draw_mode_to_string(DrawMode m);
 

@@ -53,6 +53,7 @@ void SkeletonObject::set_joints(const std::vector<Joint>& joints) {
     }
     names_.clear();
     parents_.clear();
+    bone_joints_.clear();
     offsets_ = std::make_shared<std::vector<double>>();
     end_sites_.clear();
     channels_.clear();
@@ -60,6 +61,7 @@ void SkeletonObject::set_joints(const std::vector<Joint>& joints) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (const Joint& jt : joints) {
         names_.push_back(jt.name);
+        if (jt.parent >= 0) bone_joints_.push_back(int32_t(parents_.size()));
         parents_.push_back(jt.parent);
         offsets_->insert(offsets_->end(), jt.offset.begin(), jt.offset.end());
         if (jt.end_site) end_sites_.insert(end_sites_.end(), jt.end_site->begin(), jt.end_site->end());
@@ -67,6 +69,8 @@ void SkeletonObject::set_joints(const std::vector<Joint>& joints) {
         channels_.insert(channels_.end(), jt.channels.begin(), jt.channels.end());
         channel_offsets_.push_back(channels_.size());
     }
+    joint_selection.assign(names_.size(), 0);
+    bone_selection.assign(bone_joints_.size(), 0);
     animations_.clear();
     pose_ = {};
     bindings_.clear();
@@ -203,6 +207,9 @@ BoundingBox SkeletonObject::bounding_box() const {
 void SkeletonObject::copy_data_from(const SkeletonObject& src) {
     names_ = src.names_;
     parents_ = src.parents_;
+    bone_joints_ = src.bone_joints_;
+    joint_selection = src.joint_selection;
+    bone_selection = src.bone_selection;
     offsets_ = std::make_shared<std::vector<double>>(*src.offsets_);
     end_sites_ = src.end_sites_;
     channels_ = src.channels_;
@@ -231,6 +238,9 @@ void SkeletonObject::swap_data(DataObject& other) {
     if (!o) throw InvalidInput("Skeleton::swap_data: other is a " + other.type_name());
     names_.swap(o->names_);
     parents_.swap(o->parents_);
+    bone_joints_.swap(o->bone_joints_);
+    joint_selection.swap(o->joint_selection);
+    bone_selection.swap(o->bone_selection);
     offsets_.swap(o->offsets_);
     end_sites_.swap(o->end_sites_);
     channels_.swap(o->channels_);
@@ -243,7 +253,7 @@ void SkeletonObject::swap_data(DataObject& other) {
 }
 
 size_t SkeletonObject::data_bytes() const {
-    size_t n = sizeof(*this) + n_joints() * (sizeof(std::string) + 4 + 48) + channels_.size();
+    size_t n = sizeof(*this) + n_joints() * (sizeof(std::string) + 4 + 48 + 1) + n_bones() * 5 + channels_.size();
     for (auto& [name, a] : animations_) n += name.size() + a.values().size() * sizeof(double);
     for (auto& b : bindings_) n += sizeof(b);  // the arrays are shared, not copied
     return n;

@@ -124,6 +124,14 @@ public:
     // [channel_offsets()[j], channel_offsets()[j + 1]).
     const std::vector<Channel>& channels() const { return channels_; }
     const std::vector<size_t>& channel_offsets() const { return channel_offsets_; }
+    // Bones: one per joint with a parent, in joint order; bone b joins
+    // parent(bone_joints()[b]) to bone_joints()[b].
+    size_t n_bones() const { return bone_joints_.size(); }
+    const std::vector<int32_t>& bone_joints() const { return bone_joints_; }
+    // Selection masks, one byte (0/1) per joint and per bone: data like the
+    // rest (cloned, swapped, encoded); set_joints clears them.
+    std::vector<uint8_t> joint_selection, bone_selection;
+
     // Index of the first joint with this name, or -1.
     int joint_index(const std::string& name) const;
     // "ZXY" for Zrotation Xrotation Yrotation; "" for a joint without rotations.
@@ -178,6 +186,7 @@ private:
 
     std::vector<std::string> names_;
     std::vector<int32_t> parents_;
+    std::vector<int32_t> bone_joints_;  // the joints with a parent
     std::shared_ptr<std::vector<double>> offsets_ = std::make_shared<std::vector<double>>();  // n_joints * 3
     std::vector<double> end_sites_;  // n_joints * 3, NaN where none
     std::vector<Channel> channels_;

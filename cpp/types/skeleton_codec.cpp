@@ -46,6 +46,18 @@ const T& attribute(const EncodedObject& e, const std::string& name) {
     return std::get<T>(it->second);
 }
 
+// A selection mask (one 0/1 byte per element) as a bool array of n elements.
+NdArray bool_array(const std::vector<uint8_t>& mask, size_t n) {
+    std::vector<std::byte> b(n, std::byte{0});
+    for (size_t i = 0; i < n && i < mask.size(); ++i) b[i] = std::byte(mask[i] != 0);
+    return NdArray::from_bytes(DType::Bool, {int64_t(n)}, std::move(b));
+}
+
+void read_mask(const NdArray& a, std::vector<uint8_t>& mask) {
+    mask.assign(a.size(), 0);
+    for (size_t i = 0; i < a.size(); ++i) mask[i] = a.data()[i] != std::byte{0};
+}
+
 }  // namespace
 
 ValueDict skeleton_info(const SkeletonObject& s) {
@@ -98,6 +110,8 @@ EncodedObject encode_skeleton(const SkeletonObject& s) {
         e.arrays[animation_slot(name)] = NdArray::copy_of(a.values().data(), {int64_t(a.n_frames(size_t(C))), C});
         e.attributes[kFrameTimePrefix + name] = a.frame_time;
     }
+    e.arrays["selection.joints"] = bool_array(s.joint_selection, s.n_joints());
+    e.arrays["selection.bones"] = bool_array(s.bone_selection, s.n_bones());
     e.attributes["joint_names"] = join_lines(s.joint_names());
     e.attributes["animation_names"] = join_lines(names);
     e.attributes["pose_animation"] = s.pose().animation;
@@ -141,6 +155,11 @@ std::unique_ptr<SkeletonObject> decode_skeleton(const EncodedObject& e) {
         s->set_animation(name, Animation(attribute<double>(e, kFrameTimePrefix + name), {v.begin(), v.end()}));
     }
     s->set_pose({attribute<std::string>(e, "pose_animation"), attribute<double>(e, "pose_frame")});
+    // Selections (absent from encodings made before skeletons had them: nothing selected).
+    if (e.arrays.count("selection.joints"))
+        read_mask(array_of(e, "selection.joints", DType::Bool, {J}), s->joint_selection);
+    if (e.arrays.count("selection.bones"))
+        read_mask(array_of(e, "selection.bones", DType::Bool, {int64_t(s->n_bones())}), s->bone_selection);
     return s;
 }
 
@@ -152,6 +171,10 @@ std::vector<ArraySlot> skeleton_arrays(SkeletonObject& s) {
         out.push_back({animation_slot(name), anim->values().data(), DType::Float64,
                        {int64_t(a.n_frames(s.n_channels())), int64_t(s.n_channels())}, UpdateType::Geometry});
     }
+    s.joint_selection.resize(s.n_joints(), 0);
+    s.bone_selection.resize(s.n_bones(), 0);
+    out.push_back({"selection.joints", s.joint_selection.data(), DType::Bool, {int64_t(s.n_joints())}, UpdateType::Selection});
+    out.push_back({"selection.bones", s.bone_selection.data(), DType::Bool, {int64_t(s.n_bones())}, UpdateType::Selection});
     return out;
 }
 
@@ -161,6 +184,11 @@ void assign_skeleton_array(SkeletonObject& s, const std::string& name, const NdA
         if (a.dtype != slot.dtype || a.shape != slot.shape)
             throw InvalidInput("Skeleton: array '" + name + "' is " + NdArray{slot.dtype, slot.shape, nullptr}.describe() +
                                ", got " + a.describe());
+        if (slot.dtype == DType::Bool) {  // a selection mask: bytes 0 or 1
+            auto* mask = static_cast<uint8_t*>(slot.data);
+            for (size_t i = 0; i < a.size(); ++i) mask[i] = a.data()[i] != std::byte{0};
+            return;
+        }
         for (double v : a.values<double>())
             if (!std::isfinite(v)) throw InvalidInput("Skeleton: array '" + name + "' must hold finite values");
         std::memcpy(slot.data, a.data(), a.nbytes());

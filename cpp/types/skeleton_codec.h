@@ -5,7 +5,9 @@
 //
 // Encoded arrays: "parents" int32 (J), "offsets" and "end_sites" float64
 // (J, 3) (NaN rows: no end site), "channel_counts" int32 (J), "channels"
-// uint8 (C) (Channel values), "animations/<name>" float64 (F, C).
+// uint8 (C) (Channel values), "animations/<name>" float64 (F, C),
+// "selection.joints" bool (J) and "selection.bones" bool (B) (optional
+// when decoding: nothing selected).
 // Attributes: "joint_names" and "animation_names" (one per line),
 // "frame_time/<name>", "pose_animation", "pose_frame". Bindings to meshes
 // are relations in a scene, not data of the skeleton: they are not encoded.
@@ -30,7 +32,8 @@ std::unique_ptr<SkeletonObject> decode_skeleton(const EncodedObject& e);
 // The array slot of an animation's values: "animations/<name>".
 std::string animation_slot(const std::string& animation);
 
-// "rest_offsets" (J, 3) and "animations/<name>" (F, C), both float64, Geometry.
+// "rest_offsets" (J, 3) and "animations/<name>" (F, C), both float64,
+// Geometry; "selection.joints" (J) and "selection.bones" (B), bool, Selection.
 std::vector<ArraySlot> skeleton_arrays(SkeletonObject& s);
 // Copies a into the named slot (same shape; InvalidInput otherwise).
 void assign_skeleton_array(SkeletonObject& s, const std::string& name, const NdArray& a);

@@ -48,7 +48,7 @@ TypeInfo mesh_type(std::string name, std::string description, std::shared_ptr<co
     t.description = std::move(description);
     t.hooks.create = [] { return std::make_unique<Obj>(); };
     t.hooks.info = mesh_info<Obj>;
-    t.hooks.draw_modes = draw_mode_names();
+    t.hooks.draw_modes = standard_draw_mode_names();
     t.hooks.node = node_factory<MeshNode>();
     t.hooks.gpu = std::move(gpu);
     t.hooks.selector = std::move(selector);

@@ -1,10 +1,16 @@
 // type_skeleton: registers the Skeleton data type (joint hierarchy, named
 // animations, pose, skinned meshes) with its hooks: create, info,
-// encode/decode, the arrays Python writes through views, draw modes.
-// Interfaces: Type. Batch: yes.
+// encode/decode, the arrays Python writes through views, its draw modes
+// "bone_octahedra", "joint_spheres" and "bone_lines" (registered draw
+// modes), the scene-graph node (SkeletonNode), GPU geometry and the
+// selector (joints and bones). Interfaces: Type, Selection. Batch: yes.
 #include "openflipper/core/errors.h"
 #include "openflipper/core/plugin_api.h"
+#include "openflipper/scenegraph/node_factory.h"
 #include "openflipper/types/skeleton_codec.h"
+#include "skeleton_gpu.h"
+#include "skeleton_node.h"
+#include "skeleton_selector.h"
 
 namespace {
 
@@ -20,7 +26,7 @@ auto& skeleton(Obj& o) {
 
 void init(PluginContext& ctx) {
     ctx.info().description = "Skeletons with named animations (BVH), posed by forward kinematics, skinning meshes";
-    ctx.info().interfaces = {"Type"};
+    ctx.info().interfaces = {"Type", "Selection"};
     TypeInfo t;
     t.name = SkeletonObject::kTypeName;
     t.description = "joint hierarchy with named animations and skinned meshes";
@@ -32,7 +38,13 @@ void init(PluginContext& ctx) {
     t.hooks.assign_array = [](DataObject& o, const std::string& name, const NdArray& a) {
         assign_skeleton_array(skeleton(o), name, a);
     };
-    t.hooks.draw_modes = {"bone_lines", "bone_octahedra", "joint_spheres"};
+    (void)bone_octahedra_mode();  // registers the names before the type lists them
+    (void)joint_spheres_mode();
+    (void)bone_lines_mode();
+    t.hooks.draw_modes = {"bone_octahedra", "joint_spheres", "bone_lines"};
+    t.hooks.node = node_factory<SkeletonNode>();
+    t.hooks.gpu = skeleton_gpu();
+    t.hooks.selector = skeleton_selector();
     ctx.add_type(std::move(t));
 }
 

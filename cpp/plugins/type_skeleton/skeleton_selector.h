@@ -1,0 +1,28 @@
+#pragma once
+// The selector of Skeleton objects (their TypeHooks::selector), on what
+// skeleton_shape.h draws. Primitives: "joint" (mask joint_selection) and
+// "bone" (a joint and its parent; mask bone_selection, bone b ends at
+// joint bone_joints()[b]). Tips to end sites are not bones.
+//
+// Metaphors:
+//   toggle        joint: the nearest sphere the click's ray hits, else the
+//                 joint whose center projects within kSkeletonPickRadiusPx
+//                 of the click (nearest, then front-most); bone: the bone
+//                 whose projected segment passes nearest the click, within
+//                 kSkeletonPickRadiusPx (front-most on ties)
+//   subtree       (joints) the joint toggle picks and all its descendants
+//   volume_lasso  joints whose centers, bones whose midpoints project
+//                 inside the polygon
+//   sphere        joints (centers) and bones (midpoints) within the radius
+//                 of the point picked under the click
+#include <memory>
+
+#include "openflipper/selection/selector.h"
+
+namespace of {
+
+constexpr double kSkeletonPickRadiusPx = 4.0;
+
+std::shared_ptr<const sel::Selector> skeleton_selector();
+
+}  // namespace of
