@@ -9,13 +9,13 @@ even-odd point in polygon, distances, descendants from the parents).
 """
 from __future__ import annotations
 
-import logging
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import openflipper as of
+from test_python_type import in_polygon, project, segment_distance  # numpy projection, distances, even-odd rule
 
 W = H = 400
 BG = 255
@@ -51,14 +51,6 @@ def setup(scene):
     return scene, skel, view
 
 
-def project(view, points):
-    """Window coordinates (x right, y down, pixel centers at +0.5) from the view's matrices."""
-    P = np.asarray(view.projection_matrix) @ np.asarray(view.view_matrix)
-    h = np.c_[points, np.ones(len(points))] @ P.T
-    ndc = h[:, :3] / h[:, 3:4]
-    return np.stack([(ndc[:, 0] + 1) * 0.5 * view.width, (1 - ndc[:, 1]) * 0.5 * view.height], axis=1)
-
-
 def pixels_per_unit(view):
     return float(np.asarray(view.projection_matrix)[0, 0]) * view.width / 2
 
@@ -75,12 +67,6 @@ def centers(mask):
 def grid():
     ys, xs = np.mgrid[0:H, 0:W]
     return np.stack([xs.ravel() + 0.5, ys.ravel() + 0.5], axis=1)
-
-
-def segment_distance(q, a, b):
-    d = b - a
-    t = np.clip(((q - a) @ d) / max(d @ d, 1e-300), 0, 1)
-    return np.linalg.norm(a + t[:, None] * d - q, axis=1)
 
 
 def signed_distance_convex(q, poly):
@@ -101,19 +87,6 @@ def rhombus(a, b, width):
     n = np.array([-d[1], d[0]]) / np.linalg.norm(d)
     c = a + 0.2 * d
     return np.array([a, c + width * n, b, c - width * n])
-
-
-def in_polygon(poly, pts):
-    """Even-odd rule, brute force over the edges."""
-    inside = np.zeros(len(pts), dtype=bool)
-    x, y = pts[:, 0], pts[:, 1]
-    for i in range(len(poly)):
-        (x0, y0), (x1, y1) = poly[i], poly[i - 1]
-        crosses = (y0 > y) != (y1 > y)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            xc = (x1 - x0) * (y - y0) / (y1 - y0) + x0
-        inside ^= crosses & (x < xc)
-    return inside
 
 
 def dominant(rgb, color):
@@ -137,14 +110,31 @@ def test_the_type_has_every_hook_and_its_own_draw_modes(setup):
     assert skel.selection.joints.shape == (6,) and skel.selection.bones.shape == (5,)
 
 
+def test_every_type_listed_draw_mode_is_a_draw_mode_views_take(scene):
+    """A type's own draw modes are registered by its listing them: views take every listed name."""
+    of.plugins.ensure_loaded()
+    view = scene.view(8, 8)
+    listed = {m for t in of._core.type_names() for m in of._core._type_info(t)["draw_modes"]}
+    assert {"bone_octahedra", "joint_spheres", "bone_lines"} <= listed
+    for mode in sorted(listed):
+        view.draw_mode = mode
+        assert view.draw_mode == mode
+    assert listed <= set(of._core.draw_mode_names())
+    assert len(set(of._core.draw_mode_names())) == len(of._core.draw_mode_names())
+
+
 # -- rendering --------------------------------------------------------------------------------
+
+def shot(view, mode):
+    """The view's image in a draw mode, its lit pixels and the joints' window coordinates."""
+    view.draw_mode = mode
+    img = view.snapshot()
+    return img, lit_of(img), project(view, JOINTS)
+
 
 def test_octahedral_bones_cover_their_silhouettes(setup):
     scene, skel, view = setup
-    view.draw_mode = "bone_octahedra"
-    img = view.snapshot()
-    lit = lit_of(img)
-    win = project(view, JOINTS)
+    img, lit, win = shot(view, "bone_octahedra")
     q = grid()
     outer = np.full(len(q), np.inf)
     inner = np.full(len(q), np.inf)
@@ -187,10 +177,7 @@ def test_joint_spheres_are_discs_of_the_documented_radius(scene):
 
 def test_bone_lines_follow_the_bones_in_their_colors(setup):
     scene, skel, view = setup
-    view.draw_mode = "bone_lines"
-    img = view.snapshot()
-    lit = lit_of(img)
-    win = project(view, JOINTS)
+    img, lit, win = shot(view, "bone_lines")
     dist = np.min([segment_distance(centers(lit), win[a], win[b]) for a, b in BONES], axis=0)
     assert dist.max() <= 1.0
     for a, b in BONES:  # every bone has lit pixels along it
@@ -236,14 +223,12 @@ def _end_sites(skel):
     return np.einsum("jab,jb->ja", T[has], np.c_[e[has], np.ones(has.sum())])[:, :3]
 
 
-def test_a_view_in_a_standard_mode_draws_the_octahedra_and_warns_once(setup, caplog):
+def test_a_view_in_a_standard_mode_draws_the_octahedra(setup):
     scene, skel, view = setup
     view.draw_mode = "bone_octahedra"
     octahedra = view.snapshot()
     view.draw_mode = "smooth"
-    with caplog.at_level(logging.WARNING, logger="openflipper"):
-        smooth = view.snapshot()
-    np.testing.assert_array_equal(smooth, octahedra)
+    np.testing.assert_array_equal(view.snapshot(), octahedra)
     with pytest.raises(ValueError, match="unknown draw mode 'bone_cubes'"):
         view.draw_mode = "bone_cubes"
 

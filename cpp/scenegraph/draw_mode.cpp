@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/type_registry.h"
 
 namespace of {
 namespace {
@@ -38,6 +39,25 @@ Table snapshot() {
     return m.table;
 }
 
+// Registers the modes every type in the type table lists (a type's list is its registration).
+void register_type_modes() {
+    TypeRegistry& types = TypeRegistry::instance();
+    for (const std::string& type : types.names())
+        for (const std::string& name : types.get(type).hooks.draw_modes) {
+            try {
+                register_draw_mode(name);
+            } catch (const InvalidInput&) {
+                // a malformed name: that type's node refuses it, naming it (TypeDrawModes::parse)
+            }
+        }
+}
+
+bool known(const Table& table, const std::string& name) {
+    for (auto& [k, v] : table)
+        if (k == name) return true;
+    return false;
+}
+
 }  // namespace
 
 const std::vector<std::string>& standard_draw_mode_names() {
@@ -50,6 +70,7 @@ const std::vector<std::string>& standard_draw_mode_names() {
 }
 
 std::vector<std::string> draw_mode_names() {
+    register_type_modes();
     std::vector<std::string> n;
     for (auto& [k, v] : snapshot()) n.push_back(k);
     return n;
@@ -74,7 +95,14 @@ DrawMode register_draw_mode(const std::string& name) {
 }
 
 DrawMode parse_draw_mode(const std::string& text) {
-    const Table table = snapshot();
+    Table table = snapshot();
+    std::stringstream names(text);
+    for (std::string part; std::getline(names, part, '+');)
+        if (!known(table, part)) {  // a mode of a type registered since
+            register_type_modes();
+            table = snapshot();
+            break;
+        }
     DrawMode m = DrawMode::None;
     std::stringstream ss(text);
     std::string part;

@@ -1,8 +1,8 @@
 // type_skeleton: registers the Skeleton data type (joint hierarchy, named
 // animations, pose, skinned meshes) with its hooks: create, info,
 // encode/decode, the arrays Python writes through views, its draw modes
-// "bone_octahedra", "joint_spheres" and "bone_lines" (registered draw
-// modes), the scene-graph node (SkeletonNode), GPU geometry and the
+// "bone_octahedra", "joint_spheres" and "bone_lines" (draw modes of its
+// own, registered by being listed), the scene-graph node (SkeletonNode), GPU geometry and the
 // selector (joints and bones). Interfaces: Type, Selection. Batch: yes.
 #include "openflipper/core/errors.h"
 #include "openflipper/core/plugin_api.h"
@@ -38,9 +38,6 @@ void init(PluginContext& ctx) {
     t.hooks.assign_array = [](DataObject& o, const std::string& name, const NdArray& a) {
         assign_skeleton_array(skeleton(o), name, a);
     };
-    (void)bone_octahedra_mode();  // registers the names before the type lists them
-    (void)joint_spheres_mode();
-    (void)bone_lines_mode();
     t.hooks.draw_modes = {"bone_octahedra", "joint_spheres", "bone_lines"};
     t.hooks.node = node_factory<SkeletonNode>();
     t.hooks.gpu = skeleton_gpu();

@@ -1,9 +1,8 @@
 #pragma once
 // SkeletonNode: the scene-graph node of Skeleton objects. Draw modes
-// (registered by the type_skeleton plug-in): "bone_octahedra" (lit
-// octahedral bones), "joint_spheres" (lit spheres at the joints) and
-// "bone_lines" (unlit lines, over the others when combined), each in its
-// elements' colors (skeleton_gpu.h).
+// (the type's own, listed by the type_skeleton plug-in): "bone_octahedra"
+// (lit octahedral bones), "joint_spheres" (lit spheres at the joints) and
+// "bone_lines" (unlit lines), each in its elements' colors (skeleton_gpu.h).
 #include "openflipper/scenegraph/object_node.h"
 
 namespace of {
