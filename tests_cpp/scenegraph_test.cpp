@@ -3,7 +3,10 @@
 #include <cmath>
 
 #include "openflipper/scenegraph/camera.h"
+#include "openflipper/core/errors.h"
 #include "openflipper/scenegraph/draw_mode.h"
+#include "openflipper/scenegraph/navigation.h"
+#include "openflipper/scenegraph/off_axis.h"
 #include "openflipper/scenegraph/node.h"
 #include "openflipper/scenegraph/viewport.h"
 
@@ -73,6 +76,20 @@ TEST(DrawMode, ParseAndList) {
     }
 }
 
+TEST(DrawMode, TypesRegisterTheirOwnModes) {
+    const DrawMode a = register_draw_mode("test_mode_a");
+    const DrawMode b = register_draw_mode("test_mode_b");
+    EXPECT_EQ(register_draw_mode("test_mode_a"), a);  // the same bit for the same name
+    EXPECT_NE(a, b);
+    for (const std::string& name : builtin_draw_mode_names()) EXPECT_FALSE(has(parse_draw_mode(name), a | b)) << name;
+    EXPECT_EQ(parse_draw_mode("flat+test_mode_b"), DrawMode::Flat | b);
+    EXPECT_EQ(draw_mode_to_string(a | DrawMode::Points), "points+test_mode_a");
+    const auto names = draw_mode_names();
+    EXPECT_EQ(names.size(), builtin_draw_mode_names().size() + 2);
+    EXPECT_THROW(register_draw_mode("a+b"), std::invalid_argument);
+    EXPECT_THROW(register_draw_mode(""), std::invalid_argument);
+}
+
 TEST(Nodes, BoundingBoxesPropagateWithTransforms) {
     BaseNode root;
     auto& t = root.add_child<TransformNode>(Mat4{2, 0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 10, 0, 0, 1});
@@ -86,4 +103,125 @@ TEST(Nodes, BoundingBoxesPropagateWithTransforms) {
     EXPECT_DOUBLE_EQ(r.min[0], 10);
     EXPECT_DOUBLE_EQ(r.max[0], 12);
     EXPECT_DOUBLE_EQ(r.max[2], 2);
+}
+
+// A 2 x 1 screen in the z = 0 plane; an eye right in front of its center sees
+// a symmetric frustum, an eye off to the side an asymmetric one whose edges
+// still pass through the corners.
+TEST(OffAxis, FrustumThroughTheCorners) {
+    Screen s{{-1, -0.5, 0}, {1, -0.5, 0}, {-1, 0.5, 0}};
+    Mat4 p = off_axis_projection(s, {0, 0, 2}, 1.0, 10.0);
+    EXPECT_NEAR(p[0], 2.0 * 1 / 1.0, 1e-12);   // 2n / (r - l) with l, r = -0.5, 0.5 at n = 1
+    EXPECT_NEAR(p[5], 2.0 * 1 / 0.5, 1e-12);   // 2n / (t - b) with b, t = -0.25, 0.25
+    EXPECT_NEAR(p[8], 0.0, 1e-12);             // symmetric
+    Vec3 eye{0.7, -0.2, 1.5};
+    Mat4 v = off_axis_view(s, eye), q = off_axis_projection(s, eye, 0.1, 10.0);
+    for (const Vec3& corner : {s.lower_left, s.lower_right, s.upper_left}) {
+        double ec[4];  // eye coordinates of the corner, then clip = q * ec
+        for (int r = 0; r < 4; ++r)
+            ec[r] = v[size_t(r)] * corner[0] + v[size_t(4 + r)] * corner[1] + v[size_t(8 + r)] * corner[2] + v[size_t(12 + r)];
+        double x = q[0] * ec[0] + q[4] * ec[1] + q[8] * ec[2] + q[12] * ec[3];
+        double y = q[1] * ec[0] + q[5] * ec[1] + q[9] * ec[2] + q[13] * ec[3];
+        double w = q[3] * ec[0] + q[7] * ec[1] + q[11] * ec[2] + q[15] * ec[3];
+        EXPECT_NEAR(std::fabs(x / w), 1.0, 1e-12);
+        EXPECT_NEAR(std::fabs(y / w), 1.0, 1e-12);
+    }
+    EXPECT_THROW(off_axis_projection(s, {0, 0, -1}, 0.1, 10.0), InvalidInput);
+    EXPECT_THROW(screen_frame(Screen{{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}}), InvalidInput);
+}
+
+TEST(OffAxis, CameraKeepsItsImageAtTheNominalEye) {
+    Camera c;
+    c.set_viewport(200, 100);
+    c.look_at({0, 0, 4}, {0, 0, 0}, {0, 1, 0});
+    Screen s{{-1, -0.5, 0}, {1, -0.5, 0}, {-1, 0.5, 0}};
+    c.perspective(2 * std::atan(0.5 / 2.0) * 180.0 / 3.14159265358979323846);
+    Vec3 a = c.project({0.3, -0.2, 0.5});
+    c.off_axis(s, {0, 0, 2});
+    Vec3 b = c.project({0.3, -0.2, 0.5});
+    EXPECT_NEAR(a[0], b[0], 1e-9);
+    EXPECT_NEAR(a[1], b[1], 1e-9);
+    EXPECT_THROW(c.set_tracked_eye({0, 0, -0.5}), InvalidInput);
+}
+
+TEST(Navigation, DragsAndKeysMoveTheCamera) {
+    Camera c;
+    c.set_viewport(100, 100);
+    c.look_at({0, 0, 4}, {0, 0, 0}, {0, 1, 0});
+    Navigator nav;
+    InputEvent press;
+    press.type = InputEvent::Type::MousePress;
+    press.button = MouseButton::Right;
+    press.x = press.y = 50;
+    EXPECT_TRUE(nav.handle(c, press));
+    EXPECT_EQ(nav.dragging(), DragKind::Zoom);
+    InputEvent move = press;
+    move.type = InputEvent::Type::MouseMove;
+    move.y = 40;  // up by 10 px: zoom in by e^0.1
+    EXPECT_TRUE(nav.handle(c, move));
+    EXPECT_NEAR(c.eye()[2], 4 / std::exp(0.1), 1e-12);
+    InputEvent key;
+    key.type = InputEvent::Type::KeyPress;
+    key.key = 0x123;
+    EXPECT_FALSE(nav.handle(c, key));
+}
+
+namespace {
+struct RecordingSink : GeometrySink {
+    struct Lines {
+        const void* key;
+        uint64_t version;
+        std::vector<float> xyz;
+    };
+    std::vector<Lines> lines_seen;
+    std::vector<RenderObject> added;
+    GpuGeometry geometry(const DataObject&) override { return {}; }
+    GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version) override {
+        lines_seen.push_back({key, version, xyz});
+        GpuGeometry g;
+        g.n_vertices = uint32_t(xyz.size() / 3);
+        return g;
+    }
+    TextureHandle texture(const TextureImage&) override { return {}; }
+    void add(RenderObject ro) override { added.push_back(std::move(ro)); }
+};
+}  // namespace
+
+TEST(Nodes, FrustumHasTwelveEdgesThroughTheCameraCornersAndItsName) {
+    Camera cam;
+    cam.set_viewport(40, 20);
+    cam.look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
+    cam.set_near_far(1, 10);
+    FrustumNode f(cam, {0, 1, 1, 1}, "bob:main");
+    RecordingSink sink;
+    f.emit(sink, TraversalState{}, DrawMode::Smooth);
+    ASSERT_EQ(sink.lines_seen.size(), 1u);
+    const auto& xyz = sink.lines_seen[0].xyz;
+    ASSERT_EQ(xyz.size(), 12u * 2u * 3u);
+    EXPECT_EQ(sink.lines_seen[0].key, &f);  // its own address unless told otherwise
+    ASSERT_EQ(sink.added.size(), 1u);
+    EXPECT_EQ(sink.added[0].count, 24u);
+    EXPECT_EQ(f.name(), "bob:main");
+    // Every corner of the view volume is an end of exactly three edges.
+    for (int i = 0; i < 8; ++i) {
+        Vec3 c = cam.unproject({(i & 1) ? 40.0 : 0.0, (i & 2) ? 20.0 : 0.0, (i & 4) ? 1.0 : 0.0});
+        int ends = 0;
+        for (size_t p = 0; p < xyz.size(); p += 3)
+            if (std::abs(xyz[p] - c[0]) < 1e-4 && std::abs(xyz[p + 1] - c[1]) < 1e-4 && std::abs(xyz[p + 2] - c[2]) < 1e-4) ++ends;
+        EXPECT_EQ(ends, 3) << "corner " << i;
+    }
+    // The far plane's half height is far * tan(fovy / 2).
+    Vec3 top = cam.unproject({20.0, 0.0, 1.0});
+    EXPECT_NEAR(top[1], 10 * std::tan(22.5 * M_PI / 180.0), 1e-6);
+}
+
+TEST(Nodes, LinesMadePerFrameKeepTheirCacheKey) {
+    int owner = 0;
+    LinesNode a(std::vector<float>{0, 0, 0, 1, 1, 1}, {1, 1, 1, 1});
+    a.set_cache_key(&owner, 42);
+    RecordingSink sink;
+    a.emit(sink, TraversalState{}, DrawMode::Smooth);
+    ASSERT_EQ(sink.lines_seen.size(), 1u);
+    EXPECT_EQ(sink.lines_seen[0].key, &owner);
+    EXPECT_EQ(sink.lines_seen[0].version, 42u);
 }

@@ -12,6 +12,10 @@
 // command's `created`. Per thread: a background job's call does not
 // silence the changes made meanwhile on another thread.
 //
+// Unrecorded changes: a Scope that is never asked to record silences what
+// runs inside it on its thread. Devices move objects through one (hundreds
+// of poses a second) and record the result once, as one "set" command.
+//
 // Writes through numpy views: the bindings register each writable view
 // they hand out (watch). The outermost scope, before its command runs,
 // hashes (xxHash3) the watched arrays and records a "write" command for

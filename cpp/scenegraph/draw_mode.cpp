@@ -2,18 +2,21 @@
 
 #include <mutex>
 #include <sstream>
-#include <utility>
 
 #include "openflipper/core/errors.h"
-#include "openflipper/core/type_registry.h"
 
 namespace of {
 namespace {
+constexpr uint32_t kFirstFreeBit = 9;  // after SelectionOverlay
 
-using Table = std::vector<std::pair<std::string, DrawMode>>;
+std::mutex& table_mutex() {
+    static std::mutex m;
+    return m;
+}
 
-const Table& standard() {
-    static const Table t = {
+// Built-in modes, then registered ones (guarded by table_mutex; entries are only appended).
+std::vector<std::pair<std::string, DrawMode>>& table() {
+    static std::vector<std::pair<std::string, DrawMode>> t = {
         {"points", DrawMode::Points},          {"wireframe", DrawMode::Wireframe},
         {"hidden_line", DrawMode::HiddenLine}, {"flat", DrawMode::Flat},
         {"smooth", DrawMode::Smooth},          {"vertex_colors", DrawMode::VertexColors},
@@ -21,101 +24,53 @@ const Table& standard() {
         {"selection", DrawMode::SelectionOverlay}};
     return t;
 }
-
-// The standard modes followed by the registered ones.
-struct Modes {
-    std::mutex mutex;
-    Table table = standard();
-};
-
-Modes& modes() {
-    static Modes m;
-    return m;
-}
-
-Table snapshot() {
-    Modes& m = modes();
-    std::lock_guard lock(m.mutex);
-    return m.table;
-}
-
-// Registers the modes every type in the type table lists (a type's list is its registration).
-void register_type_modes() {
-    TypeRegistry& types = TypeRegistry::instance();
-    for (const std::string& type : types.names())
-        for (const std::string& name : types.get(type).hooks.draw_modes) {
-            try {
-                register_draw_mode(name);
-            } catch (const InvalidInput&) {
-                // a malformed name: that type's node refuses it, naming it (TypeDrawModes::parse)
-            }
-        }
-}
-
-bool known(const Table& table, const std::string& name) {
-    for (auto& [k, v] : table)
-        if (k == name) return true;
-    return false;
-}
-
+size_t table_builtin_count() { return kFirstFreeBit; }
 }  // namespace
 
-const std::vector<std::string>& standard_draw_mode_names() {
+std::vector<std::string> draw_mode_names() {
+    std::lock_guard lock(table_mutex());
+    std::vector<std::string> n;
+    for (auto& [k, v] : table()) n.push_back(k);
+    return n;
+}
+
+const std::vector<std::string>& builtin_draw_mode_names() {
     static const std::vector<std::string> names = [] {
-        std::vector<std::string> n;
-        for (auto& [k, v] : standard()) n.push_back(k);
+        std::vector<std::string> n = draw_mode_names();
+        n.resize(table_builtin_count());
         return n;
     }();
     return names;
 }
 
-std::vector<std::string> draw_mode_names() {
-    register_type_modes();
-    std::vector<std::string> n;
-    for (auto& [k, v] : snapshot()) n.push_back(k);
-    return n;
-}
-
 DrawMode register_draw_mode(const std::string& name) {
-    bool valid = !name.empty();
-    for (char c : name) valid = valid && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_');
-    if (!valid) throw InvalidInput("draw mode name '" + name + "' must be lower-case letters, digits and '_'");
-    Modes& m = modes();
-    std::lock_guard lock(m.mutex);
-    uint32_t used = 0;
-    for (auto& [k, v] : m.table) {
+    if (name.empty() || name.find('+') != std::string::npos)
+        throw InvalidInput("draw mode name '" + name + "' must be non-empty and without '+'");
+    std::lock_guard lock(table_mutex());
+    auto& t = table();
+    for (auto& [k, v] : t)
         if (k == name) return v;
-        used |= uint32_t(v);
-    }
-    if (used == ~0u) throw InvalidInput("cannot register draw mode '" + name + "': all 32 draw mode bits are taken");
-    uint32_t bit = 1;
-    while (used & bit) bit <<= 1;
-    m.table.emplace_back(name, DrawMode(bit));
-    return DrawMode(bit);
+    const uint32_t bit = kFirstFreeBit + uint32_t(t.size() - table_builtin_count());
+    if (bit >= 32) throw InvalidInput("cannot register draw mode '" + name + "': all 32 draw mode bits are taken");
+    t.emplace_back(name, DrawMode(1u << bit));
+    return t.back().second;
 }
 
 DrawMode parse_draw_mode(const std::string& text) {
-    Table table = snapshot();
-    std::stringstream names(text);
-    for (std::string part; std::getline(names, part, '+');)
-        if (!known(table, part)) {  // a mode of a type registered since
-            register_type_modes();
-            table = snapshot();
-            break;
-        }
     DrawMode m = DrawMode::None;
+    std::lock_guard lock(table_mutex());
     std::stringstream ss(text);
     std::string part;
     while (std::getline(ss, part, '+')) {
         bool found = false;
-        for (auto& [k, v] : table)
+        for (auto& [k, v] : table())
             if (k == part) {
                 m = m | v;
                 found = true;
             }
         if (!found) {
             std::string valid;
-            for (auto& [k, v] : table) valid += (valid.empty() ? "" : ", ") + k;
+            for (auto& [n, v] : table()) valid += (valid.empty() ? "" : ", ") + n;
             throw InvalidInput("unknown draw mode '" + part + "' (valid: " + valid + "; combine with '+')");
         }
     }
@@ -124,8 +79,9 @@ DrawMode parse_draw_mode(const std::string& text) {
 }
 
 std::string draw_mode_to_string(DrawMode m) {
+    std::lock_guard lock(table_mutex());
     std::string s;
-    for (auto& [k, v] : snapshot())
+    for (auto& [k, v] : table())
         if (has(m, v)) s += (s.empty() ? "" : "+") + k;
     return s;
 }

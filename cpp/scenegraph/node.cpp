@@ -90,7 +90,7 @@ BoundingBox LinesNode::own_bounding_box() const {
 
 void LinesNode::emit(GeometrySink& sink, const TraversalState& st, DrawMode) const {
     if (xyz_.size() < 6) return;
-    GpuGeometry g = sink.lines(this, xyz_, version_);
+    GpuGeometry g = sink.lines(cache_key_ ? cache_key_ : this, xyz_, version_);
     RenderObject ro = base_object(name(), st);
     ro.primitive = Primitive::Lines;
     ro.attribs = {{0, g.positions, 3, false}};
@@ -153,7 +153,7 @@ std::vector<float> cross_lines(const Vec3& p, double s) {
 }
 }  // namespace
 
-FrustumNode::FrustumNode(const Camera& cam, Vec4f color) : LinesNode(frustum_lines(cam), color, "frustum") {}
+FrustumNode::FrustumNode(const Camera& cam, Vec4f color, std::string name) : LinesNode(frustum_lines(cam), color, std::move(name)) {}
 
 PointerNode::PointerNode(const Vec3& p, double size, Vec4f color) : LinesNode(cross_lines(p, size), color, "pointer"), size_(size) {}
 void PointerNode::set_position(const Vec3& p) { set_lines(cross_lines(p, size_)); }
@@ -172,8 +172,10 @@ NodeMaker node_maker(const std::string& type) {
         return {};
     }
     TypeHooks hooks = TypeRegistry::instance().get(type).hooks;
-    if (!hooks.node)
+    if (!hooks.node) {  // not drawn, so its draw modes (which may name modes of its own) are not parsed either
         warn_once("node " + type, "objects of type " + type + " are not drawn: the type has no scene-graph node (TypeHooks::node)");
+        return {};
+    }
     return {hooks.node, TypeDrawModes::parse(hooks.draw_modes)};
 }
 

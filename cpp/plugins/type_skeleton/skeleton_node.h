@@ -7,7 +7,7 @@
 
 namespace of {
 
-// The bits of the skeleton's draw modes (registered on first use).
+// The bits of the skeleton's draw modes (registered on first use; the plug-in registers them at load).
 DrawMode bone_lines_mode();
 DrawMode bone_octahedra_mode();
 DrawMode joint_spheres_mode();
