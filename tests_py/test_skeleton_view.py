@@ -103,8 +103,8 @@ def test_the_type_has_every_hook_and_its_own_draw_modes(setup):
     assert {"node", "gpu", "selector"} <= set(info["hooks"])
     assert info["draw_modes"] == ["bone_octahedra", "joint_spheres", "bone_lines"]
     assert {"bone_octahedra", "joint_spheres", "bone_lines"} <= set(of._core.draw_mode_names())
-    assert of.Scene.selectors()["Skeleton"] == {"joint": ["toggle", "subtree", "volume_lasso", "sphere"],
-                                                "bone": ["toggle", "volume_lasso", "sphere"]}
+    metaphors = ["toggle", "volume_lasso", "sphere"]
+    assert of.Scene.selectors()["Skeleton"] == {"joint": metaphors, "subtree": metaphors, "bone": metaphors}
     scene, skel, view = setup
     assert skel.n_bones == len(BONES) and skel.bones.tolist() == BONES.tolist()
     assert skel.selection.joints.shape == (6,) and skel.selection.bones.shape == (5,)
@@ -261,20 +261,47 @@ def test_toggle_picks_the_joint_and_the_bone_under_the_click(setup):
     assert scene.select(skel, "toggle", "joint", view=view, point=(2.0, 2.0)).tolist() == []
 
 
-def test_subtree_selects_a_joint_and_its_descendants(setup):
+def descendants_closure(chosen):
+    """The chosen joints and all their descendants, by brute force: grow by children until nothing changes."""
+    want = set(chosen)
+    while True:
+        grown = want | {k for k, p in enumerate(PARENTS) if p in want}
+        if grown == want:
+            return sorted(want)
+        want = grown
+
+
+def test_subtree_toggle_selects_the_clicked_joint_and_its_descendants(setup):
     scene, skel, view = setup
     win = project(view, JOINTS)
     for j in range(len(NAMES)):
         skel.selection.joints = np.zeros(len(NAMES), dtype=bool)
-        got = scene.select(skel, "subtree", "joint", view=view, point=tuple(win[j]))
-        want = {j}
-        while True:  # brute force: grow by children until nothing changes
-            grown = want | {k for k, p in enumerate(PARENTS) if p in want}
-            if grown == want:
-                break
-            want = grown
-        assert got.tolist() == sorted(want)
-        assert np.flatnonzero(skel.selection.joints).tolist() == sorted(want)
+        got = scene.select(skel, "toggle", "subtree", view=view, point=tuple(win[j]))
+        assert got.tolist() == descendants_closure([j])
+        assert np.flatnonzero(skel.selection.joints).tolist() == descendants_closure([j])
+    # the mode applies to each joint: toggling the root's subtree flips every joint
+    skel.selection.joints = np.array([True, False, True, False, False, True])
+    scene.select(skel, "toggle", "subtree", view=view, point=tuple(win[0]), mode="toggle")
+    assert skel.selection.joints.tolist() == [False, True, False, True, True, False]
+    assert "select_elements(" not in scene.script_log()[-1] and "toggle_elements(" in scene.script_log()[-1]
+
+
+def test_subtree_lasso_and_sphere_add_the_descendants_of_what_they_choose(setup):
+    scene, skel, view = setup
+    win = project(view, JOINTS)
+    polygon = np.array([(180, 100), (220, 100), (220, 140), (180, 140)], dtype=float)  # around the spine joint only
+    inside = np.flatnonzero(in_polygon(polygon, win)).tolist()
+    assert inside == [1] and descendants_closure(inside) == [1, 2, 3]  # the lasso misses its descendants
+    got = scene.select(skel, "volume_lasso", "subtree", view=view, polygon=polygon)
+    assert got.tolist() == descendants_closure(inside)
+    assert np.flatnonzero(skel.selection.joints).tolist() == descendants_closure(inside)
+    scene.select(skel, "volume_lasso", "subtree", view=view, polygon=polygon, mode="deselect")
+    assert not skel.selection.joints.any()
+    hit = JOINTS[4] + (0, 0, RADIUS)  # the ray through the leg joint's center meets its sphere's front
+    near = np.flatnonzero(np.linalg.norm(JOINTS - hit, axis=1) <= 0.3).tolist()
+    assert near == [4]
+    got = scene.select(skel, "sphere", "subtree", view=view, point=tuple(win[4]), radius=0.3)
+    assert got.tolist() == descendants_closure(near) == [4, 5]
 
 
 @pytest.mark.parametrize("primitive", ["joint", "bone"])
@@ -307,7 +334,7 @@ def test_sphere_selects_within_the_radius_of_the_picked_point(setup, primitive):
 def test_selections_are_encoded_and_replayed(setup):
     scene, skel, view = setup
     win = project(view, JOINTS)
-    scene.select(skel, "subtree", "joint", view=view, point=tuple(win[4]))
+    scene.select(skel, "toggle", "subtree", view=view, point=tuple(win[4]))
     scene.select(skel, "volume_lasso", "bone", view=view, polygon=[(0, 0), (200, 0), (200, 400), (0, 400)])
     skel.selection.joints[0] = True  # a write through the view, never announced: recorded as a write
     joints, bones = skel.selection.joints.copy(), skel.selection.bones.copy()
@@ -324,8 +351,8 @@ def test_selections_are_encoded_and_replayed(setup):
 
 def test_bad_selection_input_is_refused_and_changes_nothing(setup):
     scene, skel, view = setup
-    with pytest.raises(ValueError, match="no metaphor 'subtree'"):
-        scene.select(skel, "subtree", "bone", view=view, point=(10, 10))
+    with pytest.raises(ValueError, match="flood_fill"):
+        scene.select(skel, "flood_fill", "subtree", view=view, point=(10, 10))
     with pytest.raises(ValueError, match="primitive"):
         scene.select(skel, "toggle", "face", view=view, point=(10, 10))
     with pytest.raises(IndexError):

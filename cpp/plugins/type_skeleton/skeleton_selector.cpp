@@ -113,20 +113,16 @@ Found pick_bone(const Shape& shape, const SkeletonObject& s, const Ray& ray, con
     return best;
 }
 
-std::vector<int64_t> one(const Found& f) { return f.index < 0 ? std::vector<int64_t>{} : std::vector<int64_t>{f.index}; }
-
 class SkeletonSelector final : public sel::Selector {
 public:
-    std::vector<std::string> primitives() const override { return {"joint", "bone"}; }
-    std::vector<std::string> metaphors(const std::string& primitive) const override {
-        if (primitive == "joint") return {"toggle", "subtree", "volume_lasso", "sphere"};
-        return {"toggle", "volume_lasso", "sphere"};
-    }
+    std::vector<std::string> primitives() const override { return {"joint", "subtree", "bone"}; }
+    std::vector<std::string> metaphors(const std::string&) const override { return {"toggle", "volume_lasso", "sphere"}; }
 
     std::span<uint8_t> mask(DataObject& obj, const std::string& primitive) const override {
         SkeletonObject& s = skeleton(obj);
-        const bool joints = primitive == "joint";
-        if (!joints && primitive != "bone") throw InvalidInput("Skeleton has no primitive type '" + primitive + "' (has: joint, bone)");
+        const bool joints = primitive == "joint" || primitive == "subtree";
+        if (!joints && primitive != "bone")
+            throw InvalidInput("Skeleton has no primitive type '" + primitive + "' (has: joint, subtree, bone)");
         std::vector<uint8_t>& m = joints ? s.joint_selection : s.bone_selection;
         m.resize(joints ? s.n_joints() : s.n_bones(), 0);
         return {m.data(), m.size()};
@@ -150,41 +146,45 @@ public:
 
     std::vector<int64_t> select(DataObject& obj, const sel::SelectionRequest& r) const override {
         const SkeletonObject& s = skeleton(obj);
+        std::vector<uint8_t> in = chosen(obj, s, r);
+        if (r.primitive == "subtree")  // parents come first: one pass adds the descendants
+            for (size_t k = 0; k < s.n_joints(); ++k) in[k] = in[k] || (s.parent(k) >= 0 && in[size_t(s.parent(k))]);
+        return indices(in);
+    }
+
+private:
+    // The joints (primitive joint or subtree) or bones the metaphor itself chooses, as a mask.
+    std::vector<uint8_t> chosen(const DataObject& obj, const SkeletonObject& s, const sel::SelectionRequest& r) const {
         const ViewParams& view = *r.view;
         const Shape shape = shape_of(s);
-        const bool joints = r.primitive == "joint";
+        const bool joints = r.primitive != "bone";
         const Mat4 m = mvp(obj, view);
-        if (r.metaphor == "toggle" || r.metaphor == "subtree") {
+        std::vector<uint8_t> in(joints ? s.n_joints() : s.n_bones(), 0);
+        if (r.metaphor == "toggle") {
             const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), obj.transform());
             const Projected p = project(shape.joints, m, view);
             const double x = (*r.point)[0], y = (*r.point)[1];
-            if (!joints) return one(pick_bone(shape, s, ray, p, x, y));
-            const Found j = pick_joint(shape, ray, p, x, y);
-            if (r.metaphor == "toggle" || j.index < 0) return one(j);
-            std::vector<uint8_t> in(s.n_joints(), 0);  // parents come first: one pass marks the descendants
-            in[size_t(j.index)] = 1;
-            for (size_t k = size_t(j.index) + 1; k < s.n_joints(); ++k) in[k] = s.parent(k) >= 0 && in[size_t(s.parent(k))];
-            return indices(in);
+            const Found f = joints ? pick_joint(shape, ray, p, x, y) : pick_bone(shape, s, ray, p, x, y);
+            if (f.index >= 0) in[size_t(f.index)] = 1;
+            return in;
         }
         std::vector<Vec3> reps = joints ? shape.joints : std::vector<Vec3>{};
         for (size_t b = 0; !joints && b < s.n_bones(); ++b) reps.push_back(midpoint(shape.segments[b]));
-        std::vector<uint8_t> in(reps.size(), 0);
         if (r.metaphor == "volume_lasso") {
             sel::PolygonTester tester(r.polygon.data(), r.polygon.size() / 2);
             sel::volume_lasso(in.data(), reps.empty() ? nullptr : reps[0].data(), reps.size(), 3, m, view.width, view.height, tester);
-            return indices(in);
+            return in;
         }
         if (r.metaphor == "sphere") {
             const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), obj.transform());
             auto hit = pick(obj, ray, view, (*r.point)[0], (*r.point)[1]);
-            if (!hit) return {};
+            if (!hit) return in;
             for (size_t i = 0; i < reps.size(); ++i) in[i] = dist2(reps[i], hit->point) <= *r.radius * *r.radius;
-            return indices(in);
+            return in;
         }
         throw InvalidInput("Skeleton " + r.primitive + " selection has no metaphor '" + r.metaphor + "'");
     }
 
-private:
     static Mat4 mvp(const DataObject& obj, const ViewParams& v) { return sel::mul(v.projection, sel::mul(v.view, obj.transform())); }
     static std::vector<int64_t> indices(const std::vector<uint8_t>& in) {
         std::vector<int64_t> out;
