@@ -2,8 +2,10 @@
 // offsets and channel arrays, poses computed on demand), its animations as
 // a mapping of Animation handles, and the skinning kernels.
 #include <cmath>
+#include <optional>
 
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/recorder.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/skeleton.h"
 #include "openflipper/types/skeleton_binding.h"
@@ -414,6 +416,10 @@ void bind_skeleton(py::module_& m) {
             [](Skel& s, const std::string& animation, double frame) {
                 alive(s);
                 Scene* scene = s.scene();
+                // A scope never asked to record: the pose and the bound meshes' points it moves are not
+                // recorded, now or as view writes by the next command (Recorder: unrecorded changes).
+                std::optional<Recorder::Scope> unrecorded;
+                if (scene) unrecorded.emplace(scene->recorder());
                 {
                     std::unique_lock<std::recursive_mutex> one_change;
                     if (scene) one_change = scene->backups().lock_changes(s.id());
@@ -430,7 +436,8 @@ void bind_skeleton(py::module_& m) {
                 }
             },
             py::arg("animation"), py::arg("frame"),
-            "Playback: shows a pose without logging it or recording undo (scene.animation logs where playback stops).");
+            "Playback: shows a pose without recording it (nor the bound meshes' points it moves) and without an undo step "
+            "(scene.animation records where playback stops).");
 }
 
 }  // namespace of::py_bind

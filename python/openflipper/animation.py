@@ -2,7 +2,9 @@
 
 ``set_frame`` and ``set_time`` are the skeleton plug-in's registered
 functions: each is one logged, undoable change, and the meshes bound to the
-skeleton follow it. Playback shows frames without logging each: where it
+skeleton follow it. Playback shows frames without logging each (every frame
+is announced as a Geometry update, as any pose change is, but the recorder
+records none of them, nor the bound meshes' points they move): where it
 pauses or stops, the pose it reached is logged once, as one ``set_frame``
 whose undo goes back to the pose before playback::
 
@@ -10,6 +12,7 @@ whose undo goes back to the pose before playback::
     for t in pb.frames(): view.snapshot()               # batch: every sample, as fast as consumed
     pb.run()                                            # or in real time, blocking
     scene.animation.tick()                              # or sampled at the wall clock (an app's timer)
+    pb.scrub(2.0); pb.commit()                          # a timeline's slider: shown while dragged, logged once released
 
 ``fps`` is the display rate: samples are ``speed / fps`` seconds of
 animation apart, and a sample between two frames is interpolated
@@ -107,16 +110,38 @@ class Playback:
                 _time.sleep(max(0.0, self._clock + 1.0 / self.fps - _time.monotonic()) if self._clock else 1.0 / self.fps)
 
     def seek(self, seconds: float) -> None:
-        """Shows the animation at ``seconds`` (clamped into it); playing goes on from there."""
+        """Shows the animation at ``seconds`` (clamped into it); playing goes on from there, paused it is logged."""
+        self.scrub(seconds)
+        if not self._playing:
+            self.commit()
+
+    def scrub(self, seconds: float) -> None:
+        """Shows the animation at ``seconds`` (clamped into it) without logging it: a slider being dragged.
+        Playing goes on from there; paused, :meth:`commit` logs the pose reached (the slider released)."""
         self._time = self._clamp(float(seconds))
         self._clock = None
         self._show(self._time)
+
+    def commit(self) -> None:
+        """Logs the pose this playback shows as one set_frame (undoable back to the pose logged before), unless it
+        is that one or the skeleton shows another since (an undo)."""
+        if self.skeleton.deleted:
+            return
+        current = (self.skeleton.animation, self.skeleton.frame)
+        if current != self._shown or current == self._committed:
+            return
+        frame = self.skeleton.frame
+        before_anim, before_frame = self._committed
+        # The pose before is shown again silently, so the logged change's undo goes back to it.
+        self.skeleton._show_pose(before_anim or "", before_frame)
+        self._control.scene.plugins.skeleton.set_frame(self.skeleton, frame, animation=self.animation)
+        self._committed = (self.animation, frame)
 
     def pause(self) -> None:
         """Stops advancing and logs the pose reached (one set_frame); resume() goes on."""
         if self._playing:
             self._playing = False
-            self._commit()
+            self.commit()
 
     def resume(self) -> None:
         if not self._playing and self._control._playbacks.get(self.skeleton.id) is self:
@@ -125,12 +150,10 @@ class Playback:
 
     def stop(self) -> None:
         """Ends the playback, logging the pose reached (one set_frame, undoable back to the pose before)."""
-        was_playing = self._playing
         self._playing = False
         if self._control._playbacks.get(self.skeleton.id) is self:
             del self._control._playbacks[self.skeleton.id]
-            if was_playing:
-                self._commit()
+            self.commit()
 
     # -- helpers --------------------------------------------------------------
     def _step(self) -> float:
@@ -153,18 +176,8 @@ class Playback:
         return float(r) if abs(f - r) < 1e-9 else f
 
     def _show(self, t: float) -> None:
-        self.skeleton._show_pose(self.animation, self._frame_of(t))
-
-    def _commit(self) -> None:
-        # The pose shown becomes one logged, undoable change from the pose
-        # before playback (shown again silently for the undo to keep it).
-        if self.skeleton.deleted:
-            return
-        frame = self.skeleton.frame
-        before_anim, before_frame = self._committed
-        self.skeleton._show_pose(before_anim or "", before_frame)
-        self._control.scene.plugins.skeleton.set_frame(self.skeleton, frame, animation=self.animation)
-        self._committed = (self.animation, frame)
+        self._shown = (self.animation, self._frame_of(t))
+        self.skeleton._show_pose(*self._shown)
 
     def __repr__(self) -> str:
         state = "playing" if self._playing else "paused"
