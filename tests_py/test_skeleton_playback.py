@@ -140,3 +140,36 @@ def test_seek_and_scrub_while_paused(rig):
     pb.scrub(0.7)  # playing: goes on from there; recorded where it stops
     pb.stop()
     assert scene.commands()[-1].args["frame"] == pytest.approx(7.0)
+
+
+def test_a_timeline_toggles_and_scrubs_through_the_scene_animation(rig):
+    """What the app's timeline calls: toggle (its button), scrub (its slider), any_playing (its timer)."""
+    scene, skel, mesh, rest, faces = rig
+    anim = scene.animation
+    assert not anim.any_playing()
+    before = len(scene.commands())
+    for f in (1, 2, 3, 4):  # dragged: shown (the mesh follows), not recorded
+        anim.scrub(skel, f)
+        assert skel.frame == f and len(scene.commands()) == before
+        np.testing.assert_allclose(mesh.points, skel.skin(rest, *skel.skin_weights(mesh), frame=f), atol=1e-12)
+    anim.scrub(skel, 4, release=True)  # let go: one set_frame
+    assert [c.args["frame"] for c in scene.commands()[before:]] == [4]
+    pb = anim.toggle(skel)  # plays on from the frame shown
+    assert pb.playing and anim.any_playing() and skel.frame == 4
+    pb.tick(now=10.0)
+    pb.tick(now=10.0 + 2 * 0.1)  # two frames of 0.1 s later
+    assert skel.frame == pytest.approx(6)
+    anim.scrub(skel, 2)  # dragged while playing: plays on from there, nothing recorded
+    assert pb.playing and skel.frame == 2 and len(scene.commands()) == before + 1
+    assert anim.toggle(skel) is pb and not pb.playing and not anim.any_playing()  # paused: recorded
+    assert scene.commands()[-1].args["frame"] == 2
+    assert anim.toggle(skel) is pb and pb.playing  # resumed
+    pb.tick(now=20.0)
+    pb.tick(now=30.0)  # past the end: stops on the last frame
+    assert not anim.any_playing() and skel.frame == FRAMES - 1
+    assert anim.toggle(skel).time == 0  # from the last frame, play starts over
+    n = len(scene.commands())
+    with pytest.raises(KeyError, match="walk"):
+        anim.scrub(skel, 1, animation="walk")
+    assert anim.playing(skel) and len(scene.commands()) == n  # the playback going on is left alone
+    anim.stop(skel)

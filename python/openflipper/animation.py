@@ -32,7 +32,7 @@ class Playback:
     """One animation of one skeleton playing at a display rate (see the module)."""
 
     def __init__(self, control: "AnimationControl", skel: _core.Skeleton, animation: str, fps: float | None,
-                 speed: float, loop: bool, start: float):
+                 speed: float, loop: bool, start: float, paused: bool = False):
         anim = skel.animations[animation]
         if fps is not None and not fps > 0:
             raise ValueError(f"fps must be > 0, got {fps}")
@@ -47,7 +47,7 @@ class Playback:
         self._committed = (skel.animation, skel.frame)  # the pose undo goes back to
         self._time = self._clamp(float(start))
         self._clock: float | None = None  # wall-clock time at which self._time was shown
-        self._playing = True
+        self._playing = not paused
         self._show(self._time)
 
     # -- state ----------------------------------------------------------------
@@ -207,20 +207,56 @@ class AnimationControl:
         return self.scene.plugins.skeleton.set_rest(skel)
 
     def play(self, skel: _core.Skeleton, animation: str | None = None, *, fps: float | None = None, speed: float = 1.0,
-             loop: bool = False, start: float = 0.0) -> Playback:
+             loop: bool = False, start: float = 0.0, paused: bool = False) -> Playback:
         """Starts playing an animation (default: the one shown, else the first) and returns its Playback.
 
         fps: display rate (default: the animation's own); speed: animation seconds per wall-clock second;
-        start: animation time to begin at. A skeleton plays one animation at a time: this stops the one before."""
+        start: animation time to begin at; paused: shown at start, waiting for resume() (a timeline's state).
+        A skeleton plays one animation at a time: this stops the one before."""
         self.scene._check_mine(skel)
         if animation is None:
             animation = skel.animation or next(iter(skel.animations), None)
             if animation is None:
                 raise ValueError(f"{skel!r} has no animation to play")
+        skel.animations[animation]  # KeyError naming the animations before the playback going on stops
         self._stop(skel)
-        pb = Playback(self, skel, animation, fps, speed, loop, start)
+        pb = Playback(self, skel, animation, fps, speed, loop, start, paused)
         self._playbacks[skel.id] = pb
         return pb
+
+    def toggle(self, skel: _core.Skeleton, animation: str | None = None) -> Playback:
+        """Play / pause, as a timeline's button: pauses the skeleton's playback if it plays (recording the pose),
+        resumes it if it is paused on this animation, else plays the animation (default: the one shown, else the
+        first) from the frame shown (from the start when that is another animation's or the last frame)."""
+        pb = self._playbacks.get(skel.id)
+        if pb and pb.playing and animation in (None, pb.animation):
+            pb.pause()
+            return pb
+        if pb and animation in (None, pb.animation) and not pb.finished:
+            pb.resume()
+            return pb
+        animation = animation or skel.animation or next(iter(skel.animations), None)
+        if animation is None:
+            raise ValueError(f"{skel!r} has no animation to play")
+        last = skel.animations[animation].n_frames - 1
+        start = skel.frame * skel.animations[animation].frame_time if skel.animation == animation and skel.frame < last else 0.0
+        return self.play(skel, animation, start=start)
+
+    def scrub(self, skel: _core.Skeleton, frame: float, animation: str | None = None, *, release: bool = False) -> Playback:
+        """Shows ``frame`` as a timeline's slider does: not recorded while it is dragged; ``release=True`` (the
+        slider let go) records the pose once unless a playback goes on playing from there. Uses the skeleton's
+        playback of that animation (default: the one shown, else the first), or a new paused one."""
+        pb = self._playbacks.get(skel.id)
+        if pb is None or animation not in (None, pb.animation):
+            pb = self.play(skel, animation, start=0.0, paused=True)
+        pb.scrub(float(frame) * skel.animations[pb.animation].frame_time)
+        if release and not pb.playing:
+            pb.commit()
+        return pb
+
+    def any_playing(self) -> bool:
+        """Whether some skeleton of the scene plays (an app's timer runs while one does)."""
+        return any(pb.playing and not pb.skeleton.deleted for pb in self._playbacks.values())
 
     def playback(self, skel: _core.Skeleton) -> Playback | None:
         """The skeleton's playback, or None."""
