@@ -14,9 +14,13 @@ struct WindowHandle {
 struct TestHooks {
     Application* app;
 };
+struct TimelineHandle {
+    Application* app;
+};
 
 void bind_window_view(pybind11::module_& m);    // window_view_bindings.cpp
 void bind_window(pybind11::module_& m);         // window_bindings.cpp
 void bind_test_hooks(pybind11::module_& m);     // test_hooks.cpp
+void bind_timeline(pybind11::module_& m);       // timeline_bindings.cpp
 
 }  // namespace ofapp

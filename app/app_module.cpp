@@ -17,6 +17,7 @@ PYBIND11_MODULE(_app, m) {
     ofapp::bind_window_view(m);
     ofapp::bind_window(m);
     ofapp::bind_test_hooks(m);
+    ofapp::bind_timeline(m);
     py::class_<ofapp::Application>(m, "App", "The running desktop app: of.app inside it.")
         .def(py::init<py::object, py::object, py::object, int, int, const std::string&>(), py::arg("scene"), py::arg("console"),
              py::arg("attach_view"), py::arg("width") = 1200, py::arg("height") = 800, py::arg("layout") = "single")

@@ -28,6 +28,7 @@
 #include "selection_tool.h"
 #include "selection_toolbar.h"
 #include "snapshot.h"
+#include "timeline.h"
 #include "toolbox.h"
 #include "viewport_widget.h"
 
@@ -35,7 +36,7 @@ namespace ofapp {
 
 namespace {
 constexpr int kMaxRecent = 10;
-const char* kFileFilter = "Meshes and point clouds (*.off *.obj *.ply *.stl *.om *.xyz *.pts);;All files (*)";
+const char* kFileFilter = "Meshes and point clouds (*.off *.obj *.ply *.stl *.om *.xyz *.pts);;Skeletons (*.bvh);;All files (*)";
 
 // Empties a menu whose action may be running right now: deleted on the next turn, not under it.
 void clear_later(QMenu* menu) {
@@ -96,6 +97,8 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
 
     selection_bar_ = new SelectionToolbar(scene, *tool_, [this](const QString& op, const QString& p) { selection_operation(op, p); }, this);
     addToolBar(Qt::TopToolBarArea, selection_bar_);
+    timeline_ = new Timeline(scene, py_scene_, [this] { return objects_->selected_ids(); }, [this] { return jobs_->running() > 0; }, this);
+    addToolBar(Qt::BottomToolBarArea, timeline_);
 
     build_menus();
 
@@ -108,6 +111,8 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     });
     connect(events_, &SceneEvents::objects_changed, this, &MainWindow::scene_changed);
     connect(events_, &SceneEvents::object_updated, viewports_, [this] { viewports_->update(); });
+    connect(events_, &SceneEvents::object_updated, timeline_, [this](int id) { timeline_->object_updated(id); });
+    connect(objects_, &QTreeWidget::itemSelectionChanged, timeline_, &Timeline::refresh);
     connect(objects_, &ObjectList::changed_by_user, this, &MainWindow::scene_changed);
     connect(objects_, &ObjectList::save_requested, this, &MainWindow::save_object);
     connect(objects_, &ObjectList::save_as_requested, this, &MainWindow::save_object_as);
@@ -177,6 +182,7 @@ void MainWindow::build_menus() {
     QMenu* windows = menuBar()->addMenu("&Windows");
     for (QDockWidget* d : findChildren<QDockWidget*>()) windows->addAction(d->toggleViewAction());
     windows->addAction(selection_bar_->toggleViewAction());
+    windows->addAction(timeline_->toggleViewAction());
 }
 
 void MainWindow::rebuild_view_menus() {
@@ -325,6 +331,7 @@ void MainWindow::scene_changed() {
     objects_->refresh();
     toolboxes_->refresh_objects();
     selection_bar_->rebuild();
+    timeline_->refresh();
     bool has = !scene_.ids().empty();
     if (has && !had_objects_) viewports_->view_all(-1);  // the first objects: frame them everywhere
     had_objects_ = has;

@@ -1,7 +1,7 @@
 #pragma once
 // MainWindow: the viewports in the middle; docks for the object list, the
 // generated toolboxes, the log, the Python console and the script editor;
-// the selection toolbar; menus for files (open, recent, save, save as,
+// the selection toolbar; the timeline (timeline.h) below the viewports; menus for files (open, recent, save, save as,
 // snapshots), the layout and each viewport's renderer, draw modes,
 // post-processors and projection. Files dropped on the window are loaded.
 #include <QMainWindow>
@@ -24,6 +24,7 @@ class PythonConsole;
 class SceneEvents;
 class ScriptEditor;
 class SelectionTool;
+class Timeline;
 class SelectionToolbar;
 class ToolboxPanel;
 class ViewportWidget;
@@ -51,6 +52,7 @@ public:
     ToolboxPanel& toolboxes() { return *toolboxes_; }
     SelectionToolbar& selection_toolbar() { return *selection_bar_; }
     SelectionTool& selection_tool() { return *tool_; }
+    Timeline& timeline() { return *timeline_; }
     PythonConsole& console() { return *console_; }
     ScriptEditor& editor() { return *editor_; }
     LogWidget& log() { return *log_; }
@@ -81,6 +83,7 @@ private:
     ToolboxPanel* toolboxes_ = nullptr;
     SelectionTool* tool_ = nullptr;
     SelectionToolbar* selection_bar_ = nullptr;
+    Timeline* timeline_ = nullptr;
     PythonConsole* console_ = nullptr;
     ScriptEditor* editor_ = nullptr;
     LogWidget* log_ = nullptr;

@@ -1,5 +1,5 @@
 // of.app.window: the main window from Python (snapshots, layout, files,
-// log, console, editor, toolboxes, selection tools).
+// log, console, editor, toolboxes, selection tools, timeline).
 #include <QDockWidget>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -192,6 +192,8 @@ void bind_window(py::module_& m) {
                 }
             throw py::value_error("no dock '" + title + "' (Objects, Toolboxes, Log, Python console, Script editor)");
         }, "Shows and raises a dock by its title.")
+        .def_property_readonly("timeline", py::cpp_function([](const WindowHandle& h) { return TimelineHandle{h.app}; }, py::keep_alive<0, 1>()),
+                               "The timeline: play/pause and the frame slider of the selected skeleton.")
         .def_property("title", [](const WindowHandle& h) { return win(h).windowTitle().toStdString(); },
                       [](const WindowHandle& h, const std::string& t) { win(h).setWindowTitle(QString::fromStdString(t)); });
 }
