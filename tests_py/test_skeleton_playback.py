@@ -173,3 +173,18 @@ def test_a_timeline_toggles_and_scrubs_through_the_scene_animation(rig):
         anim.scrub(skel, 1, animation="walk")
     assert anim.playing(skel) and len(scene.commands()) == n  # the playback going on is left alone
     anim.stop(skel)
+
+
+def test_undo_after_a_scrubbed_resume_goes_back_to_the_pose_recorded(rig):
+    scene, skel, mesh, rest, faces = rig
+    pb = scene.animation.play(skel, "bend", start=0.3)
+    pb.pause()  # recorded: frame 3
+    pb.scrub(0.6)  # shown, not recorded
+    pb.resume()
+    pb.tick(now=1.0)
+    pb.tick(now=1.1)  # one frame on
+    pb.pause()  # recorded: frame 7
+    assert [c.args["frame"] for c in scene.commands() if c.params.get("function") == "set_frame"] == pytest.approx([3, 7])
+    scene.undo(skel)
+    assert skel.frame == pytest.approx(3)  # never the unrecorded frame 6
+    np.testing.assert_allclose(mesh.points, skel.skin(rest, *skel.skin_weights(mesh), frame=3), atol=1e-12)

@@ -145,7 +145,9 @@ class Playback:
 
     def resume(self) -> None:
         if not self._playing and self._control._playbacks.get(self.skeleton.id) is self:
-            self._committed = (self.skeleton.animation, self.skeleton.frame)
+            current = (self.skeleton.animation, self.skeleton.frame)
+            if current != self._shown:  # changed since (an undo): that is the pose recorded
+                self._committed = current
             self._playing, self._clock = True, None
 
     def stop(self) -> None:
