@@ -21,6 +21,14 @@ def calls(commands):
     return [(c.op, c.params.get("function"), c.args.get("frame")) for c in commands]
 
 
+def play_a_while(skel):  # runs the event loop until the wall clock moved the skeleton on (at most 10 s when loaded)
+    app.process_events(0.3)
+    for _ in range(100):
+        if skel.frame > 0:
+            break
+        app.process_events(0.1)
+
+
 try:
     scene = app.scene
     walk, box = scene.objects
@@ -38,7 +46,7 @@ try:
     start = len(scene.commands())
     tl.click_play()
     out["clicked"] = tl.state
-    app.process_events(0.5)  # the timer plays by the wall clock
+    play_a_while(box)  # the timer plays by the wall clock
     out["playing"] = tl.state
     out["playing_frame"] = box.frame
     out["commands_while_playing"] = calls(scene.commands()[start:])
@@ -61,7 +69,7 @@ try:
 
     start = len(scene.commands())
     pb = scene.animation.play(box, fps=30)  # from a script: the timer animates it
-    app.process_events(0.5)
+    play_a_while(box)
     out["script_frame"] = box.frame
     out["script_state"] = tl.state
     pb.stop()
