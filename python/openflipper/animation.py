@@ -2,7 +2,9 @@
 
 ``set_frame`` and ``set_time`` are the skeleton plug-in's registered
 functions: each is one logged, undoable change, and the meshes bound to the
-skeleton follow it. Playback shows frames without logging each: where it
+skeleton follow it. Playback shows frames without logging each (every frame
+is announced as a Geometry update, as any pose change is, but the recorder
+records none of them, nor the bound meshes' points they move): where it
 pauses or stops, the pose it reached is logged once, as one ``set_frame``
 whose undo goes back to the pose before playback::
 
@@ -10,6 +12,7 @@ whose undo goes back to the pose before playback::
     for t in pb.frames(): view.snapshot()               # batch: every sample, as fast as consumed
     pb.run()                                            # or in real time, blocking
     scene.animation.tick()                              # or sampled at the wall clock (an app's timer)
+    pb.scrub(2.0); pb.commit()                          # a timeline's slider: shown while dragged, logged once released
 
 ``fps`` is the display rate: samples are ``speed / fps`` seconds of
 animation apart, and a sample between two frames is interpolated
@@ -29,7 +32,7 @@ class Playback:
     """One animation of one skeleton playing at a display rate (see the module)."""
 
     def __init__(self, control: "AnimationControl", skel: _core.Skeleton, animation: str, fps: float | None,
-                 speed: float, loop: bool, start: float):
+                 speed: float, loop: bool, start: float, paused: bool = False):
         anim = skel.animations[animation]
         if fps is not None and not fps > 0:
             raise ValueError(f"fps must be > 0, got {fps}")
@@ -44,7 +47,7 @@ class Playback:
         self._committed = (skel.animation, skel.frame)  # the pose undo goes back to
         self._time = self._clamp(float(start))
         self._clock: float | None = None  # wall-clock time at which self._time was shown
-        self._playing = True
+        self._playing = not paused
         self._show(self._time)
 
     # -- state ----------------------------------------------------------------
@@ -107,30 +110,52 @@ class Playback:
                 _time.sleep(max(0.0, self._clock + 1.0 / self.fps - _time.monotonic()) if self._clock else 1.0 / self.fps)
 
     def seek(self, seconds: float) -> None:
-        """Shows the animation at ``seconds`` (clamped into it); playing goes on from there."""
+        """Shows the animation at ``seconds`` (clamped into it); playing goes on from there, paused it is logged."""
+        self.scrub(seconds)
+        if not self._playing:
+            self.commit()
+
+    def scrub(self, seconds: float) -> None:
+        """Shows the animation at ``seconds`` (clamped into it) without logging it: a slider being dragged.
+        Playing goes on from there; paused, :meth:`commit` logs the pose reached (the slider released)."""
         self._time = self._clamp(float(seconds))
         self._clock = None
         self._show(self._time)
+
+    def commit(self) -> None:
+        """Logs the pose this playback shows as one set_frame (undoable back to the pose logged before), unless it
+        is that one or the skeleton shows another since (an undo)."""
+        if self.skeleton.deleted:
+            return
+        current = (self.skeleton.animation, self.skeleton.frame)
+        if current != self._shown or current == self._committed:
+            return
+        frame = self.skeleton.frame
+        before_anim, before_frame = self._committed
+        # The pose before is shown again silently, so the logged change's undo goes back to it.
+        self.skeleton._show_pose(before_anim or "", before_frame)
+        self._control.scene.plugins.skeleton.set_frame(self.skeleton, frame, animation=self.animation)
+        self._committed = (self.animation, frame)
 
     def pause(self) -> None:
         """Stops advancing and logs the pose reached (one set_frame); resume() goes on."""
         if self._playing:
             self._playing = False
-            self._commit()
+            self.commit()
 
     def resume(self) -> None:
         if not self._playing and self._control._playbacks.get(self.skeleton.id) is self:
-            self._committed = (self.skeleton.animation, self.skeleton.frame)
+            current = (self.skeleton.animation, self.skeleton.frame)
+            if current != self._shown:  # changed since (an undo): that is the pose recorded
+                self._committed = current
             self._playing, self._clock = True, None
 
     def stop(self) -> None:
         """Ends the playback, logging the pose reached (one set_frame, undoable back to the pose before)."""
-        was_playing = self._playing
         self._playing = False
         if self._control._playbacks.get(self.skeleton.id) is self:
             del self._control._playbacks[self.skeleton.id]
-            if was_playing:
-                self._commit()
+            self.commit()
 
     # -- helpers --------------------------------------------------------------
     def _step(self) -> float:
@@ -153,18 +178,8 @@ class Playback:
         return float(r) if abs(f - r) < 1e-9 else f
 
     def _show(self, t: float) -> None:
-        self.skeleton._show_pose(self.animation, self._frame_of(t))
-
-    def _commit(self) -> None:
-        # The pose shown becomes one logged, undoable change from the pose
-        # before playback (shown again silently for the undo to keep it).
-        if self.skeleton.deleted:
-            return
-        frame = self.skeleton.frame
-        before_anim, before_frame = self._committed
-        self.skeleton._show_pose(before_anim or "", before_frame)
-        self._control.scene.plugins.skeleton.set_frame(self.skeleton, frame, animation=self.animation)
-        self._committed = (self.animation, frame)
+        self._shown = (self.animation, self._frame_of(t))
+        self.skeleton._show_pose(*self._shown)
 
     def __repr__(self) -> str:
         state = "playing" if self._playing else "paused"
@@ -194,20 +209,56 @@ class AnimationControl:
         return self.scene.plugins.skeleton.set_rest(skel)
 
     def play(self, skel: _core.Skeleton, animation: str | None = None, *, fps: float | None = None, speed: float = 1.0,
-             loop: bool = False, start: float = 0.0) -> Playback:
+             loop: bool = False, start: float = 0.0, paused: bool = False) -> Playback:
         """Starts playing an animation (default: the one shown, else the first) and returns its Playback.
 
         fps: display rate (default: the animation's own); speed: animation seconds per wall-clock second;
-        start: animation time to begin at. A skeleton plays one animation at a time: this stops the one before."""
+        start: animation time to begin at; paused: shown at start, waiting for resume() (a timeline's state).
+        A skeleton plays one animation at a time: this stops the one before."""
         self.scene._check_mine(skel)
         if animation is None:
             animation = skel.animation or next(iter(skel.animations), None)
             if animation is None:
                 raise ValueError(f"{skel!r} has no animation to play")
+        skel.animations[animation]  # KeyError naming the animations before the playback going on stops
         self._stop(skel)
-        pb = Playback(self, skel, animation, fps, speed, loop, start)
+        pb = Playback(self, skel, animation, fps, speed, loop, start, paused)
         self._playbacks[skel.id] = pb
         return pb
+
+    def toggle(self, skel: _core.Skeleton, animation: str | None = None) -> Playback:
+        """Play / pause, as a timeline's button: pauses the skeleton's playback if it plays (recording the pose),
+        resumes it if it is paused on this animation, else plays the animation (default: the one shown, else the
+        first) from the frame shown (from the start when that is another animation's or the last frame)."""
+        pb = self._playbacks.get(skel.id)
+        if pb and pb.playing and animation in (None, pb.animation):
+            pb.pause()
+            return pb
+        if pb and animation in (None, pb.animation) and not pb.finished:
+            pb.resume()
+            return pb
+        animation = animation or skel.animation or next(iter(skel.animations), None)
+        if animation is None:
+            raise ValueError(f"{skel!r} has no animation to play")
+        last = skel.animations[animation].n_frames - 1
+        start = skel.frame * skel.animations[animation].frame_time if skel.animation == animation and skel.frame < last else 0.0
+        return self.play(skel, animation, start=start)
+
+    def scrub(self, skel: _core.Skeleton, frame: float, animation: str | None = None, *, release: bool = False) -> Playback:
+        """Shows ``frame`` as a timeline's slider does: not recorded while it is dragged; ``release=True`` (the
+        slider let go) records the pose once unless a playback goes on playing from there. Uses the skeleton's
+        playback of that animation (default: the one shown, else the first), or a new paused one."""
+        pb = self._playbacks.get(skel.id)
+        if pb is None or animation not in (None, pb.animation):
+            pb = self.play(skel, animation, start=0.0, paused=True)
+        pb.scrub(float(frame) * skel.animations[pb.animation].frame_time)
+        if release and not pb.playing:
+            pb.commit()
+        return pb
+
+    def any_playing(self) -> bool:
+        """Whether some skeleton of the scene plays (an app's timer runs while one does)."""
+        return any(pb.playing and not pb.skeleton.deleted for pb in self._playbacks.values())
 
     def playback(self, skel: _core.Skeleton) -> Playback | None:
         """The skeleton's playback, or None."""
