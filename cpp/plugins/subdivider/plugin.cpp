@@ -26,15 +26,21 @@ using namespace of;
 namespace U = OpenMesh::Subdivider::Uniform;
 
 // One step at a time, so progress and cancel work between steps.
+// Detached on every way out (cancel, bad_alloc...): OpenMesh's base
+// destructor detaches too, but by then the scheme's cleanup is pure virtual.
 template <class Sub, class Mesh>
 void run_steps(Sub& sub, Mesh& mesh, int steps, bool update_points, Progress& p) {
+    struct Attached {
+        Sub& sub;
+        ~Attached() { sub.detach(); }
+    };
     sub.attach(mesh);
+    const Attached attached{sub};
     for (int i = 0; i < steps; ++i) {
         p.check_cancel();
         p.report(double(i) / steps, "step " + std::to_string(i + 1) + " of " + std::to_string(steps));
         sub(1, update_points);
     }
-    sub.detach();
 }
 
 double mean_edge_length(const TriMesh& m) {
