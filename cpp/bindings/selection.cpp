@@ -4,6 +4,7 @@
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/selection/selector.h"
+#include "openflipper/selection/view_math.h"
 
 namespace of::py_bind {
 
@@ -84,6 +85,8 @@ std::optional<sel::Selector::ValueFunction> value_function(const DataObject& obj
 }  // namespace
 
 void bind_selection(py::module_& m) {
+    m.def("_check_window_point", &sel::check_window_point, py::arg("x"), py::arg("y"),
+          "Raises ValueError unless (x, y) is finite and within the range of any window.");
     m.def(
         "_pick",
         [](Scene& scene, py::object view, py::object proj, int width, int height, double x, double y) -> py::object {

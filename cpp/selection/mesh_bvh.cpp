@@ -23,6 +23,13 @@ RTCDevice device() {
     return d;
 }
 
+// Embree asserts on rays that are not finite in float: such a ray misses.
+bool finite_ray(const Ray& r) {
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(float(r.origin[i])) || !std::isfinite(float(r.direction[i]))) return false;
+    return true;
+}
+
 void fill_ray(RTCRay& ray, const Ray& r, double tnear, double tfar) {
     ray.org_x = float(r.origin[0]), ray.org_y = float(r.origin[1]), ray.org_z = float(r.origin[2]);
     ray.dir_x = float(r.direction[0]), ray.dir_y = float(r.direction[1]), ray.dir_z = float(r.direction[2]);
@@ -66,6 +73,7 @@ TriangleBvh::TriangleBvh(const double* points, size_t n_points, const uint32_t* 
 TriangleBvh::~TriangleBvh() { rtcReleaseScene(static_cast<RTCScene>(scene_)); }
 
 TriangleBvh::Hit TriangleBvh::intersect(const Ray& r, double tnear, double tfar) const {
+    if (!finite_ray(r) || !(tnear <= tfar)) return {};
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRayHit rh;
@@ -85,6 +93,7 @@ TriangleBvh::Hit TriangleBvh::intersect(const Ray& r, double tnear, double tfar)
 }
 
 bool TriangleBvh::occluded(const Ray& r, double tnear, double tfar) const {
+    if (!finite_ray(r) || !(tnear <= tfar)) return false;
     RTCIntersectContext ctx;
     rtcInitIntersectContext(&ctx);
     RTCRay ray;
@@ -101,7 +110,7 @@ void TriangleBvh::occluded16(const Ray* rays, const double* tnear, const double*
     alignas(64) int valid[16];
     for (int j = 0; j < 16; ++j) {
         const int i = j < count ? j : 0;  // unused lanes repeat ray 0, masked off
-        valid[j] = j < count ? -1 : 0;
+        valid[j] = j < count && finite_ray(rays[i]) && tnear[i] <= tfar[i] ? -1 : 0;
         p.org_x[j] = float(rays[i].origin[0]), p.org_y[j] = float(rays[i].origin[1]), p.org_z[j] = float(rays[i].origin[2]);
         p.dir_x[j] = float(rays[i].direction[0]), p.dir_y[j] = float(rays[i].direction[1]),
         p.dir_z[j] = float(rays[i].direction[2]);
@@ -113,7 +122,7 @@ void TriangleBvh::occluded16(const Ray* rays, const double* tnear, const double*
         p.flags[j] = 0;
     }
     rtcOccluded16(valid, static_cast<RTCScene>(scene_), &ctx, &p);
-    for (int j = 0; j < count; ++j) hit[j] = p.tfar[j] == -std::numeric_limits<float>::infinity();
+    for (int j = 0; j < count; ++j) hit[j] = valid[j] && p.tfar[j] == -std::numeric_limits<float>::infinity();
 }
 
 namespace {

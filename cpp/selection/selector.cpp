@@ -105,8 +105,8 @@ std::shared_ptr<const Selector> checked_selector(DataObject& obj, const Selectio
         check_polygon(r.polygon.data(), r.polygon.size() / 2);
     } else if (!r.point) {
         throw InvalidInput("metaphor '" + r.metaphor + "' needs point=(x, y)");
-    } else if (!std::isfinite((*r.point)[0]) || !std::isfinite((*r.point)[1])) {
-        throw InvalidInput("point must be finite");
+    } else {
+        check_window_point((*r.point)[0], (*r.point)[1]);
     }
     if (r.metaphor == "sphere" && (!r.radius || !(*r.radius >= 0) || !std::isfinite(*r.radius)))
         throw InvalidInput("metaphor 'sphere' needs a finite radius >= 0");

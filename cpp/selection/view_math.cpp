@@ -1,5 +1,6 @@
 #include "openflipper/selection/view_math.h"
 
+#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -70,19 +71,49 @@ void check_view(const ViewParams& v) {
     if (!invert(mul(v.projection, v.view), inv)) throw InvalidInput("view-projection matrix is singular");
 }
 
+namespace {
+std::string number_text(double d) {  // shortest round-trip form; "nan", "inf"
+    char buf[32];
+    auto [end, ec] = std::to_chars(buf, buf + sizeof buf, d);
+    return std::string(buf, end);
+}
+}  // namespace
+
+void check_window_point(double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y))
+        throw InvalidInput("window point (" + number_text(x) + ", " + number_text(y) + ") is not finite");
+    if (std::abs(x) > kMaxWindowCoordinate || std::abs(y) > kMaxWindowCoordinate)
+        throw InvalidInput("window point (" + number_text(x) + ", " + number_text(y) +
+                           ") is too far outside any view (coordinates must lie within +-" +
+                           number_text(kMaxWindowCoordinate) + " pixels)");
+}
+
+namespace {
+// Embree takes rays in float: a ray that is not finite there is refused.
+const Ray& checked(const Ray& r, const char* what) {
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(float(r.origin[i])) || !std::isfinite(float(r.direction[i])))
+            throw InvalidInput(std::string("the ray ") + what + " is not finite (extreme view, projection or object transform)");
+    return r;
+}
+}  // namespace
+
 Ray window_ray(const ViewParams& v, double x, double y) {
+    check_window_point(x, y);
     Mat4 inv;
     invert(mul(v.projection, v.view), inv);
     double nx = 2.0 * x / v.width - 1.0, ny = 1.0 - 2.0 * y / v.height;
     Vec3 a = transform_point(inv, {nx, ny, -1.0});
     Vec3 b = transform_point(inv, {nx, ny, 1.0});
-    return {a, {b[0] - a[0], b[1] - a[1], b[2] - a[2]}};
+    Ray r{a, {b[0] - a[0], b[1] - a[1], b[2] - a[2]}};
+    return checked(r, "through the window point");
 }
 
 Ray to_object(const Ray& world, const Mat4& model) {
     Mat4 inv;
     if (!invert(model, inv)) throw InvalidInput("object transform is singular");
-    return {transform_point(inv, world.origin), transform_vector(inv, world.direction)};
+    Ray r{transform_point(inv, world.origin), transform_vector(inv, world.direction)};
+    return checked(r, "in the object's space");
 }
 
 }  // namespace of::sel

@@ -44,10 +44,21 @@ Vec3 transform_vector(const Mat4& m, const Vec3& d);
 // Throws InvalidInput if the viewport is empty or the matrices are singular / not finite.
 void check_view(const ViewParams& v);
 
+// Window coordinates farther than this from the origin are refused: no
+// window is that large, and float rays (Embree's) overflow beyond.
+constexpr double kMaxWindowCoordinate = double(1 << 24);
+
+// Throws InvalidInput naming (x, y) unless both are finite and within
+// +-kMaxWindowCoordinate.
+void check_window_point(double x, double y);
+
 // The world-space ray through window point (x, y), from the near plane
 // towards the far plane (t = 0 at near, t = 1 at far). Precondition: check_view.
+// Throws InvalidInput for a point check_window_point refuses, or when the
+// ray is not finite.
 Ray window_ray(const ViewParams& v, double x, double y);
-// The same ray in the space of an object whose model matrix is `model`.
+// The same ray in the space of an object whose model matrix is `model`
+// (InvalidInput when the transform is singular or the ray becomes non-finite).
 Ray to_object(const Ray& world, const Mat4& model);
 
 }  // namespace of::sel

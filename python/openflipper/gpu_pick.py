@@ -53,6 +53,9 @@ def pick_gpu(viewport, x: float, y: float) -> PickResult | None:
 def pick_gpu_many(viewport, points) -> list[PickResult | None]:
     """GPU picks of many window points of a Viewport (or a single-viewport View) from one pair of id renders."""
     viewport = single_viewport(viewport)
+    points = [(float(x), float(y)) for x, y in points]
+    for x, y in points:
+        _core._check_window_point(x, y)
     rx, ry, rw, rh = viewport.rect
     objects, primitives, depth = (a[ry:ry + rh, rx:rx + rw] for a in id_buffers(viewport.view))
     faces_of: dict[int, np.ndarray] = {}  # object id -> drawn triangle -> face, fetched once per object

@@ -7,6 +7,7 @@ point (a lasso: under its first point), in that viewport's coordinates.
 """
 from __future__ import annotations
 
+from . import _core
 from .picking import PickResult, pick
 
 
@@ -32,7 +33,9 @@ class ViewSelectionMixin:
     """Methods a View gets from the selection module: the same as its viewports', in whole-image coordinates."""
 
     def viewport_at(self, x: float, y: float):
-        """(viewport, x, y in its coordinates) under window point (x, y) of the whole image, or None."""
+        """(viewport, x, y in its coordinates) under window point (x, y) of the whole image, or None.
+        Raises ValueError for a point that is not finite or lies beyond any window."""
+        _core._check_window_point(float(x), float(y))
         for vp in self.viewports:
             rx, ry, rw, rh = vp.rect
             if rx <= x < rx + rw and ry <= y < ry + rh:
