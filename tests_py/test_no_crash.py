@@ -68,3 +68,66 @@ def test_picking_refuses_points_that_are_not_finite_or_beyond_any_window(of_data
     out = r.stdout.splitlines()
     assert out[-1] == "bunny.off"
     assert all(line.startswith("ValueError: window point (") for line in out[:-1]) and len(out) == 5, r.stdout
+
+
+@pytest.mark.parametrize("ext", ["off", "obj", "ply", "stl", "xyz", "om", "vtk", "bvh"])
+def test_loading_a_fifo_or_a_device_is_refused_without_opening_it(tmp_path, ext):
+    import os
+
+    fifo = tmp_path / f"pipe.{ext}"
+    os.mkfifo(fifo)
+    device = tmp_path / f"zero.{ext}"
+    device.symlink_to("/dev/zero")
+    r = run_isolated(f"""
+        import openflipper as of
+        s = of.Scene()
+        for path in [{str(fifo)!r}, {str(device)!r}]:
+            try:
+                s.load(path)
+                print("loaded")
+            except of.FileFormatError as e:
+                print(e)
+    """, timeout=60)
+    fifo_line, device_line = r.stdout.splitlines()
+    assert str(fifo) in fifo_line and "not a regular file (a FIFO)" in fifo_line
+    assert str(device) in device_line and "not a regular file (a character device)" in device_line
+
+
+@pytest.mark.parametrize("ext", ["off", "obj", "ply"])
+def test_a_file_truncated_and_rewritten_while_it_is_read_gives_a_mesh_or_file_format_error(of_data_dir, tmp_path, ext):
+    """Another program rewrites the file while scene.load reads it (readers used to map files: SIGBUS)."""
+    path = tmp_path / f"big.{ext}"
+    r = run_isolated(f"""
+        import threading, numpy as np, openflipper as of
+        s = of.Scene()
+        m = s.load({str(of_data_dir / 'meshes' / 'bunny.off')!r})
+        s.plugins.subdivider.subdivide(m, steps=3)
+        s.save(m, {str(path)!r}, binary={ext != 'obj'})
+        data = open({str(path)!r}, "rb").read()
+        stop = False
+        def rewrite():
+            while not stop:
+                with open({str(path)!r}, "r+b") as f:
+                    f.truncate(len(data) // 3)
+                with open({str(path)!r}, "r+b") as f:
+                    f.seek(len(data) // 3)
+                    f.write(data[len(data) // 3:])
+        t = threading.Thread(target=rewrite)
+        t.start()
+        outcomes = {{"loaded": 0, "refused": 0, "changed": 0}}
+        try:
+            for _ in range(25):
+                try:
+                    o = s.load({str(path)!r})
+                    faces = np.asarray(o.faces)
+                    assert faces.size == 0 or faces.max() < o.n_vertices
+                    outcomes["loaded"] += 1
+                except of.FileFormatError as e:
+                    outcomes["changed" if "file changed while reading" in str(e) else "refused"] += 1
+        finally:
+            stop = True
+            t.join()
+        print(outcomes)
+    """, timeout=300)
+    outcomes = eval(r.stdout)
+    assert sum(outcomes.values()) == 25

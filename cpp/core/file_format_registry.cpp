@@ -63,6 +63,16 @@ static std::string writable_text(const FileFormatRegistry& r) {
     return s.empty() ? "none (no file plug-in with a writer loaded)" : s;
 }
 
+static const char* special_file_kind(const fs::file_status& st) {
+    switch (st.type()) {
+        case fs::file_type::fifo: return "a FIFO";
+        case fs::file_type::socket: return "a socket";
+        case fs::file_type::character: return "a character device";
+        case fs::file_type::block: return "a block device";
+        default: return "of an unknown kind";
+    }
+}
+
 std::unique_ptr<DataObject> FileFormatRegistry::read(const std::string& path, const FileOptions& opts) const {
     std::string ext = file_extension(path);
     auto formats = for_extension(ext);
@@ -70,8 +80,12 @@ std::unique_ptr<DataObject> FileFormatRegistry::read(const std::string& path, co
     if (formats.empty())
         throw FileFormatError(path, "", "no reader for extension '." + ext + "' (known: " + known_extensions_text(*this) + ")");
     std::error_code ec;
-    if (!fs::exists(path, ec)) throw FileFormatError(path, "", "file does not exist");
-    if (fs::is_directory(path, ec)) throw FileFormatError(path, "", "is a directory, not a file");
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) throw FileFormatError(path, "", "file does not exist");
+    if (fs::is_directory(st)) throw FileFormatError(path, "", "is a directory, not a file");
+    // Before any reader opens it: opening a FIFO waits for a writer, a device never ends.
+    if (!fs::is_regular_file(st))
+        throw FileFormatError(path, "", std::string("not a regular file (") + special_file_kind(st) + "); only files can be read");
     std::unique_ptr<DataObject> obj;
     try {
         obj = formats.front()->read(path, opts);

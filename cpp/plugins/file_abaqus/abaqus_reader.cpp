@@ -8,7 +8,7 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/plugins/file_abaqus/abaqus_io.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_volume_common/number_block.h"
 #include "openflipper/plugins/file_volume_common/volume_result.h"
 
@@ -76,7 +76,7 @@ bool element_kind(const std::string& name, ElementKind& k) {
 
 class InpReader {
 public:
-    InpReader(const MappedFile& file, const std::string& path) : path_(path), cur_{path, file.data(), file.data(), file.end(), kSyntax} {}
+    InpReader(const InputFile& file, const std::string& path) : path_(path), cur_{path, file.data(), file.data(), file.end(), kSyntax} {}
 
     VolumeData read() {
         while (cur_.p < cur_.end) {
@@ -326,7 +326,7 @@ private:
 std::unique_ptr<DataObject> read_inp(const std::string& path, const FileOptions&) {
     VolumeData d;
     {
-        const MappedFile file(path);
+        const InputFile file(path);
         d = InpReader(file, path).read();
     }
     return make_volume_object(std::move(d), path, kPlugin);

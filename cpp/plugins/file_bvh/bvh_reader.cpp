@@ -6,7 +6,7 @@
 #include "openflipper/core/logger.h"
 #include "openflipper/plugins/file_bvh/bvh_io.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/text_encoding.h"
 #include "openflipper/types/skeleton.h"
@@ -269,7 +269,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_bvh(const std::string& path, const FileOptions&) {
-    MappedFile file(path);
+    InputFile file(path);
     const size_t skip = check_text_encoding(path, file.data(), file.size());
     return BvhParser(path, file.data() + skip, file.end()).parse();
 }

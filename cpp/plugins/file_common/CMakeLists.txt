@@ -1,6 +1,6 @@
 # Shared reader/writer utilities for the file plug-ins (static, linked into each).
 add_library(of_file_common STATIC
-  mapped_file.cpp location.cpp text_encoding.cpp mesh_result.cpp output_file.cpp mesh_export.cpp)
+  input_file.cpp location.cpp text_encoding.cpp mesh_result.cpp output_file.cpp mesh_export.cpp)
 set_target_properties(of_file_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(of_file_common PUBLIC of_types PRIVATE of_warnings)
 

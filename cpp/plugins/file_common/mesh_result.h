@@ -10,7 +10,7 @@
 #include <string>
 
 #include "openflipper/core/file_format_registry.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/types/face_clean.h"
 #include "openflipper/types/load_repairs.h"
 #include "openflipper/types/mesh_arrays.h"
@@ -25,16 +25,16 @@ std::unique_ptr<DataObject> make_mesh_object(MeshArrays&& a, const FileOptions& 
                                              const std::string& plugin, const std::optional<FaceFacts>& known = std::nullopt,
                                              const LoadRepairs& by_reader = {});
 
-// A mesh parsed by Reader (made on the mapped file; parse() gives the
+// A mesh parsed by Reader (made on the file's bytes; parse() gives the
 // arrays, face_facts() what it learnt of the faces, short_faces() the
-// faces it skipped), made into its object once the file is unmapped.
+// faces it skipped), made into its object once the bytes are freed.
 template <class Reader>
-std::unique_ptr<DataObject> read_mapped_mesh(const std::string& path, const FileOptions& opts, const std::string& plugin) {
+std::unique_ptr<DataObject> read_file_mesh(const std::string& path, const FileOptions& opts, const std::string& plugin) {
     MeshArrays a;
     std::optional<FaceFacts> facts;
     LoadRepairs repairs;
     {
-        const MappedFile file(path);
+        const InputFile file(path);
         Reader reader(file);
         a = reader.parse();
         facts = reader.face_facts();

@@ -468,7 +468,7 @@ void MshReader::data_ascii(const std::string& section, const char* b, const char
 std::unique_ptr<DataObject> read_msh(const std::string& path, const FileOptions&) {
     VolumeData d;
     {
-        const MappedFile file(path);
+        const InputFile file(path);
         d = msh::MshReader(file, path).read();
     }
     return make_volume_object(std::move(d), path, msh::kPlugin);

@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_gmsh/msh_elements.h"
 #include "openflipper/plugins/file_volume_common/volume_result.h"
 #include "openflipper/types/volume/parallel_util.h"
@@ -40,7 +40,7 @@ private:
 
 class MshReader {
 public:
-    MshReader(const MappedFile& file, const std::string& path) : file_(file), path_(path) {}
+    MshReader(const InputFile& file, const std::string& path) : file_(file), path_(path) {}
     VolumeData read();
 
 private:
@@ -76,7 +76,7 @@ private:
     [[noreturn]] void fail(const char* at, const std::string& what) const;
     [[noreturn]] void fail_byte(const char* at, const std::string& what) const;
 
-    const MappedFile& file_;
+    const InputFile& file_;
     const std::string& path_;
     std::string version_;
     bool binary_ = false, big_endian_ = false, have_nodes_ = false;

@@ -2,7 +2,7 @@
 
 #include "openflipper/core/errors.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_volume_common/number_block.h"
 #include "openflipper/plugins/file_volume_common/text_rows.h"
 #include "openflipper/plugins/file_volume_common/volume_export.h"
@@ -14,7 +14,7 @@ namespace of::io {
 using namespace volume;
 
 std::unique_ptr<DataObject> read_hedra(const std::string& path, const FileOptions&) {
-    const MappedFile file(path);
+    const InputFile file(path);
     TextCursor cur{path, file.data(), file.data(), file.end()};
     const int64_t nv = cur.integer("the vertex count (header: nv nf np)");
     const int64_t nf = cur.integer("the face count (header: nv nf np)");

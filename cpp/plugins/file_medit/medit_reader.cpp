@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_medit/medit_io.h"
 #include "openflipper/plugins/file_volume_common/number_block.h"
 #include "openflipper/plugins/file_volume_common/volume_result.h"
@@ -52,7 +52,7 @@ std::string lower(std::string s) {
 
 class MeditReader {
 public:
-    MeditReader(const MappedFile& file, const std::string& path)
+    MeditReader(const InputFile& file, const std::string& path)
         : path_(path), cur_{path, file.data(), file.data(), file.end(), kSyntax} {}
 
     VolumeData read() {
@@ -223,7 +223,7 @@ private:
 std::unique_ptr<DataObject> read_medit(const std::string& path, const FileOptions&) {
     VolumeData d;
     {
-        const MappedFile file(path);
+        const InputFile file(path);
         d = MeditReader(file, path).read();
     }
     return make_volume_object(std::move(d), path, kPlugin);

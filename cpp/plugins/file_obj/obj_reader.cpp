@@ -9,7 +9,7 @@
 #include "openflipper/plugins/file_common/face_runs.h"
 #include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
 #include "openflipper/plugins/file_common/text_chunks.h"
 #include "openflipper/plugins/file_common/text_encoding.h"
@@ -38,7 +38,7 @@ bool per_vertex(const std::vector<int32_t>& map, const std::vector<T>& values, i
 
 class ObjReader {
 public:
-    explicit ObjReader(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
+    explicit ObjReader(const InputFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
 
     // What the runs found of the faces (after parse).
     const std::optional<FaceFacts>& face_facts() const { return facts_; }
@@ -128,7 +128,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_obj(const std::string& path, const FileOptions& opts) {
-    return read_mapped_mesh<ObjReader>(path, opts, "file_obj");
+    return read_file_mesh<ObjReader>(path, opts, "file_obj");
 }
 
 }  // namespace of::io

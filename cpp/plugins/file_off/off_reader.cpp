@@ -4,7 +4,7 @@
 
 #include "openflipper/core/logger.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/plausible_count.h"
@@ -18,7 +18,7 @@ namespace {
 
 class OffParser {
 public:
-    explicit OffParser(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
+    explicit OffParser(const InputFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
 
     // What the parallel records found of the faces (after parse).
     const std::optional<FaceFacts>& face_facts() const { return facts_; }
@@ -198,7 +198,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_off(const std::string& path, const FileOptions& opts) {
-    return read_mapped_mesh<OffParser>(path, opts, "file_off");
+    return read_file_mesh<OffParser>(path, opts, "file_off");
 }
 
 }  // namespace of::io

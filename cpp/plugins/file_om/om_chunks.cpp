@@ -18,7 +18,7 @@ using Chunk = F::Chunk;
 
 class ChunkWalker {
 public:
-    explicit ChunkWalker(const MappedFile& f) : f_(f) {
+    explicit ChunkWalker(const InputFile& f) : f_(f) {
         const char* d = f.data();
         mesh_ = d[2];
         version_ = uint8_t(d[3]);
@@ -137,7 +137,7 @@ private:
         }
     }
 
-    const MappedFile& f_;
+    const InputFile& f_;
     char mesh_ = 0;
     uint8_t version_ = 0;
     uint64_t nv_ = 0, nf_ = 0, ne_ = 0;
@@ -147,6 +147,6 @@ private:
 
 }  // namespace
 
-std::string om_chunks_to_read(const MappedFile& f) { return ChunkWalker(f).run(); }
+std::string om_chunks_to_read(const InputFile& f) { return ChunkWalker(f).run(); }
 
 }  // namespace of::io

@@ -11,12 +11,12 @@
 // type (found by fuzz/fuzz_om).
 #include <string>
 
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 
 namespace of::io {
 
 // Throws FileFormatError naming the byte offset of the first bad chunk.
 // f starts with a header check_header has accepted (at least 16 bytes).
-std::string om_chunks_to_read(const MappedFile& f);
+std::string om_chunks_to_read(const InputFile& f);
 
 }  // namespace of::io

@@ -5,7 +5,7 @@
 
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
 #include "openflipper/plugins/file_om/checked_importer.h"
 #include "openflipper/plugins/file_om/om_chunks.h"
@@ -21,7 +21,7 @@ struct Counts {
 };
 
 // magic "OM", mesh kind T/Q/P, version, then vertex, face, edge counts (uint32 LE).
-Counts check_header(const MappedFile& f) {
+Counts check_header(const InputFile& f) {
     const char* d = f.data();
     if (f.size() < 16) fail_at_byte(f.path(), f.size(), "too short for an OM file (" + std::to_string(f.size()) + " bytes)");
     if (d[0] != 'O' || d[1] != 'M') fail_at_byte(f.path(), 0, "not an OM file (no 'OM' magic)");
@@ -66,7 +66,7 @@ std::unique_ptr<DataObject> read_om(const std::string& path, const FileOptions& 
     Counts declared{};
     std::string chunks;
     {
-        MappedFile file(path);
+        InputFile file(path);
         declared = check_header(file);
         chunks = om_chunks_to_read(file);
     }

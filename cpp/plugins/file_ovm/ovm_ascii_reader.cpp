@@ -4,7 +4,7 @@
 
 #include "openflipper/core/errors.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_ovm/ovm_build.h"
 #include "openflipper/plugins/file_ovm/ovm_io.h"
 #include "openflipper/plugins/file_ovm/ovm_properties.h"
@@ -25,7 +25,7 @@ std::string upper(std::string s) {
 
 class OvmAsciiReader {
 public:
-    OvmAsciiReader(const MappedFile& file, const std::string& path) : path_(path), cur_{path, file.data(), file.data(), file.end(), kSyntax} {}
+    OvmAsciiReader(const InputFile& file, const std::string& path) : path_(path), cur_{path, file.data(), file.data(), file.end(), kSyntax} {}
 
     ovm::Parsed read() {
         cur_.skip_space();
@@ -165,7 +165,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_ovm(const std::string& path, const FileOptions&) {
-    const MappedFile file(path);
+    const InputFile file(path);
     ovm::Parsed parsed = OvmAsciiReader(file, path).read();
     return ovm::build(std::move(parsed), path, file.data());
 }

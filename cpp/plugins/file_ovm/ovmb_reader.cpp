@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "openflipper/plugins/file_common/binary_reader.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_ovm/ovm_build.h"
 #include "openflipper/plugins/file_ovm/ovm_io.h"
 
@@ -24,7 +24,7 @@ uint32_t fourcc(const char* s) {
 
 class OvmbReader {
 public:
-    OvmbReader(const MappedFile& file, const std::string& path) : file_(file), path_(path) {}
+    OvmbReader(const InputFile& file, const std::string& path) : file_(file), path_(path) {}
 
     ovm::Parsed read() {
         BinaryReader r(file_.data(), file_.data(), file_.end(), path_, false);
@@ -278,7 +278,7 @@ private:
         d.filled = first + count;
     }
 
-    const MappedFile& file_;
+    const InputFile& file_;
     const std::string& path_;
     uint8_t topo_type_ = 0;
     uint64_t counts_[4] = {0, 0, 0, 0};
@@ -290,7 +290,7 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_ovmb(const std::string& path, const FileOptions&) {
-    const MappedFile file(path);
+    const InputFile file(path);
     ovm::Parsed parsed = OvmbReader(file, path).read();
     return ovm::build(std::move(parsed), path, file.data());
 }

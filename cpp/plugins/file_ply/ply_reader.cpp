@@ -1,6 +1,6 @@
 #include "openflipper/core/logger.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
 #include "openflipper/plugins/file_ply/ply_elements.h"
 #include "openflipper/plugins/file_ply/ply_io.h"
@@ -15,7 +15,7 @@ struct Parsed {
 };
 
 Parsed parse(const std::string& path) {
-    MappedFile file(path);
+    InputFile file(path);
     const PlyHeader h = parse_ply_header(path, file.data(), file.size());
     if (h.stray_lines)
         Logger::instance().warning("file_ply", path + ":line " + std::to_string(h.first_stray_line) + ": " +
@@ -42,7 +42,7 @@ Parsed parse(const std::string& path) {
 }  // namespace
 
 std::unique_ptr<DataObject> read_ply(const std::string& path, const FileOptions& opts) {
-    Parsed r = parse(path);  // the file is unmapped before the mesh is built
+    Parsed r = parse(path);  // the file's bytes are freed before the mesh is built
     PlyData& data = r.data;
     if (data.short_faces)
         Logger::instance().warning("file_ply", path + ": " + std::to_string(data.short_faces) +

@@ -5,7 +5,7 @@
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/fresh_pages.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_common/mesh_result.h"
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/text_encoding.h"
@@ -20,7 +20,7 @@ namespace {
 constexpr size_t kHeader = 84, kFacet = 50;
 
 // Both readers return whether a facet uses one point twice (see weld_corners).
-bool read_binary(const MappedFile& f, MeshArrays& a) {
+bool read_binary(const InputFile& f, MeshArrays& a) {
     const uint32_t n = load_value<uint32_t>(f.data() + 80, false);
     if (uint64_t(n) * kFacet > f.size() - kHeader)
         fail_at_byte(f.path(), 80, "header declares " + std::to_string(n) + " triangles (" +
@@ -31,7 +31,7 @@ bool read_binary(const MappedFile& f, MeshArrays& a) {
 
 class AsciiStl {
 public:
-    explicit AsciiStl(const MappedFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
+    explicit AsciiStl(const InputFile& f) : path_(f.path()), begin_(f.data()), end_(f.end()) {}
 
     bool parse(MeshArrays& a) {
         p_ = begin_ + check_text_encoding(path_, begin_, size_t(end_ - begin_));
@@ -95,7 +95,7 @@ private:
 
 // A binary STL: a non-zero triangle count that fits the file, and
 // triangle data that is not text.
-bool binary_fits(const MappedFile& f) {
+bool binary_fits(const InputFile& f) {
     if (f.size() < kHeader) return false;
     const uint64_t n = load_value<uint32_t>(f.data() + 80, false);
     if (n == 0 || kHeader + n * kFacet > f.size()) return false;
@@ -104,7 +104,7 @@ bool binary_fits(const MappedFile& f) {
     return false;
 }
 
-bool looks_ascii(const MappedFile& f) {
+bool looks_ascii(const InputFile& f) {
     const char* p = skip_space(f.data(), f.end());
     if (size_t(f.end() - p) < 5 || std::memcmp(p, "solid", 5) != 0) return false;
     // Binary files may start with "solid" too: trust the size when it matches the count.
@@ -114,7 +114,7 @@ bool looks_ascii(const MappedFile& f) {
 
 // *repeats: whether a facet uses one point twice.
 MeshArrays parse(const std::string& path, bool* repeats) {
-    MappedFile file(path);
+    InputFile file(path);
     MeshArrays a;
     if (looks_ascii(file)) {
         try {
@@ -140,7 +140,7 @@ MeshArrays parse(const std::string& path, bool* repeats) {
 
 std::unique_ptr<DataObject> read_stl(const std::string& path, const FileOptions& opts) {
     bool repeats = false;
-    MeshArrays a = parse(path, &repeats);  // the file is unmapped before the mesh is built
+    MeshArrays a = parse(path, &repeats);  // the file's bytes are freed before the mesh is built
     if (a.face_indices.empty()) fail_file(path, "no triangles");
     const size_t n = a.face_indices.size() / 3;
     resize_fresh(a.face_offsets, n + 1);

@@ -5,7 +5,7 @@
 
 #include "openflipper/plugins/file_common/binary_reader.h"
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_volume_common/number_block.h"
 #include "openflipper/plugins/file_volume_common/volume_result.h"
 #include "openflipper/plugins/file_vtk/vtk_io.h"
@@ -51,7 +51,7 @@ class VtkReader {
     };
 
 public:
-    VtkReader(const MappedFile& file, const std::string& path)
+    VtkReader(const InputFile& file, const std::string& path)
         : path_(path), cur_{path, file.data(), file.data(), file.end()} {}
 
     VolumeData read() {
@@ -454,7 +454,7 @@ private:
 std::unique_ptr<DataObject> read_vtk(const std::string& path, const FileOptions&) {
     VolumeData d;
     {
-        const MappedFile file(path);
+        const InputFile file(path);
         d = VtkReader(file, path).read();
     }
     return make_volume_object(std::move(d), path, kPlugin);

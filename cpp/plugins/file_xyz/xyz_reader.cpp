@@ -3,7 +3,7 @@
 #include <cstring>
 
 #include "openflipper/plugins/file_common/location.h"
-#include "openflipper/plugins/file_common/mapped_file.h"
+#include "openflipper/plugins/file_common/input_file.h"
 #include "openflipper/plugins/file_common/number_parse.h"
 #include "openflipper/plugins/file_common/text_encoding.h"
 #include "openflipper/plugins/file_xyz/xyz_io.h"
@@ -25,7 +25,7 @@ struct Layout {
 
 class PointParser {
 public:
-    PointParser(const MappedFile& f, Dialect d) : path_(f.path()), begin_(f.data()), end_(f.end()), dialect_(d) {}
+    PointParser(const InputFile& f, Dialect d) : path_(f.path()), begin_(f.data()), end_(f.end()), dialect_(d) {}
 
     std::unique_ptr<PointCloudObject> parse() {
         auto pc = std::make_unique<PointCloudObject>();
@@ -124,12 +124,12 @@ private:
 }  // namespace
 
 std::unique_ptr<DataObject> read_xyz(const std::string& path, const FileOptions&) {
-    MappedFile file(path);
+    InputFile file(path);
     return PointParser(file, Dialect::Xyz).parse();
 }
 
 std::unique_ptr<DataObject> read_pts(const std::string& path, const FileOptions&) {
-    MappedFile file(path);
+    InputFile file(path);
     return PointParser(file, Dialect::Pts).parse();
 }
 
