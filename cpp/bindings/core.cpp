@@ -6,7 +6,9 @@
 
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/core/function_registry.h"
+#include "openflipper/core/job.h"
 #include "openflipper/core/logger.h"
+#include "openflipper/core/memory_budget.h"
 #include "openflipper/core/object_properties.h"
 #include "openflipper/core/text.h"
 #include "openflipper/core/scene.h"
@@ -101,6 +103,41 @@ Value texture_value(const py::object& image) {
     return to_array(a);
 }
 
+// openflipper.Cancelled, the Python class of of::Cancelled.
+py::handle cancelled_type() {
+    static py::handle type = py::object(py::module_::import("openflipper._core").attr("Cancelled")).release();  // kept for the process
+    return type;
+}
+
+// While a Python function runs as a job: cancelling the job raises
+// Cancelled in the function's thread (at its next bytecode), since Python
+// code polls no cancel flag. Made and ended under the GIL, which the hook
+// takes too, so it never fires once the function has returned.
+class CancelInPython {
+public:
+    explicit CancelInPython(Progress& progress) : job_(dynamic_cast<Job*>(&progress)) {
+        if (!job_) return;
+        if (job_->cancel_requested()) throw Cancelled();
+        const unsigned long thread = PyThread_get_thread_ident();
+        auto active = active_;
+        job_->set_cancel_hook([thread, active] {
+            if (!Py_IsInitialized()) return;
+            py::gil_scoped_acquire gil;
+            if (*active) PyThreadState_SetAsyncExc(thread, cancelled_type().ptr());
+        });
+    }
+    ~CancelInPython() {
+        *active_ = false;
+        if (job_) job_->set_cancel_hook(nullptr);
+    }
+    CancelInPython(const CancelInPython&) = delete;
+    CancelInPython& operator=(const CancelInPython&) = delete;
+
+private:
+    Job* job_;
+    std::shared_ptr<bool> active_ = std::make_shared<bool>(true);
+};
+
 }  // namespace
 
 void bind_core(py::module_& m) {
@@ -110,6 +147,7 @@ void bind_core(py::module_& m) {
     py::register_exception<ObjectDeletedError>(m, "ObjectDeletedError", PyExc_RuntimeError);
     py::register_exception<PluginError>(m, "PluginError", PyExc_RuntimeError);
     py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
+    py::register_exception<MemoryLimitError>(m, "MemoryLimitError", PyExc_MemoryError);
 
     py::enum_<UpdateType> update(m, "Update", py::arithmetic(), "What changed on an object (a bitmask).");
     update
@@ -325,7 +363,13 @@ void bind_core(py::module_& m) {
                   py::dict kwargs;
                   for (auto& [k, v] : call.args) kwargs[py::str(k)] = from_value(v, &call.scene);
                   py::object scene = py::cast(&call.scene, py::return_value_policy::reference);
-                  return to_value((*held)(scene, **kwargs));
+                  const CancelInPython cancel_here(call.progress);
+                  try {
+                      return to_value((*held)(scene, **kwargs));
+                  } catch (py::error_already_set& e) {
+                      if (e.matches(cancelled_type())) throw Cancelled();
+                      throw;
+                  }
               };
               FunctionRegistry::instance().add(std::move(spec));
           },

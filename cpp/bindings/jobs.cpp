@@ -4,6 +4,7 @@
 #include "openflipper/core/backup.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/job.h"
+#include "openflipper/core/logger.h"
 #include "openflipper/core/scene.h"
 
 namespace of::py_bind {
@@ -38,6 +39,17 @@ DataObject& object_of(Scene& s, const py::handle& obj) {
 }  // namespace
 
 void bind_jobs(py::module_& m) {
+    m.def(
+        "_shutdown_jobs",
+        [](double warn_every_s) {
+            py::gil_scoped_release nogil;  // Python functions' jobs need the GIL to end
+            while (size_t left = Job::shutdown(warn_every_s))
+                Logger::instance().warning("jobs", "exiting: waiting for " + std::to_string(left) +
+                                                       " cancelled background job(s) to stop");
+        },
+        py::arg("warn_every_s") = 5.0,
+        "At interpreter exit: refuses new jobs, cancels the running ones and waits until they have ended.");
+    m.def("_running_jobs", &Job::running_count, "How many background jobs run now.");
     py::class_<JobHandle>(m, "_Job", "A registry call running on a worker thread; use openflipper.jobs.Job.")
         .def_property_readonly("id", [](JobHandle& h) { return h.job->id(); })
         .def_property_readonly("name", [](JobHandle& h) { return h.job->name(); })

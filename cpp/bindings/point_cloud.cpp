@@ -2,6 +2,7 @@
 // and the selection mask, in the vocabulary every type shares (README:
 // points, n_vertices, selection.vertices).
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/finite_positions.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/point_cloud.h"
 
@@ -59,6 +60,8 @@ void bind_point_cloud(py::module_& m) {
                 if (kind != 'f' && kind != 'i' && kind != 'u') throw py::type_error("points must be a float array");
                 auto pc = std::make_shared<PC>();
                 FloatArray p = P;
+                if (const std::string problem = positions_problem(p.data(), size_t(p.shape(0))); !problem.empty())
+                    throw py::value_error("PointCloud.from_arrays: " + problem + "; positions must be finite");
                 pc->positions.assign(p.data(), p.data() + p.size());
                 size_t n = pc->size();
                 pc->selection.assign(n, 0);

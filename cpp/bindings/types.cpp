@@ -1,6 +1,7 @@
 // Bindings of cpp/types meshes: TriangleMesh and PolyMesh with numpy views
 // of their own storage (no copies) and cached index arrays.
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/finite_positions.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/mesh_build.h"
 #include "openflipper/types/mesh_info.h"
@@ -34,6 +35,8 @@ MeshArrays arrays_from_python(py::array V, py::object F, py::object offsets) {
     check_numeric(V, "vertices", false);
     check_points(V, "vertices");
     PointArray v = V;
+    if (const std::string problem = positions_problem(v.data(), size_t(v.shape(0))); !problem.empty())
+        throw py::value_error("vertices: " + problem + "; positions must be finite");
     MeshArrays a;
     a.points.assign(v.data(), v.data() + v.size());
     auto append_index = [&](int64_t i) {

@@ -1,6 +1,11 @@
 #include "openflipper/core/backup.h"
 
+#include <mutex>
+#include <shared_mutex>
+
+#include "openflipper/core/data_lock.h"
 #include "openflipper/core/errors.h"
+#include "openflipper/core/finite_positions.h"
 #include "openflipper/core/scene.h"
 
 namespace of {
@@ -44,24 +49,35 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
                         const std::function<void(DataObject& work)>& fn) {
     std::unique_lock<std::recursive_mutex> one_at_a_time;
     if (obj.id() != kNoObject) one_at_a_time = std::unique_lock(change_mutex(obj.id()));
-    std::unique_ptr<DataObject> work = obj.clone();
+    const auto lock = data_lock(obj);
+    std::unique_ptr<DataObject> work;
+    {
+        std::shared_lock reading(*lock);
+        work = obj.clone();
+    }
     fn(*work);  // may throw: obj untouched
+    require_finite_positions(*work, description + " produced a result that was refused");
     Entry e;
     e.description = description;
-    std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : obj.save_part(update);
-    if (part && obj.assign_part(*work, update)) {
-        e.bytes = part->bytes();
-        e.part = std::move(part);
-        e.changed = update;
-    } else {
-        obj.swap_data(*work);  // work now holds the state before: the undo step
-        e.bytes = work->data_bytes();
-        e.state = std::move(work);
+    {
+        // Readers (renders, picks) see the data before or after, with versions that match it.
+        std::unique_lock exchanging(*lock);
+        std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : obj.save_part(update);
+        if (part && obj.assign_part(*work, update)) {
+            e.bytes = part->bytes();
+            e.part = std::move(part);
+            e.changed = update;
+        } else {
+            obj.swap_data(*work);  // work now holds the state before: the undo step
+            e.bytes = work->data_bytes();
+            e.state = std::move(work);
+        }
+        obj.bump_versions(update);
     }
     if (obj.id() != kNoObject) push_undo(obj.id(), std::move(e));
     if (Scene* s = obj.scene()) {
         s->recorder().note_backup(obj.id());
-        s->updated(obj.id(), update);
+        s->events().publish(ObjectUpdated{obj.id(), update});  // the versions were bumped with the exchange
     }
 }
 
@@ -81,12 +97,14 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
     }
     // Exchanged in place: target then holds the current part or state.
     try {
+        std::unique_lock exchanging(*data_lock(obj));
         if (target.part) {
             obj.swap_part(*target.part);
         } else {
             obj.swap_data(*target.state);
             target.bytes = target.state->data_bytes();
         }
+        obj.bump_versions(target.changed);
     } catch (...) {  // the step stays where it was
         std::lock_guard lock(mutex_);
         auto& h = histories_[obj.id()];
@@ -102,7 +120,7 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
         (is_undo ? h.redo : h.undo).push_back(std::move(current));
         enforce_limits();
     }
-    if (Scene* s = obj.scene()) s->updated(obj.id(), changed);
+    if (Scene* s = obj.scene()) s->events().publish(ObjectUpdated{obj.id(), changed});  // bumped with the exchange
 }
 
 void BackupStore::undo(DataObject& obj) { restore(obj, true); }

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <vector>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/finite_positions.h"
 #include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/core/recorder.h"
@@ -45,7 +47,13 @@ void FunctionRegistry::add(FunctionSpec spec) {
 void FunctionRegistry::remove_plugin(const std::string& plugin) {
     {
         std::lock_guard lock(mutex_);
-        std::erase_if(functions_, [&](auto& kv) { return kv.second.plugin == plugin; });
+        // Kept, not freed: a call running on another thread (a reload while a
+        // function runs) holds its entry until it returns. Reloads are rare
+        // and an entry is small.
+        static auto& retired = *new std::vector<decltype(functions_)::node_type>;
+        for (auto it = functions_.begin(); it != functions_.end();)
+            if (it->second.plugin == plugin) retired.push_back(functions_.extract(it++));
+            else ++it;
     }
     notify();
 }
@@ -185,6 +193,7 @@ static void check_range(const FunctionSpec& spec, const ParamSpec& p, const Valu
         return;
     }
     if (std::isnan(x)) throw InvalidInput(where + " is NaN");
+    if (std::isinf(x)) throw InvalidInput(where + " is " + python_literal(v) + "; numbers must be finite");
     if (p.min && x < *p.min) throw InvalidInput(where + " = " + python_literal(v) + " is below its minimum " + python_literal(p.bound(*p.min)));
     if (p.max && x > *p.max) throw InvalidInput(where + " = " + python_literal(v) + " is above its maximum " + python_literal(p.bound(*p.max)));
 }
@@ -238,7 +247,7 @@ std::vector<std::unique_lock<std::recursive_mutex>> lock_changed_objects(Scene& 
 
 Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std::string& name,
                              const std::vector<Value>& positional, const Args& keywords, Progress* progress) const {
-    const FunctionSpec& spec = get(plugin, name);
+    const FunctionSpec& spec = get(plugin, name);  // stays valid if a reload removes it meanwhile (remove_plugin)
     Args bound = bind(spec, positional, keywords);
     for (auto& p : spec.params) {
         auto* ref = std::get_if<ObjectRef>(&bound[p.name]);
@@ -247,6 +256,7 @@ Value FunctionRegistry::call(Scene& scene, const std::string& plugin, const std:
         if (!p.object_type.empty() && obj.type_name() != p.object_type)
             throw InvalidInput(spec.qualified_name() + ": parameter '" + p.name + "' needs a " + p.object_type +
                                ", got a " + obj.type_name());
+        require_finite_positions(obj, spec.qualified_name() + ": parameter '" + p.name + "'");
     }
     // The call's command reproduces everything it does: changes made inside
     // it (loads, adds, other calls) are part of it, not recorded again.

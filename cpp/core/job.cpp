@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <thread>
+#include <vector>
+
+#include <cxxabi.h>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
@@ -13,18 +16,96 @@ std::atomic<int> Job::next_id_{1};
 
 Job::Job(Fn fn, EventBus* bus, std::string name) : id_(next_id_++), name_(std::move(name)), fn_(std::move(fn)), bus_(bus) {}
 
+namespace {
+
+// The jobs started and not yet ended, for shutdown().
+struct RunningJobs {
+    std::mutex mutex;
+    std::condition_variable ended;
+    std::vector<std::weak_ptr<Job>> jobs;
+    size_t running = 0;
+    bool shutting_down = false;
+};
+
+RunningJobs& running_jobs() {
+    static auto* r = new RunningJobs;  // leaked: a detached thread may end after static destructors ran
+    return *r;
+}
+
+}  // namespace
+
 std::shared_ptr<Job> Job::start(Fn fn, EventBus* bus, std::string name) {
     std::shared_ptr<Job> job(new Job(std::move(fn), bus, std::move(name)));
-    std::thread([job] { job->run(); }).detach();
+    RunningJobs& r = running_jobs();
+    {
+        std::lock_guard lock(r.mutex);
+        if (r.shutting_down) throw PluginError("job '" + job->name_ + "' not started: the process is shutting down");
+        std::erase_if(r.jobs, [](const std::weak_ptr<Job>& w) { return w.expired(); });
+        r.jobs.push_back(job);
+        ++r.running;
+    }
+    try {
+        std::thread([job] { job->run(); }).detach();
+    } catch (...) {  // no thread (a resource limit): the caller gets the error, nothing runs
+        std::lock_guard lock(r.mutex);
+        --r.running;
+        throw;
+    }
     return job;
 }
 
+void Job::cancel() {
+    cancel_ = true;
+    std::function<void()> hook;
+    {
+        std::lock_guard lock(mutex_);
+        hook = cancel_hook_;
+    }
+    if (hook) hook();
+}
+
+void Job::set_cancel_hook(std::function<void()> hook) {
+    std::lock_guard lock(mutex_);
+    cancel_hook_ = std::move(hook);
+}
+
+size_t Job::shutdown(double timeout_s) {
+    RunningJobs& r = running_jobs();
+    std::vector<std::shared_ptr<Job>> jobs;
+    {
+        std::lock_guard lock(r.mutex);
+        r.shutting_down = true;
+        for (auto& w : r.jobs)
+            if (auto j = w.lock()) jobs.push_back(std::move(j));
+    }
+    for (auto& j : jobs) j->cancel();
+    std::unique_lock lock(r.mutex);
+    r.ended.wait_for(lock, std::chrono::duration<double>(std::max(0.0, timeout_s)), [&] { return r.running == 0; });
+    return r.running;
+}
+
+size_t Job::running_count() {
+    RunningJobs& r = running_jobs();
+    std::lock_guard lock(r.mutex);
+    return r.running;
+}
+
 void Job::run() {
+    struct Ended {  // counted however the thread leaves run()
+        ~Ended() {
+            RunningJobs& r = running_jobs();
+            std::lock_guard lock(r.mutex);
+            --r.running;
+            r.ended.notify_all();
+        }
+    } ended;
     Value v;
     std::exception_ptr err;
     State final_state = State::Finished;
     try {
         v = fn_(*this);
+    } catch (abi::__forced_unwind&) {  // the thread is being ended (pthread_exit at interpreter exit): let it unwind
+        throw;
     } catch (const Cancelled&) {
         err = std::current_exception();
         final_state = State::Cancelled;
@@ -43,6 +124,7 @@ void Job::run() {
                                           final_state == State::Finished    ? "done"
                                           : final_state == State::Cancelled ? "cancelled"
                                                                              : "failed"});
+    set_cancel_hook(nullptr);
     fn_ = nullptr;  // release what the function captured (the scene, for a binding) after the last post
     cv_.notify_all();
 }

@@ -25,8 +25,16 @@ public:
     using Fn = std::function<Value(Progress&)>;
 
     // Starts fn on a new (detached) thread; the thread keeps the job alive.
-    // bus may be null; it must outlive the job when given.
+    // bus may be null; it must outlive the job when given. Throws
+    // PluginError once shutdown() began.
     static std::shared_ptr<Job> start(Fn fn, EventBus* bus = nullptr, std::string name = {});
+
+    // The process is ending (interpreter exit, app quit): refuses new jobs,
+    // cancels the running ones and waits up to timeout_s seconds for them
+    // to end (they stop at their next cancel check). Returns how many still
+    // run. Jobs must not outlive what they use (registries, the interpreter).
+    static size_t shutdown(double timeout_s);
+    static size_t running_count();
 
     int id() const { return id_; }
     const std::string& name() const { return name_; }
@@ -35,7 +43,11 @@ public:
     void report(double fraction, const std::string& stage = {}) override;
     bool cancel_requested() const override { return cancel_.load(); }
 
-    void cancel() { cancel_ = true; }  // the function stops at its next check
+    // The function stops at its next check, or where the cancel hook makes it stop.
+    void cancel();
+    // Called by cancel() on the cancelling thread while set (a Python
+    // function's job raises Cancelled in the job's thread through it).
+    void set_cancel_hook(std::function<void()> hook);
     double progress() const;            // last reported fraction in 0..1
     std::string stage() const;
     State state() const;
@@ -56,6 +68,7 @@ private:
     Fn fn_;
     EventBus* bus_;
     std::atomic<bool> cancel_{false};
+    std::function<void()> cancel_hook_;  // mutex_
     mutable std::mutex mutex_;
     mutable std::condition_variable cv_;
     double fraction_ = 0;

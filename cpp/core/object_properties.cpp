@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/memory_budget.h"
 #include "openflipper/core/text.h"
 
 namespace of {
@@ -111,8 +112,10 @@ Value canonical_property(const std::string& name, const Value& v) {
             a->shape[1] < 1)
             throw InvalidInput("texture must be an (H, W, 3) or (H, W, 4) uint8 image" +
                                (a ? ", got " + a->describe() : std::string(", got ") + value_type_name(type_of(v))));
-        if (a->shape[2] == 4) return *a;
         const size_t texels = size_t(a->shape[0]) * size_t(a->shape[1]);
+        // RGBA copies: the canonical value, the object's image and the recorded command's.
+        require_memory(3.0 * 4.0 * double(texels), "a " + std::to_string(a->shape[0]) + "x" + std::to_string(a->shape[1]) + " texture");
+        if (a->shape[2] == 4) return *a;
         std::vector<std::byte> rgba(texels * 4, std::byte{255});
         for (size_t p = 0; p < texels; ++p)
             for (size_t k = 0; k < 3; ++k) rgba[p * 4 + k] = a->data()[p * 3 + k];

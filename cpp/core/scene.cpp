@@ -1,6 +1,8 @@
 #include "openflipper/core/scene.h"
 
+#include "openflipper/core/data_lock.h"
 #include "openflipper/core/errors.h"
+#include "openflipper/core/finite_positions.h"
 #include "openflipper/core/loaded_group.h"
 #include "openflipper/core/object_properties.h"
 #include "openflipper/core/type_registry.h"
@@ -60,6 +62,7 @@ Scene::~Scene() { detach_all(); }
 void Scene::detach_all() {
     std::lock_guard lock(mutex_);
     for (auto& [_, obj] : objects_) {
+        forget_data_lock(*obj);
         obj->deleted_ = true;
         obj->scene_ = nullptr;
     }
@@ -117,6 +120,7 @@ void Scene::remove(ObjectId id) {
             for (auto& [cid, c] : objects_)
                 if (c->parent_ == doomed[i]) doomed.push_back(cid);
         for (ObjectId d : doomed) {
+            forget_data_lock(*objects_[d]);
             objects_[d]->deleted_ = true;
             objects_[d]->scene_ = nullptr;
             objects_.erase(d);
@@ -225,6 +229,12 @@ void Scene::set_array(ObjectId id, const std::string& name, const NdArray& value
                 }
         return t;
     };
+    if (name == kPositionsArray && value.dtype == DType::Float64 && value.shape.size() == 2 && value.shape[1] == 3) {
+        const std::string problem = positions_problem(value.values<double>().data(), size_t(value.shape[0]));
+        if (!problem.empty())
+            throw InvalidInput("set_array '" + name + "' of " + obj.type_name() + " " + std::to_string(id) + ": " + problem +
+                               "; positions must be finite (nothing was changed)");
+    }
     std::vector<int64_t> before, after;
     slot_of(&before);
     hooks.assign_array(obj, name, value);
@@ -235,6 +245,15 @@ void Scene::set_array(ObjectId id, const std::string& name, const NdArray& value
 }
 
 void Scene::announce(ObjectId id, UpdateType what) {
+    // Checked before the scope records what was written through views: a refused update records nothing.
+    if (touches(what, UpdateType::Geometry)) {
+        const DataObject& obj = object(id);
+        const std::string problem = nonfinite_positions_of(obj);
+        if (!problem.empty())
+            throw InvalidInput("update(GEOMETRY) of " + obj.type_name() + " " + std::to_string(id) + " ('" + obj.name() +
+                               "') refused: " + problem + "; positions must be finite: fix them in its points and "
+                               "call update() again");
+    }
     Recorder::Scope scope(recorder_);  // first records what was written through views
     DataObject& obj = object(id);
     TypeHooks hooks = hooks_of(obj);

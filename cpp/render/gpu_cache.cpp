@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <shared_mutex>
 
+#include "openflipper/core/data_lock.h"
 #include "openflipper/core/type_registry.h"
 #include "openflipper/scenegraph/object_node.h"
 
@@ -64,6 +66,8 @@ std::shared_ptr<const GpuGeometryBuilder> builder_of(const DataObject& obj) {
 }  // namespace
 
 GpuGeometry GpuCache::geometry(const DataObject& obj) {
+    const auto object_lock = data_lock(obj);
+    std::shared_lock reading(*object_lock);  // the data and its versions agree (a job may swap its result in)
     auto& slot = entries_[&obj];
     if (!slot) slot = std::make_unique<Entry>();
     Entry& e = *slot;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <shared_mutex>
 
+#include "openflipper/core/data_lock.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/core/type_registry.h"
@@ -118,6 +120,8 @@ std::shared_ptr<const Selector> checked_selector(DataObject& obj, const Selectio
 
 std::vector<int64_t> compute_selection(DataObject& obj, const SelectionRequest& r) {
     auto s = checked_selector(obj, r);
+    const auto object_lock = data_lock(obj);
+    std::shared_lock reading(*object_lock);  // a job may swap its result in meanwhile
     if (s->value_function(r.primitive))
         throw InvalidInput(obj.type_name() + " " + r.primitive + " selections are values, not indices (use compute_values)");
     return s->select(obj, r);
@@ -125,6 +129,8 @@ std::vector<int64_t> compute_selection(DataObject& obj, const SelectionRequest& 
 
 NdArray compute_values(DataObject& obj, const SelectionRequest& r) {
     auto s = checked_selector(obj, r);
+    const auto object_lock = data_lock(obj);
+    std::shared_lock reading(*object_lock);  // a job may swap its result in meanwhile
     if (!s->value_function(r.primitive))
         throw InvalidInput(obj.type_name() + " " + r.primitive + " selections are indices, not values");
     return s->select_values(obj, r);
@@ -167,6 +173,8 @@ std::optional<PickHit> pick_object(const DataObject& obj, const ViewParams& view
     check_view(view);
     auto s = SelectorRegistry::instance().get(obj.type_name());
     Ray ray = to_object(window_ray(view, x, y), obj.transform());
+    const auto object_lock = data_lock(obj);
+    std::shared_lock reading(*object_lock);  // a job may swap its result in meanwhile
     auto hit = s->pick(obj, ray, view, x, y);
     if (hit) {
         hit->object = obj.id();

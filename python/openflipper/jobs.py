@@ -7,6 +7,7 @@ job; a cancelled job leaves its object exactly as it was.
 """
 from __future__ import annotations
 
+import atexit
 import os
 import sys
 from typing import Any
@@ -14,6 +15,10 @@ from typing import Any
 from . import _core
 
 Cancelled = _core.Cancelled
+
+# A script that ends without job.wait(): its jobs are cancelled and joined before the interpreter goes away
+# (a job still running then would use freed registries or a finalized interpreter).
+atexit.register(_core._shutdown_jobs)
 
 
 class Job:

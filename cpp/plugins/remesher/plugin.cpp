@@ -1,10 +1,12 @@
 // remesher: isotropic remeshing to a target edge length (split, collapse,
 // flip, tangential relaxation, projection back to the input), on the whole
 // mesh or the selection only. Interfaces: Algorithm. Batch: yes.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <optional>
 
+#include "openflipper/core/memory_budget.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
 #include "openflipper/plugins/remesher/isotropic.h"
@@ -14,6 +16,8 @@ namespace {
 using namespace of;
 
 constexpr double kMaxFaces = 5e7;  // refuse targets that would make more faces than this
+// Bytes per face of the result while remeshing (the mesh, its properties and the work copy's scratch).
+constexpr double kBytesPerFace = 250;
 
 double mean_edge_length(const TriMesh& m) {
     double sum = 0;
@@ -42,6 +46,9 @@ Value isotropic(FunctionCall& c) {
     if (expected > kMaxFaces)
         throw InvalidInput(fn + ": edge_length=" + std::to_string(opt.edge_length) + " would make about " +
                            std::to_string(size_t(expected)) + " faces (limit " + std::to_string(size_t(kMaxFaces)) + ")");
+    require_memory(std::max(expected, double(m0.n_faces())) * kBytesPerFace,
+                   fn + "(edge_length=" + std::to_string(opt.edge_length) + "), making about " +
+                       std::to_string(size_t(expected)) + " faces,");
     const bool selection_only = c.get_bool("selection_only"), preserve = c.get_bool("preserve_features");
     const bool by_angle = c.has("feature_angle");
     const double sharp = by_angle ? c.get_double("feature_angle") * std::numbers::pi / 180 : 0.0;

@@ -5,6 +5,7 @@
 // on the selected region only (region_subdivision.h, remesh_ops.h).
 // Interfaces: Algorithm. Batch: yes.
 
+#include "openflipper/core/memory_budget.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/progress.h"
 #include "openflipper/plugins/algorithm_common/mesh_algorithm.h"
@@ -18,6 +19,9 @@
 #include <OpenMesh/Tools/Subdivider/Uniform/ModifiedButterFlyT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3InterpolatingSubdividerLabsikGreinerT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <optional>
 
 namespace {
@@ -41,6 +45,28 @@ void run_steps(Sub& sub, Mesh& mesh, int steps, bool update_points, Progress& p)
         p.report(double(i) / steps, "step " + std::to_string(i + 1) + " of " + std::to_string(steps));
         sub(1, update_points);
     }
+}
+
+// Bytes a face of the result takes with its share of vertices, edges and
+// halfedges, their properties and the scheme's scratch (bench_algorithms.py
+// measures it: about 170 for Loop on the bunny).
+constexpr double kBytesPerFace = 200;
+
+// The faces `steps` steps of algorithm make of `faces` faces with `corners`
+// corners in all (Catmull-Clark's first step makes a quad per corner;
+// longest_edge: at most what midpoint makes).
+double faces_after(const std::string& algorithm, int steps, double faces, double corners) {
+    const double growth = algorithm == "sqrt3" || algorithm == "interpolating_sqrt3" ? 3 : 4;
+    if (algorithm == "catmull_clark") return corners * std::pow(growth, steps - 1);
+    return faces * std::pow(growth, steps);
+}
+
+void require_memory_for(const std::string& fn, const std::string& algorithm, int steps, double faces, double corners) {
+    const double result = faces_after(algorithm, steps, faces, corners);
+    char faces_text[32];
+    std::snprintf(faces_text, sizeof faces_text, "%.3g", result);
+    require_memory(result * kBytesPerFace, fn + "(algorithm='" + algorithm + "', steps=" + std::to_string(steps) +
+                                              "), making about " + faces_text + " faces,");
 }
 
 double mean_edge_length(const TriMesh& m) {
@@ -84,6 +110,7 @@ Value subdivide(FunctionCall& c) {
     if (algorithm == "catmull_clark") {
         auto* obj = as_poly_mesh(&o);
         if (!obj) throw InvalidInput(fn + ": catmull_clark needs a PolyMesh, got a " + o.type_name());
+        require_memory_for(fn, algorithm, steps, double(obj->mesh().n_faces()), double(obj->mesh().n_halfedges()));
         algo::modify(c, *obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](PolyMeshObject& work) {
             U::CatmullClarkT<PolyMesh, double> sub;
             run_steps(sub, work.mesh(), steps, update_points, c.progress);
@@ -96,6 +123,8 @@ Value subdivide(FunctionCall& c) {
         throw InvalidInput(fn + ": max_edge_length must be positive");
     std::optional<algo::SelectedRegion> region;
     if (selection_only) region = algo::selected_region(obj, fn);
+    const double faces = region ? double(std::count(region->faces.begin(), region->faces.end(), 1)) : double(obj.mesh().n_faces());
+    require_memory_for(fn, algorithm, steps, faces, 3 * faces);
     algo::modify(c, obj, fn, UpdateType::Topology | UpdateType::Geometry, [&](TriangleMeshObject& work) {
         TriMesh& mesh = work.mesh();
         const double max_edge = c.has("max_edge_length") ? c.get_double("max_edge_length") : 0.5 * mean_edge_length(mesh);
