@@ -131,3 +131,29 @@ def test_a_file_truncated_and_rewritten_while_it_is_read_gives_a_mesh_or_file_fo
     """, timeout=300)
     outcomes = eval(r.stdout)
     assert sum(outcomes.values()) == 25
+
+
+def test_rendering_and_picking_while_background_jobs_swap_results_in_and_undo_runs(of_data_dir):
+    """What the app does while it shows a job's progress: snapshots and picks in a loop until the job is done,
+    with undo between rounds (the GPU cache read a mesh swapped in under it: SIGSEGV)."""
+    r = run_isolated(f"""
+        import numpy as np, openflipper as of
+        s = of.Scene()
+        m = s.load({str(of_data_dir / 'meshes' / 'bunny.off')!r})
+        view = of.View(s, 64, 64)
+        frames = 0
+        for round in range(6):
+            job = (s.plugins.curvature.colorize(m, background=True) if round % 2 else
+                   s.plugins.subdivider.subdivide(m, steps=1, background=True))
+            while not job.done():
+                view.snapshot()
+                view.pick(32, 32)
+                frames += 1
+            job.result()
+            view.snapshot()
+            if round % 3 == 2:
+                s.undo(m)
+        f = np.asarray(m.faces)
+        print(frames > 0, f.max() < m.n_vertices)
+    """, timeout=300)
+    assert r.stdout.split() == ["True", "True"]
