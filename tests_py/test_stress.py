@@ -95,17 +95,19 @@ print(sorted(counts.items()))
 """
 
 
-def seeds() -> list[int]:
-    given = os.environ.get("OF_STRESS_SEEDS")
-    if given:
-        return [int(s) for s in given.split(",")]
-    return [1] + [random.SystemRandom().randrange(1, 10**6) for _ in range(2)]
+def seed_for(run: str) -> int:
+    """The fixed seed, a seed given in OF_STRESS_SEEDS, or a fresh random one (printed with the test's output)."""
+    given = [int(x) for x in os.environ.get("OF_STRESS_SEEDS", "").split(",") if x]
+    if run == "fixed":
+        return given[0] if given else 1
+    return given[int(run[-1]) % len(given)] if given else random.SystemRandom().randrange(2, 10**6)
 
 
-@pytest.mark.parametrize("seed", seeds())
-def test_random_concurrent_sequences_never_crash_hang_or_corrupt(data_dir, seed):
+@pytest.mark.parametrize("run", ["fixed", "random1", "random2"])  # stable ids: xdist workers collect alike
+def test_random_concurrent_sequences_never_crash_hang_or_corrupt(data_dir, run):
+    seed = seed_for(run)
     print(f"stress seed {seed} (rerun: OF_STRESS_SEEDS={seed})")
     code = f"import sys; sys.argv = ['stress', '{seed}', '{SECONDS}', {str(data_dir / 'meshes' / 'bunny.off')!r}, " \
            f"{str(data_dir / 'meshes' / 'cow.ply')!r}]\n" + PROGRAM
     r = run_isolated(code, timeout=180)
-    assert r.stdout.startswith("[("), r.stdout
+    assert r.stdout.startswith("[("), f"seed {seed}: {r.stdout}"
