@@ -155,6 +155,11 @@ void bind_core(py::module_& m) {
             [](DataObject& o, py::object value) { set_property(o, "base_color", numbers_value(value, "base_color")); },
             "RGBA surface color in 0..1 (None: the renderer's default).")
         .def_property(
+            "opacity", [](DataObject& o) { return double(alive(o).appearance().opacity); },
+            [](DataObject& o, double value) { set_property(o, "opacity", Value(value)); },
+            "Opacity in 0..1 (1: opaque), times the base color's alpha. Below 1 the object is translucent: "
+            "'dual_depth_peeling' composites it exactly, 'weighted_oit' approximately, the other renderers blend it sorted per object.")
+        .def_property(
             "texture",
             [](DataObject& o) -> py::object {
                 auto& t = alive(o).appearance().texture;

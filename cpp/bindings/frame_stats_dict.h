@@ -12,6 +12,7 @@ inline pybind11::dict frame_stats_dict(const FrameStats& s) {
     d["draw_calls"] = s.draw_calls;
     d["program_switches"] = s.program_switches;
     d["state_changes"] = s.state_changes;
+    d["passes"] = s.passes;
     d["collect_ms"] = s.collect_ms;
     d["sort_ms"] = s.sort_ms;
     d["submit_ms"] = s.submit_ms;

@@ -75,6 +75,12 @@ void bind_render(py::module_& m) {
         .def("set_draw_mode", [](PyView& v, size_t i, const std::string& n) { v.view->viewport(i).draw_mode = parse_draw_mode(n); })
         .def("post_processors", [](PyView& v, size_t i) { return v.view->viewport(i).post_processors; }, py::arg("viewport") = 0)
         .def("set_post_processors", [](PyView& v, size_t i, const std::vector<std::string>& n) { v.view->set_post_processors(i, n); })
+        .def("renderer_options", [](PyView& v, size_t i) { return v.view->viewport(i).renderer_options; }, py::arg("viewport") = 0)
+        .def("set_renderer_options", [](PyView& v, size_t i, const std::map<std::string, double>& o) {
+            auto renderer = create_renderer(v.view->viewport(i).renderer);
+            check_renderer_options(*renderer, o);
+            v.view->viewport(i).renderer_options = o;
+        })
         .def("background", [](PyView& v, size_t i) { auto b = v.view->viewport(i).background; return py::make_tuple(b[0], b[1], b[2], b[3]); })
         .def("set_background", [](PyView& v, size_t i, std::array<float, 4> c) { v.view->viewport(i).background = c; })
         .def("view_all", [](PyView& v) { v.view->view_all(); })
@@ -83,6 +89,10 @@ void bind_render(py::module_& m) {
             for (auto& vp : v.view->viewports()) vp.camera->set_scene_bounds(b);
         })
         .def("render", [](PyView& v) { v.view->render(); }, "Renders all viewports (creates the GL context on first use).")
+        .def("render_eye", [](PyView& v, const std::string& eye) { v.view->render(parse_eye(eye)); }, py::arg("eye"),
+             "Renders every viewport in mono as the eye ('left', 'right', 'center') sees it.")
+        .def("stereo", [](PyView& v, size_t i) { return std::string(stereo_mode_name(v.view->viewport(i).stereo)); }, py::arg("viewport") = 0)
+        .def("set_stereo", [](PyView& v, size_t i, const std::string& mode) { v.view->viewport(i).stereo = parse_stereo_mode(mode); })
         .def("read_color", [](PyView& v) {
             py::array_t<uint8_t> a({v.view->height(), v.view->width(), 4});
             uint8_t* out = a.mutable_data();

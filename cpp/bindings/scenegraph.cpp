@@ -72,7 +72,15 @@ void bind_scenegraph(py::module_& m) {
         .def("view_matrix_for_eye", [](const Camera& c, py::object eye) { return mat(c.view_matrix_for_eye(vec3(eye))); },
              py::arg("eye"), "The view matrix for an eye in room coordinates (stereo: once per eye).")
         .def("projection_matrix_for_eye", [](const Camera& c, py::object eye) { return mat(c.projection_matrix_for_eye(vec3(eye))); },
-             py::arg("eye"), "The projection matrix for an eye in room coordinates (stereo: once per eye).");
+             py::arg("eye"), "The projection matrix for an eye in room coordinates (stereo: once per eye).")
+        .def_property("eye_separation", &Camera::eye_separation, &Camera::set_eye_separation,
+                      "Stereo: distance between the eyes (world units; room units when head-tracked). Default focal / 30 (0.065 head-tracked).")
+        .def_property("focal_distance", &Camera::focal_distance, &Camera::set_focal_distance,
+                      "Stereo: distance of the zero-parallax plane (default, or 0: the distance to the center).")
+        .def("stereo_view_matrix", [](const Camera& c, const std::string& eye) { return mat(c.for_eye(parse_eye(eye)).view_matrix()); },
+             py::arg("eye"), "The view matrix of 'left', 'right' or 'center' (4x4 float64).")
+        .def("stereo_projection_matrix", [](const Camera& c, const std::string& eye) { return mat(c.for_eye(parse_eye(eye)).projection_matrix()); },
+             py::arg("eye"), "The off-axis projection of 'left', 'right' or 'center' (4x4 float64).");
     m.def("off_axis_view", [](py::object ll, py::object lr, py::object ul, py::object eye) {
         return mat(off_axis_view(screen(ll, lr, ul), vec3(eye)));
     }, py::arg("lower_left"), py::arg("lower_right"), py::arg("upper_left"), py::arg("eye"),

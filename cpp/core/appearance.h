@@ -1,7 +1,8 @@
 #pragma once
-// How an object looks, independent of its data: an optional base color and
-// an optional texture image (mapped through the mesh's vertex texture
-// coordinates). The scene graph turns it into material and texture nodes.
+// How an object looks, independent of its data: an optional base color, an
+// opacity and an optional texture image (mapped through the mesh's vertex
+// texture coordinates). The scene graph turns it into material and texture
+// nodes; an opacity below 1 makes the object's render objects translucent.
 #include <array>
 #include <atomic>
 #include <cstdint>
@@ -25,6 +26,7 @@ struct TextureImage {
 struct Appearance {
     std::optional<std::array<float, 4>> base_color;  // RGBA in 0..1; the renderer's default when empty
     std::shared_ptr<const TextureImage> texture;     // shown in the "textured" draw mode
+    float opacity = 1.0f;                            // 0..1, multiplies the base color's alpha
 };
 
 }  // namespace of

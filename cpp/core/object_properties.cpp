@@ -43,7 +43,7 @@ Value texture_value(const TextureImage& t) {
 }  // namespace
 
 const std::vector<std::string>& object_property_names() {
-    static const std::vector<std::string> names = {"name", "visible", "target", "source", "base_color", "transform", "texture"};
+    static const std::vector<std::string> names = {"name", "visible", "target", "source", "base_color", "opacity", "transform", "texture"};
     return names;
 }
 
@@ -63,6 +63,7 @@ Value get_object_property(const DataObject& o, const std::string& name) {
         if (!c) return std::monostate{};
         return std::vector<double>{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
     }
+    if (name == "opacity") return double(o.appearance().opacity);
     if (name == "transform") {
         double rows[16];
         for (int r = 0; r < 4; ++r)
@@ -95,6 +96,14 @@ Value canonical_property(const std::string& name, const Value& v) {
         }
         return c;
     }
+    if (name == "opacity") {
+        double x;
+        if (auto* d = std::get_if<double>(&v)) x = *d;
+        else if (auto* i = std::get_if<int64_t>(&v)) x = double(*i);
+        else throw InvalidInput("opacity must be a number in 0..1, got " + std::string(value_type_name(type_of(v))));
+        if (!(x >= 0.0 && x <= 1.0)) throw InvalidInput("opacity must lie in 0..1, got " + python_literal(Value(x)));
+        return double(float(x));  // stored as float: the value recorded is the value kept
+    }
     if (name == "transform") {
         auto* a = std::get_if<NdArray>(&v);
         if (a && a->shape != std::vector<int64_t>{4, 4}) throw InvalidInput("transform must be a 4x4 matrix, got " + a->describe());
@@ -119,7 +128,7 @@ Value canonical_property(const std::string& name, const Value& v) {
         return NdArray::from_bytes(DType::UInt8, {a->shape[0], a->shape[1], 4}, std::move(rgba));
     }
     throw InvalidInput("objects have no property '" + to_utf8(name) + "' (properties: name, visible, target, source, base_color, "
-                       "transform, texture)");
+                       "opacity, transform, texture)");
 }
 
 UpdateType set_object_property(DataObject& o, const std::string& name, const Value& v) {
@@ -140,6 +149,12 @@ UpdateType set_object_property(DataObject& o, const std::string& name, const Val
         Appearance look = o.appearance();
         if (auto* c = std::get_if<std::vector<double>>(&v)) look.base_color = std::array<float, 4>{float((*c)[0]), float((*c)[1]), float((*c)[2]), float((*c)[3])};
         else look.base_color.reset();
+        o.set_appearance(std::move(look));
+        return UpdateType::Color;
+    }
+    if (name == "opacity") {
+        Appearance look = o.appearance();
+        look.opacity = float(std::get<double>(v));
         o.set_appearance(std::move(look));
         return UpdateType::Color;
     }

@@ -17,6 +17,9 @@ struct TargetHandle {
     bool valid() const { return id != 0; }
 };
 
+// Formats of offscreen pass attachments (dual depth peeling, weighted OIT).
+enum class TextureFormat : uint8_t { RGBA8, RGBA16F, RGBA32F, RG32F, R32F };
+
 struct BackendStats {
     uint64_t draw_calls = 0;
     uint64_t program_binds = 0;      // program switches
@@ -79,6 +82,21 @@ public:
     // Post-processing: copies the resolved color/depth into input textures and binds the output for drawing.
     virtual void begin_post(TargetHandle t, int x, int y, int w, int h, TextureHandle& color_in, TextureHandle& depth_in) = 0;
     virtual void draw_fullscreen(ProgramHandle p, const std::vector<TextureHandle>& textures) = 0;
+    // The same with blending on (BlendFunc as in RenderState), into the bound target.
+    virtual void draw_fullscreen_blended(ProgramHandle p, const std::vector<TextureHandle>& textures, BlendFunc blend) = 0;
+
+    // Offscreen passes of multi-pass renderers. A pass target holds only color
+    // attachments (no depth), each a texture sampled with texelFetch; bind_target
+    // binds it like a view's target (every attachment drawn into).
+    virtual TargetHandle create_pass_target(int width, int height, const std::vector<TextureFormat>& attachments) = 0;
+    virtual TextureHandle pass_texture(TargetHandle t, int attachment) = 0;
+    // A view target's resolved color and depth textures (after resolve()).
+    virtual TextureHandle target_color(TargetHandle t) = 0;
+    virtual TextureHandle target_depth(TargetHandle t) = 0;
+    virtual void clear_attachments(const std::vector<Vec4f>& values) = 0;  // attachment i of the bound target, inside its viewport
+    // Samples that pass between begin and end (an occlusion query; end waits for the result).
+    virtual void begin_samples_query() = 0;
+    virtual uint64_t end_samples_query() = 0;
     virtual uint32_t gl_name(TextureHandle t) const = 0;
     virtual uint32_t gl_framebuffer(TargetHandle t) const = 0;  // the resolved (output) framebuffer
 

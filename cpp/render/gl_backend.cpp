@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "openflipper/core/logger.h"
 #include "openflipper/render/backend.h"
 
 namespace of {
@@ -207,12 +208,7 @@ public:
         s.depth_test ? glEnable(GL_DEPTH_TEST) : glDisable(GL_DEPTH_TEST);
         glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
         glDepthFunc(s.depth_func == DepthFunc::Less ? GL_LESS : s.depth_func == DepthFunc::LessEqual ? GL_LEQUAL : GL_ALWAYS);
-        if (s.blend) {
-            glEnable(GL_BLEND);
-            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        } else {
-            glDisable(GL_BLEND);
-        }
+        set_blend(s.blend, s.blend_func);
         if (s.cull_back) {
             glEnable(GL_CULL_FACE);
             glCullFace(GL_BACK);
@@ -229,6 +225,28 @@ public:
         GLboolean c = s.color_write ? GL_TRUE : GL_FALSE;
         glColorMask(c, c, c, c);
         glEnable(GL_PROGRAM_POINT_SIZE);
+    }
+
+    static void set_blend(bool on, BlendFunc f) {
+        if (!on) {
+            glDisable(GL_BLEND);
+            return;
+        }
+        glEnable(GL_BLEND);
+        switch (f) {
+            case BlendFunc::Alpha:
+                glBlendEquation(GL_FUNC_ADD);
+                glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+                break;
+            case BlendFunc::Max:
+                glBlendEquation(GL_MAX);
+                break;
+            case BlendFunc::WeightedOit:
+                glBlendEquation(GL_FUNC_ADD);
+                glBlendFunci(0, GL_ONE, GL_ONE);
+                glBlendFunci(1, GL_ZERO, GL_ONE_MINUS_SRC_COLOR);
+                break;
+        }
     }
 
     void draw(const RenderObject& ro) override {
@@ -291,6 +309,7 @@ public:
         iv("color_writemask", GL_COLOR_WRITEMASK, 4);
         iv("blend_src_rgb", GL_BLEND_SRC_RGB);
         iv("blend_dst_rgb", GL_BLEND_DST_RGB);
+        iv("blend_equation_rgb", GL_BLEND_EQUATION_RGB);
         iv("cull_face_mode", GL_CULL_FACE_MODE);
         fv("polygon_offset_factor", GL_POLYGON_OFFSET_FACTOR);
         fv("polygon_offset_units", GL_POLYGON_OFFSET_UNITS);
@@ -324,6 +343,7 @@ public:
         i += 4;
         GLenum src = GLenum(v[i++]), dst = GLenum(v[i++]);
         glBlendFunc(src, dst);
+        glBlendEquation(GLenum(v[i++]));
         glCullFace(GLenum(v[i++]));
         float factor = float(v[i++]), units = float(v[i++]);
         glPolygonOffset(factor, units);
@@ -346,11 +366,19 @@ public:
 
     struct Target {
         int w = 0, h = 0, samples = 0;
+        std::vector<GLuint> attachments;                // a pass target's color textures (fbo holds them)
         GLuint fbo = 0, color = 0, depth = 0;          // resolved, textures
         GLuint ms_fbo = 0, ms_color = 0, ms_depth = 0;  // multisampled renderbuffers
         GLuint in_fbo = 0, in_color = 0, in_depth = 0;  // post-processing inputs
     };
     TargetHandle create_target(int w, int h, int samples) override {
+        GLint max_samples = 0;
+        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+        if (samples > max_samples) {
+            log().warning("render", "samples=" + std::to_string(samples) + " exceeds this driver's maximum of " + std::to_string(max_samples) +
+                                        " (" + description_ + "); rendering with " + std::to_string(max_samples));
+            samples = max_samples;
+        }
         Target t;
         t.w = w;
         t.h = h;
@@ -383,6 +411,7 @@ public:
         glDeleteFramebuffers(3, fbos);
         GLuint texs[] = {t.color, t.depth, t.in_color, t.in_depth};
         glDeleteTextures(4, texs);
+        if (!t.attachments.empty()) glDeleteTextures(GLsizei(t.attachments.size()), t.attachments.data());
         GLuint rbs[] = {t.ms_color, t.ms_depth};
         glDeleteRenderbuffers(2, rbs);
         targets_.erase(it);
@@ -453,14 +482,18 @@ public:
         color_in = {t.in_color};
         depth_in = {t.in_depth};
     }
-    void draw_fullscreen(ProgramHandle p, const std::vector<TextureHandle>& textures) override {
+    void draw_fullscreen(ProgramHandle p, const std::vector<TextureHandle>& textures) override { fullscreen(p, textures, nullptr); }
+    void draw_fullscreen_blended(ProgramHandle p, const std::vector<TextureHandle>& textures, BlendFunc blend) override {
+        fullscreen(p, textures, &blend);
+    }
+    void fullscreen(ProgramHandle p, const std::vector<TextureHandle>& textures, const BlendFunc* blend) {
         use_program(p);
         for (size_t i = 0; i < textures.size(); ++i) {
             glActiveTexture(GLenum(GL_TEXTURE0 + i));
             glBindTexture(GL_TEXTURE_2D, textures[i].id);
         }
         glDisable(GL_DEPTH_TEST);
-        glDisable(GL_BLEND);
+        set_blend(blend != nullptr, blend ? *blend : BlendFunc::Alpha);
         glDisable(GL_CULL_FACE);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glBindVertexArray(vao_);
@@ -468,6 +501,60 @@ public:
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ++stats_.draw_calls;
         have_state_ = false;
+    }
+    TargetHandle create_pass_target(int w, int h, const std::vector<TextureFormat>& formats) override {
+        Target t;
+        t.w = w;
+        t.h = h;
+        glGenFramebuffers(1, &t.fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
+        std::vector<GLenum> buffers;
+        for (TextureFormat f : formats) {
+            GLuint tex = 0;
+            glGenTextures(1, &tex);
+            glBindTexture(GL_TEXTURE_2D, tex);
+            GLenum internal = GL_RGBA8, format = GL_RGBA, type = GL_UNSIGNED_BYTE;
+            switch (f) {
+                case TextureFormat::RGBA8: break;
+                case TextureFormat::RGBA16F: internal = GL_RGBA16F, type = GL_FLOAT; break;
+                case TextureFormat::RGBA32F: internal = GL_RGBA32F, type = GL_FLOAT; break;
+                case TextureFormat::RG32F: internal = GL_RG32F, format = GL_RG, type = GL_FLOAT; break;
+                case TextureFormat::R32F: internal = GL_R32F, format = GL_RED, type = GL_FLOAT; break;
+            }
+            glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal), w, h, 0, format, type, nullptr);
+            for (GLenum p : {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER}) glTexParameteri(GL_TEXTURE_2D, p, GL_NEAREST);
+            GLenum attachment = GL_COLOR_ATTACHMENT0 + GLenum(buffers.size());
+            glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, tex, 0);
+            buffers.push_back(attachment);
+            t.attachments.push_back(tex);
+        }
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glDrawBuffers(GLsizei(buffers.size()), buffers.data());
+        check_fbo();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        uint32_t id = ++next_target_;
+        targets_[id] = std::move(t);
+        return {id};
+    }
+    TextureHandle pass_texture(TargetHandle h, int i) override { return {targets_.at(h.id).attachments.at(size_t(i))}; }
+    TextureHandle target_color(TargetHandle h) override { return {targets_.at(h.id).color}; }
+    TextureHandle target_depth(TargetHandle h) override { return {targets_.at(h.id).depth}; }
+    void clear_attachments(const std::vector<Vec4f>& values) override {
+        glEnable(GL_SCISSOR_TEST);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        for (size_t i = 0; i < values.size(); ++i) glClearBufferfv(GL_COLOR, GLint(i), values[i].data());
+        glDisable(GL_SCISSOR_TEST);
+        have_state_ = false;
+    }
+    void begin_samples_query() override {
+        if (!query_) glGenQueries(1, &query_);
+        glBeginQuery(GL_SAMPLES_PASSED, query_);
+    }
+    uint64_t end_samples_query() override {
+        glEndQuery(GL_SAMPLES_PASSED);
+        GLuint64 n = 0;
+        glGetQueryObjectui64v(query_, GL_QUERY_RESULT, &n);
+        return n;
     }
     uint32_t gl_name(TextureHandle t) const override { return t.id; }
     uint32_t gl_framebuffer(TargetHandle h) const override { return targets_.at(h.id).fbo; }
@@ -512,7 +599,7 @@ private:
     EGLContext context_ = EGL_NO_CONTEXT;
     int version_ = 0, max_dim_ = 0;
     std::string description_;
-    GLuint vao_ = 0, program_ = 0;
+    GLuint vao_ = 0, program_ = 0, query_ = 0;
     std::map<std::pair<GLuint, std::string>, GLint> locations_;
     RenderState state_;
     bool have_state_ = false;

@@ -16,6 +16,7 @@ namespace {
 struct MeshGpuState : GpuBuilderState {
     std::vector<uint32_t> tris;  // triangle corners in the uploaded (optimized) order
     SeamSplit seams;             // meshes with halfedge texcoords
+    std::vector<uint32_t> selected_elements;  // the selected edges' pairs, then vertices, last uploaded
 };
 
 uint32_t pack(const OpenMesh::Vec4f& c) { return pack_rgba8(c[0], c[1], c[2], c[3]); }
@@ -90,17 +91,41 @@ void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
             b.stats.acmr_after = meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         }
         b.upload(g.triangles, tris);
-        std::vector<uint32_t> edges;
-        edges.reserve(mesh.n_edges() * 2);
-        for (auto e : mesh.edges()) {
-            auto h = mesh.halfedge_handle(e, 0);
-            edges.push_back(uint32_t(mesh.from_vertex_handle(h).idx()));
-            edges.push_back(uint32_t(mesh.to_vertex_handle(h).idx()));
-        }
-        b.upload(g.edges, edges);
         g.n_triangle_indices = uint32_t(tris.size());
-        g.n_edge_indices = uint32_t(edges.size());
+        g.n_edge_indices = uint32_t(mesh.n_edges() * 2);
         g.n_vertices = uint32_t(n_mesh_vertices);  // points and edges: the mesh's own vertices
+    }
+    if (topo || sel) {
+        // The edge index buffer: every edge, then the selected edges' pairs ("selected_edges") and the
+        // selected vertices ("selected_vertices", drawn as points), rebuilt when the selection changes.
+        // Only a change of those is uploaded (a face selection change uploads the face bits alone).
+        auto& o = const_cast<MO&>(obj);
+        const uint8_t* es = o.edge_selection_data();
+        const uint8_t* vs = o.vertex_selection_data();
+        std::vector<uint32_t> selected;
+        for (size_t e = 0; es && e < mesh.n_edges(); ++e)
+            if (es[e]) {
+                auto h = mesh.halfedge_handle(typename MO::Mesh::EdgeHandle(int(e)), 0);
+                selected.insert(selected.end(), {uint32_t(mesh.from_vertex_handle(h).idx()), uint32_t(mesh.to_vertex_handle(h).idx())});
+            }
+        const uint32_t n_selected_edge_indices = uint32_t(selected.size());
+        for (size_t v = 0; vs && v < n_mesh_vertices; ++v)
+            if (vs[v]) selected.push_back(uint32_t(v));
+        if (topo || selected != st.selected_elements) {
+            std::vector<uint32_t> edges;
+            edges.reserve(mesh.n_edges() * 2 + selected.size());
+            for (auto e : mesh.edges()) {
+                auto h = mesh.halfedge_handle(e, 0);
+                edges.push_back(uint32_t(mesh.from_vertex_handle(h).idx()));
+                edges.push_back(uint32_t(mesh.to_vertex_handle(h).idx()));
+            }
+            const uint32_t n_all = uint32_t(edges.size());
+            edges.insert(edges.end(), selected.begin(), selected.end());
+            g.edge_ranges["selected_edges"] = {n_all, n_selected_edge_indices};
+            g.edge_ranges["selected_vertices"] = {n_all + n_selected_edge_indices, uint32_t(selected.size()) - n_selected_edge_indices};
+            b.upload(g.edges, edges);
+            st.selected_elements = std::move(selected);
+        }
     }
     const size_t nv = seams.render_vertices(n_mesh_vertices);
     // A render vertex's mesh vertex (copies at seams share their original's position and normal).

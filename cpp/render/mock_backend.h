@@ -41,6 +41,14 @@ public:
     void read_depth(TargetHandle, float*) override {}
     void begin_post(TargetHandle, int, int, int, int, TextureHandle& c, TextureHandle& d) override { c = {1}; d = {2}; }
     void draw_fullscreen(ProgramHandle, const std::vector<TextureHandle>&) override { ++stats_.draw_calls; }
+    void draw_fullscreen_blended(ProgramHandle, const std::vector<TextureHandle>&, BlendFunc) override { ++stats_.draw_calls; }
+    TargetHandle create_pass_target(int, int, const std::vector<TextureFormat>&) override { return {++next_}; }
+    TextureHandle pass_texture(TargetHandle t, int i) override { return {t.id * 16 + uint32_t(i)}; }
+    TextureHandle target_color(TargetHandle) override { return {1}; }
+    TextureHandle target_depth(TargetHandle) override { return {2}; }
+    void clear_attachments(const std::vector<Vec4f>&) override {}
+    void begin_samples_query() override {}
+    uint64_t end_samples_query() override { return 0; }
     uint32_t gl_name(TextureHandle t) const override { return t.id; }
     uint32_t gl_framebuffer(TargetHandle) const override { return 0; }
 

@@ -16,6 +16,13 @@ public:
             std::vector<float> pos(pc->positions.begin(), pc->positions.end());
             b.upload(b.geometry.positions, pos);
             b.geometry.n_vertices = uint32_t(pc->size());
+            if (pc->has_normals()) {
+                std::vector<float> nrm(pc->normals.begin(), pc->normals.end());
+                b.upload(b.geometry.normals, nrm);
+            } else if (b.geometry.normals.valid()) {  // a valid normals buffer says the cloud has normals
+                b.backend.destroy_buffer(b.geometry.normals);
+                b.geometry.normals = {};
+            }
         }
         if (b.color) {
             b.geometry.has_vertex_colors = pc->has_colors();

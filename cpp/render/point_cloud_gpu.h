@@ -1,6 +1,6 @@
 #pragma once
 // GPU geometry of PointCloud objects (their TypeHooks::gpu): positions and,
-// when the cloud has them, colors.
+// when the cloud has them, normals (the buffer is valid only then) and colors.
 #include <memory>
 
 #include "openflipper/render/gpu_geometry.h"

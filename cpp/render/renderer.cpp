@@ -179,7 +179,10 @@ void Renderer::submit(Frame& f, const std::vector<RenderObject>& objects) {
         b.set_uniform("u_ambient", &ro.material.ambient, 1);
         b.set_uniform("u_shininess", &ro.material.shininess, 1);
         b.set_uniform("u_point_size", &ro.state.point_size, 1);
+        float transparency = 1.0f - ro.material.opacity;
+        b.set_uniform("u_transparency", &transparency, 1);
         for (auto& [uniform, v] : ro.uniforms) b.set_uniform(uniform.c_str(), v.data(), 4);
+        for (auto& [uniform, v] : ro.int_uniforms) b.set_uniform_int(uniform.c_str(), v);
         b.apply_state(ro.state);
         b.draw(ro);
     }
@@ -195,7 +198,7 @@ void Renderer::render(Frame& f) {
     f.stats.sort_ms = ms_since(t1);
     auto t2 = Clock::now();
     f.backend.save_state();
-    submit(f, objects);
+    draw_frame(f, objects);
     f.backend.restore_state();
     f.stats.submit_ms = ms_since(t2);
     f.stats.objects = objects.size();
@@ -247,6 +250,16 @@ std::unique_ptr<PostProcessor> create_post_processor(const std::string& name) {
     if (it == registry().post.end())
         throw InvalidInput("unknown post-processor '" + name + "' (valid: " + names_of(registry().post) + ")");
     return it->second();
+}
+
+void check_renderer_options(const Renderer& r, const std::map<std::string, double>& options) {
+    std::vector<std::string> valid = r.option_names();
+    for (auto& [key, value] : options) {
+        if (std::find(valid.begin(), valid.end(), key) != valid.end()) continue;
+        std::string list;
+        for (auto& v : valid) list += (list.empty() ? "" : ", ") + v;
+        throw InvalidInput("renderer '" + r.name() + "' has no option '" + key + "' (options: " + (list.empty() ? "none" : list) + ")");
+    }
 }
 
 void check_gl_version(const Renderer& r, const Backend& b) {

@@ -8,6 +8,7 @@
 // restores every GL state it touched. A standard renderer overrides only
 // customize() (and maybe required_gl_version()).
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,10 +31,14 @@ enum class SortMode { Sorted, Unsorted };
 
 struct FrameStats {
     uint64_t objects = 0, draw_calls = 0, program_switches = 0, state_changes = 0;
+    uint64_t passes = 0;  // geometry passes over the translucent objects (multi-pass renderers; 0 for one pass)
     double collect_ms = 0, sort_ms = 0, submit_ms = 0;
 };
 
 struct Frame {
+    Frame(Backend& b, ShaderCache& s, GpuCache& g, const BaseNode& r, const Camera& c, DrawMode m = DrawMode::Smooth,
+          std::vector<Light> l = default_lights(), SortMode so = SortMode::Sorted, FrameStats st = {})
+        : backend(b), shaders(s), buffers(g), root(r), camera(c), modes(m), lights(std::move(l)), sort(so), stats(st) {}
     Backend& backend;
     ShaderCache& shaders;
     GpuCache& buffers;
@@ -43,6 +48,11 @@ struct Frame {
     std::vector<Light> lights = default_lights();
     SortMode sort = SortMode::Sorted;
     FrameStats stats;
+    // Where the frame is drawn, for renderers of several passes (which resolve and sample it).
+    TargetHandle target;
+    int x = 0, y = 0, width = 0, height = 0;     // the viewport in the target, top-left pixels
+    int target_width = 0, target_height = 0;
+    std::map<std::string, double> options;      // the viewport's renderer options (Renderer::option_names)
 };
 
 class Renderer {
@@ -50,6 +60,7 @@ public:
     virtual ~Renderer() = default;
     virtual std::string name() const = 0;
     virtual int required_gl_version() const { return 43; }  // storage buffers for per-face data
+    virtual std::vector<std::string> option_names() const { return {}; }  // what Frame::options may hold
     virtual void render(Frame& frame);
 
     // The steps, for renderers that rearrange them.
@@ -59,6 +70,8 @@ public:
 
 protected:
     virtual void customize(RenderObject&) {}  // e.g. replace the shading
+    // Draws the sorted objects between save_state and restore_state; renderers of several passes replace it.
+    virtual void draw_frame(Frame& frame, std::vector<RenderObject>& sorted) { submit(frame, sorted); }
 };
 
 // Post-processor: reads color + depth of one viewport, writes the output.
@@ -89,6 +102,8 @@ std::vector<std::string> renderer_names();
 std::vector<std::string> post_processor_names();
 // Throw InvalidInput listing the valid names.
 std::unique_ptr<Renderer> create_renderer(const std::string& name);
+// Throws InvalidInput naming the renderer and its options for an option it does not take.
+void check_renderer_options(const Renderer& r, const std::map<std::string, double>& options);
 // Refuses (InvalidInput, also logged as an error) a renderer the backend's GL version cannot run.
 void check_gl_version(const Renderer& r, const Backend& b);
 std::unique_ptr<PostProcessor> create_post_processor(const std::string& name);

@@ -56,8 +56,9 @@ in vec3 v_normal_eye;
 #if HAVE_VERTEX_COLORS
 in vec4 v_color;
 #endif
-out vec4 frag_color;
+layout(location = 0) out vec4 frag_color;  // further outputs (multi-pass renderers' modifiers) take 1, 2, ...
 uniform vec4 u_base_color;
+uniform float u_transparency;  // 1 - the object's opacity (0 unless set: opaque)
 #if HAVE_TEXTURE
 in vec2 v_texcoord;
 uniform sampler2D u_texture0;  // unit 0
@@ -92,9 +93,15 @@ void main() {
 #if HAVE_FACE_COLORS
     color = unpackUnorm4x8(face_color[gl_PrimitiveID]);
 #endif
+    color.a *= 1.0 - u_transparency;
     vec3 n = SHADING_FLAT ? normalize(cross(dFdx(v_pos_eye), dFdy(v_pos_eye))) : normalize(v_normal_eye);
     if (!SHADING_FLAT && !gl_FrontFacing) n = -n;
     vec3 view_dir = normalize(-v_pos_eye);
+#if HAVE_POINTS
+    // Points lit without normals (attribute 1 unbound reads zero) are shaded as spheres; with normals, two-sided.
+    if (dot(v_normal_eye, v_normal_eye) < 1e-20) n = vec3(pc.x, -pc.y, sqrt(max(1.0 - dot(pc, pc), 0.0)));
+    else if (dot(n, view_dir) < 0.0) n = -n;
+#endif
     //@FRAGMENT_BEGIN
     vec3 lit = color.rgb * u_ambient;
     //@LIGHTING

@@ -6,10 +6,17 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/render/context.h"
+#include "openflipper/render/pass_targets.h"
 
 namespace of {
 
 namespace {
+const char* kCopyFragment = R"(#version 330 core
+uniform sampler2D u_tex0;
+out vec4 frag_color;
+void main() { frag_color = texelFetch(u_tex0, ivec2(gl_FragCoord.xy), 0); }
+)";
+
 void check_size(int w, int h) {
     if (w <= 0 || h <= 0) throw InvalidInput("view size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
 }
@@ -78,7 +85,9 @@ void View::view_all() {
 
 void View::set_renderer(size_t vp, const std::string& name) {
     create_renderer(name);  // validates (lists the valid names)
-    viewport(vp).renderer = name;
+    Viewport& v = viewport(vp);
+    if (v.renderer != name) v.renderer_options.clear();  // options belong to their renderer
+    v.renderer = name;
 }
 
 void View::set_post_processors(size_t vp, const std::vector<std::string>& names) {
@@ -86,7 +95,10 @@ void View::set_post_processors(size_t vp, const std::vector<std::string>& names)
     viewport(vp).post_processors = names;
 }
 
-void View::render() {
+void View::render() { render_frame(nullptr); }
+void View::render(Eye eye) { render_frame(&eye); }
+
+void View::render_frame(const Eye* only) {
     RenderContext& ctx = render_context();
     Backend& b = ctx.backend;
     int limit = b.max_viewport_dim();
@@ -102,40 +114,74 @@ void View::render() {
     }
     std::unique_ptr<BaseNode> root = build_scene_graph(scene_);
     for (auto& [name, o] : overlays_) root->add_child<FrustumNode>(o->camera, o->color, name).set_cache_key(o.get(), o->version);
-    BoundingBox bounds = scene_.bounding_box();
     stats_ = {};
     for (auto& v : viewports_) {
         if (v.rect.width <= 0 || v.rect.height <= 0) continue;
-        auto renderer = create_renderer(v.renderer);
-        check_gl_version(*renderer, b);
         v.camera->set_viewport(v.rect.width, v.rect.height);
-        b.bind_target(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
-        b.clear(v.background);
-        Frame frame{b, ctx.shaders, ctx.buffers, *root, *v.camera, v.draw_mode, default_lights(), sort_mode, {}};
-        frame.sort = sort_mode;
-        renderer->render(frame);
-        stats_.objects += frame.stats.objects;
-        stats_.draw_calls += frame.stats.draw_calls;
-        stats_.program_switches += frame.stats.program_switches;
-        stats_.state_changes += frame.stats.state_changes;
-        stats_.collect_ms += frame.stats.collect_ms;
-        stats_.sort_ms += frame.stats.sort_ms;
-        stats_.submit_ms += frame.stats.submit_ms;
-        // Resolve each viewport on its own: a later viewport's resolve must not overwrite this one's post-processing.
-        b.resolve(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
-        if (!v.post_processors.empty()) {
-            for (auto& name : v.post_processors) {
-                auto pp = create_post_processor(name);
-                b.save_state();
-                PostContext pc{b, ctx.shaders, {}, {}, target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height,
-                               height_ - v.rect.y - v.rect.height, *v.camera};
-                b.begin_post(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height, pc.color, pc.depth);
-                pp->process(pc);
-                b.restore_state();
-            }
+        StereoMode mode = only ? StereoMode::Off : v.stereo;
+        if (mode == StereoMode::Off) {
+            draw_eye(v, v.camera->for_eye(only ? *only : v.camera->active_eye()), v.rect, *root);
+            continue;
         }
+        auto rects = stereo_eye_rects(mode, v.rect);
+        if (mode == StereoMode::SideBySide || mode == StereoMode::TopBottom) {
+            draw_eye(v, v.camera->for_eye(Eye::Left), rects[0], *root);
+            draw_eye(v, v.camera->for_eye(Eye::Right), rects[1], *root);
+            continue;
+        }
+        // Anaglyph: each eye's image is kept in a texture of its own, then both are composed into the viewport.
+        TextureHandle eyes[2];
+        const char* names[2] = {"stereo.left", "stereo.right"};
+        for (int e = 0; e < 2; ++e) {
+            draw_eye(v, v.camera->for_eye(e == 0 ? Eye::Left : Eye::Right), v.rect, *root);
+            TargetHandle keep = pass_target(b, names[e], width_, height_, {TextureFormat::RGBA8});
+            b.save_state();
+            b.bind_target(keep, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
+            b.draw_fullscreen(fullscreen_program(b, ctx.shaders, "view.copy", kCopyFragment, 1), {b.target_color(target_)});
+            eyes[e] = b.pass_texture(keep, 0);
+            b.restore_state();
+        }
+        b.save_state();
+        compose_anaglyph(b, ctx.shaders, target_, v.rect, eyes[0], eyes[1], anaglyph_matrices(mode));
+        b.restore_state();
+        b.resolve(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
     }
-    (void)bounds;
+}
+
+void View::draw_eye(Viewport& v, const Camera& camera, const ViewportRect& rect, const BaseNode& root) {
+    RenderContext& ctx = render_context();
+    Backend& b = ctx.backend;
+    auto renderer = create_renderer(v.renderer);
+    check_gl_version(*renderer, b);
+    check_renderer_options(*renderer, v.renderer_options);
+    Camera cam = camera;
+    cam.set_viewport(rect.width, rect.height);
+    b.bind_target(target_, rect.x, rect.y, rect.width, rect.height);
+    b.clear(v.background);
+    Frame frame{b, ctx.shaders, ctx.buffers, root, cam, v.draw_mode, default_lights(), sort_mode};
+    frame.target = target_;
+    frame.x = rect.x, frame.y = rect.y, frame.width = rect.width, frame.height = rect.height;
+    frame.target_width = width_, frame.target_height = height_;
+    frame.options = v.renderer_options;
+    renderer->render(frame);
+    stats_.objects += frame.stats.objects;
+    stats_.draw_calls += frame.stats.draw_calls;
+    stats_.program_switches += frame.stats.program_switches;
+    stats_.state_changes += frame.stats.state_changes;
+    stats_.passes += frame.stats.passes;
+    stats_.collect_ms += frame.stats.collect_ms;
+    stats_.sort_ms += frame.stats.sort_ms;
+    stats_.submit_ms += frame.stats.submit_ms;
+    // Resolve each viewport on its own: a later viewport's resolve must not overwrite this one's post-processing.
+    b.resolve(target_, rect.x, rect.y, rect.width, rect.height);
+    for (auto& name : v.post_processors) {
+        auto pp = create_post_processor(name);
+        b.save_state();
+        PostContext pc{b, ctx.shaders, {}, {}, target_, rect.x, rect.y, rect.width, rect.height, height_ - rect.y - rect.height, cam};
+        b.begin_post(target_, rect.x, rect.y, rect.width, rect.height, pc.color, pc.depth);
+        pp->process(pc);
+        b.restore_state();
+    }
 }
 
 void View::set_frustum(const std::string& name, const Camera& camera, Vec4f color) {

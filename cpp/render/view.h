@@ -8,6 +8,7 @@
 
 #include "openflipper/core/scene.h"
 #include "openflipper/render/renderer.h"
+#include "openflipper/render/stereo.h"
 #include "openflipper/scenegraph/viewport.h"
 
 namespace of {
@@ -17,7 +18,9 @@ struct Viewport {
     std::string renderer = "shaded";
     DrawMode draw_mode = DrawMode::Smooth;
     std::vector<std::string> post_processors;
+    std::map<std::string, double> renderer_options;  // the renderer's (option_names); cleared when it changes
     Vec4f background{1, 1, 1, 1};
+    StereoMode stereo = StereoMode::Off;  // both eyes of the camera (stereo.h)
     ViewportRect rect;
 };
 
@@ -44,6 +47,8 @@ public:
 
     // Renders all viewports; throws InvalidInput when the size exceeds the context limit.
     void render();
+    // Renders every viewport as one eye sees it, in mono whatever its stereo mode.
+    void render(Eye eye);
     std::vector<uint8_t> read_color();  // (H, W, 4) rows top first
     std::vector<float> read_depth();    // (H, W) window depth, 1 = background
     void read_color(uint8_t* out);      // the same into caller memory (H*W*4 bytes): no extra copy
@@ -60,6 +65,9 @@ public:
 
 private:
     void update_rects();
+    void render_frame(const Eye* only);
+    // Clears rect, renders v's scene as `camera` sees it into it, resolves it and runs v's post-processors.
+    void draw_eye(Viewport& v, const Camera& camera, const ViewportRect& rect, const BaseNode& root);
     Scene& scene_;
     int width_, height_;
     int samples_ = 0;

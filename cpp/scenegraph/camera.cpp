@@ -129,20 +129,62 @@ void Camera::fit_near_far() {
     near_ = std::max(d - r, far_ * 1e-4);
 }
 
+void Camera::set_eye_separation(double s) {
+    if (!(s >= 0) || !std::isfinite(s)) throw InvalidInput("eye_separation must be >= 0, got " + std::to_string(s));
+    separation_ = s;
+}
+
+void Camera::set_focal_distance(double d) {
+    if (d == 0) {
+        focal_ = -1;
+        return;
+    }
+    if (!(d > 0) || !std::isfinite(d)) throw InvalidInput("focal_distance must be > 0 (0: the distance to the center), got " + std::to_string(d));
+    focal_ = d;
+}
+
+double Camera::focal_distance() const { return focal_ > 0 ? focal_ : glm::length(g(center_) - g(eye_)); }
+
+double Camera::eye_separation() const {
+    if (separation_ >= 0) return separation_;
+    return projection_ == Projection::OffAxis ? 0.065 : focal_distance() / 30.0;
+}
+
+Vec3 Camera::room_eye() const {
+    if (active_eye_ == Eye::Center) return tracked_eye_;
+    ScreenFrame f = screen_frame(screen_);
+    return a(g(tracked_eye_) + g(f.right) * (eye_sign() * 0.5 * eye_separation()));
+}
+
 Mat4 Camera::view_matrix() const {
-    if (projection_ == Projection::OffAxis) return view_matrix_for_eye(tracked_eye_);
-    return to_array(glm::lookAt(g(eye_), g(center_), g(up_)));
+    if (projection_ == Projection::OffAxis) return view_matrix_for_eye(room_eye());
+    glm::dmat4 v = glm::lookAt(g(eye_), g(center_), g(up_));
+    if (projection_ == Projection::Perspective && eye_sign() * eye_separation() != 0)  // the eye moves along x: the scene the other way
+        v = glm::translate(glm::dmat4(1), glm::dvec3(-eye_sign() * 0.5 * eye_separation(), 0, 0)) * v;
+    return to_array(v);
 }
 
 Mat4 Camera::projection_matrix() const {
-    if (projection_ == Projection::OffAxis) return projection_matrix_for_eye(tracked_eye_);
+    if (projection_ == Projection::OffAxis) return projection_matrix_for_eye(room_eye());
     double aspect = double(width_) / double(height_);
     if (projection_ == Projection::Orthographic) {
         double h = ortho_half_height_, w = h * aspect;
         return to_array(glm::ortho(-w, w, -h, h, near_, far_));
     }
-    return to_array(glm::perspective(fovy_deg_ * kPi / 180.0, aspect, near_, far_));
+    double shift = -eye_sign() * 0.5 * eye_separation() * near_ / focal_distance();  // the left eye's window moves right
+    if (shift == 0) return to_array(glm::perspective(fovy_deg_ * kPi / 180.0, aspect, near_, far_));  // mono, bit for bit
+    double top = near_ * std::tan(fovy_deg_ * kPi / 360.0), right = top * aspect;
+    return to_array(glm::frustum(-right + shift, right + shift, -top, top, near_, far_));
 }
+
+Eye parse_eye(const std::string& name) {
+    if (name == "center") return Eye::Center;
+    if (name == "left") return Eye::Left;
+    if (name == "right") return Eye::Right;
+    throw InvalidInput("unknown eye '" + name + "' (valid: center, left, right)");
+}
+
+const char* eye_name(Eye e) { return e == Eye::Left ? "left" : e == Eye::Right ? "right" : "center"; }
 
 void Camera::off_axis(const Screen& screen, const Vec3& nominal_eye) {
     ScreenFrame f = screen_frame(screen);  // validates

@@ -4,11 +4,16 @@
 // Pixel coordinates: (0, 0) is the top-left corner, y points down, pixel
 // centers lie at +0.5.
 #include <array>
+#include <cstdint>
+#include <string>
 
 #include "openflipper/core/data_object.h"
 #include "openflipper/scenegraph/off_axis.h"
 
 namespace of {
+
+// Which eye a camera's matrices are for (stereo); Center is the mono view.
+enum class Eye : uint8_t { Center, Left, Right };
 
 class Camera {
 public:
@@ -41,6 +46,30 @@ public:
     // without an off-axis projection they equal view_matrix() / projection_matrix().
     Mat4 view_matrix_for_eye(const Vec3& room_eye) const;
     Mat4 projection_matrix_for_eye(const Vec3& room_eye) const;
+    // Stereo with parallel eye axes and asymmetric (off-axis) frusta: each eye
+    // sits half the separation to the side along the camera's right axis, and
+    // its frustum is sheared so both eyes share the plane at the focal
+    // distance (zero parallax there). Perspective cameras: world units,
+    // defaults focal = |center - eye|, separation = focal / 30. Head-tracked
+    // cameras: the eyes are tracked_eye -+ separation / 2 along the screen's
+    // right axis, in room units (default 0.065). Orthographic cameras have no
+    // parallax: both eyes see the center view. Throws InvalidInput for a
+    // negative separation or a focal distance <= 0 (0 resets the default).
+    void set_eye_separation(double s);
+    void set_focal_distance(double d);
+    double eye_separation() const;
+    double focal_distance() const;
+    void reset_stereo() { separation_ = focal_ = -1; }  // the defaults again
+    // The eye that view_matrix, projection_matrix, project and unproject are for.
+    void set_active_eye(Eye e) { active_eye_ = e; }
+    Eye active_eye() const { return active_eye_; }
+    // A copy of this camera for one eye.
+    Camera for_eye(Eye e) const {
+        Camera c = *this;
+        c.active_eye_ = e;
+        return c;
+    }
+
     // Scene bounds used to refit near/far on look_at / orbit / zoom.
     void set_scene_bounds(const BoundingBox& bbox) { bounds_ = bbox; }
 
@@ -72,6 +101,14 @@ private:
     BoundingBox bounds_;
     Screen screen_;
     Vec3 nominal_eye_{0, 0, 1}, tracked_eye_{0, 0, 1};
+    double separation_ = -1, focal_ = -1;  // < 0: the default
+    Eye active_eye_ = Eye::Center;
+    double eye_sign() const { return active_eye_ == Eye::Left ? -1.0 : active_eye_ == Eye::Right ? 1.0 : 0.0; }
+    Vec3 room_eye() const;  // the active eye of a head-tracked camera
 };
+
+// "center", "left", "right"; parse_eye throws InvalidInput listing them.
+Eye parse_eye(const std::string& name);
+const char* eye_name(Eye e);
 
 }  // namespace of

@@ -11,6 +11,9 @@ inline void set_fill_pass_state(RenderObject& ro, bool fill, bool lines) {
         ro.shader = ShaderDesc{};
         ro.shader.shading = "unlit";
         ro.state.color_write = false;
+        ro.translucent = false;  // depth only, whatever the opacity
+        ro.state.blend = false;
+        ro.state.depth_write = true;
     }
     if (lines) {
         ro.state.polygon_offset = true;

@@ -4,6 +4,17 @@
 
 namespace of {
 
+void MeshNode::warn_missing_data(const GpuGeometry& g, DrawMode modes, bool has_texture) const {
+    auto note = [&](const char* mode, const char* what, const char* instead) {
+        warn_once(std::string("missing ") + mode + " " + object().type_name() + " " + object().name(),
+                  object().type_name() + " '" + object().name() + "' has no " + what + ": draw mode " + mode + " shows " + instead);
+    };
+    if (has(modes, DrawMode::VertexColors) && !g.has_vertex_colors) note("vertex_colors", "vertex colors", "its base color");
+    if (has(modes, DrawMode::FaceColors) && !g.has_face_colors) note("face_colors", "face colors", "its base color");
+    if (has(modes, DrawMode::Textured) && !(g.has_texcoords && has_texture))
+        note("textured", g.has_texcoords ? "texture (set obj.texture)" : "texture coordinates", "its base color");
+}
+
 void MeshNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMode modes) const {
     GpuGeometry g = sink.geometry(object());
     if (g.n_vertices == 0) return;
@@ -15,8 +26,11 @@ void MeshNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMod
         if (!has_faces) return;
     }
     bool lines = has(modes, DrawMode::Wireframe) || has(modes, DrawMode::HiddenLine);
+    // The selection mode alone draws the faces smooth, under the highlighted selection.
+    bool selection_only = (uint32_t(modes) & ~uint32_t(DrawMode::SelectionOverlay)) == 0;
     bool fill = has(modes, DrawMode::Flat) || has(modes, DrawMode::Smooth) || has(modes, DrawMode::VertexColors) ||
-                has(modes, DrawMode::FaceColors) || has(modes, DrawMode::Textured);
+                has(modes, DrawMode::FaceColors) || has(modes, DrawMode::Textured) || selection_only;
+    if (fill) warn_missing_data(g, modes, st.texture != nullptr);
     if (fill || has(modes, DrawMode::HiddenLine)) {
         RenderObject ro = render_object("faces", st);
         ro.primitive = Primitive::Triangles;
@@ -42,12 +56,54 @@ void MeshNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMod
             ro.shader.face_colors = face_colors;
             ro.shader.selection = g.has_selection;
         }
-        set_fill_pass_state(ro, fill, lines);
+        set_fill_pass_state(ro, fill, lines || has_selected_elements(g));  // pushed back under selected edges and vertices too
         sink.add(std::move(ro));
     }
     if (lines && g.n_edge_indices) {
         RenderObject ro = edges_object(g, st);
         ro.material.base_color = fill || has(modes, DrawMode::HiddenLine) ? st.material.line_color : st.material.base_color;
+        sink.add(std::move(ro));
+    }
+    emit_selected(sink, st, g);
+}
+
+bool MeshNode::has_selected_elements(const GpuGeometry& g) {
+    for (const char* name : {"selected_edges", "selected_vertices"}) {
+        auto it = g.edge_ranges.find(name);
+        if (it != g.edge_ranges.end() && it->second.count) return true;
+    }
+    return false;
+}
+
+void MeshNode::emit_selected(GeometrySink& sink, const TraversalState& st, const GpuGeometry& g) const {
+    auto range = [&](const char* name) {
+        auto it = g.edge_ranges.find(name);
+        return it == g.edge_ranges.end() ? IndexRange{} : it->second;
+    };
+    IndexRange edges = range("selected_edges"), vertices = range("selected_vertices");
+    if (edges.count) {
+        RenderObject ro = edges_object(g, st);
+        ro.debug_name = object().name() + ":selected_edges";
+        ro.first = edges.first;
+        ro.count = edges.count;
+        ro.material.base_color = st.material.selection_color;
+        ro.state.line_width = 3.0f;
+        ro.priority = 2;
+        sink.add(std::move(ro));
+    }
+    if (vertices.count) {
+        RenderObject ro = render_object("selected_vertices", st, false);
+        ro.primitive = Primitive::Points;
+        ro.attribs = {{0, g.positions, 3, false}};
+        ro.index_buffer = g.edges;
+        ro.first = vertices.first;
+        ro.count = vertices.count;
+        ro.shader.shading = "unlit";
+        ro.shader.points = true;
+        ro.material.base_color = st.material.selection_color;
+        ro.state.point_size = 8.0f;
+        ro.state.depth_func = DepthFunc::LessEqual;
+        ro.priority = 2;
         sink.add(std::move(ro));
     }
 }

@@ -4,6 +4,11 @@
 // selected faces highlighted), edges in wireframe and hidden line (over
 // depth-offset faces), vertices in the points mode or when the mesh has no
 // faces. Draws from the GPU geometry of the mesh's builder (render/mesh_gpu.h).
+// vertex_colors, face_colors and textured without the data show the base
+// color, with one warning per object and mode. Selected faces are
+// highlighted, selected edges and vertices drawn over the surface in the
+// selection color, in every mode; the selection mode alone draws the faces
+// smooth under them.
 #include "openflipper/scenegraph/object_node.h"
 
 namespace of {
@@ -14,6 +19,13 @@ public:
 
 protected:
     void emit_object(GeometrySink& sink, const TraversalState& st, DrawMode modes) const override;
+
+private:
+    // Selected edges (wide lines) and vertices (large points) in the selection color, in every draw mode.
+    void emit_selected(GeometrySink& sink, const TraversalState& st, const GpuGeometry& g) const;
+    static bool has_selected_elements(const GpuGeometry& g);
+    // One warning per object and mode asked for whose data (colors, texture) the mesh lacks.
+    void warn_missing_data(const GpuGeometry& g, DrawMode modes, bool has_texture) const;
 };
 
 }  // namespace of

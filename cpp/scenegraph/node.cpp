@@ -200,6 +200,7 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
         const Appearance& look = obj->appearance();
         Material material;
         if (look.base_color) material.base_color = *look.base_color;
+        material.opacity = look.opacity;
         BaseNode* parent = &t.add_child<MaterialNode>(material, obj->name() + ":material");
         if (look.texture) parent = &parent->add_child<TextureNode>(look.texture, obj->name() + ":texture");
         parent->adopt_child(make.factory->make_node(std::shared_ptr<const DataObject>(obj), make.modes));

@@ -83,6 +83,11 @@ RenderObject ObjectNode::render_object(const std::string& part, const TraversalS
     ro.model = to_float(st.model);
     ro.material = st.material;
     ro.state = st.state;
+    if (st.material.opacity < 1.0f) {  // blended after the opaque objects; renderers that peel composite it per pixel
+        ro.translucent = true;
+        ro.state.blend = true;
+        ro.state.depth_write = false;
+    }
     return ro;
 }
 

@@ -37,6 +37,7 @@ protected:
     virtual void emit_object(GeometrySink& sink, const TraversalState& st, DrawMode modes) const = 0;
     // A render object named "<object name>:<part>" with the traversal's
     // transform, material and state; with_id: it carries the object's id (picking).
+    // Below full opacity it is translucent: blended, no depth writes.
     RenderObject render_object(const std::string& part, const TraversalState& st, bool with_id = true) const;
     // g's vertices as round unlit points ("<name>:points"), in their colors when `colors` and g has them.
     RenderObject points_object(const GpuGeometry& g, const TraversalState& st, bool colors) const;

@@ -1,6 +1,7 @@
 #pragma once
 // PointCloudNode: the scene-graph node of PointCloud objects: round points,
-// in their colors when the cloud has them, in every draw mode it supports.
+// in their colors when the cloud has them, in every draw mode it supports,
+// lit by their normals (two-sided), or shaded as small spheres without them.
 #include "openflipper/scenegraph/object_node.h"
 
 namespace of {

@@ -57,15 +57,21 @@ struct Material {
     Vec4f selection_color{1.0f, 0.1f, 0.1f, 1.0f};
     float ambient = 0.15f;
     float shininess = 32.0f;
+    float opacity = 1.0f;  // multiplies the fragment's alpha (u_opacity); below 1 the object is translucent
 };
 
 enum class DepthFunc : uint8_t { Less, LessEqual, Always };
+// With blend on: Alpha is src-alpha over; Max keeps the per-channel maximum on
+// every attachment (dual depth peeling); WeightedOit adds attachment 0
+// (ONE, ONE) and multiplies attachment 1 by 1 - src (McGuire & Bavoil 2013).
+enum class BlendFunc : uint8_t { Alpha, Max, WeightedOit };
 
 struct RenderState {
     bool depth_test = true;
     bool depth_write = true;
     DepthFunc depth_func = DepthFunc::Less;
     bool blend = false;
+    BlendFunc blend_func = BlendFunc::Alpha;
     bool cull_back = false;
     bool polygon_offset = false;
     float offset_factor = 1.0f, offset_units = 1.0f;
@@ -97,6 +103,7 @@ struct RenderObject {
     Mat4f view{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     Mat4f projection{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     std::map<std::string, Vec4f> uniforms;  // extra vec4 uniforms
+    std::map<std::string, int> int_uniforms;  // extra int uniforms (samplers: their texture unit)
     std::vector<TextureHandle> textures;    // bound to units 0..n-1
     float view_depth = 0;                    // for translucent back-to-front order
     uint64_t sort_key = 0;

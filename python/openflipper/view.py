@@ -106,6 +106,22 @@ class Camera:
     screen = property(lambda self: self._cam.screen, doc="(lower_left, lower_right, upper_left), room coordinates.")
     world_from_room = property(lambda self: self._cam.world_from_room, doc="4x4: room coordinates -> world.")
 
+    # -- stereo ----------------------------------------------------------------
+    eye_separation = property(lambda self: self._cam.eye_separation, lambda self, s: setattr(self._cam, "eye_separation", s),
+                              doc="Distance between the eyes (world units; room units when head-tracked); default focal / 30.")
+    focal_distance = property(lambda self: self._cam.focal_distance, lambda self, d: setattr(self._cam, "focal_distance", d),
+                              doc="Distance of the zero-parallax plane; default (or 0): the distance to the center.")
+
+    def stereo_view_matrix(self, eye: str) -> np.ndarray:
+        """The view matrix of eye 'left', 'right' or 'center' (parallel axes, the eye moved along the camera's x)."""
+        self._view._v.refresh_bounds()
+        return self._cam.stereo_view_matrix(eye)
+
+    def stereo_projection_matrix(self, eye: str) -> np.ndarray:
+        """The asymmetric frustum of eye 'left', 'right' or 'center' (zero parallax at focal_distance)."""
+        self._view._v.refresh_bounds()
+        return self._cam.stereo_projection_matrix(eye)
+
     def project(self, point: Sequence[float]) -> tuple[float, float, float]:
         """World point -> (x_px, y_px, window depth), pixel (0, 0) top-left."""
         return self._cam.project(point)
@@ -183,6 +199,28 @@ class Viewport(ViewportSelectionMixin):
     def renderer(self, name: str) -> None:
         _plugin_manager.ensure_loaded()
         self._view._v.set_renderer(self._index, name)
+
+    @property
+    def stereo(self) -> str:
+        """Stereo output: "off", "anaglyph" (red: left eye, green and blue: right), "anaglyph_dubois" (Dubois'
+        least-squares red/cyan matrices), "side_by_side" or "top_bottom" (each eye in its half). The eyes are the
+        camera's (camera.eye_separation, camera.focal_distance)."""
+        return self._view._v.stereo(self._index)
+
+    @stereo.setter
+    def stereo(self, mode: str) -> None:
+        self._view._v.set_stereo(self._index, mode)
+
+    @property
+    def renderer_options(self) -> dict:
+        """Options of this viewport's renderer, e.g. {"passes": 4} for "dual_depth_peeling"
+        (ValueError naming the options the renderer takes). Another renderer starts without options."""
+        return dict(self._view._v.renderer_options(self._index))
+
+    @renderer_options.setter
+    def renderer_options(self, options: dict) -> None:
+        _plugin_manager.ensure_loaded()
+        self._view._v.set_renderer_options(self._index, {str(k): float(v) for k, v in dict(options).items()})
 
     @property
     def draw_mode(self) -> str:
@@ -302,6 +340,10 @@ class View(ViewSelectionMixin):
 
     renderer = property(lambda self: self.viewports[0].renderer, lambda self, v: self._all("renderer", v),
                         doc="Renderer of every viewport (set one through view.viewports[i]).")
+    stereo = property(lambda self: self.viewports[0].stereo, lambda self, v: self._all("stereo", v),
+                      doc="Stereo mode of every viewport ('off', 'anaglyph', 'anaglyph_dubois', 'side_by_side', 'top_bottom').")
+    renderer_options = property(lambda self: self.viewports[0].renderer_options, lambda self, v: self._all("renderer_options", v),
+                                doc="Renderer options of every viewport (e.g. {'passes': 4}).")
     draw_mode = property(lambda self: self.viewports[0].draw_mode, lambda self, v: self._all("draw_mode", v),
                          doc="Draw mode(s), e.g. 'smooth' or 'flat+wireframe'.")
     post_processors = property(lambda self: self.viewports[0].post_processors, lambda self, v: self._all("post_processors", v))
@@ -342,9 +384,14 @@ class View(ViewSelectionMixin):
         self._v.refresh_bounds()
         self._v.render()
 
-    def snapshot(self, depth: bool = False):
-        """Renders; returns (H, W, 4) uint8 (row 0 at the top), and depth too when depth=True."""
-        self.render()
+    def snapshot(self, depth: bool = False, eye: str | None = None):
+        """Renders; returns (H, W, 4) uint8 (row 0 at the top), and depth too when depth=True.
+        eye="left" / "right" / "center": every viewport in mono as that eye sees it, whatever its stereo mode."""
+        if eye is None:
+            self.render()
+        else:
+            self._v.refresh_bounds()
+            self._v.render_eye(eye)
         img = self._v.read_color()
         return (img, self._v.read_depth()) if depth else img
 

@@ -35,6 +35,7 @@ protected:
         ro.face_data = ro.face_selection = {};
         ro.attribs.resize(1);  // positions only
         ro.state.blend = false;
+        ro.state.depth_write = true;  // translucent objects are picked like opaque ones
         ro.translucent = false;
         uint32_t id = uint32_t(ro.object_id) + 1u;
         ro.uniforms["u_pick_id"] = {float(id & 255u) / 255.0f, float((id >> 8) & 255u) / 255.0f, float((id >> 16) & 255u) / 255.0f,

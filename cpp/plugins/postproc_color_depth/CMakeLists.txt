@@ -1,0 +1,1 @@
+openflipper_add_plugin(postproc_color_depth SOURCES plugin.cpp LIBS of_render)
