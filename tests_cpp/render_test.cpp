@@ -159,3 +159,31 @@ TEST(View, NamedFrustumOverlaysAreSetMovedAndRemoved) {
     view.remove_overlay("nobody");
     EXPECT_EQ(view.overlay_names(), (std::vector<std::string>{"carol:main"}));
 }
+
+TEST(Renderer, OptionsARendererDoesNotTakeAreRefused) {
+    Plain r;
+    check_renderer_options(r, {});
+    try {
+        check_renderer_options(r, {{"passes", 4}});
+        FAIL() << "expected InvalidInput";
+    } catch (const InvalidInput& e) {
+        EXPECT_NE(std::string(e.what()).find("renderer 'plain' has no option 'passes' (options: none)"), std::string::npos);
+    }
+}
+
+TEST(Stereo, ModesEyeRectanglesAndAnaglyphMatrices) {
+    EXPECT_EQ(parse_stereo_mode("side_by_side"), StereoMode::SideBySide);
+    EXPECT_THROW(parse_stereo_mode("interlaced"), InvalidInput);
+    auto sbs = stereo_eye_rects(StereoMode::SideBySide, {10, 20, 101, 50});
+    EXPECT_EQ(sbs[0].x, 10);
+    EXPECT_EQ(sbs[0].width, 50);
+    EXPECT_EQ(sbs[1].x, 60);
+    EXPECT_EQ(sbs[1].width, 51);
+    auto tb = stereo_eye_rects(StereoMode::TopBottom, {0, 0, 40, 31});
+    EXPECT_EQ(tb[0].height, 15);
+    EXPECT_EQ(tb[1].y, 15);
+    EXPECT_EQ(tb[1].height, 16);
+    AnaglyphMatrices rc = anaglyph_matrices(StereoMode::Anaglyph);
+    EXPECT_EQ(rc.left[0], 1.0f);  // red from the left eye
+    EXPECT_EQ(rc.right[4] + rc.right[8], 2.0f);  // green and blue from the right
+}

@@ -225,3 +225,29 @@ TEST(Nodes, LinesMadePerFrameKeepTheirCacheKey) {
     EXPECT_EQ(sink.lines_seen[0].key, &owner);
     EXPECT_EQ(sink.lines_seen[0].version, 42u);
 }
+
+TEST(Camera, StereoEyesShareTheFocalPlaneThroughShiftedFrusta) {
+    Camera c;
+    c.set_viewport(200, 100);
+    c.look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0});
+    c.set_near_far(1, 10);
+    c.set_eye_separation(0.5);
+    c.set_focal_distance(4);
+    Camera left = c.for_eye(Eye::Left), right = c.for_eye(Eye::Right);
+    Vec3 fl = left.project({0.3, 0.2, 1}), fr = right.project({0.3, 0.2, 1});  // on the focal plane (4 in front of the eye)
+    EXPECT_NEAR(fl[0], fr[0], 1e-9);
+    EXPECT_NEAR(fl[1], fr[1], 1e-9);
+    EXPECT_GT(left.project({0, 0, 3})[0], right.project({0, 0, 3})[0] + 1);  // nearer: crossed parallax
+    // glFrustum's (r + l) / (r - l) with the left eye's window moved right by separation / 2 * near / focal.
+    double top = std::tan(22.5 * 3.14159265358979323846 / 180), half_width = 2 * top, shift = 0.25 / 4;
+    EXPECT_NEAR(left.projection_matrix()[8], 2 * shift / (2 * half_width), 1e-12);
+    EXPECT_NEAR(right.projection_matrix()[8], -2 * shift / (2 * half_width), 1e-12);
+    EXPECT_NEAR(left.view_matrix()[12], c.view_matrix()[12] + 0.25, 1e-12);  // the scene moves right for the left eye
+    c.set_eye_separation(0);
+    EXPECT_EQ(c.for_eye(Eye::Left).projection_matrix(), c.projection_matrix());  // zero separation: mono, bit for bit
+    EXPECT_EQ(c.for_eye(Eye::Right).view_matrix(), c.view_matrix());
+    EXPECT_THROW(c.set_eye_separation(-1), std::invalid_argument);
+    EXPECT_THROW(c.set_focal_distance(-2), std::invalid_argument);
+    EXPECT_EQ(parse_eye("left"), Eye::Left);
+    EXPECT_THROW(parse_eye("middle"), std::invalid_argument);
+}

@@ -130,3 +130,30 @@ def test_color_plus_depth_output(view):
     gray = np.where(d >= 1, 0, np.clip((f - z) / (f - n), 0, 1)) * 255  # white near, black far and background
     assert np.abs(img[:, half:2 * half, 0] - gray).max() <= 1
     assert np.all(img[:, half:2 * half, 0] == img[:, half:2 * half, 2])
+
+
+def test_pointer_sits_at_the_depth_under_its_pixel_along_the_surface_normal(scene):
+    # A plane through the origin with a known normal, seen at an angle.
+    n = np.array([0.3, 0.4, 0.866])
+    n /= np.linalg.norm(n)
+    t = np.cross(n, (1, 0, 0))
+    t /= np.linalg.norm(t)
+    b = np.cross(n, t)
+    P = np.array([0.8 * (s * t + r * b) for s, r in ((-1, -1), (1, -1), (1, 1), (-1, 1))])
+    scene.add(of.TriangleMesh.from_arrays(P, np.array([(0, 1, 2), (0, 2, 3)], dtype=np.int64)))
+    v = scene.view(W, H)
+    v.camera.look_at((0.5, 0.3, 3), (0, 0, 0), (0, 1, 0))
+    depth = v.snapshot_depth()
+    position, normal = v.pointer_at(70, 40, size=0.1)
+    assert v.has_pointer
+    x, y, z = v.camera.project(position)
+    assert (int(x), int(y)) == (70, 40)
+    assert z == pytest.approx(float(depth[40, 70]), abs=1e-6)  # the pointer's depth is the depth buffer's at its pixel
+    assert abs(np.dot(position, n)) < 1e-3                     # on the plane
+    assert np.degrees(np.arccos(min(1.0, abs(np.dot(normal, n))))) < 3  # along its normal
+    img = v.snapshot()
+    orange = (img[..., 0] > 200) & (img[..., 1] > 90) & (img[..., 1] < 170) & (img[..., 2] < 60)
+    assert orange.sum() > 20  # drawn
+    tip = v.camera.project(position + 0.1 * normal)  # half way along the drawn normal
+    assert orange[int(tip[1]) - 1:int(tip[1]) + 2, int(tip[0]) - 1:int(tip[0]) + 2].any()
+    assert v.pointer_at(1, 1) is None and not v.has_pointer     # background: no pointer

@@ -113,6 +113,12 @@ void bind_render(py::module_& m) {
         }, py::arg("name"), py::arg("camera"), py::arg("color") = std::array<float, 4>{0, 1, 1, 1},
            "Draws camera's view volume as a named overlay in every viewport (a copy of the camera is kept).")
         .def("remove_overlay", [](PyView& v, const std::string& name) { v.view->remove_overlay(name); }, py::arg("name"))
+        .def("set_pointer", [](PyView& v, std::array<double, 3> p, std::array<double, 3> n, double size, std::array<float, 4> color) {
+            v.view->set_pointer(p, n, size, color);
+        }, py::arg("position"), py::arg("normal"), py::arg("size"), py::arg("color") = std::array<float, 4>{1, 0.5f, 0, 1},
+           "Draws the 3D pointer (a ring normal to `normal` and the normal) at position in every viewport.")
+        .def("clear_pointer", [](PyView& v) { v.view->clear_pointer(); })
+        .def("has_pointer", [](PyView& v) { return v.view->has_pointer(); })
         .def("overlay_names", [](PyView& v) { return v.view->overlay_names(); });
 
     m.def("renderer_names", &renderer_names, "Registered renderers (after plug-ins are loaded).");

@@ -162,10 +162,10 @@ public:
         GLint ok = 0;
         glGetProgramiv(p, GL_LINK_STATUS, &ok);
         if (!ok) {
-            char log[4096];
-            glGetProgramInfoLog(p, sizeof log, nullptr, log);
+            char info[4096];
+            glGetProgramInfoLog(p, sizeof info, nullptr, info);
             glDeleteProgram(p);
-            throw std::runtime_error(std::string("shader link failed: ") + log);
+            throw std::runtime_error(std::string("shader link failed: ") + info);
         }
         ++stats_.programs_compiled;
         return {p};
@@ -568,10 +568,10 @@ private:
         GLint ok = 0;
         glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
         if (!ok) {
-            char log[4096];
-            glGetShaderInfoLog(s, sizeof log, nullptr, log);
+            char info[4096];
+            glGetShaderInfoLog(s, sizeof info, nullptr, info);
             glDeleteShader(s);
-            throw std::runtime_error(std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader compile failed: " + log);
+            throw std::runtime_error(std::string(type == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader compile failed: " + info);
         }
         return s;
     }

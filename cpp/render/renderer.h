@@ -37,7 +37,7 @@ struct FrameStats {
 
 struct Frame {
     Frame(Backend& b, ShaderCache& s, GpuCache& g, const BaseNode& r, const Camera& c, DrawMode m = DrawMode::Smooth,
-          std::vector<Light> l = default_lights(), SortMode so = SortMode::Sorted, FrameStats st = {})
+          std::vector<Light> l = default_lights(), SortMode so = SortMode::Sorted, const FrameStats& st = {})
         : backend(b), shaders(s), buffers(g), root(r), camera(c), modes(m), lights(std::move(l)), sort(so), stats(st) {}
     Backend& backend;
     ShaderCache& shaders;

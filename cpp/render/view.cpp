@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
@@ -32,6 +33,7 @@ View::~View() {
     if (!render_context_exists()) return;
     if (target_.valid()) render_context().backend.destroy_target(target_);
     for (auto& [name, o] : overlays_) render_context().buffers.forget(static_cast<const void*>(o.get()));
+    if (pointer_) render_context().buffers.forget(static_cast<const void*>(pointer_.get()));
 }
 
 void View::resize(int w, int h) {
@@ -114,6 +116,7 @@ void View::render_frame(const Eye* only) {
     }
     std::unique_ptr<BaseNode> root = build_scene_graph(scene_);
     for (auto& [name, o] : overlays_) root->add_child<FrustumNode>(o->camera, o->color, name).set_cache_key(o.get(), o->version);
+    if (pointer_) root->add_child<LinesNode>(pointer_->lines, pointer_->color, "pointer").set_cache_key(pointer_.get(), pointer_->version);
     stats_ = {};
     for (auto& v : viewports_) {
         if (v.rect.width <= 0 || v.rect.height <= 0) continue;
@@ -189,6 +192,42 @@ void View::set_frustum(const std::string& name, const Camera& camera, Vec4f colo
     if (!slot) slot = std::make_unique<Overlay>();
     static std::atomic<uint64_t> versions{0};  // unique across views: a freed overlay's address may come back
     *slot = {camera, color, ++versions};
+}
+
+void View::set_pointer(const Vec3& p, const Vec3& normal, double size, Vec4f color) {
+    double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    if (!(len > 0) || !std::isfinite(len)) throw InvalidInput("pointer normal must be a nonzero vector");
+    if (!(size > 0) || !std::isfinite(size)) throw InvalidInput("pointer size must be > 0");
+    Vec3 n{normal[0] / len, normal[1] / len, normal[2] / len};
+    // Two tangents: n x (the axis least aligned with n), then n x that.
+    int k = std::abs(n[0]) < std::abs(n[1]) ? (std::abs(n[0]) < std::abs(n[2]) ? 0 : 2) : (std::abs(n[1]) < std::abs(n[2]) ? 1 : 2);
+    Vec3 axis{0, 0, 0};
+    axis[size_t(k)] = 1;
+    auto cross = [](const Vec3& a, const Vec3& b) { return Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
+    Vec3 t = cross(n, axis);
+    double tl = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    for (double& x : t) x /= tl;
+    Vec3 b = cross(n, t);
+    std::vector<float> lines;
+    auto point = [&](double u, double v, double w) {
+        for (int i = 0; i < 3; ++i) lines.push_back(float(p[size_t(i)] + size * (u * t[size_t(i)] + v * b[size_t(i)] + w * n[size_t(i)])));
+    };
+    constexpr int kSegments = 24;
+    constexpr double kTwoPi = 6.28318530717958647692;
+    for (int s = 0; s < kSegments; ++s) {
+        double a0 = kTwoPi * s / kSegments, a1 = kTwoPi * (s + 1) / kSegments;
+        point(std::cos(a0), std::sin(a0), 0);
+        point(std::cos(a1), std::sin(a1), 0);
+    }
+    point(0, 0, 0);
+    point(0, 0, 2);  // the normal
+    static std::atomic<uint64_t> versions{0};
+    pointer_ = std::make_unique<Pointer>(Pointer{std::move(lines), color, ++versions});
+}
+
+void View::clear_pointer() {
+    if (pointer_ && render_context_exists()) render_context().buffers.forget(static_cast<const void*>(pointer_.get()));
+    pointer_.reset();
 }
 
 void View::remove_overlay(const std::string& name) {

@@ -59,6 +59,13 @@ public:
     // cameras (a peer's view). Setting a name again moves its frustum.
     void set_frustum(const std::string& name, const Camera& camera, Vec4f color = {0, 1, 1, 1});
     void remove_overlay(const std::string& name);  // no-op for an unknown name
+    // The 3D pointer: a ring of radius `size` in the plane through `position`
+    // normal to `normal`, with the normal drawn out of it, in every viewport
+    // (and each eye: it shows at its depth in stereo). Throws InvalidInput for
+    // a zero normal or a size <= 0.
+    void set_pointer(const Vec3& position, const Vec3& normal, double size, Vec4f color = {1, 0.5f, 0, 1});
+    void clear_pointer();
+    bool has_pointer() const { return pointer_ != nullptr; }
     std::vector<std::string> overlay_names() const;
     TargetHandle target() const { return target_; }  // what the last render drew into (the app blits it)
     Scene& scene() { return scene_; }
@@ -82,6 +89,12 @@ private:
         uint64_t version;
     };
     std::map<std::string, std::unique_ptr<Overlay>> overlays_;  // stable addresses: the GPU cache's keys
+    struct Pointer {
+        std::vector<float> lines;
+        Vec4f color;
+        uint64_t version;
+    };
+    std::unique_ptr<Pointer> pointer_;
 };
 
 }  // namespace of

@@ -400,6 +400,58 @@ class View(ViewSelectionMixin):
         self.render()
         return self._v.read_depth()
 
+    # -- the 3D pointer -------------------------------------------------------
+    def pointer_at(self, x: float, y: float, size: float | None = None,
+                   color: Sequence[float] = (1.0, 0.5, 0.0, 1.0)) -> tuple[np.ndarray, np.ndarray] | None:
+        """Places the 3D pointer on the surface under pixel (x, y) of the view's image: at the depth the
+        depth buffer holds there, as a ring oriented by the normal of the depth surface around it (from the
+        neighbouring pixels' depths), drawn in every viewport (in stereo at its depth in each eye).
+        size: the ring's radius in world units (default 2% of the scene's bounding-box diagonal).
+        Returns (position, normal) in world coordinates, or None over the background (no pointer then)."""
+        self._v.clear_pointer()
+        self._v.refresh_bounds()
+        self._v.render_eye("center")  # the mono view's depth, whatever the stereo mode
+        depth = self._v.read_depth()
+        px, py = int(x), int(y)
+        vp = next((v for v in self.viewports if v.rect[0] <= px < v.rect[0] + v.rect[2] and v.rect[1] <= py < v.rect[1] + v.rect[3]), None)
+        if vp is None or depth[py, px] >= 1.0:
+            return None
+        rx, ry, rw, rh = vp.rect
+        cam = vp.camera
+
+        def at(ix, iy):
+            return np.array(cam.unproject(ix - rx + 0.5, iy - ry + 0.5, float(depth[iy, ix])))
+
+        def neighbour(ix, iy, dx, dy):
+            for s in (1, -1):  # the side that is on the surface
+                jx, jy = ix + s * dx, iy + s * dy
+                if rx <= jx < rx + rw and ry <= jy < ry + rh and depth[jy, jx] < 1.0:
+                    return at(jx, jy), s
+            return None, 0
+
+        p = at(px, py)
+        (a, sa), (b, sb) = neighbour(px, py, 1, 0), neighbour(px, py, 0, 1)
+        if a is None or b is None:
+            normal = np.array(cam.eye) - p
+        else:
+            normal = np.cross((a - p) * sa, (b - p) * sb)
+            if np.dot(normal, np.array(cam.eye) - p) < 0:
+                normal = -normal
+        normal = normal / np.linalg.norm(normal)
+        if size is None:
+            box = self.scene.bounding_box()
+            size = 0.02 * float(np.linalg.norm(np.subtract(box[1], box[0]))) if box else 0.01
+        self._v.set_pointer(tuple(p), tuple(normal), float(size), [float(c) for c in color])
+        return p, normal
+
+    def clear_pointer(self) -> None:
+        """Removes the 3D pointer."""
+        self._v.clear_pointer()
+
+    @property
+    def has_pointer(self) -> bool:
+        return self._v.has_pointer()
+
     @property
     def overlays(self) -> list[str]:
         """Names of the overlays drawn in every viewport (peers' views as frustums, openflipper.net)."""

@@ -119,18 +119,10 @@ void DualDepthPeeling::draw_frame(Frame& f, std::vector<RenderObject>& sorted) {
     TargetHandle back = pass_target(b, "ddp.back", f.target_width, f.target_height, {TextureFormat::RGBA16F});
 
     for (RenderObject& ro : layers) {
-        ro.shader.modifiers.push_back("dual_depth_peel");
-        ro.program = f.shaders.get(ro.shader);
-        ro.textures.resize(1);  // unit 0: the object's texture, if any
-        ro.textures.resize(4);
+        make_layer(ro, "dual_depth_peel", BlendFunc::Max, f.shaders, 4);
         ro.int_uniforms["u_peel_depth"] = kUnitDepth;
         ro.int_uniforms["u_peel_front"] = kUnitFront;
         ro.int_uniforms["u_opaque_depth"] = kUnitOpaqueDepth;
-        ro.state.depth_test = false;
-        ro.state.depth_write = false;
-        ro.state.cull_back = false;
-        ro.state.blend = true;
-        ro.state.blend_func = BlendFunc::Max;
     }
     auto peel_pass = [&](int pass, TargetHandle into, TargetHandle from) {
         b.bind_target(into, f.x, f.y, f.width, f.height);

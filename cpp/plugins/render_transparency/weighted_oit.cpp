@@ -55,16 +55,9 @@ void WeightedOit::draw_frame(Frame& f, std::vector<RenderObject>& sorted) {
     TextureHandle opaque_depth = b.target_depth(f.target);
     TargetHandle oit = pass_target(b, "wboit", f.target_width, f.target_height, {TextureFormat::RGBA16F, TextureFormat::R32F});
     for (RenderObject& ro : layers) {
-        ro.shader.modifiers.push_back("weighted_oit");
-        ro.program = f.shaders.get(ro.shader);
-        ro.textures.resize(1);
-        ro.textures.push_back(opaque_depth);
+        make_layer(ro, "weighted_oit", BlendFunc::WeightedOit, f.shaders, 2);
+        ro.textures[kUnitOpaqueDepth] = opaque_depth;
         ro.int_uniforms["u_opaque_depth"] = kUnitOpaqueDepth;
-        ro.state.depth_test = false;
-        ro.state.depth_write = false;
-        ro.state.cull_back = false;
-        ro.state.blend = true;
-        ro.state.blend_func = BlendFunc::WeightedOit;
     }
     b.bind_target(oit, f.x, f.y, f.width, f.height);
     b.clear_attachments({{0, 0, 0, 0}, {1, 1, 1, 1}});
