@@ -2,14 +2,22 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/render/context.h"
+#include "openflipper/render/pass_targets.h"
 
 namespace of {
 
 namespace {
+const char* kCopyFragment = R"(#version 330 core
+uniform sampler2D u_tex0;
+out vec4 frag_color;
+void main() { frag_color = texelFetch(u_tex0, ivec2(gl_FragCoord.xy), 0); }
+)";
+
 void check_size(int w, int h) {
     if (w <= 0 || h <= 0) throw InvalidInput("view size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
 }
@@ -25,6 +33,7 @@ View::~View() {
     if (!render_context_exists()) return;
     if (target_.valid()) render_context().backend.destroy_target(target_);
     for (auto& [name, o] : overlays_) render_context().buffers.forget(static_cast<const void*>(o.get()));
+    if (pointer_) render_context().buffers.forget(static_cast<const void*>(pointer_.get()));
 }
 
 void View::resize(int w, int h) {
@@ -78,7 +87,9 @@ void View::view_all() {
 
 void View::set_renderer(size_t vp, const std::string& name) {
     create_renderer(name);  // validates (lists the valid names)
-    viewport(vp).renderer = name;
+    Viewport& v = viewport(vp);
+    if (v.renderer != name) v.renderer_options.clear();  // options belong to their renderer
+    v.renderer = name;
 }
 
 void View::set_post_processors(size_t vp, const std::vector<std::string>& names) {
@@ -86,7 +97,10 @@ void View::set_post_processors(size_t vp, const std::vector<std::string>& names)
     viewport(vp).post_processors = names;
 }
 
-void View::render() {
+void View::render() { render_frame(nullptr); }
+void View::render(Eye eye) { render_frame(&eye); }
+
+void View::render_frame(const Eye* only) {
     RenderContext& ctx = render_context();
     Backend& b = ctx.backend;
     int limit = b.max_viewport_dim();
@@ -102,40 +116,75 @@ void View::render() {
     }
     std::unique_ptr<BaseNode> root = build_scene_graph(scene_);
     for (auto& [name, o] : overlays_) root->add_child<FrustumNode>(o->camera, o->color, name).set_cache_key(o.get(), o->version);
-    BoundingBox bounds = scene_.bounding_box();
+    if (pointer_) root->add_child<LinesNode>(pointer_->lines, pointer_->color, "pointer").set_cache_key(pointer_.get(), pointer_->version);
     stats_ = {};
     for (auto& v : viewports_) {
         if (v.rect.width <= 0 || v.rect.height <= 0) continue;
-        auto renderer = create_renderer(v.renderer);
-        check_gl_version(*renderer, b);
         v.camera->set_viewport(v.rect.width, v.rect.height);
-        b.bind_target(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
-        b.clear(v.background);
-        Frame frame{b, ctx.shaders, ctx.buffers, *root, *v.camera, v.draw_mode, default_lights(), sort_mode, {}};
-        frame.sort = sort_mode;
-        renderer->render(frame);
-        stats_.objects += frame.stats.objects;
-        stats_.draw_calls += frame.stats.draw_calls;
-        stats_.program_switches += frame.stats.program_switches;
-        stats_.state_changes += frame.stats.state_changes;
-        stats_.collect_ms += frame.stats.collect_ms;
-        stats_.sort_ms += frame.stats.sort_ms;
-        stats_.submit_ms += frame.stats.submit_ms;
-        // Resolve each viewport on its own: a later viewport's resolve must not overwrite this one's post-processing.
-        b.resolve(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
-        if (!v.post_processors.empty()) {
-            for (auto& name : v.post_processors) {
-                auto pp = create_post_processor(name);
-                b.save_state();
-                PostContext pc{b, ctx.shaders, {}, {}, target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height,
-                               height_ - v.rect.y - v.rect.height, *v.camera};
-                b.begin_post(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height, pc.color, pc.depth);
-                pp->process(pc);
-                b.restore_state();
-            }
+        StereoMode mode = only ? StereoMode::Off : v.stereo;
+        if (mode == StereoMode::Off) {
+            draw_eye(v, v.camera->for_eye(only ? *only : v.camera->active_eye()), v.rect, *root);
+            continue;
         }
+        auto rects = stereo_eye_rects(mode, v.rect);
+        if (mode == StereoMode::SideBySide || mode == StereoMode::TopBottom) {
+            draw_eye(v, v.camera->for_eye(Eye::Left), rects[0], *root);
+            draw_eye(v, v.camera->for_eye(Eye::Right), rects[1], *root);
+            continue;
+        }
+        // Anaglyph: each eye's image is kept in a texture of its own, then both are composed into the viewport.
+        TextureHandle eyes[2];
+        const char* names[2] = {"stereo.left", "stereo.right"};
+        for (int e = 0; e < 2; ++e) {
+            draw_eye(v, v.camera->for_eye(e == 0 ? Eye::Left : Eye::Right), v.rect, *root);
+            TargetHandle keep = pass_target(b, names[e], width_, height_, {TextureFormat::RGBA8});
+            b.save_state();
+            b.bind_target(keep, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
+            b.draw_fullscreen(fullscreen_program(b, ctx.shaders, "view.copy", kCopyFragment, 1), {b.target_color(target_)});
+            eyes[e] = b.pass_texture(keep, 0);
+            b.restore_state();
+        }
+        b.save_state();
+        compose_anaglyph(b, ctx.shaders, target_, v.rect, eyes[0], eyes[1], anaglyph_matrices(mode));
+        b.restore_state();
+        b.resolve(target_, v.rect.x, v.rect.y, v.rect.width, v.rect.height);
     }
-    (void)bounds;
+}
+
+void View::draw_eye(Viewport& v, const Camera& camera, const ViewportRect& rect, const BaseNode& root) {
+    RenderContext& ctx = render_context();
+    Backend& b = ctx.backend;
+    auto renderer = create_renderer(v.renderer);
+    check_gl_version(*renderer, b);
+    check_renderer_options(*renderer, v.renderer_options);
+    Camera cam = camera;
+    cam.set_viewport(rect.width, rect.height);
+    b.bind_target(target_, rect.x, rect.y, rect.width, rect.height);
+    b.clear(v.background);
+    Frame frame{b, ctx.shaders, ctx.buffers, root, cam, v.draw_mode, default_lights(), sort_mode};
+    frame.target = target_;
+    frame.x = rect.x, frame.y = rect.y, frame.width = rect.width, frame.height = rect.height;
+    frame.target_width = width_, frame.target_height = height_;
+    frame.options = v.renderer_options;
+    renderer->render(frame);
+    stats_.objects += frame.stats.objects;
+    stats_.draw_calls += frame.stats.draw_calls;
+    stats_.program_switches += frame.stats.program_switches;
+    stats_.state_changes += frame.stats.state_changes;
+    stats_.passes += frame.stats.passes;
+    stats_.collect_ms += frame.stats.collect_ms;
+    stats_.sort_ms += frame.stats.sort_ms;
+    stats_.submit_ms += frame.stats.submit_ms;
+    // Resolve each viewport on its own: a later viewport's resolve must not overwrite this one's post-processing.
+    b.resolve(target_, rect.x, rect.y, rect.width, rect.height);
+    for (auto& name : v.post_processors) {
+        auto pp = create_post_processor(name);
+        b.save_state();
+        PostContext pc{b, ctx.shaders, {}, {}, target_, rect.x, rect.y, rect.width, rect.height, height_ - rect.y - rect.height, cam};
+        b.begin_post(target_, rect.x, rect.y, rect.width, rect.height, pc.color, pc.depth);
+        pp->process(pc);
+        b.restore_state();
+    }
 }
 
 void View::set_frustum(const std::string& name, const Camera& camera, Vec4f color) {
@@ -143,6 +192,42 @@ void View::set_frustum(const std::string& name, const Camera& camera, Vec4f colo
     if (!slot) slot = std::make_unique<Overlay>();
     static std::atomic<uint64_t> versions{0};  // unique across views: a freed overlay's address may come back
     *slot = {camera, color, ++versions};
+}
+
+void View::set_pointer(const Vec3& p, const Vec3& normal, double size, Vec4f color) {
+    double len = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    if (!(len > 0) || !std::isfinite(len)) throw InvalidInput("pointer normal must be a nonzero vector");
+    if (!(size > 0) || !std::isfinite(size)) throw InvalidInput("pointer size must be > 0");
+    Vec3 n{normal[0] / len, normal[1] / len, normal[2] / len};
+    // Two tangents: n x (the axis least aligned with n), then n x that.
+    int k = std::abs(n[0]) < std::abs(n[1]) ? (std::abs(n[0]) < std::abs(n[2]) ? 0 : 2) : (std::abs(n[1]) < std::abs(n[2]) ? 1 : 2);
+    Vec3 axis{0, 0, 0};
+    axis[size_t(k)] = 1;
+    auto cross = [](const Vec3& a, const Vec3& b) { return Vec3{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; };
+    Vec3 t = cross(n, axis);
+    double tl = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    for (double& x : t) x /= tl;
+    Vec3 b = cross(n, t);
+    std::vector<float> lines;
+    auto point = [&](double u, double v, double w) {
+        for (int i = 0; i < 3; ++i) lines.push_back(float(p[size_t(i)] + size * (u * t[size_t(i)] + v * b[size_t(i)] + w * n[size_t(i)])));
+    };
+    constexpr int kSegments = 24;
+    constexpr double kTwoPi = 6.28318530717958647692;
+    for (int s = 0; s < kSegments; ++s) {
+        double a0 = kTwoPi * s / kSegments, a1 = kTwoPi * (s + 1) / kSegments;
+        point(std::cos(a0), std::sin(a0), 0);
+        point(std::cos(a1), std::sin(a1), 0);
+    }
+    point(0, 0, 0);
+    point(0, 0, 2);  // the normal
+    static std::atomic<uint64_t> versions{0};
+    pointer_ = std::make_unique<Pointer>(Pointer{std::move(lines), color, ++versions});
+}
+
+void View::clear_pointer() {
+    if (pointer_ && render_context_exists()) render_context().buffers.forget(static_cast<const void*>(pointer_.get()));
+    pointer_.reset();
 }
 
 void View::remove_overlay(const std::string& name) {

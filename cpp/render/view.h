@@ -8,6 +8,7 @@
 
 #include "openflipper/core/scene.h"
 #include "openflipper/render/renderer.h"
+#include "openflipper/render/stereo.h"
 #include "openflipper/scenegraph/viewport.h"
 
 namespace of {
@@ -17,7 +18,9 @@ struct Viewport {
     std::string renderer = "shaded";
     DrawMode draw_mode = DrawMode::Smooth;
     std::vector<std::string> post_processors;
+    std::map<std::string, double> renderer_options;  // the renderer's (option_names); cleared when it changes
     Vec4f background{1, 1, 1, 1};
+    StereoMode stereo = StereoMode::Off;  // both eyes of the camera (stereo.h)
     ViewportRect rect;
 };
 
@@ -44,6 +47,8 @@ public:
 
     // Renders all viewports; throws InvalidInput when the size exceeds the context limit.
     void render();
+    // Renders every viewport as one eye sees it, in mono whatever its stereo mode.
+    void render(Eye eye);
     std::vector<uint8_t> read_color();  // (H, W, 4) rows top first
     std::vector<float> read_depth();    // (H, W) window depth, 1 = background
     void read_color(uint8_t* out);      // the same into caller memory (H*W*4 bytes): no extra copy
@@ -54,12 +59,22 @@ public:
     // cameras (a peer's view). Setting a name again moves its frustum.
     void set_frustum(const std::string& name, const Camera& camera, Vec4f color = {0, 1, 1, 1});
     void remove_overlay(const std::string& name);  // no-op for an unknown name
+    // The 3D pointer: a ring of radius `size` in the plane through `position`
+    // normal to `normal`, with the normal drawn out of it, in every viewport
+    // (and each eye: it shows at its depth in stereo). Throws InvalidInput for
+    // a zero normal or a size <= 0.
+    void set_pointer(const Vec3& position, const Vec3& normal, double size, Vec4f color = {1, 0.5f, 0, 1});
+    void clear_pointer();
+    bool has_pointer() const { return pointer_ != nullptr; }
     std::vector<std::string> overlay_names() const;
     TargetHandle target() const { return target_; }  // what the last render drew into (the app blits it)
     Scene& scene() { return scene_; }
 
 private:
     void update_rects();
+    void render_frame(const Eye* only);
+    // Clears rect, renders v's scene as `camera` sees it into it, resolves it and runs v's post-processors.
+    void draw_eye(Viewport& v, const Camera& camera, const ViewportRect& rect, const BaseNode& root);
     Scene& scene_;
     int width_, height_;
     int samples_ = 0;
@@ -74,6 +89,12 @@ private:
         uint64_t version;
     };
     std::map<std::string, std::unique_ptr<Overlay>> overlays_;  // stable addresses: the GPU cache's keys
+    struct Pointer {
+        std::vector<float> lines;
+        Vec4f color;
+        uint64_t version;
+    };
+    std::unique_ptr<Pointer> pointer_;
 };
 
 }  // namespace of
