@@ -1,5 +1,6 @@
 """A tour of openflipper on the bundled sample (Spot): load, inspect, edit,
-save, run a script, replay the script log.
+save, run a script, replay the script log, then render a gallery of
+pictures (examples/gallery.py) into OUTPUT_DIR/gallery.
 
     python examples/tour.py [OUTPUT_DIR]
 """
@@ -12,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 import openflipper as of
+from gallery import render_gallery  # examples/gallery.py, beside this file
 
 
 def main(out_dir: Path) -> None:
@@ -58,6 +60,12 @@ def main(out_dir: Path) -> None:
     print(f"replayed scene matches bit for bit: {same}")
 
     print("plug-ins:", ", ".join(of.plugins.names()))
+
+    # Pictures: shaded, wireframe, curvature colors, a lasso selection, decimation and smoothing
+    # before and after, a quad split view with four renderers, and a contact sheet of them all.
+    written = render_gallery(out_dir / "gallery")
+    print(f"gallery: {len(written) - 1} pictures in {out_dir / 'gallery'}")
+    print(f"contact sheet: {written['contact_sheet']}")
 
 
 if __name__ == "__main__":

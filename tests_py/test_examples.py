@@ -20,6 +20,9 @@ def test_tour_runs_and_replays_exactly(tmp_path):
     assert "replayed scene matches bit for bit: True" in r.stdout
     for ext in ("ply", "obj", "off", "stl", "om"):
         assert (tmp_path / f"spot.{ext}").stat().st_size > 0
+    # ... and renders the gallery (its pictures are checked in test_gallery.py), saying where.
+    assert f"contact sheet: {tmp_path / 'gallery' / 'contact_sheet.png'}" in r.stdout
+    assert len(list((tmp_path / "gallery").glob("*.png"))) == 10
 
 
 def test_volume_example_runs(tmp_path):
