@@ -44,6 +44,11 @@ def __getattr__(name: str):
     raise AttributeError(f"module 'openflipper.app' has no attribute '{name}'")
 
 
+def __dir__() -> list[str]:
+    """What scripts use (completion in the app's console): the app's objects, not this module's imports."""
+    return sorted({*_FORWARDED, "running", "main", "Console"})
+
+
 def running() -> bool:
     """True inside the desktop app."""
     return _instance is not None

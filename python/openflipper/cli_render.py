@@ -5,8 +5,26 @@ import argparse
 import sys
 
 
+class _HelpWithChoices(argparse.HelpFormatter):
+    """The help ends with the renderers, draw modes and post-processors the loaded plug-ins offer
+    (listed only when help is shown: loading the plug-ins costs time every other command saves)."""
+
+    def format_help(self) -> str:
+        import textwrap
+
+        from openflipper import _core
+        from openflipper.plugin_manager import plugins
+
+        plugins.ensure_loaded()
+        lists = [("renderers", _core.renderer_names()), ("draw modes (combine with '+')", _core.draw_mode_names()),
+                 ("post-processors (--post, in order)", _core.post_processor_names())]
+        text = "".join(f"\n{title}:\n" + textwrap.fill(", ".join(names), 78, initial_indent="  ", subsequent_indent="  ") + "\n"
+                       for title, names in lists)
+        return super().format_help() + text
+
+
 def add_parser(subparsers) -> argparse.ArgumentParser:
-    p = subparsers.add_parser("render", help="render files to a PNG (headless)")
+    p = subparsers.add_parser("render", help="render files to a PNG (headless)", formatter_class=_HelpWithChoices)
     p.add_argument("files", nargs="+", help="mesh or point-cloud files")
     p.add_argument("-o", "--output", required=True, help="PNG file to write")
     p.add_argument("--size", default="800x600", help="WxH in pixels (default 800x600)")

@@ -24,6 +24,15 @@ class RenderingMixin:
         v.view_all()
         return v.snapshot(depth=depth)
 
+    def show(self, width: int = 640, height: int = 480, *, layout: str = "single", renderer: str = "shaded",
+             draw_mode: str = "smooth", tool: str = "navigate", primitive: str = "face"):
+        """An interactive Viewer of this scene, framing it: in Jupyter an orbit/pan/zoom canvas with picking and
+        lasso (through scene.select), redrawn when the scene changes; elsewhere its PNG. See openflipper.viewer."""
+        view = self.view(width, height, layout=layout)
+        view.renderer, view.draw_mode = renderer, draw_mode
+        view.view_all()
+        return view.show(tool=tool, primitive=primitive)
+
     def _repr_png_(self) -> bytes:
         from .view import _png_bytes
 

@@ -8,6 +8,7 @@ renders them as Python lines). ``Scene().replay(...)`` interprets them
 from __future__ import annotations
 
 import os
+import weakref
 
 from . import _core
 from .animation import AnimationMixin
@@ -22,6 +23,12 @@ from .script_log import commands_from
 class Scene(RenderingMixin, SelectionMixin, HistoryMixin, AnimationMixin, _core._Scene):
     """A set of objects with its own events and script log.
 
+    ``scene.plugins`` is the entry to every algorithm: ``scene.plugins.<plugin>.<function>(...)``
+    (``dir(scene.plugins)`` lists the plug-ins, ``help(scene.plugins.decimater.decimate)`` shows a
+    function's parameters), e.g. ``scene.plugins.smoother.smooth(mesh, iterations=10)``. Objects
+    come from ``load``/``add``; ``select`` selects, ``view``/``snapshot``/``show`` render, ``undo``
+    and ``redo`` step back, ``commands``/``script_log``/``replay`` are the recorded history.
+
     Several scenes may live in one process; ``openflipper.default_scene()``
     is the one scripts and ``of.load`` use.
     """
@@ -29,6 +36,7 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, AnimationMixin, _core.
     def __init__(self) -> None:
         super().__init__()
         self.plugins = ScenePlugins(self)
+        _scenes.add(self)
 
     # -- objects ------------------------------------------------------------
     def load(self, path: str | bytes | os.PathLike, *, force_triangles: bool = False, as_type: str = "") -> _core.DataObject:
@@ -165,6 +173,15 @@ def _raise_with_place(exc: Exception, where: str):
 
 
 _default: Scene | None = None
+_scenes: "weakref.WeakSet[Scene]" = weakref.WeakSet()
+
+
+def scene_of(obj: _core.DataObject) -> Scene:
+    """The living Scene that holds obj; ValueError when none does."""
+    for scene in list(_scenes):
+        if scene.contains(obj.id) and scene.object(obj.id) is obj:
+            return scene
+    raise ValueError(f"{obj!r} is in no scene (scene.add it first)")
 
 
 def default_scene() -> Scene:

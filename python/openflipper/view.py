@@ -24,12 +24,19 @@ from typing import Sequence
 import numpy as np
 
 from . import _core
+from .png import png_bytes as _png_bytes
 from .plugin_manager import plugins as _plugin_manager
 from .view_selection import ViewportSelectionMixin, ViewSelectionMixin
 
 
 class Camera:
-    """A viewport's camera (perspective or orthographic)."""
+    """A viewport's camera (perspective or orthographic), in world units and degrees.
+
+    ``look_at(eye, center, up)`` places it; ``orbit``, ``pan`` and ``zoom`` move it as the
+    mouse does (left drag, middle drag, wheel); every method returns the camera, so calls
+    chain: ``view.camera.look_at((0, 0, 5), (0, 0, 0)).orbit(30).zoom(1.5)``. Matrices
+    follow OpenGL conventions (the camera looks down its -z axis).
+    """
 
     def __init__(self, view: "View", index: int):
         self._view, self._index = view, index
@@ -39,6 +46,7 @@ class Camera:
         return self._view._v.camera(self._index)
 
     def look_at(self, eye: Sequence[float], center: Sequence[float], up: Sequence[float] = (0, 1, 0)) -> "Camera":
+        """Puts the eye at ``eye`` looking at ``center`` (world points), ``up`` pointing up on screen."""
         self._view._v.refresh_bounds()
         self._cam.look_at(eye, center, up)
         return self
@@ -50,29 +58,39 @@ class Camera:
         return self
 
     def perspective(self, fovy_deg: float = 45.0) -> "Camera":
+        """A perspective projection with a vertical field of view of fovy_deg degrees."""
         self._cam.perspective(fovy_deg)
         return self
 
     def orthographic(self) -> "Camera":
+        """A parallel projection showing what the perspective one shows at the center's depth."""
         self._cam.orthographic()
         return self
 
     def orbit(self, yaw_deg: float, pitch_deg: float = 0.0) -> "Camera":
+        """Rotates the eye about the center, in degrees: yaw about the up axis (> 0: the eye moves to its
+        left, the scene turns right, as a drag to the right), then pitch about the camera's right axis
+        (> 0: the eye rises and looks down on the scene). The center stays."""
         self._view._v.refresh_bounds()
         self._cam.orbit(yaw_deg, pitch_deg)
         return self
 
     def pan(self, dx_px: float, dy_px: float) -> "Camera":
+        """Moves eye and center by a drag of (dx_px, dy_px) window pixels (y down): the scene follows the
+        cursor, a pixel being a pixel at the center's depth (dx_px > 0: the scene moves right)."""
         self._view._v.refresh_bounds()
         self._cam.pan(dx_px, dy_px)
         return self
 
     def zoom(self, factor: float) -> "Camera":
+        """Magnifies by factor (> 1: closer, the scene looks larger; < 1: farther): perspective divides the
+        eye's distance to the center by it, orthographic the visible height. ValueError unless factor > 0."""
         self._view._v.refresh_bounds()
         self._cam.zoom(factor)
         return self
 
     def set_near_far(self, near: float, far: float) -> "Camera":
+        """Fixes the clip planes (world distances from the eye, 0 < near < far); orbit, pan, zoom refit them."""
         self._cam.set_near_far(near, far)
         return self
 
@@ -111,6 +129,7 @@ class Camera:
         return self._cam.project(point)
 
     def unproject(self, x: float, y: float, depth: float) -> tuple[float, float, float]:
+        """Window point (x_px, y_px, window depth in [0, 1]) -> world point; the inverse of project."""
         return self._cam.unproject(x, y, depth)
 
     view_matrix = property(lambda self: self._cam.view_matrix, doc="4x4 float64 (a copy).")
@@ -122,8 +141,13 @@ class Camera:
     near = property(lambda self: self._cam.near)
     far = property(lambda self: self._cam.far)
     is_orthographic = property(lambda self: self._cam.is_orthographic)
-    width = property(lambda self: self._cam.width)
-    height = property(lambda self: self._cam.height)
+    width = property(lambda self: self._cam.width, doc="Its viewport's width, pixels.")
+    height = property(lambda self: self._cam.height, doc="Its viewport's height, pixels.")
+
+    def __repr__(self) -> str:
+        kind = "orthographic" if self.is_orthographic else f"perspective fovy={self.fovy_deg:g}°"
+        eye, center = (", ".join(f"{c:.3g}" for c in p) for p in (self.eye, self.center))
+        return f"<openflipper.Camera of viewport {self._index}: eye=({eye}) center=({center}) {kind}>"
 
 
 class Viewport(ViewportSelectionMixin):
@@ -292,7 +316,8 @@ class View(ViewSelectionMixin):
         self._v.resize(int(width), int(height))
 
     # -- viewport 0 shortcuts -----------------------------------------------
-    camera = property(lambda self: self.viewports[0].camera)
+    camera = property(lambda self: self.viewports[0].camera,
+                      doc="Viewport 0's Camera (look_at, orbit, pan, zoom; see openflipper.view.Camera).")
     view_matrix = property(lambda self: self.viewports[0].camera.view_matrix, doc="4x4 float64, OpenGL conventions.")
     projection_matrix = property(lambda self: self.viewports[0].camera.projection_matrix, doc="4x4 float64, OpenGL conventions.")
 
@@ -362,6 +387,12 @@ class View(ViewSelectionMixin):
         """Counters of the last render: objects, draw calls, program switches, collect/sort/submit ms."""
         return self._v.stats()
 
+    def show(self, *, tool: str = "navigate", primitive: str = "face"):
+        """An interactive Viewer of this view (Jupyter: a canvas with controls; elsewhere its PNG); see openflipper.viewer."""
+        from .viewer import Viewer
+
+        return Viewer(self, tool=tool, primitive=primitive)
+
     def _repr_png_(self) -> bytes:
         return _png_bytes(self.snapshot())
 
@@ -375,17 +406,3 @@ def _check_size(width, height) -> None:
         raise ValueError(f"view size must be integers, got {width}x{height}")
     if width <= 0 or height <= 0:
         raise ValueError(f"view size must be positive, got {width}x{height}")
-
-
-def _png_bytes(img: np.ndarray) -> bytes:
-    import os
-    import tempfile
-
-    fd, path = tempfile.mkstemp(suffix=".png")
-    os.close(fd)
-    try:
-        _core.write_png(path, np.ascontiguousarray(img))
-        with open(path, "rb") as f:
-            return f.read()
-    finally:
-        os.unlink(path)
