@@ -149,3 +149,39 @@ def test_notebook_runs_without_errors_and_shows_pictures(path, data_dir):
         assert len(viewers) >= 3
         text = "".join(o.text for o in outputs if o.output_type == "stream")
         assert "faces selected; recorded as scene.plugins.selection.select_faces" in text
+
+
+def test_cpp_plugin_builds_out_of_tree_and_loads(tmp_path):
+    import shutil
+
+    lib_dir = Path(of.__file__).resolve().parent / "lib"
+    if not (lib_dir / "libof_core.so").exists():
+        lib_dir = Path(of.__file__).parent / "lib"
+    build = tmp_path / "build"
+    cmake = shutil.which("cmake")
+    assert cmake, "cmake is needed to build the C++ plug-in example"
+    r = subprocess.run([cmake, "-S", str(EXAMPLES / "cpp_plugin"), "-B", str(build), f"-DOPENFLIPPER_ROOT={ROOT}",
+                        f"-DOPENFLIPPER_LIB_DIR={lib_dir}"], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0, r.stdout + r.stderr
+    r = subprocess.run([cmake, "--build", str(build)], capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert (build / "of_plugin_lift.so").exists()
+    code = """
+import json, numpy as np, openflipper as of
+s = of.Scene(); m = s.load(of.sample_path())
+size = s.plugins.lift.bbox_size(m)
+s.plugins.lift.lift(m, dz=2.0)
+moved = np.asarray(m.transform).tolist()
+log = s.script_log()
+again = of.Scene(); again.replay(log)
+print(json.dumps({"size": list(size), "moved": moved, "log": log[-1], "replayed": np.asarray(again.objects[0].transform).tolist(),
+                  "extent": (m.points.max(0) - m.points.min(0)).tolist()}))
+"""
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120,
+                       env=dict(os.environ, OPENFLIPPER_PLUGIN_PATH=str(build)))
+    assert r.returncode == 0, r.stderr
+    got = json.loads(r.stdout.strip().splitlines()[-1])
+    assert np.allclose(got["size"], got["extent"])
+    assert np.allclose(np.asarray(got["moved"])[:3, 3], (0, 2, 0))
+    assert got["replayed"] == got["moved"]
+    assert got["log"] == "scene.plugins.lift.lift(obj=scene.object(1), dz=2.0)"
