@@ -1,4 +1,4 @@
-"""Base class and decorators for Python plug-ins.
+"""Base class and decorators for Python plug-ins::
 
     class Stats(of.Plugin):
         name = "stats"
