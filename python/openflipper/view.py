@@ -19,12 +19,15 @@ The GL context is created on the first snapshot.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 
 from . import _core
 from .png import png_bytes as _png_bytes
+
+if TYPE_CHECKING:
+    from .viewer import Viewer
 from .plugin_manager import plugins as _plugin_manager
 from .view_selection import ViewportSelectionMixin, ViewSelectionMixin
 
@@ -316,8 +319,11 @@ class View(ViewSelectionMixin):
         self._v.resize(int(width), int(height))
 
     # -- viewport 0 shortcuts -----------------------------------------------
-    camera = property(lambda self: self.viewports[0].camera,
-                      doc="Viewport 0's Camera (look_at, orbit, pan, zoom; see openflipper.view.Camera).")
+    @property
+    def camera(self) -> Camera:
+        """Viewport 0's Camera (look_at, orbit, pan, zoom; see openflipper.view.Camera)."""
+        return self.viewports[0].camera
+
     view_matrix = property(lambda self: self.viewports[0].camera.view_matrix, doc="4x4 float64, OpenGL conventions.")
     projection_matrix = property(lambda self: self.viewports[0].camera.projection_matrix, doc="4x4 float64, OpenGL conventions.")
 
@@ -387,7 +393,7 @@ class View(ViewSelectionMixin):
         """Counters of the last render: objects, draw calls, program switches, collect/sort/submit ms."""
         return self._v.stats()
 
-    def show(self, *, tool: str = "navigate", primitive: str = "face"):
+    def show(self, *, tool: str = "navigate", primitive: str = "face") -> "Viewer":
         """An interactive Viewer of this view (Jupyter: a canvas with controls; elsewhere its PNG); see openflipper.viewer."""
         from .viewer import Viewer
 
