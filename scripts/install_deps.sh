@@ -13,6 +13,7 @@ apt_packages=(
   libusb-1.0-0 libspnav-dev linux-libc-dev
   nlohmann-json3-dev zlib1g-dev libxxhash-dev libsleef-dev
   qt6-base-dev xvfb xauth cppcheck clang libclang-rt-14-dev
+  chromium chromium-driver   # tests_py/test_viewer_frontend.py: the notebook viewer in JupyterLab, headless
 )
 missing=()
 for p in "${apt_packages[@]}"; do

@@ -41,10 +41,14 @@ class ViewerWidget:
         self.canvas = ViewerCanvas(viewer)
         view = viewer.view
         modes = DRAW_MODES if view.draw_mode in DRAW_MODES else (view.draw_mode, *DRAW_MODES)
-        self.tool = ipywidgets.Dropdown(options=viewer.TOOLS, value=viewer.tool, description="tool")
-        self.primitive = ipywidgets.Dropdown(options=_primitives(viewer), value=viewer.primitive, description="select")
-        self.renderer = ipywidgets.Dropdown(options=_core.renderer_names(), value=view.renderer, description="renderer")
-        self.draw_mode = ipywidgets.Dropdown(options=modes, value=view.draw_mode, description="draw mode")
+        def dropdown(options, value, label: str, width: str) -> ipywidgets.Dropdown:
+            return ipywidgets.Dropdown(options=options, value=value, description=label, style={"description_width": "initial"},
+                                       layout=ipywidgets.Layout(width=width))
+
+        self.tool = dropdown(viewer.TOOLS, viewer.tool, "tool", "150px")
+        self.primitive = dropdown(_primitives(viewer), viewer.primitive, "select", "160px")
+        self.renderer = dropdown(_core.renderer_names(), view.renderer, "renderer", "180px")
+        self.draw_mode = dropdown(modes, view.draw_mode, "draw mode", "260px")
         self.tool.observe(lambda c: setattr(viewer, "tool", c["new"]), names="value")
         self.primitive.observe(lambda c: setattr(viewer, "primitive", c["new"]), names="value")
         self.renderer.observe(lambda c: self._set_view("renderer", c["new"]), names="value")
