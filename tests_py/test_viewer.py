@@ -175,3 +175,23 @@ def test_importing_openflipper_and_showing_without_a_kernel_loads_no_jupyter():
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
+
+
+def test_a_closed_or_forgotten_viewer_stops_following_the_scene(spot):
+    import gc
+
+    scene, mesh = spot
+    viewer = scene.show(64, 48)
+    calls = []
+    viewer.on_change(lambda: calls.append(1))
+    viewer.close()
+    scene.plugins.smoother.smooth(mesh, iterations=1)
+    assert calls == []
+    import weakref
+
+    forgotten = scene.show(64, 48)
+    ref = weakref.ref(forgotten)
+    del forgotten
+    gc.collect()
+    assert ref() is None                               # the scene's subscription does not keep a viewer alive
+    scene.plugins.smoother.smooth(mesh, iterations=1)  # and events after it went are harmless

@@ -67,6 +67,7 @@ class Viewer:
         self._listeners: list[Callable[[], None]] = []
         self._widget = None
         self._subscription = _subscribe_weakly(self.scene, self)
+        self._finalizer = weakref.finalize(self, self.scene.unsubscribe, self._subscription)
 
     # -- state ----------------------------------------------------------------
     @property
@@ -97,7 +98,7 @@ class Viewer:
     def close(self) -> None:
         """Stops following the scene's events (the canvas closes with it)."""
         if self._subscription is not None:
-            self.scene.unsubscribe(self._subscription)
+            self._finalizer()          # unsubscribes, once
             self._subscription = None
         if self._widget is not None:
             self._widget.close()
