@@ -9,7 +9,8 @@ typed parameters, calls checked against its own registry and specs, no
 text run), with the objects it names paired to its copies by stable id; a
 command naming an object it has no copy of, or one its replay refuses, is
 logged with the reason and counted (``net.refused``), and the instance goes
-on. What a receiver applies is recorded there too (its log replays the
+on. A load carries its file's content hash, and the file itself goes to
+each peer once (content.py). What a receiver applies is recorded there too (its log replays the
 remote edits), but not sent on: links form a full mesh, not a relay.
 
 Filters see a command as ``command.<op>``, a registered function as
@@ -17,12 +18,15 @@ Filters see a command as ``command.<op>``, a registered function as
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import logging
+import os
 import threading
 
 from .. import _core
-from .messages import Message, MessageError, _fields, register_kind
+from .content import ContentStore, check_content, sha256_of_file
+from .messages import MAX_HEADER_BYTES, Message, MessageError, _fields, register_kind
 from .transport import Peer, log
 
 
@@ -49,7 +53,11 @@ def object_refs(j) -> set[int]:
 
 def check_command(body: dict) -> None:
     """The "command" message's header; the command itself is checked by Command.from_json."""
-    _fields(body, {"ids"})
+    _fields(body, {"ids"}, {"content", "history"})
+    if "content" in body:
+        check_content(body["content"])
+    if "history" in body and body["history"] is not True:
+        raise MessageError("field 'history' must be true when given")
     ids = body["ids"]
     if not isinstance(ids, dict) or not all(isinstance(k, str) and k.isdigit() and isinstance(v, str) and len(v) <= 64
                                             for k, v in ids.items()):
@@ -62,9 +70,13 @@ register_kind("command", check_command)
 class CommandSync:
     """Sends this scene's recorded commands and replays the peers' (one replayer per peer instance)."""
 
-    def __init__(self, net):
+    def __init__(self, net, store: ContentStore):
         self.net = net
         self.ids = net.scene.network.ids
+        self.store = store
+        self.data_sent = 0                    # file bytes sent to peers (each file once per peer instance)
+        self._sent: dict[str, set[str]] = {}  # peer instance -> hashes it has from us
+        self._hashes: dict[str, tuple[int, int, str]] = {}  # path -> (mtime_ns, size, sha256)
         self._replayers: dict[str, _core._Replayer] = {}
         self._applying_thread: int | None = None
         self._subscription = net.scene.subscribe("CommandRecorded", self._recorded)
@@ -78,21 +90,86 @@ class CommandSync:
         if self._applying_thread == threading.get_ident():
             return  # a peer's command, replayed here: its sender reaches every peer itself
         command = event["command"]
+        self.send(command, self.net.targets("command", command_kind(command.op, command.label)))
+
+    def send(self, command, targets: dict[str, str], history: bool = False) -> None:
+        """Sends one command to the given {peer instance: link}; a load's file goes to each peer once."""
+        if not targets:
+            return
         text = command.to_json_text()
         j = json.loads(text)
-        ids = {str(oid): self.ids.of_id(oid) for oid in object_refs(j) | set(j.get("created", []))}
-        self.net.send("command", {"ids": ids}, [text.encode("utf-8")],
-                      filter_kind=command_kind(command.op, command.label))
+        body = {"ids": {str(oid): self.ids.of_id(oid) for oid in object_refs(j) | set(j.get("created", []))}}
+        if history:
+            body["history"] = True
+        blobs = [text.encode("utf-8")]
+        content = self._content(j["params"]["path"]) if j.get("op") == "load" else None
+        if content is None:
+            self.net.transport.send(list(targets.values()), "command", body, blobs)
+            return
+        body["content"] = content
+        sha = content["sha256"]
+        need = [inst for inst in targets if sha not in self._sent.get(inst, ())]
+        have = [targets[inst] for inst in targets if inst not in need]
+        if have:
+            self.net.transport.send(have, "command", body, blobs)
+        if need:
+            data = self._read(j["params"]["path"], content, room=MAX_HEADER_BYTES + len(blobs[0]))
+            self.net.transport.send([targets[inst] for inst in need], "command", body,
+                                    blobs + ([data] if data is not None else []))
+            if data is not None:
+                self.data_sent += len(data) * len(need)
+                for inst in need:
+                    self._sent.setdefault(inst, set()).add(sha)
+
+    def _content(self, path: str) -> dict | None:
+        """The content header of the file at path (hash kept while its size and time stay)."""
+        try:
+            st = os.stat(path)
+            known = self._hashes.get(path)
+            if known is None or known[:2] != (st.st_mtime_ns, st.st_size):
+                known = self._hashes[path] = (st.st_mtime_ns, st.st_size, sha256_of_file(path)[0])
+        except OSError:
+            return None  # nothing to send: a peer loads the path itself, if it can
+        return {"sha256": known[2], "name": os.path.basename(path) or "file", "size": known[1]}
+
+    def _read(self, path: str, content: dict, room: int) -> bytes | None:
+        limit = self.net.transport.max_message_bytes - room
+        if content["size"] > limit:
+            log(logging.WARNING, f"{path} ({content['size']} bytes) is larger than a message may be ({limit}): "
+                                 "peers that do not have it will refuse its load")
+            return None
+        with open(path, "rb") as f:
+            data = f.read()
+        return data if hashlib.sha256(data).hexdigest() == content["sha256"] else None  # changed meanwhile
 
     def parse(self, peer: Peer, msg: Message):
         """The command a message carries, or None (logged, counted) when it is not one."""
         try:
-            if len(msg.blobs) != 1:
-                raise ValueError(f"a command message carries one data frame, this one {len(msg.blobs)}")
-            return _core.Command.from_json(bytes(msg.blobs[0]).decode("utf-8"))
-        except (ValueError, UnicodeDecodeError) as exc:
+            content = msg.body.get("content")
+            if len(msg.blobs) not in ((1, 2) if content is not None else (1,)):
+                raise ValueError(f"a command message carries one data frame (and a load its file), "
+                                 f"this one {len(msg.blobs)}")
+            text = bytes(msg.blobs[0]).decode("utf-8")
+            if content is not None:
+                text = self._load_from_store(text, content, msg.blobs[1:])
+            return _core.Command.from_json(text)
+        except (ValueError, UnicodeDecodeError, OSError) as exc:
             self._refuse(peer, "?", exc)
             return None
+
+    def _load_from_store(self, text: str, content: dict, data: list[bytes]) -> str:
+        """The load command rewritten to read this instance's copy of the file (kept from data)."""
+        j = json.loads(text)
+        if not isinstance(j, dict) or j.get("op") != "load" or not isinstance(j.get("params"), dict):
+            raise ValueError("only a load command comes with file content")
+        if data:
+            path = self.store.put(bytes(data[0]), content)
+        elif self.store.has(content["sha256"], content["name"]):
+            path = self.store.path(content["sha256"], content["name"])
+        else:
+            raise ValueError(f"the data of {content['name']} (sha256 {content['sha256'][:12]}) never arrived")
+        j["params"]["path"] = str(path)
+        return json.dumps(j)
 
     def _refuse(self, peer: Peer, op: str, exc: Exception) -> None:
         self.net.refused[op] = self.net.refused.get(op, 0) + 1

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from .commands import CommandSync, command_kind
+from .content import ContentStore
 from .discovery import BEACON_ADDRESS, BEACON_PORT, Discovery, Heard, beacon_bytes
 from .filters import Filter, FilterRules, Patterns
 from .keys import Keys, as_keys
@@ -64,7 +65,7 @@ class Network:
     def __init__(self, scene, *, role: str = "both", bind=None, connect: Iterable = (), keys=None,
                  name: str | None = None, max_message_bytes: int = MAX_MESSAGE_BYTES, heartbeat_s: float = 1.0,
                  timeout_s: float = 5.0, discovery: bool | str = False, beacon_port: int = BEACON_PORT,
-                 beacon_interval_s: float = 1.0):
+                 beacon_interval_s: float = 1.0, content=None):
         self.scene = scene
         self.role = role
         self.name = (name or f"{socket.gethostname()}-{os.getpid()}")[:64]
@@ -84,7 +85,7 @@ class Network:
                                    hello=self._hello, deliver=lambda p, m: self._inbox.put((p, m)),
                                    max_message_bytes=max_message_bytes, heartbeat_s=heartbeat_s, timeout_s=timeout_s)
         self.discovery: Discovery | None = None
-        self.commands = CommandSync(self)
+        self.commands = CommandSync(self, ContentStore(content))
         try:
             for target in connect:
                 self.connect(target)
@@ -195,15 +196,20 @@ class Network:
         messages excepted)."""
         if kind not in VALIDATORS:
             raise ValueError(f"unknown message kind {kind!r} (known: {', '.join(sorted(VALIDATORS))})")
+        targets = self.targets(kind, filter_kind)
+        if targets:
+            self.transport.send(list(targets.values()), kind, body, blobs)
+        return len(targets)
+
+    def targets(self, kind: str, filter_kind: str | None = None) -> dict[str, str]:
+        """The peers a message of `kind` goes to, as {instance: link} (one link per instance)."""
         if self._role == "client" and kind not in CONTROL_KINDS:
-            return 0
+            return {}
         targets: dict[str, str] = {}
         for p in sorted(self.transport.peers(), key=lambda p: p.direction != "out"):
             if p.instance not in targets and self._filter_of(p).sends(filter_kind or kind):
                 targets[p.instance] = p.link
-        if targets:
-            self.transport.send(list(targets.values()), kind, body, blobs)
-        return len(targets)
+        return targets
 
     def process_events(self, timeout: float = 0.0) -> int:
         """Sends changed views, then applies the messages that arrived; waits up to timeout for one.
