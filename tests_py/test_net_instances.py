@@ -132,7 +132,9 @@ def test_an_untrusted_key_is_refused_before_any_message_is_read(keys, nets, capl
 
 def test_malformed_oversized_and_unknown_messages_are_refused_and_the_server_keeps_serving(keys, nets, caplog):
     caplog.set_level(logging.INFO, logger="openflipper.net")
-    a = start(nets, keys["alice"], "alice", role="both", bind="127.0.0.1:0", max_message_bytes=64 * 1024)
+    # The raw client sends no heartbeats: a long timeout keeps it a peer on a loaded machine.
+    a = start(nets, keys["alice"], "alice", role="both", bind="127.0.0.1:0", max_message_bytes=64 * 1024,
+              timeout_s=10.0)
     ctx = zmq.Context()
     try:
         raw = raw_client(keys["bob"], keys["alice"], a.address, ctx)
