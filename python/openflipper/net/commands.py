@@ -26,6 +26,7 @@ import threading
 
 from .. import _core
 from .content import ContentStore, check_content, sha256_of_file
+from .stable_ids import STABLE_ID
 from .messages import MAX_HEADER_BYTES, Message, MessageError, _fields, register_kind
 from .transport import Peer, log
 
@@ -53,7 +54,9 @@ def object_refs(j) -> set[int]:
 
 def check_command(body: dict) -> None:
     """The "command" message's header; the command itself is checked by Command.from_json."""
-    _fields(body, {"ids"}, {"content", "history"})
+    _fields(body, {"ids"}, {"content", "history", "cid"})
+    if "cid" in body and not (isinstance(body["cid"], str) and STABLE_ID.match(body["cid"])):
+        raise MessageError("field 'cid' must be a command id (<12 hex digits>:<seq>)")
     if "content" in body:
         check_content(body["content"])
     if "history" in body and body["history"] is not True:
@@ -76,7 +79,11 @@ class CommandSync:
         self.store = store
         self.data_sent = 0                    # file bytes sent to peers (each file once per peer instance)
         self._sent: dict[str, set[str]] = {}  # peer instance -> hashes it has from us
-        self._hashes: dict[str, tuple[int, int, str]] = {}  # path -> (mtime_ns, size, sha256)
+        self._loads: dict[int, dict] = {}    # seq of a load recorded here -> its content header
+        self.duplicates = 0                   # commands received twice (a catch-up's history and live), skipped
+        self._seen: set[str] = set()          # ids of the peers' commands applied here
+        self._origin: dict[int, str] = {}     # seq here of a peer's command applied here -> its id
+        self._applying_cid = ""
         self._replayers: dict[str, _core._Replayer] = {}
         self._applying_thread: int | None = None
         self._subscription = net.scene.subscribe("CommandRecorded", self._recorded)
@@ -87,9 +94,10 @@ class CommandSync:
             self._subscription = None
 
     def _recorded(self, event: dict) -> None:
-        if self._applying_thread == threading.get_ident():
-            return  # a peer's command, replayed here: its sender reaches every peer itself
         command = event["command"]
+        if self._applying_thread == threading.get_ident():
+            self._origin[command.seq] = self._applying_cid  # sent again only in a catch-up's history
+            return  # a peer's command, replayed here: its sender reaches every peer itself
         self.send(command, self.net.targets("command", command_kind(command.op, command.label)))
 
     def send(self, command, targets: dict[str, str], history: bool = False) -> None:
@@ -98,11 +106,12 @@ class CommandSync:
             return
         text = command.to_json_text()
         j = json.loads(text)
-        body = {"ids": {str(oid): self.ids.of_id(oid) for oid in object_refs(j) | set(j.get("created", []))}}
+        body = {"ids": {str(oid): self.ids.of_id(oid) for oid in object_refs(j) | set(j.get("created", []))},
+                "cid": self._origin.get(command.seq) or f"{self.ids.prefix}:{command.seq}"}
         if history:
             body["history"] = True
         blobs = [text.encode("utf-8")]
-        content = self._content(j["params"]["path"]) if j.get("op") == "load" else None
+        content = self._content(command.seq, j["params"]["path"]) if j.get("op") == "load" else None
         if content is None:
             self.net.transport.send(list(targets.values()), "command", body, blobs)
             return
@@ -121,16 +130,16 @@ class CommandSync:
                 for inst in need:
                     self._sent.setdefault(inst, set()).add(sha)
 
-    def _content(self, path: str) -> dict | None:
-        """The content header of the file at path (hash kept while its size and time stay)."""
-        try:
-            st = os.stat(path)
-            known = self._hashes.get(path)
-            if known is None or known[:2] != (st.st_mtime_ns, st.st_size):
-                known = self._hashes[path] = (st.st_mtime_ns, st.st_size, sha256_of_file(path)[0])
-        except OSError:
-            return None  # nothing to send: a peer loads the path itself, if it can
-        return {"sha256": known[2], "name": os.path.basename(path) or "file", "size": known[1]}
+    def _content(self, seq: int, path: str) -> dict | None:
+        """The content header of a load (kept: a history sends it again after the file is gone)."""
+        content = self._loads.get(seq)
+        if content is None:
+            try:
+                sha, size = sha256_of_file(path)
+            except OSError:
+                return None  # nothing to send: a peer loads the path itself, if it can
+            content = self._loads[seq] = {"sha256": sha, "name": os.path.basename(path) or "file", "size": size}
+        return content
 
     def _read(self, path: str, content: dict, room: int) -> bytes | None:
         limit = self.net.transport.max_message_bytes - room
@@ -138,8 +147,12 @@ class CommandSync:
             log(logging.WARNING, f"{path} ({content['size']} bytes) is larger than a message may be ({limit}): "
                                  "peers that do not have it will refuse its load")
             return None
-        with open(path, "rb") as f:
-            data = f.read()
+        try:
+            with open(path, "rb") as f:
+                data = f.read()
+        except OSError as exc:
+            log(logging.WARNING, f"cannot send {path} again ({exc.strerror}): peers that do not have it will refuse its load")
+            return None
         return data if hashlib.sha256(data).hexdigest() == content["sha256"] else None  # changed meanwhile
 
     def parse(self, peer: Peer, msg: Message):
@@ -177,6 +190,10 @@ class CommandSync:
 
     def apply(self, peer: Peer, command, body: dict) -> bool:
         """Replays one peer's command; False (logged, counted) when it is refused."""
+        cid = body.get("cid", "")
+        if cid in self._seen:
+            self.duplicates += 1
+            return False
         try:
             replayer = self._replayers.get(peer.instance)
             if replayer is None:
@@ -189,7 +206,7 @@ class CommandSync:
                 except KeyError:
                     raise ValueError(f"it names {sid}, of which this instance has no copy") from None
                 replayer.bind(int(rid), local.id)
-            self._applying_thread = threading.get_ident()
+            self._applying_thread, self._applying_cid = threading.get_ident(), cid
             try:
                 replayer.run(command)
             finally:
@@ -198,6 +215,8 @@ class CommandSync:
                 sid = body["ids"].get(str(rid))
                 if sid is not None:
                     self.ids.bind(sid, self.net.scene.object(replayer.mapping[rid]))
+            if cid:
+                self._seen.add(cid)
             return True
         except Exception as exc:  # a refused command is reported, never fatal
             self._refuse(peer, command.op, exc)

@@ -26,6 +26,7 @@ import uuid
 from dataclasses import dataclass
 from typing import Iterable
 
+from .catch_up import CatchUp
 from .commands import CommandSync, command_kind
 from .content import ContentStore
 from .discovery import BEACON_ADDRESS, BEACON_PORT, Discovery, Heard, beacon_bytes
@@ -65,7 +66,7 @@ class Network:
     def __init__(self, scene, *, role: str = "both", bind=None, connect: Iterable = (), keys=None,
                  name: str | None = None, max_message_bytes: int = MAX_MESSAGE_BYTES, heartbeat_s: float = 1.0,
                  timeout_s: float = 5.0, discovery: bool | str = False, beacon_port: int = BEACON_PORT,
-                 beacon_interval_s: float = 1.0, content=None):
+                 beacon_interval_s: float = 1.0, content=None, catch_up: bool = True):
         self.scene = scene
         self.role = role
         self.name = (name or f"{socket.gethostname()}-{os.getpid()}")[:64]
@@ -86,6 +87,7 @@ class Network:
                                    max_message_bytes=max_message_bytes, heartbeat_s=heartbeat_s, timeout_s=timeout_s)
         self.discovery: Discovery | None = None
         self.commands = CommandSync(self, ContentStore(content))
+        self.catch_up = CatchUp(self, catch_up)
         try:
             for target in connect:
                 self.connect(target)
@@ -237,13 +239,19 @@ class Network:
         if msg.kind == "bye":
             for shared in self.shared_views:
                 shared.peer_gone(peer)
-            return 0
+            return self.catch_up.finish(peer, None)
         if msg.kind == "hello":
+            self.catch_up.joined(peer)
             return 0
+        if msg.kind == "catch_up":
+            self.catch_up.answer(peer)
+            return 0
+        if msg.kind == "caught_up":
+            return self.catch_up.finish(peer, msg.body)
         kind, command = msg.kind, None
         if msg.kind == "command":
-            command = self.commands.parse(peer, msg)
-            if command is None:
+            command = self.commands.parse(peer, msg)   # also keeps a load's file, even when held
+            if command is None or self.catch_up.holds(peer, msg):
                 return 0
             kind = command_kind(command.op, command.label)
         if self._role == "server" or not self._filter_of(peer).takes(kind):

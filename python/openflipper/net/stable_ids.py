@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 import uuid
 
-_STABLE = re.compile(r"^[0-9a-f]{12}:[0-9]{1,18}$")
+STABLE_ID = re.compile(r"^[0-9a-f]{12}:[0-9]{1,18}$")
 
 
 class StableIds:
@@ -35,7 +35,7 @@ class StableIds:
 
     def bind(self, stable_id: str, obj) -> None:
         """Records that obj is this instance's copy of the object named stable_id."""
-        if not isinstance(stable_id, str) or not _STABLE.match(stable_id):
+        if not isinstance(stable_id, str) or not STABLE_ID.match(stable_id):
             raise ValueError(f"not a stable object id: {stable_id!r}")
         oid = self._scene._check_mine(obj).id
         if self._by_local.get(oid, stable_id) != stable_id:
