@@ -7,17 +7,20 @@
 #      fuzz targets with AddressSanitizer + UndefinedBehaviorSanitizer,
 #      -Werror and libFuzzer coverage, in build-clang/; then ctest there
 #      (the C++ tests and the file-reader suite);
-#   3. each libFuzzer target (fuzz/, one per file reader) for SECONDS,
+#   3. the stress suite (tests_py/test_stress.py: random concurrent loads,
+#      jobs, cancels, undo, renders, picks) against that build's Python
+#      module, the interpreter running with the sanitizer runtime preloaded;
+#   4. each libFuzzer target (fuzz/, one per file reader) for SECONDS,
 #      seeded from ../shared/data; a crash, hang or memory blow-up fails the
 #      run and leaves the input in build-clang/fuzz-artifacts/.
 # Usage: bash scripts/run_checks.sh [SECONDS]   (seconds per fuzz target,
 # default $OF_FUZZ_SECONDS or 20; 0 skips fuzzing). OF_CHECKS="cppcheck
-# build fuzz" picks steps (fuzz needs build). Idempotent and incremental:
+# build stress fuzz" picks steps (stress and fuzz need build). Idempotent and incremental:
 # the build folder, ccache and the grown fuzz corpora are kept.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 secs=${1:-${OF_FUZZ_SECONDS:-20}}
-steps=${OF_CHECKS:-cppcheck build fuzz}
+steps=${OF_CHECKS:-cppcheck build stress fuzz}
 build=$root/build-clang
 data=$root/../shared/data
 jobs=$(nproc)
@@ -55,7 +58,7 @@ if has_step build; then
   # assert (ours and OpenMesh's headers') armed for the tests and fuzzers.
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" \
-    -DOF_BUILD_TESTS=ON -DOF_BUILD_FUZZERS=ON -DOF_BUILD_PYTHON=OFF -DOF_BUILD_APP=OFF -DOF_WERROR=ON >/dev/null
+    -DOF_BUILD_TESTS=ON -DOF_BUILD_FUZZERS=ON -DOF_BUILD_PYTHON=ON "-DPython_EXECUTABLE=$(command -v python3)" -DOF_BUILD_APP=OFF -DOF_WERROR=ON >/dev/null
   cmake --build "$build" -j "$jobs"
   echo "build: $(($(stamp) - t)) s"
   t=$(stamp)
@@ -63,6 +66,19 @@ if has_step build; then
   ASAN_OPTIONS=strict_string_checks=1:detect_stack_use_after_return=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
   echo "ctest: $(($(stamp) - t)) s"
+fi
+
+if has_step stress; then
+  t=$(stamp)
+  echo "== stress suite under ASan + UBSan"
+  [ -d "$build/pkg/openflipper" ] || { echo "no Python module in $build: run the build step" >&2; exit 1; }
+  bash scripts/dev_link.sh "$build" >/dev/null
+  # The interpreter is not instrumented: the runtime must be loaded first.
+  # Leaks are not checked (CPython keeps its objects until exit).
+  LD_PRELOAD=$(clang -print-file-name=libclang_rt.asan-x86_64.so) \
+  ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1 UBSAN_OPTIONS=print_stacktrace=1 PYTHONPATH="$build/pydev" \
+    python3 -m pytest -q -p no:cacheprovider -p no:xdist tests_py/test_stress.py
+  echo "stress: $(($(stamp) - t)) s"
 fi
 
 if has_step fuzz && [ "$secs" -gt 0 ]; then
