@@ -71,7 +71,7 @@ def test_sphere_against_scaled_sphere(scene):
     assert r["mean"] == pytest.approx(0.1, abs=1e-3)
 
 
-def test_poly_meshes_and_bad_arguments(scene, data_dir):
+def test_poly_meshes_and_bad_arguments(scene, data_dir, tmp_path):
     q = scene.load(data_dir / "meshes" / "torus_quad.off")
     assert q.type_name == "PolyMesh"
     assert scene.plugins.meshcompare.compare(q, q, samples=1000)["hausdorff"] < 1e-12
@@ -86,7 +86,11 @@ def test_poly_meshes_and_bad_arguments(scene, data_dir):
     assert r["a_samples"] == 4 and r["hausdorff"] == 0  # no area to sample: the vertices only
     V = np.array(q.points, copy=True)
     V[0, 0] = np.nan
-    bad = scene.add(of.PolyMesh.from_csr(V, np.array(q.face_indices), np.array(q.face_offsets)))
+    with pytest.raises(ValueError, match="non-finite"):  # refused where it is set
+        of.PolyMesh.from_csr(V, np.array(q.face_indices), np.array(q.face_offsets))
+    nan_file = tmp_path / "nan_corner.off"  # a reader keeps such data (with a warning): the function refuses it
+    nan_file.write_text("OFF\n4 2 0\nnan 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n3 0 2 3\n")
+    bad = scene.load(nan_file)
     with pytest.raises(ValueError, match="non-finite"):
         scene.plugins.meshcompare.compare(q, bad)
     cloud = scene.add(of.PointCloud.from_arrays(np.zeros((4, 3))))

@@ -214,10 +214,11 @@ void View::set_pointer(const Vec3& p, const Vec3& normal, double size, Vec4f col
     };
     constexpr int kSegments = 24;
     constexpr double kTwoPi = 6.28318530717958647692;
+    constexpr double kLift = 0.05;  // off the surface it lies on, so the depth test does not cut the ring
     for (int s = 0; s < kSegments; ++s) {
         double a0 = kTwoPi * s / kSegments, a1 = kTwoPi * (s + 1) / kSegments;
-        point(std::cos(a0), std::sin(a0), 0);
-        point(std::cos(a1), std::sin(a1), 0);
+        point(std::cos(a0), std::sin(a0), kLift);
+        point(std::cos(a1), std::sin(a1), kLift);
     }
     point(0, 0, 0);
     point(0, 0, 2);  // the normal

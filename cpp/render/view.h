@@ -59,7 +59,7 @@ public:
     // cameras (a peer's view). Setting a name again moves its frustum.
     void set_frustum(const std::string& name, const Camera& camera, Vec4f color = {0, 1, 1, 1});
     void remove_overlay(const std::string& name);  // no-op for an unknown name
-    // The 3D pointer: a ring of radius `size` in the plane through `position`
+    // The 3D pointer: a ring of radius `size` just above the plane through `position`
     // normal to `normal`, with the normal drawn out of it, in every viewport
     // (and each eye: it shows at its depth in stereo). Throws InvalidInput for
     // a zero normal or a size <= 0.
