@@ -3,7 +3,8 @@
     python net_sync_peer.py '{"keys": DIR, "name": N, "bind": "127.0.0.1:P", "connect": [...], "peers": 2,
                               "objects": 3, "commands": 300, "done": 3, "seed": 1, "seconds": 60}'
 
-Binds, dials `connect`, waits for `peers` peers, adds its own mesh, waits until
+Binds, dials `connect`, waits for `peers` peers, adds its own mesh (unless "add" is
+false: then it makes none, edits nothing and names nothing), waits until
 the scene holds `objects` meshes, then makes `commands` mixed edits of its own
 mesh (names, transforms, point writes, smoothing, selection writes, colors,
 updates) and names it "done-<name>". When `done` meshes are named so (every
@@ -73,7 +74,7 @@ def main() -> int:
     try:
         until(lambda: len(net.peers) >= cfg["peers"], "peers")
         say(stage="connected")
-        mine = scene.add(grid_mesh(6 + cfg["seed"] % 4))
+        mine = scene.add(grid_mesh(6 + cfg["seed"] % 4)) if cfg.get("add", True) else None
         until(lambda: len(scene.objects) >= cfg["objects"] and not net.catch_up.active, "objects")
         rng = np.random.default_rng(cfg["seed"])
         for k in range(cfg["commands"]):
@@ -81,11 +82,12 @@ def main() -> int:
             net.process_events(timeout=0.001)
             if k % 20 == 0:
                 say(stage="editing", sent=k)
-        mine.name = f"done-{cfg['name']}"
+        if mine is not None:
+            mine.name = f"done-{cfg['name']}"
         until(lambda: sum(o.name.startswith("done-") for o in scene.objects) >= cfg["done"], "done")
         net.run(0.3)  # a last round: nothing more should change
-        say(stage="state", state=digest(scene), refused=net.refused, duplicates=net.commands.duplicates,
-            commands=len(scene.commands()), mine=scene.network.ids.of(mine), history=net.catch_up.history)
+        say(stage="state", state=digest(scene), refused=net.refused, duplicates=net.commands.duplicates, waited=net.commands.waited,
+            commands=len(scene.commands()), mine=mine and scene.network.ids.of(mine), history=net.catch_up.history)
     finally:
         net.stop()
     return 0

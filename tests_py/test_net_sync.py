@@ -1,6 +1,9 @@
 """Instances in subprocesses on loopback stay in sync: two and three instances through 1000
 mixed commands end with the same arrays, bit for bit; a peer killed mid-stream (kill -9)
-leaves the others working, and restarted, it catches up and takes part again.
+leaves the others working, and restarted, it catches up and takes part again. In one
+process: commands that reach a (re)started instance before its catch-up has begun, about
+objects only the history brings, wait for it instead of being refused; a fresh instance that
+has not used a plug-in yet applies a peer's add (the plug-ins bring the types).
 
 Every peer (tests_py/net_sync_peer.py) ends by itself after at most `seconds`; every wait
 here is bounded.
@@ -22,6 +25,10 @@ import pytest
 pytest.importorskip("zmq")
 
 from openflipper.net import Keys  # noqa: E402
+from test_net_catch_up import by_stable_id  # noqa: E402
+from test_net_instances import nets, pump, start  # noqa: E402,F401  (fixture)
+from net_sync_peer import digest  # noqa: E402
+from test_recorder import grid_mesh  # noqa: E402
 
 PEER = str(Path(__file__).with_name("net_sync_peer.py"))
 
@@ -135,3 +142,66 @@ def test_kill_9_mid_stream_and_the_restarted_peer_catches_up(shared_keys, tmp_pa
     finally:
         for p in peers.values():
             p.stop()
+
+
+def test_commands_that_come_before_the_catch_up_wait_for_the_history(nets, shared_keys):
+    # What a restarted instance meets: a peer that dials it sends commands about its object
+    # before the instance it dials has answered. Here that instance (a) is not even there yet.
+    (port,) = free_ports(1)
+    b = start(nets, shared_keys, "b", bind="127.0.0.1:0")
+    mesh = b.scene.add(grid_mesh(5))
+    c = start(nets, shared_keys, "c", bind="127.0.0.1:0", connect=[f"tcp://127.0.0.1:{port}"])
+    b.connect(c.address)
+    pump([b, c], lambda: len(b.peers) == 1 and len(c.peers) == 1 and b.catch_up.done)
+    mesh.name = "edited"
+    mesh.points[0] += 0.5
+    b.scene._flush_writes()
+    pump([b, c], lambda: c.commands.waiting == 2)
+    assert not c.refused and not c.scene.objects and not c.catch_up.done
+    # a comes up where c dials and catches up from b (c, not pumped meanwhile, has not asked it yet).
+    a = start(nets, shared_keys, "a", bind=f"127.0.0.1:{port}", connect=[b.address])
+    pump([a, b], lambda: a.catch_up.done and len(a.scene.objects) == 1)
+    pump([a, b, c], lambda: c.catch_up.done and not c.commands.waiting)
+    assert c.catch_up.history == 3                        # b's add, name and write, from a
+    assert c.commands.waited == 2 and c.commands.duplicates == 2   # the history held both
+    assert by_stable_id(c.scene) == by_stable_id(b.scene) == by_stable_id(a.scene)
+    mesh.name = "live"
+    pump([a, b, c], lambda: c.scene.network.ids.object(b.scene.network.ids.of(mesh)).name == "live")
+    assert by_stable_id(c.scene) == by_stable_id(b.scene)
+    assert not a.refused and not b.refused and not c.refused
+
+
+def test_without_a_catch_up_what_waited_is_refused_after_wait_s(nets, shared_keys):
+    (port,) = free_ports(1)                               # nothing ever listens there
+    b = start(nets, shared_keys, "b", bind="127.0.0.1:0")
+    mesh = b.scene.add(grid_mesh(4))
+    c = start(nets, shared_keys, "c", bind="127.0.0.1:0", connect=[f"tcp://127.0.0.1:{port}"])
+    c.catch_up.wait_s = 1.0
+    b.connect(c.address)
+    pump([b, c], lambda: len(b.peers) == 1 and len(c.peers) == 1)
+    mesh.name = "edited"
+    pump([b, c], lambda: sum(c.refused.values()) == 1, timeout=15)
+    assert c.refused == {"set": 1} and c.commands.waited == 1 and not c.commands.waiting
+    assert not c.catch_up.done and not c.scene.objects
+
+
+def test_a_fresh_instance_takes_an_add_before_it_has_used_any_plug_in(nets, shared_keys, tmp_path):
+    # The subprocess adds nothing itself, so the first TriangleMesh it meets is the peer's add.
+    (port,) = free_ports(1)
+    fresh = Peer(keys=shared_keys, name="fresh", bind=f"127.0.0.1:{port}", connect=[], peers=1, objects=1,
+                 commands=0, done=1, seed=0, seconds=60, content=str(tmp_path / "fresh"), add=False)
+    try:
+        here = start(nets, shared_keys, "here", connect=[f"tcp://127.0.0.1:{port}"])
+        pump([here], lambda: len(here.peers) == 1, timeout=60)
+        mesh = here.scene.add(grid_mesh(5))
+        mesh.name = "done-here"
+        deadline = time.monotonic() + 70
+        while fresh.poll().get("stage") != "state":
+            assert fresh.proc.poll() is None or fresh.poll().get("stage") == "state", fresh.lines[-1:]
+            assert time.monotonic() < deadline, fresh.lines[-1:]
+            here.process_events(timeout=0.05)
+        end = fresh.poll()
+        assert not end["refused"], end["refused"]
+        assert end["state"] == digest(here.scene) and len(end["state"]) == 1
+    finally:
+        fresh.stop()

@@ -9,6 +9,15 @@ asker, then "caught_up". Live commands that arrive meanwhile, from any peer,
 are held and applied after the history; CommandSync skips the ones the
 history already held (by command id), so nothing is applied twice.
 
+A peer that dialed this instance can send commands before the catch-up
+begins (a restarted instance is dialed again by the others as soon as it
+listens, before the instance it dials has answered). Those that name an
+object this instance has never had a copy of wait (CommandSync.apply) until
+the catch-up is over, as do the same peer's later ones; then they are
+applied in the order they arrived (or refused, if the object still is not
+here). An instance that dials expects a catch-up for ``wait_s`` (30 s); if
+none has begun by then, what waited is applied (or refused) then.
+
 One source is enough: links form a full mesh, so the first instance dialed
 has applied every command the others sent it. A source that leaves before it
 is done ends the catch-up with what arrived.
@@ -42,11 +51,28 @@ class CatchUp:
         self.source: str | None = None   # the peer instance being caught up from
         self.done = False
         self.history = 0                 # commands the source said it sent
+        self.wait_s = 30.0               # how long a dialing instance expects a catch-up to start
+        self._dialed_at: float | None = None
         self._held: list[tuple[Peer, Message]] = []
 
     @property
     def active(self) -> bool:
         return self.source is not None
+
+    def dialed(self) -> None:
+        """This instance dials a peer: a catch-up is expected (the first link dialed to say hello)."""
+        if self._dialed_at is None:
+            self._dialed_at = self.net._clock()
+
+    @property
+    def brings_objects(self) -> bool:
+        """True while a catch-up runs, or is expected: this instance dialed a peer less than wait_s
+        ago and has not caught up yet. Meanwhile a peer that dialed this instance may already send
+        commands about objects only the history brings; they wait for it (CommandSync.apply)."""
+        if self.active:
+            return True
+        return (self.enabled and not self.done and self.net.role != "server" and self._dialed_at is not None
+                and self.net._clock() - self._dialed_at < self.wait_s)
 
     def joined(self, peer: Peer) -> None:
         """A peer said hello for the first time: the first one dialed is asked for its history."""
@@ -82,5 +108,7 @@ class CatchUp:
         self.history = body["commands"] if body else 0
         log(logging.INFO, f"caught up from {peer.describe()}" + ("" if body else " (it left before the end)"))
         held, self._held = self._held, []
-        return sum(self.net._apply(p, m) for p, m in held)
+        # First what waited since before the catch-up began (for objects the history brought), then
+        # what was held while it ran: each peer's commands in the order they arrived.
+        return self.net.commands.release() + sum(self.net._apply(p, m) for p, m in held)
 

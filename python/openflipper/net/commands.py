@@ -6,10 +6,14 @@ writes, selections, registered functions, undo/redo) goes to the peers as a
 encoded exactly; the header's 64 KiB would not hold them), and in the
 header the stable ids of the objects it names or created. A receiver replays it (``_core._Replayer``:
 typed parameters, calls checked against its own registry and specs, no
-text run), with the objects it names paired to its copies by stable id; a
-command naming an object it has no copy of, or one its replay refuses, is
-logged with the reason and counted (``net.refused``), and the instance goes
-on. A load carries its file's content hash, and the file itself goes to
+text run), with the objects it names paired to its copies by stable id
+(the plug-ins are loaded first: the types and functions a command names come
+with them, and a peer's add can arrive before this scene has used any). While
+this instance's catch-up is expected or running, a command naming an object
+it has never had a copy of waits for the history that brings it (catch_up.py).
+Otherwise a command naming an object it has no copy of, or one its replay
+refuses, is logged with the reason and counted (``net.refused``), and the
+instance goes on. A load carries its file's content hash, and the file itself goes to
 each peer once (content.py). What a receiver applies is recorded there too (its log replays the
 remote edits), but not sent on: links form a full mesh, not a relay.
 
@@ -23,8 +27,10 @@ import json
 import logging
 import os
 import threading
+from collections import deque
 
 from .. import _core
+from ..plugin_manager import plugins as _plugins
 from .content import ContentStore, check_content, sha256_of_file
 from .stable_ids import STABLE_ID
 from .messages import MAX_HEADER_BYTES, Message, MessageError, _fields, register_kind
@@ -86,6 +92,10 @@ class CommandSync:
         self._applying_cid = ""
         self._replayers: dict[str, _core._Replayer] = {}
         self._applying_thread: int | None = None
+        self._waiting: deque = deque()         # (peer, command, body) waiting for a catch-up, in arrival order
+        self._waiting_from: dict[str, int] = {}  # peer instance -> how many of its commands wait
+        self.max_waiting = 100_000
+        self.waited = 0                        # commands that waited for a catch-up, so far
         self._subscription = net.scene.subscribe("CommandRecorded", self._recorded)
 
     def close(self) -> None:
@@ -189,12 +199,58 @@ class CommandSync:
         log(logging.WARNING, f"command from {peer.name} refused: {type(exc).__name__}: {exc}")
 
     def apply(self, peer: Peer, command, body: dict) -> bool:
-        """Replays one peer's command; False (logged, counted) when it is refused."""
+        """Replays one peer's command; False when it waits (see below) or is refused (logged, counted).
+
+        While this instance's catch-up is expected or running (catch_up.brings_objects), a command
+        naming an object this instance has never had a copy of waits for the history that brings it,
+        and so does every later command of the same peer (its order is kept); `release` applies
+        them, in the order they arrived, once the catch-up is over."""
+        if self._waiting_from.get(peer.instance) or (
+                self.net.catch_up.brings_objects and body.get("cid", "") not in self._seen
+                and self._missing(command, body)):
+            return self._wait(peer, command, body)
+        return self._replay(peer, command, body)
+
+    def _missing(self, command, body: dict) -> list[str]:
+        """The stable ids a command names (not creates) that were never known here."""
+        return [sid for rid, sid in body["ids"].items() if int(rid) not in command.created and not self.ids.known(sid)]
+
+    def _wait(self, peer: Peer, command, body: dict) -> bool:
+        if len(self._waiting) >= self.max_waiting:
+            self._refuse(peer, command.op, ValueError(f"{self.max_waiting} commands already wait for a catch-up"))
+            return False
+        self._waiting.append((peer, command, body))
+        self.waited += 1
+        self._waiting_from[peer.instance] = self._waiting_from.get(peer.instance, 0) + 1
+        return False
+
+    @property
+    def waiting(self) -> int:
+        """Commands that wait for the catch-up to bring the objects they name."""
+        return len(self._waiting)
+
+    def release(self) -> int:
+        """Applies the commands that waited for the catch-up, in the order they arrived; returns how many.
+
+        One that still names an object this instance has no copy of is refused now."""
+        applied = 0
+        while self._waiting:
+            peer, command, body = self._waiting.popleft()
+            self._waiting_from[peer.instance] -= 1
+            if not self._waiting_from[peer.instance]:
+                del self._waiting_from[peer.instance]
+            applied += self._replay(peer, command, body)
+        return applied
+
+    def _replay(self, peer: Peer, command, body: dict) -> bool:
         cid = body.get("cid", "")
         if cid in self._seen:
             self.duplicates += 1
             return False
         try:
+            # The data types and functions a command names come with the plug-ins, which load on
+            # first use: a peer's add can arrive before this scene has used any of them.
+            _plugins.ensure_loaded()
             replayer = self._replayers.get(peer.instance)
             if replayer is None:
                 replayer = self._replayers[peer.instance] = _core._Replayer(self.net.scene)

@@ -134,10 +134,12 @@ class Network:
                 raise ValueError(f"{target.name} at {target.endpoint} presents key {target.fingerprint}, "
                                  "which is not in the trust file")
             self.transport.connect(target.endpoint, server_key)
+            self.catch_up.dialed()
             return
         target = str(target)
         named, _, address = target.rpartition("@")
         self.transport.connect(endpoint(address), self._server_key(key or named or None, address))
+        self.catch_up.dialed()
 
     def disconnect(self, target) -> None:
         self.transport.disconnect(endpoint(str(target).rpartition("@")[2]))
@@ -221,6 +223,8 @@ class Network:
         for shared in self.shared_views:
             shared.tick(now)
         applied = 0
+        if self.commands.waiting and not self.catch_up.brings_objects:
+            applied += self.commands.release()   # no catch-up came (see catch_up.py)
         while True:
             try:
                 peer, msg = self._inbox.get(timeout=timeout) if timeout > 0 and applied == 0 else self._inbox.get_nowait()

@@ -52,6 +52,10 @@ class StableIds:
             raise KeyError(f"no object here is {stable_id}")
         return self._scene.object(oid)
 
+    def known(self, stable_id: str) -> bool:
+        """Whether this instance has (or had: a removed object stays known) a copy of stable_id."""
+        return stable_id in self._by_stable
+
     def _remember(self, oid: int, sid: str) -> None:
         self._by_local[oid] = sid
         self._by_stable[sid] = oid
