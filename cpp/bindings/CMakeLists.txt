@@ -23,10 +23,12 @@ set_target_properties(_core PROPERTIES
 install(TARGETS _core LIBRARY DESTINATION ${OF_PKG_DIR})
 
 # Type stubs (_core.pyi) generated from the built module by pybind11-stubgen
-# when it is installed in the build environment (it is in the dev venv).
+# when it is installed in the build environment (it is in the dev venv). Not
+# in a sanitizer build: its module loads only with the runtime preloaded, and
+# the stubs are the same as a plain build's.
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import pybind11_stubgen"
                 RESULT_VARIABLE OF_NO_STUBGEN OUTPUT_QUIET ERROR_QUIET)
-if(OF_NO_STUBGEN EQUAL 0)
+if(OF_NO_STUBGEN EQUAL 0 AND NOT OF_SANITIZE)
   add_custom_command(TARGET _core POST_BUILD
     COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${OF_BUILD_PKG}
             ${Python_EXECUTABLE} -m pybind11_stubgen _core -o ${CMAKE_CURRENT_BINARY_DIR}/stubs --ignore-all-errors

@@ -2,7 +2,8 @@
 add_library(of_file_common STATIC
   input_file.cpp location.cpp text_encoding.cpp mesh_result.cpp output_file.cpp mesh_export.cpp)
 set_target_properties(of_file_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(of_file_common PUBLIC of_types PRIVATE of_warnings)
+find_package(TBB REQUIRED)
+target_link_libraries(of_file_common PUBLIC of_types TBB::tbb PRIVATE of_warnings)  # TBB: InputFile reads in parallel
 
 # All format readers/writers as plain functions, for tests and tools that
 # call them without loading the plug-ins.
