@@ -41,12 +41,16 @@ const std::map<std::string, std::string> kExpected = {
     {"om_position_chunk_1d.om", "byte 210: OM chunk (entity 0, type 0): 1 component(s), expected 3"},
     // MSH 4.1: a bounding-entity count of -1 in $Entities (its cast to size_t was UB).
     {"msh_entities_negative_count.msh", "$Entities: a bounding-entity count -1"},
+    // MSH: a $NodeData string-tag count of 999843597412 at the end of the file (a 1e12-step loop).
+    {"msh_string_tag_count_huge.msh", "the file ends inside the 999843597412 string tags"},
+    // B-spline JSON: a number beyond a double's range (nlohmann's out_of_range escaped the reader).
+    {"bspline_json_number_overflow.json", "invalid JSON"},
 };
 
 class FuzzRegressions : public ::testing::Test {
 protected:
     static void SetUpTestSuite() {
-        for (const char* p : {"file_obj", "file_off", "file_ply", "file_stl", "file_om", "file_xyz", "file_gmsh"})
+        for (const char* p : {"file_obj", "file_off", "file_ply", "file_stl", "file_om", "file_xyz", "file_gmsh", "file_bspline_json"})
             if (!PluginManager::instance().is_loaded(p))
                 PluginManager::instance().load_library(std::string(OF_PLUGIN_BUILD_DIR) + "/of_plugin_" + p + ".so");
     }

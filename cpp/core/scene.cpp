@@ -121,10 +121,11 @@ void Scene::remove(ObjectId id) {
             for (auto& [cid, c] : objects_)
                 if (c->parent_ == doomed[i]) doomed.push_back(cid);
         for (ObjectId d : doomed) {
-            forget_data_lock(*objects_[d]);
-            objects_[d]->deleted_ = true;
-            objects_[d]->scene_ = nullptr;
-            objects_.erase(d);
+            auto it = objects_.find(d);
+            forget_data_lock(*it->second);
+            it->second->deleted_ = true;
+            it->second->scene_ = nullptr;
+            objects_.erase(it);
         }
     }
     for (ObjectId d : doomed) backups_.forget(d);

@@ -229,6 +229,8 @@ std::unique_ptr<DataObject> parse_bspline_json(const std::string& text, const st
         j = json::parse(text);
     } catch (const json::parse_error& e) {
         throw FileFormatError(path, "byte " + std::to_string(e.byte), std::string("invalid JSON: ") + e.what());
+    } catch (const json::exception& e) {  // out_of_range: a number beyond a double's range
+        throw FileFormatError(path, "", std::string("invalid JSON: ") + e.what());
     }
     return Reader{path}.read(j);
 }

@@ -404,6 +404,7 @@ MshReader::DataHeader MshReader::data_header(const char*& p, const char* e) {
     const int64_t n_strings = cur.integer("the number of string tags");
     cur.next_line();
     for (int64_t k = 0; k < n_strings; ++k) {
+        if (cur.at_end()) cur.fail("the file ends inside the " + std::to_string(n_strings) + " string tags");
         std::string s = cur.rest_of_line();
         if (s.size() >= 2 && s.front() == '"' && s.back() == '"') s = s.substr(1, s.size() - 2);
         if (k == 0) h.name = s;
