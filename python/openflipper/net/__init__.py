@@ -18,6 +18,7 @@ from .keys import Keys, KeyFileError, fingerprint
 from .messages import MAX_HEADER_BYTES, MAX_MESSAGE_BYTES, Message, MessageError, register_kind
 from .network import Network, PeerInfo
 from .stable_ids import StableIds
+from .work import MapResult
 
 
 class SceneNetwork:
@@ -35,6 +36,15 @@ class SceneNetwork:
         self.active = Network(self._scene, role=role, bind=bind, connect=connect, keys=keys, **options)
         return self.active
 
+    def map(self, function, objects, **params):
+        """Runs a registered function on each object: on the peers that accept work when the
+        network runs (Network.map), here otherwise. One MapResult per object."""
+        if self.active is not None:
+            return self.active.map(function, objects, **params)
+        from .work import map_locally
+
+        return map_locally(self._scene, function, objects, **params)
+
     def __repr__(self) -> str:
         return f"<scene.network {self.active!r}>" if self.active else "<scene.network (not started)>"
 
@@ -47,5 +57,5 @@ def scene_network(scene) -> SceneNetwork:
 
 
 __all__ = ["BEACON_ADDRESS", "BEACON_PORT", "Discovery", "Filter", "Heard", "KeyFileError", "Keys", "MAX_HEADER_BYTES",
-           "MAX_MESSAGE_BYTES", "Message", "MessageError", "Network", "PeerInfo", "SceneNetwork", "StableIds",
+           "MAX_MESSAGE_BYTES", "MapResult", "Message", "MessageError", "Network", "PeerInfo", "SceneNetwork", "StableIds",
            "discover", "fingerprint", "register_kind", "scene_network"]

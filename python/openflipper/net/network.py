@@ -35,6 +35,7 @@ from .keys import Keys, as_keys
 from .messages import CONTROL_KINDS, MAX_MESSAGE_BYTES, ROLES, VALIDATORS, Message
 from .transport import Peer, Transport, log
 from .view_sync import SharedView
+from .work import WORK_KINDS, MapResult, WorkSync
 
 
 @dataclass(frozen=True)
@@ -66,7 +67,7 @@ class Network:
     def __init__(self, scene, *, role: str = "both", bind=None, connect: Iterable = (), keys=None,
                  name: str | None = None, max_message_bytes: int = MAX_MESSAGE_BYTES, heartbeat_s: float = 1.0,
                  timeout_s: float = 5.0, discovery: bool | str = False, beacon_port: int = BEACON_PORT,
-                 beacon_interval_s: float = 1.0, content=None, catch_up: bool = True):
+                 beacon_interval_s: float = 1.0, content=None, catch_up: bool = True, accept_work: bool = False):
         self.scene = scene
         self.role = role
         self.name = (name or f"{socket.gethostname()}-{os.getpid()}")[:64]
@@ -78,6 +79,8 @@ class Network:
         self.refused: dict[str, int] = {}  # peers' commands this instance's replay refused, by op
         self._inbox: queue.SimpleQueue = queue.SimpleQueue()
         self._clock = time.monotonic
+        self.work = WorkSync(self)
+        self.work.accept_work = bool(accept_work)
         connect = list(connect or ())
         binds = [bind] if isinstance(bind, (str, int)) else list(bind or ())
         if not binds and not connect and role in ("server", "both"):
@@ -112,6 +115,23 @@ class Network:
         if value not in ROLES:
             raise ValueError(f"role must be one of {', '.join(ROLES)}, got {value!r}")
         self._role = value  # the next heartbeat's hello tells the peers
+
+    @property
+    def accept_work(self) -> bool:
+        """Whether this instance runs peers' map work (told to the peers by the next heartbeat)."""
+        return self.work.accept_work
+
+    @accept_work.setter
+    def accept_work(self, value: bool) -> None:
+        self.work.accept_work = bool(value)
+
+    def map(self, function, objects, *, local: bool = True, window: int = 2, timeout: float | None = None,
+            **params) -> list[MapResult]:
+        """Runs a registered function ("plugin.function") on each object: on the connected instances
+        that accept work (at most `window` objects each at a time) and, with `local`, here too;
+        the results come back as commands (recorded here) and a peer that disappears has its
+        pending objects done here. Returns one MapResult per object, in order (see work.py)."""
+        return self.work.map(function, objects, local=local, window=window, timeout=timeout, **params)
 
     @property
     def addresses(self) -> list[str]:
@@ -252,6 +272,12 @@ class Network:
             return 0
         if msg.kind == "caught_up":
             return self.catch_up.finish(peer, msg.body)
+        if msg.kind == "work":
+            self.work.serve(peer, msg)
+            return 1
+        if msg.kind == "work_result":
+            self.work.result(peer, msg)
+            return 1
         kind, command = msg.kind, None
         if msg.kind == "command":
             command = self.commands.parse(peer, msg)   # also keeps a load's file, even when held
@@ -282,7 +308,9 @@ class Network:
 
     # -- lifetime --------------------------------------------------------------
     def _hello(self, port: int | None) -> dict:
-        accepts = [] if self._role == "server" else sorted(k for k in VALIDATORS if k not in CONTROL_KINDS)
+        accepts = [] if self._role == "server" else sorted(k for k in VALIDATORS
+                                                           if k not in CONTROL_KINDS and k not in WORK_KINDS)
+        accepts = sorted(accepts + ["work_result"] + (["work"] if self.work.accept_work else []))
         return {"name": self.name, "role": self._role, "accepts": accepts, "port": port}
 
     def _beacon(self) -> bytes:

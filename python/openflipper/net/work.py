@@ -1,0 +1,389 @@
+"""Work distribution: ``scene.network.map(function, objects, **params)``.
+
+    net = scene.network.start(role="both", bind=5899, keys=...)
+    results = scene.network.map("smoother.smooth", meshes, iterations=5)
+    [(r.object.name, r.instance, r.ok) for r in results]
+
+The caller sends each object to a connected instance that accepts work
+(``start(..., accept_work=True)`` or ``net.accept_work = True``; its hello
+lists the "work" kind) and works on the rest itself. What travels is data,
+never code or pickles:
+
+- "work" (caller -> worker): the header names the job, the task, the
+  registered function ("plugin.function") and the object's type; data frame 0
+  is the registered-function call as the recorder writes it (JSON: typed
+  arguments, the object as ``{"object": 1}``), frame 1 the object's arrays,
+  exactly encoded (JSON). The worker checks the function against its own
+  registry and the arguments against its parameter specs (the replayer's
+  checks, as for a peer's command) and runs it on a copy of the object in a
+  scene of its own, which no peer sees.
+- "work_result" (worker -> caller): ok or the refusal's reason; data frame 0
+  is the result as recorder commands (``set_array`` of each array the call
+  changed). The caller replays them on its object with the replayer's checks,
+  so they are recorded in its log (which replays them) and reach its
+  synchronized peers like any local edit.
+
+A worker that disappears (bye, or silent past the heartbeat timeout, e.g.
+killed) gets no more tasks and its pending objects are done locally, as are
+those a worker refuses for a reason of its own (it does not accept work, a
+function it does not have). An error of the function itself is the object's
+result, not retried.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import threading
+import time
+import uuid
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _core
+from ..plugin_manager import plugins as _plugins
+from .messages import MessageError, _fields, _integer, _number, _text, register_kind
+from .transport import Peer, log
+
+_JOB = __import__("re").compile(r"^[0-9a-f]{32}$")
+WORK_KINDS = ("work", "work_result")
+
+
+def _check_job(body: dict) -> None:
+    if not isinstance(body.get("job"), str) or not _JOB.match(body["job"]):
+        raise MessageError("field 'job' must be 32 hex digits")
+    _integer(body, "task", 0, 2**31 - 1)
+
+
+def check_work(body: dict) -> None:
+    _fields(body, {"job", "task", "function", "type"})
+    _check_job(body)
+    fn = _text(body, "function", 129)
+    if fn.count(".") != 1 or not all(fn.split(".")):
+        raise MessageError("field 'function' must be 'plugin.function'")
+    _text(body, "type", 64)
+
+
+def check_work_result(body: dict) -> None:
+    _fields(body, {"job", "task", "ok"}, {"error", "seconds", "local_retry"})
+    _check_job(body)
+    if not isinstance(body["ok"], bool):
+        raise MessageError("field 'ok' must be true or false")
+    if "error" in body:
+        _text(body, "error", 1000)
+    if "seconds" in body:
+        _number(body, "seconds", 0.0)
+    if "local_retry" in body and not isinstance(body["local_retry"], bool):
+        raise MessageError("field 'local_retry' must be true or false")
+
+
+register_kind("work", check_work)
+register_kind("work_result", check_work_result)
+
+
+@dataclass
+class MapResult:
+    """One object's outcome of ``scene.network.map``."""
+
+    object: object          # the caller's object
+    instance: str           # the name of the instance that did it ("local" for this one)
+    ok: bool
+    error: str = ""
+    seconds: float = 0.0    # the work's time where it ran
+
+
+# -- encoding objects ----------------------------------------------------------
+
+def _encode_value(v):
+    if isinstance(v, np.ndarray):
+        return {"__array__": _core.encode_array_json(v)}
+    if isinstance(v, dict):
+        return {k: _encode_value(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_encode_value(x) for x in v]
+    return v
+
+
+def _decode_value(v):
+    if isinstance(v, dict):
+        if set(v) == {"__array__"}:
+            return _core.decode_array_json(v["__array__"])
+        return {k: _decode_value(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_decode_value(x) for x in v]
+    return v
+
+
+def encode_object(obj) -> bytes:
+    e = _core._type_encode(obj)
+    return json.dumps({"arrays": {k: _core.encode_array_json(np.asarray(a)) for k, a in e["arrays"].items()},
+                       "attributes": _encode_value(e["attributes"])}, allow_nan=False).encode("utf-8")
+
+
+def decode_object(type_name: str, data: bytes):
+    d = json.loads(bytes(data).decode("utf-8"))
+    if not isinstance(d, dict) or set(d) != {"arrays", "attributes"} or not isinstance(d["arrays"], dict):
+        raise ValueError("an object is {arrays, attributes}")
+    arrays = {str(k): _core.decode_array_json(a) for k, a in d["arrays"].items()}
+    return _core.decode_object(type_name, arrays, _decode_value(d["attributes"])), arrays
+
+
+def _spec(function: str) -> dict | None:
+    plugin, _, name = function.partition(".")
+    for f in _core.functions():
+        if f["plugin"] == plugin and f["name"] == name:
+            return f
+    return None
+
+
+def function_name(function) -> str:
+    """'plugin.function' from that text, a (plugin, function) pair or ``scene.plugins.p.f``."""
+    if isinstance(function, str):
+        return function
+    if isinstance(function, tuple) and len(function) == 2:
+        return f"{function[0]}.{function[1]}"
+    plugin = getattr(function, "_plugin", None) or getattr(function, "plugin", None)
+    name = getattr(function, "_function", None) or getattr(function, "__name__", None)
+    if isinstance(plugin, str) and isinstance(name, str):
+        return f"{plugin}.{name}"
+    raise TypeError(f"map takes a registered function as 'plugin.function', got {function!r}")
+
+
+def call_text(function: str, params: dict) -> tuple[str, str]:
+    """The call command's JSON for `function` on object 1 with `params`, and the object parameter's name.
+
+    Raises ValueError for a function this instance does not have or parameters it has not."""
+    _plugins.ensure_loaded()
+    spec = _spec(function)
+    if spec is None:
+        raise ValueError(f"no registered function {function!r}")
+    objects = [p["name"] for p in spec["params"] if p["type"] == "object"]
+    if len(objects) != 1:
+        raise ValueError(f"{function} takes {len(objects)} objects; map runs functions of one object")
+    known = {p["name"] for p in spec["params"]}
+    unknown = set(params) - known
+    if unknown or objects[0] in params:
+        raise ValueError(f"{function} has no parameter(s) {', '.join(sorted(unknown or {objects[0]}))} to give "
+                         f"(parameters: {', '.join(p['name'] for p in spec['params'])})")
+    plugin, _, name = function.partition(".")
+    try:
+        args = json.loads(json.dumps(params, allow_nan=False))
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"map's parameters travel as JSON (numbers, text, lists): {exc}") from None
+    args[objects[0]] = {"object": 1}
+    return json.dumps({"op": "call", "params": {"plugin": plugin, "function": name}, "args": args,
+                       "created": [], "seq": 1}), objects[0]
+
+
+def run_work(function: str, type_name: str, call: bytes, data: bytes) -> list[str]:
+    """The worker's side: runs the call on a copy of the object in a scene of its own; returns
+    the result as recorder commands' JSON texts (object 1). Raises ValueError for what it refuses."""
+    from ..scene import Scene
+
+    _plugins.ensure_loaded()
+    if _spec(function) is None:
+        raise ValueError(f"no registered function {function!r} here")
+    command = _core.Command.from_json(bytes(call).decode("utf-8"))
+    if command.op != "call" or command.label != function:
+        raise ValueError(f"the work's command is {command.op} {command.label}, not a call of {function}")
+    obj, before = decode_object(type_name, data)
+    scratch = Scene()
+    local = scratch.add(obj)
+    replayer = _core._Replayer(scratch)
+    replayer.bind(1, local.id)
+    replayer.run(command)  # checks the arguments against the function's specs
+    after = {k: np.asarray(a) for k, a in _core._type_encode(local)["arrays"].items()}
+    # The result as commands: set_array of each changed array on a fresh copy of the original.
+    writer = Scene()
+    copy = writer.add(decode_object(type_name, data)[0])
+    first = len(writer.commands())
+    for name, a in after.items():
+        b = before.get(name)
+        if b is None or b.shape != a.shape or b.dtype != a.dtype or not np.array_equal(a, b, equal_nan=True):
+            copy.set_array(name, a)
+    texts = []
+    for c in writer.commands()[first:]:
+        j = json.loads(c.to_json_text())
+        j["params"]["object"] = {"object": 1}
+        texts.append(json.dumps(j))
+    return texts
+
+
+class WorkSync:
+    """The work kinds of one Network: serving work (accept_work) and map's bookkeeping."""
+
+    def __init__(self, net):
+        self.net = net
+        self.accept_work = False
+        self.served = 0             # tasks this instance did for peers
+        self._jobs: dict[str, dict] = {}
+
+    # -- worker ---------------------------------------------------------------
+    def serve(self, peer: Peer, msg) -> None:
+        body = msg.body
+        reply = {"job": body["job"], "task": body["task"]}
+        t0 = time.perf_counter()
+        try:
+            if not self.accept_work:
+                raise _Decline("this instance does not accept work")
+            if not self.net._filter_of(peer).takes("work"):
+                raise _Decline("this instance's filter does not take work from you")
+            if len(msg.blobs) != 2:
+                raise ValueError(f"a work message carries 2 data frames, this one {len(msg.blobs)}")
+            try:
+                _plugins.ensure_loaded()
+            except Exception:
+                pass
+            if _spec(body["function"]) is None:
+                raise _Decline(f"no registered function {body['function']!r} here")
+            texts = run_work(body["function"], body["type"], msg.blobs[0], msg.blobs[1])
+        except _Decline as exc:
+            log(logging.INFO, f"work from {peer.name} declined: {exc}")
+            self.net.transport.send([peer.link], "work_result", {**reply, "ok": False, "error": str(exc)[:1000],
+                                                                 "local_retry": True})
+            return
+        except Exception as exc:
+            log(logging.WARNING, f"work from {peer.name} ({body['function']}) failed: {type(exc).__name__}: {exc}")
+            self.net.transport.send([peer.link], "work_result", {**reply, "ok": False,
+                                                                 "error": f"{type(exc).__name__}: {exc}"[:1000],
+                                                                 "seconds": time.perf_counter() - t0})
+            return
+        self.served += 1
+        self.net.transport.send([peer.link], "work_result",
+                                {**reply, "ok": True, "seconds": time.perf_counter() - t0},
+                                [json.dumps(texts).encode("utf-8")])
+
+    # -- caller ---------------------------------------------------------------
+    def result(self, peer: Peer, msg) -> None:
+        job = self._jobs.get(msg.body["job"])
+        if job is None:
+            return  # a job that is over (its task was done locally meanwhile)
+        job["results"].append((peer, msg))
+
+    def workers(self) -> dict[str, Peer]:
+        out: dict[str, Peer] = {}
+        for p in sorted(self.net.transport.peers(), key=lambda p: p.direction != "out"):
+            if p.ready and "work" in p.accepts and p.instance not in out and self.net._filter_of(p).sends("work"):
+                out[p.instance] = p
+        return out
+
+    def map(self, function, objects, *, local: bool = True, window: int = 2, timeout: float | None = None,
+            **params) -> list[MapResult]:
+        net = self.net
+        fn = function_name(function)
+        objects = list(objects)
+        call, _ = call_text(fn, params)
+        call_b = call.encode("utf-8")
+        job_id = uuid.uuid4().hex
+        results: list[MapResult | None] = [None] * len(objects)
+        queue = deque(range(len(objects)))
+        pending: dict[int, tuple[str, str, float]] = {}      # task -> (worker instance, name, sent at)
+        given: dict[str, int] = {}                            # worker instance -> tasks outstanding
+        excluded: set[str] = set()
+        replayer = _core._Replayer(net.scene)
+        job = self._jobs[job_id] = {"results": []}
+        deadline = None if timeout is None else time.monotonic() + timeout
+        encoded: dict[int, bytes] = {}
+        try:
+            while queue or pending:
+                workers = {i: p for i, p in self.workers().items() if i not in excluded}
+                # Peers that went away: their tasks go back to the queue (done locally if nobody else takes them).
+                for task, (inst, name, _) in list(pending.items()):
+                    if inst not in workers:
+                        log(logging.INFO, f"map: {name} is gone; object {task} goes back to the queue")
+                        del pending[task]
+                        given.pop(inst, None)
+                        excluded.add(inst)
+                        queue.appendleft(task)
+                # Hand out tasks.
+                for inst, p in workers.items():
+                    while queue and given.get(inst, 0) < window:
+                        task = queue.popleft()
+                        if task not in encoded:
+                            encoded[task] = encode_object(objects[task])
+                        body = {"job": job_id, "task": task, "function": fn, "type": objects[task].type_name}
+                        net.transport.send([p.link], "work", body, [call_b, encoded[task]])
+                        pending[task] = (inst, p.name, time.monotonic())
+                        given[inst] = given.get(inst, 0) + 1
+                # Results that arrived.
+                net.process_events(timeout=0.0 if (local and queue) else 0.005)
+                while job["results"]:
+                    peer, msg = job["results"].pop(0)
+                    task = msg.body["task"]
+                    entry = pending.get(task)
+                    if entry is None or entry[0] != peer.instance:
+                        continue
+                    del pending[task]
+                    given[peer.instance] -= 1
+                    if not msg.body["ok"] and msg.body.get("local_retry"):
+                        excluded.add(peer.instance)
+                        queue.appendleft(task)
+                        continue
+                    results[task] = self._apply_result(replayer, peer, objects[task], msg)
+                # Local work while workers are busy (or when there are none).
+                if queue and (local or not workers):
+                    if not workers or local:
+                        task = queue.pop()
+                        results[task] = self._local(fn, objects[task], params)
+                if deadline is not None and time.monotonic() > deadline:
+                    for task in list(pending):
+                        queue.append(task)
+                        del pending[task]
+                    while queue:
+                        task = queue.pop()
+                        results[task] = self._local(fn, objects[task], params)
+        finally:
+            self._jobs.pop(job_id, None)
+        return results  # type: ignore[return-value]
+
+    def _apply_result(self, replayer, peer: Peer, obj, msg) -> MapResult:
+        seconds = float(msg.body.get("seconds", 0.0))
+        if not msg.body["ok"]:
+            return MapResult(obj, peer.name, False, msg.body.get("error", ""), seconds)
+        try:
+            if len(msg.blobs) != 1:
+                raise ValueError(f"a work result carries 1 data frame, this one {len(msg.blobs)}")
+            texts = json.loads(bytes(msg.blobs[0]).decode("utf-8"))
+            if not isinstance(texts, list) or not all(isinstance(t, str) for t in texts):
+                raise ValueError("a work result is a list of commands")
+            commands = [_core.Command.from_json(t) for t in texts]
+            for c in commands:
+                if c.op != "set_array":
+                    raise ValueError(f"a work result is set_array commands, not {c.op}")
+            replayer.bind(1, obj.id)
+            for c in commands:
+                replayer.run(c)   # recorded here: the log replays it, the peers get it
+        except Exception as exc:
+            log(logging.WARNING, f"work result from {peer.name} refused: {type(exc).__name__}: {exc}")
+            return MapResult(obj, peer.name, False, f"result refused: {exc}", seconds)
+        return MapResult(obj, peer.name, True, "", seconds)
+
+    def _local(self, fn: str, obj, params: dict) -> MapResult:
+        plugin, _, name = fn.partition(".")
+        t0 = time.perf_counter()
+        try:
+            getattr(getattr(self.net.scene.plugins, plugin), name)(obj, **params)
+        except Exception as exc:
+            return MapResult(obj, "local", False, f"{type(exc).__name__}: {exc}", time.perf_counter() - t0)
+        return MapResult(obj, "local", True, "", time.perf_counter() - t0)
+
+
+class _Decline(Exception):
+    """A worker's refusal that the caller answers by doing the object itself."""
+
+
+def map_locally(scene, function, objects, **params) -> list[MapResult]:
+    """map without a network: every object here."""
+    fn = function_name(function)
+    call_text(fn, params)  # the same checks
+    plugin, _, name = fn.partition(".")
+    out = []
+    for obj in objects:
+        t0 = time.perf_counter()
+        try:
+            getattr(getattr(scene.plugins, plugin), name)(obj, **params)
+            out.append(MapResult(obj, "local", True, "", time.perf_counter() - t0))
+        except Exception as exc:
+            out.append(MapResult(obj, "local", False, f"{type(exc).__name__}: {exc}", time.perf_counter() - t0))
+    return out
