@@ -217,6 +217,7 @@ class WorkSync:
         self.net = net
         self.accept_work = False
         self.served = 0             # tasks this instance did for peers
+        self.reassigned = 0         # tasks of map taken back from a worker that disappeared or declined
         self._jobs: dict[str, dict] = {}
 
     # -- worker ---------------------------------------------------------------
@@ -295,6 +296,7 @@ class WorkSync:
                         del pending[task]
                         given.pop(inst, None)
                         excluded.add(inst)
+                        self.reassigned += 1
                         queue.appendleft(task)
                 # Hand out tasks.
                 for inst, p in workers.items():
@@ -318,6 +320,8 @@ class WorkSync:
                     given[peer.instance] -= 1
                     if not msg.body["ok"] and msg.body.get("local_retry"):
                         excluded.add(peer.instance)
+                        self.reassigned += 1
+                        log(logging.INFO, f"map: {peer.name} declined object {task}: {msg.body.get('error', '')}")
                         queue.appendleft(task)
                         continue
                     results[task] = self._apply_result(replayer, peer, objects[task], msg)
