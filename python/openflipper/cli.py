@@ -3,6 +3,7 @@
     openflipper info FILE...          counts and topology of each file
     openflipper convert IN OUT        load IN, save OUT (format from the extension)
     openflipper run SCRIPT [ARGS...]  batch mode: run a script on the default scene
+                                      (--serve [ADDRESS], --connect ADDRESS: on the network)
     openflipper plugins               every plug-in, its interfaces and load status
     openflipper devices               input device kinds, devices found, monitor / record one
     openflipper batch SCRIPT FILES... -o OUTDIR   a script per file (process pool or Dask)
@@ -64,9 +65,30 @@ def _cmd_convert(args: argparse.Namespace) -> int:
 def _cmd_run(args: argparse.Namespace) -> int:
     import openflipper as of
 
+    from .cli_net import network_kwargs, parse_network_arguments
+
+    # Network options after SCRIPT (up to a "--") are openflipper's too: `run S.py --connect tcp://...`.
+    late, script_args = parse_network_arguments(args.args)
+    defaults = vars(parse_network_arguments([])[0])
+    for name, value in vars(late).items():
+        if value != defaults[name]:
+            setattr(args, name, [*(args.connect or ()), *value] if name == "connect" else value)
     of.plugins.configure(only=_names(args.plugins), disabled=_names(args.disable) or set(), batch_mode=True)
     scene = of.default_scene()
-    sys.argv = [args.script, *args.args]  # as `python SCRIPT ARGS` would set it
+    net = None
+    kw = network_kwargs(args)
+    if kw is not None:
+        from .cli_net import start_network
+
+        try:
+            net = start_network(scene, kw)
+            if kw["connect"]:
+                net.wait_for_peers(len(kw["connect"]), timeout=args.wait_peers)
+        except (OSError, ValueError, TimeoutError, RuntimeError) as exc:
+            if net is not None:
+                net.stop()
+            return _fail(f"network: {exc}")
+    sys.argv = [args.script, *script_args]  # as `python SCRIPT ARGS` would set it
     try:
         scene.run_script(args.script, sys.argv)
     except FileNotFoundError as exc:
@@ -78,6 +100,10 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
         traceback.print_exc()
         return EXIT_ERROR
+    finally:
+        if net is not None and net.running:
+            net.run(max(0.0, args.linger))   # what the script recorded leaves, late answers are applied
+            net.stop()
     return EXIT_OK
 
 
@@ -128,6 +154,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plugins", metavar="NAMES",
                    help="load only these plug-ins (comma-separated; 'none' for none; the data types always load)")
     p.add_argument("--disable", metavar="NAMES", help="do not load these plug-ins (comma-separated)")
+    from .cli_net import add_network_arguments
+
+    add_network_arguments(p)
     p.add_argument("script")
     p.add_argument("args", nargs=argparse.REMAINDER)
     p.set_defaults(func=_cmd_run)

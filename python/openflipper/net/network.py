@@ -21,6 +21,7 @@ import logging
 import os
 import queue
 import socket
+import threading
 import time
 import uuid
 from dataclasses import dataclass
@@ -253,6 +254,43 @@ class Network:
             timeout = 0
             applied += self._apply(peer, msg)
 
+    def pump(self, rate: float = 60.0) -> None:
+        """Has the scene's event loop process this network's events: a thread posts a
+        "NetworkPump" event to the scene at most `rate` times a second, and its handler calls
+        process_events on the thread that delivers the scene's events (in the desktop app the
+        GUI thread, which drains posted events as they come; elsewhere scene.process_events()).
+        Stopped by stop()."""
+        if getattr(self, "_pump", None) is not None:
+            return
+        pending = threading.Event()
+        done = threading.Event()
+
+        def on_pump(_event) -> None:
+            pending.clear()
+            if self.transport is not None:
+                self.process_events()
+
+        def post() -> None:
+            while not done.wait(1.0 / rate):
+                if not pending.is_set() and (not self._inbox.empty() or self.shared_views
+                                             or self.commands.waiting):
+                    pending.set()
+                    self.scene.post("NetworkPump", {})
+
+        subscription = self.scene.subscribe("NetworkPump", on_pump)
+        thread = threading.Thread(target=post, name=f"openflipper-net-pump-{self.name}", daemon=True)
+        self._pump = (done, thread, subscription)
+        thread.start()
+
+    def _stop_pump(self) -> None:
+        pump = getattr(self, "_pump", None)
+        if pump is not None:
+            done, thread, subscription = pump
+            done.set()
+            thread.join(timeout=5)
+            self.scene.unsubscribe(subscription)
+            self._pump = None
+
     def run(self, seconds: float, rate: float = 60.0) -> None:
         """Processes events for `seconds` (a script's event loop)."""
         end = time.monotonic() + seconds
@@ -332,6 +370,7 @@ class Network:
         """Says bye to the peers, closes every socket; idempotent."""
         if self.transport is None:
             return
+        self._stop_pump()
         if self.discovery is not None:
             self.discovery.stop()
         self.commands.close()
