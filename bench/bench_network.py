@@ -14,9 +14,20 @@ view      view-sync updates per second between two instances in one process
           both call process_events; at max_rate=1000 the rate shows the
           link's capacity, at 60 the coalescing to the frame rate.
 
+rtt       command round trip between two instances in one process: a sets
+          its mesh's name, b applies it and answers by naming its own mesh the
+          same, a applies that; p50 / p99 / max over 1000 round trips.
+map       scene.network.map("smoother.smooth") over 8 grids (2000 iterations,
+          ~0.4 s each): here alone, and with one worker instance (a
+          subprocess, `openflipper run --accept-work`) plus here, once with
+          the worker taking work only and once synchronized (it also replays
+          every command: the adds, the local calls, the results); objects/s
+          and the ratio. Only a machine with a free core for the worker can
+          show a gain.
+
 Other helpers' builds share the 2 cores: note `uptime` with the figures.
 
-    PYTHONPATH=<build>/pydev python bench/bench_network.py [--tasks batch,view] [--files 40] [--iterations 10]
+    PYTHONPATH=<build>/pydev python bench/bench_network.py [--tasks batch,view,rtt,map] [--files 40] [--iterations 10]
 """
 from __future__ import annotations
 
@@ -115,9 +126,123 @@ def bench_view(seconds: float) -> None:
         shutil.rmtree(keydir, ignore_errors=True)
 
 
+def _keys(keydir: Path):
+    from openflipper.net import Keys
+
+    return Keys.create(keydir, "bench")
+
+
+def _grid(n: int):
+    import numpy as np
+
+    import openflipper as of
+
+    x, y = np.meshgrid(np.linspace(0, 1, n), np.linspace(0, 1, n))
+    pts = np.c_[x.ravel(), y.ravel(), 0.1 * np.sin(3 * x.ravel()) * np.cos(2 * y.ravel())]
+    i = np.arange(n * n).reshape(n, n)
+    a, b, c, d = i[:-1, :-1].ravel(), i[:-1, 1:].ravel(), i[1:, :-1].ravel(), i[1:, 1:].ravel()
+    return of.TriangleMesh.from_arrays(pts, np.r_[np.c_[a, b, d], np.c_[a, d, c]])
+
+
+def bench_rtt(count: int) -> None:
+    import numpy as np
+
+    import openflipper as of
+
+    keydir = Path(tempfile.mkdtemp(prefix="of_bench_keys_"))
+    try:
+        keys = _keys(keydir)
+        a = of.Scene().network.start(role="both", bind="127.0.0.1:0", keys=keys, name="a")
+        b = of.Scene().network.start(role="both", connect=[a.address], keys=keys, name="b")
+        b.wait_for_peers(1)
+        a.wait_for_peers(1)
+        mine, theirs = a.scene.add(_grid(4)), b.scene.add(_grid(4))
+        while len(a.scene.objects) < 2 or len(b.scene.objects) < 2:
+            a.process_events(timeout=0.001)
+            b.process_events(timeout=0.001)
+        copy_of_mine = b.scene.network.ids.object(a.scene.network.ids.of(mine))      # paired by stable id
+        copy_of_theirs = a.scene.network.ids.object(b.scene.network.ids.of(theirs))
+        times = []
+        for i in range(count):
+            text = f"n{i}"
+            t0 = time.perf_counter()
+            mine.name = text
+            while copy_of_mine.name != text:
+                b.process_events(timeout=0.0002)
+            theirs.name = text
+            while copy_of_theirs.name != text:
+                a.process_events(timeout=0.0002)
+            times.append(time.perf_counter() - t0)
+        ms = np.array(times) * 1e3
+        print(f"command round trip over {count} (set name there and back, CURVE, loopback): p50 {np.percentile(ms, 50):.2f} ms, "
+              f"p99 {np.percentile(ms, 99):.2f} ms, max {ms.max():.2f} ms; load {os.getloadavg()[0]:.1f}")
+        b.stop()
+        a.stop()
+    finally:
+        shutil.rmtree(keydir, ignore_errors=True)
+
+
+WORKER = """
+import time
+import openflipper as of
+net = of.default_scene().network.active
+end = time.monotonic() + 120
+while time.monotonic() < end and (net.peers or time.monotonic() < end - 110):
+    net.process_events(timeout=0.01)
+"""
+
+
+def bench_map(objects: int, n: int, iterations: int) -> None:
+    import subprocess
+    import sys
+
+    import openflipper as of
+
+    keydir = Path(tempfile.mkdtemp(prefix="of_bench_keys_"))
+    try:
+        keys = _keys(keydir)
+        alone = of.Scene()
+        meshes = [alone.add(_grid(n)) for _ in range(objects)]
+        t = time.perf_counter()
+        alone.network.map("smoother.smooth", meshes, iterations=iterations)
+        t_alone = time.perf_counter() - t
+        a = of.Scene().network.start(role="both", bind="127.0.0.1:0", keys=keys, name="caller")
+        script = keydir / "worker.py"
+        script.write_text(WORKER)
+        proc = subprocess.Popen([sys.executable, "-m", "openflipper", "run", "--connect", a.address, "--keys",
+                                 str(keydir), "--net-name", "worker", "--accept-work", str(script)],
+                                stderr=subprocess.DEVNULL)
+        try:
+            deadline = time.monotonic() + 30
+            while not any("work" in p.accepts for p in a.transport.peers()):
+                assert time.monotonic() < deadline, "the worker did not come"
+                a.process_events(timeout=0.01)
+            print(f"map: {objects} grids of {n * n} vertices, smooth x{iterations}; here alone {objects / t_alone:.2f} obj/s; "
+                  f"load {os.getloadavg()[0]:.1f}")
+            for label, send in (("worker takes work only (caller's filter send='work')", "work"),
+                                ("worker synchronized (takes every command too)", "*")):
+                a.filter("*", send=send)
+                meshes = [a.scene.add(_grid(n)) for _ in range(objects)]
+                t = time.perf_counter()
+                results = a.map("smoother.smooth", meshes, iterations=iterations)
+                t_two = time.perf_counter() - t
+                by = {r.instance: 0 for r in results}
+                for r in results:
+                    by[r.instance] += 1
+                print(f"  with one worker, {label}: {objects / t_two:.2f} obj/s ({t_alone / t_two:.2f}x; done by {by})")
+        finally:
+            a.stop()
+            proc.wait(30)
+    finally:
+        shutil.rmtree(keydir, ignore_errors=True)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tasks", default="batch,view")
+    ap.add_argument("--tasks", default="batch,view,rtt,map")
+    ap.add_argument("--commands", type=int, default=1000, help="round trips for rtt (default 1000)")
+    ap.add_argument("--map-objects", type=int, default=8)
+    ap.add_argument("--map-iterations", type=int, default=2000, help="smoothing iterations per object (work per object)")
     ap.add_argument("--files", type=int, default=40)
     ap.add_argument("--iterations", type=int, default=10)
     ap.add_argument("--seconds", type=float, default=3.0)
@@ -127,6 +252,10 @@ def main() -> None:
         bench_batch(args.files, args.iterations)
     if "view" in tasks:
         bench_view(args.seconds)
+    if "rtt" in tasks:
+        bench_rtt(args.commands)
+    if "map" in tasks:
+        bench_map(args.map_objects, 100, args.map_iterations)
 
 
 if __name__ == "__main__":

@@ -197,21 +197,27 @@ def test_what_a_worker_is_sent_is_checked_like_a_command(nets, keys):
 
     def send(task, function, call, blobs=None):
         a.transport.send(link, "work", {"job": job, "task": task, "function": function, "type": "TriangleMesh"},
-                         blobs if blobs is not None else [call.encode(), data])
+                         blobs if blobs is not None else [call.encode(), *data])
 
     send(0, "nosuch.thing", good)                           # not registered there: declined
     send(1, "smoother.smooth", json.dumps(bad_param))       # a parameter of the wrong type
     send(2, "smoother.smooth", json.dumps(code))            # "code" is just a wrong value, never run
     send(3, "smoother.smooth", json.dumps(other))           # not a call of the function named
     send(4, "smoother.smooth", good, [good.encode()])       # no object
-    send(5, "smoother.smooth", good)                        # and a good one is still served
-    pump([a, b], lambda: len(got) == 6)
+    send(5, "smoother.smooth", good, [good.encode(), data[0], *data[1:-1], data[-1][:-8]])   # an array cut short
+    send(6, "smoother.smooth", good, [good.encode(), json.dumps({"arrays": [{"name": "points", "dtype": "object",
+                                                                              "shape": [1]}], "attributes": {}}).encode(),
+                                      b"x" * 8])                             # not a plain numeric array
+    send(7, "smoother.smooth", good)                        # and a good one is still served
+    pump([a, b], lambda: len(got) == 8)
     by_task = {m.body["task"]: m.body for _, m in got}
     assert by_task[0]["ok"] is False and by_task[0].get("local_retry") and "nosuch.thing" in by_task[0]["error"]
-    for t in (1, 2, 3, 4):
+    for t in (1, 2, 3, 4, 5, 6):
         assert by_task[t]["ok"] is False and not by_task[t].get("local_retry"), by_task[t]
     assert "set" in by_task[3]["error"] and "2 data frames" in by_task[4]["error"]
-    assert by_task[5]["ok"] is True and b.work.served == 1
+    assert "bytes for shape" in by_task[5]["error"] and "dtype" in by_task[6]["error"]
+    assert by_task[7]["ok"] is True and b.work.served == 1
+    assert {a["name"] for a in by_task[7]["arrays"]} >= {"points"}          # the changed arrays came back
     assert len(b.scene.objects) == 1                        # the work ran in a scene of its own
 
 

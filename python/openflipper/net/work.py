@@ -12,15 +12,17 @@ never code or pickles:
 - "work" (caller -> worker): the header names the job, the task, the
   registered function ("plugin.function") and the object's type; data frame 0
   is the registered-function call as the recorder writes it (JSON: typed
-  arguments, the object as ``{"object": 1}``), frame 1 the object's arrays,
-  exactly encoded (JSON). The worker checks the function against its own
+  arguments, the object as ``{"object": 1}``), frame 1 the object's array
+  list and attributes (JSON: name, dtype, shape of each), the frames after it
+  each array's raw bytes (checked: a plain numeric dtype, the size the shape
+  says). The worker checks the function against its own
   registry and the arguments against its parameter specs (the replayer's
   checks, as for a peer's command) and runs it on a copy of the object in a
   scene of its own, which no peer sees.
-- "work_result" (worker -> caller): ok or the refusal's reason; data frame 0
-  is the result as recorder commands (``set_array`` of each array the call
-  changed). The caller replays them on its object with the replayer's checks,
-  so they are recorded in its log (which replays them) and reach its
+- "work_result" (worker -> caller): ok or the refusal's reason, and the arrays
+  the call changed (name, dtype, shape in the header, raw bytes in the data
+  frames, checked the same way). The caller sets them on its object with
+  ``set_array``: recorded commands, so its log replays them and they reach its
   synchronized peers like any local edit.
 
 A worker that disappears (bye, or silent past the heartbeat timeout, e.g.
@@ -65,8 +67,30 @@ def check_work(body: dict) -> None:
     _text(body, "type", 64)
 
 
+DTYPES = ("bool", "int8", "int16", "int32", "int64", "uint8", "uint16", "uint32", "uint64", "float32", "float64")
+MAX_ARRAYS = 14   # MAX_BLOBS less the call and the array list
+
+
+def check_arrays(arrays) -> None:
+    if not isinstance(arrays, list) or len(arrays) > MAX_ARRAYS:
+        raise MessageError(f"field 'arrays' must be a list of at most {MAX_ARRAYS} arrays")
+    for a in arrays:
+        if not isinstance(a, dict):
+            raise MessageError("an array is {name, dtype, shape}")
+        _fields(a, {"name", "dtype", "shape"})
+        _text(a, "name", 64)
+        if a["dtype"] not in DTYPES:
+            raise MessageError(f"dtype {str(a['dtype'])[:20]!r} is not one of {', '.join(DTYPES)}")
+        shape = a["shape"]
+        if not isinstance(shape, list) or len(shape) > 4 or not all(
+                isinstance(n, int) and not isinstance(n, bool) and 0 <= n < 2**40 for n in shape):
+            raise MessageError("an array's shape is a list of at most 4 sizes")
+
+
 def check_work_result(body: dict) -> None:
-    _fields(body, {"job", "task", "ok"}, {"error", "seconds", "local_retry"})
+    _fields(body, {"job", "task", "ok"}, {"error", "seconds", "local_retry", "arrays"})
+    if "arrays" in body:
+        check_arrays(body["arrays"])
     _check_job(body)
     if not isinstance(body["ok"], bool):
         raise MessageError("field 'ok' must be true or false")
@@ -115,17 +139,52 @@ def _decode_value(v):
     return v
 
 
-def encode_object(obj) -> bytes:
+def raw_arrays(arrays: dict) -> tuple[list[dict], list[bytes]]:
+    """({name, dtype, shape} per array, their little-endian bytes)."""
+    meta, blobs = [], []
+    for name, a in arrays.items():
+        a = np.ascontiguousarray(a)
+        if a.dtype.name not in DTYPES:
+            raise ValueError(f"array {name} of dtype {a.dtype} does not travel raw")
+        a = a.astype(a.dtype.newbyteorder("<"), copy=False)
+        meta.append({"name": str(name), "dtype": a.dtype.name, "shape": list(a.shape)})
+        blobs.append(a.tobytes())
+    if len(meta) > MAX_ARRAYS:
+        raise ValueError(f"an object of {len(meta)} arrays (at most {MAX_ARRAYS} travel)")
+    return meta, blobs
+
+
+def from_raw(meta: list[dict], blobs: list[bytes]) -> dict[str, np.ndarray]:
+    """The arrays of raw_arrays, checked (the header was checked by check_arrays)."""
+    check_arrays(meta)
+    if len(meta) != len(blobs):
+        raise ValueError(f"{len(meta)} arrays named, {len(blobs)} sent")
+    out = {}
+    for m, b in zip(meta, blobs):
+        dtype = np.dtype(m["dtype"]).newbyteorder("<")
+        count = int(np.prod(m["shape"], dtype=np.int64)) if m["shape"] else 1
+        if count * dtype.itemsize != len(b):
+            raise ValueError(f"array {m['name']}: {len(b)} bytes for shape {m['shape']} of {m['dtype']}")
+        out[m["name"]] = np.frombuffer(b, dtype=dtype).reshape(m["shape"]).astype(dtype.newbyteorder("="))
+    return out
+
+
+def encode_object(obj) -> list[bytes]:
+    """The work message's frames for an object: its array list and attributes (JSON), then each array's bytes."""
     e = _core._type_encode(obj)
-    return json.dumps({"arrays": {k: _core.encode_array_json(np.asarray(a)) for k, a in e["arrays"].items()},
-                       "attributes": _encode_value(e["attributes"])}, allow_nan=False).encode("utf-8")
+    meta, blobs = raw_arrays(e["arrays"])
+    head = json.dumps({"arrays": meta, "attributes": _encode_value(e["attributes"])}, allow_nan=False)
+    return [head.encode("utf-8"), *blobs]
 
 
-def decode_object(type_name: str, data: bytes):
-    d = json.loads(bytes(data).decode("utf-8"))
-    if not isinstance(d, dict) or set(d) != {"arrays", "attributes"} or not isinstance(d["arrays"], dict):
+def decode_object(type_name: str, frames: list[bytes]):
+    d = json.loads(bytes(frames[0]).decode("utf-8"))
+    if not isinstance(d, dict) or set(d) != {"arrays", "attributes"}:
         raise ValueError("an object is {arrays, attributes}")
-    arrays = {str(k): _core.decode_array_json(a) for k, a in d["arrays"].items()}
+    try:
+        arrays = from_raw(d["arrays"], [bytes(f) for f in frames[1:]])
+    except MessageError as exc:
+        raise ValueError(str(exc)) from None
     return _core.decode_object(type_name, arrays, _decode_value(d["attributes"])), arrays
 
 
@@ -176,9 +235,9 @@ def call_text(function: str, params: dict) -> tuple[str, str]:
                        "created": [], "seq": 1}), objects[0]
 
 
-def run_work(function: str, type_name: str, call: bytes, data: bytes) -> list[str]:
+def run_work(function: str, type_name: str, call: bytes, frames: list[bytes]) -> dict[str, np.ndarray]:
     """The worker's side: runs the call on a copy of the object in a scene of its own; returns
-    the result as recorder commands' JSON texts (object 1). Raises ValueError for what it refuses."""
+    the arrays it changed. Raises ValueError for what it refuses."""
     from ..scene import Scene
 
     _plugins.ensure_loaded()
@@ -187,27 +246,18 @@ def run_work(function: str, type_name: str, call: bytes, data: bytes) -> list[st
     command = _core.Command.from_json(bytes(call).decode("utf-8"))
     if command.op != "call" or command.label != function:
         raise ValueError(f"the work's command is {command.op} {command.label}, not a call of {function}")
-    obj, before = decode_object(type_name, data)
+    obj, before = decode_object(type_name, frames)
     scratch = Scene()
     local = scratch.add(obj)
     replayer = _core._Replayer(scratch)
     replayer.bind(1, local.id)
     replayer.run(command)  # checks the arguments against the function's specs
-    after = {k: np.asarray(a) for k, a in _core._type_encode(local)["arrays"].items()}
-    # The result as commands: set_array of each changed array on a fresh copy of the original.
-    writer = Scene()
-    copy = writer.add(decode_object(type_name, data)[0])
-    first = len(writer.commands())
-    for name, a in after.items():
-        b = before.get(name)
+    changed = {}
+    for name, a in _core._type_encode(local)["arrays"].items():
+        a, b = np.asarray(a), before.get(name)
         if b is None or b.shape != a.shape or b.dtype != a.dtype or not np.array_equal(a, b, equal_nan=True):
-            copy.set_array(name, a)
-    texts = []
-    for c in writer.commands()[first:]:
-        j = json.loads(c.to_json_text())
-        j["params"]["object"] = {"object": 1}
-        texts.append(json.dumps(j))
-    return texts
+            changed[name] = a
+    return changed
 
 
 class WorkSync:
@@ -230,15 +280,16 @@ class WorkSync:
                 raise _Decline("this instance does not accept work")
             if not self.net._filter_of(peer).takes("work"):
                 raise _Decline("this instance's filter does not take work from you")
-            if len(msg.blobs) != 2:
-                raise ValueError(f"a work message carries 2 data frames, this one {len(msg.blobs)}")
+            if len(msg.blobs) < 2:
+                raise ValueError(f"a work message carries at least 2 data frames, this one {len(msg.blobs)}")
             try:
                 _plugins.ensure_loaded()
             except Exception:
                 pass
             if _spec(body["function"]) is None:
                 raise _Decline(f"no registered function {body['function']!r} here")
-            texts = run_work(body["function"], body["type"], msg.blobs[0], msg.blobs[1])
+            changed = run_work(body["function"], body["type"], msg.blobs[0], msg.blobs[1:])
+            meta, blobs = raw_arrays(changed)
         except _Decline as exc:
             log(logging.INFO, f"work from {peer.name} declined: {exc}")
             self.net.transport.send([peer.link], "work_result", {**reply, "ok": False, "error": str(exc)[:1000],
@@ -252,8 +303,7 @@ class WorkSync:
             return
         self.served += 1
         self.net.transport.send([peer.link], "work_result",
-                                {**reply, "ok": True, "seconds": time.perf_counter() - t0},
-                                [json.dumps(texts).encode("utf-8")])
+                                {**reply, "ok": True, "seconds": time.perf_counter() - t0, "arrays": meta}, blobs)
 
     # -- caller ---------------------------------------------------------------
     def result(self, peer: Peer, msg) -> None:
@@ -282,7 +332,6 @@ class WorkSync:
         pending: dict[int, tuple[str, str, float]] = {}      # task -> (worker instance, name, sent at)
         given: dict[str, int] = {}                            # worker instance -> tasks outstanding
         excluded: set[str] = set()
-        replayer = _core._Replayer(net.scene)
         job = self._jobs[job_id] = {"results": []}
         deadline = None if timeout is None else time.monotonic() + timeout
         encoded: dict[int, bytes] = {}
@@ -305,7 +354,7 @@ class WorkSync:
                         if task not in encoded:
                             encoded[task] = encode_object(objects[task])
                         body = {"job": job_id, "task": task, "function": fn, "type": objects[task].type_name}
-                        net.transport.send([p.link], "work", body, [call_b, encoded[task]])
+                        net.transport.send([p.link], "work", body, [call_b, *encoded[task]])
                         pending[task] = (inst, p.name, time.monotonic())
                         given[inst] = given.get(inst, 0) + 1
                 # Results that arrived.
@@ -324,7 +373,7 @@ class WorkSync:
                         log(logging.INFO, f"map: {peer.name} declined object {task}: {msg.body.get('error', '')}")
                         queue.appendleft(task)
                         continue
-                    results[task] = self._apply_result(replayer, peer, objects[task], msg)
+                    results[task] = self._apply_result(peer, objects[task], msg)
                 # Local work while workers are busy (or when there are none).
                 if queue and (local or not workers):
                     if not workers or local:
@@ -341,23 +390,14 @@ class WorkSync:
             self._jobs.pop(job_id, None)
         return results  # type: ignore[return-value]
 
-    def _apply_result(self, replayer, peer: Peer, obj, msg) -> MapResult:
+    def _apply_result(self, peer: Peer, obj, msg) -> MapResult:
         seconds = float(msg.body.get("seconds", 0.0))
         if not msg.body["ok"]:
             return MapResult(obj, peer.name, False, msg.body.get("error", ""), seconds)
         try:
-            if len(msg.blobs) != 1:
-                raise ValueError(f"a work result carries 1 data frame, this one {len(msg.blobs)}")
-            texts = json.loads(bytes(msg.blobs[0]).decode("utf-8"))
-            if not isinstance(texts, list) or not all(isinstance(t, str) for t in texts):
-                raise ValueError("a work result is a list of commands")
-            commands = [_core.Command.from_json(t) for t in texts]
-            for c in commands:
-                if c.op != "set_array":
-                    raise ValueError(f"a work result is set_array commands, not {c.op}")
-            replayer.bind(1, obj.id)
-            for c in commands:
-                replayer.run(c)   # recorded here: the log replays it, the peers get it
+            arrays = from_raw(msg.body.get("arrays", []), msg.blobs)
+            for name, a in arrays.items():
+                obj.set_array(name, a)   # recorded here: the log replays it, the peers get it
         except Exception as exc:
             log(logging.WARNING, f"work result from {peer.name} refused: {type(exc).__name__}: {exc}")
             return MapResult(obj, peer.name, False, f"result refused: {exc}", seconds)
