@@ -122,6 +122,22 @@ def test_run_reports_a_network_it_cannot_start(keys, tmp_path):
     assert rc == 1 and "network:" in err and "peers after" in err        # nobody answered: not run
 
 
+def test_run_takes_the_network_options_wherever_they_are_given():
+    from openflipper.cli import build_parser
+    from openflipper.cli_net import network_kwargs, split_network_arguments
+
+    def parsed(*argv):
+        net, rest = split_network_arguments(list(argv))
+        return build_parser().parse_args(["run", *net, *rest])
+
+    a = parsed("--serve", "s.py", "x")                    # --serve without an address does not take S.py
+    assert (a.serve, a.script, a.args) == (DEFAULT_SERVE, "s.py", ["x"])
+    a = parsed("s.py", "--connect", "tcp://127.0.0.1:7", "x", "--serve", "6000", "--", "--connect", "y")
+    assert (a.script, a.args, a.connect) == ("s.py", ["x", "--", "--connect", "y"], ["tcp://127.0.0.1:7"])
+    assert network_kwargs(a)["bind"] == 6000               # a bare port, on 127.0.0.1
+    assert network_kwargs(parsed("s.py", "--plugins", "none")) is None
+
+
 def test_app_network_arguments_become_the_start_arguments():
     kw, rest = app_network(["bunny.off", "--serve", "--keys", "/k", "--script", "s.py", "--", "--connect", "x"])
     assert kw == {"role": "both", "keys": "/k", "bind": DEFAULT_SERVE, "connect": [], "accept_work": False}

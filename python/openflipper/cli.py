@@ -173,6 +173,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if argv[:1] == ["run"]:
+        # The network options (cli_net.py) go before SCRIPT, wherever they were given (up to a "--"),
+        # written --opt=value: `run --serve S.py` serves on the default address and runs S.py.
+        from .cli_net import split_network_arguments
+
+        net, rest = split_network_arguments(argv[1:])
+        argv = ["run", *net, *rest]
     args = build_parser().parse_args(argv)
     return args.func(args)
 

@@ -90,12 +90,14 @@ def split_network_arguments(argv: list[str]) -> tuple[list[str], list[str]]:
             break
         name = a.split("=", 1)[0]
         if name in NET_OPTIONS:
-            net.append(a)
             takes = NET_OPTIONS[name]
             if "=" not in a and takes is not None and i + 1 < len(argv) and (
                     takes == "required" or _looks_like_address(argv[i + 1])):
-                net.append(argv[i + 1])
+                a = f"{a}={argv[i + 1]}"
                 i += 1
+            elif "=" not in a and takes == "optional":
+                a = f"{a}={DEFAULT_SERVE}"      # explicit: a parser must not take the next word as the address
+            net.append(a)
         else:
             rest.append(a)
         i += 1
@@ -111,8 +113,9 @@ def network_kwargs(args: argparse.Namespace) -> dict | None:
     """scene.network.start's keyword arguments for the parsed network options; None without --serve / --connect."""
     if not args.serve and not args.connect:
         return None
+    serve = int(args.serve) if isinstance(args.serve, str) and args.serve.isdigit() else args.serve  # a port
     kw = {"role": args.role, "keys": str(Path(args.keys or DEFAULT_KEYS).expanduser()),
-          "bind": args.serve, "connect": list(args.connect or ()), "accept_work": args.accept_work}
+          "bind": serve, "connect": list(args.connect or ()), "accept_work": args.accept_work}
     if args.net_name:
         kw["name"] = args.net_name
     if args.discovery:
