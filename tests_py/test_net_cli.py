@@ -154,6 +154,21 @@ def test_app_network_arguments_become_the_start_arguments():
         app_network(["--serve", "--role", "boss"])
 
 
+def test_app_serve_starts_the_network_before_the_app_and_stops_it_after(keys, tmp_path):
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
+    proc = subprocess.Popen([sys.executable, "-m", "openflipper", "app", "--serve", "127.0.0.1:0", "--keys",
+                             str(keys["dir"] / "alice"), "--net-name", "the-app", "no-such.off"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    rc, _, err = finish(proc)
+    # No display here: the app says so and ends (exit 2), after the network had started on loopback.
+    assert rc == 2 and "no display" in err
+    assert "network the-app (both) listening on tcp://127.0.0.1:" in err
+    rc, _, err = finish(subprocess.Popen([sys.executable, "-m", "openflipper", "app", "--serve", "--keys",
+                                          str(tmp_path / "none")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                         text=True, env=env))
+    assert rc == 1 and "network:" in err and "key folder" in err
+
+
 def test_the_app_network_is_processed_by_the_scene_event_loop(nets, keys):
     kw, _ = app_network(["--serve", "127.0.0.1:0", "--keys", str(keys["dir"] / "alice"), "--net-name", "app"])
     scene = of.Scene()

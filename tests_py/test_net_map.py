@@ -102,7 +102,7 @@ def test_map_spreads_objects_over_the_workers_and_here_and_gives_what_a_local_ru
 def test_map_without_peers_or_network_works_locally(nets, keys):
     s = of.Scene()
     meshes = [s.add(grid_mesh(6)) for _ in range(3)]
-    results = s.network.map("smoother.smooth", meshes, iterations=2)      # no network started
+    results = s.network.map("smoother.smooth", meshes, local=False, iterations=2)   # no network started
     assert [r.instance for r in results] == ["local"] * 3 and all(r.ok for r in results)
     a = start(nets, keys["alice"], "alice", role="both", bind="127.0.0.1:0")
     more = [a.scene.add(grid_mesh(6)) for _ in range(2)]

@@ -36,11 +36,12 @@ class SceneNetwork:
         self.active = Network(self._scene, role=role, bind=bind, connect=connect, keys=keys, **options)
         return self.active
 
-    def map(self, function, objects, **params):
+    def map(self, function, objects, *, local: bool = True, window: int = 2, timeout: float | None = None,
+            **params):
         """Runs a registered function on each object: on the peers that accept work when the
         network runs (Network.map), here otherwise. One MapResult per object."""
         if self.active is not None:
-            return self.active.map(function, objects, **params)
+            return self.active.map(function, objects, local=local, window=window, timeout=timeout, **params)
         from .work import map_locally
 
         return map_locally(self._scene, function, objects, **params)
