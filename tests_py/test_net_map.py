@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 import openflipper as of
-from openflipper.net import Keys, MapResult
+from openflipper.net import MapResult
 from openflipper.net.work import call_text
 from test_net_instances import keys, nets, pump, start  # noqa: F401  (fixtures)
 from test_recorder import grid_mesh
@@ -172,7 +172,7 @@ def test_work_is_declined_by_an_instance_that_does_not_accept_it_and_done_here(n
     assert a.work.reassigned >= 1 and b.work.served == 0
 
 
-def received_results(a, job: str, count: int):
+def received_results(a, job: str):
     got = []
     a.work._jobs[job] = {"results": got}
     return got
@@ -192,7 +192,7 @@ def test_what_a_worker_is_sent_is_checked_like_a_command(nets, keys):
     code["args"]["iterations"] = {"__import__": "os"}
     other = dict(json.loads(good), op="set", params={"object": {"object": 1}, "property": "name", "value": "x"})
     job = "ab" * 16
-    got = received_results(a, job, 5)
+    got = received_results(a, job)
     link = [p.link for p in a.transport.peers()]
 
     def send(task, function, call, blobs=None):

@@ -35,7 +35,8 @@ from __future__ import annotations
 
 import json
 import logging
-import threading
+import math
+import re
 import time
 import uuid
 from collections import deque
@@ -48,7 +49,7 @@ from ..plugin_manager import plugins as _plugins
 from .messages import MessageError, _fields, _integer, _number, _text, register_kind
 from .transport import Peer, log
 
-_JOB = __import__("re").compile(r"^[0-9a-f]{32}$")
+_JOB = re.compile(r"^[0-9a-f]{32}$")
 WORK_KINDS = ("work", "work_result")
 
 
@@ -162,7 +163,7 @@ def from_raw(meta: list[dict], blobs: list[bytes]) -> dict[str, np.ndarray]:
     out = {}
     for m, b in zip(meta, blobs):
         dtype = np.dtype(m["dtype"]).newbyteorder("<")
-        count = int(np.prod(m["shape"], dtype=np.int64)) if m["shape"] else 1
+        count = math.prod(m["shape"])   # exact (no overflow)
         if count * dtype.itemsize != len(b):
             raise ValueError(f"array {m['name']}: {len(b)} bytes for shape {m['shape']} of {m['dtype']}")
         out[m["name"]] = np.frombuffer(b, dtype=dtype).reshape(m["shape"]).astype(dtype.newbyteorder("="))
