@@ -4,11 +4,13 @@
     net = scene.network.start(role="both", bind=5899, keys="~/.openflipper/keys")
     net.share_view(view)
     net.process_events()
+    results = scene.network.map("smoother.smooth", meshes, iterations=5)   # on peers that accept work
 
 Modules: keys (key pairs, trust file), messages (the wire format and its
 limits), transport (sockets and peers on an I/O thread), network (roles,
-filters, process_events), commands (recorded commands to and from peers),
-view_sync, discovery, stable_ids.
+filters, process_events, pump), commands (recorded commands to and from peers),
+work (scene.network.map: work on the peers that accept it), view_sync,
+discovery, stable_ids, app_panel (what the app's Network panel shows and does).
 """
 from __future__ import annotations
 
