@@ -6,6 +6,9 @@
     net.role = "client"           # at run time
     net.peers                     # who is connected
     net.filter("bob", take="view")
+    net.accept_work = True        # run peers' scene.network.map work (work.py)
+    net.map("smoother.smooth", meshes, iterations=3)   # ... or hand this one's out
+    net.pump()                    # the scene's event loop processes the network (the app)
     net.stop()
 
 Roles say which way scene messages go: a "server" sends its changes and
