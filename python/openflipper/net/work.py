@@ -236,11 +236,10 @@ def call_text(function: str, params: dict) -> tuple[str, str]:
                        "created": [], "seq": 1}), objects[0]
 
 
-def run_work(function: str, type_name: str, call: bytes, frames: list[bytes]) -> dict[str, np.ndarray]:
-    """The worker's side: runs the call on a copy of the object in a scene of its own; returns
-    the arrays it changed. Raises ValueError for what it refuses."""
-    from ..scene import Scene
-
+def run_work(function: str, type_name: str, call: bytes, frames: list[bytes], scene_type) -> dict[str, np.ndarray]:
+    """The worker's side: runs the call on a copy of the object in a scene of its own (a new
+    scene_type(), the worker's Scene class); returns the arrays it changed. Raises ValueError
+    for what it refuses."""
     _plugins.ensure_loaded()
     if _spec(function) is None:
         raise ValueError(f"no registered function {function!r} here")
@@ -248,7 +247,7 @@ def run_work(function: str, type_name: str, call: bytes, frames: list[bytes]) ->
     if command.op != "call" or command.label != function:
         raise ValueError(f"the work's command is {command.op} {command.label}, not a call of {function}")
     obj, before = decode_object(type_name, frames)
-    scratch = Scene()
+    scratch = scene_type()
     local = scratch.add(obj)
     replayer = _core._Replayer(scratch)
     replayer.bind(1, local.id)
@@ -289,7 +288,7 @@ class WorkSync:
                 pass
             if _spec(body["function"]) is None:
                 raise _Decline(f"no registered function {body['function']!r} here")
-            changed = run_work(body["function"], body["type"], msg.blobs[0], msg.blobs[1:])
+            changed = run_work(body["function"], body["type"], msg.blobs[0], msg.blobs[1:], type(self.net.scene))
             meta, blobs = raw_arrays(changed)
         except _Decline as exc:
             log(logging.INFO, f"work from {peer.name} declined: {exc}")
