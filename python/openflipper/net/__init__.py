@@ -4,11 +4,13 @@
     net = scene.network.start(role="both", bind=5899, keys="~/.openflipper/keys")
     net.share_view(view)
     net.process_events()
+    results = scene.network.map("smoother.smooth", meshes, iterations=5)   # on peers that accept work
 
 Modules: keys (key pairs, trust file), messages (the wire format and its
 limits), transport (sockets and peers on an I/O thread), network (roles,
-filters, process_events), commands (recorded commands to and from peers),
-view_sync, discovery, stable_ids.
+filters, process_events, pump), commands (recorded commands to and from peers),
+work (scene.network.map: work on the peers that accept it), view_sync,
+discovery, stable_ids, app_panel (what the app's Network panel shows and does).
 """
 from __future__ import annotations
 
@@ -18,6 +20,7 @@ from .keys import Keys, KeyFileError, fingerprint
 from .messages import MAX_HEADER_BYTES, MAX_MESSAGE_BYTES, Message, MessageError, register_kind
 from .network import Network, PeerInfo
 from .stable_ids import StableIds
+from .work import MapResult
 
 
 class SceneNetwork:
@@ -35,6 +38,16 @@ class SceneNetwork:
         self.active = Network(self._scene, role=role, bind=bind, connect=connect, keys=keys, **options)
         return self.active
 
+    def map(self, function, objects, *, local: bool = True, window: int = 2, timeout: float | None = None,
+            **params):
+        """Runs a registered function on each object: on the peers that accept work when the
+        network runs (Network.map), here otherwise. One MapResult per object."""
+        if self.active is not None:
+            return self.active.map(function, objects, local=local, window=window, timeout=timeout, **params)
+        from .work import map_locally
+
+        return map_locally(self._scene, function, objects, **params)
+
     def __repr__(self) -> str:
         return f"<scene.network {self.active!r}>" if self.active else "<scene.network (not started)>"
 
@@ -47,5 +60,5 @@ def scene_network(scene) -> SceneNetwork:
 
 
 __all__ = ["BEACON_ADDRESS", "BEACON_PORT", "Discovery", "Filter", "Heard", "KeyFileError", "Keys", "MAX_HEADER_BYTES",
-           "MAX_MESSAGE_BYTES", "Message", "MessageError", "Network", "PeerInfo", "SceneNetwork", "StableIds",
+           "MAX_MESSAGE_BYTES", "MapResult", "Message", "MessageError", "Network", "PeerInfo", "SceneNetwork", "StableIds",
            "discover", "fingerprint", "register_kind", "scene_network"]

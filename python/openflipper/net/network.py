@@ -6,6 +6,9 @@
     net.role = "client"           # at run time
     net.peers                     # who is connected
     net.filter("bob", take="view")
+    net.accept_work = True        # run peers' scene.network.map work (work.py)
+    net.map("smoother.smooth", meshes, iterations=3)   # ... or hand this one's out
+    net.pump()                    # the scene's event loop processes the network (the app)
     net.stop()
 
 Roles say which way scene messages go: a "server" sends its changes and
@@ -21,6 +24,7 @@ import logging
 import os
 import queue
 import socket
+import threading
 import time
 import uuid
 from dataclasses import dataclass
@@ -35,6 +39,7 @@ from .keys import Keys, as_keys
 from .messages import CONTROL_KINDS, MAX_MESSAGE_BYTES, ROLES, VALIDATORS, Message
 from .transport import Peer, Transport, log
 from .view_sync import SharedView
+from .work import WORK_KINDS, MapResult, WorkSync
 
 
 @dataclass(frozen=True)
@@ -66,7 +71,7 @@ class Network:
     def __init__(self, scene, *, role: str = "both", bind=None, connect: Iterable = (), keys=None,
                  name: str | None = None, max_message_bytes: int = MAX_MESSAGE_BYTES, heartbeat_s: float = 1.0,
                  timeout_s: float = 5.0, discovery: bool | str = False, beacon_port: int = BEACON_PORT,
-                 beacon_interval_s: float = 1.0, content=None, catch_up: bool = True):
+                 beacon_interval_s: float = 1.0, content=None, catch_up: bool = True, accept_work: bool = False):
         self.scene = scene
         self.role = role
         self.name = (name or f"{socket.gethostname()}-{os.getpid()}")[:64]
@@ -78,6 +83,8 @@ class Network:
         self.refused: dict[str, int] = {}  # peers' commands this instance's replay refused, by op
         self._inbox: queue.SimpleQueue = queue.SimpleQueue()
         self._clock = time.monotonic
+        self.work = WorkSync(self)
+        self.work.accept_work = bool(accept_work)
         connect = list(connect or ())
         binds = [bind] if isinstance(bind, (str, int)) else list(bind or ())
         if not binds and not connect and role in ("server", "both"):
@@ -112,6 +119,23 @@ class Network:
         if value not in ROLES:
             raise ValueError(f"role must be one of {', '.join(ROLES)}, got {value!r}")
         self._role = value  # the next heartbeat's hello tells the peers
+
+    @property
+    def accept_work(self) -> bool:
+        """Whether this instance runs peers' map work (told to the peers by the next heartbeat)."""
+        return self.work.accept_work
+
+    @accept_work.setter
+    def accept_work(self, value: bool) -> None:
+        self.work.accept_work = bool(value)
+
+    def map(self, function, objects, *, local: bool = True, window: int = 2, timeout: float | None = None,
+            **params) -> list[MapResult]:
+        """Runs a registered function ("plugin.function") on each object: on the connected instances
+        that accept work (at most `window` objects each at a time) and, with `local`, here too;
+        the results come back as commands (recorded here) and a peer that disappears has its
+        pending objects done here. Returns one MapResult per object, in order (see work.py)."""
+        return self.work.map(function, objects, local=local, window=window, timeout=timeout, **params)
 
     @property
     def addresses(self) -> list[str]:
@@ -233,6 +257,43 @@ class Network:
             timeout = 0
             applied += self._apply(peer, msg)
 
+    def pump(self, rate: float = 60.0) -> None:
+        """Has the scene's event loop process this network's events: a thread posts a
+        "NetworkPump" event to the scene at most `rate` times a second, and its handler calls
+        process_events on the thread that delivers the scene's events (in the desktop app the
+        GUI thread, which drains posted events as they come; elsewhere scene.process_events()).
+        Stopped by stop()."""
+        if getattr(self, "_pump", None) is not None:
+            return
+        pending = threading.Event()
+        done = threading.Event()
+
+        def on_pump(_event) -> None:
+            pending.clear()
+            if self.transport is not None:
+                self.process_events()
+
+        def post() -> None:
+            while not done.wait(1.0 / rate):
+                if not pending.is_set() and (not self._inbox.empty() or self.shared_views
+                                             or self.commands.waiting):
+                    pending.set()
+                    self.scene.post("NetworkPump", {})
+
+        subscription = self.scene.subscribe("NetworkPump", on_pump)
+        thread = threading.Thread(target=post, name=f"openflipper-net-pump-{self.name}", daemon=True)
+        self._pump = (done, thread, subscription)
+        thread.start()
+
+    def _stop_pump(self) -> None:
+        pump = getattr(self, "_pump", None)
+        if pump is not None:
+            done, thread, subscription = pump
+            done.set()
+            thread.join(timeout=5)
+            self.scene.unsubscribe(subscription)
+            self._pump = None
+
     def run(self, seconds: float, rate: float = 60.0) -> None:
         """Processes events for `seconds` (a script's event loop)."""
         end = time.monotonic() + seconds
@@ -252,6 +313,12 @@ class Network:
             return 0
         if msg.kind == "caught_up":
             return self.catch_up.finish(peer, msg.body)
+        if msg.kind == "work":
+            self.work.serve(peer, msg)
+            return 1
+        if msg.kind == "work_result":
+            self.work.result(peer, msg)
+            return 1
         kind, command = msg.kind, None
         if msg.kind == "command":
             command = self.commands.parse(peer, msg)   # also keeps a load's file, even when held
@@ -282,7 +349,9 @@ class Network:
 
     # -- lifetime --------------------------------------------------------------
     def _hello(self, port: int | None) -> dict:
-        accepts = [] if self._role == "server" else sorted(k for k in VALIDATORS if k not in CONTROL_KINDS)
+        accepts = [] if self._role == "server" else sorted(k for k in VALIDATORS
+                                                           if k not in CONTROL_KINDS and k not in WORK_KINDS)
+        accepts = sorted(accepts + ["work_result"] + (["work"] if self.work.accept_work else []))
         return {"name": self.name, "role": self._role, "accepts": accepts, "port": port}
 
     def _beacon(self) -> bytes:
@@ -304,6 +373,7 @@ class Network:
         """Says bye to the peers, closes every socket; idempotent."""
         if self.transport is None:
             return
+        self._stop_pump()
         if self.discovery is not None:
             self.discovery.stop()
         self.commands.close()
