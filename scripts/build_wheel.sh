@@ -22,9 +22,11 @@ export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$root")}
 raw=$out/raw
 rm -rf "$raw" && mkdir -p "$raw"
 cd "$root"
-# build-wheel/ is kept between runs (incremental); no tests, no app in a wheel.
+# build/wheel is kept between runs (incremental); no tests, no app in a wheel.
+# At the depth of the install's build/<wheel tag>, so the compiles ccache
+# holds from `pip install .` serve it (same flags, same relative paths).
 "$python" -m pip wheel . --no-deps --no-build-isolation -w "$raw" \
-  -C build-dir=build-wheel -C cmake.define.OF_BUILD_TESTS=OFF -C cmake.define.OF_BUILD_APP=OFF
+  -C build-dir=build/wheel -C cmake.define.OF_BUILD_TESTS=OFF -C cmake.define.OF_BUILD_APP=OFF
 wheel=$(ls "$raw"/openflipper-*.whl)
 "$python" -m auditwheel show "$wheel"
 # The libraries the plug-ins load are found through their RUNPATH ($ORIGIN/../lib), which auditwheel follows.

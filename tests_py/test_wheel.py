@@ -2,9 +2,9 @@
 render, decimate, with every shared library it needs either inside the wheel or a system runtime library
 (never a file of a -dev package).
 
-Opt-in, because building the wheel is a full Release build of the C++ core and plug-ins (tens of minutes on
-two cores; minutes when build-wheel/ is current): set OPENFLIPPER_TEST_WHEEL=1 to build it here, or
-OPENFLIPPER_WHEEL=path/to/openflipper-...manylinux...whl to test a wheel built before.
+It needs the wheel: scripts/run_tests.sh builds it after the install (ccache serves the install's compiles, so
+that is linking and repairing) and passes it as OPENFLIPPER_WHEEL=path/to/openflipper-...manylinux...whl; in a
+plain pytest run set OPENFLIPPER_TEST_WHEEL=1 to build it here (a full Release build when the cache is cold).
 """
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.skipif(not (os.environ.get("OPENFLIPPER_TEST_WHEEL") or os.environ.get("OPENFLIPPER_WHEEL")),
-                                reason="opt-in (slow): OPENFLIPPER_TEST_WHEEL=1 or OPENFLIPPER_WHEEL=<wheel>")
+                                reason="needs the wheel: OPENFLIPPER_WHEEL=<wheel> (scripts/run_tests.sh sets it) or OPENFLIPPER_TEST_WHEEL=1")
 
 SMOKE = """
 import json, sys
