@@ -13,6 +13,7 @@
 #include <QToolBar>
 
 #include "devices_panel.h"
+#include "network_panel.h"
 #include "event_pump.h"
 #include "job_tracker.h"
 #include "log_widget.h"
@@ -85,6 +86,7 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     auto* d_objects = dock(this, "Objects", objects_, Qt::LeftDockWidgetArea);
     auto* d_tools = dock(this, "Toolboxes", toolboxes_, Qt::RightDockWidgetArea);
     tabifyDockWidget(d_tools, dock(this, "Devices", new DevicesPanel(this), Qt::RightDockWidgetArea));
+    tabifyDockWidget(d_tools, dock(this, "Network", new NetworkPanel(this), Qt::RightDockWidgetArea));
     d_tools->raise();
     auto* d_log = dock(this, "Log", log_, Qt::BottomDockWidgetArea);
     auto* d_console = dock(this, "Python console", console_, Qt::BottomDockWidgetArea);

@@ -13,6 +13,8 @@
 #include <QMimeData>
 #include <QUrl>
 #include <QPushButton>
+#include <QLabel>
+#include <QLineEdit>
 #include <QTest>
 #include <pybind11/stl.h>
 
@@ -20,6 +22,7 @@
 #include "application.h"
 #include "job_tracker.h"
 #include "main_window.h"
+#include "network_panel.h"
 #include "object_list.h"
 #include "openflipper/core/errors.h"
 #include "param_widget.h"
@@ -54,6 +57,18 @@ QPoint to_widget(ViewportWidget& w, size_t view, double x, double y) {
     QRectF r = w.viewport_rect(view);
     double dpr = w.devicePixelRatioF();
     return QPoint(int(std::lround(r.x() + x / dpr)), int(std::lround(r.y() + y / dpr)));
+}
+
+NetworkPanel& network_panel(Application& app) {
+    auto* p = app.window().findChild<NetworkPanel*>();
+    if (!p) throw std::runtime_error("the window has no Network panel");
+    return *p;
+}
+
+void click_button(QWidget& w, const QString& text) {
+    for (QPushButton* b : w.findChildren<QPushButton*>())
+        if (b->text() == text) return b->click();
+    throw of::InvalidInput("no button '" + text.toStdString() + "'");
 }
 
 void drag(Application& app, size_t view, const std::vector<std::pair<double, double>>& pts, Qt::MouseButton b, Qt::KeyboardModifiers m) {
@@ -217,6 +232,27 @@ void bind_test_hooks(py::module_& m) {
         .def("cancel_toolbox", [](const TestHooks& t, const std::string& plugin, const std::string& fn) {
             QTest::mouseClick(form_of(*t.app, plugin, fn)->cancel_button(), Qt::LeftButton);
         }, "Clicks the form's Cancel button.")
+        .def("network_start", [](const TestHooks& t, const std::string& serve, const std::string& connect, const std::string& keys,
+                                 const std::string& role) {
+            NetworkPanel& p = network_panel(*t.app);
+            p.findChild<QLineEdit*>("net_serve")->setText(QString::fromStdString(serve));
+            p.findChild<QLineEdit*>("net_connect")->setText(QString::fromStdString(connect));
+            p.findChild<QLineEdit*>("net_keys")->setText(QString::fromStdString(keys));
+            p.findChild<QComboBox*>("net_role")->setCurrentText(QString::fromStdString(role));
+            click_button(p, "Start");
+            t.app->process_events(0);
+        }, py::arg("serve"), py::arg("connect") = "", py::arg("keys") = "~/.openflipper/keys", py::arg("role") = "both",
+           "Fills the Network panel's fields and clicks Start.")
+        .def("network_stop", [](const TestHooks& t) { click_button(network_panel(*t.app), "Stop"); })
+        .def("network_panel", [](const TestHooks& t) {
+            NetworkPanel& p = network_panel(*t.app);
+            p.refresh();
+            py::dict d;
+            d["peers"] = p.peer_table();
+            d["status"] = p.findChild<QLabel*>("net_status")->text().toStdString();
+            d["role"] = p.findChild<QComboBox*>("net_role")->currentText().toStdString();
+            return d;
+        }, "What the Network panel shows: its peers table, status line and role.")
         .def("menu", [](const TestHooks& t, const std::string& path) {
             trigger_menu(t.app->window(), QString::fromStdString(path));
             t.app->process_events(0);
