@@ -259,3 +259,16 @@ def test_a_peer_view_is_drawn_as_a_frustum(keys, nets, data_dir):
     cyan = (after[..., 0] < 60) & (after[..., 1] > 150) & (after[..., 2] > 170)
     assert cyan[changed].mean() > 0.5  # what changed is mostly the frustum's color
     assert mesh.n_faces == 6966
+
+
+def test_a_burst_of_view_updates_faster_than_the_io_thread_wakes_does_not_raise(keys, nets):
+    # Thousands of sends with no time for the I/O thread to wake in between fill its wake queue: zmq.Again
+    # escaped process_events (the sends are queued; a wake already waiting takes them all).
+    a, b = pair(nets, keys)
+    va = a.scene.view(40, 30)
+    sa = a.share_view(va, follow=False, max_rate=1e9)
+    b.share_view(b.scene.view(40, 30), send=False, follow=False)
+    for i in range(5000):
+        va.camera.orbit(0.01)
+        a.process_events()
+    assert sa.sent > 2500  # a send for (nearly) every change, none raised

@@ -173,7 +173,10 @@ class Transport:
         self._ops.put(op)
         with self._wake_lock:
             if not self._wake_tx.closed:
-                self._wake_tx.send(b"", zmq.NOBLOCK)
+                try:
+                    self._wake_tx.send(b"", zmq.NOBLOCK)
+                except zmq.Again:
+                    pass  # wakes already wait: the I/O thread takes every queued op when it next wakes
 
     # -- the I/O thread ----------------------------------------------------
     def _socket(self, kind: int) -> zmq.Socket:
