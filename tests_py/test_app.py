@@ -85,6 +85,35 @@ def run_app(display, tmp_path, files, script, *extra, timeout=180):
     return proc, result
 
 
+# What run_app_script puts around a test's code: `np`, `of`, `app` (of.app) and `out` bound, and `out`
+# written as JSON to argv[1] at the end, with an exception's traceback as out["exception"].
+_HARNESS_HEAD = """import json, sys, traceback
+import numpy as np
+import openflipper as of
+
+app = of.app
+out = {}
+try:
+"""
+_HARNESS_TAIL = """
+except Exception:
+    out["exception"] = traceback.format_exc()
+finally:
+    with open(sys.argv[1], "w") as f:
+        json.dump(out, f)
+"""
+
+
+def run_app_script(display, tmp_path, files, body, *extra, timeout=180) -> dict:
+    """Runs `body` (top-level code filling `out`) in the app inside the harness above; returns `out` after
+    asserting the app wrote it and nothing raised."""
+    script = _HARNESS_HEAD + textwrap.indent(textwrap.dedent(body), "    ") + _HARNESS_TAIL
+    proc, result = run_app(display, tmp_path, files, script, *extra, timeout=timeout)
+    assert result is not None, f"the app wrote no result (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
+    assert "exception" not in result, result["exception"] + "\n" + proc.stderr
+    return result
+
+
 # The script the app runs: everything it learns goes to the JSON file argv[1].
 DRIVE = r"""
 import json, sys, traceback

@@ -8,19 +8,15 @@ from __future__ import annotations
 
 import pytest
 
-from test_app import display, run_app  # noqa: F401 - fixtures and the runner of the app tests
+from test_app import display, run_app_script  # noqa: F401 - fixtures and the runner of the app tests
 
 LASSO = [(150, 110), (330, 95), (360, 250), (240, 300), (120, 240)]
 CLICK = (250, 190)
 
 DRIVE = r"""
-import json, math, sys, tempfile, traceback
-import numpy as np
+import math, tempfile
 from trimesh import transformations as tf
-import openflipper as of
 
-app = of.app
-out = {}
 K = 10.0   # pixels per degree
 
 
@@ -58,61 +54,54 @@ def play(path, view, start):
     m.detach()
 
 
+scene = app.scene
+mesh = scene.objects[0]
+app.window.view_size = (480, 360)
+app.process_events(0.2)
+v = app.view                     # the window's View; its viewport 0 is the one the bindings act on
+v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
+v.viewports[0].view_all()
+sources = []
+spy = of.input.intercept(lambda e: sources.append((e.type, e.source)) and False)
+tmp = tempfile.mkdtemp()
+
+app.window.set_selection_tool("face", "volume_lasso")
+play(wand_recording(tmp + "/lasso.jsonl", LASSO), v, LASSO[0])
+out["device_lasso"] = np.flatnonzero(mesh.selection.faces).tolist()
+out["device_log"] = scene.script_log()[-1]
+scene.plugins.selection.clear_selection(mesh, primitive="face")
+app.test.lasso(0, LASSO)
+out["qtest_lasso"] = np.flatnonzero(mesh.selection.faces).tolist()
+out["qtest_log"] = scene.script_log()[-1]
+scene.plugins.selection.clear_selection(mesh, primitive="face")
+
+app.window.set_selection_tool("face", "toggle", mode="toggle")
+play(wand_recording(tmp + "/click.jsonl", [CLICK]), v, CLICK)
+out["device_toggle"] = np.flatnonzero(mesh.selection.faces).tolist()
+scene.plugins.selection.clear_selection(mesh, primitive="face")
+app.test.click(0, *CLICK)
+out["qtest_toggle"] = np.flatnonzero(mesh.selection.faces).tolist()
+app.window.set_selection_tool("face", "")
+spy.remove()
+out["press_sources"] = sorted({s for t, s in sources if t == "mouse_press"})
+
+eat = of.input.intercept(lambda e: e.type == "wheel")
+d0 = np.linalg.norm(np.subtract(v.camera.eye, v.camera.center))
+app.test.wheel(0, 240, 180, 3)
+out["wheel_eaten"] = float(np.linalg.norm(np.subtract(v.camera.eye, v.camera.center)) / d0)
+eat.remove()
+
+panel = of.devices.app_panel
+out["panel_kinds"] = [r[1] for r in panel.device_rows() if r[0] == "kind"]
+panel.add_binding('{"device": "pad", "kind": "button", "id": 304, "action": "mouse_button", "button": "right"}')
+panel.save(tmp + "/mapping.json")
+panel.load(tmp + "/mapping.json")
+out["panel_bindings"] = panel.binding_rows()
 try:
-    scene = app.scene
-    mesh = scene.objects[0]
-    app.window.view_size = (480, 360)
-    app.process_events(0.2)
-    v = app.view                     # the window's View; its viewport 0 is the one the bindings act on
-    v.camera.look_at((0, 0, 1), (0, 0, 0), (0, 1, 0))
-    v.viewports[0].view_all()
-    sources = []
-    spy = of.input.intercept(lambda e: sources.append((e.type, e.source)) and False)
-    tmp = tempfile.mkdtemp()
-
-    app.window.set_selection_tool("face", "volume_lasso")
-    play(wand_recording(tmp + "/lasso.jsonl", LASSO), v, LASSO[0])
-    out["device_lasso"] = np.flatnonzero(mesh.selection.faces).tolist()
-    out["device_log"] = scene.script_log()[-1]
-    scene.plugins.selection.clear_selection(mesh, primitive="face")
-    app.test.lasso(0, LASSO)
-    out["qtest_lasso"] = np.flatnonzero(mesh.selection.faces).tolist()
-    out["qtest_log"] = scene.script_log()[-1]
-    scene.plugins.selection.clear_selection(mesh, primitive="face")
-
-    app.window.set_selection_tool("face", "toggle", mode="toggle")
-    play(wand_recording(tmp + "/click.jsonl", [CLICK]), v, CLICK)
-    out["device_toggle"] = np.flatnonzero(mesh.selection.faces).tolist()
-    scene.plugins.selection.clear_selection(mesh, primitive="face")
-    app.test.click(0, *CLICK)
-    out["qtest_toggle"] = np.flatnonzero(mesh.selection.faces).tolist()
-    app.window.set_selection_tool("face", "")
-    spy.remove()
-    out["press_sources"] = sorted({s for t, s in sources if t == "mouse_press"})
-
-    eat = of.input.intercept(lambda e: e.type == "wheel")
-    d0 = np.linalg.norm(np.subtract(v.camera.eye, v.camera.center))
-    app.test.wheel(0, 240, 180, 3)
-    out["wheel_eaten"] = float(np.linalg.norm(np.subtract(v.camera.eye, v.camera.center)) / d0)
-    eat.remove()
-
-    panel = of.devices.app_panel
-    out["panel_kinds"] = [r[1] for r in panel.device_rows() if r[0] == "kind"]
-    panel.add_binding('{"device": "pad", "kind": "button", "id": 304, "action": "mouse_button", "button": "right"}')
-    panel.save(tmp + "/mapping.json")
-    panel.load(tmp + "/mapping.json")
-    out["panel_bindings"] = panel.binding_rows()
-    try:
-        panel.add_binding('{"action": "teleport"}')
-    except ValueError as exc:
-        out["panel_error"] = str(exc)
-    out["errors"] = app.window.log_records(40)
-except Exception:
-    out["exception"] = traceback.format_exc()
-finally:
-    with open(sys.argv[1], "w") as f:
-        json.dump(out, f)
-    app.quit(0)
+    panel.add_binding('{"action": "teleport"}')
+except ValueError as exc:
+    out["panel_error"] = str(exc)
+out["errors"] = app.window.log_records(40)
 """
 
 
@@ -120,10 +109,7 @@ finally:
 def device_run(display, tmp_path_factory, data_dir):  # noqa: F811
     tmp = tmp_path_factory.mktemp("app_devices")
     script = DRIVE.replace("LASSO", repr(LASSO)).replace("CLICK", repr(CLICK))
-    proc, result = run_app(display, tmp, [data_dir / "meshes" / "bunny.off"], script)
-    assert result is not None, f"the app wrote no result (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
-    assert "exception" not in result, result["exception"] + "\n" + proc.stderr
-    return result
+    return run_app_script(display, tmp, [data_dir / "meshes" / "bunny.off"], script)
 
 
 def test_a_device_lasso_selects_what_the_mouse_lasso_selects(device_run):

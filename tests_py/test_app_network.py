@@ -6,57 +6,43 @@ from __future__ import annotations
 
 import pytest
 
-from test_app import display, run_app  # noqa: F401 - fixtures and the runner of the app tests
+from test_app import display, run_app_script  # noqa: F401 - the Xvfb fixture and the runner of the app tests
 
 DRIVE = r"""
-import json, socket, sys, tempfile, time, traceback
-import numpy as np
-import openflipper as of
+import socket, tempfile, time
 from openflipper.net import Keys
 
-app = of.app
-out = {}
-try:
-    tmp = tempfile.mkdtemp()
-    keys = Keys.create(tmp, "app")
-    s = socket.socket(); s.bind(("127.0.0.1", 0)); port = s.getsockname()[1]; s.close()
-    out["before"] = app.test.network_panel()
-    app.test.network_start(f"127.0.0.1:{port}", keys=tmp, role="server")
-    out["started"] = app.test.network_panel()
-    other = of.Scene()
-    client = other.network.start(role="client", connect=[f"tcp://127.0.0.1:{port}"], keys=keys, name="visitor")
-    deadline = time.monotonic() + 30
-    while time.monotonic() < deadline and not any(r[0] == "visitor" for r in app.test.network_panel()["peers"]):
-        app.process_events(0.05)
-        client.process_events(0.01)
-    out["with_peer"] = app.test.network_panel()
-    mesh = app.scene.load(of.sample_path())
-    deadline = time.monotonic() + 30
-    while time.monotonic() < deadline and not other.objects:
-        app.process_events(0.05)
-        client.process_events(0.01)
-    got = other.objects
-    out["client_points_equal"] = len(got) == 1 and np.array_equal(np.asarray(got[0].points), np.asarray(mesh.points))
-    client.stop()
-    app.test.network_stop()
-    out["stopped"] = app.test.network_panel()
-    out["errors"] = app.window.log_records(40)
-except Exception:
-    out["exception"] = traceback.format_exc()
-finally:
-    with open(sys.argv[1], "w") as f:
-        json.dump(out, f)
-    app.quit(0)
+tmp = tempfile.mkdtemp()
+keys = Keys.create(tmp, "app")
+s = socket.socket(); s.bind(("127.0.0.1", 0)); port = s.getsockname()[1]; s.close()
+out["before"] = app.test.network_panel()
+app.test.network_start(f"127.0.0.1:{port}", keys=tmp, role="server")
+out["started"] = app.test.network_panel()
+other = of.Scene()
+client = other.network.start(role="client", connect=[f"tcp://127.0.0.1:{port}"], keys=keys, name="visitor")
+deadline = time.monotonic() + 30
+while time.monotonic() < deadline and not any(r[0] == "visitor" for r in app.test.network_panel()["peers"]):
+    app.process_events(0.05)
+    client.process_events(0.01)
+out["with_peer"] = app.test.network_panel()
+mesh = app.scene.load(of.sample_path())
+deadline = time.monotonic() + 30
+while time.monotonic() < deadline and not other.objects:
+    app.process_events(0.05)
+    client.process_events(0.01)
+got = other.objects
+out["client_points_equal"] = len(got) == 1 and np.array_equal(np.asarray(got[0].points), np.asarray(mesh.points))
+client.stop()
+app.test.network_stop()
+out["stopped"] = app.test.network_panel()
+out["errors"] = app.window.log_records(40)
 """
 
 
 @pytest.fixture(scope="module")
 def network_run(display, tmp_path_factory):  # noqa: F811
     tmp = tmp_path_factory.mktemp("app_network")
-    proc, result = run_app(display, tmp, [], DRIVE)
-    assert result is not None, f"the app wrote no result (exit {proc.returncode}):\n{proc.stdout}\n{proc.stderr}"
-    assert "exception" not in result, result["exception"] + "\n" + proc.stderr
-    return result
+    return run_app_script(display, tmp, [], DRIVE)
 
 
 def test_start_from_the_panel_lists_a_dialling_peer_and_sends_it_the_scene(network_run):

@@ -6,16 +6,9 @@ from __future__ import annotations
 
 import pytest
 
-from test_app import display, run_app  # noqa: F401  (display: the module's Xvfb fixture)
+from test_app import display, run_app_script  # noqa: F401  (display: the module's Xvfb fixture)
 
 SCRIPT = r"""
-import json, sys, traceback
-import numpy as np
-import openflipper as of
-
-app = of.app
-out = {}
-
 
 def calls(commands):
     return [(c.op, c.params.get("function"), c.args.get("frame")) for c in commands]
@@ -29,57 +22,53 @@ def play_a_while(skel):  # runs the event loop until the wall clock moved the sk
         app.process_events(0.1)
 
 
-try:
-    scene = app.scene
-    walk, box = scene.objects
-    tl = app.window.timeline
-    out["first"] = tl.state
-    app.test.select_objects([box.id])
-    app.process_events(0.05)
-    out["selected"] = tl.state
-    box.target = True
-    out["primitives"] = app.window.selection_primitives
-    view = app.view.viewports[0]
-    view.camera.view_all()
-    rest_image = app.window.snapshot_view(0)
+scene = app.scene
+walk, box = scene.objects
+tl = app.window.timeline
+out["first"] = tl.state
+app.test.select_objects([box.id])
+app.process_events(0.05)
+out["selected"] = tl.state
+box.target = True
+out["primitives"] = app.window.selection_primitives
+view = app.view.viewports[0]
+view.camera.view_all()
+rest_image = app.window.snapshot_view(0)
 
-    start = len(scene.commands())
-    tl.click_play()
-    out["clicked"] = tl.state
-    play_a_while(box)  # the timer plays by the wall clock
-    out["playing"] = tl.state
-    out["playing_frame"] = box.frame
-    out["commands_while_playing"] = calls(scene.commands()[start:])
-    out["image_moved"] = bool(np.any(app.window.snapshot_view(0) != rest_image))
-    tl.click_play()
-    out["paused"] = tl.state
-    out["paused_frame"] = box.frame
-    app.process_events(0.2)
-    out["frame_after_pause"] = box.frame
-    out["commands_after_pause"] = calls(scene.commands()[start:])
+start = len(scene.commands())
+tl.click_play()
+out["clicked"] = tl.state
+play_a_while(box)  # the timer plays by the wall clock
+out["playing"] = tl.state
+out["playing_frame"] = box.frame
+out["commands_while_playing"] = calls(scene.commands()[start:])
+out["image_moved"] = bool(np.any(app.window.snapshot_view(0) != rest_image))
+tl.click_play()
+out["paused"] = tl.state
+out["paused_frame"] = box.frame
+app.process_events(0.2)
+out["frame_after_pause"] = box.frame
+out["commands_after_pause"] = calls(scene.commands()[start:])
 
-    start = len(scene.commands())
-    shown = []
-    scene.subscribe("ObjectUpdated", lambda e: shown.append(e["id"]))
-    tl.drag_slider([100, 200, 300])
-    out["drag_updates"] = shown.count(box.id)
-    out["dragged"] = tl.state
-    out["dragged_frame"] = box.frame
-    out["commands_after_drag"] = calls(scene.commands()[start:])
+start = len(scene.commands())
+shown = []
+scene.subscribe("ObjectUpdated", lambda e: shown.append(e["id"]))
+tl.drag_slider([100, 200, 300])
+out["drag_updates"] = shown.count(box.id)
+out["dragged"] = tl.state
+out["dragged_frame"] = box.frame
+out["commands_after_drag"] = calls(scene.commands()[start:])
 
-    start = len(scene.commands())
-    pb = scene.animation.play(box, fps=30)  # from a script: the timer animates it
-    play_a_while(box)
-    out["script_frame"] = box.frame
-    out["script_state"] = tl.state
-    pb.stop()
-    out["commands_after_script"] = calls(scene.commands()[start:])
-    scene.undo(box)
-    app.process_events(0.05)
-    out["undone"] = tl.state
-except Exception:
-    out["error"] = traceback.format_exc()
-json.dump(out, open(sys.argv[1], "w"))
+start = len(scene.commands())
+pb = scene.animation.play(box, fps=30)  # from a script: the timer animates it
+play_a_while(box)
+out["script_frame"] = box.frame
+out["script_state"] = tl.state
+pb.stop()
+out["commands_after_script"] = calls(scene.commands()[start:])
+scene.undo(box)
+app.process_events(0.05)
+out["undone"] = tl.state
 """
 
 
@@ -87,10 +76,7 @@ json.dump(out, open(sys.argv[1], "w"))
 def result(display, tmp_path_factory, data_dir):  # noqa: F811
     tmp = tmp_path_factory.mktemp("app_skeleton")
     files = [data_dir / "animation" / "01_01.bvh", data_dir / "animation" / "test_mocapbank.bvh"]
-    proc, out = run_app(display, tmp, files, SCRIPT)
-    assert out is not None, proc.stderr
-    assert "error" not in out, out["error"]
-    return out
+    return run_app_script(display, tmp, files, SCRIPT)
 
 
 def test_the_timeline_shows_the_skeleton_selected_in_the_object_list(result):
