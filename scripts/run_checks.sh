@@ -101,7 +101,7 @@ if has_step fuzz && [ "$secs" -gt 0 ]; then
   mkdir -p "$seeds/bspline_json" "$seeds/bezier_patches"
   cp "$data"/nurbs/*.json "$seeds/bspline_json/"
   cp "$data"/nurbs/teapot "$data"/nurbs/teacup "$data"/nurbs/teaspoon "$seeds/bezier_patches/"
-  mkdir -p "$build/fuzz-artifacts" "$build/fuzz-logs"
+  mkdir -p "$build/fuzz-artifacts"
   fuzz_one() {
     local name=$1 corpus=$build/fuzz-corpus/$1 dict=()
     [ -f "fuzz/dicts/$name.dict" ] && dict=("-dict=fuzz/dicts/$name.dict")
