@@ -341,8 +341,9 @@ class VirtualDevice(InputDevice):
         self._wake = threading.Event()
 
     def push(self, event: DeviceEvent) -> None:
-        """Queues an event for the device thread (thread-safe)."""
-        self._pending.append(event)
+        """Queues an event for the device thread (thread-safe). The push is the event's
+        arrival, so ``received`` is stamped here, not when the device thread wakes."""
+        self._pending.append(event if event.received else event.with_(received=time.monotonic()))
         self._wake.set()
 
     def read(self, timeout: float) -> list[DeviceEvent]:
