@@ -127,6 +127,8 @@ class ReplayDevice(InputDevice):
             if self.speed and self._t0 + at / self.speed > now:
                 break
             out.append(e.with_(received=time.monotonic()))
+            if self._next == 0 and self.speed:  # later events keep their gaps to the first as it was played, late or not
+                self._t0 = out[-1].received - at / self.speed
             self._next += 1
             if not self.speed and len(out) >= 256:  # as fast as possible, yet in bounded batches
                 break
