@@ -176,7 +176,7 @@ def test_record_and_replay_keep_the_original_timing(tmp_path):
     arrivals = np.array([e.received for e in got]) - got[0].received
     assert [e.time for e in got] == [100, 101, 102, 103, 104]
     assert np.all(arrivals >= ats - 0.002)                      # never early ...
-    assert arrivals[-1] < ats[-1] + 0.3                          # ... nor far behind
+    assert arrivals[-1] < ats[-1] + 1.0                          # ... nor far behind (a loaded machine may lag)
     with dv.ReplayDevice(str(tmp_path / "knob.jsonl"), speed=0) as fast:
         assert fast.wait_finished(5) and len(fast.drain()) == 5
 

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 import openflipper as of
+from waiting import wait_for
 
 evdev = pytest.importorskip("evdev", reason="python-evdev is a dependency (scripts/requirements-dev.txt)")
 from evdev import ecodes  # noqa: E402
@@ -79,8 +80,7 @@ def test_a_file_that_is_no_evemu_recording_is_refused(tmp_path):
         of.devices.read_evemu(str(bad))
     dev = of.devices.open("evdev", f"evemu:{bad}", retry_interval=0.02)
     try:
-        time.sleep(0.1)
-        assert dev.running and dev.counters.get("errors", 0) >= 1   # logged, retried, never fatal
+        assert wait_for(lambda: dev.counters.get("errors", 0) >= 1) and dev.running   # logged, retried, never fatal
     finally:
         dev.close()
 
@@ -100,9 +100,7 @@ def test_a_live_uinput_gamepad_is_found_by_name_and_reconnected():
         a, b = dev.get(5), dev.get(5)
         assert (a.kind, a.value) == ("axis", pytest.approx(0.5)) and (b.kind, b.id, b.value) == ("button", ecodes.BTN_SOUTH, 1.0)
         pad.close()                                            # unplugged
-        deadline = time.monotonic() + 5
-        while dev.counters.get("disconnects", 0) < 1 and time.monotonic() < deadline:
-            time.sleep(0.01)
+        assert wait_for(lambda: dev.counters.get("disconnects", 0) >= 1)
         pad = evdev.UInput(caps, name="openflipper test pad")   # plugged back, another event number
         assert dev.wait_state("open", 5)
         pad.write(ecodes.EV_KEY, ecodes.BTN_EAST, 1)

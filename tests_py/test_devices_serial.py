@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import os
 import random
-import time
 
 import numpy as np
 import pytest
 
 import openflipper as of
+from waiting import wait_for
 
 serial = pytest.importorskip("serial", reason="pyserial is a dependency (scripts/requirements-dev.txt)")
 
@@ -24,15 +24,6 @@ def xor_checksum(body: str) -> str:
 
 def line(body: str) -> bytes:
     return f"{body}*{xor_checksum(body)}\n".encode()
-
-
-def wait_for(predicate, timeout=10.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        if predicate():
-            return True
-        time.sleep(0.005)
-    return False
 
 
 def test_parse_line_reads_the_documented_records():

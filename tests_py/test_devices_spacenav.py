@@ -7,11 +7,11 @@ from __future__ import annotations
 import socket
 import struct
 import threading
-import time
 
 import pytest
 
 import openflipper as of
+from waiting import wait_for
 
 REQ_TAG, REQ_CHANGE_PROTO, REQ_SET_NAME, REQ_SET_EVMASK = 0x7FAA0000, 0x5500, 0x1000, 0x1003
 UEV_MOTION, UEV_PRESS, UEV_RELEASE = 0, 1, 2
@@ -132,9 +132,7 @@ def test_the_daemon_going_away_is_reconnected(daemon):
         daemon.motion(1, 2, 3, 4, 5, 6)
         assert dev.get(5) is not None
         daemon.drop_client()
-        deadline = time.monotonic() + 5
-        while dev.counters.get("disconnects", 0) < 1 and time.monotonic() < deadline:
-            time.sleep(0.01)
+        assert wait_for(lambda: dev.counters.get("disconnects", 0) >= 1)
         assert dev.counters.get("disconnects") == 1
         assert daemon.ready.wait(5) and dev.wait_state("open", 5)
         daemon.button(3, True)
@@ -147,14 +145,14 @@ def test_the_daemon_going_away_is_reconnected(daemon):
 def test_no_daemon_is_retried_and_one_connection_per_process(tmp_path, daemon):
     lonely = of.devices.open("spacenav", str(tmp_path / "none.sock"), retry_interval=0.02)
     try:
-        time.sleep(0.1)
-        assert lonely.state == "connecting" and "no spacenavd" in lonely.last_error
+        assert wait_for(lambda: "no spacenavd" in (lonely.last_error or ""))
+        assert lonely.state == "connecting"
     finally:
         lonely.close()
     with of.devices.open("spacenav", daemon.path, wait=5):
         second = of.devices.open("spacenav", daemon.path, retry_interval=0.02)
         try:
-            time.sleep(0.1)
-            assert second.state == "connecting" and "one connection per process" in second.last_error
+            assert wait_for(lambda: "one connection per process" in (second.last_error or ""))
+            assert second.state == "connecting"
         finally:
             second.close()
