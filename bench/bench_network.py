@@ -12,7 +12,9 @@ batch     40 meshes from ../shared/data/meshes (the medium ones, repeated),
 view      view-sync updates per second between two instances in one process
           over CURVE on loopback: the sender changes its camera every loop,
           both call process_events; at max_rate=1000 the rate shows the
-          link's capacity, at 60 the coalescing to the frame rate.
+          link's capacity (updates the I/O thread had not sent yet when a
+          newer one came are superseded), at 60 the coalescing to the frame
+          rate; then how long the newest state took to arrive.
 
 rtt       command round trip between two instances in one process: a sets
           its mesh's name, b applies it and answers by naming its own mesh the
@@ -96,6 +98,7 @@ def bench_batch(files: int, iterations: int) -> None:
 def bench_view(seconds: float) -> None:
     import openflipper as of
     from openflipper.net import Keys
+    from openflipper.net.view_sync import camera_state
 
     keydir = Path(tempfile.mkdtemp(prefix="of_bench_keys_"))
     try:
@@ -115,11 +118,17 @@ def bench_view(seconds: float) -> None:
                 va.camera.orbit(0.1)
                 a.process_events()
                 b.process_events()
-            b.process_events(timeout=0.2)
+            newest, t_end = camera_state(va.camera), time.perf_counter()
+            while sb.remote_views.get("a:main") != newest and time.perf_counter() - t_end < 10:
+                a.process_events()  # sends the newest state once 1 / max_rate passed
+                b.process_events(timeout=0.001)
+            caught_up = time.perf_counter() - t_end
             elapsed = time.perf_counter() - t0
             got = sb.received - start_received
+            arrived = "arrived" if sb.remote_views.get("a:main") == newest else "DID NOT ARRIVE"
             print(f"view sync, max_rate {rate:g}: {sa.sent / elapsed:8.1f} sent/s, {got / elapsed:8.1f} applied/s "
-                  f"({got} of {sa.sent} in {elapsed:.1f} s)")
+                  f"({got} of {sa.sent} in {elapsed:.1f} s, {getattr(a.transport, 'superseded', 0)} superseded before sending); "
+                  f"newest state {arrived} {caught_up * 1e3:.0f} ms after the loop; load {os.getloadavg()[0]:.1f}")
             b.stop()
             a.stop()
     finally:

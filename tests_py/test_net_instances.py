@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import json
 import logging
+import sys
+import threading
 import time
 
 import numpy as np
@@ -232,9 +234,9 @@ def test_view_updates_coalesce_to_the_rate_and_peers_show_as_frustums(keys, nets
     assert 10 <= sa.sent - 1 <= 200 / 600 * 60 + 1
     now[0] += 1
     a.process_events()  # the newest state goes out once the frame time passed
-    pump([b], lambda: sb.received == sa.sent)
+    pump([b], lambda: sb.remote_views == {"alice:main": camera_state(va.camera)})
+    assert sb.received == sa.sent - a.transport.superseded  # the rest were replaced before they left
     assert vb.overlays == ["alice:main"]
-    assert sb.remote_views == {"alice:main": camera_state(va.camera)}
     a.stop()
     pump([b], lambda: vb.overlays == [])
 
@@ -261,14 +263,74 @@ def test_a_peer_view_is_drawn_as_a_frustum(keys, nets, data_dir):
     assert mesh.n_faces == 6966
 
 
-def test_a_burst_of_view_updates_faster_than_the_io_thread_wakes_does_not_raise(keys, nets):
-    # Thousands of sends with no time for the I/O thread to wake in between fill its wake queue: zmq.Again
-    # escaped process_events (the sends are queued; a wake already waiting takes them all).
+def _state_key(state: dict) -> tuple:
+    return tuple(state["eye"]) + tuple(state["center"]) + tuple(state["up"])
+
+
+def test_after_each_of_20_bursts_of_view_updates_the_newest_state_arrives_and_is_followed(keys, nets):
+    # Bursts at an unlimited rate outrun the I/O threads (a long GIL switch interval starves them as a
+    # loaded machine does): the newest state must still arrive once a burst ends, and what the peer
+    # applies is a subsequence of what was sent, in order (intermediate states may be conflated).
     a, b = pair(nets, keys)
-    va = a.scene.view(40, 30)
+    va, vb = a.scene.view(40, 30), b.scene.view(40, 30)
     sa = a.share_view(va, follow=False, max_rate=1e9)
-    b.share_view(b.scene.view(40, 30), send=False, follow=False)
-    for i in range(5000):
-        va.camera.orbit(0.01)
-        a.process_events()
-    assert sa.sent > 2500  # a send for (nearly) every change, none raised
+    sb = b.share_view(vb, send=False, follow=True)
+    sent, applied = {}, []
+    receive = sb.receive
+    sb.receive = lambda peer, body: (applied.append(_state_key(body)), receive(peer, body))
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(0.05)
+    try:
+        for burst in range(20):
+            for i in range(1000):
+                va.camera.orbit(0.01)
+                before = sa.sent
+                a.process_events()
+                if sa.sent > before:
+                    sent[_state_key(camera_state(va.camera))] = len(sent)
+                if burst % 2:
+                    b.process_events()  # odd bursts: the peer applies while they run, even ones: after
+            va.camera.look_at((1.0 + burst, 2.0, 3.0), (0.0, 0.0, 0.0))
+            a.process_events()  # the update after the burst
+            newest = camera_state(va.camera)
+            sent[_state_key(newest)] = len(sent)
+            pump([b], lambda: sb.remote_views.get("alice:main") == newest, timeout=30)
+            assert camera_state(vb.camera) == newest  # followed
+    finally:
+        sys.setswitchinterval(interval)
+    order = [sent[k] for k in applied]
+    assert order == sorted(set(order))  # every state applied was sent, none twice, none out of order
+    assert a.transport.superseded == sa.sent - len(applied)  # each state sent was applied or superseded
+
+
+def test_view_updates_waiting_for_a_busy_io_thread_conflate_to_the_newest(keys, nets):
+    # Deterministic: alice's I/O thread is held inside a delivery while her camera changes 300 times;
+    # the 300 updates queue behind it and only the newest one goes out when it is released.
+    a = start(nets, keys["alice"], "alice", bind="127.0.0.1:0", heartbeat_s=0.2, timeout_s=60)
+    b = start(nets, keys["bob"], "bob", connect=[a.address], heartbeat_s=0.2, timeout_s=60)
+    pump([a, b], lambda: len(a.peers) == 1 and len(b.peers) == 1)
+    va, vb = a.scene.view(40, 30), b.scene.view(40, 30)
+    sa = a.share_view(va, follow=False, max_rate=1e9)
+    sb = b.share_view(vb, send=False, follow=False)
+    held, release = threading.Event(), threading.Event()
+    deliver = a.transport._deliver
+
+    def hold(peer, msg):
+        if msg.kind == "view":
+            held.set()
+            release.wait(60)
+        deliver(peer, msg)
+
+    a.transport._deliver = hold
+    b.send("view", {"view": "main", **camera_state(vb.camera)})
+    assert held.wait(30)
+    try:
+        for i in range(300):
+            va.camera.orbit(0.5)
+            a.process_events()
+    finally:
+        release.set()
+    newest = camera_state(va.camera)
+    pump([b], lambda: sb.remote_views.get("alice:main") == newest, timeout=30)
+    assert sa.sent == 300 and a.transport.superseded == 299
+    assert sb.received == 1  # the newest was the only one sent, and nothing was queued after it

@@ -217,16 +217,18 @@ class Network:
         return self.peers
 
     # -- messages --------------------------------------------------------------
-    def send(self, kind: str, body: dict, blobs: list[bytes] | None = None, filter_kind: str | None = None) -> int:
+    def send(self, kind: str, body: dict, blobs: list[bytes] | None = None, filter_kind: str | None = None,
+             latest: str | None = None) -> int:
         """Sends a message to every peer whose filter lets it through; returns the peers reached.
 
         Filters match filter_kind (default: kind). A client sends no scene messages (control
-        messages excepted)."""
+        messages excepted). With `latest` (a stream's key), the message replaces one of that
+        key not yet sent (Transport.send)."""
         if kind not in VALIDATORS:
             raise ValueError(f"unknown message kind {kind!r} (known: {', '.join(sorted(VALIDATORS))})")
         targets = self.targets(kind, filter_kind)
         if targets:
-            self.transport.send(list(targets.values()), kind, body, blobs)
+            self.transport.send(list(targets.values()), kind, body, blobs, latest=latest)
         return len(targets)
 
     def targets(self, kind: str, filter_kind: str | None = None) -> dict[str, str]:

@@ -10,7 +10,16 @@ The I/O thread owns the sockets: it receives, checks each message
 (messages.decode), answers and tracks peers (hello / bye / heartbeats; a
 silent peer is dropped after `timeout_s`), and hands checked messages to
 `deliver(peer, message)`. Other threads talk to it through a queue and an
-inproc wake-up socket.
+inproc wake-up socket; at most one wake is in that socket at a time (a flag
+says one is pending), so a burst of sends can never find it full and leave
+an op queued with nothing to wake the thread for it.
+
+A stream of states where only the newest matters (a view's camera) is sent
+with ``send(..., latest=key)``: a message replaces the one of the same key
+that the I/O thread has not sent yet, so a sender faster than the thread
+(or than the GIL lets it run) leaves no backlog of stale states, and the
+newest one always goes out. Superseded messages are counted in
+``superseded``; messages of other kinds are never conflated.
 """
 from __future__ import annotations
 
@@ -111,6 +120,8 @@ class Transport:
         self._peers: dict[str, Peer] = {}
         self._seq = 0
         self._ops: queue.SimpleQueue = queue.SimpleQueue()
+        self._latest: dict[str, tuple[list[str], list[bytes]]] = {}  # key -> newest unsent (links, frames)
+        self.superseded = 0  # conflated messages replaced by a newer one before they were sent
         self.ctx = zmq.Context()
         self._auth = ThreadAuthenticator(self.ctx, log=logging.getLogger("openflipper.net.zap"))
         self._auth.start()
@@ -121,6 +132,7 @@ class Transport:
         self._wake_tx = self.ctx.socket(zmq.PAIR)
         self._wake_tx.connect(wake)
         self._wake_lock = threading.Lock()
+        self._wake_pending = False  # a wake is in the socket and the I/O thread has not taken it yet
         self.router = None
         self.bound: list[str] = []
         try:
@@ -150,13 +162,24 @@ class Transport:
     def disconnect(self, endpoint: str) -> None:
         self._op(("disconnect", endpoint))
 
-    def send(self, links: list[str], kind: str, body: dict, blobs: list[bytes] | None = None) -> int:
-        """Queues a message to the given links; returns its sequence number."""
+    def send(self, links: list[str], kind: str, body: dict, blobs: list[bytes] | None = None,
+             latest: str | None = None) -> int:
+        """Queues a message to the given links; returns its sequence number.
+
+        With `latest`, the message replaces an unsent one of the same key (see the module doc)."""
         with self._lock:
             self._seq += 1
             seq = self._seq
         frames = Message(kind, body, self.instance, seq, list(blobs or [])).frames()
-        self._op(("send", links, frames))
+        if latest is None:
+            self._op(("send", links, frames))
+            return seq
+        with self._lock:
+            queued = latest in self._latest
+            self._latest[latest] = (links, frames)
+            self.superseded += queued
+        if not queued:  # else the op already queued for this key sends this newer message
+            self._op(("latest", latest))
         return seq
 
     def peers(self) -> list[Peer]:
@@ -172,11 +195,10 @@ class Transport:
     def _op(self, op: tuple) -> None:
         self._ops.put(op)
         with self._wake_lock:
-            if not self._wake_tx.closed:
-                try:
-                    self._wake_tx.send(b"", zmq.NOBLOCK)
-                except zmq.Again:
-                    pass  # wakes already wait: the I/O thread takes every queued op when it next wakes
+            if self._wake_pending or self._wake_tx.closed:
+                return  # the pending wake makes the I/O thread take this op too
+            self._wake_pending = True
+            self._wake_tx.send(b"")  # the only message in the socket: it cannot block
 
     # -- the I/O thread ----------------------------------------------------
     def _socket(self, kind: int) -> zmq.Socket:
@@ -197,8 +219,10 @@ class Transport:
             wait_ms = max(0, int((next_beat - time.monotonic()) * 1000))
             for sock, _ in poller.poll(wait_ms):
                 if sock is self._wake_rx:
-                    while self._wake_rx.poll(0):
-                        self._wake_rx.recv()
+                    with self._wake_lock:
+                        while self._wake_rx.poll(0):
+                            self._wake_rx.recv()
+                        self._wake_pending = False  # ops queued from now on send a new wake
                     self._run_ops(poller)
                 elif sock is self.router:
                     self._drain(sock, inbound=True)
@@ -220,6 +244,11 @@ class Transport:
             if op[0] == "send":
                 for link in op[1]:
                     self._send_frames(link, op[2])
+            elif op[0] == "latest":
+                with self._lock:
+                    links, frames = self._latest.pop(op[1])
+                for link in links:
+                    self._send_frames(link, frames)
             elif op[0] == "connect":
                 self._connect(poller, op[1], op[2])
             elif op[0] == "disconnect":

@@ -4,7 +4,10 @@
 
 The camera is compared with the last state sent each time the network
 processes its events; a change goes out at most `max_rate` times a second
-(changes in between coalesce into the newest state). A view that follows
+(changes in between coalesce into the newest state). An update the network's
+I/O thread has not sent yet when a newer one comes is replaced by it
+(Transport.send's `latest`): a burst faster than the link conflates, and
+the newest state always arrives. A view that follows
 takes a peer's camera as its own (the state it then has is not echoed
 back); `send=False` or `follow=False` make the link one-way. With
 `show_peers`, each peer's camera is drawn in this view as a named frustum
@@ -71,7 +74,7 @@ class SharedView:
         state = camera_state(self.view.camera)
         if state == self._last:
             return
-        if self.net.send("view", {"view": self.label, **state}):
+        if self.net.send("view", {"view": self.label, **state}, latest=f"view:{self.label}"):
             self.sent += 1
         self._last, self._last_time = state, now
 
