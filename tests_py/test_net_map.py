@@ -21,7 +21,8 @@ import pytest
 
 import openflipper as of
 from openflipper.net import MapResult
-from openflipper.net.work import call_text
+from openflipper.net import work
+from openflipper.net.work import call_text, encode_object, from_raw
 from test_net_instances import keys, nets, pump, start  # noqa: F401  (fixtures)
 from test_recorder import grid_mesh
 
@@ -31,14 +32,14 @@ WORKER = textwrap.dedent("""
     keydir, server, seconds = sys.argv[1], sys.argv[2], float(sys.argv[3])
     net = of.Scene().network.start(role="both", connect=[server], keys=keydir, name="worker",
                                    heartbeat_s=0.1, timeout_s=0.6, accept_work=True)
-    serve = net.work.serve
+    run = net.work._run
 
-    def serve_and_tell(peer, msg):          # a line as each result goes out
-        serve(peer, msg)
+    def run_and_tell(*task):                # on the work thread: a line as each result goes out
+        run(*task)
         time.sleep(0.3)                     # its result is on the wire before the test kills it
         print(json.dumps({"served": net.work.served}), flush=True)
 
-    net.work.serve = serve_and_tell
+    net.work._run = run_and_tell
     end = time.monotonic() + seconds
     try:
         while time.monotonic() < end:
@@ -182,8 +183,6 @@ def test_what_a_worker_is_sent_is_checked_like_a_command(nets, keys):
     a = start(nets, keys["alice"], "alice", role="both", bind="127.0.0.1:0")
     b = start(nets, keys["bob"], "bob", role="both", connect=[a.address], accept_work=True)
     pump([a, b], worker_ready(a))
-    from openflipper.net.work import encode_object
-
     data = encode_object(a.scene.add(grid_mesh(5)))
     good, _ = call_text("smoother.smooth", {"iterations": 2})
     bad_param = json.loads(good)
@@ -231,3 +230,52 @@ def test_map_checks_the_function_and_parameters_before_sending(nets, keys):
     with pytest.raises(ValueError, match="JSON"):
         s.network.map("smoother.smooth", [m], iterations=object())
     assert len(s.commands()) == 1                            # the add only: nothing ran
+
+
+def test_a_worker_goes_on_processing_events_while_a_long_task_runs(nets, keys, monkeypatch):
+    # bob works as the app does: its scene's event loop processes the network (pump; in the app the GUI
+    # thread). His task is held on the work thread until a command alice sends after it was applied by
+    # that event loop: a task run where the events are processed would block both (for 20 s, then fail).
+    a = start(nets, keys["alice"], "alice", role="both", bind="127.0.0.1:0")
+    b = start(nets, keys["bob"], "bob", role="both", connect=[a.address], accept_work=True)
+    b.pump()
+    mesh = a.scene.add(grid_mesh(12))
+
+    def wait(condition, timeout=30.0):
+        deadline = time.monotonic() + timeout
+        while not condition():
+            assert time.monotonic() < deadline, "condition not met in time"
+            a.process_events(timeout=0.005)
+            b.scene.process_events()                # what the app's event loop does
+
+    wait(lambda: worker_ready(a)() and len(b.scene.objects) == 1)
+    entered, release, running, threads = threading.Event(), threading.Event(), threading.Event(), []
+    run_work = work.run_work
+
+    def held(*args):
+        threads.append(threading.current_thread())
+        running.set()
+        entered.set()
+        try:
+            release.wait(20)
+            return run_work(*args)
+        finally:
+            running.clear()
+
+    monkeypatch.setattr(work, "run_work", held)
+    job = "cd" * 16
+    got = received_results(a, job)
+    call, _ = call_text("smoother.smooth", {"iterations": 30})
+    a.transport.send([p.link for p in a.transport.peers()], "work",
+                     {"job": job, "task": 0, "function": "smoother.smooth", "type": "TriangleMesh"},
+                     [call.encode(), *encode_object(mesh)])
+    wait(entered.is_set)
+    mesh.name = "renamed while bob works"
+    wait(lambda: b.scene.objects[0].name == "renamed while bob works")
+    assert running.is_set() and not got                  # applied while the task was still running
+    assert threads[0] is not threading.current_thread()  # the task runs on a thread of its own
+    release.set()
+    wait(lambda: len(got) == 1)
+    body, blobs = got[0][1].body, got[0][1].blobs
+    assert body["ok"] is True and b.work.served == 1
+    assert np.array_equal(from_raw(body["arrays"], blobs)["points"], reference(12, 1, iterations=30)[0])

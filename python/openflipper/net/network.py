@@ -376,6 +376,7 @@ class Network:
         if self.transport is None:
             return
         self._stop_pump()
+        self.work.close()
         if self.discovery is not None:
             self.discovery.stop()
         self.commands.close()

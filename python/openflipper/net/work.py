@@ -25,6 +25,13 @@ never code or pickles:
   ``set_array``: recorded commands, so its log replays them and they reach its
   synchronized peers like any local edit.
 
+A worker checks who sends the work (accept_work, its filter) on the thread
+that processes its events, then runs the task on a work thread of its own
+(one task at a time, in arrival order; the C++ call releases the GIL), so
+that thread (in the app the GUI thread) goes on processing events, commands
+and repaints while a long task runs. The result is sent from the work
+thread; ``stop()`` drops the tasks not yet begun.
+
 A worker that disappears (bye, or silent past the heartbeat timeout, e.g.
 killed) gets no more tasks and its pending objects are done locally, as are
 those a worker refuses for a reason of its own (it does not accept work, a
@@ -40,6 +47,7 @@ import re
 import time
 import uuid
 from collections import deque
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -269,17 +277,31 @@ class WorkSync:
         self.served = 0             # tasks this instance did for peers
         self.reassigned = 0         # tasks of map taken back from a worker that disappeared or declined
         self._jobs: dict[str, dict] = {}
+        self._runner: ThreadPoolExecutor | None = None   # the work thread, started by the first task
 
     # -- worker ---------------------------------------------------------------
     def serve(self, peer: Peer, msg) -> None:
+        """A peer's work message: declined here, or run on the work thread (see the module doc)."""
+        transport = self.net.transport
+        if not self.accept_work:
+            return self._decline(transport, peer, msg, "this instance does not accept work")
+        if not self.net._filter_of(peer).takes("work"):
+            return self._decline(transport, peer, msg, "this instance's filter does not take work from you")
+        if self._runner is None:
+            self._runner = ThreadPoolExecutor(max_workers=1, thread_name_prefix="openflipper-net-work")
+        self._runner.submit(self._run, transport, peer, msg)
+
+    def _decline(self, transport, peer: Peer, msg, why: str) -> None:
+        log(logging.INFO, f"work from {peer.name} declined: {why}")
+        transport.send([peer.link], "work_result", {"job": msg.body["job"], "task": msg.body["task"], "ok": False,
+                                                    "error": why[:1000], "local_retry": True})
+
+    def _run(self, transport, peer: Peer, msg) -> None:
+        """On the work thread: runs the task and sends its result."""
         body = msg.body
         reply = {"job": body["job"], "task": body["task"]}
         t0 = time.perf_counter()
         try:
-            if not self.accept_work:
-                raise _Decline("this instance does not accept work")
-            if not self.net._filter_of(peer).takes("work"):
-                raise _Decline("this instance's filter does not take work from you")
             if len(msg.blobs) < 2:
                 raise ValueError(f"a work message carries at least 2 data frames, this one {len(msg.blobs)}")
             try:
@@ -291,19 +313,22 @@ class WorkSync:
             changed = run_work(body["function"], body["type"], msg.blobs[0], msg.blobs[1:], type(self.net.scene))
             meta, blobs = raw_arrays(changed)
         except _Decline as exc:
-            log(logging.INFO, f"work from {peer.name} declined: {exc}")
-            self.net.transport.send([peer.link], "work_result", {**reply, "ok": False, "error": str(exc)[:1000],
-                                                                 "local_retry": True})
-            return
+            return self._decline(transport, peer, msg, str(exc))
         except Exception as exc:
             log(logging.WARNING, f"work from {peer.name} ({body['function']}) failed: {type(exc).__name__}: {exc}")
-            self.net.transport.send([peer.link], "work_result", {**reply, "ok": False,
-                                                                 "error": f"{type(exc).__name__}: {exc}"[:1000],
-                                                                 "seconds": time.perf_counter() - t0})
+            transport.send([peer.link], "work_result", {**reply, "ok": False,
+                                                        "error": f"{type(exc).__name__}: {exc}"[:1000],
+                                                        "seconds": time.perf_counter() - t0})
             return
         self.served += 1
-        self.net.transport.send([peer.link], "work_result",
-                                {**reply, "ok": True, "seconds": time.perf_counter() - t0, "arrays": meta}, blobs)
+        transport.send([peer.link], "work_result",
+                       {**reply, "ok": True, "seconds": time.perf_counter() - t0, "arrays": meta}, blobs)
+
+    def close(self) -> None:
+        """Drops the tasks not yet begun; one running ends on its own (its result goes nowhere)."""
+        if self._runner is not None:
+            self._runner.shutdown(wait=False, cancel_futures=True)
+            self._runner = None
 
     # -- caller ---------------------------------------------------------------
     def result(self, peer: Peer, msg) -> None:
