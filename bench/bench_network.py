@@ -5,8 +5,11 @@ batch     40 meshes from ../shared/data/meshes (the medium ones, repeated),
           each loaded, smoothed (10 iterations) and saved as PLY by
           `openflipper batch`'s run_batch: 1 and 2 workers on the local
           process pool and on a dask.distributed LocalCluster (1 thread per
-          worker). Wall time includes starting the pool or connecting to the
-          cluster (the LocalCluster itself is started before the clock).
+          worker), whose workers import openflipper in their first file or,
+          "preloaded", when they start (--preload openflipper.batch). Wall
+          time includes starting the pool or connecting to the cluster (the
+          LocalCluster itself is started before the clock); the fixed cost
+          printed is what of it the files' own time does not explain.
           Printed: files/s and the 2-worker / 1-worker ratio (target >= 1.7x
           on 2 cores), and local pool / Dask at each worker count.
 view      view-sync updates per second between two instances in one process
@@ -69,28 +72,37 @@ def bench_batch(files: int, iterations: int) -> None:
             inputs.append(str(link))
         script = work / "smooth.py"
         script.write_text(SCRIPT)
-        times = {}
+        times, busy = {}, {}
+        executors = ("local", "dask", "dask, preloaded")
         for workers in (1, 2):
             out = work / f"local{workers}"
             t = time.perf_counter()
             s = run_batch(str(script), inputs, str(out), workers=workers, threads=1, progress=False,
                           args=[str(iterations)])
             times["local", workers] = time.perf_counter() - t
+            busy["local", workers] = sum(r["seconds"] for r in s.records)
             assert not s.failed, s.failed
-            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as c:
-                out = work / f"dask{workers}"
-                t = time.perf_counter()
-                s = run_batch(str(script), inputs, str(out), scheduler=c.scheduler_address, threads=1,
-                              progress=False, args=[str(iterations)])
-                times["dask", workers] = time.perf_counter() - t
-                assert not s.failed, s.failed
+            for ex, preload in (("dask", []), ("dask, preloaded", ["openflipper.batch"])):
+                with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  preload=preload) as c:
+                    out = work / f"{ex}{workers}".replace(", ", "_")
+                    t = time.perf_counter()
+                    s = run_batch(str(script), inputs, str(out), scheduler=c.scheduler_address, threads=1,
+                                  progress=False, args=[str(iterations)])
+                    times[ex, workers] = time.perf_counter() - t
+                    busy[ex, workers] = sum(r["seconds"] for r in s.records)
+                    assert not s.failed, s.failed
         print(f"batch: {files} meshes, smooth x{iterations} + save PLY; load {os.getloadavg()[0]:.1f}")
-        print(f"  {'executor':10s} {'1 worker':>12s} {'2 workers':>12s} {'2w / 1w':>8s}")
-        for ex in ("local", "dask"):
+        print(f"  {'executor':16s} {'1 worker':>12s} {'2 workers':>12s} {'2w / 1w':>8s}   fixed cost 1w / 2w")
+        for ex in executors:
             r1, r2 = files / times[ex, 1], files / times[ex, 2]
-            print(f"  {ex:10s} {r1:9.2f} f/s {r2:9.2f} f/s {r2 / r1:7.2f}x")
+            fixed = [times[ex, w] - busy[ex, w] / w for w in (1, 2)]
+            print(f"  {ex:16s} {r1:9.2f} f/s {r2:9.2f} f/s {r2 / r1:7.2f}x   {fixed[0]:.2f} s / {fixed[1]:.2f} s")
         print(f"  local / dask: 1 worker {times['dask', 1] / times['local', 1]:.2f}x, "
               f"2 workers {times['dask', 2] / times['local', 2]:.2f}x (> 1: the local pool is faster)")
+        print("  fixed cost: wall time less the files' own time per worker (starting workers, importing\n"
+              "  openflipper, loading plug-ins, exiting, dispatch); 'preloaded': the Dask workers imported\n"
+              "  openflipper.batch when they started (--preload), before the clock")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 

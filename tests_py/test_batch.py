@@ -141,6 +141,18 @@ def test_a_worker_that_dies_is_reported_and_the_others_finish(tmp_path):
     assert all(summary.record(f)["result"] == len(f) for f in files if f != files[1])
 
 
+def test_files_start_largest_first(tmp_path):
+    # One worker runs the files in the order they are handed out: by size, largest first, so the last to
+    # start are the quick ones and no worker of a pool waits long at the end for another's big file.
+    script = tmp_path / "when.py"
+    script.write_text("import time\nresult = time.monotonic_ns()\n")
+    files = [str(DATA / "meshes" / n) for n in SMALL_MESHES[:8]]
+    assert len({os.path.getsize(f) for f in files}) == len(files)  # distinct sizes: one right order
+    summary = run_batch(str(script), files, str(tmp_path / "out"), workers=1, progress=False)
+    started = [r["file"] for r in sorted(summary.records, key=lambda r: r["result"])]
+    assert started == sorted(files, key=os.path.getsize, reverse=True)
+
+
 def test_result_must_be_json(tmp_path):
     script = tmp_path / "bad_result.py"
     script.write_text("result = object()\n")

@@ -95,11 +95,20 @@ def _run_dask(tasks: list[BatchTask], scheduler: str, done: Callable[[dict], Non
     with Client(scheduler, set_as_default=False) as client:
         futures = client.map(run_task, tasks, pure=False)
         by_key = {f.key: t for f, t in zip(futures, tasks)}
-        for fut in dask_completed(futures, loop=client.loop):
-            try:
-                done(fut.result())
-            except Exception as exc:  # noqa: BLE001 - KilledWorker, lost connection: this file failed
+        # with_results: each result is fetched by the client's event loop as its task ends, not by a
+        # blocking round trip per file from this thread (which the other workers' results waited behind).
+        for fut, result in dask_completed(futures, loop=client.loop, with_results=True, raise_errors=False):
+            if fut.status == "finished":
+                done(result)
+            else:  # KilledWorker, a lost connection, cancelled: this file failed
+                exc = result[1] if isinstance(result, tuple) else result
                 done(_crash_record(by_key[fut.key], f"the Dask worker failed: {type(exc).__name__}: {exc}"))
+
+
+def largest_first(tasks: list[BatchTask]) -> list[BatchTask]:
+    """The tasks by input size, largest first (stable): the last files to start are the quick
+    ones, so no worker waits long at the end for another's big file."""
+    return sorted(tasks, key=lambda t: -os.path.getsize(t.input_path))
 
 
 def run_batch(script: str, files: Sequence[str], outdir: str, *, workers: int | None = None,
@@ -139,6 +148,7 @@ def run_batch(script: str, files: Sequence[str], outdir: str, *, workers: int | 
                 bar.write(f"{os.path.basename(record['file'])}: {record['error']}", file=sys.stderr)
 
         if todo:
+            todo = largest_first(todo)
             if scheduler:
                 _run_dask(todo, scheduler, done)
             else:
