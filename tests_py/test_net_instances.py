@@ -303,6 +303,21 @@ def test_after_each_of_20_bursts_of_view_updates_the_newest_state_arrives_and_is
     assert a.transport.superseded == sa.sent - len(applied)  # each state sent was applied or superseded
 
 
+def test_a_view_shared_before_any_peer_is_ready_reaches_the_first_that_joins(keys, nets):
+    # The camera does not change after share_view, and its first ticks find no peer (none yet, then bob's
+    # link before his hello): it must still reach bob once he is there.
+    a = start(nets, keys["alice"], "alice", role="both", bind="127.0.0.1:0")
+    va = a.scene.view(40, 30)
+    va.camera.look_at((1.0, 2.0, 3.0), (0.0, 0.0, 0.0))
+    sa = a.share_view(va, follow=False)
+    a.process_events()
+    assert sa.sent == 0  # nobody to send it to
+    b = start(nets, keys["bob"], "bob", role="both", connect=[a.address])
+    sb = b.share_view(b.scene.view(40, 30), send=False, follow=False)
+    pump([a, b], lambda: sb.remote_views.get("alice:main") == camera_state(va.camera))
+    assert sa.sent == 1
+
+
 def test_view_updates_waiting_for_a_busy_io_thread_conflate_to_the_newest(keys, nets):
     # Deterministic: alice's I/O thread is held inside a delivery while her camera changes 300 times;
     # the 300 updates queue behind it and only the newest one goes out when it is released.

@@ -7,7 +7,9 @@ processes its events; a change goes out at most `max_rate` times a second
 (changes in between coalesce into the newest state). An update the network's
 I/O thread has not sent yet when a newer one comes is replaced by it
 (Transport.send's `latest`): a burst faster than the link conflates, and
-the newest state always arrives. A view that follows
+the newest state always arrives. A state that found no peer to go to
+(none connected or ready yet, or this instance a client) is not taken as
+sent: it goes out once one is there. A view that follows
 takes a peer's camera as its own (the state it then has is not echoed
 back); `send=False` or `follow=False` make the link one-way. With
 `show_peers`, each peer's camera is drawn in this view as a named frustum
@@ -76,7 +78,7 @@ class SharedView:
             return
         if self.net.send("view", {"view": self.label, **state}, latest=f"view:{self.label}"):
             self.sent += 1
-        self._last, self._last_time = state, now
+            self._last, self._last_time = state, now  # a state no peer got is not sent: it goes when one is there
 
     def receive(self, peer: Peer, body: dict) -> None:
         self.received += 1
