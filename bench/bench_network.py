@@ -5,14 +5,19 @@ batch     40 meshes from ../shared/data/meshes (the medium ones, repeated),
           each loaded, smoothed (10 iterations) and saved as PLY by
           `openflipper batch`'s run_batch: 1 and 2 workers on the local
           process pool and on a dask.distributed LocalCluster (1 thread per
-          worker). Wall time includes starting the pool or connecting to the
-          cluster (the LocalCluster itself is started before the clock).
+          worker), whose workers import openflipper in their first file or,
+          "preloaded", when they start (--preload openflipper.batch). Wall
+          time includes starting the pool or connecting to the cluster (the
+          LocalCluster itself is started before the clock); the fixed cost
+          printed is what of it the files' own time does not explain.
           Printed: files/s and the 2-worker / 1-worker ratio (target >= 1.7x
           on 2 cores), and local pool / Dask at each worker count.
 view      view-sync updates per second between two instances in one process
           over CURVE on loopback: the sender changes its camera every loop,
           both call process_events; at max_rate=1000 the rate shows the
-          link's capacity, at 60 the coalescing to the frame rate.
+          link's capacity (updates the I/O thread had not sent yet when a
+          newer one came are superseded), at 60 the coalescing to the frame
+          rate; then how long the newest state took to arrive.
 
 rtt       command round trip between two instances in one process: a sets
           its mesh's name, b applies it and answers by naming its own mesh the
@@ -67,28 +72,37 @@ def bench_batch(files: int, iterations: int) -> None:
             inputs.append(str(link))
         script = work / "smooth.py"
         script.write_text(SCRIPT)
-        times = {}
+        times, busy = {}, {}
+        executors = ("local", "dask", "dask, preloaded")
         for workers in (1, 2):
             out = work / f"local{workers}"
             t = time.perf_counter()
             s = run_batch(str(script), inputs, str(out), workers=workers, threads=1, progress=False,
                           args=[str(iterations)])
             times["local", workers] = time.perf_counter() - t
+            busy["local", workers] = sum(r["seconds"] for r in s.records)
             assert not s.failed, s.failed
-            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None) as c:
-                out = work / f"dask{workers}"
-                t = time.perf_counter()
-                s = run_batch(str(script), inputs, str(out), scheduler=c.scheduler_address, threads=1,
-                              progress=False, args=[str(iterations)])
-                times["dask", workers] = time.perf_counter() - t
-                assert not s.failed, s.failed
+            for ex, preload in (("dask", []), ("dask, preloaded", ["openflipper.batch"])):
+                with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
+                                  preload=preload) as c:
+                    out = work / f"{ex}{workers}".replace(", ", "_")
+                    t = time.perf_counter()
+                    s = run_batch(str(script), inputs, str(out), scheduler=c.scheduler_address, threads=1,
+                                  progress=False, args=[str(iterations)])
+                    times[ex, workers] = time.perf_counter() - t
+                    busy[ex, workers] = sum(r["seconds"] for r in s.records)
+                    assert not s.failed, s.failed
         print(f"batch: {files} meshes, smooth x{iterations} + save PLY; load {os.getloadavg()[0]:.1f}")
-        print(f"  {'executor':10s} {'1 worker':>12s} {'2 workers':>12s} {'2w / 1w':>8s}")
-        for ex in ("local", "dask"):
+        print(f"  {'executor':16s} {'1 worker':>12s} {'2 workers':>12s} {'2w / 1w':>8s}   fixed cost 1w / 2w")
+        for ex in executors:
             r1, r2 = files / times[ex, 1], files / times[ex, 2]
-            print(f"  {ex:10s} {r1:9.2f} f/s {r2:9.2f} f/s {r2 / r1:7.2f}x")
+            fixed = [times[ex, w] - busy[ex, w] / w for w in (1, 2)]
+            print(f"  {ex:16s} {r1:9.2f} f/s {r2:9.2f} f/s {r2 / r1:7.2f}x   {fixed[0]:.2f} s / {fixed[1]:.2f} s")
         print(f"  local / dask: 1 worker {times['dask', 1] / times['local', 1]:.2f}x, "
               f"2 workers {times['dask', 2] / times['local', 2]:.2f}x (> 1: the local pool is faster)")
+        print("  fixed cost: wall time less the files' own time per worker (starting workers, importing\n"
+              "  openflipper, loading plug-ins, exiting, dispatch); 'preloaded': the Dask workers imported\n"
+              "  openflipper.batch when they started (--preload), before the clock")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
@@ -96,6 +110,7 @@ def bench_batch(files: int, iterations: int) -> None:
 def bench_view(seconds: float) -> None:
     import openflipper as of
     from openflipper.net import Keys
+    from openflipper.net.view_sync import camera_state
 
     keydir = Path(tempfile.mkdtemp(prefix="of_bench_keys_"))
     try:
@@ -115,11 +130,17 @@ def bench_view(seconds: float) -> None:
                 va.camera.orbit(0.1)
                 a.process_events()
                 b.process_events()
-            b.process_events(timeout=0.2)
+            newest, t_end = camera_state(va.camera), time.perf_counter()
+            while sb.remote_views.get("a:main") != newest and time.perf_counter() - t_end < 10:
+                a.process_events()  # sends the newest state once 1 / max_rate passed
+                b.process_events(timeout=0.001)
+            caught_up = time.perf_counter() - t_end
             elapsed = time.perf_counter() - t0
             got = sb.received - start_received
+            arrived = "arrived" if sb.remote_views.get("a:main") == newest else "DID NOT ARRIVE"
             print(f"view sync, max_rate {rate:g}: {sa.sent / elapsed:8.1f} sent/s, {got / elapsed:8.1f} applied/s "
-                  f"({got} of {sa.sent} in {elapsed:.1f} s)")
+                  f"({got} of {sa.sent} in {elapsed:.1f} s, {getattr(a.transport, 'superseded', 0)} superseded before sending); "
+                  f"newest state {arrived} {caught_up * 1e3:.0f} ms after the loop; load {os.getloadavg()[0]:.1f}")
             b.stop()
             a.stop()
     finally:

@@ -4,7 +4,12 @@
 
 The camera is compared with the last state sent each time the network
 processes its events; a change goes out at most `max_rate` times a second
-(changes in between coalesce into the newest state). A view that follows
+(changes in between coalesce into the newest state). An update the network's
+I/O thread has not sent yet when a newer one comes is replaced by it
+(Transport.send's `latest`): a burst faster than the link conflates, and
+the newest state always arrives. A state that found no peer to go to
+(none connected or ready yet, or this instance a client) is not taken as
+sent: it goes out once one is there. A view that follows
 takes a peer's camera as its own (the state it then has is not echoed
 back); `send=False` or `follow=False` make the link one-way. With
 `show_peers`, each peer's camera is drawn in this view as a named frustum
@@ -71,9 +76,9 @@ class SharedView:
         state = camera_state(self.view.camera)
         if state == self._last:
             return
-        if self.net.send("view", {"view": self.label, **state}):
+        if self.net.send("view", {"view": self.label, **state}, latest=f"view:{self.label}"):
             self.sent += 1
-        self._last, self._last_time = state, now
+            self._last, self._last_time = state, now  # a state no peer got is not sent: it goes when one is there
 
     def receive(self, peer: Peer, body: dict) -> None:
         self.received += 1
