@@ -10,6 +10,7 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/function_registry.h"
+#include "openflipper/core/input_device.h"
 #include "openflipper/core/input_event.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/core/plugin_interfaces.h"
@@ -356,4 +357,94 @@ TEST(PluginInterfaces, RecorderCollectsWhatRegistriesAddOnItsThread) {
     EXPECT_TRUE(interface_problems({"Algorithm", "Toolbox"}, inner_seen).empty());  // Toolbox: nothing to check
     EXPECT_EQ(interface_problems({"File", "Renderer"}, outer_seen),
               (std::vector<std::string>{"declares File but registered no file format"}));
+}
+
+namespace {
+
+// A device that counts: read returns the next `per_read` axis samples, then reports itself lost.
+class CountingDriver : public InputDeviceDriver {
+public:
+    explicit CountingDriver(int64_t total) : total_(total) {}
+    void connect() override {
+        if (connected_) throw std::logic_error("connected twice");
+        connected_ = true;
+    }
+    std::vector<DeviceEvent> read(double) override {
+        if (next_ >= total_) throw DeviceLost("counted to the end");
+        DeviceEvent e;
+        e.kind = "axis";
+        e.id = next_;
+        e.value = double(next_++) / double(total_);
+        e.time = device_clock();
+        return {e};
+    }
+    void disconnect() override { connected_ = false; }
+    ValueDict properties() const override { return {{"next", next_}}; }
+
+private:
+    int64_t total_, next_ = 0;
+    bool connected_ = false;
+};
+
+InputDeviceKind counting_kind(const std::string& name) {
+    InputDeviceKind k;
+    k.kind = name;
+    k.description = "counts";
+    k.create = [](const std::string&, const std::string&, const Args& options) {
+        return std::make_unique<CountingDriver>(std::get<int64_t>(options.at("total")));
+    };
+    return k;
+}
+
+}  // namespace
+
+TEST(InputDevices, AKindRegistersOnceAndItsDriverRunsItsHooks) {
+    auto& registry = InputDeviceRegistry::instance();
+    Registrations seen;
+    {
+        RegistrationRecorder recorder;
+        registry.add(counting_kind("core_test_counter"));
+        seen = recorder.registrations();
+    }
+    EXPECT_EQ(seen, (Registrations{{"device kind", {"core_test_counter"}}}));
+    EXPECT_TRUE(interface_problems({"InputDevice"}, seen).empty());
+    EXPECT_EQ(interface_problems({"InputDevice"}, {}),
+              (std::vector<std::string>{"declares InputDevice but registered no device kind"}));
+    EXPECT_THROW(registry.add(counting_kind("core_test_counter")), InvalidInput);
+    InputDeviceKind nameless = counting_kind("");
+    EXPECT_THROW(registry.add(nameless), InvalidInput);
+    EXPECT_EQ(registry.find("core_test_no_such_kind"), nullptr);
+
+    const InputDeviceKind* kind = registry.find("core_test_counter");
+    ASSERT_NE(kind, nullptr);
+    auto driver = kind->create("", "counter", Args{{"total", int64_t(3)}});
+    driver->connect();
+    double before = device_clock();
+    for (int64_t i = 0; i < 3; ++i) {
+        auto events = driver->read(0.1);
+        ASSERT_EQ(events.size(), 1u);
+        EXPECT_EQ(events[0].id, i);
+        EXPECT_DOUBLE_EQ(events[0].value, double(i) / 3.0);
+        EXPECT_GE(events[0].time, before);
+    }
+    EXPECT_THROW(driver->read(0.1), DeviceLost);
+    EXPECT_EQ(std::get<int64_t>(driver->properties().at("next")), 3);
+    driver->disconnect();
+}
+
+TEST(InputDevices, DeviceEventsReachCppSubscribersAsTheStruct) {
+    EventBus bus;
+    std::vector<DeviceEvent> got;
+    bus.subscribe<DeviceEvent>([&](const DeviceEvent& e) { got.push_back(e); });
+    DeviceEvent e;
+    e.kind = "pose";
+    e.device = "tracker";
+    e.position = std::array<double, 3>{1, 2, 3};
+    e.orientation = {1, 0, 0, 0};
+    bus.post(e);
+    EXPECT_TRUE(got.empty());  // queued until the owning thread drains it
+    EXPECT_EQ(bus.process_events(), 1u);
+    ASSERT_EQ(got.size(), 1u);
+    EXPECT_EQ(got[0].device, "tracker");
+    EXPECT_EQ(*got[0].position, (std::array<double, 3>{1, 2, 3}));
 }

@@ -8,6 +8,10 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/core/value.h"
 
+namespace of {
+struct DeviceEvent;  // input_device.h
+}
+
 namespace of::py_bind {
 
 namespace py = pybind11;
@@ -23,10 +27,14 @@ void bind_primitives(py::module_& m);   // primitives.cpp: Plane, Sphere, Light,
 void bind_skeleton(py::module_& m);     // skeleton.cpp: skeletons, animations, skinning kernels
 void bind_jobs(py::module_& m);         // jobs.cpp: jobs, progress, undo/redo
 void bind_input(py::module_& m);        // input.cpp: input events, interceptors, navigation
+void bind_input_device(py::module_& m); // input_device.cpp: C++ device kinds, DeviceEvent on the bus
 void bind_scenegraph(py::module_& m);   // scenegraph.cpp: cameras, nodes (OF_HAVE_scenegraph)
 void bind_render(py::module_& m);       // render.cpp: GL context, renderers, snapshots (OF_HAVE_render)
 void bind_selection(py::module_& m);    // selection.cpp: picking, metaphors (OF_HAVE_selection)
 void bind_type_hooks(py::module_& m);   // type_hooks.cpp: ArrayObject, types defined in Python, info(), encode/decode
+
+// of::DeviceEvent as Python's openflipper.devices.DeviceEvent.
+py::object device_event_to_python(const DeviceEvent& e);
 
 // Value <-> Python object. Objects become ObjectRefs (their id) and back.
 Value to_value(const py::handle& h);

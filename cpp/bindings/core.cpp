@@ -12,6 +12,7 @@
 #include "openflipper/core/object_properties.h"
 #include "openflipper/core/text.h"
 #include "openflipper/core/scene.h"
+#include "openflipper/core/input_device.h"
 #include "openflipper/core/type_registry.h"
 
 namespace of::py_bind {
@@ -36,7 +37,8 @@ py::object event_to_python(const std::string& name, const std::any& e) {
         d["job"] = j->job_id;
         d["progress"] = j->fraction;
         d["stage"] = j->stage;
-    } else if (auto* p = std::any_cast<std::shared_ptr<py::object>>(&e)) d["payload"] = **p;
+    } else if (auto* dev = std::any_cast<DeviceEvent>(&e)) d["payload"] = device_event_to_python(*dev);
+    else if (auto* p = std::any_cast<std::shared_ptr<py::object>>(&e)) d["payload"] = **p;
     return d;
 }
 

@@ -15,6 +15,7 @@ PYBIND11_MODULE(_core, m) {
     bind_primitives(m);
     bind_skeleton(m);
     bind_jobs(m);
+    bind_input_device(m);
 #ifdef OF_HAVE_scenegraph
     bind_scenegraph(m);
 #endif

@@ -12,4 +12,9 @@ void PluginContext::add_function(FunctionSpec f) {
     FunctionRegistry::instance().add(std::move(f));
 }
 
+void PluginContext::add_input_device(InputDeviceKind k) {
+    k.plugin = info_.name;
+    InputDeviceRegistry::instance().add(std::move(k));
+}
+
 }  // namespace of

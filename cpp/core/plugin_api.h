@@ -12,6 +12,7 @@
 
 #include "openflipper/core/file_format_registry.h"
 #include "openflipper/core/function_registry.h"
+#include "openflipper/core/input_device.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/core/type_registry.h"
 
@@ -37,6 +38,7 @@ public:
     void add_type(TypeInfo t) { TypeRegistry::instance().add(std::move(t)); }
     void add_file_format(FileFormat f);
     void add_function(FunctionSpec f);
+    void add_input_device(InputDeviceKind k);
     void log(LogLevel level, const std::string& msg) { Logger::instance().log(level, info_.name, msg); }
     void on_shutdown(std::function<void()> fn) { shutdown_ = std::move(fn); }
     const std::function<void()>& shutdown_hook() const { return shutdown_; }

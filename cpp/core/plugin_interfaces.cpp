@@ -13,12 +13,12 @@ struct Meaning {
     const char* kind;  // the registration it promises; nullptr: nothing a registry can check
 };
 
-// Script is Algorithm's twin (functions for scripts); InputDevice, Logging,
-// Backup and Toolbox have no registry yet.
+// Script is Algorithm's twin (functions for scripts); Logging, Backup and
+// Toolbox have no registry yet.
 constexpr Meaning kMeanings[] = {
     {"Algorithm", "function"}, {"Script", "function"},     {"File", "file format"},  {"Type", "type"},
     {"Renderer", "renderer"},  {"PostProcessor", "post-processor"}, {"Selection", "selector"},
-    {"InputDevice", nullptr},  {"Logging", nullptr},       {"Backup", nullptr},      {"Toolbox", nullptr},
+    {"InputDevice", "device kind"},  {"Logging", nullptr},       {"Backup", nullptr},      {"Toolbox", nullptr},
 };
 
 }  // namespace

@@ -12,7 +12,7 @@ keys or straight to actions (camera, objects, head-tracked projection).
         view.snapshot()
 
 Kinds: "serial" (pyserial, a line protocol with checksums), "spacenav"
-(libspnav / spacenavd), "evdev" (python-evdev: joysticks, gamepads, the
+(libspnav / spacenavd, a C++ plug-in: cpp_kinds.py), "evdev" (python-evdev: joysticks, gamepads, the
 Wiimote; evemu recordings), "replay" (a recording), "virtual" (pushed from
 Python). ``of.devices.listing()`` (``openflipper devices``) lists them with
 the devices found on this machine.
@@ -31,9 +31,14 @@ from .pointer import KeyAction, MouseButton, MouseMove, WheelAction, view_pointe
 from .recording import Recorder, ReplayDevice, read_recording, record, write_recording
 from .registry import close_all, create, discover, kind, kinds, listing, open, open_devices, register_kind, unregister_kind
 from .serial_tracker import SerialTracker, format_axis, format_button, format_pose, parse_line
-from .spacenav import SpaceNavigator
 
 register_kind(VirtualDevice)
+
+
+def __getattr__(name: str):
+    if name == "SpaceNavigator":  # a C++ kind: its class exists once plug-ins load
+        return kind("spacenav")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def subscribe(scene, fn, device: str | None = None, kind: str | None = None) -> int:
@@ -52,7 +57,7 @@ __all__ = [
     "ACTIONS", "Action", "Binding", "CameraAction", "DeadZone", "DeviceError", "DeviceEvent", "DeviceInfo",
     "DeviceLost", "DeviceSpec", "DeviceUnavailable", "EVENT_NAME", "EvdevDevice", "Gain", "HeadTracking",
     "InputDevice", "KINDS", "KeyAction", "Mapping", "MarkerAttach", "MouseButton", "MouseMove", "ObjectAction",
-    "Recorder", "ReplayDevice", "Screen", "SerialTracker", "Smooth", "SpaceNavigator", "VirtualDevice",
+    "Recorder", "ReplayDevice", "Screen", "SerialTracker", "Smooth", "VirtualDevice",
     "WheelAction", "action_from_dict", "close_all", "create", "discover", "eye_positions", "filter_from_dict",
     "format_axis", "format_button", "format_pose", "kind", "kinds", "listing", "open", "open_devices", "parse_line",
     "read_evemu", "read_recording", "record", "register_action", "register_kind", "subscribe",

@@ -30,7 +30,8 @@ import weakref
 from dataclasses import dataclass
 from typing import Callable, ClassVar, Iterable, Iterator, Sequence
 
-from .events import EVENT_NAME, DeviceEvent
+from .. import _core
+from .events import DeviceEvent
 from .filters import Filter, filter_from_dict
 from .stream_recorder import Recorder
 
@@ -279,7 +280,7 @@ class InputDevice:
                     self.count("listener_errors")
                     _log.error("%s: a listener failed: %s", self.name, exc)
             for scene in scenes:
-                scene.post(EVENT_NAME, event)
+                _core.post_device_event(scene, event)  # C++ subscribers read it as of::DeviceEvent
 
     # -- the thread ---------------------------------------------------------
     def _run(self) -> None:

@@ -1,9 +1,11 @@
 """The registry of device kinds and of the devices open in this process.
 
-Kinds register with :func:`register_kind` (the built-in ones: serial, spacenav,
+Kinds register with :func:`register_kind` (the built-in Python ones: serial,
 evdev, replay, virtual); third parties do the same from a plug-in's
 ``init()`` or through the entry-point group ``openflipper.devices`` (a
-class deriving from InputDevice). ``openflipper devices`` and the app's
+class deriving from InputDevice). C++ plug-ins register theirs through
+``PluginContext::add_input_device`` (the built-in one: spacenav); they are
+listed here once plug-ins load (cpp_kinds.py). ``openflipper devices`` and the app's
 Devices panel show :func:`listing`.
 """
 from __future__ import annotations
@@ -36,10 +38,20 @@ def unregister_kind(kind: str) -> None:
 
 
 def _load_entry_points() -> None:
+    """Kinds from outside this package, once: C++ plug-ins' and the entry points'."""
     global _entry_points_loaded
     if _entry_points_loaded:
         return
     _entry_points_loaded = True
+    from ..plugin_manager import plugins
+    from .cpp_kinds import cpp_kind_classes
+
+    plugins.ensure_loaded()
+    for cls in cpp_kind_classes():
+        try:
+            register_kind(cls)
+        except Exception as exc:  # a name a Python kind has: the first one stays
+            _log.error("device kind %s of C++ plug-in %s not loaded: %s", cls.kind, cls.plugin, exc)
     try:
         eps = importlib.metadata.entry_points(group="openflipper.devices")
     except Exception as exc:
@@ -53,7 +65,8 @@ def _load_entry_points() -> None:
 
 
 def kind(name: str) -> type[InputDevice]:
-    _load_entry_points()
+    if name not in _kinds:  # the built-in Python kinds need no plug-ins loaded
+        _load_entry_points()
     try:
         return _kinds[name]
     except KeyError:
