@@ -30,20 +30,20 @@ SESSION = [  # (seconds, type, code, value): what evemu-record writes after "Wai
 ]
 
 
-def write_evemu(path, name="Microsoft X-Box 360 pad", t0=1700000000.25):
+def write_evemu(path, name="Microsoft X-Box 360 pad", t0=1700000000.25, axes=AXES, session=SESSION, ids="0003 045e 028e 0114"):
     lines = ["# EVEMU 1.3", "# Kernel: 6.1.0-13-amd64", f"# Input device name: \"{name}\"", f"N: {name}",
-             "I: 0003 045e 028e 0114", "P: 00 00 00 00 00 00 00 00"]
-    lines += [f"A: {code:02x} {lo} {hi} 16 {flat} 0" for code, (lo, hi, flat) in AXES.items()]
+             f"I: {ids}", "P: 00 00 00 00 00 00 00 00"]
+    lines += [f"A: {code:02x} {lo} {hi} 16 {flat} 0" for code, (lo, hi, flat) in axes.items()]
     lines += ["#" * 32, "#      Waiting for events      #", "#" * 32]
-    for t, typ, code, value in SESSION:
+    for t, typ, code, value in session:
         sec, usec = divmod(round((t0 + t) * 1e6), 1_000_000)
         lines.append(f"E: {sec}.{usec:06d} {typ:04x} {code:04x} {value}\t# comment")
     path.write_text("\n".join(lines) + "\n")
     return path
 
 
-def normalized(code, value):
-    lo, hi, flat = AXES[code]
+def normalized(code, value, axes=AXES):
+    lo, hi, flat = axes[code]
     if abs(value - (lo + hi) / 2) <= flat:
         return 0.0
     return 2 * (value - lo) / (hi - lo) - 1
@@ -71,6 +71,37 @@ def test_a_recorded_gamepad_session_plays_back_at_its_timing(tmp_path):
     arrival = np.array([e.received for e in got]) - got[0].received
     assert arrival[-1] >= 0.3 and took >= 0.3                  # played at its timing, not at once
     assert all(e.device == "pad" for e in got)
+
+
+# The Wiimote as the kernel's hid-wiimote driver presents it (drivers/hid/hid-wiimote-modules.c):
+# one input device for the buttons, one for the accelerometer (-500..500, flat 4), each
+# opened on its own; a Bluetooth HID device 057e:0306.
+WIIMOTE = "Nintendo Wii Remote"
+WIIMOTE_ACCEL = {ecodes.ABS_RX: (-500, 500, 4), ecodes.ABS_RY: (-500, 500, 4), ecodes.ABS_RZ: (-500, 500, 4)}
+
+
+def test_a_recorded_wiimote_plays_through_the_evdev_kind(tmp_path):
+    buttons = write_evemu(tmp_path / "wiimote.evemu", WIIMOTE, axes={}, ids="0005 057e 0306 8600", session=[
+        (0.00, ecodes.EV_KEY, ecodes.BTN_A, 1), (0.00, ecodes.EV_SYN, ecodes.SYN_REPORT, 0),
+        (0.05, ecodes.EV_KEY, ecodes.BTN_A, 0), (0.05, ecodes.EV_KEY, ecodes.KEY_NEXT, 1),   # A up, "+" down
+        (0.05, ecodes.EV_SYN, ecodes.SYN_REPORT, 0)])
+    tilt = [(0.0, 0, 0, 98), (0.01, 250, -3, 98), (0.02, 500, -120, 20)]
+    accel = write_evemu(tmp_path / "accel.evemu", WIIMOTE + " Accelerometer", axes=WIIMOTE_ACCEL,
+                        ids="0005 057e 0306 8600",
+                        session=[e for t, x, y, z in tilt for e in ((t, ecodes.EV_ABS, ecodes.ABS_RX, x),
+                                 (t, ecodes.EV_ABS, ecodes.ABS_RY, y), (t, ecodes.EV_ABS, ecodes.ABS_RZ, z),
+                                 (t, ecodes.EV_SYN, ecodes.SYN_REPORT, 0))])
+    with of.devices.open("evdev", f"evemu:{buttons}", name="wiimote", wait=5) as pad, \
+            of.devices.open("evdev", f"evemu:{accel}", name="wiimote_accel", wait=5) as acc:
+        presses = [pad.get(5) for _ in range(3)]
+        motion = [acc.get(5) for _ in range(9)]
+    assert [(e.kind, e.id, e.value) for e in presses] == [("button", ecodes.BTN_A, 1.0), ("button", ecodes.BTN_A, 0.0),
+                                                          ("button", ecodes.KEY_NEXT, 1.0)]
+    expected = [(code, normalized(code, v, WIIMOTE_ACCEL)) for _, x, y, z in tilt
+                for code, v in ((ecodes.ABS_RX, x), (ecodes.ABS_RY, y), (ecodes.ABS_RZ, z))]
+    assert [(e.kind, e.device) for e in motion] == [("axis", "wiimote_accel")] * 9
+    assert [(e.id, e.value) for e in motion] == [(c, pytest.approx(v, abs=1e-12)) for c, v in expected]
+    assert motion[4].value == 0.0 and motion[6].value == 1.0       # -3 is inside the flat zone; 500 the stop
 
 
 def test_a_file_that_is_no_evemu_recording_is_refused(tmp_path):

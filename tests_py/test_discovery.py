@@ -114,3 +114,14 @@ def test_show_scalars_refuses_bad_input_clearly(scene):
     free = of.TriangleMesh.from_arrays(np.eye(3), np.array([[0, 1, 2]]))
     with pytest.raises(ValueError, match="in no scene"):
         free.show_scalars(np.zeros(3))
+
+
+def test_show_scalars_is_every_objects_method_and_names_the_types_with_colors(scene):
+    cloud = scene.add(of.PointCloud.from_arrays(np.random.default_rng(1).random((50, 3))))
+    cloud.show_scalars(cloud.points[:, 2])
+    assert cloud.colors.shape == (50, 4) and np.ptp(cloud.colors[:, :3]) > 0.5
+    curve = scene.add(of.BSplineCurve(degree=3, control_points=[[0, 0, 0], [1, 1, 0], [2, 0, 0], [3, 1, 0]]))
+    with pytest.raises(TypeError, match="has no per-vertex or per-face colors.*TriangleMesh, PolyMesh, PointCloud"):
+        curve.show_scalars(np.zeros(4))
+    patched = [name for name in dir(of._core) if "show_scalars" in getattr(getattr(of._core, name), "__dict__", {})]
+    assert patched == ["DataObject"]          # one binding, nothing added to classes at import

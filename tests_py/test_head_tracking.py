@@ -171,6 +171,41 @@ def test_stereo_eyes_each_see_the_screen_plane_in_place(view):
     assert abs(par[0][0] / par[0][3] - par[1][0] / par[1][3]) > 1e-3   # parallax off the screen plane
 
 
+def test_tracked_stereo_renders_each_eye_from_its_place_on_the_head(view, tmp_path):
+    """Stereo under head tracking: each eye's matrices (the ones a stereo snapshot renders
+    with) are Kooima's formula at that eye, ipd apart along the turned and rolled head's x axis."""
+    center, right, up, normal = SCREEN.frame
+    positions = [center + normal * d + right * x for d, x in ((0.5, -0.2), (0.7, 0.1), (0.9, 0.3))]
+    quats = [tf.quaternion_from_euler(yaw, 0.0, roll, "syxz") for yaw, roll in ((0.5, 0.0), (-0.3, 0.4), (0.1, -0.6))]
+    path = of.devices.write_recording(tmp_path / "head.jsonl", pose_stream(positions, quats), device="tracker")
+    action = of.devices.HeadTracking(screen=SCREEN, ipd=0.07)
+    m = of.devices.Mapping()
+    m.bind(action, device="tracker", id=0)
+    m.attach(view)
+    cam = view.camera
+    checked = []
+
+    def check(e):
+        eyes = of.devices.eye_positions(e.position, e.orientation, ipd=0.07)
+        for side in ("left", "right"):
+            P = cam.stereo_projection_matrix(side)
+            n, f = P[2, 3] / (P[2, 2] - 1), P[2, 3] / (P[2, 2] + 1)
+            room = P @ cam.stereo_view_matrix(side) @ cam.world_from_room
+            np.testing.assert_allclose(room, kooima(*SCREEN.corners, eyes[side], n, f), rtol=1e-9, atol=1e-9)
+        checked.append(e.time)
+
+    of.devices.subscribe(view.scene, check)   # after the mapping's subscription: the camera has moved
+    with of.devices.ReplayDevice(str(path), speed=0).attach(view.scene) as dev:
+        assert dev.wait_finished(10)
+    view.scene.process_events()
+    assert len(checked) == 3 and cam.eye_separation == pytest.approx(0.07)
+    view.stereo = "side_by_side"
+    assert view.snapshot().shape[:2] == (H, W)
+    with pytest.raises(ValueError, match="no direction"):
+        cam.set_tracked_eye(positions[0], eye_axis=(0, 0, 0))
+    m.detach()
+
+
 def bvh_root_channels(path, frames):
     """The root's 6 channels (X/Y/Zposition, then rotations in file order) of the first frames."""
     text = path.read_text()

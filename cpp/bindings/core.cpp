@@ -178,6 +178,12 @@ void bind_core(py::module_& m) {
     py::class_<DataObject, std::shared_ptr<DataObject>>(m, "DataObject", "Base of every object a Scene holds.")
         .def_property_readonly("id", [](DataObject& o) { return alive(o).id(); }, "Id in its scene (-1 before it is added).")
         .def_property_readonly("type_name", [](DataObject& o) { return alive(o).type_name(); }, "Registered type name.")
+        .def("show_scalars",
+             [](py::object self, py::args args, py::kwargs kwargs) {
+                 return py::module_::import("openflipper.scalars").attr("show_scalars")(self, *args, **kwargs);
+             },
+             "show_scalars(values, cmap='viridis', *, vmin=None, vmax=None, width=640, height=480): colors the "
+             "object by one value per vertex (or face) through a colormap and shows its scene (openflipper.scalars).")
         .def_property(
             "name", [](DataObject& o) { return alive(o).name(); },
             [](DataObject& o, const py::object& n) { set_property(o, "name", name_value(n)); }, "The object's name (text: a str).")

@@ -59,8 +59,13 @@ void bind_scenegraph(py::module_& m) {
             c.off_axis(screen(ll, lr, ul), vec3(nominal_eye));
         }, py::arg("lower_left"), py::arg("lower_right"), py::arg("upper_left"), py::arg("nominal_eye"),
            "Head-tracked projection through a screen rectangle (room coordinates), placed at the center.")
-        .def("set_tracked_eye", [](Camera& c, py::object eye) { c.set_tracked_eye(vec3(eye)); }, py::arg("eye"),
-             "The eye (room coordinates) the off-axis matrices are for.")
+        .def("set_tracked_eye", [](Camera& c, py::object eye, py::object eye_axis) {
+            c.set_tracked_eye(vec3(eye), eye_axis.is_none() ? std::nullopt : std::optional<Vec3>(vec3(eye_axis)));
+        }, py::arg("eye"), py::arg("eye_axis") = py::none(),
+             "The eye (room coordinates) the off-axis matrices are for; eye_axis: from the left to the right eye "
+             "(stereo; default the screen's right axis).")
+        .def_property_readonly("tracked_eye_axis", [](const Camera& c) { return tup(c.tracked_eye_axis()); },
+                               "The stereo eyes' axis (room coordinates, unit).")
         .def_property_readonly("tracked_eye", [](const Camera& c) { return tup(c.tracked_eye()); })
         .def_property_readonly("is_off_axis", [](const Camera& c) { return c.projection() == Camera::Projection::OffAxis; })
         .def_property_readonly("screen", [](const Camera& c) {

@@ -152,8 +152,8 @@ double Camera::eye_separation() const {
 
 Vec3 Camera::room_eye() const {
     if (active_eye_ == Eye::Center) return tracked_eye_;
-    ScreenFrame f = screen_frame(screen_);
-    return a(g(tracked_eye_) + g(f.right) * (eye_sign() * 0.5 * eye_separation()));
+    glm::dvec3 axis = eye_axis_ ? g(*eye_axis_) : g(screen_frame(screen_).right);
+    return a(g(tracked_eye_) + axis * (eye_sign() * 0.5 * eye_separation()));
 }
 
 Mat4 Camera::view_matrix() const {
@@ -192,16 +192,26 @@ void Camera::off_axis(const Screen& screen, const Vec3& nominal_eye) {
     if (!(d > 0)) throw InvalidInput("off_axis: the nominal eye must be in front of the screen (distance " + std::to_string(d) + ")");
     screen_ = screen;
     nominal_eye_ = tracked_eye_ = nominal_eye;
+    eye_axis_.reset();
     // Pan and view_all use the field of view: the screen's, seen from the nominal eye.
     fovy_deg_ = 2 * std::atan(0.5 * f.height / d) * 180.0 / kPi;
     projection_ = Projection::OffAxis;
 }
 
-void Camera::set_tracked_eye(const Vec3& room_eye) {
+void Camera::set_tracked_eye(const Vec3& room_eye, const std::optional<Vec3>& eye_axis) {
     double d = eye_distance(screen_, room_eye);
     if (!(d > 1e-9)) throw InvalidInput("set_tracked_eye: the eye is not in front of the screen (distance " + std::to_string(d) + ")");
+    std::optional<Vec3> axis;
+    if (eye_axis) {
+        double n = glm::length(g(*eye_axis));
+        if (!(n > 1e-12) || !std::isfinite(n)) throw InvalidInput("set_tracked_eye: the eye axis has no direction");
+        axis = a(g(*eye_axis) / n);
+    }
     tracked_eye_ = room_eye;
+    eye_axis_ = axis;
 }
+
+Vec3 Camera::tracked_eye_axis() const { return eye_axis_ ? *eye_axis_ : screen_frame(screen_).right; }
 
 Mat4 Camera::world_from_room() const {
     ScreenFrame f = screen_frame(screen_);

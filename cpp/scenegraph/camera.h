@@ -5,6 +5,7 @@
 // centers lie at +0.5.
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "openflipper/core/data_object.h"
@@ -38,8 +39,12 @@ public:
     // perspective() or orthographic() switch back. Throws InvalidInput for a
     // degenerate screen or a nominal eye that is not in front of it.
     void off_axis(const Screen& screen, const Vec3& nominal_eye);
-    void set_tracked_eye(const Vec3& room_eye);  // throws InvalidInput unless in front of the screen
+    // eye_axis: the direction from the left to the right eye (room coordinates,
+    // the tracked head's x axis), for stereo; none: the screen's right axis.
+    // Throws InvalidInput unless the eye is in front of the screen, or for an axis of no direction.
+    void set_tracked_eye(const Vec3& room_eye, const std::optional<Vec3>& eye_axis = std::nullopt);
     const Vec3& tracked_eye() const { return tracked_eye_; }
+    Vec3 tracked_eye_axis() const;
     const Screen& screen() const { return screen_; }
     Mat4 world_from_room() const;  // a rigid motion times a uniform scale
     // The matrices for any eye in room coordinates (stereo: one call per eye);
@@ -51,8 +56,8 @@ public:
     // its frustum is sheared so both eyes share the plane at the focal
     // distance (zero parallax there). Perspective cameras: world units,
     // defaults focal = |center - eye|, separation = focal / 30. Head-tracked
-    // cameras: the eyes are tracked_eye -+ separation / 2 along the screen's
-    // right axis, in room units (default 0.065). Orthographic cameras have no
+    // cameras: the eyes are tracked_eye -+ separation / 2 along the tracked
+    // eye axis (else the screen's right axis), in room units (default 0.065). Orthographic cameras have no
     // parallax: both eyes see the center view. Throws InvalidInput for a
     // negative separation or a focal distance <= 0 (0 resets the default).
     void set_eye_separation(double s);
@@ -101,6 +106,7 @@ private:
     BoundingBox bounds_;
     Screen screen_;
     Vec3 nominal_eye_{0, 0, 1}, tracked_eye_{0, 0, 1};
+    std::optional<Vec3> eye_axis_;  // unit; none: the screen's right
     double separation_ = -1, focal_ = -1;  // < 0: the default
     Eye active_eye_ = Eye::Center;
     double eye_sign() const { return active_eye_ == Eye::Left ? -1.0 : active_eye_ == Eye::Right ? 1.0 : 0.0; }

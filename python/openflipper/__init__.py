@@ -48,9 +48,6 @@ from .script_log import ScriptLogError
 from .serialize import array, decode_array, decode_object, encode_array
 from .view import View
 from .sample import sample_path
-from . import scalars as _scalars
-
-_scalars.install()
 
 __all__ = [
     "BSplineCurve",

@@ -1,4 +1,6 @@
-"""Scalar fields shown with a colormap: ``mesh.show_scalars(values, cmap="viridis")``.
+"""Scalar fields shown with a colormap: ``mesh.show_scalars(values, cmap="viridis")``
+(every object has the method, bound in C++ to :func:`show_scalars`, which says
+which types have colors).
 
 One value per vertex (or per face of a mesh) is mapped through a colormap of
 the ``cmap`` package (matplotlib's, colorcet's, cmocean's ... by name) to the
@@ -63,8 +65,3 @@ def show_scalars(obj: _core.DataObject, values, cmap: str = "viridis", *, vmin: 
     obj.set_array(array, scalar_colors(values, cmap, vmin, vmax))
     return scene_of(obj).show(width, height, draw_mode=draw_mode)
 
-
-def install() -> None:
-    """Adds show_scalars to the types that have colors (openflipper's __init__ calls it)."""
-    for name in _COLOR_ARRAYS:
-        setattr(getattr(_core, name), "show_scalars", show_scalars)

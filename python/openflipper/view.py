@@ -108,10 +108,12 @@ class Camera:
         self._cam.off_axis(lower_left, lower_right, upper_left, nominal_eye)
         return self
 
-    def set_tracked_eye(self, eye: Sequence[float]) -> "Camera":
-        """The eye (room coordinates) the off-axis image is for; ValueError behind the screen."""
+    def set_tracked_eye(self, eye: Sequence[float], eye_axis: Sequence[float] | None = None) -> "Camera":
+        """The eye (room coordinates) the off-axis image is for; ValueError behind the screen.
+        eye_axis: from the left to the right eye (the tracked head's x axis), which stereo
+        places the eyes along; default the screen's right axis."""
         self._view._v.refresh_bounds()
-        self._cam.set_tracked_eye(eye)
+        self._cam.set_tracked_eye(eye, eye_axis)
         return self
 
     def view_matrix_for_eye(self, eye: Sequence[float]) -> np.ndarray:
@@ -124,6 +126,7 @@ class Camera:
 
     is_off_axis = property(lambda self: self._cam.is_off_axis)
     tracked_eye = property(lambda self: self._cam.tracked_eye)
+    tracked_eye_axis = property(lambda self: self._cam.tracked_eye_axis, doc="The stereo eyes' axis, room coordinates.")
     screen = property(lambda self: self._cam.screen, doc="(lower_left, lower_right, upper_left), room coordinates.")
     world_from_room = property(lambda self: self._cam.world_from_room, doc="4x4: room coordinates -> world.")
 

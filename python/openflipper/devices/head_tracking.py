@@ -4,9 +4,10 @@
 perspective, Kooima 2008) projection through a physical screen: the tracker
 reports the head pose in its frame (meters), the screen is given in the same
 frame, and the image is the one that is correct for the tracked eye.
-``eye`` picks the head's center or one eye (``ipd`` apart); with stereo each
-eye's matrices come from ``camera.view_matrix_for_eye`` /
-``projection_matrix_for_eye`` with the positions of :func:`eye_positions`.
+``eye`` picks the head's center or one eye (``ipd`` apart); with stereo
+(``view.stereo``) each eye is rendered from its place on the tracked head:
+ipd apart along the head's x axis (the camera's eye separation and tracked
+eye axis), the positions :func:`eye_positions` gives.
 
 ``MarkerAttach`` makes an object follow a marker's pose.
 """
@@ -101,12 +102,14 @@ class HeadTracking(Action):
 
     def attach(self, view) -> None:
         super().attach(view)
-        self._camera().off_axis(*self.screen.corners, self.nominal_eye)
+        cam = self._camera()
+        cam.off_axis(*self.screen.corners, self.nominal_eye)
+        cam.eye_separation = self.ipd
 
     def handle(self, e: DeviceEvent) -> None:
         eye = eye_positions(e.position, e.orientation, self.ipd, self.offset)[self.eye]
-        try:
-            self._camera().set_tracked_eye(eye)
+        try:  # stereo: the eyes ipd apart along the head's x axis, as eye_positions places them
+            self._camera().set_tracked_eye(eye, eye_axis=quat_matrix(e.orientation)[:, 0])
         except ValueError:  # behind the screen's plane: no image is right for it
             self.skipped += 1
 
