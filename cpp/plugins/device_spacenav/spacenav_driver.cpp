@@ -44,7 +44,7 @@ SpaceNavigatorDriver::SpaceNavigatorDriver(std::string address, std::string name
     if (!(full_scale_ > 0)) throw InvalidInput("spacenav: full_scale must be > 0, got " + std::to_string(full_scale_));
 }
 
-SpaceNavigatorDriver::~SpaceNavigatorDriver() { disconnect(); }
+SpaceNavigatorDriver::~SpaceNavigatorDriver() { release(); }
 
 void SpaceNavigatorDriver::connect() {
     {
@@ -58,7 +58,7 @@ void SpaceNavigatorDriver::connect() {
         opened = spnav_open();
     }
     if (opened == -1) {
-        disconnect();
+        release();
         throw DeviceUnavailable(name_ + ": no spacenavd at " + (address_.empty() ? std::string("the default socket") : address_));
     }
     protocol_ = spnav_protocol();
@@ -68,7 +68,9 @@ void SpaceNavigatorDriver::connect() {
     }
 }
 
-void SpaceNavigatorDriver::disconnect() {
+void SpaceNavigatorDriver::disconnect() { release(); }
+
+void SpaceNavigatorDriver::release() {
     if (!holds_connection_) return;
     spnav_close();
     std::lock_guard lock(in_use);

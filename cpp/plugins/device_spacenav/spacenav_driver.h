@@ -14,7 +14,7 @@
 
 namespace of::spacenav {
 
-class SpaceNavigatorDriver : public InputDeviceDriver {
+class SpaceNavigatorDriver final : public InputDeviceDriver {
 public:
     SpaceNavigatorDriver(std::string address, std::string name, double full_scale);
     ~SpaceNavigatorDriver() override;
@@ -24,6 +24,8 @@ public:
     ValueDict properties() const override;
 
 private:
+    void release();  // disconnect's work, also run by the destructor
+
     std::string address_, name_;
     double full_scale_;
     bool holds_connection_ = false;
