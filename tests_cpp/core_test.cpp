@@ -1,14 +1,21 @@
 // Core: scene, updates, event bus, logger, function registry, script log, plug-in manager, printable text.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <set>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "openflipper/core/atomic_write.h"
 #include "openflipper/core/command_script.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
+#include "openflipper/core/file_system_error.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/input_event.h"
 #include "openflipper/core/logger.h"
@@ -356,4 +363,93 @@ TEST(PluginInterfaces, RecorderCollectsWhatRegistriesAddOnItsThread) {
     EXPECT_TRUE(interface_problems({"Algorithm", "Toolbox"}, inner_seen).empty());  // Toolbox: nothing to check
     EXPECT_EQ(interface_problems({"File", "Renderer"}, outer_seen),
               (std::vector<std::string>{"declares File but registered no file format"}));
+}
+
+namespace {
+
+std::string read_text(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+struct TempFolder {
+    std::filesystem::path path;
+    TempFolder() {
+        std::string t = (std::filesystem::temp_directory_path() / "of-atomic-XXXXXX").string();
+        path = ::mkdtemp(t.data());
+    }
+    ~TempFolder() { std::filesystem::remove_all(path); }
+};
+
+}  // namespace
+
+TEST(AtomicWrite, TheTemporaryIsAFreshFileWithARandomShortNameBesideTheTarget) {
+    TempFolder dir;
+    const std::string target = (dir.path / "out.off").string();
+    std::set<std::string> names;
+    for (int i = 0; i < 3; ++i) {
+        write_atomically(target, [&](const std::string& tmp) {
+            struct stat st {};
+            ASSERT_EQ(::lstat(tmp.c_str(), &st), 0);
+            EXPECT_TRUE(S_ISREG(st.st_mode));  // created, not a symlink
+            EXPECT_EQ(st.st_size, 0);
+            EXPECT_EQ(st.st_nlink, 1u);
+            EXPECT_EQ(std::filesystem::path(tmp).parent_path(), dir.path);
+            EXPECT_LT(std::filesystem::path(tmp).filename().string().size(), 32u);
+            EXPECT_EQ(atomic_write_target(tmp), target);
+            names.insert(tmp);
+            write_text(tmp, "take " + std::to_string(i));
+        });
+    }
+    EXPECT_EQ(names.size(), 3u);
+    EXPECT_EQ(read_text(target), "take 2");
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path), {}), 1);  // no temporary left
+    EXPECT_EQ(atomic_write_target(*names.begin()), *names.begin());  // forgotten once done
+}
+
+TEST(AtomicWrite, APlantedSymlinkOfTheOldTemporaryNameIsNotFollowed) {
+    TempFolder dir;
+    const std::string target = (dir.path / "out.off").string(), victim = (dir.path / "victim").string();
+    write_text(victim, "precious");
+    std::filesystem::create_symlink(victim, target + ".of-tmp");
+    write_atomically(target, [&](const std::string& tmp) { write_text(tmp, "mesh"); });
+    EXPECT_EQ(read_text(victim), "precious");
+    EXPECT_EQ(read_text(target), "mesh");
+    EXPECT_FALSE(std::filesystem::is_symlink(target));
+}
+
+TEST(AtomicWrite, AFailedWriteLeavesTheTargetAndRemovesTheTemporary) {
+    TempFolder dir;
+    const std::string target = (dir.path / "out.off").string();
+    write_text(target, "old");
+    EXPECT_THROW(write_atomically(target,
+                                  [&](const std::string& tmp) {
+                                      write_text(tmp, "half");
+                                      throw FileSystemError(tmp, ENOSPC, "cannot write the file");
+                                  }),
+                 FileSystemError);
+    EXPECT_EQ(read_text(target), "old");
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path), {}), 1);
+    try {  // an error a writer reports on the temporary names the target
+        write_atomically(target, [&](const std::string& tmp) { throw FileSystemError(tmp, ENOSPC, "cannot write the file"); });
+    } catch (const FileSystemError& e) {
+        EXPECT_EQ(e.path(), target);
+        EXPECT_EQ(e.code(), ENOSPC);
+    }
+}
+
+TEST(AtomicWrite, ATemporaryReplacedDuringTheWriteIsNotPublished) {
+    TempFolder dir;
+    const std::string target = (dir.path / "out.off").string(), victim = (dir.path / "victim").string();
+    write_text(victim, "precious");
+    EXPECT_THROW(write_atomically(target,
+                                  [&](const std::string& tmp) {
+                                      std::filesystem::remove(tmp);
+                                      std::filesystem::create_symlink(victim, tmp);
+                                  }),
+                 FileSystemError);
+    EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(target)));
+    EXPECT_EQ(read_text(victim), "precious");
 }

@@ -3,8 +3,10 @@
 #include <pybind11/functional.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/core/file_system_error.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/job.h"
 #include "openflipper/core/logger.h"
@@ -148,6 +150,15 @@ void bind_core(py::module_& m) {
     py::register_exception<PluginError>(m, "PluginError", PyExc_RuntimeError);
     py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
     py::register_exception<MemoryLimitError>(m, "MemoryLimitError", PyExc_MemoryError);
+    // OSError(errno, text, path) is the subclass its errno names (PermissionError, IsADirectoryError...).
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const FileSystemError& e) {
+            py::object error = py::handle(PyExc_OSError)(e.code(), e.action() + " (" + std::strerror(e.code()) + ")", fs_str(e.path()));
+            PyErr_SetObject(reinterpret_cast<PyObject*>(Py_TYPE(error.ptr())), error.ptr());
+        }
+    });
 
     py::enum_<UpdateType> update(m, "Update", py::arithmetic(), "What changed on an object (a bitmask).");
     update

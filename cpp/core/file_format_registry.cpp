@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "openflipper/core/atomic_write.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/plugin_interfaces.h"
 
@@ -115,17 +116,7 @@ void FileFormatRegistry::write(const DataObject& obj, const std::string& path, c
     if (!format)
         throw InvalidInput("cannot write a " + obj.type_name() + " as '." + ext + "' (" + path +
                            "); writable extensions and the types each takes: " + writable_text(*this));
-    fs::path target(path);
-    fs::path tmp = target;
-    tmp += ".of-tmp";
-    try {
-        format->write(obj, tmp.string(), opts);
-        fs::rename(tmp, target);
-    } catch (...) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw;
-    }
+    write_atomically(path, [&](const std::string& tmp) { format->write(obj, tmp, opts); });
 }
 
 std::string file_extension(const std::string& path) {

@@ -25,7 +25,8 @@ struct FileFormat {
     std::vector<std::string> write_types; // type names the writer accepts
     // Reads a whole file; throws FileFormatError naming path, location and problem.
     std::function<std::unique_ptr<DataObject>(const std::string& path, const FileOptions&)> read;
-    // Writes obj to path (the caller handles the atomic rename); throws on failure.
+    // Writes obj to path, a fresh temporary (the registry renames it over the target;
+    // atomic_write_target(path) names the target); throws on failure.
     std::function<void(const DataObject& obj, const std::string& path, const FileOptions&)> write;
 };
 

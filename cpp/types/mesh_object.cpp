@@ -127,6 +127,10 @@ void MeshObject<M>::swap_data(DataObject& other_obj) {
     build_if_pending();
     other->build_if_pending();
     std::swap(mesh_, other->mesh_);
+    // Storage still held elsewhere (numpy views taken before, a reader's
+    // snapshot) stays with its holders: other, the undo step, gets a copy,
+    // so writes through a stale view reach neither this mesh nor its undo.
+    if (other->mesh_.use_count() > 1) other->mesh_ = std::make_shared<M>(*other->mesh_);
     drop_face_cache();
     other->drop_face_cache();
 }

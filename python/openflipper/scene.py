@@ -47,7 +47,11 @@ class Scene(RenderingMixin, SelectionMixin, HistoryMixin, AnimationMixin, _core.
         return self._load(os.path.abspath(os.fspath(path)), force_triangles, as_type)
 
     def save(self, obj: _core.DataObject, path: str | bytes | os.PathLike, *, binary: bool = True) -> None:
-        """Writes obj atomically (temporary file + rename); the format follows the extension."""
+        """Writes obj atomically (a fresh temporary file beside it, then a rename); the format follows the extension.
+
+        A symlink is written through (its target file is replaced), the file keeps its permission bits, and of
+        concurrent saves of one path the last one wins. Operating-system errors raise the OSError subclass of
+        their errno (PermissionError, IsADirectoryError...) naming path; a path with a NUL character raises ValueError."""
         _plugin_manager.ensure_loaded()
         self._check_mine(obj)
         self._save(obj.id, os.fspath(path), binary)

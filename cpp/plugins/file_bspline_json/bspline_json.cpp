@@ -2,10 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <fstream>
 #include <sstream>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/file_system_error.h"
 #include "openflipper/core/loaded_group.h"
 #include "openflipper/types/bspline_objects.h"
 
@@ -277,9 +279,10 @@ std::string bspline_json_text(const DataObject& obj) {
 void write_bspline_json(const DataObject& obj, const std::string& path) {
     std::string text = bspline_json_text(obj);
     std::ofstream out(path, std::ios::binary);
+    if (!out) throw FileSystemError(path, errno ? errno : EIO, "cannot create the file");
     out << text;
     out.close();
-    if (!out) throw FileFormatError(path, "", "writing failed");
+    if (!out) throw FileSystemError(path, errno ? errno : EIO, "cannot write the file");
 }
 
 }  // namespace of::io

@@ -7,12 +7,13 @@
 #include <charconv>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/file_system_error.h"
 
 namespace of::io {
 
 OutputFile::OutputFile(const std::string& path) : path_(path), buf_(size_t(1) << 20) {
     fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw FileFormatError(path, "", std::string("cannot create: ") + std::strerror(errno));
+    if (fd_ < 0) throw FileSystemError(path, errno, "cannot create the file");
 }
 
 OutputFile::~OutputFile() {
@@ -24,7 +25,7 @@ void OutputFile::flush(size_t need) {
     while (done < used_) {
         ssize_t n = ::write(fd_, buf_.data() + done, used_ - done);
         if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw FileFormatError(path_, "", std::string("write failed: ") + std::strerror(errno));
+        if (n <= 0) throw FileSystemError(path_, n < 0 ? errno : EIO, "cannot write the file");
         done += size_t(n);
     }
     used_ = 0;
@@ -53,7 +54,7 @@ void OutputFile::close() {
     flush();
     int fd = fd_;
     fd_ = -1;
-    if (::close(fd) != 0) throw FileFormatError(path_, "", std::string("close failed: ") + std::strerror(errno));
+    if (::close(fd) != 0) throw FileSystemError(path_, errno, "cannot close the file");
 }
 
 }  // namespace of::io

@@ -2,7 +2,7 @@
 // OutputFile: a buffered, append-only file writer for the format writers
 // (POSIX write in 1 MiB chunks, no iostreams). Numbers are written with
 // std::to_chars: the shortest text that reads back to the same double.
-// Every failure throws FileFormatError naming the file.
+// Every failure throws FileSystemError naming the file and the errno.
 #include <cstdint>
 #include <cstring>
 #include <string>

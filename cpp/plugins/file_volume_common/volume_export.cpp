@@ -1,5 +1,6 @@
 #include "openflipper/plugins/file_volume_common/volume_export.h"
 
+#include "openflipper/core/atomic_write.h"
 #include "openflipper/core/errors.h"
 
 namespace of::io {
@@ -20,12 +21,7 @@ const CellVertices& element_cells(const VolumeMeshObject& vm, const std::string&
     return *cv;
 }
 
-std::string written_path(const std::string& path) {
-    const std::string tmp = ".of-tmp";
-    if (path.size() > tmp.size() && path.compare(path.size() - tmp.size(), tmp.size(), tmp) == 0)
-        return path.substr(0, path.size() - tmp.size());
-    return path;
-}
+std::string written_path(const std::string& path) { return atomic_write_target(path); }
 
 double property_value(const Property& p, size_t i) {
     switch (p.dtype) {

@@ -18,7 +18,7 @@ const volume::CellVertices& element_cells(const VolumeMeshObject& vm, const std:
 // the mesh has no such property or it is not a scalar.
 std::optional<std::vector<int64_t>> integer_property(const VolumeMeshObject& vm, volume::Entity e, const std::string& name);
 // The file a writer's output becomes: the registry hands writers a temporary
-// path beside it ("out.vtk.of-tmp"); warnings name the file the user asked for.
+// path beside it (atomic_write.h); warnings name the file the user asked for.
 std::string written_path(const std::string& path);
 // Double value i of a property (any dtype).
 double property_value(const volume::Property& p, size_t i);
