@@ -13,6 +13,7 @@
 
 #include "openflipper/core/atomic_write.h"
 #include "openflipper/core/command_script.h"
+#include "openflipper/core/concurrent_change_error.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/file_system_error.h"
@@ -23,6 +24,7 @@
 #include "openflipper/core/plugin_manager.h"
 #include "openflipper/core/text.h"
 #include "openflipper/core/scene.h"
+#include "openflipper/types/mesh_build.h"
 
 using namespace of;
 
@@ -452,4 +454,29 @@ TEST(AtomicWrite, ATemporaryReplacedDuringTheWriteIsNotPublished) {
                  FileSystemError);
     EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(target)));
     EXPECT_EQ(read_text(victim), "precious");
+}
+
+TEST(BackupStore, AChangeWorkedOutOnACloneIsNotAppliedOverEditsMadeWhileItRan) {
+    Scene scene;
+    MeshArrays a;
+    a.points = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    a.face_indices = {0, 1, 2};
+    a.face_offsets = {0, 3};
+    const ObjectId id = scene.add(build_triangle_mesh(a));
+    auto& mesh = *as_triangle_mesh(&scene.object(id));
+    auto move_first_point = [&](DataObject& work) { as_triangle_mesh(&work)->mesh().point(OpenMesh::VertexHandle(0))[0] = 5; };
+    EXPECT_THROW(scene.backups().apply(mesh, "test.move", UpdateType::Geometry,
+                                       [&](DataObject& work) {
+                                           move_first_point(work);
+                                           mesh.mesh().point(OpenMesh::VertexHandle(1))[1] = 7;  // an edit meanwhile
+                                           scene.updated(id, UpdateType::Geometry);
+                                       }),
+                 ConcurrentChangeError);
+    EXPECT_EQ(mesh.mesh().point(OpenMesh::VertexHandle(0))[0], 0);  // the result was dropped,
+    EXPECT_EQ(mesh.mesh().point(OpenMesh::VertexHandle(1))[1], 7);  // the edit kept
+    EXPECT_EQ(scene.backups().undo_count(id), 0u);
+    // Without an edit meanwhile the result is applied, with an undo step.
+    scene.backups().apply(mesh, "test.move", UpdateType::Geometry, move_first_point);
+    EXPECT_EQ(mesh.mesh().point(OpenMesh::VertexHandle(0))[0], 5);
+    EXPECT_EQ(scene.backups().undo_count(id), 1u);
 }

@@ -17,3 +17,27 @@ def grid_points_faces(n: int, bump: float = 0.1) -> tuple[np.ndarray, np.ndarray
 
 def grid_mesh(n: int, bump: float = 0.1) -> of.TriangleMesh:
     return of.TriangleMesh.from_arrays(*grid_points_faces(n, bump))
+
+
+def arrays_of(obj) -> dict[str, bytes | None]:
+    """The arrays of a mesh or point cloud as bytes, by name."""
+    if isinstance(obj, of.PointCloud):
+        names = ["points", "normals", "colors", "radii"]
+        out = {n: None if getattr(obj, n) is None else np.asarray(getattr(obj, n)).tobytes() for n in names}
+        out["selection.vertices"] = np.asarray(obj.selection.vertices).tobytes()
+        return out
+    names = ["points", "faces", "vertex_normals", "face_normals", "vertex_colors", "face_colors"]
+    out = {n: None if getattr(obj, n) is None else np.asarray(getattr(obj, n)).tobytes() for n in names}
+    for part in ("vertices", "edges", "halfedges", "faces"):
+        out["selection." + part] = np.asarray(getattr(obj.selection, part)).tobytes()
+    return out
+
+
+def assert_replay_matches(scene: of.Scene) -> None:
+    """Replaying the scene's commands in a fresh scene gives the same objects, bit for bit."""
+    again = of.Scene()
+    again.replay(scene.commands())
+    assert again.ids() == scene.ids()
+    for a, b in zip(scene.objects, again.objects):
+        assert a.type_name == b.type_name and a.name == b.name
+        assert arrays_of(a) == arrays_of(b), a

@@ -3,6 +3,7 @@
 // objects' own storage, kept alive by the view), and the kernels
 // (evaluation, derivatives, closest points, arc length) with the GIL released.
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/mask_values.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/bspline_basis.h"
 #include "openflipper/types/bspline_codec.h"
@@ -98,11 +99,7 @@ NdArray doubles_array(const std::vector<double>& v, std::vector<int64_t> shape) 
 
 // Assigns a mask (recorded as the mask itself, compactly encoded).
 void set_mask(DataObject& o, size_t n, const py::object& values, const std::string& part) {
-    py::array_t<bool, py::array::c_style | py::array::forcecast> b = py::array::ensure(values);
-    if (!b || size_t(b.size()) != n) throw py::value_error(part + " mask must have " + std::to_string(n) + " entries");
-    NdArray a = NdArray::copy_of(reinterpret_cast<const uint8_t*>(b.data()), {int64_t(n)});
-    a.dtype = DType::Bool;
-    set_array(o, "selection." + part, a);
+    set_array(o, "selection." + part, mask_values(values, n, "selection." + part));
 }
 
 struct CurveSelectionView {

@@ -1,4 +1,5 @@
 // Value <-> Python conversions and small shared helpers.
+#include <cstdint>
 #include <cstring>
 
 #include "openflipper/bindings/bindings.h"
@@ -41,7 +42,17 @@ NdArray to_array(const py::array& in) {
     else if (kind == "u" && item == 4) t = DType::UInt32;
     else if (kind == "i" && item == 4) t = DType::Int32;
     else if ((kind == "i" && item == 8) || (kind == "i" && item < 8) || (kind == "u" && item == 2)) t = DType::Int64;
-    else if (kind == "f" && item == 4) t = DType::Float32;
+    else if (kind == "u" && item == 8) {  // indices from numpy on some platforms: taken where they fit int64
+        if (a.size() > 0) {
+            const py::object top = a.attr("max")();
+            if (top.cast<uint64_t>() > uint64_t(INT64_MAX)) {
+                const auto at = a.attr("argmax")().cast<int64_t>();
+                throw py::value_error("a uint64 array holds " + std::string(py::str(top)) + " (element " + std::to_string(at) +
+                                      "), beyond the 64-bit signed range that indices and counts take (up to 2**63-1)");
+            }
+        }
+        t = DType::Int64;
+    } else if (kind == "f" && item == 4) t = DType::Float32;
     else if (kind == "f" && item <= 8) t = DType::Float64;
     else
         throw py::type_error("arrays passed to plug-in functions must hold bools, integers or floats, got dtype " +

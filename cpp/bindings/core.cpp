@@ -6,6 +6,8 @@
 #include <cstring>
 
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/call_values.h"
+#include "openflipper/core/concurrent_change_error.h"
 #include "openflipper/core/file_system_error.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/job.h"
@@ -91,7 +93,8 @@ Value numbers_value(const py::object& v, const char* what) {
     try {
         a = np.attr("asarray")(v, "float64");
     } catch (py::error_already_set&) {
-        throw py::type_error(std::string(what) + " must be numbers, got " + std::string(py::repr(v)).substr(0, 80));
+        throw py::type_error(std::string(what) + " must be numbers, got " + std::string(py::repr(v)).substr(0, 80) +
+                             (std::string(what) == "base_color" ? " (an RGB or RGBA sequence in 0..1, or None)" : ""));
     }
     return to_array(a);
 }
@@ -149,6 +152,7 @@ void bind_core(py::module_& m) {
     py::register_exception<ObjectDeletedError>(m, "ObjectDeletedError", PyExc_RuntimeError);
     py::register_exception<PluginError>(m, "PluginError", PyExc_RuntimeError);
     py::register_exception<Cancelled>(m, "Cancelled", PyExc_RuntimeError);
+    py::register_exception<ConcurrentChangeError>(m, "ConcurrentChangeError", PyExc_RuntimeError);
     py::register_exception<MemoryLimitError>(m, "MemoryLimitError", PyExc_MemoryError);
     // OSError(errno, text, path) is the subclass its errno names (PermissionError, IsADirectoryError...).
     py::register_exception_translator([](std::exception_ptr p) {
@@ -309,10 +313,9 @@ void bind_core(py::module_& m) {
              })
         .def("_call",
              [](Scene& s, const std::string& plugin, const std::string& name, py::args args, py::kwargs kwargs) {
-                 std::vector<Value> positional;
-                 for (auto a : args) positional.push_back(to_value(a));
-                 Args keywords;
-                 for (auto [k, v] : kwargs) keywords[py::str(k)] = to_value(v);
+                 const std::string function = plugin + "." + name;
+                 std::vector<Value> positional = positional_values(function, args);
+                 Args keywords = keyword_values(function, kwargs);
                  Value result;
                  {
                      py::gil_scoped_release nogil;
@@ -374,14 +377,14 @@ void bind_core(py::module_& m) {
                   spec.params.push_back(p);
               }
               auto held = hold(fn);
-              spec.fn = [held](FunctionCall& call) -> Value {
+              spec.fn = [held, qualified = plugin + "." + name](FunctionCall& call) -> Value {
                   py::gil_scoped_acquire gil;
                   py::dict kwargs;
                   for (auto& [k, v] : call.args) kwargs[py::str(k)] = from_value(v, &call.scene);
                   py::object scene = py::cast(&call.scene, py::return_value_policy::reference);
                   const CancelInPython cancel_here(call.progress);
                   try {
-                      return to_value((*held)(scene, **kwargs));
+                      return result_value(qualified, (*held)(scene, **kwargs));
                   } catch (py::error_already_set& e) {
                       if (e.matches(cancelled_type())) throw Cancelled();
                       throw;

@@ -1,6 +1,7 @@
 // Bindings of jobs, progress and undo/redo: _core._Job (a running registry
 // call) and the _Scene methods behind scene.undo/redo and background jobs.
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/call_values.h"
 #include "openflipper/core/backup.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/job.h"
@@ -84,10 +85,8 @@ void bind_jobs(py::module_& m) {
             "_start_job",
             [](py::object self, const std::string& plugin, const std::string& name, py::args args, py::kwargs kwargs) {
                 auto s = self.cast<std::shared_ptr<Scene>>();
-                std::vector<Value> positional;
-                for (auto a : args) positional.push_back(to_value(a));
-                Args keywords;
-                for (auto [k, v] : kwargs) keywords[py::str(k)] = to_value(v);
+                std::vector<Value> positional = positional_values(plugin + "." + name, args);
+                Args keywords = keyword_values(plugin + "." + name, kwargs);
                 FunctionRegistry::instance().get(plugin, name);  // unknown names raise here, not in the job
                 Scene* raw = s.get();
                 auto job = Job::start(

@@ -2,6 +2,8 @@
 // and the selection mask, in the vocabulary every type shares (README:
 // points, n_vertices, selection.vertices).
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/color_values.h"
+#include "openflipper/bindings/mask_values.h"
 #include "openflipper/core/finite_positions.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/point_cloud.h"
@@ -15,11 +17,12 @@ using FloatArray = py::array_t<double, py::array::c_style | py::array::forcecast
 template <class Array, class T = std::remove_reference_t<decltype(*std::declval<Array&>().data())>>
 void assign_rows(Array& dst, py::array src, size_t n, size_t width, std::initializer_list<size_t> allowed, const char* what) {
     py::array_t<T, py::array::c_style | py::array::forcecast> a = src;
-    size_t w = a.ndim() == 1 ? 1 : size_t(a.shape(1));
-    bool shape_ok = (a.ndim() == 1 && width == 1) || a.ndim() == 2;
-    bool width_ok = std::find(allowed.begin(), allowed.end(), w) != allowed.end();
+    const bool shape_ok = (a.ndim() == 1 && width == 1) || a.ndim() == 2;
+    const size_t w = a.ndim() == 2 ? size_t(a.shape(1)) : 1;
+    const bool width_ok = std::find(allowed.begin(), allowed.end(), w) != allowed.end();
     if (!shape_ok || !width_ok || size_t(a.shape(0)) != n)
-        throw py::value_error(std::string(what) + " must have " + std::to_string(n) + " rows of width " + std::to_string(width));
+        throw py::value_error(std::string(what) + " must have " + std::to_string(n) + " rows of width " + std::to_string(width) +
+                              " (one per point), got " + (a.ndim() == 0 ? std::string("a scalar") : "shape " + std::string(py::str(src.attr("shape")))));
     dst.assign(n * width, T(1));
     for (size_t i = 0; i < n; ++i)
         for (size_t k = 0; k < w; ++k) dst[i * width + k] = a.data()[i * w + k];
@@ -44,10 +47,7 @@ void bind_point_cloud(py::module_& m) {
             },
             [](PointCloudSelection& s, py::array values) {
                 auto& o = alive(*s.obj);
-                py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
-                if (b.ndim() != 1 || size_t(b.shape(0)) != o.size())
-                    throw py::value_error("vertex mask must have shape (" + std::to_string(o.size()) + ",)");
-                set_array(o, "selection.vertices", to_array(b));  // recorded as the mask itself (encoded compactly)
+                set_array(o, "selection.vertices", mask_values(values, o.size(), "selection.vertices"));  // recorded as the mask itself (encoded compactly)
             },
             "Writable (n,) bool view of the vertex (point) selection; writes through it and assigned masks are recorded.");
     py::class_<PC, DataObject, std::shared_ptr<PC>>(m, "PointCloud", "Points with optional normals, colors and radii.")
@@ -66,12 +66,12 @@ void bind_point_cloud(py::module_& m) {
                 size_t n = pc->size();
                 pc->selection.assign(n, 0);
                 if (!normals.is_none()) assign_rows(pc->normals, normals, n, 3, {3}, "normals");
-                if (!colors.is_none()) assign_rows(pc->colors, colors, n, 4, {3, 4}, "colors");
+                if (!colors.is_none()) assign_rows(pc->colors, color_values(colors, "colors"), n, 4, {3, 4}, "colors");
                 if (!radii.is_none()) assign_rows(pc->radii, radii, n, 1, {1}, "radii");
                 return pc;
             },
             py::arg("points"), py::arg("normals") = py::none(), py::arg("colors") = py::none(), py::arg("radii") = py::none(),
-            "Builds a point cloud (copies the data).")
+            "Builds a point cloud (copies the data). colors: float in 0..1 or uint8 in 0..255 (divided by 255).")
         .def_property_readonly("n_vertices", [](PC& o) { return alive(o).size(); }, "Number of vertices (points).")
         .def_property_readonly("points", [](std::shared_ptr<PC> s) {
             auto& o = alive(*s);

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/mask_values.h"
 #include "openflipper/core/recorder.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/skeleton.h"
@@ -199,10 +200,7 @@ py::array mask_view(const SkelPtr& s, const std::string& part) {
 void set_mask(const SkelPtr& s, const std::string& part, py::array values) {
     auto& o = alive(*s);
     const size_t n = part == "joints" ? o.n_joints() : o.n_bones();
-    py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
-    if (b.ndim() != 1 || size_t(b.shape(0)) != n)
-        throw py::value_error(part + " mask must have shape (" + std::to_string(n) + ",)");
-    set_array(o, "selection." + part, to_array(b));  // recorded as the mask itself
+    set_array(o, "selection." + part, mask_values(values, n, "selection." + part));  // recorded as the mask itself
 }
 
 void bind_selection_masks(py::module_& m) {

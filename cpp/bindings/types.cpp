@@ -1,6 +1,8 @@
 // Bindings of cpp/types meshes: TriangleMesh and PolyMesh with numpy views
 // of their own storage (no copies) and cached index arrays.
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/color_values.h"
+#include "openflipper/bindings/mask_values.h"
 #include "openflipper/core/finite_positions.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/mesh_build.h"
@@ -145,10 +147,7 @@ py::array cached_indices(std::shared_ptr<Obj> self, bool offsets) {
 
 template <class Obj>
 void set_mask(Obj& o, size_t n, py::array values, const char* part) {
-    py::array_t<bool, py::array::c_style | py::array::forcecast> b = values;
-    if (b.ndim() != 1 || size_t(b.shape(0)) != n)
-        throw py::value_error(std::string("selection.") + part + " mask must have shape (" + std::to_string(n) + ",)");
-    set_array(o, std::string("selection.") + part, to_array(b));  // recorded as the mask itself (encoded compactly)
+    set_array(o, std::string("selection.") + part, mask_values(values, n, std::string("selection.") + part));  // recorded as the mask itself (encoded compactly)
 }
 
 // values as a C-contiguous array of T with `width` columns (forcecast), rows checked.
@@ -165,9 +164,9 @@ NdArray rows_of(const py::array& values, size_t rows, std::initializer_list<py::
     return to_array(a);
 }
 
-// (n, 3) colors get alpha 1.
+// (n, 3) colors get alpha 1; uint8 ones are scaled to 0..1 (color_values.h).
 NdArray rgba_of(const py::array& values, size_t rows, const char* what) {
-    NdArray c = rows_of<float>(values, rows, {3, 4}, what);
+    NdArray c = rows_of<float>(color_values(values, what), rows, {3, 4}, what);
     if (c.shape[1] == 4) return c;
     auto v = c.values<float>();
     std::vector<float> out(rows * 4, 1.0f);
@@ -324,11 +323,11 @@ void bind_mesh(py::module_& m, const char* name, const char* doc) {
         .def(
             "set_vertex_colors",
             [](Obj& o, py::array c) { set_array(o, "vertex_colors", rgba_of(c, built(o).mesh().n_vertices(), "vertex colors")); },
-            py::arg("colors"), "Copies (n, 3) or (n, 4) colors in 0..1 into the mesh (recorded).")
+            py::arg("colors"), "Copies (n, 3) or (n, 4) colors into the mesh (recorded): float in 0..1, or uint8 in 0..255 (divided by 255).")
         .def(
             "set_face_colors",
             [](Obj& o, py::array c) { set_array(o, "face_colors", rgba_of(c, built(o).mesh().n_faces(), "face colors")); },
-            py::arg("colors"), "Copies (f, 3) or (f, 4) colors in 0..1 into the mesh (recorded).")
+            py::arg("colors"), "Copies (f, 3) or (f, 4) colors into the mesh (recorded): float in 0..1, or uint8 in 0..255 (divided by 255).")
         .def(
             "set_points",
             [](Obj& o, py::array P) {

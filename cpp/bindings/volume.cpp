@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "openflipper/bindings/bindings.h"
+#include "openflipper/bindings/mask_values.h"
 #include "openflipper/core/function_registry.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/volume/cell_geometry.h"
@@ -212,10 +213,7 @@ void bind_volume(py::module_& m) {
             [e](Selection& s, py::array v) {
                 VM& o = live(*s.obj);
                 const size_t n = o.entity_count(e);
-                py::array_t<bool, py::array::c_style | py::array::forcecast> b = v;
-                if (b.ndim() != 1 || size_t(b.shape(0)) != n)
-                    throw py::value_error(std::string("the ") + entity_plural(e) + " selection needs " + std::to_string(n) + " bools");
-                set_array(o, std::string("selection.") + entity_plural(e), to_array(b));  // recorded as the mask itself
+                set_array(o, std::string("selection.") + entity_plural(e), mask_values(v, n, std::string("selection.") + entity_plural(e)));  // recorded as the mask itself
             });
     }
 

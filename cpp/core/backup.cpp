@@ -1,12 +1,16 @@
 #include "openflipper/core/backup.h"
 
+#include <xxhash.h>
+
 #include <mutex>
 #include <shared_mutex>
 
+#include "openflipper/core/concurrent_change_error.h"
 #include "openflipper/core/data_lock.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/finite_positions.h"
 #include "openflipper/core/scene.h"
+#include "openflipper/core/type_registry.h"
 
 namespace of {
 
@@ -19,6 +23,29 @@ BackupStore::Entry make_entry(const DataObject& obj, const std::string& descript
     e.bytes = obj.data_bytes();
     e.seq = seq;
     return e;
+}
+
+// What a change worked out on a clone must find as it was when it swaps its
+// result in: the object's versions (changes announced by setters, update(),
+// other functions) and the bytes of its writable arrays (writes through
+// numpy views, announced or not).
+struct Fingerprint {
+    uint64_t versions = 0, arrays = 0;
+    bool operator==(const Fingerprint&) const = default;
+};
+
+Fingerprint fingerprint(DataObject& obj) {
+    Fingerprint f{obj.version(UpdateType::All), 0};
+    if (!TypeRegistry::instance().has(obj.type_name())) return f;
+    const auto& arrays = TypeRegistry::instance().get(obj.type_name()).hooks.arrays;
+    if (!arrays) return f;
+    for (const ArraySlot& s : arrays(obj)) {
+        size_t n = dtype_size(s.dtype);
+        for (int64_t d : s.shape) n *= size_t(d);
+        f.arrays = XXH3_64bits_withSeed(s.name.data(), s.name.size(), f.arrays);
+        if (n && s.data) f.arrays = XXH3_64bits_withSeed(s.data, n, f.arrays);
+    }
+    return f;
 }
 
 }  // namespace
@@ -49,11 +76,14 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
                         const std::function<void(DataObject& work)>& fn) {
     std::unique_lock<std::recursive_mutex> one_at_a_time;
     if (obj.id() != kNoObject) one_at_a_time = std::unique_lock(change_mutex(obj.id()));
+    Scene* const scene = obj.scene();  // obj may leave it while fn runs (a job's object removed)
     const auto lock = data_lock(obj);
     std::unique_ptr<DataObject> work;
+    Fingerprint before;
     {
         std::shared_lock reading(*lock);
         work = obj.clone();
+        before = fingerprint(obj);
     }
     fn(*work);  // may throw: obj untouched
     require_finite_positions(*work, description + " produced a result that was refused");
@@ -62,6 +92,12 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
     {
         // Readers (renders, picks) see the data before or after, with versions that match it.
         std::unique_lock exchanging(*lock);
+        // Edits made while fn ran (a job's) are newer than its result: they stay, the result is dropped.
+        if (fingerprint(obj) != before)
+            throw ConcurrentChangeError(description + ": object " + std::to_string(obj.id()) + " ('" + obj.name() +
+                                        "') was changed while this ran (through a view, a setter, update() or another "
+                                        "function); its result was not applied and the object keeps those changes: "
+                                        "run it again on the current state");
         std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : obj.save_part(update);
         if (part && obj.assign_part(*work, update)) {
             e.bytes = part->bytes();
@@ -74,7 +110,12 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
         }
         obj.bump_versions(update);
     }
-    if (obj.id() != kNoObject) push_undo(obj.id(), std::move(e));
+    if (obj.id() != kNoObject) {
+        push_undo(obj.id(), std::move(e));
+        // Removed meanwhile: Scene::remove forgets the history after taking the object out, so either it
+        // drops this step or the object is already gone here; no step outlives its object.
+        if (scene && !scene->contains(obj.id())) forget(obj.id());
+    }
     if (Scene* s = obj.scene()) {
         s->recorder().note_backup(obj.id());
         s->events().publish(ObjectUpdated{obj.id(), update});  // the versions were bumped with the exchange

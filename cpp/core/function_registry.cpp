@@ -155,7 +155,10 @@ static Value coerce(const FunctionSpec& spec, const ParamSpec& p, const Value& v
     if (p.type == ValueType::Double && t == ValueType::Int) return double(std::get<int64_t>(v));
     if (p.type == ValueType::Int && t == ValueType::Double) {
         double d = std::get<double>(v);
-        if (std::floor(d) == d) return int64_t(d);
+        // int64_t(d) is undefined beyond the int64 range: 1e300 must not become some other index.
+        if (std::floor(d) == d && std::fabs(d) < 9223372036854775808.0) return int64_t(d);
+        if (std::floor(d) == d)
+            throw InvalidInput(where + ": " + python_literal(Value(d)) + " is beyond the 64-bit integer range (-2**63 .. 2**63-1)");
     }
     if (p.type == ValueType::DoubleList && t == ValueType::IntList) {
         auto& l = std::get<std::vector<int64_t>>(v);

@@ -5,6 +5,7 @@
 #include <xxhash.h>
 
 #include <algorithm>
+#include <exception>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -18,8 +19,10 @@ namespace of {
 
 namespace {
 
-// The scopes open on this thread, innermost last (of any scene).
+// The scopes open on this thread, innermost last (of any scene), and the
+// exceptions in flight when each opened (more when it closes: it failed).
 thread_local std::vector<Recorder::Scope*> t_scopes;
+thread_local std::vector<int> t_uncaught;
 // The last command recorded on this thread, and by which recorder.
 thread_local const Recorder* t_last_recorder = nullptr;
 thread_local std::shared_ptr<const Command> t_last_command;
@@ -94,15 +97,25 @@ struct WatchToken {
 
 Recorder::Scope::Scope(Recorder& r) : recorder_(r), outermost_(outermost_scope(&r) == nullptr) {
     t_scopes.push_back(this);
+    t_uncaught.push_back(std::uncaught_exceptions());
     if (outermost_) r.flush_writes();
 }
 
 Recorder::Scope::~Scope() {
+    bool failed = false;
     auto it = std::find(t_scopes.rbegin(), t_scopes.rend(), this);
-    if (it != t_scopes.rend()) t_scopes.erase(std::next(it).base());
+    if (it != t_scopes.rend()) {
+        const auto i = size_t(std::distance(t_scopes.begin(), std::next(it).base()));
+        failed = std::uncaught_exceptions() > t_uncaught[i];
+        t_scopes.erase(t_scopes.begin() + std::ptrdiff_t(i));
+        t_uncaught.erase(t_uncaught.begin() + std::ptrdiff_t(i));
+    }
     if (outermost_) {
         try {
-            recorder_.rebaseline();
+            // A failed call changed nothing: what changed meanwhile was written by someone else (through a view,
+            // while a job ran) and is recorded, not absorbed into the baseline.
+            if (failed) recorder_.flush_writes();
+            else recorder_.rebaseline();
         } catch (const std::exception& e) {  // a type hook failing must not end the process in a destructor
             Logger::instance().error("recorder", std::string("watching views failed: ") + e.what());
         }

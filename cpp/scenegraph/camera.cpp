@@ -23,10 +23,34 @@ Mat4 to_array(const glm::dmat4& m) {
 glm::dmat4 to_glm(const Mat4& m) { return glm::make_mat4(m.data()); }
 constexpr double kPi = 3.14159265358979323846;
 
+// Refused at the call: a NaN or an infinity would only surface at the next
+// snapshot, as a blank image or a generic error.
+void require_finite(const std::string& what, double v) {
+    if (!std::isfinite(v)) throw InvalidInput(what + " must be finite, got " + std::to_string(v));
+}
+void require_finite(const std::string& what, const Vec3& v) {
+    for (double x : v)
+        if (!std::isfinite(x))
+            throw InvalidInput(what + " must be finite, got (" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " +
+                               std::to_string(v[2]) + ")");
+}
+// The result of a move must be representable too (zoom(1e-300) sends the eye past the largest double).
+void require_finite_result(const std::string& fn, const glm::dvec3& eye, const glm::dvec3& center) {
+    const double d = glm::length(center - eye);
+    if (!std::isfinite(eye.x + eye.y + eye.z + center.x + center.y + center.z) || !std::isfinite(d))
+        throw InvalidInput(fn + ": the camera would leave the range of doubles (eye-center distance " + std::to_string(d) +
+                           "); nothing was changed");
+}
+
 }  // namespace
 
 void Camera::look_at(const Vec3& eye, const Vec3& center, const Vec3& up) {
+    require_finite("look_at: eye", eye);
+    require_finite("look_at: center", center);
+    require_finite("look_at: up", up);
     glm::dvec3 d = g(center) - g(eye);
+    if (!std::isfinite(glm::length(d)))
+        throw InvalidInput("look_at: eye and center are too far apart (their distance overflows a double)");
     if (glm::length(d) <= 0) throw InvalidInput("look_at: eye and center coincide");
     if (glm::length(glm::cross(d, g(up))) <= 1e-12 * glm::length(d) * glm::length(g(up)))
         throw InvalidInput("look_at: up is parallel to the view direction (or zero)");
@@ -68,6 +92,8 @@ void Camera::view_all(const BoundingBox& bbox) {
 }
 
 void Camera::orbit(double yaw_deg, double pitch_deg) {
+    require_finite("orbit: yaw_deg", yaw_deg);
+    require_finite("orbit: pitch_deg", pitch_deg);
     glm::dvec3 c = g(center_), e = g(eye_), u = g(up_);
     glm::dvec3 off = e - c;
     glm::dmat4 ry = glm::rotate(glm::dmat4(1), -yaw_deg * kPi / 180.0, u);
@@ -76,12 +102,15 @@ void Camera::orbit(double yaw_deg, double pitch_deg) {
     glm::dmat4 rx = glm::rotate(glm::dmat4(1), -pitch_deg * kPi / 180.0, right);
     off = glm::dvec3(rx * glm::dvec4(off, 0));
     u = glm::normalize(glm::dvec3(rx * glm::dvec4(u, 0)));
+    require_finite_result("orbit", c + off, c);
     eye_ = a(c + off);
     up_ = a(u);
     fit_near_far();
 }
 
 void Camera::pan(double dx_px, double dy_px) {
+    require_finite("pan: dx_px", dx_px);
+    require_finite("pan: dy_px", dy_px);
     glm::dvec3 c = g(center_), e = g(eye_);
     glm::dvec3 f = glm::normalize(c - e);
     glm::dvec3 right = glm::normalize(glm::cross(f, g(up_)));
@@ -90,23 +119,32 @@ void Camera::pan(double dx_px, double dy_px) {
                                                             : glm::length(c - e) * std::tan(fovy_deg_ * kPi / 360.0);
     double per_px = 2 * half_h / height_;
     glm::dvec3 t = -right * dx_px * per_px + u * dy_px * per_px;  // drag right: scene follows the cursor
+    require_finite_result("pan", e + t, c + t);
     eye_ = a(e + t);
     center_ = a(c + t);
     fit_near_far();
 }
 
 void Camera::zoom(double factor) {
+    require_finite("zoom: factor", factor);
     if (!(factor > 0)) throw InvalidInput("zoom: factor must be > 0");
     if (projection_ == Projection::Orthographic) {
-        ortho_half_height_ /= factor;
+        const double h = ortho_half_height_ / factor;
+        if (!std::isfinite(h) || !(h > 0)) throw InvalidInput("zoom: factor " + std::to_string(factor) + " leaves no visible height; nothing was changed");
+        ortho_half_height_ = h;
     } else {
         glm::dvec3 c = g(center_);
-        eye_ = a(c + (g(eye_) - c) / factor);
+        const glm::dvec3 e = c + (g(eye_) - c) / factor;
+        require_finite_result("zoom", e, c);
+        if (!(glm::length(c - e) > 0)) throw InvalidInput("zoom: factor " + std::to_string(factor) + " puts the eye on the center; nothing was changed");
+        eye_ = a(e);
     }
     fit_near_far();
 }
 
 void Camera::set_near_far(double n, double f) {
+    require_finite("set_near_far: near", n);
+    require_finite("set_near_far: far", f);
     if (!(n > 0 && f > n)) throw InvalidInput("set_near_far: need 0 < near < far");
     near_ = n;
     far_ = f;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "openflipper/core/errors.h"
+
 namespace of {
 
 void PointCloudObject::resize(size_t n) {
@@ -29,6 +31,17 @@ std::unique_ptr<DataObject> PointCloudObject::clone() const {
     copy->radii = radii;
     copy->selection = selection;
     return copy;
+}
+
+void PointCloudObject::assign_data(const DataObject& src) {
+    const auto* other = as_point_cloud(&src);
+    if (!other) throw InvalidInput("assign_data: cannot assign a " + src.type_name() + " to a PointCloud");
+    if (other == this) return;
+    positions = other->positions;
+    normals = other->normals;
+    colors = other->colors;
+    radii = other->radii;
+    selection = other->selection;
 }
 
 PointCloudObject* as_point_cloud(DataObject* obj) { return dynamic_cast<PointCloudObject*>(obj); }

@@ -25,6 +25,10 @@ public:
 
     BoundingBox bounding_box() const override;
     std::unique_ptr<DataObject> clone() const override;
+    // Copies src's arrays (a PointCloud) into this cloud's own vectors, so
+    // undo and redo work (a vector keeps its capacity: restoring a deletion
+    // does not move the storage numpy views read).
+    void assign_data(const DataObject& src) override;
 
     PointBuffer positions;          // 3 per point (a file reader's buffer, moved in)
     std::vector<double> normals;    // empty or 3 per point

@@ -8,6 +8,7 @@ job; a cancelled job leaves its object exactly as it was.
 from __future__ import annotations
 
 import atexit
+import math
 import os
 import sys
 from typing import Any
@@ -58,17 +59,27 @@ class Job:
         self._handle.cancel()
 
     def wait(self, timeout: float | None = None) -> bool:
-        """Waits up to timeout seconds (None: until done); True once done."""
-        return self._handle.wait(-1.0 if timeout is None else float(timeout))
+        """Waits up to timeout seconds (None or inf: until done; ValueError for NaN or < 0); True once done."""
+        return self._handle.wait(_timeout_seconds(timeout))
 
     def result(self, timeout: float | None = None) -> Any:
-        """The function's value; re-raises its exception (Cancelled when cancelled)."""
+        """The function's value; re-raises its exception (Cancelled when cancelled). timeout as for wait()."""
         if timeout is not None and not self.wait(timeout):
             raise TimeoutError(f"job {self.name} still running after {timeout} s")
         return self._handle.result()
 
     def __repr__(self) -> str:
         return f"<Job {self.id} {self.name} {self.state} {self.progress:.0%}>"
+
+
+def _timeout_seconds(timeout: float | None) -> float:
+    """The C++ wait's argument: -1 waits until done."""
+    if timeout is None:
+        return -1.0
+    t = float(timeout)
+    if math.isnan(t) or t < 0:
+        raise ValueError(f"timeout must be None or a number of seconds >= 0, got {timeout!r}")
+    return -1.0 if math.isinf(t) else t
 
 
 def _progress_wanted() -> bool:

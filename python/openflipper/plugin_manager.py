@@ -122,7 +122,7 @@ class PluginManager:
             try:
                 with self._importing_files():
                     obj = ep.load()
-            except Exception as exc:
+            except (Exception, SystemExit) as exc:
                 self._fail(ep.name, f"entry point {ep.value}", f"import failed: {type(exc).__name__}: {exc}")
                 continue
             module = obj if isinstance(obj, ModuleType) else sys.modules.get(getattr(obj, "__module__", ""), None)
@@ -143,7 +143,7 @@ class PluginManager:
             sys.modules[mod_name] = module
             with self._importing_files():
                 spec.loader.exec_module(module)
-        except Exception as exc:
+        except (Exception, SystemExit) as exc:  # sys.exit() at import skips the file, not the process
             sys.modules.pop(mod_name, None)
             self._fail(path.stem, str(path), f"import failed: {type(exc).__name__}: {exc}")
             return
@@ -172,6 +172,9 @@ class PluginManager:
         """
         if not (inspect.isclass(cls) and issubclass(cls, Plugin)):
             raise TypeError(f"of.plugins.register needs a subclass of of.Plugin, got {cls!r}")
+        problem = _class_problem(cls)
+        if problem:
+            raise TypeError(f"plug-in class {cls.__qualname__}: {problem}")
         self.ensure_loaded()
         name = _plugin_name(cls)
         with self._lock:
@@ -183,6 +186,10 @@ class PluginManager:
             raise _core.PluginError(f"plug-in '{name}' not registered: {self._reason(name)}")
 
     def _start(self, cls: type, module: ModuleType | None, source: str) -> None:
+        problem = _class_problem(cls)
+        if problem:
+            self._fail(cls.__name__.lower(), source, f"class {cls.__qualname__}: {problem}")
+            return
         name = _plugin_name(cls)
         if not self._wanted(name):
             return
@@ -297,6 +304,20 @@ class PluginManager:
 
 def _plugin_name(cls: type) -> str:
     return getattr(cls, "name", "") or cls.__name__.lower()
+
+
+def _class_problem(cls: type) -> str | None:
+    """Why a Plugin class cannot be loaded (its attributes have the wrong types), or None."""
+    for attr, kind in (("name", str), ("description", str), ("version", str), ("batch_ok", bool)):
+        value = getattr(cls, attr, None)
+        if not isinstance(value, kind):
+            what = "a method (a function of that name shadows it: rename the function)" if callable(value) \
+                else f"{type(value).__name__} {value!r}"
+            return f"the class attribute '{attr}' must be a {kind.__name__}, got {what}"
+    interfaces = getattr(cls, "interfaces", ())
+    if not isinstance(interfaces, (list, tuple)) or not all(isinstance(i, str) for i in interfaces):
+        return f"the class attribute 'interfaces' must be a sequence of str, got {interfaces!r}"
+    return None
 
 
 def _plugin_classes(module: ModuleType) -> list[type]:

@@ -506,8 +506,15 @@ class View(ViewSelectionMixin):
 
 
 
+# The largest side a view takes: the texture size OpenGL drivers commonly allow (llvmpipe's, most GPUs');
+# refused at the call rather than failing at the next snapshot.
+MAX_VIEW_SIDE = 16384
+
+
 def _check_size(width, height) -> None:
     if int(width) != width or int(height) != height:
         raise ValueError(f"view size must be integers, got {width}x{height}")
     if width <= 0 or height <= 0:
         raise ValueError(f"view size must be positive, got {width}x{height}")
+    if width > MAX_VIEW_SIDE or height > MAX_VIEW_SIDE:
+        raise ValueError(f"view size {width}x{height} exceeds the largest side a view takes ({MAX_VIEW_SIDE} pixels)")

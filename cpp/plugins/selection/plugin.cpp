@@ -4,10 +4,12 @@
 // over the selectors the types put in their TypeHooks::selector slot.
 // Interfaces: Script. Batch: yes. Every call is recorded, so interactive
 // selections (scene.select) replay as the explicit indices (an encoded array).
+#include <algorithm>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "openflipper/core/backup.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/core/scene.h"
@@ -45,10 +47,6 @@ std::span<const int64_t> index_span(const std::string& function, const NdArray& 
     if (a.dtype == DType::Int64 && a.shape.size() == 1) return a.values<int64_t>();
     scratch = int_list_of(function + "(indices=...)", a);
     return scratch;
-}
-
-void announce(FunctionCall& c, DataObject& o, UpdateType t) {
-    if (any(t)) c.scene.updated(o.id(), t);
 }
 
 void init(PluginContext& ctx) {
@@ -163,12 +161,19 @@ void init(PluginContext& ctx) {
                               s->convert(o, c.get_string("from_type"), c.get_string("to_type"));
                               return {};
                           }));
-    ctx.add_function(spec("delete_selection", "Deletes the selected elements (meshes: with their faces) and compacts.",
+    ctx.add_function(spec("delete_selection",
+                          "Deletes the selected elements (meshes: with their faces) and compacts; undoable (scene.undo). "
+                          "Nothing selected: nothing changes and no undo step is added.",
                           {obj_param(), prim_param("face")}, [](FunctionCall& c) -> Value {
                               DataObject& o = c.get_object("obj");
                               auto s = selector_of(o);
-                              sel::check_primitive(*s, o, c.get_string("primitive"));
-                              announce(c, o, s->delete_selected(o, c.get_string("primitive")));
+                              const std::string& primitive = c.get_string("primitive");
+                              sel::check_primitive(*s, o, primitive);
+                              const auto mask = s->mask(o, primitive);
+                              if (std::none_of(mask.begin(), mask.end(), [](uint8_t b) { return b != 0; })) return {};
+                              // On a copy, swapped in with an undo step; a type without undo refuses, changing nothing.
+                              c.scene.backups().apply(o, "selection.delete_selection", UpdateType::All,
+                                                      [&](DataObject& work) { s->delete_selected(work, primitive); });
                               return {};
                           }));
     ctx.add_function(spec("new_object_from_selection",
