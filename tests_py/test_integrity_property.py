@@ -5,6 +5,7 @@ function's own spec (types, ranges, choices), so a new function is covered when 
 from __future__ import annotations
 
 import math
+import zlib
 
 import numpy as np
 import pytest
@@ -77,7 +78,7 @@ def a_mesh(scene, rng):
 
 @pytest.mark.parametrize("spec", mesh_functions(), ids=lambda f: f"{f['plugin']}.{f['name']}")
 def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec):
-    rng = np.random.default_rng(abs(hash((spec["plugin"], spec["name"]))) % 2**32)
+    rng = np.random.default_rng(zlib.crc32(f"{spec['plugin']}.{spec['name']}".encode()))  # the same each run
     s = of.Scene()
     fn = s.plugins[spec["plugin"]][spec["name"]]
     for trial in range(6):
@@ -105,6 +106,10 @@ def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec):
             assert arrays_of(m) == before, ("undo did not restore the arrays", args)
             s.redo(m)
             assert arrays_of(m) == after, ("redo did not re-apply the change", args)
-        else:  # a change without an undo step is one the user cannot take back
-            assert arrays_of(m) == before, ("changed the object without an undo step", args)
+        else:  # a change without an undo step: only where the function says so, and only of the selection
+            changed = {k for k, v in arrays_of(m).items() if before[k] != v}
+            if "not an undo step" in spec["doc"].lower():
+                assert all(k.startswith("selection.") for k in changed), (changed, args)
+            else:
+                assert not changed, ("changed the object without an undo step", changed, args)
     assert_replay_matches(s)

@@ -28,10 +28,14 @@ ParamSpec prim_param(const std::string& def) {
                  Value{def});
 }
 
-FunctionSpec spec(std::string name, std::string doc, std::vector<ParamSpec> params, std::function<Value(FunctionCall&)> fn) {
+// Selection changes are recorded (the log replays them) but are not undo steps: each says so.
+const char* const kNotUndoable = " Not an undo step (selections are recorded in the log and replay from it).";
+
+FunctionSpec spec(std::string name, std::string doc, std::vector<ParamSpec> params, std::function<Value(FunctionCall&)> fn,
+                  const char* undo_note = kNotUndoable) {
     FunctionSpec s;
     s.name = std::move(name);
-    s.doc = std::move(doc);
+    s.doc = std::move(doc) + undo_note;
     s.params = std::move(params);
     s.fn = std::move(fn);
     return s;
@@ -175,7 +179,8 @@ void init(PluginContext& ctx) {
                               c.scene.backups().apply(o, "selection.delete_selection", UpdateType::All,
                                                       [&](DataObject& work) { s->delete_selected(work, primitive); });
                               return {};
-                          }));
+                          },
+                          ""));
     ctx.add_function(spec("new_object_from_selection",
                           "Adds a new object holding the selected part (meshes: the selected faces, or the faces "
                           "whose vertices/edges are all selected) and returns it.",
@@ -186,7 +191,8 @@ void init(PluginContext& ctx) {
                               auto copy = s->extract(o, c.get_string("primitive"));
                               ObjectId id = c.scene.add(std::move(copy));
                               return ObjectRef{id};
-                          }));
+                          },
+                          " The object it reads is unchanged; scene.remove takes the new one back."));
 }
 
 }  // namespace
