@@ -232,9 +232,8 @@ def test_bad_input(scene):
         v.post_processors = ["nope"]
     with pytest.raises(ValueError):
         scene.view(0, 10)
-    big = scene.view(100000, 8)
-    with pytest.raises(ValueError, match="limit"):
-        big.snapshot()
+    with pytest.raises(ValueError, match="exceeds the largest side"):  # at the call, not at the next snapshot
+        scene.view(100000, 8)
 
 
 def test_camera_math():
