@@ -145,6 +145,78 @@ TEST(Renderer, RefusesAGlVersionTheContextCannotRun) {
     EXPECT_NE(errors[0].find("needs OpenGL 4.3"), std::string::npos);
 }
 
+TEST(Renderer, TheContextRefusesRenderersItCannotRunAndOffersTheRest) {
+    struct Needs46 : Renderer {
+        explicit Needs46(std::string n) : n_(std::move(n)) {}
+        std::string name() const override { return n_; }
+        int required_gl_version() const override { return 46; }
+        std::string n_;
+    };
+    auto offered = [](const std::string& name) {
+        auto names = renderer_names();
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    std::vector<std::string> errors;
+    int sink = log().add_sink([&](const LogRecord& r) {
+        if (r.level == LogLevel::Error) errors.push_back(r.message);
+    });
+    register_renderer("needs_46", [] { return std::make_unique<Needs46>("needs_46"); });
+    EXPECT_TRUE(offered("needs_46"));  // no context yet: nothing to judge by
+    set_context_gl(45, "test context");
+    EXPECT_FALSE(offered("needs_46"));
+    EXPECT_TRUE(offered("basic"));
+    const std::string why = "renderer 'needs_46' needs OpenGL 4.6, the context has 4.5 (test context)";
+    EXPECT_EQ(refused_renderers().at("needs_46"), why);
+    try {
+        create_renderer("needs_46");
+        ADD_FAILURE() << "a refused renderer was created";
+    } catch (const InvalidInput& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(why, 0), 0u) << e.what();
+    }
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_EQ(errors[0], why + ": not offered");
+    register_renderer("needs_46_late", [] { return std::make_unique<Needs46>("needs_46_late"); });  // after the context: judged at once
+    EXPECT_FALSE(offered("needs_46_late"));
+    EXPECT_EQ(errors.size(), 2u);
+    set_context_gl(46, "newer context");  // one that can run them offers them again
+    EXPECT_TRUE(offered("needs_46") && offered("needs_46_late"));
+    EXPECT_TRUE(refused_renderers().empty());
+    log().remove_sink(sink);
+    unregister_renderer("needs_46");
+    unregister_renderer("needs_46_late");
+    set_context_gl(0, "");
+}
+
+TEST(Renderer, TheBuiltInBasicRendererIsAlwaysThereAndNeedsNoStorageBuffers) {
+    unregister_renderer("basic");  // the core's own stays
+    auto names = renderer_names();
+    ASSERT_NE(std::find(names.begin(), names.end(), "basic"), names.end());
+    auto basic = create_renderer("basic");
+    EXPECT_EQ(basic->required_gl_version(), 33);
+    // A face-selected mesh's render object draws without the 4.3 storage-buffer path.
+    MockBackend b;
+    b.set_gl_version(33);
+    ShaderCache shaders(b);
+    GpuCache buffers(b);
+    struct SelectedFaces : BaseNode {
+        void emit(GeometrySink& sink, const TraversalState& st, DrawMode) const override {
+            RenderObject ro;
+            ro.debug_name = "selected";
+            ro.count = 3;
+            ro.state = st.state;
+            ro.shader.face_data = ro.shader.selection = ro.shader.face_colors = true;
+            ro.face_selection = {7};
+            sink.add(std::move(ro));
+        }
+    } root;
+    Camera cam;
+    Frame f{b, shaders, buffers, root, cam};
+    basic->render(f);
+    EXPECT_EQ(f.stats.draw_calls, 1u);
+    ASSERT_FALSE(b.sources.empty());
+    for (const std::string& src : b.sources) EXPECT_EQ(src.find("#version 430"), std::string::npos);
+}
+
 TEST(View, NamedFrustumOverlaysAreSetMovedAndRemoved) {
     Scene scene;
     View view(scene, 32, 32);

@@ -5,6 +5,7 @@
 #include "openflipper/core/finite_positions.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/point_cloud.h"
+#include "openflipper/types/point_cloud_radii.h"
 
 namespace of::py_bind {
 
@@ -112,7 +113,29 @@ void bind_point_cloud(py::module_& m) {
             if (o.has_radii()) attrs.append("radii");
             d["attributes"] = attrs;
             return d;
-        }, "Point count, bbox and which attributes the cloud carries.");
+        }, "Point count, bbox and which attributes the cloud carries.")
+        .def("estimate_radii", [](PC& o, int k) {
+            alive(o);
+            std::vector<float> r;
+            {
+                py::gil_scoped_release release;
+                r = estimate_point_radii(o.positions.data(), o.size(), k);
+            }
+            return py::array_t<float>(py::ssize_t(r.size()), r.data());
+        }, py::arg("k") = 8,
+        "Splat radii from the k nearest neighbours: per point the distance to its k-th nearest other point (a new\n"
+        "(n,) float32 array; the cloud is unchanged). The 'splats' renderer uses them when the cloud has no radii.\n"
+        "ValueError for k < 1 or fewer than 2 points.");
+    m.def("estimate_point_radii", [](py::array_t<double, py::array::c_style | py::array::forcecast> points, int k) {
+        if (points.ndim() != 2 || points.shape(1) != 3) throw py::value_error("points must have shape (n, 3)");
+        std::vector<float> r(size_t(points.shape(0)));
+        {
+            py::gil_scoped_release release;
+            estimate_point_radii(points.data(), r.size(), k, r.data());
+        }
+        return py::array_t<float>(py::ssize_t(r.size()), r.data());
+    }, py::arg("points"), py::arg("k") = 8,
+    "Per point of an (n, 3) array the distance to its k-th nearest other point (float32, a k-d tree; see PointCloud.estimate_radii).");
 }
 
 }  // namespace of::py_bind

@@ -91,6 +91,23 @@ void bind_render(py::module_& m) {
         .def("render", [](PyView& v) { v.view->render(); }, "Renders all viewports (creates the GL context on first use).")
         .def("render_eye", [](PyView& v, const std::string& eye) { v.view->render(parse_eye(eye)); }, py::arg("eye"),
              "Renders every viewport in mono as the eye ('left', 'right', 'center') sees it.")
+        .def("render_tiled", [](PyView& v, int w, int h, int tile, const std::string& eye, bool depth) -> py::tuple {
+            if (w <= 0 || h <= 0) throw py::value_error("snapshot size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
+            Eye e = parse_eye(eye);
+            py::array_t<uint8_t> color({h, w, 4});
+            py::object depth_out = py::none();
+            float* d = nullptr;
+            if (depth) {
+                py::array_t<float> a({h, w});
+                d = a.mutable_data();
+                depth_out = a;
+            }
+            v.view->render_tiled(w, h, tile, e, color.mutable_data(), d);
+            return py::make_tuple(color, depth_out);
+        }, py::arg("width"), py::arg("height"), py::arg("tile") = 0, py::arg("eye") = "center", py::arg("depth") = false,
+           "Renders the view as a width x height image in tiles of at most `tile` pixels a side (0: the GL limit): (color, depth or None).")
+        .def("max_image_size", [](PyView&) { return render_context().backend.max_viewport_dim(); },
+             "The GL context's largest viewport / texture side in pixels (creates the context).")
         .def("stereo", [](PyView& v, size_t i) { return std::string(stereo_mode_name(v.view->viewport(i).stereo)); }, py::arg("viewport") = 0)
         .def("set_stereo", [](PyView& v, size_t i, const std::string& mode) { v.view->viewport(i).stereo = parse_stereo_mode(mode); })
         .def("read_color", [](PyView& v) {
@@ -121,7 +138,9 @@ void bind_render(py::module_& m) {
         .def("has_pointer", [](PyView& v) { return v.view->has_pointer(); })
         .def("overlay_names", [](PyView& v) { return v.view->overlay_names(); });
 
-    m.def("renderer_names", &renderer_names, "Registered renderers (after plug-ins are loaded).");
+    m.def("renderer_names", &renderer_names, "Renderers offered: registered (after plug-ins are loaded) and runnable on the GL context.");
+    m.def("refused_renderers", &refused_renderers,
+          "Renderers registered that the GL context cannot run: {name: why} (known from the first render on).");
     m.def("post_processor_names", &post_processor_names, "Registered post-processors.");
     m.def("register_post_processor", [](const std::string& name, py::function fn) {
         PyObject* f = fn.inc_ref().ptr();  // never released: the registry may outlive the interpreter

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "openflipper/core/logger.h"
+#include "openflipper/render/renderer.h"
 
 namespace of {
 namespace {
@@ -88,6 +89,7 @@ RenderContext& render_context() {
     h->make_current = std::move(g_external);
     g_holder = h;
     log().info("render", "OpenGL context: " + b->description());
+    set_context_gl(b->gl_version(), b->description());  // refuses the renderers it cannot run
     return *h->ctx;
 }
 

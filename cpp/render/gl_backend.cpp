@@ -51,6 +51,9 @@ EGLDisplay open_display() {
     throw std::runtime_error(egl_error("no usable EGL display: install an EGL driver (Debian: libegl1 and libegl-mesa0 for Mesa's llvmpipe, or the GPU vendor's EGL)"));
 }
 
+// Attribute locations render objects use: 0 position, 1 normal, 2 color, 3 texture coordinates, 4 and up modifiers' own.
+constexpr int kMaxAttribs = 8;
+
 class GlBackend : public Backend {
 public:
     // own_context: create a headless EGL context; otherwise use the one current now (the app's).
@@ -241,6 +244,10 @@ public:
             case BlendFunc::Max:
                 glBlendEquation(GL_MAX);
                 break;
+            case BlendFunc::Add:
+                glBlendEquation(GL_FUNC_ADD);
+                glBlendFunc(GL_ONE, GL_ONE);
+                break;
             case BlendFunc::WeightedOit:
                 glBlendEquation(GL_FUNC_ADD);
                 glBlendFunci(0, GL_ONE, GL_ONE);
@@ -251,7 +258,7 @@ public:
 
     void draw(const RenderObject& ro) override {
         glBindVertexArray(vao_);
-        for (int i = 0; i < 4; ++i) glDisableVertexAttribArray(GLuint(i));
+        for (int i = 0; i < kMaxAttribs; ++i) glDisableVertexAttribArray(GLuint(i));
         for (const VertexAttrib& a : ro.attribs) {
             if (!a.buffer.valid()) continue;
             glBindBuffer(GL_ARRAY_BUFFER, a.buffer.id);
@@ -497,7 +504,7 @@ public:
         glDisable(GL_CULL_FACE);
         glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
         glBindVertexArray(vao_);
-        for (int i = 0; i < 4; ++i) glDisableVertexAttribArray(GLuint(i));
+        for (int i = 0; i < kMaxAttribs; ++i) glDisableVertexAttribArray(GLuint(i));
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ++stats_.draw_calls;
         have_state_ = false;

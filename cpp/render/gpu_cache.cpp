@@ -19,6 +19,11 @@ struct GpuCache::Entry {
     uint64_t last_bytes = 0;
     uint64_t lines_version = 0;
     IndexStats stats;
+    struct Derived {
+        BufferHandle buffer;
+        uint64_t geom = ~0ull, tag = 0;
+    };
+    std::map<std::string, Derived> derived;  // GpuCache::derived, by name
 };
 
 uint32_t pack_rgba8(float r, float g, float b, float a) {
@@ -28,13 +33,17 @@ uint32_t pack_rgba8(float r, float g, float b, float a) {
 
 GpuCache::GpuCache(Backend& b) : backend_(b) {}
 
-static void destroy_buffers(Backend& b, const GpuGeometry& g) {
+void GpuCache::destroy_buffers(const Entry& e) {
+    Backend& b = backend_;
+    const GpuGeometry& g = e.g;
     for (BufferHandle h : {g.positions, g.normals, g.colors, g.texcoords, g.triangles, g.edges, g.face_data, g.face_selection})
         if (h.valid()) b.destroy_buffer(h);
+    for (auto& [name, d] : e.derived)
+        if (d.buffer.valid()) b.destroy_buffer(d.buffer);
 }
 
 GpuCache::~GpuCache() {
-    for (auto& [k, e] : entries_) destroy_buffers(backend_, e->g);
+    for (auto& [k, e] : entries_) destroy_buffers(*e);
     for (auto& [serial, t] : textures_) backend_.destroy_texture(t.handle);
 }
 
@@ -110,6 +119,21 @@ GpuGeometry GpuCache::lines(const void* key, const std::vector<float>& xyz, uint
     return e.g;
 }
 
+BufferHandle GpuCache::derived(const DataObject& obj, const std::string& name, uint64_t tag, const DeriveFloats& make) {
+    const auto object_lock = data_lock(obj);
+    std::shared_lock reading(*object_lock);
+    auto& slot = entries_[&obj];
+    if (!slot) slot = std::make_unique<Entry>();
+    Entry::Derived& d = slot->derived[name];
+    uint64_t geom = obj.version(UpdateType::Geometry) + obj.version(UpdateType::Topology);
+    if (d.buffer.valid() && d.geom == geom && d.tag == tag) return d.buffer;
+    GpuBuild b{backend_, slot->g, slot->tri_face, slot->stats, slot->state};
+    b.upload(d.buffer, make(obj));
+    d.geom = geom;
+    d.tag = tag;
+    return d.buffer;
+}
+
 uint64_t GpuCache::last_upload_bytes(const DataObject& obj) const {
     auto it = entries_.find(&obj);
     return it == entries_.end() ? 0 : it->second->last_bytes;
@@ -128,7 +152,7 @@ std::vector<uint32_t> GpuCache::triangle_faces(const DataObject& obj) const {
 void GpuCache::forget(const void* key) {
     auto it = entries_.find(key);
     if (it == entries_.end()) return;
-    destroy_buffers(backend_, it->second->g);
+    destroy_buffers(*it->second);
     entries_.erase(it);
 }
 

@@ -5,8 +5,10 @@
 // gpu_geometry.h). Counts bytes uploaded per update so tests and the
 // benchmark can see it. An object whose type has no builder gets empty
 // geometry (nothing drawn) and one warning naming the type.
+#include <functional>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "openflipper/render/backend.h"
@@ -21,6 +23,11 @@ public:
     ~GpuCache();
     GpuGeometry geometry(const DataObject& obj);
     GpuGeometry lines(const void* key, const std::vector<float>& xyz, uint64_t version);
+    // A float buffer a renderer derives from obj (splat radii estimated from its points), made by
+    // make(obj) under obj's read lock and cached under `name` with obj's buffers: made again when
+    // obj's geometry changes or `tag` (the parameters it was made with) differs.
+    using DeriveFloats = std::function<std::vector<float>(const DataObject&)>;
+    BufferHandle derived(const DataObject& obj, const std::string& name, uint64_t tag, const DeriveFloats& make);
     // The GPU texture of an image, uploaded once per image serial; the least recently used beyond
     // kMaxTextures are freed (objects replace their images, old serials never come back).
     TextureHandle texture(const TextureImage& image);
@@ -36,6 +43,7 @@ public:
 
 private:
     struct Entry;
+    void destroy_buffers(const Entry& e);
     Backend& backend_;
     std::map<const void*, std::unique_ptr<Entry>> entries_;
     struct CachedTexture {

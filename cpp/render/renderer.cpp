@@ -9,6 +9,7 @@
 #include "openflipper/core/errors.h"
 #include "openflipper/core/plugin_interfaces.h"
 #include "openflipper/core/logger.h"
+#include "openflipper/render/basic_renderer.h"
 #include "openflipper/render/shader_gen.h"
 #include "openflipper/render/sort_key.h"
 
@@ -93,12 +94,29 @@ private:
 
 struct Registry {
     std::mutex mutex;
-    std::map<std::string, RendererFactory> renderers;
+    std::map<std::string, RendererFactory> renderers;  // offered
+    std::map<std::string, std::pair<RendererFactory, std::string>> refused;  // the context cannot run them: factory, why
     std::map<std::string, PostProcessorFactory> post;
+    int gl_version = 0;       // the render context's, once it exists
+    std::string context;      // its description
 };
 Registry& registry() {
-    static Registry* r = new Registry;  // leaked: plug-ins unregister from their shutdown hooks during exit
+    static Registry* r = [] {
+        auto* reg = new Registry;  // leaked: plug-ins unregister from their shutdown hooks during exit
+        reg->renderers[kBasicRenderer] = [] { return make_basic_renderer(); };
+        return reg;
+    }();
     return *r;
+}
+
+std::string dotted(int v) { return std::to_string(v / 10) + "." + std::to_string(v % 10); }
+
+// Why a renderer made by f cannot run on the registry's context ("" when it can, or no context is known yet).
+std::string refusal(const std::string& name, const RendererFactory& f, const Registry& r) {
+    if (r.gl_version == 0) return "";
+    int need = f()->required_gl_version();
+    if (need <= r.gl_version) return "";
+    return "renderer '" + name + "' needs OpenGL " + dotted(need) + ", the context has " + dotted(r.gl_version) + " (" + r.context + ")";
 }
 
 template <class M>
@@ -208,9 +226,51 @@ void Renderer::render(Frame& f) {
 }
 
 void register_renderer(const std::string& name, RendererFactory fn) {
-    std::lock_guard<std::mutex> l(registry().mutex);
-    registry().renderers[name] = std::move(fn);
+    std::string why;
+    {
+        std::lock_guard<std::mutex> l(registry().mutex);
+        Registry& r = registry();
+        why = refusal(name, fn, r);
+        r.renderers.erase(name);
+        r.refused.erase(name);
+        if (why.empty())
+            r.renderers[name] = std::move(fn);
+        else
+            r.refused[name] = {std::move(fn), why};
+    }
     note_registration("renderer", name);
+    if (!why.empty()) log().error("render", why + ": not offered");
+}
+
+void set_context_gl(int gl_version, const std::string& description) {
+    std::vector<std::string> refused;
+    {
+        std::lock_guard<std::mutex> l(registry().mutex);
+        Registry& r = registry();
+        r.gl_version = gl_version;
+        r.context = description;
+        // Every renderer is judged again: one refused by an earlier context may run on this one.
+        for (auto& [name, entry] : r.refused) r.renderers[name] = std::move(entry.first);
+        r.refused.clear();
+        for (auto it = r.renderers.begin(); it != r.renderers.end();) {
+            std::string why = refusal(it->first, it->second, r);
+            if (why.empty()) {
+                ++it;
+                continue;
+            }
+            refused.push_back(why);
+            r.refused[it->first] = {std::move(it->second), why};
+            it = r.renderers.erase(it);
+        }
+    }
+    for (auto& why : refused) log().error("render", why + ": not offered");
+}
+
+std::map<std::string, std::string> refused_renderers() {
+    std::lock_guard<std::mutex> l(registry().mutex);
+    std::map<std::string, std::string> m;
+    for (auto& [name, entry] : registry().refused) m[name] = entry.second;
+    return m;
 }
 void register_post_processor(const std::string& name, PostProcessorFactory fn) {
     std::lock_guard<std::mutex> l(registry().mutex);
@@ -218,8 +278,10 @@ void register_post_processor(const std::string& name, PostProcessorFactory fn) {
     note_registration("post-processor", name);
 }
 void unregister_renderer(const std::string& name) {
+    if (name == kBasicRenderer) return;  // the core's own: always there
     std::lock_guard<std::mutex> l(registry().mutex);
     registry().renderers.erase(name);
+    registry().refused.erase(name);
 }
 void unregister_post_processor(const std::string& name) {
     std::lock_guard<std::mutex> l(registry().mutex);
@@ -240,9 +302,10 @@ std::vector<std::string> post_processor_names() {
 std::unique_ptr<Renderer> create_renderer(const std::string& name) {
     std::lock_guard<std::mutex> l(registry().mutex);
     auto it = registry().renderers.find(name);
-    if (it == registry().renderers.end())
-        throw InvalidInput("unknown renderer '" + name + "' (valid: " + names_of(registry().renderers) + ")");
-    return it->second();
+    if (it != registry().renderers.end()) return it->second();
+    auto refused = registry().refused.find(name);
+    if (refused != registry().refused.end()) throw InvalidInput(refused->second.second + " (valid: " + names_of(registry().renderers) + ")");
+    throw InvalidInput("unknown renderer '" + name + "' (valid: " + names_of(registry().renderers) + ")");
 }
 std::unique_ptr<PostProcessor> create_post_processor(const std::string& name) {
     std::lock_guard<std::mutex> l(registry().mutex);
@@ -265,7 +328,6 @@ void check_renderer_options(const Renderer& r, const std::map<std::string, doubl
 void check_gl_version(const Renderer& r, const Backend& b) {
     int need = r.required_gl_version(), have = b.gl_version();
     if (need <= have) return;
-    auto dotted = [](int v) { return std::to_string(v / 10) + "." + std::to_string(v % 10); };
     std::string msg = "renderer '" + r.name() + "' needs OpenGL " + dotted(need) + ", the context has " + dotted(have) + " (" +
                       b.description() + ")";
     log().error("render", msg);

@@ -100,7 +100,7 @@ void unregister_renderer(const std::string& name);
 void unregister_post_processor(const std::string& name);
 std::vector<std::string> renderer_names();
 std::vector<std::string> post_processor_names();
-// Throw InvalidInput listing the valid names.
+// Throw InvalidInput listing the valid names (and why, for a refused renderer).
 std::unique_ptr<Renderer> create_renderer(const std::string& name);
 // Throws InvalidInput naming the renderer and its options for an option it does not take.
 void check_renderer_options(const Renderer& r, const std::map<std::string, double>& options);

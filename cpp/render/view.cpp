@@ -6,8 +6,10 @@
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
+#include "openflipper/render/basic_renderer.h"
 #include "openflipper/render/context.h"
 #include "openflipper/render/pass_targets.h"
+#include "openflipper/scenegraph/object_node.h"
 
 namespace of {
 
@@ -17,6 +19,24 @@ uniform sampler2D u_tex0;
 out vec4 frag_color;
 void main() { frag_color = texelFetch(u_tex0, ivec2(gl_FragCoord.xy), 0); }
 )";
+
+// The viewport's renderer, or the built-in one (warned once per name) when it is not offered:
+// its plug-in did not load, or the context cannot run it. The options are the renderer's own.
+std::unique_ptr<Renderer> viewport_renderer(const Viewport& v, std::map<std::string, double>& options) {
+    try {
+        auto r = create_renderer(v.renderer);
+        check_renderer_options(*r, v.renderer_options);
+        options = v.renderer_options;
+        return r;
+    } catch (const InvalidInput& e) {
+        const std::vector<std::string> offered = renderer_names();
+        bool missing = std::find(offered.begin(), offered.end(), v.renderer) == offered.end();
+        if (!missing) throw;  // a bad option: the caller's to fix
+        warn_once("renderer " + v.renderer, std::string(e.what()) + "; drawing with the built-in '" + kBasicRenderer + "' renderer");
+        options.clear();
+        return create_renderer(kBasicRenderer);
+    }
+}
 
 void check_size(int w, int h) {
     if (w <= 0 || h <= 0) throw InvalidInput("view size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
@@ -100,23 +120,32 @@ void View::set_post_processors(size_t vp, const std::vector<std::string>& names)
 void View::render() { render_frame(nullptr); }
 void View::render(Eye eye) { render_frame(&eye); }
 
+void View::ensure_target(int width, int height) {
+    Backend& b = render_context().backend;
+    if (target_.valid() && target_w_ == width && target_h_ == height && target_samples_ == samples_) return;
+    if (target_.valid()) b.destroy_target(target_);
+    target_ = b.create_target(width, height, samples_);
+    target_w_ = width;
+    target_h_ = height;
+    target_samples_ = samples_;
+}
+
+std::unique_ptr<BaseNode> View::build_root() {
+    std::unique_ptr<BaseNode> root = build_scene_graph(scene_);
+    for (auto& [name, o] : overlays_) root->add_child<FrustumNode>(o->camera, o->color, name).set_cache_key(o.get(), o->version);
+    if (pointer_) root->add_child<LinesNode>(pointer_->lines, pointer_->color, "pointer").set_cache_key(pointer_.get(), pointer_->version);
+    return root;
+}
+
 void View::render_frame(const Eye* only) {
     RenderContext& ctx = render_context();
     Backend& b = ctx.backend;
     int limit = b.max_viewport_dim();
     if (width_ > limit || height_ > limit)
         throw InvalidInput("view size " + std::to_string(width_) + "x" + std::to_string(height_) + " exceeds the context's limit of " +
-                           std::to_string(limit) + " pixels per side");
-    if (!target_.valid() || target_w_ != width_ || target_h_ != height_ || target_samples_ != samples_) {
-        if (target_.valid()) b.destroy_target(target_);
-        target_ = b.create_target(width_, height_, samples_);
-        target_w_ = width_;
-        target_h_ = height_;
-        target_samples_ = samples_;
-    }
-    std::unique_ptr<BaseNode> root = build_scene_graph(scene_);
-    for (auto& [name, o] : overlays_) root->add_child<FrustumNode>(o->camera, o->color, name).set_cache_key(o.get(), o->version);
-    if (pointer_) root->add_child<LinesNode>(pointer_->lines, pointer_->color, "pointer").set_cache_key(pointer_.get(), pointer_->version);
+                           std::to_string(limit) + " pixels per side (view.snapshot(width, height) renders larger images in tiles)");
+    ensure_target(width_, height_);
+    std::unique_ptr<BaseNode> root = build_root();
     stats_ = {};
     for (auto& v : viewports_) {
         if (v.rect.width <= 0 || v.rect.height <= 0) continue;
@@ -151,12 +180,57 @@ void View::render_frame(const Eye* only) {
     }
 }
 
+void View::render_tiled(int width, int height, int tile, Eye eye, uint8_t* color, float* depth) {
+    check_size(width, height);
+    if (tile < 0) throw InvalidInput("tile size must be >= 0 (0: the context's limit), got " + std::to_string(tile));
+    Backend& b = render_context().backend;
+    int limit = b.max_viewport_dim();
+    tile = tile == 0 ? limit : std::min(tile, limit);
+    std::unique_ptr<BaseNode> root = build_root();
+    std::vector<ViewportRect> full = layout_viewports(layout_, width, height);
+    int saved_w = width_, saved_h = height_;
+    stats_ = {};
+    std::vector<uint8_t> tile_color;
+    std::vector<float> tile_depth;
+    try {
+        for (int ty = 0; ty < height; ty += tile)
+            for (int tx = 0; tx < width; tx += tile) {
+                int tw = std::min(tile, width - tx), th = std::min(tile, height - ty);
+                width_ = tw, height_ = th;  // draw_eye's target size
+                ensure_target(tw, th);
+                for (size_t i = 0; i < viewports_.size(); ++i) {
+                    const ViewportRect& r = full[i];
+                    int x0 = std::max(r.x, tx), y0 = std::max(r.y, ty);
+                    int x1 = std::min(r.x + r.width, tx + tw), y1 = std::min(r.y + r.height, ty + th);
+                    if (x1 <= x0 || y1 <= y0) continue;
+                    Camera cam = viewports_[i].camera->for_eye(eye);
+                    cam.set_viewport(r.width, r.height);
+                    cam.set_tile(r.width, r.height, x0 - r.x, y0 - r.y);
+                    draw_eye(viewports_[i], cam, ViewportRect{x0 - tx, y0 - ty, x1 - x0, y1 - y0}, *root);
+                }
+                tile_color.resize(size_t(tw) * size_t(th) * 4);
+                b.read_color(target_, tile_color.data());
+                for (int y = 0; y < th; ++y)
+                    std::copy_n(&tile_color[size_t(y) * size_t(tw) * 4], size_t(tw) * 4, color + (size_t(ty + y) * size_t(width) + size_t(tx)) * 4);
+                if (!depth) continue;
+                tile_depth.resize(size_t(tw) * size_t(th));
+                b.read_depth(target_, tile_depth.data());
+                for (int y = 0; y < th; ++y)
+                    std::copy_n(&tile_depth[size_t(y) * size_t(tw)], size_t(tw), depth + size_t(ty + y) * size_t(width) + size_t(tx));
+            }
+    } catch (...) {
+        width_ = saved_w, height_ = saved_h;
+        throw;
+    }
+    width_ = saved_w, height_ = saved_h;
+}
+
 void View::draw_eye(Viewport& v, const Camera& camera, const ViewportRect& rect, const BaseNode& root) {
     RenderContext& ctx = render_context();
     Backend& b = ctx.backend;
-    auto renderer = create_renderer(v.renderer);
+    std::map<std::string, double> options;
+    auto renderer = viewport_renderer(v, options);
     check_gl_version(*renderer, b);
-    check_renderer_options(*renderer, v.renderer_options);
     Camera cam = camera;
     cam.set_viewport(rect.width, rect.height);
     b.bind_target(target_, rect.x, rect.y, rect.width, rect.height);
@@ -165,7 +239,7 @@ void View::draw_eye(Viewport& v, const Camera& camera, const ViewportRect& rect,
     frame.target = target_;
     frame.x = rect.x, frame.y = rect.y, frame.width = rect.width, frame.height = rect.height;
     frame.target_width = width_, frame.target_height = height_;
-    frame.options = v.renderer_options;
+    frame.options = options;
     renderer->render(frame);
     stats_.objects += frame.stats.objects;
     stats_.draw_calls += frame.stats.draw_calls;
@@ -254,7 +328,17 @@ std::vector<float> View::read_depth() {
     read_depth(px.data());
     return px;
 }
-void View::read_color(uint8_t* out) { render_context().backend.read_color(target_, out); }
-void View::read_depth(float* out) { render_context().backend.read_depth(target_, out); }
+void View::check_rendered() const {
+    if (!target_.valid() || target_w_ != width_ || target_h_ != height_)
+        throw InvalidInput("the view holds no image of its size " + std::to_string(width_) + "x" + std::to_string(height_) + ": render() first");
+}
+void View::read_color(uint8_t* out) {
+    check_rendered();
+    render_context().backend.read_color(target_, out);
+}
+void View::read_depth(float* out) {
+    check_rendered();
+    render_context().backend.read_depth(target_, out);
+}
 
 }  // namespace of

@@ -49,6 +49,13 @@ public:
     void render();
     // Renders every viewport as one eye sees it, in mono whatever its stereo mode.
     void render(Eye eye);
+    // Renders the view as a width x height image, of any size, in tiles of at most `tile`
+    // pixels a side (0: the context's limit): each tile's viewports draw their part of the
+    // image through the sub-frustum of their camera (Camera::set_tile), every viewport in mono
+    // as `eye` sees it. Writes color (width*height*4 bytes, rows top first) and, when not null,
+    // depth (width*height floats). Post-processors run on each tile alone. The view's own size
+    // stays. Throws InvalidInput for a size <= 0 or a tile < 0.
+    void render_tiled(int width, int height, int tile, Eye eye, uint8_t* color, float* depth = nullptr);
     std::vector<uint8_t> read_color();  // (H, W, 4) rows top first
     std::vector<float> read_depth();    // (H, W) window depth, 1 = background
     void read_color(uint8_t* out);      // the same into caller memory (H*W*4 bytes): no extra copy
@@ -72,6 +79,9 @@ public:
 
 private:
     void update_rects();
+    void ensure_target(int width, int height);
+    void check_rendered() const;  // throws InvalidInput unless the target holds an image of the view's size  // target_ of that size and samples_
+    std::unique_ptr<BaseNode> build_root();     // the scene's graph with the view's overlays and pointer
     void render_frame(const Eye* only);
     // Clears rect, renders v's scene as `camera` sees it into it, resolves it and runs v's post-processors.
     void draw_eye(Viewport& v, const Camera& camera, const ViewportRect& rect, const BaseNode& root);

@@ -166,15 +166,39 @@ Mat4 Camera::view_matrix() const {
 
 Mat4 Camera::projection_matrix() const {
     if (projection_ == Projection::OffAxis) return projection_matrix_for_eye(room_eye());
-    double aspect = double(width_) / double(height_);
+    double aspect = this->aspect();
     if (projection_ == Projection::Orthographic) {
         double h = ortho_half_height_, w = h * aspect;
-        return to_array(glm::ortho(-w, w, -h, h, near_, far_));
+        return cut_to_tile(to_array(glm::ortho(-w, w, -h, h, near_, far_)));
     }
     double shift = -eye_sign() * 0.5 * eye_separation() * near_ / focal_distance();  // the left eye's window moves right
-    if (shift == 0) return to_array(glm::perspective(fovy_deg_ * kPi / 180.0, aspect, near_, far_));  // mono, bit for bit
+    if (shift == 0) return cut_to_tile(to_array(glm::perspective(fovy_deg_ * kPi / 180.0, aspect, near_, far_)));  // mono, bit for bit
     double top = near_ * std::tan(fovy_deg_ * kPi / 360.0), right = top * aspect;
-    return to_array(glm::frustum(-right + shift, right + shift, -top, top, near_, far_));
+    return cut_to_tile(to_array(glm::frustum(-right + shift, right + shift, -top, top, near_, far_)));
+}
+
+double Camera::aspect() const {
+    return tile_.full_width > 0 ? double(tile_.full_width) / double(tile_.full_height) : double(width_) / double(height_);
+}
+
+void Camera::set_tile(int full_width, int full_height, int x, int y) {
+    if (full_width <= 0 || full_height <= 0)
+        throw InvalidInput("set_tile: the full image size must be positive, got " + std::to_string(full_width) + "x" + std::to_string(full_height));
+    tile_ = {full_width, full_height, x, y};
+}
+
+// Scales and shifts clip x, y so the tile's part of the full image's NDC square fills [-1, 1].
+Mat4 Camera::cut_to_tile(const Mat4& p) const {
+    if (tile_.full_width <= 0) return p;
+    double W = tile_.full_width, H = tile_.full_height;
+    double x0 = 2.0 * tile_.x / W - 1.0, x1 = 2.0 * (tile_.x + width_) / W - 1.0;          // NDC x of the tile's columns
+    double y1 = 1.0 - 2.0 * tile_.y / H, y0 = 1.0 - 2.0 * (tile_.y + height_) / H;         // NDC y of its rows (y up)
+    glm::dmat4 cut(1.0);
+    cut[0][0] = 2.0 / (x1 - x0);
+    cut[1][1] = 2.0 / (y1 - y0);
+    cut[3][0] = -(x1 + x0) / (x1 - x0);
+    cut[3][1] = -(y1 + y0) / (y1 - y0);
+    return to_array(cut * to_glm(p));
 }
 
 Eye parse_eye(const std::string& name) {
@@ -236,7 +260,7 @@ Mat4 Camera::projection_matrix_for_eye(const Vec3& room_eye) const {
         f = std::max(d + r, r * 1e-3);
         n = std::max(d - r, f * 1e-4);
     }
-    return off_axis_projection(screen_, room_eye, n, f);
+    return cut_to_tile(off_axis_projection(screen_, room_eye, n, f));
 }
 
 Vec3 Camera::project(const Vec3& world) const {

@@ -70,6 +70,16 @@ public:
         return c;
     }
 
+    // A tile of a larger image (tiled snapshots, display walls): the camera's
+    // projection is that of a full_width x full_height viewport, cut to the
+    // sub-frustum of the pixels [x, x + width) x [y, y + height) (top-left
+    // origin; width and height as set_viewport gives them), so the tiles of
+    // an image put together are the image. Throws InvalidInput unless
+    // full_width, full_height > 0. clear_tile() ends it.
+    void set_tile(int full_width, int full_height, int x, int y);
+    void clear_tile() { tile_ = {}; }
+    bool is_tile() const { return tile_.full_width > 0; }
+
     // Scene bounds used to refit near/far on look_at / orbit / zoom.
     void set_scene_bounds(const BoundingBox& bbox) { bounds_ = bbox; }
 
@@ -103,6 +113,11 @@ private:
     Vec3 nominal_eye_{0, 0, 1}, tracked_eye_{0, 0, 1};
     double separation_ = -1, focal_ = -1;  // < 0: the default
     Eye active_eye_ = Eye::Center;
+    struct Tile {
+        int full_width = 0, full_height = 0, x = 0, y = 0;
+    } tile_;
+    double aspect() const;              // the full image's when a tile
+    Mat4 cut_to_tile(const Mat4& projection) const;
     double eye_sign() const { return active_eye_ == Eye::Left ? -1.0 : active_eye_ == Eye::Right ? 1.0 : 0.0; }
     Vec3 room_eye() const;  // the active eye of a head-tracked camera
 };

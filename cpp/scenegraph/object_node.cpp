@@ -80,6 +80,7 @@ RenderObject ObjectNode::render_object(const std::string& part, const TraversalS
     RenderObject ro;
     ro.debug_name = object_->name() + ":" + part;
     if (with_id) ro.object_id = object_->id();
+    ro.source = object_.get();
     ro.model = to_float(st.model);
     ro.material = st.material;
     ro.state = st.state;

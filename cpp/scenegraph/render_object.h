@@ -10,6 +10,8 @@
 
 namespace of {
 
+class DataObject;
+
 struct BufferHandle {
     uint32_t id = 0;
     bool valid() const { return id != 0; }
@@ -61,10 +63,10 @@ struct Material {
 };
 
 enum class DepthFunc : uint8_t { Less, LessEqual, Always };
-// With blend on: Alpha is src-alpha over; Max keeps the per-channel maximum on
+// With blend on: Alpha is src-alpha over; Add sums (ONE, ONE) on every attachment (splat accumulation); Max keeps the per-channel maximum on
 // every attachment (dual depth peeling); WeightedOit adds attachment 0
 // (ONE, ONE) and multiplies attachment 1 by 1 - src (McGuire & Bavoil 2013).
-enum class BlendFunc : uint8_t { Alpha, Max, WeightedOit };
+enum class BlendFunc : uint8_t { Alpha, Max, WeightedOit, Add };
 
 struct RenderState {
     bool depth_test = true;
@@ -86,6 +88,7 @@ enum class Layer : uint8_t { Background = 0, Scene = 1, Overlay = 2 };
 struct RenderObject {
     std::string debug_name;
     int64_t object_id = -1;        // id of the DataObject drawn (picking); -1 for helpers such as boxes and axes
+    const DataObject* source = nullptr;  // the object drawn (its node holds it through the frame), for renderers deriving data from it
     Primitive primitive = Primitive::Triangles;
     std::vector<VertexAttrib> attribs;
     BufferHandle index_buffer;     // uint32 indices; invalid: draw arrays

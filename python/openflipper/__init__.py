@@ -35,12 +35,14 @@ from ._core import (
     TriangleMesh,
     Update,
     VolumeMesh,
+    estimate_point_radii,
     read_png,
     write_png,
 )
 from ._core import CameraObject as Camera
 from .logging_bridge import install_log_bridge as _install_log_bridge
 from .data_types import ObjectType, object_type, register_type
+from .display_wall import DisplayWall
 from .plugin import Param, Plugin, function
 from .plugin_manager import plugins
 from .scene import Scene, default_scene, load, reset_default_scene
@@ -61,6 +63,7 @@ __all__ = [
     "Command",
     "Coordsys",
     "DataObject",
+    "DisplayWall",
     "FileFormatError",
     "Group",
     "HexahedralMesh",
@@ -84,6 +87,7 @@ __all__ = [
     "decode_array",
     "decode_object",
     "encode_array",
+    "estimate_point_radii",
     "default_scene",
     "function",
     "load",

@@ -415,9 +415,25 @@ class View(ViewSelectionMixin):
         self._v.refresh_bounds()
         self._v.render()
 
-    def snapshot(self, depth: bool = False, eye: str | None = None):
+    def snapshot(self, width: int | None = None, height: int | None = None, *, depth: bool = False, eye: str | None = None,
+                 tile_size: int | None = None):
         """Renders; returns (H, W, 4) uint8 (row 0 at the top), and depth too when depth=True.
-        eye="left" / "right" / "center": every viewport in mono as that eye sees it, whatever its stereo mode."""
+        eye="left" / "right" / "center": every viewport in mono as that eye sees it, whatever its stereo mode.
+
+        width, height: an image of that size instead of the view's (the same cameras and layout, each camera's
+        field of view kept), of any size: beyond the GL context's largest viewport it is put together from
+        tiles, each rendered through its sub-frustum of the camera (off-axis), the same image a direct render
+        gives. tile_size: the largest tile side (default: the context's limit, view.max_image_size). Such a
+        snapshot renders in mono (eye, default "center"), and post-processors see each tile alone."""
+        if width is not None or height is not None or tile_size is not None:
+            w = self.width if width is None else width
+            h = self.height if height is None else height
+            _check_size(w, h)
+            if tile_size is not None and (int(tile_size) != tile_size or tile_size < 1):
+                raise ValueError(f"tile_size must be a positive integer, got {tile_size!r}")
+            self._v.refresh_bounds()
+            img, d = self._v.render_tiled(int(w), int(h), int(tile_size or 0), eye or "center", bool(depth))
+            return (img, d) if depth else img
         if eye is None:
             self.render()
         else:
@@ -425,6 +441,12 @@ class View(ViewSelectionMixin):
             self._v.render_eye(eye)
         img = self._v.read_color()
         return (img, self._v.read_depth()) if depth else img
+
+    @property
+    def max_image_size(self) -> int:
+        """The largest side in pixels the GL context renders in one piece (creates the context); larger
+        snapshots are tiled."""
+        return self._v.max_image_size()
 
     def snapshot_depth(self) -> np.ndarray:
         """Renders; returns (H, W) float32 window depth in [0, 1], 1 = background."""
