@@ -140,9 +140,14 @@ def test_point_cloud_files_render_as_splats(scene, data_dir, name):
     img, depth = v.snapshot(depth=True)
     splats = depth < 1
     assert splats.sum() > 0.1 * W * H
-    # The splats cover the points' silhouette (their discs reach the neighbours), within a pixel's rim.
-    inner = points & np.roll(points, 1, 0) & np.roll(points, -1, 0) & np.roll(points, 1, 1) & np.roll(points, -1, 1)
-    assert (splats & inner).sum() >= 0.97 * inner.sum()
+    # The splats cover the points' silhouette (their discs reach the neighbours) inside a rim of two pixels,
+    # where the points' 4-pixel sprites reach further than discs seen edge on.
+    inner = points.copy()
+    for shift in (1, 2):
+        for axis in (0, 1):
+            inner &= np.roll(points, shift, axis) & np.roll(points, -shift, axis)
+    assert inner.sum() > 0.05 * W * H
+    assert (splats & inner).sum() >= 0.98 * inner.sum(), f"{(inner & ~splats).sum()} of {inner.sum()} inner pixels uncovered"
     assert v.stats()["passes"] == 2
 
 

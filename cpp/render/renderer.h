@@ -96,9 +96,15 @@ using RendererFactory = std::function<std::unique_ptr<Renderer>()>;
 using PostProcessorFactory = std::function<std::unique_ptr<PostProcessor>()>;
 void register_renderer(const std::string& name, RendererFactory f);
 void register_post_processor(const std::string& name, PostProcessorFactory f);
-void unregister_renderer(const std::string& name);
+void unregister_renderer(const std::string& name);  // the built-in "basic" stays
 void unregister_post_processor(const std::string& name);
+// The renderers offered: registered, and runnable on the render context once it exists.
 std::vector<std::string> renderer_names();
+// The render context's GL version (45 for 4.5) and description, called when it is made: every renderer
+// registered, then or later, whose required_gl_version() is higher is refused: logged as an error with
+// the reason, left out of renderer_names(), and create_renderer() throws that reason.
+void set_context_gl(int gl_version, const std::string& description);
+std::map<std::string, std::string> refused_renderers();  // name -> why
 std::vector<std::string> post_processor_names();
 // Throw InvalidInput listing the valid names (and why, for a refused renderer).
 std::unique_ptr<Renderer> create_renderer(const std::string& name);
