@@ -1,11 +1,13 @@
 """Rendering benchmark, second part (not a test): prints ratios.
 
-    PYTHONPATH=build/pydev python bench/bench_render2.py [--tris 1000000] [--size 800x600] [--repeat 5]
+    PYTHONPATH=build/pydev python bench/bench_render2.py [--tris 1000000] [--points 2000000] [--size 800x600] [--repeat 5]
 
 (1) dual depth peeling, 4 peel passes forced (plus its depth pass), of a frame of --tris triangles of which
     30% are translucent, against the same frame opaque: the cost per geometry pass over the opaque frame;
     weighted blended OIT on the same frame;
-(2) an anaglyph frame against two mono frames of the same scene.
+(2) an anaglyph frame against two mono frames of the same scene;
+(3) splats of a --points cloud (a sampled sphere with normals and radii) against the same cloud as round
+    point sprites ("shaded"), and the one-time k-nearest-neighbour radius estimate of it.
 Each time is the median of --repeat frames after one warm-up frame (shaders compiled, buffers uploaded).
 """
 from __future__ import annotations
@@ -46,6 +48,7 @@ def timed(view, repeat: int, **snap) -> float:
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--tris", type=int, default=1_000_000)
+    ap.add_argument("--points", type=int, default=2_000_000)
     ap.add_argument("--size", default="800x600")
     ap.add_argument("--repeat", type=int, default=5)
     args = ap.parse_args()
@@ -86,6 +89,25 @@ def main() -> None:
     t_anaglyph = timed(view, args.repeat)
     print(f"(2) mono frame {t_mono * 1e3:.1f} ms; anaglyph {t_anaglyph * 1e3:.1f} ms = {t_anaglyph / t_mono:.2f}x one mono frame "
           f"({t_anaglyph / (2 * t_mono):.2f}x two)")
+
+    clouds = of.Scene()
+    rng = np.random.default_rng(0)
+    normals = rng.normal(size=(args.points, 3))
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    cloud = clouds.add(of.PointCloud.from_arrays(normals * 0.5, normals=normals))
+    t0 = time.perf_counter()
+    radii = cloud.estimate_radii(k=8)
+    t_knn = time.perf_counter() - t0
+    with_radii = clouds.add(of.PointCloud.from_arrays(normals * 0.5, normals=normals, radii=radii))
+    clouds.remove(cloud)
+    sv = clouds.view(w, h)
+    sv.view_all()
+    sv.renderer = "shaded"
+    t_sprites = timed(sv, args.repeat)
+    sv.renderer = "splats"
+    t_splats = timed(sv, args.repeat)
+    print(f"(3) {len(with_radii.points)} points: round point sprites {t_sprites * 1e3:.1f} ms; splats (3 passes) "
+          f"{t_splats * 1e3:.1f} ms = {t_splats / t_sprites:.2f}x; kNN radii (k = 8, once per cloud) {t_knn * 1e3:.0f} ms")
 
 
 if __name__ == "__main__":
