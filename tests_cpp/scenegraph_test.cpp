@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "openflipper/scenegraph/camera.h"
@@ -46,6 +47,55 @@ TEST(Camera, ViewAllFramesTheBox) {
     c.orthographic();
     EXPECT_EQ(c.projection_matrix()[15], 1.0);
     EXPECT_THROW(c.perspective(0), std::invalid_argument);
+}
+
+TEST(Camera, ATileSeesItsPartOfTheFullImage) {
+    // A tile's pixel of a point is the full image's pixel less the tile's corner, at the same depth.
+    for (int kind = 0; kind < 3; ++kind) {
+        Camera full;
+        full.set_viewport(200, 100);
+        full.look_at({1, 2, 5}, {0, 0, 0}, {0, 1, 0});
+        if (kind == 1) full.orthographic();
+        if (kind == 2) full.set_active_eye(Eye::Left);  // an off-axis stereo frustum
+        Camera tile = full;
+        tile.set_viewport(50, 40);
+        tile.set_tile(200, 100, 30, 20);
+        EXPECT_TRUE(tile.is_tile());
+        for (Vec3 p : {Vec3{0, 0, 0}, Vec3{0.4, -0.3, 0.2}, Vec3{-0.7, 0.5, -0.4}}) {
+            Vec3 a = full.project(p), b = tile.project(p);
+            EXPECT_NEAR(b[0], a[0] - 30, 1e-9);
+            EXPECT_NEAR(b[1], a[1] - 20, 1e-9);
+            EXPECT_NEAR(b[2], a[2], 1e-12);
+        }
+        tile.clear_tile();
+        EXPECT_FALSE(tile.is_tile());
+    }
+    Camera c;
+    EXPECT_THROW(c.set_tile(0, 10, 0, 0), InvalidInput);
+}
+
+TEST(Camera, TightViewAllFitsTheProjectedBox) {
+    BoundingBox box;
+    box.valid = true;
+    box.min = {-1, -0.2, -0.5};
+    box.max = {1, 0.2, 0.5};
+    Camera c;
+    c.set_viewport(160, 120);
+    c.look_at({2, 1, 4}, {0, 0, 0}, {0, 1, 0});
+    c.view_all_tight(box, 0.0);
+    double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+    for (int k = 0; k < 8; ++k) {
+        Vec3 p{(k & 1) ? box.max[0] : box.min[0], (k & 2) ? box.max[1] : box.min[1], (k & 4) ? box.max[2] : box.min[2]};
+        Vec3 w = c.project(p);
+        for (int i = 0; i < 2; ++i) lo[i] = std::min(lo[i], w[size_t(i)]), hi[i] = std::max(hi[i], w[size_t(i)]);
+    }
+    // Inside the frame, and touching it on one side (no margin asked for).
+    EXPECT_GE(lo[0], -1e-6);
+    EXPECT_GE(lo[1], -1e-6);
+    EXPECT_LE(hi[0], 160 + 1e-6);
+    EXPECT_LE(hi[1], 120 + 1e-6);
+    double touch = std::min({lo[0], lo[1], 160 - hi[0], 120 - hi[1]});
+    EXPECT_NEAR(touch, 0.0, 1e-6);
 }
 
 TEST(Camera, OrbitKeepsDistanceZoomMovesCloser) {

@@ -113,3 +113,29 @@ def test_display_wall_as_a_post_processor_hands_over_and_writes_tiles(bunny_scen
         np.testing.assert_array_equal(received[key], img[y:y + h, x:x + w])
         np.testing.assert_array_equal(of.read_png(str(tmp_path / "wall" / f"tile_r{key[0]}_c{key[1]}.png")), img[y:y + h, x:x + w])
     assert name not in of._core.post_processor_names()
+
+
+@pytest.mark.parametrize("size", [(160, 120), (90, 160)], ids=["landscape", "portrait"])
+@pytest.mark.parametrize("orthographic", [False, True], ids=["perspective", "orthographic"])
+def test_tight_view_all_fits_the_projected_bounding_box_to_the_frame(bunny_scene, size, orthographic):
+    w, h = size
+    v = bunny_scene.view(w, h)
+    if orthographic:
+        v.camera.orthographic()
+    v.camera.orbit(30, 25)
+    (lo, hi) = bunny_scene.bounding_box()
+    corners = np.array([[(hi if k & b else lo)[i] for i, b in enumerate((1, 2, 4))] for k in range(8)])
+
+    def extent():
+        px = np.array([v.camera.project(c)[:2] for c in corners])
+        return px.min(axis=0), px.max(axis=0)
+
+    v.view_all()
+    loose_lo, loose_hi = extent()
+    v.view_all(tight=True)
+    box_lo, box_hi = extent()
+    assert np.all(box_lo >= -0.5) and np.all(box_hi <= np.array([w, h]) + 0.5), "the box stays inside the frame"
+    fill = ((box_hi - box_lo) / np.array([w, h])).max()  # the tighter side
+    assert fill > 0.95, f"the projected box fills {fill:.1%} of the frame"
+    assert fill > ((loose_hi - loose_lo) / np.array([w, h])).max() + 0.1  # tighter than the bounding sphere's framing
+    assert (v.snapshot_depth() < 1).any()

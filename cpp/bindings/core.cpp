@@ -198,6 +198,20 @@ void bind_core(py::module_& m) {
             "Opacity in 0..1 (1: opaque), times the base color's alpha. Below 1 the object is translucent: "
             "'dual_depth_peeling' composites it exactly, 'weighted_oit' approximately, the other renderers blend it sorted per object.")
         .def_property(
+            "line_color",
+            [](DataObject& o) -> py::object {
+                auto& c = alive(o).appearance().line_color;
+                if (!c) return py::none();
+                return py::make_tuple((*c)[0], (*c)[1], (*c)[2], (*c)[3]);
+            },
+            [](DataObject& o, py::object value) { set_property(o, "line_color", numbers_value(value, "line_color")); },
+            "RGBA of the object's wireframe and hidden-line lines in 0..1, alpha their opacity (blended below 1); "
+            "None: the default (dark lines over a surface, the base color alone).")
+        .def_property(
+            "line_width", [](DataObject& o) { return double(alive(o).appearance().line_width); },
+            [](DataObject& o, double value) { set_property(o, "line_width", Value(value)); },
+            "Width of the object's wireframe and hidden-line lines in pixels, (0, 64] (default 1).")
+        .def_property(
             "texture",
             [](DataObject& o) -> py::object {
                 auto& t = alive(o).appearance().texture;

@@ -83,7 +83,7 @@ void bind_render(py::module_& m) {
         })
         .def("background", [](PyView& v, size_t i) { auto b = v.view->viewport(i).background; return py::make_tuple(b[0], b[1], b[2], b[3]); })
         .def("set_background", [](PyView& v, size_t i, std::array<float, 4> c) { v.view->viewport(i).background = c; })
-        .def("view_all", [](PyView& v) { v.view->view_all(); })
+        .def("view_all", [](PyView& v, bool tight) { v.view->view_all(tight); }, py::arg("tight") = false)
         .def("refresh_bounds", [](PyView& v) {
             auto b = v.scene->bounding_box();
             for (auto& vp : v.view->viewports()) vp.camera->set_scene_bounds(b);

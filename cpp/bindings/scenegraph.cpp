@@ -35,6 +35,7 @@ void bind_scenegraph(py::module_& m) {
         .def("perspective", &Camera::perspective, py::arg("fovy_deg") = 45.0, "Switches to a perspective projection.")
         .def("orthographic", &Camera::orthographic, "Switches to an orthographic projection of the same size at the center.")
         .def("view_all", [](Camera& c) { c.view_all(); }, "Frames the scene bounds (the view sets them), keeping the direction.")
+        .def("view_all_tight", [](Camera& c, double margin) { c.view_all_tight(margin); }, py::arg("margin") = 0.02, "Frames bbox tightly: its projected corners just fit the frame, margin left on the tighter side.")
         .def("orbit", &Camera::orbit, py::arg("yaw_deg"), py::arg("pitch_deg") = 0.0, "Rotates the eye about the center.")
         .def("pan", &Camera::pan, py::arg("dx_px"), py::arg("dy_px"), "Moves eye and center by pixels.")
         .def("zoom", &Camera::zoom, py::arg("factor"), "factor > 1 moves closer (magnifies).")

@@ -1,6 +1,6 @@
 #pragma once
 // How an object looks, independent of its data: an optional base color, an
-// opacity and an optional texture image (mapped through the mesh's vertex
+// opacity, an optional line color and a line width (its wireframe), and an optional texture image (mapped through the mesh's vertex
 // texture coordinates). The scene graph turns it into material and texture
 // nodes; an opacity below 1 makes the object's render objects translucent.
 #include <array>
@@ -27,6 +27,8 @@ struct Appearance {
     std::optional<std::array<float, 4>> base_color;  // RGBA in 0..1; the renderer's default when empty
     std::shared_ptr<const TextureImage> texture;     // shown in the "textured" draw mode
     float opacity = 1.0f;                            // 0..1, multiplies the base color's alpha
+    std::optional<std::array<float, 4>> line_color;  // wireframe / hidden-line lines, alpha their opacity; the default when empty
+    float line_width = 1.0f;                         // pixels
 };
 
 }  // namespace of

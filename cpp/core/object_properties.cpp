@@ -44,7 +44,8 @@ Value texture_value(const TextureImage& t) {
 }  // namespace
 
 const std::vector<std::string>& object_property_names() {
-    static const std::vector<std::string> names = {"name", "visible", "target", "source", "base_color", "opacity", "transform", "texture"};
+    static const std::vector<std::string> names = {"name", "visible", "target", "source", "base_color", "opacity", "line_color", "line_width",
+                                                         "transform", "texture"};
     return names;
 }
 
@@ -65,6 +66,12 @@ Value get_object_property(const DataObject& o, const std::string& name) {
         return std::vector<double>{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
     }
     if (name == "opacity") return double(o.appearance().opacity);
+    if (name == "line_color") {
+        auto& c = o.appearance().line_color;
+        if (!c) return std::monostate{};
+        return std::vector<double>{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
+    }
+    if (name == "line_width") return double(o.appearance().line_width);
     if (name == "transform") {
         double rows[16];
         for (int r = 0; r < 4; ++r)
@@ -86,13 +93,13 @@ Value canonical_property(const std::string& name, const Value& v) {
         return *s;
     }
     if (name == "visible" || name == "target" || name == "source") return need_bool(name, v);
-    if (name == "base_color") {
+    if (name == "base_color" || name == "line_color") {
         if (std::holds_alternative<std::monostate>(v)) return v;
         std::vector<double> c = numbers(name, v);
-        if (c.size() != 3 && c.size() != 4) throw InvalidInput("base_color must be (r, g, b) or (r, g, b, a) in 0..1, or None");
+        if (c.size() != 3 && c.size() != 4) throw InvalidInput(name + " must be (r, g, b) or (r, g, b, a) in 0..1, or None");
         if (c.size() == 3) c.push_back(1.0);
         for (double& x : c) {
-            if (!(x >= 0.0 && x <= 1.0)) throw InvalidInput("base_color components must lie in 0..1, got " + python_literal(Value(x)));
+            if (!(x >= 0.0 && x <= 1.0)) throw InvalidInput(name + " components must lie in 0..1, got " + python_literal(Value(x)));
             x = double(float(x));  // stored as float: the value recorded is the value kept
         }
         return c;
@@ -104,6 +111,14 @@ Value canonical_property(const std::string& name, const Value& v) {
         else throw InvalidInput("opacity must be a number in 0..1, got " + std::string(value_type_name(type_of(v))));
         if (!(x >= 0.0 && x <= 1.0)) throw InvalidInput("opacity must lie in 0..1, got " + python_literal(Value(x)));
         return double(float(x));  // stored as float: the value recorded is the value kept
+    }
+    if (name == "line_width") {
+        double x;
+        if (auto* d = std::get_if<double>(&v)) x = *d;
+        else if (auto* i = std::get_if<int64_t>(&v)) x = double(*i);
+        else throw InvalidInput("line_width must be a number of pixels in (0, 64], got " + std::string(value_type_name(type_of(v))));
+        if (!(x > 0.0 && x <= 64.0)) throw InvalidInput("line_width must lie in (0, 64] pixels, got " + python_literal(Value(x)));
+        return double(float(x));
     }
     if (name == "transform") {
         auto* a = std::get_if<NdArray>(&v);
@@ -131,7 +146,7 @@ Value canonical_property(const std::string& name, const Value& v) {
         return NdArray::from_bytes(DType::UInt8, {a->shape[0], a->shape[1], 4}, std::move(rgba));
     }
     throw InvalidInput("objects have no property '" + to_utf8(name) + "' (properties: name, visible, target, source, base_color, "
-                       "opacity, transform, texture)");
+                       "opacity, line_color, line_width, transform, texture)");
 }
 
 UpdateType set_object_property(DataObject& o, const std::string& name, const Value& v) {
@@ -158,6 +173,19 @@ UpdateType set_object_property(DataObject& o, const std::string& name, const Val
     if (name == "opacity") {
         Appearance look = o.appearance();
         look.opacity = float(std::get<double>(v));
+        o.set_appearance(std::move(look));
+        return UpdateType::Color;
+    }
+    if (name == "line_color") {
+        Appearance look = o.appearance();
+        if (auto* c = std::get_if<std::vector<double>>(&v)) look.line_color = std::array<float, 4>{float((*c)[0]), float((*c)[1]), float((*c)[2]), float((*c)[3])};
+        else look.line_color.reset();
+        o.set_appearance(std::move(look));
+        return UpdateType::Color;
+    }
+    if (name == "line_width") {
+        Appearance look = o.appearance();
+        look.line_width = float(std::get<double>(v));
         o.set_appearance(std::move(look));
         return UpdateType::Color;
     }

@@ -42,6 +42,8 @@ Args added_properties(const DataObject& o) {
     if (o.source()) p["source"] = true;
     if (o.appearance().base_color) p["base_color"] = get_object_property(o, "base_color");
     if (o.appearance().opacity != 1.0f) p["opacity"] = get_object_property(o, "opacity");
+    if (o.appearance().line_color) p["line_color"] = get_object_property(o, "line_color");
+    if (o.appearance().line_width != 1.0f) p["line_width"] = get_object_property(o, "line_width");
     if (o.transform() != identity) p["transform"] = get_object_property(o, "transform");
     if (o.appearance().texture) p["texture"] = get_object_property(o, "texture");
     return p;

@@ -97,11 +97,11 @@ Viewport& View::viewport(size_t i) {
     return viewports_[i];
 }
 
-void View::view_all() {
+void View::view_all(bool tight) {
     BoundingBox b = scene_.bounding_box();
     for (auto& v : viewports_) {
         v.camera->set_scene_bounds(b);
-        v.camera->view_all(b);
+        tight ? v.camera->view_all_tight(b) : v.camera->view_all(b);
     }
 }
 

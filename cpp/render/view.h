@@ -40,7 +40,7 @@ public:
     std::vector<Viewport>& viewports() { return viewports_; }
     Viewport& viewport(size_t i);  // throws IndexOutOfRange
 
-    void view_all();             // every viewport's camera frames the scene
+    void view_all(bool tight = false);  // every viewport's camera frames the scene (Camera::view_all, or view_all_tight)
     void set_renderer(size_t vp, const std::string& name);  // throws InvalidInput listing valid names
     void set_post_processors(size_t vp, const std::vector<std::string>& names);
     SortMode sort_mode = SortMode::Sorted;

@@ -67,6 +67,32 @@ void Camera::view_all(const BoundingBox& bbox) {
     fit_near_far();
 }
 
+void Camera::view_all_tight(const BoundingBox& bbox, double margin) {
+    if (!bbox.valid) return;
+    if (projection_ == Projection::OffAxis) return view_all(bbox);
+    bounds_ = bbox;
+    glm::dvec3 lo = g(bbox.min), hi = g(bbox.max), c = 0.5 * (lo + hi);
+    glm::dvec3 f = glm::normalize(g(center_) - g(eye_));
+    glm::dvec3 right = glm::normalize(glm::cross(f, g(up_))), up = glm::cross(right, f);
+    double aspect = double(width_) / double(height_), keep = 1.0 - std::clamp(margin, 0.0, 0.5);
+    double ty = std::tan(fovy_deg_ * kPi / 360.0) * keep, tx = std::tan(fovy_deg_ * kPi / 360.0) * aspect * keep;
+    double dist = 1e-9, half_h = 1e-12;
+    for (int k = 0; k < 8; ++k) {
+        glm::dvec3 p((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
+        glm::dvec3 o = p - c;
+        double x = std::abs(glm::dot(o, right)), y = std::abs(glm::dot(o, up)), z = -glm::dot(o, f);  // z: towards the eye
+        dist = std::max({dist, z + x / tx, z + y / ty});  // the corner's depth d - z must see it inside the frame
+        half_h = std::max({half_h, y / keep, x / (aspect * keep)});
+    }
+    if (projection_ == Projection::Orthographic) {
+        ortho_half_height_ = half_h;
+        dist = std::max(0.5 * glm::length(hi - lo), 1e-9) * 3.0;  // any distance in front of the box
+    }
+    center_ = a(c);
+    eye_ = a(c - f * dist);
+    fit_near_far();
+}
+
 void Camera::orbit(double yaw_deg, double pitch_deg) {
     glm::dvec3 c = g(center_), e = g(eye_), u = g(up_);
     glm::dvec3 off = e - c;

@@ -25,6 +25,12 @@ public:
     // Frames bbox (whole sphere around it visible), keeping the view direction.
     void view_all(const BoundingBox& bbox);
     void view_all() { view_all(bounds_); }  // frames the scene bounds last set
+    // Frames bbox tightly, keeping the view direction and looking at the box's center: the eye
+    // comes as close as the projected box's 8 corners allow, so the box just fits the frame on
+    // its tighter side, `margin` (a fraction of the frame) left there. Orthographic cameras fit
+    // the visible height; head-tracked ones frame as view_all does.
+    void view_all_tight(const BoundingBox& bbox, double margin = 0.02);
+    void view_all_tight(double margin = 0.02) { view_all_tight(bounds_, margin); }
     void orbit(double yaw_deg, double pitch_deg);  // about center, around up then right
     void pan(double dx_px, double dy_px);          // moves eye and center by pixels at the center's depth
     void zoom(double factor);                      // factor > 1 moves closer / magnifies

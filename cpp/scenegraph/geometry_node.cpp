@@ -17,7 +17,7 @@ void GeometryNode::emit_object(GeometrySink& sink, const TraversalState& st, Dra
     }
     if (g.n_edge_indices != 0 && (has(modes, DrawMode::Wireframe) || has(modes, DrawMode::HiddenLine))) {
         RenderObject ro = edges_object(g, st);
-        ro.material.base_color = faces ? st.material.line_color : st.material.base_color;
+        set_line_color(ro, st, faces);
         if (g.has_vertex_colors) {
             ro.attribs.push_back({2, g.colors, 4, true});
             ro.shader.vertex_colors = true;

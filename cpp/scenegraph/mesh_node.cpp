@@ -61,7 +61,7 @@ void MeshNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMod
     }
     if (lines && g.n_edge_indices) {
         RenderObject ro = edges_object(g, st);
-        ro.material.base_color = fill || has(modes, DrawMode::HiddenLine) ? st.material.line_color : st.material.base_color;
+        set_line_color(ro, st, fill || has(modes, DrawMode::HiddenLine));
         sink.add(std::move(ro));
     }
     emit_selected(sink, st, g);

@@ -201,6 +201,11 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
         Material material;
         if (look.base_color) material.base_color = *look.base_color;
         material.opacity = look.opacity;
+        if (look.line_color) {
+            material.line_color = *look.line_color;
+            material.line_color_set = true;
+        }
+        material.line_width = look.line_width;
         BaseNode* parent = &t.add_child<MaterialNode>(material, obj->name() + ":material");
         if (look.texture) parent = &parent->add_child<TextureNode>(look.texture, obj->name() + ":texture");
         parent->adopt_child(make.factory->make_node(std::shared_ptr<const DataObject>(obj), make.modes));

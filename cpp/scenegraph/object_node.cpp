@@ -124,8 +124,18 @@ RenderObject ObjectNode::edges_object(const GpuGeometry& g, const TraversalState
     ro.count = g.n_edge_indices;
     ro.shader.shading = "unlit";
     ro.state.depth_func = DepthFunc::LessEqual;
+    ro.state.line_width = st.material.line_width;
     ro.priority = 1;
     return ro;
+}
+
+void ObjectNode::set_line_color(RenderObject& ro, const TraversalState& st, bool over_faces) {
+    ro.material.base_color = over_faces || st.material.line_color_set ? st.material.line_color : st.material.base_color;
+    if (ro.material.base_color[3] < 1.0f && !ro.translucent) {
+        ro.translucent = true;
+        ro.state.blend = true;
+        ro.state.depth_write = false;
+    }
 }
 
 }  // namespace of

@@ -45,6 +45,9 @@ protected:
     RenderObject faces_object(const GpuGeometry& g, const TraversalState& st, bool flat) const;
     // g's edge index buffer as unlit lines ("<name>:edges", no object id), over the faces (drawn after them, depth <=).
     RenderObject edges_object(const GpuGeometry& g, const TraversalState& st) const;
+    // The lines' color: the object's line color when it set one or the lines lie over its faces, else its
+    // base color; a color with alpha below 1 makes them translucent (blended, no depth writes).
+    static void set_line_color(RenderObject& edges, const TraversalState& st, bool over_faces);
 
 private:
     void warn_missing(DrawMode missing, DrawMode drawn) const;  // once per type and mode

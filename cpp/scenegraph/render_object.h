@@ -60,6 +60,8 @@ struct Material {
     float ambient = 0.15f;
     float shininess = 32.0f;
     float opacity = 1.0f;  // multiplies the fragment's alpha (u_opacity); below 1 the object is translucent
+    float line_width = 1.0f;         // of the object's wireframe lines, pixels
+    bool line_color_set = false;     // line_color is the object's own: its lines use it in every mode
 };
 
 enum class DepthFunc : uint8_t { Less, LessEqual, Always };

@@ -54,10 +54,12 @@ class Camera:
         self._cam.look_at(eye, center, up)
         return self
 
-    def view_all(self) -> "Camera":
-        """Frames the whole scene, keeping the view direction."""
+    def view_all(self, tight: bool = False) -> "Camera":
+        """Frames the whole scene, keeping the view direction: the sphere around its bounding box fits the
+        frame, or with tight=True the box itself (its projected corners just fit the frame on the tighter
+        side, a 2% margin left)."""
         self._view._v.refresh_bounds()
-        self._cam.view_all()
+        self._cam.view_all_tight() if tight else self._cam.view_all()
         return self
 
     def perspective(self, fovy_deg: float = 45.0) -> "Camera":
@@ -207,9 +209,9 @@ class Viewport(ViewportSelectionMixin):
     def height(self) -> int:
         return self.rect[3]
 
-    def view_all(self) -> "Viewport":
-        """Frames the whole scene in this viewport."""
-        self.camera.view_all()
+    def view_all(self, tight: bool = False) -> "Viewport":
+        """Frames the whole scene in this viewport (tight: see Camera.view_all)."""
+        self.camera.view_all(tight)
         return self
 
     def snapshot(self, depth: bool = False):
@@ -380,9 +382,10 @@ class View(ViewSelectionMixin):
     post_processors = property(lambda self: self.viewports[0].post_processors, lambda self, v: self._all("post_processors", v))
     background = property(lambda self: self.viewports[0].background, lambda self, v: self._all("background", v))
 
-    def view_all(self) -> "View":
+    def view_all(self, tight: bool = False) -> "View":
+        """Every viewport frames the whole scene (tight: its bounding box just fits; see Camera.view_all)."""
         self._v.refresh_bounds()
-        self._v.view_all()
+        self._v.view_all(True) if tight else self._v.view_all()  # the app window's view takes no argument
         return self
 
     # -- input --------------------------------------------------------------

@@ -2,7 +2,9 @@
 // for GPU picking: "pick_objects" writes each object's id + 1 as the RGBA8
 // color, "pick_faces" the drawn triangle (or point) index + 1; 0 is
 // background. Python decodes them (openflipper.gpu_pick) and maps drawn
-// triangles back to faces through the GPU cache's triangle order.
+// triangles back to faces through the GPU cache's triangle order. The
+// images are id buffers, not pictures: alpha holds the id's top byte (0
+// for ids below 2^24 - 1), so written as PNGs they look empty.
 #include "openflipper/core/plugin_api.h"
 #include "openflipper/render/renderer.h"
 #include "openflipper/render/shader_gen.h"
