@@ -26,6 +26,12 @@ public:
     // Frames bbox (whole sphere around it visible), keeping the view direction.
     void view_all(const BoundingBox& bbox);
     void view_all() { view_all(bounds_); }  // frames the scene bounds last set
+    // Frames bbox tightly, keeping the view direction and looking at the box's center: the eye
+    // comes as close as the projected box's 8 corners allow, so the box just fits the frame on
+    // its tighter side, `margin` (a fraction of the frame) left there. Orthographic cameras fit
+    // the visible height; head-tracked ones frame as view_all does.
+    void view_all_tight(const BoundingBox& bbox, double margin = 0.02);
+    void view_all_tight(double margin = 0.02) { view_all_tight(bounds_, margin); }
     void orbit(double yaw_deg, double pitch_deg);  // about center, around up then right
     void pan(double dx_px, double dy_px);          // moves eye and center by pixels at the center's depth
     void zoom(double factor);                      // factor > 1 moves closer / magnifies
@@ -75,6 +81,16 @@ public:
         return c;
     }
 
+    // A tile of a larger image (tiled snapshots, display walls): the camera's
+    // projection is that of a full_width x full_height viewport, cut to the
+    // sub-frustum of the pixels [x, x + width) x [y, y + height) (top-left
+    // origin; width and height as set_viewport gives them), so the tiles of
+    // an image put together are the image. Throws InvalidInput unless
+    // full_width, full_height > 0. clear_tile() ends it.
+    void set_tile(int full_width, int full_height, int x, int y);
+    void clear_tile() { tile_ = {}; }
+    bool is_tile() const { return tile_.full_width > 0; }
+
     // Scene bounds used to refit near/far on look_at / orbit / zoom.
     void set_scene_bounds(const BoundingBox& bbox) { bounds_ = bbox; }
 
@@ -109,6 +125,11 @@ private:
     std::optional<Vec3> eye_axis_;  // unit; none: the screen's right
     double separation_ = -1, focal_ = -1;  // < 0: the default
     Eye active_eye_ = Eye::Center;
+    struct Tile {
+        int full_width = 0, full_height = 0, x = 0, y = 0;
+    } tile_;
+    double aspect() const;              // the full image's when a tile
+    Mat4 cut_to_tile(const Mat4& projection) const;
     double eye_sign() const { return active_eye_ == Eye::Left ? -1.0 : active_eye_ == Eye::Right ? 1.0 : 0.0; }
     Vec3 room_eye() const;  // the active eye of a head-tracked camera
 };

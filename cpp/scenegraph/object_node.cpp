@@ -80,6 +80,7 @@ RenderObject ObjectNode::render_object(const std::string& part, const TraversalS
     RenderObject ro;
     ro.debug_name = object_->name() + ":" + part;
     if (with_id) ro.object_id = object_->id();
+    ro.source = object_.get();
     ro.model = to_float(st.model);
     ro.material = st.material;
     ro.state = st.state;
@@ -123,8 +124,18 @@ RenderObject ObjectNode::edges_object(const GpuGeometry& g, const TraversalState
     ro.count = g.n_edge_indices;
     ro.shader.shading = "unlit";
     ro.state.depth_func = DepthFunc::LessEqual;
+    ro.state.line_width = st.material.line_width;
     ro.priority = 1;
     return ro;
+}
+
+void ObjectNode::set_line_color(RenderObject& ro, const TraversalState& st, bool over_faces) {
+    ro.material.base_color = over_faces || st.material.line_color_set ? st.material.line_color : st.material.base_color;
+    if (ro.material.base_color[3] < 1.0f && !ro.translucent) {
+        ro.translucent = true;
+        ro.state.blend = true;
+        ro.state.depth_write = false;
+    }
 }
 
 }  // namespace of

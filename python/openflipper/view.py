@@ -54,10 +54,12 @@ class Camera:
         self._cam.look_at(eye, center, up)
         return self
 
-    def view_all(self) -> "Camera":
-        """Frames the whole scene, keeping the view direction."""
+    def view_all(self, tight: bool = False) -> "Camera":
+        """Frames the whole scene, keeping the view direction: the sphere around its bounding box fits the
+        frame, or with tight=True the box itself (its projected corners just fit the frame on the tighter
+        side, a 2% margin left)."""
         self._view._v.refresh_bounds()
-        self._cam.view_all()
+        self._cam.view_all_tight() if tight else self._cam.view_all()
         return self
 
     def perspective(self, fovy_deg: float = 45.0) -> "Camera":
@@ -210,9 +212,9 @@ class Viewport(ViewportSelectionMixin):
     def height(self) -> int:
         return self.rect[3]
 
-    def view_all(self) -> "Viewport":
-        """Frames the whole scene in this viewport."""
-        self.camera.view_all()
+    def view_all(self, tight: bool = False) -> "Viewport":
+        """Frames the whole scene in this viewport (tight: see Camera.view_all)."""
+        self.camera.view_all(tight)
         return self
 
     def snapshot(self, depth: bool = False):
@@ -383,9 +385,10 @@ class View(ViewSelectionMixin):
     post_processors = property(lambda self: self.viewports[0].post_processors, lambda self, v: self._all("post_processors", v))
     background = property(lambda self: self.viewports[0].background, lambda self, v: self._all("background", v))
 
-    def view_all(self) -> "View":
+    def view_all(self, tight: bool = False) -> "View":
+        """Every viewport frames the whole scene (tight: its bounding box just fits; see Camera.view_all)."""
         self._v.refresh_bounds()
-        self._v.view_all()
+        self._v.view_all(True) if tight else self._v.view_all()  # the app window's view takes no argument
         return self
 
     # -- input --------------------------------------------------------------
@@ -418,9 +421,25 @@ class View(ViewSelectionMixin):
         self._v.refresh_bounds()
         self._v.render()
 
-    def snapshot(self, depth: bool = False, eye: str | None = None):
+    def snapshot(self, width: int | None = None, height: int | None = None, *, depth: bool = False, eye: str | None = None,
+                 tile_size: int | None = None):
         """Renders; returns (H, W, 4) uint8 (row 0 at the top), and depth too when depth=True.
-        eye="left" / "right" / "center": every viewport in mono as that eye sees it, whatever its stereo mode."""
+        eye="left" / "right" / "center": every viewport in mono as that eye sees it, whatever its stereo mode.
+
+        width, height: an image of that size instead of the view's (the same cameras and layout, each camera's
+        field of view kept), of any size: beyond the GL context's largest viewport it is put together from
+        tiles, each rendered through its sub-frustum of the camera (off-axis), the same image a direct render
+        gives. tile_size: the largest tile side (default: the context's limit, view.max_image_size). Such a
+        snapshot renders in mono (eye, default "center"), and post-processors see each tile alone."""
+        if width is not None or height is not None or tile_size is not None:
+            w = self.width if width is None else width
+            h = self.height if height is None else height
+            _check_size(w, h)
+            if tile_size is not None and (int(tile_size) != tile_size or tile_size < 1):
+                raise ValueError(f"tile_size must be a positive integer, got {tile_size!r}")
+            self._v.refresh_bounds()
+            img, d = self._v.render_tiled(int(w), int(h), int(tile_size or 0), eye or "center", bool(depth))
+            return (img, d) if depth else img
         if eye is None:
             self.render()
         else:
@@ -428,6 +447,12 @@ class View(ViewSelectionMixin):
             self._v.render_eye(eye)
         img = self._v.read_color()
         return (img, self._v.read_depth()) if depth else img
+
+    @property
+    def max_image_size(self) -> int:
+        """The largest side in pixels the GL context renders in one piece (creates the context); larger
+        snapshots are tiled."""
+        return self._v.max_image_size()
 
     def snapshot_depth(self) -> np.ndarray:
         """Renders; returns (H, W) float32 window depth in [0, 1], 1 = background."""
