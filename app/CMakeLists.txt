@@ -1,11 +1,11 @@
 # The Qt 6 desktop app: the Python extension openflipper._app (main window,
 # viewports on the shared renderer, object list, toolboxes, selection
-# toolbar, console, script editor, log) and the launcher openflipper-app,
+# toolbar, console, script editor, log, panels scripts load from .ui files) and the launcher openflipper-app,
 # which embeds the interpreter and runs openflipper.app.main().
 # Everything the app needs, or it is left out with a note (the rest still builds).
-find_package(Qt6 COMPONENTS Widgets OpenGL OpenGLWidgets Test QUIET)
-if(NOT (Qt6Widgets_FOUND AND Qt6OpenGL_FOUND AND Qt6OpenGLWidgets_FOUND AND Qt6Test_FOUND))
-  message(STATUS "desktop app left out: Qt 6 Widgets, OpenGL, OpenGLWidgets and Test are needed (Debian: qt6-base-dev)")
+find_package(Qt6 COMPONENTS Widgets OpenGL OpenGLWidgets Test UiTools QUIET)
+if(NOT (Qt6Widgets_FOUND AND Qt6OpenGL_FOUND AND Qt6OpenGLWidgets_FOUND AND Qt6Test_FOUND AND Qt6UiTools_FOUND))
+  message(STATUS "desktop app left out: Qt 6 Widgets, OpenGL, OpenGLWidgets, Test and UiTools are needed (Debian: qt6-base-dev qt6-tools-dev)")
   return()
 endif()
 if(NOT OF_BUILD_PYTHON OR NOT TARGET of_render OR NOT TARGET of_selection)
@@ -27,7 +27,7 @@ list(REMOVE_ITEM app_sources ${CMAKE_CURRENT_SOURCE_DIR}/launcher.cpp)
 # -Wstringop-overflow positives in libstdc++ at LTO link time).
 pybind11_add_module(_app MODULE NO_EXTRAS ${app_sources})
 target_link_libraries(_app PRIVATE of_render of_selection of_types of_warnings
-                      Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Test)
+                      Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets Qt6::Test Qt6::UiTools)
 # Python's headers use `slots`; Qt's keywords stay off (Q_SLOTS, Q_SIGNALS, Q_EMIT).
 target_compile_definitions(_app PRIVATE QT_NO_KEYWORDS)
 set_target_properties(_app PROPERTIES

@@ -8,6 +8,7 @@
 
 #include "application.h"
 #include "app_bindings.h"
+#include "log_feed.h"
 
 namespace py = pybind11;
 
@@ -18,9 +19,14 @@ PYBIND11_MODULE(_app, m) {
     ofapp::bind_window(m);
     ofapp::bind_test_hooks(m);
     ofapp::bind_timeline(m);
+    m.def("capture_log", [] { ofapp::LogFeed::instance().start(); },
+          "Keeps every log record from now on for the window's log widget (openflipper.app.main calls it before plug-ins load).");
+    m.def("log_record", [](int level, const std::string& source, const std::string& message) {
+        ofapp::LogFeed::instance().push(level, QString::fromStdString(source), QString::fromStdString(message));
+    }, py::arg("level"), py::arg("source"), py::arg("message"), "A Python logging record for the log widget (any thread).");
     py::class_<ofapp::Application>(m, "App", "The running desktop app: of.app inside it.")
         .def(py::init<py::object, py::object, py::object, int, int, const std::string&>(), py::arg("scene"), py::arg("console"),
-             py::arg("attach_view"), py::arg("width") = 1200, py::arg("height") = 800, py::arg("layout") = "single")
+             py::arg("attach_view"), py::arg("width") = 1200, py::arg("height") = 800, py::arg("layout") = "")
         .def("run", &ofapp::Application::run, py::arg("files"), py::arg("script") = "", py::arg("script_argv") = std::vector<std::string>{},
              py::arg("quit_after_script") = false, "Shows the window and runs until it closes; returns the exit code.")
         .def_property_readonly("scene", &ofapp::Application::scene, "The Scene the window shows.")

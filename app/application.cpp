@@ -2,6 +2,7 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QSettings>
 #include <QSurfaceFormat>
 #include <QThread>
 #include <QTimer>
@@ -30,7 +31,7 @@ Application::Application(py::object scene, py::object console, py::object attach
       height_(height),
       layout_(layout) {
     if (QCoreApplication::instance()) throw std::runtime_error("a Qt application already runs in this process");
-    of::parse_layout(layout);  // a bad name fails before any window exists
+    if (!layout.empty()) of::parse_layout(layout);  // a bad name fails before any window exists
     // Core profile 4.3+ (the renderers use storage buffers); Mesa and vendor drivers give their newest.
     QSurfaceFormat fmt;
     fmt.setRenderableType(QSurfaceFormat::OpenGL);
@@ -41,6 +42,14 @@ Application::Application(py::object scene, py::object console, py::object attach
     QCoreApplication::setOrganizationName("openflipper");
     QCoreApplication::setApplicationName("openflipper-app");
     qapp_ = std::make_unique<QApplication>(g_argc, g_argv);
+    if (layout_.empty()) {  // not asked for: the one the last session ended with (QSettings)
+        layout_ = QSettings().value("view/layout", "single").toString().toStdString();
+        try {
+            of::parse_layout(layout_);
+        } catch (const std::exception&) {
+            layout_ = "single";  // a preference file from elsewhere
+        }
+    }
 }
 
 Application::~Application() {
@@ -123,12 +132,16 @@ int Application::run(const std::vector<std::string>& files, const std::string& s
     QStringList paths;
     for (auto& f : files) paths << QString::fromStdString(f);
     if (!paths.isEmpty()) window_->load(paths);
+    // Python plug-ins' panels and actions (Plugin.init_ui), now and after each later (re)load.
+    with_python("plug-in UI", [] { py::module_::import("openflipper.app_ui").attr("window_ready")(); });
     if (!script.empty())
         QTimer::singleShot(0, window_.get(), [this, script, script_argv, quit_after_script] { run_script(script, script_argv, quit_after_script); });
     {
         py::gil_scoped_release nogil;
         QApplication::exec();
     }
+    window_->save_preferences();  // also when a script quit (no close event then)
+    with_python("plug-in UI", [] { py::module_::import("openflipper.app_ui").attr("window_closed")(); });
     window_.reset();
     view_ = py::object();
     size_t errors = of::log().count(of::LogLevel::Error);

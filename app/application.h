@@ -24,7 +24,7 @@ class MainWindow;
 class Application {
 public:
     // scene: an openflipper.Scene; console: openflipper.app.Console; attach_view: openflipper.View.attached,
-    // called once with (scene, WindowView) to make of.app.view.
+    // called once with (scene, WindowView) to make of.app.view. layout "": the preference saved by the last session.
     Application(py::object scene, py::object console, py::object attach_view, int width, int height, const std::string& layout);
     ~Application();
 

@@ -4,6 +4,7 @@
 #include <QClipboard>
 #include <QComboBox>
 #include <QHBoxLayout>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
 #include <QPushButton>
@@ -14,6 +15,7 @@ namespace ofapp {
 
 namespace {
 QString level_name(int level) {
+    if (level >= 50) return "critical";
     if (level >= 40) return "error";
     if (level >= 30) return "warning";
     if (level == LogWidget::kScript) return "script";
@@ -27,7 +29,7 @@ QColor level_color(int level) {
     if (level >= 20) return QColor(30, 30, 30);
     return QColor(120, 120, 120);
 }
-constexpr int kRoleLevel = Qt::UserRole, kRoleText = Qt::UserRole + 1, kRoleSeq = Qt::UserRole + 2;
+constexpr int kRoleLevel = Qt::UserRole, kRoleText = Qt::UserRole + 1, kRoleSeq = Qt::UserRole + 2, kRoleSource = Qt::UserRole + 3;
 }  // namespace
 
 LogWidget::LogWidget(QWidget* parent) : QWidget(parent) {
@@ -41,11 +43,14 @@ LogWidget::LogWidget(QWidget* parent) : QWidget(parent) {
     level_->addItem("warnings and errors", 30);
     level_->addItem("errors", 40);
     level_->setCurrentIndex(1);
+    filter_ = new QLineEdit(this);
+    filter_->setPlaceholderText("filter: source or text");
+    filter_->setClearButtonEnabled(true);
     auto* copy = new QPushButton("Copy commands", this);
     auto* to_editor = new QPushButton("Commands to editor", this);
     auto* clear = new QPushButton("Clear", this);
     bar->addWidget(level_);
-    bar->addStretch(1);
+    bar->addWidget(filter_, 1);
     bar->addWidget(copy);
     bar->addWidget(to_editor);
     bar->addWidget(clear);
@@ -57,6 +62,7 @@ LogWidget::LogWidget(QWidget* parent) : QWidget(parent) {
     lay->addWidget(list_);
 
     connect(level_, &QComboBox::currentIndexChanged, this, &LogWidget::refilter);
+    connect(filter_, &QLineEdit::textChanged, this, &LogWidget::refilter);
     connect(copy, &QPushButton::clicked, this, [this] { QApplication::clipboard()->setText(selected_script_lines().join("\n")); });
     connect(to_editor, &QPushButton::clicked, this, [this] { Q_EMIT send_to_editor(selected_script_lines().join("\n")); });
     connect(clear, &QPushButton::clicked, this, [this] {
@@ -83,7 +89,8 @@ void LogWidget::add(int level, const QString& source, const QString& message) {
     item->setData(kRoleLevel, level);
     item->setData(kRoleText, level == kScript ? message : text);
     item->setForeground(level_color(level));
-    item->setHidden(level < level_->currentData().toInt());
+    item->setData(kRoleSource, source);
+    item->setHidden(!passes(item));
     if (!item->isHidden()) list_->scrollToBottom();
 }
 
@@ -93,16 +100,26 @@ void LogWidget::add_command(qulonglong seq, const QString& summary) {
     list_->item(list_->count() - 1)->setData(kRoleSeq, seq);
 }
 
-void LogWidget::refilter() {
-    int min = level_->currentData().toInt();
-    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setHidden(list_->item(i)->data(kRoleLevel).toInt() < min);
+bool LogWidget::passes(const QListWidgetItem* item) const {
+    if (item->data(kRoleLevel).toInt() < level_->currentData().toInt()) return false;
+    QString f = filter_->text().trimmed();
+    return f.isEmpty() || item->data(kRoleSource).toString().contains(f, Qt::CaseInsensitive) ||
+           item->text().contains(f, Qt::CaseInsensitive);
 }
+
+void LogWidget::refilter() {
+    for (int i = 0; i < list_->count(); ++i) list_->item(i)->setHidden(!passes(list_->item(i)));
+}
+
+void LogWidget::set_filter_text(const QString& text) { filter_->setText(text); }
 
 void LogWidget::set_min_level(int level) {
     int i = level_->findData(level);
     if (i < 0) throw std::invalid_argument("log level must be 10, 20, 25, 30 or 40");
     level_->setCurrentIndex(i);
 }
+
+int LogWidget::min_level() const { return level_->currentData().toInt(); }
 
 QStringList LogWidget::shown() const {
     QStringList out;

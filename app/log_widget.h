@@ -1,7 +1,9 @@
 #pragma once
 // LogWidget: the logger's records with their levels, and the scene's
 // recorded commands (as script-log lines, big arrays summarized), in one
-// list. A level filter hides what is below it; selected commands can be
+// list, from before the window existed on (log_feed.h). A level filter
+// hides what is below it, a text filter what matches neither source nor
+// message; selected commands can be
 // copied to the clipboard or sent to the script editor as their full,
 // replayable lines.
 #include <QString>
@@ -10,12 +12,14 @@
 #include <vector>
 
 class QComboBox;
+class QLineEdit;
 class QListWidget;
+class QListWidgetItem;
 
 namespace ofapp {
 
 struct LogEntry {
-    int level;       // 10 debug, 20 info, 30 warning, 40 error; 25: a script command
+    int level;       // 10 debug, 20 info, 30 warning, 40 error, 50 critical (Python's levels); 25: a script command
     QString source;  // plug-in / module, "script" for commands
     QString message;
     qulonglong seq = 0;  // a command's sequence number
@@ -36,6 +40,8 @@ public:
     QStringList selected_script_lines() const;  // selection, or every command when nothing is selected
     QListWidget* list() const { return list_; }
     void set_min_level(int level);   // as choosing it in the filter box does
+    int min_level() const;
+    void set_filter_text(const QString& text);  // as typing it in the filter field does
     QStringList shown() const;       // the lines the filter leaves visible
 
 Q_SIGNALS:
@@ -43,9 +49,11 @@ Q_SIGNALS:
 
 private:
     void refilter();
+    bool passes(const QListWidgetItem* item) const;
     std::vector<LogEntry> entries_;
     QListWidget* list_ = nullptr;
     QComboBox* level_ = nullptr;
+    QLineEdit* filter_ = nullptr;
     std::function<QString(qulonglong)> full_line_;
 };
 

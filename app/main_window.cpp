@@ -13,9 +13,11 @@
 #include <QToolBar>
 
 #include "devices_panel.h"
+#include "edit_history.h"
 #include "network_panel.h"
 #include "event_pump.h"
 #include "job_tracker.h"
+#include "log_feed.h"
 #include "log_widget.h"
 #include "object_list.h"
 #include "openflipper/core/command_script.h"
@@ -26,6 +28,7 @@
 #include "python_env.h"
 #include "scene_events.h"
 #include "script_editor.h"
+#include "script_ui.h"
 #include "selection_tool.h"
 #include "selection_toolbar.h"
 #include "snapshot.h"
@@ -64,6 +67,7 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     events_ = new SceneEvents(scene, this);
     new EventPump(scene, this);  // queued events (devices, jobs) reach their subscribers on this thread
     jobs_ = new JobTracker(scene, this);
+    history_ = new EditHistory(scene, py_scene_, this);
 
     viewports_ = new ViewportWidget(scene, layout, this);
     viewports_->setObjectName("viewports");
@@ -103,9 +107,12 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     addToolBar(Qt::BottomToolBarArea, timeline_);
 
     build_menus();
+    script_ui_ = new ScriptUi(*this);
 
-    connect(events_, &SceneEvents::log_record, log_, &LogWidget::add);
+    LogFeed::instance().start();  // openflipper.app.main started it before plug-ins loaded: their records come first
+    LogFeed::instance().attach(log_, [this](int level, const QString& src, const QString& msg) { log_->add(level, src, msg); });
     connect(events_, &SceneEvents::command_recorded, log_, &LogWidget::add_command);
+    connect(events_, &SceneEvents::command_recorded, history_, [this](qulonglong seq) { history_->command_recorded(seq); });
     log_->set_full_line([this](qulonglong seq) {  // the replayable line, arrays encoded, when it is copied
         for (auto& c : scene_.recorder().commands())
             if (c->seq == seq) return QString::fromStdString(of::script_line(*c));
@@ -134,9 +141,11 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
         selection_bar_->rebuild();
     });
     statusBar()->showMessage("ready");
+    restore_preferences();
 }
 
 MainWindow::~MainWindow() {
+    LogFeed::instance().detach();
     jobs_->cancel_all();
     jobs_->wait_all(30);
     py::gil_scoped_acquire gil;
@@ -151,6 +160,16 @@ void MainWindow::build_menus() {
     file->addAction("&Save", QKeySequence::Save, this, [this] { save_object(current_object()); });
     file->addAction("Save &as...", QKeySequence::SaveAs, this, [this] { save_object_as(current_object()); });
     file->addSeparator();
+    file->addAction("Save session...", this, [this] {
+        QString p = QFileDialog::getSaveFileName(this, "Save session", "session.ofs", "Sessions (*.ofs);;All files (*)");
+        if (!p.isEmpty()) with_python("save session", [&] { py::module_::import("openflipper.app_session").attr("save")(p.toStdString()); });
+    });
+    file->addAction("Open session...", this, [this] {
+        QString p = QFileDialog::getOpenFileName(this, "Open session", QString(), "Sessions (*.ofs);;All files (*)");
+        if (!p.isEmpty())
+            with_python("open session", [&] { py::module_::import("openflipper.app_session").attr("restore")(p.toStdString()); }, true);
+    });
+    file->addSeparator();
     file->addAction("Snapshot of the view...", this, &MainWindow::snapshot_view_dialog);
     file->addAction("Snapshot of the window...", this, &MainWindow::snapshot_window_dialog);
     file->addSeparator();
@@ -160,6 +179,15 @@ void MainWindow::build_menus() {
     });
     file->addSeparator();
     file->addAction("&Quit", QKeySequence::Quit, this, &QWidget::close);
+
+    QMenu* edit = menuBar()->addMenu("&Edit");
+    QAction* undo = edit->addAction("&Undo", QKeySequence::Undo, this, [this] {
+        if (!jobs_->running()) history_->undo();  // a job may be writing the object
+    });
+    QAction* redo = edit->addAction("&Redo", QKeySequence::Redo, this, [this] {
+        if (!jobs_->running()) history_->redo();
+    });
+    history_->set_actions(undo, redo);
 
     QMenu* view = menuBar()->addMenu("&View");
     auto* layouts = new QActionGroup(this);
@@ -403,7 +431,26 @@ void MainWindow::dropEvent(QDropEvent* e) {
     }
 }
 
+void MainWindow::save_preferences() const {
+    QSettings s;
+    s.setValue("window/state", saveState());
+    s.setValue("view/layout", QString(of::layout_name(viewports_->view().layout())));
+    s.setValue("log/min_level", log_->min_level());
+}
+
+void MainWindow::restore_preferences() {
+    QSettings s;
+    if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+    if (s.contains("log/min_level")) {
+        try {
+            log_->set_min_level(s.value("log/min_level").toInt());
+        } catch (const std::exception&) {  // a value this version does not offer: the default stays
+        }
+    }
+}
+
 void MainWindow::closeEvent(QCloseEvent* e) {
+    save_preferences();
     if (jobs_->running()) {
         of::log().info("app", "cancelling running jobs before closing");
         jobs_->cancel_all();

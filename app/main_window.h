@@ -1,7 +1,8 @@
 #pragma once
 // MainWindow: the viewports in the middle; docks for the object list, the
 // generated toolboxes, the log, the Python console and the script editor;
-// the selection toolbar; the timeline (timeline.h) below the viewports; menus for files (open, recent, save, save as,
+// the selection toolbar; the timeline (timeline.h) below the viewports; what scripts
+// add at run time (script_ui.h); menus for files (open, recent, save, save as,
 // snapshots), the layout and each viewport's renderer, draw modes,
 // post-processors and projection. Files dropped on the window are loaded.
 #include <QMainWindow>
@@ -17,11 +18,13 @@ namespace ofapp {
 
 namespace py = pybind11;
 
+class EditHistory;
 class JobTracker;
 class LogWidget;
 class ObjectList;
 class PythonConsole;
 class SceneEvents;
+class ScriptUi;
 class ScriptEditor;
 class SelectionTool;
 class Timeline;
@@ -42,6 +45,8 @@ public:
     void save_object(int id);                // to its file, or asks (save as)
     void save_object_as(int id);
     QStringList recent_files() const;
+    // Preferences kept between sessions (QSettings): dock arrangement, viewport layout, log level (recent files apart).
+    void save_preferences() const;
     void set_layout(of::Layout layout);
     // Runs a selection request through openflipper.app.interactive_select (scene.select, logged).
     void select(const SelectionRequest& r);
@@ -57,6 +62,8 @@ public:
     ScriptEditor& editor() { return *editor_; }
     LogWidget& log() { return *log_; }
     JobTracker& jobs() { return *jobs_; }
+    ScriptUi& script_ui() { return *script_ui_; }
+    EditHistory& history() { return *history_; }
 
 protected:
     void dragEnterEvent(QDragEnterEvent* e) override;
@@ -65,6 +72,7 @@ protected:
 
 private:
     void build_menus();
+    void restore_preferences();
     void rebuild_view_menus();  // checks follow the active viewport
     void add_recent(const QString& path);
     void rebuild_recent_menu();
@@ -87,6 +95,8 @@ private:
     PythonConsole* console_ = nullptr;
     ScriptEditor* editor_ = nullptr;
     LogWidget* log_ = nullptr;
+    ScriptUi* script_ui_ = nullptr;
+    EditHistory* history_ = nullptr;
     QMenu* recent_menu_ = nullptr;
     QMenu* renderer_menu_ = nullptr;
     QMenu* draw_mode_menu_ = nullptr;

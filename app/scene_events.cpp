@@ -5,7 +5,6 @@
 #include "openflipper/core/command_script.h"
 #include "openflipper/core/event_bus.h"
 #include "openflipper/core/function_registry.h"
-#include "openflipper/core/logger.h"
 
 namespace ofapp {
 
@@ -35,16 +34,10 @@ SceneEvents::SceneEvents(of::Scene& scene, QObject* parent) : QObject(parent), s
         later([this, seq, summary] { Q_EMIT command_recorded(seq, summary); });
     }));
     registry_listener_ = of::FunctionRegistry::instance().add_listener([this, later] { later([this] { Q_EMIT plugins_changed(); }); });
-    sink_ = of::log().add_sink([this, later](const of::LogRecord& r) {
-        int level = int(r.level);
-        QString src = QString::fromStdString(r.source), msg = QString::fromStdString(r.message);
-        later([this, level, src, msg] { Q_EMIT log_record(level, src, msg); });
-    });
 }
 
 SceneEvents::~SceneEvents() {
     of::FunctionRegistry::instance().remove_listener(registry_listener_);
-    of::log().remove_sink(sink_);
     for (int id : subscriptions_) scene_.events().unsubscribe(id);
 }
 

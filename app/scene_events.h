@@ -1,6 +1,6 @@
 #pragma once
-// SceneEvents: the scene's events, its recorder's commands, plug-in
-// (re)loads and the logger's records as Qt signals on the GUI thread. Jobs
+// SceneEvents: the scene's events, its recorder's commands and plug-in
+// (re)loads as Qt signals on the GUI thread (log records: log_feed.h). Jobs
 // change the scene and log from worker threads; everything arrives here
 // queued, so widgets only ever run on the GUI thread. The widgets refresh
 // from these signals alone (nothing polls).
@@ -22,12 +22,10 @@ Q_SIGNALS:
     void object_updated(int id, unsigned type);  // every ObjectUpdated (UpdateType bits)
     void command_recorded(qulonglong seq, const QString& summary);  // a command of the recorder (arrays summarized)
     void plugins_changed();                    // plug-ins loaded, reloaded or unloaded (the function registry changed)
-    void log_record(int level, const QString& source, const QString& message);
 
 private:
     of::Scene& scene_;
     std::vector<int> subscriptions_;
-    int sink_ = 0;
     int registry_listener_ = 0;
 };
 

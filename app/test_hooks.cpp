@@ -253,6 +253,21 @@ void bind_test_hooks(py::module_& m) {
             d["role"] = p.findChild<QComboBox*>("net_role")->currentText().toStdString();
             return d;
         }, "What the Network panel shows: its peers table, status line and role.")
+        .def("ui_click", [](const TestHooks& t, const PanelHandle& panel, const std::string& name) {
+            QWidget* w = find_panel_widget(t.app, panel.id, name);
+            if (!w->isVisible()) throw std::runtime_error("'" + name + "' is not shown: a user could not click it");
+            QTest::mouseClick(w, Qt::LeftButton, Qt::NoModifier, w->rect().center());
+            t.app->process_events(0);
+        }, py::arg("panel"), py::arg("name"), "Clicks a script panel's widget (by name or a button's text) with the mouse.")
+        .def("ui_key", [](const TestHooks& t, const PanelHandle& panel, const std::string& name, const std::string& key, int times) {
+            QWidget* w = find_panel_widget(t.app, panel.id, name);
+            QKeySequence seq(QString::fromStdString(key));
+            if (seq.isEmpty()) throw py::value_error("unknown key '" + key + "'");
+            w->setFocus();
+            for (int i = 0; i < times; ++i) QTest::keyClick(w, Qt::Key(seq[0].key()), seq[0].keyboardModifiers());
+            t.app->process_events(0);
+        }, py::arg("panel"), py::arg("name"), py::arg("key"), py::arg("times") = 1,
+           "Key presses in a script panel's widget ('Right' moves a slider a step, 'PgUp' a page).")
         .def("menu", [](const TestHooks& t, const std::string& path) {
             trigger_menu(t.app->window(), QString::fromStdString(path));
             t.app->process_events(0);

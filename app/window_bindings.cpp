@@ -1,11 +1,13 @@
 // of.app.window: the main window from Python (snapshots, layout, files,
 // log, console, editor, toolboxes, selection tools, timeline).
+#include <QAction>
 #include <QDockWidget>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include "app_bindings.h"
 #include "application.h"
+#include "edit_history.h"
 #include "log_widget.h"
 #include "main_window.h"
 #include "object_list.h"
@@ -34,7 +36,9 @@ py::array to_numpy(const of::Image& img) {
 }  // namespace
 
 void bind_window(py::module_& m) {
-    py::class_<WindowHandle>(m, "Window", "The app's main window (of.app.window).")
+    py::class_<WindowHandle> window(m, "Window", "The app's main window (of.app.window).");
+    bind_script_ui(m, window);
+    window
         .def("snapshot", [](const WindowHandle& h, py::object path, bool from_screen) {
             h.app->process_events(0);
             of::Image img = grab_widget(win(h), from_screen);
@@ -98,12 +102,16 @@ void bind_window(py::module_& m) {
                 if (e.level >= min_level) out.append(py::make_tuple(e.level, e.source.toStdString(), e.message.toStdString()));
             return out;
         }, py::arg("min_level") = 0, "(level, source, message) shown in the log widget; level 25 marks script commands.")
-        .def("log_shown", [](const WindowHandle& h, int min_level) {
+        .def("log_shown", [](const WindowHandle& h, int min_level, const std::string& text) {
             win(h).log().set_min_level(min_level);
+            win(h).log().set_filter_text(QString::fromStdString(text));
             std::vector<std::string> out;
             for (auto& l : win(h).log().shown()) out.push_back(l.toStdString());
             return out;
-        }, py::arg("min_level"), "Sets the log's level filter (10, 20, 25 script commands, 30, 40); returns the visible lines.")
+        }, py::arg("min_level"), py::arg("text") = "",
+           "Sets the log's level filter (10, 20, 25 script commands, 30, 40) and text filter (source or message); returns the visible lines.")
+        .def_property_readonly("log_level", [](const WindowHandle& h) { return win(h).log().min_level(); },
+                               "The log's level filter (10, 20, 25, 30, 40).")
         .def("script_commands", [](const WindowHandle& h) {
             std::vector<std::string> out;
             for (auto& e : win(h).log().entries())
@@ -192,6 +200,28 @@ void bind_window(py::module_& m) {
                 }
             throw py::value_error("no dock '" + title + "' (Objects, Toolboxes, Log, Python console, Script editor)");
         }, "Shows and raises a dock by its title.")
+        .def("edit_actions", [](const WindowHandle& h) {
+            win(h).history().refresh();
+            py::dict out;
+            for (QAction* a : win(h).findChildren<QAction*>()) {
+                QString t = a->text().remove('&');
+                for (const char* name : {"Undo", "Redo"})
+                    if (t == name || t.startsWith(QString(name) + " (")) {
+                        py::dict d;
+                        d["text"] = a->text().toStdString();
+                        d["enabled"] = a->isEnabled();
+                        d["shortcut"] = a->shortcut().toString().toStdString();
+                        out[QString(name).toLower().toStdString().c_str()] = d;
+                    }
+            }
+            return out;
+        }, "The Edit menu's undo and redo: {text, enabled, shortcut} each.")
+        .def_property_readonly("docks", [](const WindowHandle& h) {
+            std::vector<std::string> out;
+            for (QDockWidget* d : win(h).findChildren<QDockWidget*>())
+                if (win(h).dockWidgetArea(d) != Qt::NoDockWidgetArea) out.push_back(d->windowTitle().toStdString());
+            return out;
+        }, "Titles of the docks in the window (shown or tabbed).")
         .def_property_readonly("timeline", py::cpp_function([](const WindowHandle& h) { return TimelineHandle{h.app}; }, py::keep_alive<0, 1>()),
                                "The timeline: play/pause and the frame slider of the selected skeleton.")
         .def_property("title", [](const WindowHandle& h) { return win(h).windowTitle().toStdString(); },

@@ -12,7 +12,7 @@ apt_packages=(
   libepoxy-dev libegl-dev libgbm-dev libgl1-mesa-dri libegl-mesa0 libpng-dev libembree-dev libtbb-dev libeigen3-dev
   libusb-1.0-0 libspnav-dev linux-libc-dev
   nlohmann-json3-dev zlib1g-dev libxxhash-dev libsleef-dev
-  qt6-base-dev xvfb xauth cppcheck clang libclang-rt-14-dev
+  qt6-base-dev qt6-tools-dev xvfb xauth cppcheck clang libclang-rt-14-dev
   chromium chromium-driver   # tests_py/test_viewer_frontend.py: the notebook viewer in JupyterLab, headless
 )
 missing=()

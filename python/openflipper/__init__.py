@@ -105,8 +105,8 @@ _install_log_bridge()
 
 
 def __getattr__(name: str):
-    # of.devices and of.input load on first use (pyserial, python-evdev, libspnav stay out of `import openflipper`).
-    if name in ("devices", "input"):
+    # of.devices, of.input and of.ui load on first use (pyserial, python-evdev, libspnav stay out of `import openflipper`).
+    if name in ("devices", "input", "ui"):
         import importlib
 
         return importlib.import_module(f".{name}", __name__)

@@ -11,6 +11,8 @@ editor) reach it as ``of.app``::
     of.app.view.viewports[1]        # a Viewport: camera, renderer, draw_mode, snapshot, pick, select
     of.app.window.snapshot("w.png") # the whole window, (H, W, 4) uint8 and a PNG
     of.app.process_events()         # lets the window repaint and deliver queued events
+    of.app.window.load_ui("panel.ui", dock="right")   # panels, toolboxes (of.ui), menu actions from scripts
+    of.app.save_session("s.ofs")    # objects, selections, layout, cameras; of.app.restore_session("s.ofs")
     of.app.quit(0)
 
 Outside the app these raise RuntimeError. Importing this module loads no Qt;
@@ -28,7 +30,7 @@ import rlcompleter
 import sys
 from typing import Sequence
 
-from . import _core
+from . import _core, app_log
 from .view import View
 
 _instance = None  # the running native App (openflipper._app.App), set by main()
@@ -46,12 +48,26 @@ def __getattr__(name: str):
 
 def __dir__() -> list[str]:
     """What scripts use (completion in the app's console): the app's objects, not this module's imports."""
-    return sorted({*_FORWARDED, "running", "main", "Console"})
+    return sorted({*_FORWARDED, "running", "main", "Console", "save_session", "restore_session"})
 
 
 def running() -> bool:
     """True inside the desktop app."""
     return _instance is not None
+
+
+def save_session(path) -> None:
+    """Writes the app's objects (with selections), layout and viewports (cameras, renderers, ...) to a JSON file."""
+    from . import app_session
+
+    app_session.save(path)
+
+
+def restore_session(path) -> None:
+    """Replaces the app's objects and views with a session written by save_session (File > Open session)."""
+    from . import app_session
+
+    app_session.restore(path)
 
 
 class Console:
@@ -148,8 +164,8 @@ def _parse(argv: Sequence[str]) -> argparse.Namespace:
     p.add_argument("--script", metavar="S.py", help="Python script to run once the window is shown (of.app is bound)")
     p.add_argument("--quit", action="store_true", help="quit when the script ends (exit code 1 if it raised)")
     p.add_argument("--size", default="1200x800", metavar="WxH", help="window size (default 1200x800)")
-    p.add_argument("--layout", default="single", choices=["single", "horizontal", "vertical", "quad"],
-                   help="viewport split (default single)")
+    p.add_argument("--layout", default="", choices=["single", "horizontal", "vertical", "quad"],
+                   help="viewport split (default: the last session's, else single)")
     p.add_argument("--plugins", metavar="NAMES", help="load only these plug-ins (comma-separated)")
     p.add_argument("--disable", metavar="NAMES", help="do not load these plug-ins (comma-separated)")
     argv = list(argv)
@@ -200,13 +216,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("openflipper-app: no display (DISPLAY is not set); run it in a desktop session or under "
               "xvfb-run (Debian: xvfb)", file=sys.stderr)
         return 2
+    native = _native()
+    # From here on the log widget gets every record, plug-in load errors included, though it comes later.
+    native.capture_log()
+    log_handler = app_log.install(native.log_record)
     try:
         of.plugins.configure(only=_names(args.plugins), disabled=_names(args.disable) or set(), batch_mode=False)
     except RuntimeError:  # already loaded in this process (`openflipper app` after other work): keep them
         if args.plugins is not None or args.disable is not None:
+            app_log.uninstall(log_handler)
             raise
     of.plugins.ensure_loaded()  # before the window: its toolboxes and menus list what loaded
-    native = _native()
     scene = of.default_scene()
     namespace = {"__name__": "__console__", "of": of, "scene": scene, "np": __import__("numpy")}
     app = native.App(scene, Console(namespace), View.attached, args.width, args.height, args.layout)
@@ -215,6 +235,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return app.run(list(args.files), args.script or "", [args.script or "", *args.script_args], args.quit)
     finally:
+        app_log.uninstall(log_handler)
         _instance = None
         namespace.clear()  # breaks app -> console -> namespace -> app: Qt goes down now, not at interpreter exit
         del app

@@ -9,8 +9,12 @@ from . import _core
 _sink_id: int | None = None
 
 
+# Marks the records forwarded from C++, so a handler that also sees the C++ logger (the app's log widget) skips them.
+FORWARDED = "openflipper_native"
+
+
 def _forward(level: int, source: str, message: str) -> None:
-    logging.getLogger(f"openflipper.{source}").log(level, message)
+    logging.getLogger(f"openflipper.{source}").log(level, message, extra={FORWARDED: True})
 
 
 def install_log_bridge() -> None:

@@ -53,7 +53,8 @@ class Plugin:
     Class attributes: ``name`` (unique), ``description``, ``interfaces``
     (e.g. ("Algorithm",)), ``batch_ok`` (works without a GUI). Lifecycle:
     the plug-in manager instantiates the class, registers its ``@function``
-    methods, calls ``init()``; ``shutdown()`` runs before unload or reload.
+    methods, calls ``init()``; ``shutdown()`` runs before unload or reload. In the
+    desktop app ``init_ui(window)`` adds the plug-in's panels and actions.
     """
 
     name: str = ""
@@ -74,6 +75,11 @@ class Plugin:
 
     def shutdown(self) -> None:
         """Called before the plug-in is unloaded or reloaded."""
+
+    def init_ui(self, window) -> None:
+        """In the desktop app: called with ``of.app.window`` once the window is up (or the plug-in loads, if
+        later). Panels, menu and toolbar actions made here belong to the plug-in: they are removed when it is
+        reloaded or unloaded, and made again by the new instance's init_ui."""
 
 
 # Called with each Plugin subclass that registers on definition (the plug-in

@@ -65,6 +65,23 @@ class PluginManager:
         self.disabled: set[str] = set(filter(None, os.environ.get("OPENFLIPPER_DISABLE_PLUGINS", "").split(",")))
         self.only: set[str] | None = None
         self._importing = threading.local()  # depth > 0 while this thread imports plug-in files: they are registered by the loader
+        self._listeners: list = []  # fn(event, name, plugin): "started" after init, "stopped" before shutdown
+
+    # -- lifecycle listeners (the desktop app builds and removes plug-in UI on these) --
+    def add_listener(self, fn) -> None:
+        """fn(event, name, plugin) on each Python plug-in's "started" (after init) and "stopped" (before shutdown)."""
+        self._listeners.append(fn)
+
+    def remove_listener(self, fn) -> None:
+        if fn in self._listeners:
+            self._listeners.remove(fn)
+
+    def _notify(self, event: str, name: str, plugin: Plugin) -> None:
+        for fn in list(self._listeners):
+            try:
+                fn(event, name, plugin)
+            except Exception as exc:  # a listener's failure must not stop the plug-in
+                _log.error("plug-in %s %s: listener failed: %s: %s", name, event, type(exc).__name__, exc)
 
     # -- loading --------------------------------------------------------
     def ensure_loaded(self) -> None:
@@ -214,10 +231,12 @@ class PluginManager:
                                  "interfaces": list(plugin.interfaces), "batch_ok": plugin.batch_ok, "path": source,
                                  "status": "loaded",
                                  "problems": _core.interface_problems(list(plugin.interfaces), registered)})
+        self._notify("started", name, plugin)
 
     def _stop(self, name: str) -> _LoadedPython:
         """Shuts a Python plug-in down and unregisters it; returns what it was."""
         entry = self._python.pop(name)
+        self._notify("stopped", name, entry.plugin)
         try:
             entry.plugin.shutdown()
         except Exception as exc:
