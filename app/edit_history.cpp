@@ -24,12 +24,18 @@ void EditHistory::set_actions(QAction* undo, QAction* redo) {
 
 void EditHistory::command_recorded(qulonglong seq) {
     std::string op;
-    const auto& commands = scene_.recorder().commands();
+    const auto commands = scene_.recorder().commands();
     for (auto it = commands.rbegin(); it != commands.rend(); ++it)
         if ((*it)->seq == seq) {
             op = (*it)->op;
             break;
         }
+    // A new change (not an undo or redo) means what was undone cannot come back.
+    if (sync() && op != "redo" && op != "undo") undone_.clear();
+    update_actions();
+}
+
+bool EditHistory::sync() {
     bool made = false;
     for (of::ObjectId id : scene_.ids()) {
         size_t now = scene_.backups().undo_count(id), before = undo_counts_[id];
@@ -40,11 +46,10 @@ void EditHistory::command_recorded(qulonglong seq) {
         }
         undo_counts_[id] = now;
     }
-    if (made && op != "redo" && op != "undo") undone_.clear();  // a new change: what was undone cannot come back
-    update_actions();
+    return made;
 }
 
-void EditHistory::refresh() { command_recorded(0); }
+void EditHistory::refresh() { update_actions(); }
 
 int EditHistory::next_undo() const {
     for (auto it = done_.rbegin(); it != done_.rend(); ++it)
@@ -63,7 +68,8 @@ bool EditHistory::undo() {
     if (id == of::kNoObject) return false;
     bool ok = with_python("undo", [&] { py_scene_.attr("undo")(py_scene_.attr("object")(id)); });
     if (ok) undone_.push_back(id);
-    refresh();
+    sync();  // before the command's event: it then finds nothing new
+    update_actions();
     return ok;
 }
 
@@ -73,7 +79,8 @@ bool EditHistory::redo() {
     auto last = std::find(undone_.rbegin(), undone_.rend(), id);
     undone_.erase(std::next(last).base());
     bool ok = with_python("redo", [&] { py_scene_.attr("redo")(py_scene_.attr("object")(id)); });
-    refresh();
+    sync();
+    update_actions();
     return ok;
 }
 

@@ -32,12 +32,13 @@ public:
     QString undo_label() const;  // "smoother.smooth on bunny", or "" when nothing can be undone
     QString redo_label() const;
     void command_recorded(qulonglong seq);  // from SceneEvents
-    void refresh();                          // counts and actions from the scene's histories
+    void refresh();                          // the actions' texts and states
 
 private:
     int next_undo() const;  // object id, or kNoObject
     int next_redo() const;
     void update_actions();
+    bool sync();  // follows the objects' undo counts; true if a step was made
 
     of::Scene& scene_;
     py::object py_scene_;

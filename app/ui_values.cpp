@@ -102,14 +102,15 @@ void connect_changed(QWidget* w, py::object fn, const QString& what) {
     auto* cb = new PyCallback(std::move(fn), what, w);
     auto value = [w] { return widget_value(w); };
     auto fire = [cb, value] { cb->call(value); };
-    if (auto* s = qobject_cast<QAbstractSlider*>(w)) QObject::connect(s, &QAbstractSlider::valueChanged, cb, fire);
-    else if (auto* s = qobject_cast<QSpinBox*>(w)) QObject::connect(s, &QSpinBox::valueChanged, cb, fire);
-    else if (auto* s = qobject_cast<QDoubleSpinBox*>(w)) QObject::connect(s, &QDoubleSpinBox::valueChanged, cb, fire);
-    else if (auto* b = qobject_cast<QAbstractButton*>(w); b && b->isCheckable()) QObject::connect(b, &QAbstractButton::toggled, cb, fire);
-    else if (auto* e = qobject_cast<QLineEdit*>(w)) QObject::connect(e, &QLineEdit::textChanged, cb, fire);
-    else if (auto* e = qobject_cast<QPlainTextEdit*>(w)) QObject::connect(e, &QPlainTextEdit::textChanged, cb, fire);
-    else if (auto* e = qobject_cast<QTextEdit*>(w)) QObject::connect(e, &QTextEdit::textChanged, cb, fire);
-    else if (auto* c = qobject_cast<QComboBox*>(w)) QObject::connect(c, &QComboBox::currentIndexChanged, cb, fire);
+    if (auto* slider = qobject_cast<QAbstractSlider*>(w)) QObject::connect(slider, &QAbstractSlider::valueChanged, cb, fire);
+    else if (auto* spin = qobject_cast<QSpinBox*>(w)) QObject::connect(spin, &QSpinBox::valueChanged, cb, fire);
+    else if (auto* dspin = qobject_cast<QDoubleSpinBox*>(w)) QObject::connect(dspin, &QDoubleSpinBox::valueChanged, cb, fire);
+    else if (auto* button = qobject_cast<QAbstractButton*>(w); button && button->isCheckable())
+        QObject::connect(button, &QAbstractButton::toggled, cb, fire);
+    else if (auto* line = qobject_cast<QLineEdit*>(w)) QObject::connect(line, &QLineEdit::textChanged, cb, fire);
+    else if (auto* plain = qobject_cast<QPlainTextEdit*>(w)) QObject::connect(plain, &QPlainTextEdit::textChanged, cb, fire);
+    else if (auto* text = qobject_cast<QTextEdit*>(w)) QObject::connect(text, &QTextEdit::textChanged, cb, fire);
+    else if (auto* combo = qobject_cast<QComboBox*>(w)) QObject::connect(combo, &QComboBox::currentIndexChanged, cb, fire);
     else {
         delete cb;
         throw py::type_error(describe(w).toStdString() + " has no value that changes");
