@@ -41,6 +41,7 @@ Application::Application(py::object scene, py::object console, py::object attach
     QSurfaceFormat::setDefaultFormat(fmt);
     QCoreApplication::setOrganizationName("openflipper");
     QCoreApplication::setApplicationName("openflipper-app");
+    QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);  // the viewport panes and the render context: one group
     qapp_ = std::make_unique<QApplication>(g_argc, g_argv);
     if (layout_.empty()) {  // not asked for: the one the last session ended with (QSettings)
         layout_ = QSettings().value("view/layout", "single").toString().toStdString();

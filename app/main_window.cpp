@@ -77,7 +77,7 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     tool_ = new SelectionTool(this);
     tool_->set_handler([this](const SelectionRequest& r) { select(r); });
     viewports_->set_selection_tool(tool_);
-    connect(tool_, &SelectionTool::changed, viewports_, qOverload<>(&QWidget::update));
+    connect(tool_, &SelectionTool::changed, viewports_, [this] { viewports_->update(); });
 
     objects_ = new ObjectList(scene, py_scene_, this);
     objects_->setMinimumWidth(200);
@@ -199,6 +199,10 @@ void MainWindow::build_menus() {
         a->setChecked(viewports_->view().layout() == l);
         layouts->addAction(a);
     }
+    view->addAction("Maximize the active viewport (double click)", [this] {
+        int a = viewports_->active();
+        viewports_->set_maximized(viewports_->maximized() == a ? -1 : a);
+    });
     view->addSeparator();
     view->addAction("View all (A)", [this] { viewports_->view_all(viewports_->active()); });
     view->addAction("View all in every viewport", [this] { viewports_->view_all(-1); });
@@ -435,12 +439,24 @@ void MainWindow::save_preferences() const {
     QSettings s;
     s.setValue("window/state", saveState());
     s.setValue("view/layout", QString(of::layout_name(viewports_->view().layout())));
+    QVariantList split;
+    for (auto& sizes : viewports_->split_sizes()) split << QVariant(QVariantList{sizes[0], sizes[1]});
+    s.setValue("view/split_sizes", split);
     s.setValue("log/min_level", log_->min_level());
 }
 
 void MainWindow::restore_preferences() {
     QSettings s;
     if (s.contains("window/state")) restoreState(s.value("window/state").toByteArray());
+    std::vector<std::vector<int>> split;
+    for (const QVariant& v : s.value("view/split_sizes").toList()) {
+        QVariantList pair = v.toList();
+        if (pair.size() == 2) split.push_back({pair[0].toInt(), pair[1].toInt()});
+    }
+    try {
+        if (!split.empty()) viewports_->set_split_sizes(split);
+    } catch (const std::exception&) {  // saved for another layout: the equal split stays
+    }
     if (s.contains("log/min_level")) {
         try {
             log_->set_min_level(s.value("log/min_level").toInt());

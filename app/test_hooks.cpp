@@ -13,6 +13,7 @@
 #include <QMimeData>
 #include <QUrl>
 #include <QPushButton>
+#include <QSplitter>
 #include <QLabel>
 #include <QLineEdit>
 #include <QTest>
@@ -253,6 +254,26 @@ void bind_test_hooks(py::module_& m) {
             d["role"] = p.findChild<QComboBox*>("net_role")->currentText().toStdString();
             return d;
         }, "What the Network panel shows: its peers table, status line and role.")
+        .def("drag_divider", [](const TestHooks& t, size_t k, int delta) {
+            QSplitter* s = t.app->window().viewports().splitter(k);
+            if (!s) throw py::value_error("no divider " + std::to_string(k) + " in the " +
+                                          of::layout_name(t.app->window().viewports().view().layout()) + " layout");
+            QSplitterHandle* h = s->handle(1);
+            QPoint from = h->rect().center(), to = from + (s->orientation() == Qt::Horizontal ? QPoint(delta, 0) : QPoint(0, delta));
+            // QSplitterHandle follows the global position of a move with the left button held; the handle moves
+            // under the mouse, so the points are placed on the screen once, where it starts.
+            QPoint screen_origin = h->mapToGlobal(QPoint(0, 0));
+            auto send = [h, screen_origin](QEvent::Type type, QPoint at, Qt::MouseButton b, Qt::MouseButtons held) {
+                QPoint global = screen_origin + at;
+                QMouseEvent e(type, QPointF(h->mapFromGlobal(global)), QPointF(global), b, held, Qt::NoModifier);
+                QApplication::sendEvent(h, &e);
+            };
+            send(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+            for (int step = 1; step <= 4; ++step) send(QEvent::MouseMove, from + (to - from) * step / 4, Qt::NoButton, Qt::LeftButton);
+            send(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+            t.app->process_events(0);
+        }, py::arg("divider"), py::arg("delta"),
+           "Drags divider k (0: the outer one; quad: 1 top row, 2 bottom row) by delta logical pixels with the mouse.")
         .def("ui_click", [](const TestHooks& t, const PanelHandle& panel, const std::string& name) {
             QWidget* w = find_panel_widget(t.app, panel.id, name);
             if (!w->isVisible()) throw std::runtime_error("'" + name + "' is not shown: a user could not click it");

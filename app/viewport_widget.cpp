@@ -2,45 +2,64 @@
 
 #include <QKeyEvent>
 #include <QMouseEvent>
+#include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
+#include <QSplitter>
 #include <QThread>
+#include <QVBoxLayout>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "openflipper/core/logger.h"
 #include "openflipper/render/context.h"
+#include "openflipper/core/errors.h"
 #include "selection_tool.h"
+#include "viewport_pane.h"
 
 namespace ofapp {
 
 ViewportWidget::ViewportWidget(of::Scene& scene, of::Layout layout, QWidget* parent)
-    : QOpenGLWidget(parent), scene_(scene), view_(std::make_unique<of::View>(scene, 640, 480, layout)) {
+    : QWidget(parent), scene_(scene), view_(std::make_unique<of::View>(scene, 640, 480, layout)) {
     setFocusPolicy(Qt::StrongFocus);
     setMouseTracking(true);  // sphere cursor
     setMinimumSize(160, 120);
+    auto* lay = new QVBoxLayout(this);
+    lay->setContentsMargins(0, 0, 0, 0);
+    init_gl();
+    rebuild_panes();
     // Python may move cameras or switch renderers at any time: repaint when the state changes.
     connect(&watch_timer_, &QTimer::timeout, this, &ViewportWidget::watch);
     watch_timer_.start(40);
 }
 
 ViewportWidget::~ViewportWidget() {
-    // ~QOpenGLWidget destroys the context after this object is gone: no callback into it then.
-    if (context()) disconnect(context(), nullptr, this, nullptr);
-    // Our GL objects die with Qt's context; tell the render module before it goes.
+    // Our GL objects die with the context; tell the render module before it goes.
     if (gl_ready_) {
-        makeCurrent();
+        gl_->makeCurrent(surface_);
         view_.reset();
         of::release_external_context();
-        doneCurrent();
+        gl_->doneCurrent();
     }
 }
 
-void ViewportWidget::initializeGL() {
-    initializeOpenGLFunctions();
+void ViewportWidget::init_gl() {
     if (of::render_context_exists()) {
         gl_error_ = "a render context existed before the window's (headless rendering ran first)";
+        of::log().error("app", gl_error_);
+        return;
+    }
+    gl_ = new QOpenGLContext(this);
+    gl_->setFormat(QSurfaceFormat::defaultFormat());
+    gl_->setShareContext(QOpenGLContext::globalShareContext());  // the panes' group (Qt::AA_ShareOpenGLContexts)
+    surface_ = new QOffscreenSurface(nullptr, this);
+    surface_->setFormat(gl_->format());
+    surface_->create();
+    if (!gl_->create() || !surface_->isValid()) {
+        gl_error_ = "cannot create an OpenGL context for the viewports";
         of::log().error("app", gl_error_);
         return;
     }
@@ -49,7 +68,7 @@ void ViewportWidget::initializeGL() {
             // Qt's context lives on the GUI thread; a Python thread rendering here would break it.
             if (QThread::currentThread() != thread())
                 throw std::runtime_error("in the desktop app, render from the GUI thread (the window owns the GL context)");
-            makeCurrent();
+            gl_->makeCurrent(surface_);
         });
         const of::RenderContext& ctx = of::render_context();
         gl_ready_ = true;
@@ -58,16 +77,74 @@ void ViewportWidget::initializeGL() {
         gl_error_ = e.what();
         of::log().error("app", std::string("cannot render in the window: ") + e.what());
     }
-    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-        gl_ready_ = false;
-        of::release_external_context();
-    });
     Q_EMIT gl_initialized();
 }
 
-void ViewportWidget::resizeGL(int w, int h) {
+void ViewportWidget::rebuild_panes() {
+    delete split_root_;  // the old panes and splitters with it
+    panes_.clear();
+    splitters_.clear();
+    maximized_ = -1;
+    for (size_t i = 0; i < count(); ++i) panes_.push_back(new ViewportPane(*this, int(i)));
+    auto split = [this](Qt::Orientation o, QWidget* a, QWidget* b) {
+        auto* s = new QSplitter(o);
+        s->setObjectName(QString("split %1").arg(splitters_.size()));
+        s->setChildrenCollapsible(false);
+        s->addWidget(a);
+        s->addWidget(b);
+        s->setSizes({1 << 20, 1 << 20});  // equal parts of whatever space it gets
+        connect(s, &QSplitter::splitterMoved, this, &ViewportWidget::pane_resized);
+        return s;
+    };
+    switch (view_->layout()) {
+        case of::Layout::Single: split_root_ = panes_[0]; break;
+        case of::Layout::Horizontal: splitters_ = {split(Qt::Horizontal, panes_[0], panes_[1])}; break;
+        case of::Layout::Vertical: splitters_ = {split(Qt::Vertical, panes_[0], panes_[1])}; break;
+        case of::Layout::Quad: {
+            QSplitter* top = split(Qt::Horizontal, panes_[0], panes_[1]);
+            QSplitter* bottom = split(Qt::Horizontal, panes_[2], panes_[3]);
+            splitters_ = {split(Qt::Vertical, top, bottom), top, bottom};  // the outer one first
+            break;
+        }
+    }
+    if (!splitters_.empty()) split_root_ = splitters_[0];
+    layout()->addWidget(split_root_);
+    sync_rects();
+}
+
+void ViewportWidget::resizeEvent(QResizeEvent* e) {
+    QWidget::resizeEvent(e);
     double dpr = devicePixelRatioF();
-    view_->resize(std::max(1, int(std::lround(w * dpr))), std::max(1, int(std::lround(h * dpr))));
+    view_->resize(std::max(1, int(std::lround(width() * dpr))), std::max(1, int(std::lround(height() * dpr))));
+    sync_rects();
+}
+
+void ViewportWidget::sync_rects() {
+    double dpr = devicePixelRatioF();
+    const int vw = view_->width(), vh = view_->height();
+    for (size_t i = 0; i < panes_.size() && i < count(); ++i) {
+        of::Viewport& v = view_->viewport(i);
+        ViewportPane* p = panes_[i];
+        if (p->isHidden()) {
+            v.rect = {0, 0, 0, 0};  // not rendered while another viewport is maximized
+            continue;
+        }
+        QPoint o = p->mapTo(this, QPoint(0, 0));
+        int x = std::clamp(int(std::lround(o.x() * dpr)), 0, vw), y = std::clamp(int(std::lround(o.y() * dpr)), 0, vh);
+        int w = std::clamp(int(std::lround(p->width() * dpr)), 0, vw - x), h = std::clamp(int(std::lround(p->height() * dpr)), 0, vh - y);
+        v.rect = {x, y, w, h};
+        v.camera->set_viewport(std::max(w, 1), std::max(h, 1));
+    }
+}
+
+void ViewportWidget::pane_resized() {
+    sync_rects();
+    update();
+}
+
+void ViewportWidget::update() {
+    QWidget::update();
+    for (ViewportPane* p : panes_) p->update();
 }
 
 void ViewportWidget::refresh_bounds() {
@@ -75,79 +152,102 @@ void ViewportWidget::refresh_bounds() {
     for (auto& vp : view_->viewports()) vp.camera->set_scene_bounds(b);
 }
 
-void ViewportWidget::render_now() {
-    if (!gl_ready_) throw std::runtime_error("the window has no GL context" + (gl_error_.empty() ? "" : ": " + gl_error_));
-    makeCurrent();
+void ViewportWidget::render_frame() {
+    gl_->makeCurrent(surface_);
     refresh_bounds();
+    sync_rects();
     view_->render();
+    gl_->functions()->glFinish();  // the panes read the result from their own contexts
     have_frame_ = true;
+    painted_signature_ = state_signature();
 }
 
-void ViewportWidget::paintGL() {
+void ViewportWidget::render_now() {
+    if (!gl_ready_) throw std::runtime_error("the window has no GL context" + (gl_error_.empty() ? "" : ": " + gl_error_));
+    render_frame();
+    update();  // show it
+}
+
+unsigned ViewportWidget::frame_texture() {
+    if (!gl_ready_) return 0;
     bool paused = paused_ && paused_();
-    if (gl_ready_ && !paused) {
+    if (!frame_fresh_ && !paused) {
         try {
-            refresh_bounds();
-            view_->render();
-            have_frame_ = true;
+            render_frame();
             render_error_.clear();
-            painted_signature_ = state_signature();
         } catch (const std::exception& e) {
             if (render_error_ != e.what()) of::log().error("render", e.what());
             render_error_ = e.what();
         }
+        frame_fresh_ = true;  // the other panes painted in this turn show the same frame
+        QTimer::singleShot(0, this, [this] { frame_fresh_ = false; });
     }
-    GLuint target = defaultFramebufferObject();
-    if (have_frame_) {
-        GLuint fbo = of::render_context().backend.gl_framebuffer(view_->target());
-        int w = view_->width(), h = view_->height();
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target);
-        glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    } else {
-        glBindFramebuffer(GL_FRAMEBUFFER, target);
-        glClearColor(0.3f, 0.3f, 0.3f, 1.f);
-        glClear(GL_COLOR_BUFFER_BIT);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, target);
-    paint_overlay();
+    if (!have_frame_) return 0;
+    auto& backend = of::render_context().backend;
+    return backend.gl_name(backend.target_color(view_->target()));
 }
 
-void ViewportWidget::paint_overlay() {
-    QPainter p(this);
-    size_t n = count();
-    for (size_t i = 0; i < n; ++i) {
-        QRectF r = viewport_rect(i);
-        p.save();
-        p.setClipRect(r);
-        p.translate(r.topLeft());
-        if (tool_) {
-            const of::Camera& cam = *view_->viewport(i).camera;
-            double dist = std::sqrt(std::pow(cam.eye()[0] - cam.center()[0], 2) + std::pow(cam.eye()[1] - cam.center()[1], 2) +
-                                    std::pow(cam.eye()[2] - cam.center()[2], 2));
-            double half = cam.projection() == of::Camera::Projection::Orthographic ? cam.ortho_half_height()
-                                                                                   : dist * std::tan(cam.fovy_deg() * M_PI / 360.0);
-            tool_->paint(p, int(i), half > 0 ? r.height() / (2 * half) : 0);
-        }
-        p.restore();
-        if (n > 1) {
-            bool act = int(i) == active_;
-            p.setPen(QPen(act ? QColor(40, 110, 220) : QColor(150, 150, 150), act ? 2 : 1));
-            p.setBrush(Qt::NoBrush);
-            p.drawRect(r.adjusted(act ? 1 : 0.5, act ? 1 : 0.5, act ? -1 : -0.5, act ? -1 : -0.5));
-            const of::Viewport& v = view_->viewport(i);
-            p.setPen(QColor(90, 90, 90));
-            p.drawText(r.adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft,
-                       QString("%1: %2, %3").arg(i).arg(QString::fromStdString(v.renderer), QString::fromStdString(of::draw_mode_to_string(v.draw_mode))));
-        }
+void ViewportWidget::paint_overlay(QPainter& p, int i, QRectF r) {
+    if (size_t(i) >= count()) return;
+    if (tool_) {
+        const of::Camera& cam = *view_->viewport(size_t(i)).camera;
+        double dist = std::sqrt(std::pow(cam.eye()[0] - cam.center()[0], 2) + std::pow(cam.eye()[1] - cam.center()[1], 2) +
+                                std::pow(cam.eye()[2] - cam.center()[2], 2));
+        double half = cam.projection() == of::Camera::Projection::Orthographic ? cam.ortho_half_height()
+                                                                               : dist * std::tan(cam.fovy_deg() * M_PI / 360.0);
+        tool_->paint(p, i, half > 0 ? r.height() / (2 * half) : 0);
+    }
+    if (count() > 1) {
+        bool act = i == active_;
+        p.setPen(QPen(act ? QColor(40, 110, 220) : QColor(150, 150, 150), act ? 2 : 1));
+        p.setBrush(Qt::NoBrush);
+        p.drawRect(r.adjusted(act ? 1 : 0.5, act ? 1 : 0.5, act ? -1 : -0.5, act ? -1 : -0.5));
+        const of::Viewport& v = view_->viewport(size_t(i));
+        p.setPen(QColor(90, 90, 90));
+        p.drawText(r.adjusted(6, 4, -6, -4), Qt::AlignBottom | Qt::AlignLeft,
+                   QString("%1: %2, %3").arg(i).arg(QString::fromStdString(v.renderer), QString::fromStdString(of::draw_mode_to_string(v.draw_mode))));
     }
     std::string msg = !gl_error_.empty() ? gl_error_ : render_error_;
     if (!msg.empty() || (paused_ && paused_())) {
         p.setPen(msg.empty() ? QColor(40, 40, 40) : QColor(200, 0, 0));
-        p.drawText(rect().adjusted(8, 8, -8, -8), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap,
+        p.drawText(r.adjusted(8, 8, -8, -8), Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap,
                    msg.empty() ? QString("a job is running...") : QString::fromStdString(msg));
     }
 }
+
+void ViewportWidget::set_maximized(int i) {
+    if (i < -1 || i >= int(count())) throw of::IndexOutOfRange("viewport " + std::to_string(i) + " of " + std::to_string(count()));
+    maximized_ = panes_.size() > 1 ? i : -1;
+    for (size_t k = 0; k < panes_.size(); ++k) panes_[k]->setVisible(maximized_ < 0 || int(k) == maximized_);
+    if (splitters_.size() == 3)  // quad: a row whose panes are both hidden goes too
+        for (int row : {0, 1}) splitters_[size_t(row + 1)]->setVisible(maximized_ < 0 || maximized_ / 2 == row);
+    sync_rects();
+    update();
+}
+
+std::vector<std::vector<int>> ViewportWidget::split_sizes() const {
+    std::vector<std::vector<int>> out;
+    for (QSplitter* s : splitters_) {
+        std::vector<int> sizes;
+        for (int v : s->sizes()) sizes.push_back(v);
+        out.push_back(sizes);
+    }
+    return out;
+}
+
+void ViewportWidget::set_split_sizes(const std::vector<std::vector<int>>& sizes) {
+    if (sizes.size() != splitters_.size())
+        throw of::InvalidInput("the " + std::string(of::layout_name(view_->layout())) + " layout has " + std::to_string(splitters_.size()) +
+                               " divider(s), got sizes for " + std::to_string(sizes.size()));
+    for (size_t k = 0; k < sizes.size(); ++k) {
+        if (sizes[k].size() != 2 || sizes[k][0] <= 0 || sizes[k][1] <= 0)
+            throw of::InvalidInput("split sizes must be two positive sizes per divider");
+        splitters_[k]->setSizes({sizes[k][0], sizes[k][1]});
+    }
+    pane_resized();
+}
+
+QSplitter* ViewportWidget::splitter(size_t k) const { return k < splitters_.size() ? splitters_[k] : nullptr; }
 
 std::string ViewportWidget::state_signature() const {
     std::ostringstream s;
@@ -176,6 +276,7 @@ void ViewportWidget::set_active(int i) {
 
 void ViewportWidget::set_layout(of::Layout layout) {
     view_->set_layout(layout);
+    rebuild_panes();
     if (size_t(active_) >= count()) active_ = 0;
     refresh_bounds();
     update();
@@ -184,13 +285,14 @@ void ViewportWidget::set_layout(of::Layout layout) {
 }
 
 QRectF ViewportWidget::viewport_rect(size_t i) const {
-    const of::ViewportRect& r = view_->viewports().at(i).rect;
-    double dpr = devicePixelRatioF();
-    return QRectF(r.x / dpr, r.y / dpr, r.width / dpr, r.height / dpr);
+    if (i >= panes_.size()) throw of::IndexOutOfRange("viewport " + std::to_string(i) + " of " + std::to_string(panes_.size()));
+    const ViewportPane* p = panes_[i];
+    if (p->isHidden()) return QRectF();
+    return QRectF(QPointF(p->mapTo(this, QPoint(0, 0))), QSizeF(p->size()));
 }
 
 int ViewportWidget::viewport_at(QPointF pos) const {
-    for (size_t i = 0; i < count(); ++i)
+    for (size_t i = 0; i < panes_.size(); ++i)
         if (viewport_rect(i).contains(pos)) return int(i);
     return -1;
 }
@@ -208,6 +310,7 @@ void ViewportWidget::view_all(int i) {
 }
 
 std::vector<uint8_t> ViewportWidget::read_color(size_t i, int& w, int& h) {
+    if (gl_ready_) gl_->makeCurrent(surface_);
     const of::ViewportRect r = view_->viewport(i).rect;
     std::vector<uint8_t> all = view_->read_color(), out(size_t(r.width) * r.height * 4);
     for (int y = 0; y < r.height; ++y)
@@ -235,6 +338,12 @@ void ViewportWidget::mousePressEvent(QMouseEvent* e) {
     }
     drag_ = drag_kind(e->button(), e->modifiers());
     drag_viewport_ = vp;
+}
+
+void ViewportWidget::mouseDoubleClickEvent(QMouseEvent* e) {
+    int vp = viewport_at(e->position());
+    if (vp < 0 || (tool_ && tool_->active()) || count() < 2) return mousePressEvent(e);
+    set_maximized(maximized_ == vp ? -1 : vp);  // a double click maximizes a viewport, another one brings the others back
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
@@ -303,7 +412,7 @@ void ViewportWidget::keyPressEvent(QKeyEvent* e) {
         update();
         return;
     }
-    QOpenGLWidget::keyPressEvent(e);
+    QWidget::keyPressEvent(e);
 }
 
 }  // namespace ofapp

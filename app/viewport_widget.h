@@ -1,13 +1,16 @@
 #pragma once
-// ViewportWidget: the window's 3D area. One QOpenGLWidget whose Qt context
-// is the process's render context (of::use_external_context), showing an
-// of::View split into 1, 2 or 4 viewports, each with its own camera,
-// renderer, draw modes and post-processors. paintGL renders the view with
-// the same renderer code as headless snapshots and blits its target into
-// the widget; lasso and sphere overlays are painted on top.
-#include <QOpenGLExtraFunctions>
-#include <QOpenGLWidget>
+// ViewportWidget: the window's 3D area, an of::View split into 1, 2 or 4
+// viewports, each with its own camera, renderer, draw modes and
+// post-processors, and each shown by its own widget (viewport_pane.h) in
+// QSplitters whose dividers drag; any viewport can be maximized. Its Qt
+// context (offscreen, in the panes' context group) is the process's render
+// context (of::use_external_context): the view renders there with the same
+// renderer code as headless snapshots, every viewport at its pane's place
+// and size, and each pane shows its part. Input from every pane arrives
+// here, in this widget's coordinates; lasso and sphere overlays are painted
+// by the panes on top.
 #include <QTimer>
+#include <QWidget>
 #include <functional>
 #include <memory>
 #include <string>
@@ -16,11 +19,17 @@
 #include "navigation.h"
 #include "openflipper/render/view.h"
 
+class QOffscreenSurface;
+class QOpenGLContext;
+class QPainter;
+class QSplitter;
+
 namespace ofapp {
 
 class SelectionTool;
+class ViewportPane;
 
-class ViewportWidget : public QOpenGLWidget, protected QOpenGLExtraFunctions {
+class ViewportWidget : public QWidget {
     Q_OBJECT
 public:
     ViewportWidget(of::Scene& scene, of::Layout layout, QWidget* parent = nullptr);
@@ -37,6 +46,20 @@ public:
     QPointF to_viewport(size_t i, QPointF widget_pos) const;  // -> that viewport's pixels (top-left origin)
 
     void view_all(int i = -1);                   // one viewport, or all (-1)
+    // One viewport over the whole area (-1: all again); throws IndexOutOfRange.
+    void set_maximized(int i);
+    int maximized() const { return maximized_; }
+    // The dividers: each splitter's pane sizes (logical pixels), outer splitter first; [] for a single viewport.
+    std::vector<std::vector<int>> split_sizes() const;
+    void set_split_sizes(const std::vector<std::vector<int>>& sizes);  // throws InvalidInput for a wrong shape
+    QSplitter* splitter(size_t k) const;  // nullptr past the last
+    void update();  // repaints every pane (hides QWidget::update: callers mean the viewports)
+
+    // For the panes: the color texture of the current frame (rendered now if this turn of the event loop
+    // has none yet), 0 when there is none; its place in each pane's viewport; what each paints on top.
+    unsigned frame_texture();
+    void pane_resized();
+    void paint_overlay(QPainter& p, int i, QRectF pane);
     // Renders now (makes the context current): for snapshots from Python.
     void render_now();
     // The last rendered pixels of viewport i: (h, w, 4) rows top first.
@@ -55,19 +78,21 @@ Q_SIGNALS:
     void gl_initialized();
 
 protected:
-    void initializeGL() override;
-    void resizeGL(int w, int h) override;
-    void paintGL() override;
+    void resizeEvent(QResizeEvent* e) override;
     void mousePressEvent(QMouseEvent* e) override;
+    void mouseDoubleClickEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
     void mouseReleaseEvent(QMouseEvent* e) override;
     void wheelEvent(QWheelEvent* e) override;
     void keyPressEvent(QKeyEvent* e) override;
 
 private:
+    void init_gl();
+    void rebuild_panes();  // for the layout
+    void sync_rects();     // the view's viewport rects from the panes' places
+    void render_frame();
     void refresh_bounds();
     bool intercepted(const of::InputEvent& e) const;  // an interceptor consumed it (openflipper/core/input_event.h)
-    void paint_overlay();
     std::string state_signature() const;  // cameras, renderers, modes: repaint when it changes
     void watch();
 
@@ -85,6 +110,13 @@ private:
     std::string gl_error_, render_error_;
     std::string painted_signature_;
     QTimer watch_timer_;
+    QOpenGLContext* gl_ = nullptr;  // the render context
+    QOffscreenSurface* surface_ = nullptr;
+    QWidget* split_root_ = nullptr;
+    std::vector<ViewportPane*> panes_;     // by viewport index
+    std::vector<QSplitter*> splitters_;    // outer first
+    int maximized_ = -1;
+    bool frame_fresh_ = false;  // rendered in this turn of the event loop
 };
 
 }  // namespace ofapp

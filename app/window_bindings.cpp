@@ -55,6 +55,18 @@ void bind_window(py::module_& m) {
         .def_property("layout", [](const WindowHandle& h) { return std::string(of::layout_name(win(h).viewports().view().layout())); },
                       [](const WindowHandle& h, const std::string& l) { win(h).set_layout(of::parse_layout(l)); },
                       "'single', 'horizontal', 'vertical' or 'quad'.")
+        .def_property("split_sizes", [](const WindowHandle& h) { return win(h).viewports().split_sizes(); },
+                      [](const WindowHandle& h, const std::vector<std::vector<int>>& s) {
+                          win(h).viewports().set_split_sizes(s);
+                          h.app->process_events(0);
+                      },
+                      "Pane sizes of each divider (logical pixels), the outer one first: [[a, b]] for two viewports, "
+                      "[[top, bottom], [left, right], [left, right]] for four.")
+        .def_property("maximized", [](const WindowHandle& h) { return win(h).viewports().maximized(); },
+                      [](const WindowHandle& h, int i) {
+                          win(h).viewports().set_maximized(i);
+                          h.app->process_events(0);
+                      }, "The viewport shown over the whole area, -1 for none.")
         .def_property("active_view", [](const WindowHandle& h) { return win(h).viewports().active(); },
                       [](const WindowHandle& h, int i) { win(h).viewports().set_active(i); }, "The viewport the View menu acts on.")
         .def("resize", [](const WindowHandle& h, int w, int hh) {

@@ -653,7 +653,11 @@ def features_run(display, tmp_path_factory, data_dir):
 
 def test_quad_views_have_their_own_camera_renderer_and_draw_mode(features_run, data_dir):
     _, result, tmp = features_run
-    assert result["quad_sizes"] == [[240, 180]] * 4
+    # Four equal viewports filling the 480x360 area but for the dividers between them (the split views' handles).
+    (w, h), rects = result["quad_sizes"][0], result["quad_rects"]
+    assert result["quad_sizes"] == [[w, h]] * 4
+    gap_x, gap_y = rects[1][0] - w, rects[2][1] - h
+    assert 0 < gap_x <= 10 and 2 * w + gap_x == 480 and 0 < gap_y <= 10 and 2 * h + gap_y == 360, rects
     images = [np.load(tmp / f"quad{i}.npy") for i in range(4)]
     for a in range(4):
         for b in range(a + 1, 4):
@@ -661,7 +665,7 @@ def test_quad_views_have_their_own_camera_renderer_and_draw_mode(features_run, d
     scene = of.Scene()
     scene.load(data_dir / "meshes" / "bunny.off")
     for img, cam in zip(images, result["quad_cameras"]):
-        v = scene.view(240, 180)
+        v = scene.view(w, h)
         v.camera.perspective(cam["fovy"])
         v.camera.look_at(cam["eye"], cam["center"], cam["up"])
         v.camera.set_near_far(cam["near"], cam["far"])

@@ -3,7 +3,8 @@
 What it holds: every object's whole data through its type's encode hook
 (points, faces, colors and selection masks alike, exact), its properties
 (name, visibility, target/source, color, opacity, transform), the viewport
-layout, the active viewport and, per viewport, the camera, renderer, draw
+layout with its dividers' positions and a maximized viewport, the active
+viewport and, per viewport, the camera, renderer, draw
 mode, post-processors and background. Groups are not kept yet: their
 members are restored at the top level. Written atomically (a temporary file,
 then a rename), so a failed save leaves the old session whole.
@@ -60,6 +61,7 @@ def state() -> dict:
                           "orthographic": bool(cam.is_orthographic), "renderer": vp.renderer, "draw_mode": vp.draw_mode,
                           "post_processors": list(vp.post_processors), "background": list(vp.background)})
     return {"format": FORMAT, "version": VERSION, "objects": objects, "layout": app.view.layout,
+            "split_sizes": app.window.split_sizes, "maximized": app.window.maximized,
             "active_view": app.window.active_view, "viewports": viewports}
 
 
@@ -99,6 +101,9 @@ def restore(path: str | os.PathLike) -> None:
         scene.add(obj)
     app.process_events()  # the window frames new objects on their first arrival: before the cameras are set
     app.view.layout = data["layout"]
+    app.window.split_sizes = data["split_sizes"]
+    app.window.maximized = data["maximized"]
+    app.process_events()  # the viewports take their sizes before the cameras frame anything
     for vp, s in zip(app.view.viewports, data["viewports"]):
         vp.renderer = s["renderer"]
         vp.draw_mode = s["draw_mode"]
