@@ -162,12 +162,12 @@ void MainWindow::build_menus() {
     file->addSeparator();
     file->addAction("Save session...", this, [this] {
         QString p = QFileDialog::getSaveFileName(this, "Save session", "session.ofs", "Sessions (*.ofs);;All files (*)");
-        if (!p.isEmpty()) with_python("save session", [&] { py::module_::import("openflipper.app_session").attr("save")(p.toStdString()); });
+        if (!p.isEmpty()) with_python("save session", [&] { py::module_::import("openflipper.app").attr("save_session")(p.toStdString()); });
     });
     file->addAction("Open session...", this, [this] {
         QString p = QFileDialog::getOpenFileName(this, "Open session", QString(), "Sessions (*.ofs);;All files (*)");
         if (!p.isEmpty())
-            with_python("open session", [&] { py::module_::import("openflipper.app_session").attr("restore")(p.toStdString()); }, true);
+            with_python("open session", [&] { py::module_::import("openflipper.app").attr("restore_session")(p.toStdString()); }, true);
     });
     file->addSeparator();
     file->addAction("Snapshot of the view...", this, &MainWindow::snapshot_view_dialog);

@@ -30,7 +30,7 @@ import rlcompleter
 import sys
 from typing import Sequence
 
-from . import _core, app_log
+from . import _core, app_log, app_session
 from .view import View
 
 _instance = None  # the running native App (openflipper._app.App), set by main()
@@ -56,18 +56,20 @@ def running() -> bool:
     return _instance is not None
 
 
+def _running_app():
+    if _instance is None:
+        raise RuntimeError("not running inside the desktop app (start it with `openflipper-app` or `openflipper app`)")
+    return _instance
+
+
 def save_session(path) -> None:
     """Writes the app's objects (with selections), layout and viewports (cameras, renderers, ...) to a JSON file."""
-    from . import app_session
-
-    app_session.save(path)
+    app_session.save(_running_app(), path)
 
 
 def restore_session(path) -> None:
     """Replaces the app's objects and views with a session written by save_session (File > Open session)."""
-    from . import app_session
-
-    app_session.restore(path)
+    app_session.restore(_running_app(), path)
 
 
 class Console:

@@ -32,17 +32,8 @@ def _jsonable(value):
     return value
 
 
-def _app():
-    from . import app
-
-    if not app.running():
-        raise RuntimeError("sessions are the desktop app's: run this inside openflipper-app")
-    return app
-
-
-def state() -> dict:
-    """The session of the running app as a JSON-safe dict."""
-    app = _app()
+def state(app) -> dict:
+    """The session of the running app (of.app) as a JSON-safe dict."""
     objects = []
     for obj in app.scene.objects:
         if obj.type_name == "Group":
@@ -65,19 +56,18 @@ def state() -> dict:
             "active_view": app.window.active_view, "viewports": viewports}
 
 
-def save(path: str | os.PathLike) -> None:
-    """Writes the running app's session to path (JSON)."""
-    data = json.dumps(state())
+def save(app, path: str | os.PathLike) -> None:
+    """Writes the session of the running app (of.app) to path (JSON)."""
+    data = json.dumps(state(app))
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
     tmp.write_text(data)
     os.replace(tmp, path)
 
 
-def restore(path: str | os.PathLike) -> None:
-    """Replaces the app's objects and views with the session in path. A file that is not a session raises
-    ValueError naming what is wrong, before anything changes."""
-    app = _app()
+def restore(app, path: str | os.PathLike) -> None:
+    """Replaces the running app's (of.app's) objects and views with the session in path. A file that is not a
+    session raises ValueError naming what is wrong, before anything changes."""
     try:
         data = json.loads(Path(path).read_text())
     except json.JSONDecodeError as exc:
