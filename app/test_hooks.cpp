@@ -254,6 +254,15 @@ void bind_test_hooks(py::module_& m) {
             d["role"] = p.findChild<QComboBox*>("net_role")->currentText().toStdString();
             return d;
         }, "What the Network panel shows: its peers table, status line and role.")
+        .def("shortcut", [](const TestHooks& t, const std::string& keys) {
+            MainWindow& w = t.app->window();
+            QKeySequence seq(QString::fromStdString(keys));
+            if (seq.isEmpty()) throw py::value_error("unknown key sequence '" + keys + "'");
+            w.activateWindow();
+            if (!QTest::qWaitForWindowActive(&w, 5000)) throw std::runtime_error("the window did not become active: no shortcut reaches it");
+            QTest::keySequence(&w, seq);
+            t.app->process_events(0);
+        }, py::arg("keys"), "Presses a key sequence in the active window, e.g. 'Ctrl+Z' (menu shortcuts).")
         .def("drag_divider", [](const TestHooks& t, size_t k, int delta) {
             QSplitter* s = t.app->window().viewports().splitter(k);
             if (!s) throw py::value_error("no divider " + std::to_string(k) + " in the " +

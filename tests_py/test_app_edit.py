@@ -32,6 +32,11 @@ app.test.menu("Edit/Redo")
 snap("redo1")
 out["labels"].append(app.window.edit_actions())
 out["log"] = app.scene.script_log()[-3:]
+# the same by the keys of the Edit menu's actions
+app.test.shortcut(out["labels"][0]["undo"]["shortcut"])
+snap("key_undo")
+app.test.shortcut(out["labels"][0]["redo"]["shortcut"])
+snap("key_redo")
 """
 
 
@@ -61,6 +66,15 @@ def test_undo_reverts_the_latest_change_of_any_object_and_redo_reapplies_it(edit
     np.testing.assert_array_equal(load("redo1", "a"), two)  # redo: the last undone first
     np.testing.assert_array_equal(load("redo1", "b"), original)
     assert [line.split("(")[0] for line in r["log"]] == ["scene.undo", "scene.undo", "scene.redo"]
+
+
+def test_the_undo_and_redo_shortcuts_do_what_the_menu_does(edit_run):
+    tmp, _ = edit_run
+    original, two = headless(0), headless(2)
+    load = lambda tag, o: np.load(tmp / f"{tag}_{o}.npy")
+    np.testing.assert_array_equal(load("key_undo", "a"), original)  # the shortcut undid a's redone change
+    np.testing.assert_array_equal(load("key_redo", "a"), two)
+    np.testing.assert_array_equal(load("key_redo", "b"), original)
 
 
 def test_edit_menu_labels_and_shortcuts_follow_the_history(edit_run):
