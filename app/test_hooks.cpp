@@ -13,6 +13,7 @@
 #include <QMimeData>
 #include <QUrl>
 #include <QPushButton>
+#include <QToolBar>
 #include <QSplitter>
 #include <QLabel>
 #include <QLineEdit>
@@ -254,6 +255,18 @@ void bind_test_hooks(py::module_& m) {
             d["role"] = p.findChild<QComboBox*>("net_role")->currentText().toStdString();
             return d;
         }, "What the Network panel shows: its peers table, status line and role.")
+        .def("toolbar_click", [](const TestHooks& t, const std::string& toolbar, const std::string& action) {
+            auto* bar = t.app->window().findChild<QToolBar*>(QString::fromStdString(toolbar));
+            if (!bar || bar->isHidden()) throw py::value_error("no toolbar '" + toolbar + "' is shown");
+            for (QAction* a : bar->actions())
+                if (a->text().remove('&') == QString::fromStdString(action)) {
+                    QWidget* button = bar->widgetForAction(a);
+                    QTest::mouseClick(button, Qt::LeftButton, Qt::NoModifier, button->rect().center());
+                    t.app->process_events(0);
+                    return;
+                }
+            throw py::value_error("toolbar '" + toolbar + "' has no action '" + action + "'");
+        }, py::arg("toolbar"), py::arg("action"), "Clicks a toolbar's button with the mouse (by the toolbar's object name).")
         .def("shortcut", [](const TestHooks& t, const std::string& keys) {
             MainWindow& w = t.app->window();
             QKeySequence seq(QString::fromStdString(keys));

@@ -1,6 +1,7 @@
 // of.app.window: the main window from Python (snapshots, layout, files,
 // log, console, editor, toolboxes, selection tools, timeline).
 #include <QAction>
+#include <QDialog>
 #include <QDockWidget>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -228,6 +229,12 @@ void bind_window(py::module_& m) {
             }
             return out;
         }, "The Edit menu's undo and redo: {text, enabled, shortcut} each.")
+        .def_property_readonly("dialogs", [](const WindowHandle& h) {
+            std::vector<std::string> out;
+            for (QDialog* d : win(h).findChildren<QDialog*>())
+                if (d->isVisible()) out.push_back(d->windowTitle().toStdString());
+            return out;
+        }, "Titles of the dialogs the window shows.")
         .def_property_readonly("docks", [](const WindowHandle& h) {
             std::vector<std::string> out;
             for (QDockWidget* d : win(h).findChildren<QDockWidget*>())

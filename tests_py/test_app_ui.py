@@ -99,6 +99,22 @@ app.test.ui_click(tool, "Run")
 out["errors"] = [r[2] for r in app.window.log_records(40)]
 out["script_ui"] = app.window.script_ui()
 
+# -- a toolbar action, and a Designer file as a dialog
+tool_fired = []
+tool_action = app.window.add_action("Fire from the toolbar", lambda: tool_fired.append(1), toolbar=True)
+app.test.toolbar_click("Scripts", "Fire from the toolbar")
+out["tool_fired"] = len(tool_fired)
+dialog = app.window.load_ui(UI_FILE, dock="dialog", title="Smooth dialog")
+out["dialog"] = {"kind": dialog.kind, "value": dialog.value("iterations"), "shown": app.window.dialogs}
+dialog.remove()
+tool_action.remove()
+app.process_events(0.1)
+out["dialogs_after_remove"] = app.window.dialogs
+try:
+    app.test.toolbar_click("Scripts", "Fire from the toolbar")
+except ValueError as exc:
+    out["toolbar_after_remove"] = str(exc)
+
 # -- removal
 panel.remove()
 tool.remove()
@@ -179,6 +195,14 @@ def test_menu_action_runs_and_a_raising_callable_is_logged(ui_run):
     assert any("callable failed on purpose" in e and "My tool" in e for e in r["errors"]), r["errors"]
     kinds = sorted((e["kind"], e["title"]) for e in r["script_ui"])
     assert kinds == [("action", "Scripted/Sub menu/Fire"), ("dock", "Smooth panel"), ("toolbox", "My tool")]
+
+
+def test_toolbar_action_and_dialog(ui_run):
+    _, r = ui_run
+    assert r["tool_fired"] == 1
+    assert r["dialog"] == {"kind": "dialog", "value": 5, "shown": ["Smooth dialog"]}
+    assert r["dialogs_after_remove"] == []
+    assert "no toolbar 'Scripts' is shown" in r["toolbar_after_remove"]
 
 
 def test_removal_removes_the_widgets_and_the_menus_made_for_them(ui_run):
