@@ -13,6 +13,8 @@
 #include <QMimeData>
 #include <QUrl>
 #include <QPushButton>
+#include <QToolBar>
+#include <QSplitter>
 #include <QLabel>
 #include <QLineEdit>
 #include <QTest>
@@ -253,6 +255,62 @@ void bind_test_hooks(py::module_& m) {
             d["role"] = p.findChild<QComboBox*>("net_role")->currentText().toStdString();
             return d;
         }, "What the Network panel shows: its peers table, status line and role.")
+        .def("toolbar_click", [](const TestHooks& t, const std::string& toolbar, const std::string& action) {
+            auto* bar = t.app->window().findChild<QToolBar*>(QString::fromStdString(toolbar));
+            if (!bar || bar->isHidden()) throw py::value_error("no toolbar '" + toolbar + "' is shown");
+            for (QAction* a : bar->actions())
+                if (a->text().remove('&') == QString::fromStdString(action)) {
+                    QWidget* button = bar->widgetForAction(a);
+                    QTest::mouseClick(button, Qt::LeftButton, Qt::NoModifier, button->rect().center());
+                    t.app->process_events(0);
+                    return;
+                }
+            throw py::value_error("toolbar '" + toolbar + "' has no action '" + action + "'");
+        }, py::arg("toolbar"), py::arg("action"), "Clicks a toolbar's button with the mouse (by the toolbar's object name).")
+        .def("shortcut", [](const TestHooks& t, const std::string& keys) {
+            MainWindow& w = t.app->window();
+            QKeySequence seq(QString::fromStdString(keys));
+            if (seq.isEmpty()) throw py::value_error("unknown key sequence '" + keys + "'");
+            w.activateWindow();
+            if (!QTest::qWaitForWindowActive(&w, 5000)) throw std::runtime_error("the window did not become active: no shortcut reaches it");
+            QTest::keySequence(&w, seq);
+            t.app->process_events(0);
+        }, py::arg("keys"), "Presses a key sequence in the active window, e.g. 'Ctrl+Z' (menu shortcuts).")
+        .def("drag_divider", [](const TestHooks& t, size_t k, int delta) {
+            QSplitter* s = t.app->window().viewports().splitter(k);
+            if (!s) throw py::value_error("no divider " + std::to_string(k) + " in the " +
+                                          of::layout_name(t.app->window().viewports().view().layout()) + " layout");
+            QSplitterHandle* h = s->handle(1);
+            QPoint from = h->rect().center(), to = from + (s->orientation() == Qt::Horizontal ? QPoint(delta, 0) : QPoint(0, delta));
+            // QSplitterHandle follows the global position of a move with the left button held; the handle moves
+            // under the mouse, so the points are placed on the screen once, where it starts.
+            QPoint screen_origin = h->mapToGlobal(QPoint(0, 0));
+            auto send = [h, screen_origin](QEvent::Type type, QPoint at, Qt::MouseButton b, Qt::MouseButtons held) {
+                QPoint global = screen_origin + at;
+                QMouseEvent e(type, QPointF(h->mapFromGlobal(global)), QPointF(global), b, held, Qt::NoModifier);
+                QApplication::sendEvent(h, &e);
+            };
+            send(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
+            for (int step = 1; step <= 4; ++step) send(QEvent::MouseMove, from + (to - from) * step / 4, Qt::NoButton, Qt::LeftButton);
+            send(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
+            t.app->process_events(0);
+        }, py::arg("divider"), py::arg("delta"),
+           "Drags divider k (0: the outer one; quad: 1 top row, 2 bottom row) by delta logical pixels with the mouse.")
+        .def("ui_click", [](const TestHooks& t, const PanelHandle& panel, const std::string& name) {
+            QWidget* w = find_panel_widget(t.app, panel.id, name);
+            if (!w->isVisible()) throw std::runtime_error("'" + name + "' is not shown: a user could not click it");
+            QTest::mouseClick(w, Qt::LeftButton, Qt::NoModifier, w->rect().center());
+            t.app->process_events(0);
+        }, py::arg("panel"), py::arg("name"), "Clicks a script panel's widget (by name or a button's text) with the mouse.")
+        .def("ui_key", [](const TestHooks& t, const PanelHandle& panel, const std::string& name, const std::string& key, int times) {
+            QWidget* w = find_panel_widget(t.app, panel.id, name);
+            QKeySequence seq(QString::fromStdString(key));
+            if (seq.isEmpty()) throw py::value_error("unknown key '" + key + "'");
+            w->setFocus();
+            for (int i = 0; i < times; ++i) QTest::keyClick(w, Qt::Key(seq[0].key()), seq[0].keyboardModifiers());
+            t.app->process_events(0);
+        }, py::arg("panel"), py::arg("name"), py::arg("key"), py::arg("times") = 1,
+           "Key presses in a script panel's widget ('Right' moves a slider a step, 'PgUp' a page).")
         .def("menu", [](const TestHooks& t, const std::string& path) {
             trigger_menu(t.app->window(), QString::fromStdString(path));
             t.app->process_events(0);
