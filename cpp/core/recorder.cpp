@@ -1,4 +1,5 @@
 #include "openflipper/core/recorder.h"
+#include "openflipper/core/recorder_touch.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -23,6 +24,24 @@ namespace {
 // exceptions in flight when each opened (more when it closes: it failed).
 thread_local std::vector<Recorder::Scope*> t_scopes;
 thread_local std::vector<int> t_uncaught;
+// Per open scope: whether it recorded its command.
+thread_local std::vector<bool> t_recorded;
+// The objects the calls of this thread's outermost scopes changed (their
+// command's objects, what they created or backed up, what was announced
+// updated on this thread meanwhile): array changes of those are the
+// command's own; changes of others were written meanwhile by someone else.
+thread_local std::vector<std::pair<const Recorder*, ObjectId>> t_touched;
+// Set while a recording scope closes: the objects rebaseline() absorbs.
+thread_local const std::vector<ObjectId>* t_own = nullptr;
+
+size_t scope_index(const Recorder::Scope* scope) {
+    auto it = std::find(t_scopes.rbegin(), t_scopes.rend(), scope);
+    return it == t_scopes.rend() ? t_scopes.size() : size_t(std::distance(t_scopes.begin(), std::next(it).base()));
+}
+
+void collect_objects(const Value& v, std::vector<ObjectId>& out) {
+    if (auto* r = std::get_if<ObjectRef>(&v)) out.push_back(r->id);
+}
 // The last command recorded on this thread, and by which recorder.
 thread_local const Recorder* t_last_recorder = nullptr;
 thread_local std::shared_ptr<const Command> t_last_command;
@@ -52,6 +71,16 @@ uint64_t slot_hash(const ArraySlot& s) {
     uint64_t seed = XXH3_64bits(s.shape.data(), s.shape.size() * sizeof(int64_t)) ^ uint64_t(s.dtype);
     size_t n = slot_bytes(s);
     return n && s.data ? XXH3_64bits_withSeed(s.data, n, seed) : seed;
+}
+
+// A "write" command holding the slot's current bytes.
+Command write_command(ObjectId id, const ArraySlot& s) {
+    std::vector<std::byte> bytes(slot_bytes(s));
+    if (!bytes.empty()) std::memcpy(bytes.data(), s.data, bytes.size());
+    Command c;
+    c.op = "write";
+    c.params = {{"object", ObjectRef{id}}, {"name", s.name}, {"value", NdArray::from_bytes(s.dtype, s.shape, std::move(bytes))}};
+    return c;
 }
 
 bool write_all(int fd, const std::string& text) {
@@ -98,24 +127,40 @@ struct WatchToken {
 Recorder::Scope::Scope(Recorder& r) : recorder_(r), outermost_(outermost_scope(&r) == nullptr) {
     t_scopes.push_back(this);
     t_uncaught.push_back(std::uncaught_exceptions());
+    t_recorded.push_back(false);
     if (outermost_) r.flush_writes();
 }
 
 Recorder::Scope::~Scope() {
-    bool failed = false;
-    auto it = std::find(t_scopes.rbegin(), t_scopes.rend(), this);
-    if (it != t_scopes.rend()) {
-        const auto i = size_t(std::distance(t_scopes.begin(), std::next(it).base()));
+    bool failed = false, recorded = false;
+    if (const size_t i = scope_index(this); i < t_scopes.size()) {
         failed = std::uncaught_exceptions() > t_uncaught[i];
+        recorded = t_recorded[i];
         t_scopes.erase(t_scopes.begin() + std::ptrdiff_t(i));
         t_uncaught.erase(t_uncaught.begin() + std::ptrdiff_t(i));
+        t_recorded.erase(t_recorded.begin() + std::ptrdiff_t(i));
     }
     if (outermost_) {
+        std::vector<ObjectId> own;
+        for (auto it = t_touched.begin(); it != t_touched.end();) {
+            if (it->first == &recorder_) {
+                own.push_back(it->second);
+                it = t_touched.erase(it);
+            } else {
+                ++it;
+            }
+        }
         try {
-            // A failed call changed nothing: what changed meanwhile was written by someone else (through a view,
-            // while a job ran) and is recorded, not absorbed into the baseline.
-            if (failed) recorder_.flush_writes();
-            else recorder_.rebaseline();
+            // A failed call changed nothing, and a recorded one only its own objects: what changed elsewhere
+            // was written by someone else meanwhile (through a view, while a job ran) and is recorded, not
+            // absorbed into the baseline. A scope that records nothing silences what ran in it.
+            if (failed) {
+                recorder_.flush_writes();
+            } else {
+                t_own = recorded ? &own : nullptr;
+                recorder_.rebaseline();
+                t_own = nullptr;
+            }
         } catch (const std::exception& e) {  // a type hook failing must not end the process in a destructor
             Logger::instance().error("recorder", std::string("watching views failed: ") + e.what());
         }
@@ -125,6 +170,12 @@ Recorder::Scope::~Scope() {
 std::shared_ptr<const Command> Recorder::Scope::record(Command c) {
     if (!outermost_) return nullptr;
     c.created = created_;
+    if (const size_t i = scope_index(this); i < t_scopes.size()) t_recorded[i] = true;
+    std::vector<ObjectId> objects(created_.begin(), created_.end());
+    objects.insert(objects.end(), backups_.begin(), backups_.end());
+    for (auto& [_, v] : c.params) collect_objects(v, objects);
+    for (auto& [_, v] : c.args) collect_objects(v, objects);
+    for (ObjectId id : objects) t_touched.emplace_back(&recorder_, id);
     auto rec = recorder_.append(std::move(c));
     t_last_recorder = &recorder_;
     t_last_command = rec;
@@ -300,14 +351,7 @@ void Recorder::flush_writes() {
             }
             uint64_t h = slot_hash(*s);
             if (h != it->second.baseline) {
-                std::vector<std::byte> bytes(slot_bytes(*s));
-                if (!bytes.empty()) std::memcpy(bytes.data(), s->data, bytes.size());
-                Command c;
-                c.op = "write";
-                c.params = {{"object", ObjectRef{obj->id()}},
-                            {"name", s->name},
-                            {"value", NdArray::from_bytes(s->dtype, s->shape, std::move(bytes))}};
-                writes.push_back(std::move(c));
+                writes.push_back(write_command(obj->id(), *s));
                 it->second.baseline = h;
             }
             if (it->second.live == 0) it = watches_->entries.erase(it);
@@ -318,18 +362,31 @@ void Recorder::flush_writes() {
 }
 
 void Recorder::rebaseline() {
-    std::lock_guard lock(watches_->mutex);
-    for (auto it = watches_->entries.begin(); it != watches_->entries.end();) {
-        auto obj = it->second.obj.lock();
-        std::optional<ArraySlot> s;
-        if (it->second.live > 0 && obj && !obj->deleted() && obj->scene() == &scene_) s = find_slot(*obj, it->first.second);
-        if (!s) {
-            it = watches_->entries.erase(it);
-            continue;
+    std::vector<Command> writes;  // of objects the closing command did not change (t_own)
+    {
+        std::lock_guard lock(watches_->mutex);
+        for (auto it = watches_->entries.begin(); it != watches_->entries.end();) {
+            auto obj = it->second.obj.lock();
+            std::optional<ArraySlot> s;
+            if (it->second.live > 0 && obj && !obj->deleted() && obj->scene() == &scene_) s = find_slot(*obj, it->first.second);
+            if (!s) {
+                it = watches_->entries.erase(it);
+                continue;
+            }
+            const uint64_t h = slot_hash(*s);
+            const bool others = t_own && std::find(t_own->begin(), t_own->end(), obj->id()) == t_own->end();
+            if (others && h != it->second.baseline) {
+                writes.push_back(write_command(obj->id(), *s));
+            }
+            it->second.baseline = h;
+            ++it;
         }
-        it->second.baseline = slot_hash(*s);
-        ++it;
     }
+    for (auto& c : writes) append(std::move(c));
+}
+
+void note_touched_here(const Recorder& r, ObjectId id) {
+    if (outermost_scope(&r)) t_touched.emplace_back(&r, id);
 }
 
 }  // namespace of

@@ -21,8 +21,11 @@
 // hashes (xxHash3) the watched arrays and records a "write" command for
 // each that changed since it was handed out or last recorded; after the
 // command, the arrays still viewed are hashed again, so what the command
-// itself changed is not recorded twice. A slot is watched while a view of
-// it lives, and once more after the last one goes.
+// itself changed is not recorded twice: the arrays of the objects it acts
+// on (recorder_touch.h); a change of another object's array (written on
+// another thread while a job ran), and any change seen when a call failed,
+// is recorded as a "write". A slot is watched while a view of it lives, and
+// once more after the last one goes.
 //
 // Memory: commands stay in memory up to a limit (256 MiB by default);
 // beyond it the oldest are spilled, as JSON lines, to a temporary file

@@ -5,6 +5,7 @@
 #include "openflipper/core/finite_positions.h"
 #include "openflipper/core/loaded_group.h"
 #include "openflipper/core/object_properties.h"
+#include "openflipper/core/recorder_touch.h"
 #include "openflipper/core/type_registry.h"
 
 namespace of {
@@ -283,6 +284,7 @@ void Scene::backup(ObjectId id, const std::string& description) {
 }
 
 void Scene::updated(ObjectId id, UpdateType type) {
+    note_touched_here(recorder_, id);
     object(id).bump_versions(type);
     events_.publish(ObjectUpdated{id, type});
 }
