@@ -57,7 +57,10 @@ def test_a_translucent_line_blends_over_what_is_behind(scene):
     expected = 0.5 * np.array([255, 0, 0]) + 0.5 * np.array([255, 255, 255])  # over the white background
     on_line = np.all(np.abs(img - expected) <= 2, axis=-1)
     assert on_line.sum() > 0.5 * (4 + np.sqrt(2)) * v.camera.projection_matrix[1][1] * H / 2 * 3
-    assert red_pixels(img.astype(np.uint8)).sum() == 0, "no line pixel is opaque red"
+    # Every line pixel is the background seen through k of the lines (k > 1 where they cross): 255 * (1, 0.5^k, 0.5^k).
+    drawn = np.any(img < 254, axis=-1)
+    blends = [np.all(np.abs(img - 255 * np.array([1, 0.5 ** k, 0.5 ** k])) <= 2, axis=-1) for k in (1, 2, 3)]
+    assert np.all(np.logical_or.reduce(blends)[drawn]), "a line pixel is not a blend of the line over the background"
 
 
 def test_line_color_shows_over_faces_and_is_recorded(scene):

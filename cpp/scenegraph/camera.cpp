@@ -75,16 +75,36 @@ void Camera::view_all_tight(const BoundingBox& bbox, double margin) {
     glm::dvec3 f = glm::normalize(g(center_) - g(eye_));
     glm::dvec3 right = glm::normalize(glm::cross(f, g(up_))), up = glm::cross(right, f);
     double aspect = double(width_) / double(height_), keep = 1.0 - std::clamp(margin, 0.0, 0.5);
-    double ty = std::tan(fovy_deg_ * kPi / 360.0) * keep, tx = std::tan(fovy_deg_ * kPi / 360.0) * aspect * keep;
-    double dist = 1e-9, half_h = 1e-12;
-    for (int k = 0; k < 8; ++k) {
-        glm::dvec3 p((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z);
-        glm::dvec3 o = p - c;
-        double x = std::abs(glm::dot(o, right)), y = std::abs(glm::dot(o, up)), z = -glm::dot(o, f);  // z: towards the eye
-        dist = std::max({dist, z + x / tx, z + y / ty});  // the corner's depth d - z must see it inside the frame
-        half_h = std::max({half_h, y / keep, x / (aspect * keep)});
+    double tan_y = std::tan(fovy_deg_ * kPi / 360.0), tan_x = tan_y * aspect;
+    bool ortho = projection_ == Projection::Orthographic;
+    double dist = 1e-9, half_h = 1e-12, sx = 0, sy = 0;
+    // The distance at which every corner is seen inside the frame, and the NDC middle of their image.
+    auto fit = [&] {
+        dist = 1e-9, half_h = 1e-12;
+        double corner[8][3];
+        for (int k = 0; k < 8; ++k) {
+            glm::dvec3 o = glm::dvec3((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z) - c;
+            double x = glm::dot(o, right), y = glm::dot(o, up), z = -glm::dot(o, f);  // z: towards the eye
+            corner[k][0] = x, corner[k][1] = y, corner[k][2] = z;
+            dist = std::max({dist, z + std::abs(x) / (tan_x * keep), z + std::abs(y) / (tan_y * keep)});
+            half_h = std::max({half_h, std::abs(y) / keep, std::abs(x) / (aspect * keep)});
+        }
+        double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+        for (auto& p : corner) {
+            double depth = dist - p[2];
+            x0 = std::min(x0, p[0] / (depth * tan_x)), x1 = std::max(x1, p[0] / (depth * tan_x));
+            y0 = std::min(y0, p[1] / (depth * tan_y)), y1 = std::max(y1, p[1] / (depth * tan_y));
+        }
+        sx = 0.5 * (x0 + x1), sy = 0.5 * (y0 + y1);
+    };
+    fit();
+    // A perspective image of the box is lopsided (near corners look larger): the view axis moves
+    // towards the image's middle and the distance is fitted again, until it is centered.
+    for (int pass = 0; !ortho && pass < 8 && (std::abs(sx) > 1e-4 || std::abs(sy) > 1e-4); ++pass) {
+        c += right * (sx * dist * tan_x) + up * (sy * dist * tan_y);
+        fit();
     }
-    if (projection_ == Projection::Orthographic) {
+    if (ortho) {
         ortho_half_height_ = half_h;
         dist = std::max(0.5 * glm::length(hi - lo), 1e-9) * 3.0;  // any distance in front of the box
     }
