@@ -13,7 +13,7 @@ import pytest
 import openflipper as of
 from integrity_meshes import arrays_of, assert_replay_matches, grid_mesh
 
-# Functions that leave the scene (files, windows) or need input the spec cannot describe.
+# Every function whose one object parameter takes a TriangleMesh (or any type). Functions that leave the scene (files, windows) or need input the spec cannot describe.
 SKIP_PARAMS = {"path", "filename", "directory", "folder", "file", "url", "address"}
 ERRORS = (ValueError, TypeError, IndexError, KeyError, RuntimeError)  # of.* errors derive from these
 
@@ -76,13 +76,21 @@ def a_mesh(scene, rng):
     return m
 
 
+def a_point_cloud(scene, rng):
+    pc = scene.add(of.PointCloud.from_arrays(rng.random((36, 3)), normals=rng.random((36, 3)), colors=rng.random((36, 4))))
+    scene.plugins.selection.select_vertices(pc, sorted(set(rng.integers(0, 36, size=8).tolist())))
+    return pc
+
+
+@pytest.mark.parametrize("make", [a_mesh, a_point_cloud], ids=["mesh", "point_cloud"])
 @pytest.mark.parametrize("spec", mesh_functions(), ids=lambda f: f"{f['plugin']}.{f['name']}")
-def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec):
+def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, make):
+    """Functions for meshes only get the point cloud too: they must refuse it cleanly."""
     rng = np.random.default_rng(zlib.crc32(f"{spec['plugin']}.{spec['name']}".encode()))  # the same each run
     s = of.Scene()
     fn = s.plugins[spec["plugin"]][spec["name"]]
     for trial in range(6):
-        m = a_mesh(s, rng)
+        m = make(s, rng)
         args = {p["name"]: valid_value(p, m, rng) for p in spec["params"]}
         args = {k: v for k, v in args.items() if v is not None}
         if trial % 2:  # one argument made invalid
