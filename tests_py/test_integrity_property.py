@@ -1,5 +1,5 @@
-"""Property test over every registered function (issue 18): each is called on small meshes with random valid
-and invalid arguments. A failed call leaves the object and the log as they were; a successful call that added
+"""Property test over every registered function (issue 18): each is called on small meshes (and point clouds)
+with random valid and invalid arguments. A failed call leaves the object and the log as they were; a successful call that added
 an undo step is undone bit for bit; the recorded log replays to the live scene. Arguments come from each
 function's own spec (types, ranges, choices), so a new function is covered when it is registered."""
 from __future__ import annotations
@@ -13,7 +13,8 @@ import pytest
 import openflipper as of
 from integrity_meshes import arrays_of, assert_replay_matches, grid_mesh
 
-# Every function whose one object parameter takes a TriangleMesh (or any type). Functions that leave the scene (files, windows) or need input the spec cannot describe.
+# Covered: every function whose one object parameter takes a TriangleMesh (or any type). Skipped: functions
+# that leave the scene (files, windows) or need input the spec cannot describe.
 SKIP_PARAMS = {"path", "filename", "directory", "folder", "file", "url", "address"}
 ERRORS = (ValueError, TypeError, IndexError, KeyError, RuntimeError)  # of.* errors derive from these
 
