@@ -128,9 +128,10 @@ def test_a_missing_folder_is_a_file_not_found_error_naming_the_target(scene, mes
     assert e.value.filename == target
 
 
-def test_a_read_only_folder_is_a_permission_error_naming_the_target():
+def test_a_read_only_folder_or_file_is_a_permission_error_naming_the_target():
     """As an unprivileged user where the tests run as root (root may write anywhere): the child loads
-    everything first, then gives up root. A writable sibling folder takes the same save."""
+    everything first, then gives up root. A writable sibling folder takes the same save, and refuses it
+    once the file there is read-only (the rename alone would replace it)."""
     top = tempfile.mkdtemp()
     try:
         os.chmod(top, 0o755)
@@ -151,12 +152,15 @@ def test_a_read_only_folder_is_a_permission_error_naming_the_target():
             s.save(m, os.path.join({writable!r}, "first.off"))  # loads the file plug-ins
             {drop}
             s.save(m, os.path.join({writable!r}, "out.off"))
-            try:
-                s.save(m, os.path.join({folder!r}, "out.off"))
-            except PermissionError as e:
-                print("PermissionError", e.errno, e.filename)
+            os.chmod(os.path.join({writable!r}, "out.off"), 0o444)
+            for target in (os.path.join({folder!r}, "out.off"), os.path.join({writable!r}, "out.off")):
+                try:
+                    s.save(m, target)
+                except PermissionError as e:
+                    print("PermissionError", e.errno, e.filename)
             """)
-        assert r.stdout.split() == ["PermissionError", str(errno.EACCES), os.path.join(folder, "out.off")]
+        assert r.stdout.split() == ["PermissionError", str(errno.EACCES), os.path.join(folder, "out.off"),
+                                    "PermissionError", str(errno.EACCES), os.path.join(writable, "out.off")]
         with open(os.path.join(folder, "out.off"), "rb") as f:
             assert f.read() == b"old"
         assert os.listdir(folder) == ["out.off"]

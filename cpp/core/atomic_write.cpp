@@ -89,6 +89,8 @@ void write_atomically(const std::string& target, const std::function<void(const 
     struct stat old {};
     const bool exists = ::stat(file.c_str(), &old) == 0;
     if ((exists && S_ISDIR(old.st_mode)) || target.back() == '/') throw FileSystemError(target, EISDIR, "cannot save over a directory");
+    // The rename needs only the folder's permission; a file its user may not write is not replaced either.
+    if (exists && ::access(file.c_str(), W_OK) != 0) throw FileSystemError(target, errno, "cannot replace a file that is not writable");
 
     Temporary tmp = create_temporary(target, file);
     {
