@@ -1,10 +1,9 @@
 #include "openflipper/core/backup.h"
 
-#include <xxhash.h>
-
 #include <mutex>
 #include <shared_mutex>
 
+#include "openflipper/core/array_slot_hash.h"
 #include "openflipper/core/concurrent_change_error.h"
 #include "openflipper/core/data_lock.h"
 #include "openflipper/core/errors.h"
@@ -39,12 +38,7 @@ Fingerprint fingerprint(DataObject& obj) {
     if (!TypeRegistry::instance().has(obj.type_name())) return f;
     const auto& arrays = TypeRegistry::instance().get(obj.type_name()).hooks.arrays;
     if (!arrays) return f;
-    for (const ArraySlot& s : arrays(obj)) {
-        size_t n = dtype_size(s.dtype);
-        for (int64_t d : s.shape) n *= size_t(d);
-        f.arrays = XXH3_64bits_withSeed(s.name.data(), s.name.size(), f.arrays);
-        if (n && s.data) f.arrays = XXH3_64bits_withSeed(s.data, n, f.arrays);
-    }
+    for (const ArraySlot& s : arrays(obj)) f.arrays = f.arrays * 0x100000001b3u ^ slot_hash(s);  // in slot order
     return f;
 }
 

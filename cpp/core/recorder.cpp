@@ -3,7 +3,6 @@
 
 #include <fcntl.h>
 #include <unistd.h>
-#include <xxhash.h>
 
 #include <algorithm>
 #include <exception>
@@ -12,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "openflipper/core/array_slot_hash.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/core/scene.h"
@@ -59,18 +59,6 @@ std::optional<ArraySlot> find_slot(DataObject& obj, const std::string& name) {
     for (auto& s : arrays(obj))
         if (s.name == name) return s;
     return std::nullopt;
-}
-
-size_t slot_bytes(const ArraySlot& s) {
-    size_t n = dtype_size(s.dtype);
-    for (int64_t d : s.shape) n *= size_t(d);
-    return n;
-}
-
-uint64_t slot_hash(const ArraySlot& s) {
-    uint64_t seed = XXH3_64bits(s.shape.data(), s.shape.size() * sizeof(int64_t)) ^ uint64_t(s.dtype);
-    size_t n = slot_bytes(s);
-    return n && s.data ? XXH3_64bits_withSeed(s.data, n, seed) : seed;
 }
 
 // A "write" command holding the slot's current bytes.
