@@ -45,8 +45,10 @@ class GrayscalePostProcessor(of.Plugin):
     def process(self, info: dict) -> None:
         import moderngl
 
+        from openflipper.gl_context import current_context
+
         if self._ctx is None:
-            self._ctx = moderngl.create_context()  # attaches to the renderer's current context (EGL or GLX)
+            self._ctx = current_context()
             self._prog = self._ctx.program(vertex_shader=_VS, fragment_shader=_FS)
             self._vao = self._ctx.vertex_array(self._prog, [])
         ctx = self._ctx

@@ -43,27 +43,35 @@ def test_a_float_beyond_the_int64_range_is_not_converted_to_some_index():
         s.plugins.holefiller.fill_hole(m, halfedge=1e300)
 
 
-class ResultProbe(of.Plugin):
-    name = "integrity_results"
+@pytest.fixture
+def result_probe():
+    """A Python plug-in whose results cannot all be passed on; defined here and stopped
+    afterwards, so tests that list every plug-in never see it."""
 
-    @of.function(changes_scene=False)
-    def huge(self, scene) -> int:
-        return 2**70
+    class ResultProbe(of.Plugin):
+        name = "integrity_results"
 
-    @of.function(changes_scene=False)
-    def thing(self, scene) -> int:
-        return object()
+        @of.function(changes_scene=False)
+        def huge(self, scene) -> int:
+            return 2**70
 
-    @of.function(changes_scene=False)
-    def words(self, scene) -> dict:
-        return {"a": "b", "n": 3}
+        @of.function(changes_scene=False)
+        def thing(self, scene) -> int:
+            return object()
 
-    @of.function
-    def decode(self, scene, obj: of.DataObject) -> None:
-        b"\xff".decode("utf-8")
+        @of.function(changes_scene=False)
+        def words(self, scene) -> dict:
+            return {"a": "b", "n": 3}
+
+        @of.function
+        def decode(self, scene, obj: of.DataObject) -> None:
+            b"\xff".decode("utf-8")
+
+    yield ResultProbe
+    of.plugins._stop("integrity_results")
 
 
-def test_a_result_that_cannot_be_passed_on_names_the_function_and_says_it_is_its_result():
+def test_a_result_that_cannot_be_passed_on_names_the_function_and_says_it_is_its_result(result_probe):
     s = of.Scene()
     with pytest.raises(ValueError, match=r"integrity_results\.huge returned .*1180591620717411303424.*64 bits"):
         s.plugins.integrity_results.huge()
@@ -72,7 +80,7 @@ def test_a_result_that_cannot_be_passed_on_names_the_function_and_says_it_is_its
     assert s.plugins.integrity_results.words() == {"a": "b", "n": 3}
 
 
-def test_replay_keeps_the_original_exception_type_and_names_the_line():
+def test_replay_keeps_the_original_exception_type_and_names_the_line(result_probe):
     s = of.Scene()
     m = s.add(grid_mesh(3))
     with pytest.raises(UnicodeDecodeError):

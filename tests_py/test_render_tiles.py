@@ -52,7 +52,7 @@ def test_a_snapshot_larger_than_the_context_limit_is_tiled(bunny_scene):
     v.view_all()
     limit = v.max_image_size
     width, height = limit + 5, 6  # wider than any one render, cheap: six rows
-    with pytest.raises(ValueError, match="exceeds the context's limit"):
+    with pytest.raises(ValueError, match="exceeds (the context's limit|the largest side a view takes)"):
         v.resize(width, height)
         v.snapshot()
     v.resize(64, 16)

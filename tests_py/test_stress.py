@@ -23,7 +23,8 @@ seed, seconds, bunny, cow = int(sys.argv[1]), float(sys.argv[2]), sys.argv[3], s
 scene = of.Scene()
 meshes = [scene.load(bunny), scene.load(cow)]
 view = of.View(scene, 48, 48)
-expected = (ValueError, IndexError, of.Cancelled, of.ObjectDeletedError, of.MemoryLimitError, TimeoutError)
+expected = (ValueError, IndexError, of.Cancelled, of.ObjectDeletedError, of.MemoryLimitError, TimeoutError,
+            of.ConcurrentChangeError)  # a job refuses to commit over edits another thread made meanwhile
 stop = time.monotonic() + seconds
 lock = threading.Lock()
 counts = {}

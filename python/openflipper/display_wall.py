@@ -103,11 +103,9 @@ class DisplayWall:
             self._registered = None
 
     def _process(self, info: dict) -> None:
-        import moderngl
+        from .gl_context import current_context
 
-        ctx = getattr(self, "_ctx", None)
-        if ctx is None:
-            ctx = self._ctx = moderngl.create_context()  # the renderer's current context (EGL or the app's)
+        ctx = current_context()
         x, y, w, h = info["gl_viewport"]
         fbo = ctx.detect_framebuffer(info["framebuffer"])
         data = fbo.read(viewport=(x, y, w, h), components=4, alignment=1)

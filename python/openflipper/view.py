@@ -434,7 +434,7 @@ class View(ViewSelectionMixin):
         if width is not None or height is not None or tile_size is not None:
             w = self.width if width is None else width
             h = self.height if height is None else height
-            _check_size(w, h)
+            _check_size(w, h, tiled=True)
             if tile_size is not None and (int(tile_size) != tile_size or tile_size < 1):
                 raise ValueError(f"tile_size must be a positive integer, got {tile_size!r}")
             self._v.refresh_bounds()
@@ -539,10 +539,11 @@ class View(ViewSelectionMixin):
 MAX_VIEW_SIDE = 16384
 
 
-def _check_size(width, height) -> None:
+def _check_size(width, height, tiled: bool = False) -> None:
+    """A view's size; a tiled snapshot's may exceed MAX_VIEW_SIDE (its tiles do not)."""
     if int(width) != width or int(height) != height:
         raise ValueError(f"view size must be integers, got {width}x{height}")
     if width <= 0 or height <= 0:
         raise ValueError(f"view size must be positive, got {width}x{height}")
-    if width > MAX_VIEW_SIDE or height > MAX_VIEW_SIDE:
+    if not tiled and (width > MAX_VIEW_SIDE or height > MAX_VIEW_SIDE):
         raise ValueError(f"view size {width}x{height} exceeds the largest side a view takes ({MAX_VIEW_SIDE} pixels)")
