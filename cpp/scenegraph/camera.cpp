@@ -82,12 +82,12 @@ void Camera::view_all(const BoundingBox& bbox) {
     double r = std::max(0.5 * glm::length(hi - lo), 1e-9);
     glm::dvec3 dir = glm::normalize(g(center_) - g(eye_));
     double half = fovy_deg_ * kPi / 360.0;
-    double aspect = double(width_) / double(height_);
-    double half_min = aspect < 1 ? std::atan(std::tan(half) * aspect) : half;
+    double ratio = double(width_) / double(height_);
+    double half_min = ratio < 1 ? std::atan(std::tan(half) * ratio) : half;
     double dist = r / std::sin(half_min);
     center_ = a(c);
     eye_ = a(c - dir * dist);
-    ortho_half_height_ = aspect < 1 ? r / aspect : r;
+    ortho_half_height_ = ratio < 1 ? r / ratio : r;
     fit_near_far();
 }
 
@@ -97,9 +97,9 @@ void Camera::view_all_tight(const BoundingBox& bbox, double margin) {
     bounds_ = bbox;
     glm::dvec3 lo = g(bbox.min), hi = g(bbox.max), c = 0.5 * (lo + hi);
     glm::dvec3 f = glm::normalize(g(center_) - g(eye_));
-    glm::dvec3 right = glm::normalize(glm::cross(f, g(up_))), up = glm::cross(right, f);
-    double aspect = double(width_) / double(height_), keep = 1.0 - std::clamp(margin, 0.0, 0.5);
-    double tan_y = std::tan(fovy_deg_ * kPi / 360.0), tan_x = tan_y * aspect;
+    glm::dvec3 right = glm::normalize(glm::cross(f, g(up_))), upward = glm::cross(right, f);
+    double ratio = double(width_) / double(height_), keep = 1.0 - std::clamp(margin, 0.0, 0.5);
+    double tan_y = std::tan(fovy_deg_ * kPi / 360.0), tan_x = tan_y * ratio;
     bool ortho = projection_ == Projection::Orthographic;
     double dist = 1e-9, half_h = 1e-12, sx = 0, sy = 0;
     // The distance at which every corner is seen inside the frame, and the NDC middle of their image.
@@ -108,10 +108,10 @@ void Camera::view_all_tight(const BoundingBox& bbox, double margin) {
         double corner[8][3];
         for (int k = 0; k < 8; ++k) {
             glm::dvec3 o = glm::dvec3((k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z) - c;
-            double x = glm::dot(o, right), y = glm::dot(o, up), z = -glm::dot(o, f);  // z: towards the eye
+            double x = glm::dot(o, right), y = glm::dot(o, upward), z = -glm::dot(o, f);  // z: towards the eye
             corner[k][0] = x, corner[k][1] = y, corner[k][2] = z;
             dist = std::max({dist, z + std::abs(x) / (tan_x * keep), z + std::abs(y) / (tan_y * keep)});
-            half_h = std::max({half_h, std::abs(y) / keep, std::abs(x) / (aspect * keep)});
+            half_h = std::max({half_h, std::abs(y) / keep, std::abs(x) / (ratio * keep)});
         }
         double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
         for (auto& p : corner) {
@@ -125,7 +125,7 @@ void Camera::view_all_tight(const BoundingBox& bbox, double margin) {
     // A perspective image of the box is lopsided (near corners look larger): the view axis moves
     // towards the image's middle and the distance is fitted again, until it is centered.
     for (int pass = 0; !ortho && pass < 8 && (std::abs(sx) > 1e-4 || std::abs(sy) > 1e-4); ++pass) {
-        c += right * (sx * dist * tan_x) + up * (sy * dist * tan_y);
+        c += right * (sx * dist * tan_x) + upward * (sy * dist * tan_y);
         fit();
     }
     if (ortho) {
@@ -250,14 +250,14 @@ Mat4 Camera::view_matrix() const {
 
 Mat4 Camera::projection_matrix() const {
     if (projection_ == Projection::OffAxis) return projection_matrix_for_eye(room_eye());
-    double aspect = this->aspect();
+    double ratio = aspect();
     if (projection_ == Projection::Orthographic) {
-        double h = ortho_half_height_, w = h * aspect;
+        double h = ortho_half_height_, w = h * ratio;
         return cut_to_tile(to_array(glm::ortho(-w, w, -h, h, near_, far_)));
     }
     double shift = -eye_sign() * 0.5 * eye_separation() * near_ / focal_distance();  // the left eye's window moves right
-    if (shift == 0) return cut_to_tile(to_array(glm::perspective(fovy_deg_ * kPi / 180.0, aspect, near_, far_)));  // mono, bit for bit
-    double top = near_ * std::tan(fovy_deg_ * kPi / 360.0), right = top * aspect;
+    if (shift == 0) return cut_to_tile(to_array(glm::perspective(fovy_deg_ * kPi / 180.0, ratio, near_, far_)));  // mono, bit for bit
+    double top = near_ * std::tan(fovy_deg_ * kPi / 360.0), right = top * ratio;
     return cut_to_tile(to_array(glm::frustum(-right + shift, right + shift, -top, top, near_, far_)));
 }
 

@@ -139,7 +139,10 @@ void SplatRenderer::register_modifier() {
 void SplatRenderer::draw_frame(Frame& f, std::vector<RenderObject>& sorted) {
     Options opt = parse_options(f);
     std::vector<RenderObject> splats, others;
-    for (RenderObject& ro : sorted) (is_splat(ro) ? splats : others).push_back(std::move(ro));
+    for (RenderObject& ro : sorted) {
+        if (is_splat(ro)) splats.push_back(std::move(ro));
+        else others.push_back(std::move(ro));
+    }
     submit(f, others);
     if (splats.empty()) return;
     Backend& b = f.backend;
