@@ -43,6 +43,8 @@ const std::map<std::string, std::string> kExpected = {
     {"msh_entities_negative_count.msh", "$Entities: a bounding-entity count -1"},
     // MSH: a $NodeData string-tag count of 999843597412 at the end of the file (a 1e12-step loop).
     {"msh_string_tag_count_huge.msh", "the file ends inside the 999843597412 string tags"},
+    // MSH: a $NodeData row tagged 6e101 (its cast to int64 was UB).
+    {"msh_node_data_tag_6e101.msh", "row 3's tag"},
     // B-spline JSON: a number beyond a double's range (nlohmann's out_of_range escaped the reader).
     {"bspline_json_number_overflow.json", "invalid JSON"},
 };

@@ -470,7 +470,12 @@ void MshReader::data_ascii(const std::string& section, const char* b, const char
     std::vector<int64_t> tags(size_t(h.count));
     std::vector<double> values(size_t(h.count) * size_t(h.components));
     for (size_t k = 0; k < tags.size(); ++k) {
-        tags[k] = int64_t(nums[k * per]);
+        const double tag = nums[k * per];
+        // A cast of a tag that is not a whole number in range is undefined.
+        if (tag != std::floor(tag) || std::abs(tag) > 9.0e15)
+            fail(token_position(p, e, k * per), "$" + section + " '" + h.name + "': row " + std::to_string(k + 1) + "'s tag " +
+                                                    std::to_string(tag) + " is not a whole number in range");
+        tags[k] = int64_t(tag);
         std::copy_n(&nums[k * per + 1], size_t(h.components), &values[k * size_t(h.components)]);
     }
     store_data(section, h, tags, values, p);
