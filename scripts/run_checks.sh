@@ -54,10 +54,12 @@ fi
 if has_step build; then
   t=$(stamp)
   echo "== clang + ASan + UBSan build in $build"
-  # -O1 -g with assertions on: fast to build, readable reports, and every
-  # assert (ours and OpenMesh's headers') armed for the tests and fuzzers.
+  # -O0 with line tables and assertions on: the optimizer and full debug
+  # info were three quarters of the compile time (the longest step of CI);
+  # reports still name file:line, and every assert (ours and OpenMesh's
+  # headers') is armed for the tests and fuzzers.
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g" \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O0 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O0 -gline-tables-only" \
     -DOF_BUILD_TESTS=ON -DOF_BUILD_FUZZERS=ON -DOF_BUILD_PYTHON=ON "-DPython_EXECUTABLE=$(command -v python3)" -DOF_BUILD_APP=OFF -DOF_WERROR=ON >/dev/null
   cmake --build "$build" -j "$jobs"
   echo "build: $(($(stamp) - t)) s"
