@@ -79,6 +79,7 @@ void Application::quit(int code) {
 }
 
 void Application::process_events(double seconds) {
+    python_ran();  // the script that calls this may have moved a camera
     py::gil_scoped_release nogil;
     QElapsedTimer t;
     t.start();

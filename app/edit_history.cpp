@@ -31,20 +31,35 @@ void EditHistory::command_recorded(qulonglong seq) {
             break;
         }
     // A new change (not an undo or redo) means what was undone cannot come back.
-    if (sync() && op != "redo" && op != "undo") undone_.clear();
+    if (sync(op == "redo") && op != "redo" && op != "undo") undone_.clear();
     update_actions();
 }
 
-bool EditHistory::sync() {
+bool EditHistory::sync(bool redo_op) {
     bool made = false;
+    auto erase_latest = [](std::vector<int>& order, int id) {
+        auto last = std::find(order.rbegin(), order.rend(), id);
+        if (last != order.rend()) order.erase(std::next(last).base());
+    };
     for (of::ObjectId id : scene_.ids()) {
-        size_t now = scene_.backups().undo_count(id), before = undo_counts_[id];
-        for (size_t k = before; k < now; ++k) done_.push_back(id), made = true;
-        for (size_t k = now; k < before; ++k) {  // undone: its latest step leaves the order
-            auto last = std::find(done_.rbegin(), done_.rend(), id);
-            if (last != done_.rend()) done_.erase(std::next(last).base());
+        const size_t undo_now = scene_.backups().undo_count(id), redo_now = scene_.backups().redo_count(id);
+        const size_t undo_before = undo_counts_[id], redo_before = redo_counts_[id];
+        if (undo_now < undo_before) {
+            // Undone, by the menu, the console or a script: the steps the redo history gained can come back
+            // (the rest went over the undo limits).
+            const size_t undone = std::min(undo_before - undo_now, redo_now > redo_before ? redo_now - redo_before : 0);
+            for (size_t k = undo_now; k < undo_before; ++k) erase_latest(done_, id);
+            for (size_t k = 0; k < undone; ++k) undone_.push_back(id);
+        } else if (undo_now > undo_before) {
+            // A redo takes its step off the redo history; a new change clears it (the counts alone cannot tell
+            // a redo of the last undone step from a new change after it: the command's op does).
+            const size_t redone = redo_op && redo_before > redo_now ? std::min(redo_before - redo_now, undo_now - undo_before) : 0;
+            for (size_t k = 0; k < redone; ++k) erase_latest(undone_, id);
+            for (size_t k = undo_before; k < undo_now; ++k) done_.push_back(id);
+            if (undo_now - undo_before > redone) made = true;
         }
-        undo_counts_[id] = now;
+        undo_counts_[id] = undo_now;
+        redo_counts_[id] = redo_now;
     }
     return made;
 }
@@ -67,8 +82,7 @@ bool EditHistory::undo() {
     int id = next_undo();
     if (id == of::kNoObject) return false;
     bool ok = with_python("undo", [&] { py_scene_.attr("undo")(py_scene_.attr("object")(id)); });
-    if (ok) undone_.push_back(id);
-    sync();  // before the command's event: it then finds nothing new
+    sync(false);  // before the command's event: it then finds nothing new
     update_actions();
     return ok;
 }
@@ -76,10 +90,8 @@ bool EditHistory::undo() {
 bool EditHistory::redo() {
     int id = next_redo();
     if (id == of::kNoObject) return false;
-    auto last = std::find(undone_.rbegin(), undone_.rend(), id);
-    undone_.erase(std::next(last).base());
     bool ok = with_python("redo", [&] { py_scene_.attr("redo")(py_scene_.attr("object")(id)); });
-    sync();
+    sync(true);
     update_actions();
     return ok;
 }

@@ -4,8 +4,9 @@
 // which objects changed, so Undo reverts the latest change of any object
 // and Redo re-applies what Undo reverted, newest first. Both go through
 // the Python Scene (scene.undo / scene.redo), so they are recorded. The
-// order follows the recorder's commands: a step made or undone from the
-// console or a script is followed too.
+// order follows the recorder's commands: a step made, undone or redone
+// from the console or a script is followed too (Redo re-applies an undo
+// typed in the console).
 #include <QObject>
 #include <QString>
 #include <map>
@@ -38,11 +39,13 @@ private:
     int next_undo() const;  // object id, or kNoObject
     int next_redo() const;
     void update_actions();
-    bool sync();  // follows the objects' undo counts; true if a step was made
+    // Follows the objects' undo and redo counts, whatever made them change (the menu, the console, a
+    // script); redo_op: the change was a redo. True if a new step was made.
+    bool sync(bool redo_op);
 
     of::Scene& scene_;
     py::object py_scene_;
-    std::map<int, size_t> undo_counts_;
+    std::map<int, size_t> undo_counts_, redo_counts_;
     std::vector<int> done_;    // objects in the order of their changes (one entry per step)
     std::vector<int> undone_;  // objects Undo reverted, newest last
     QAction* undo_action_ = nullptr;

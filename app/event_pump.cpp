@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "openflipper/core/event_bus.h"
+#include "python_env.h"
 
 namespace ofapp {
 
@@ -36,6 +37,7 @@ void EventPump::drain() {
         shared_->scheduled = false;  // before draining: a post during the drain schedules the next one
     }
     scene_.events().process_events();
+    python_ran();  // subscribers (device mappings, plug-ins) may have moved a camera
 }
 
 }  // namespace ofapp

@@ -2,13 +2,17 @@
 
 #include <QActionGroup>
 #include <QCloseEvent>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QMenuBar>
 #include <QMimeData>
 #include <QSettings>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QToolBar>
 
@@ -23,6 +27,7 @@
 #include "openflipper/core/command_script.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/render/renderer.h"
+#include "openflipper/render/stereo.h"
 #include "openflipper/scenegraph/draw_mode.h"
 #include "python_console.h"
 #include "python_env.h"
@@ -73,6 +78,8 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     viewports_->setObjectName("viewports");
     viewports_->set_pause_check([this] { return jobs_->running() > 0; });
     setCentralWidget(viewports_);
+    // Repaints follow events (scene events below, input, view setters); Python that ran may have moved a camera.
+    set_python_ran_listener([this] { viewports_->repaint_if_view_changed(); });
 
     tool_ = new SelectionTool(this);
     tool_->set_handler([this](const SelectionRequest& r) { select(r); });
@@ -121,6 +128,7 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
     connect(events_, &SceneEvents::objects_changed, this, &MainWindow::scene_changed);
     connect(events_, &SceneEvents::object_updated, viewports_, [this] { viewports_->update(); });
     connect(events_, &SceneEvents::object_updated, timeline_, [this](int id) { timeline_->object_updated(id); });
+    connect(events_, &SceneEvents::object_updated, objects_, [this](int id) { objects_->object_updated(id); });
     connect(objects_, &QTreeWidget::itemSelectionChanged, timeline_, &Timeline::refresh);
     connect(objects_, &ObjectList::changed_by_user, this, &MainWindow::scene_changed);
     connect(objects_, &ObjectList::save_requested, this, &MainWindow::save_object);
@@ -145,6 +153,7 @@ MainWindow::MainWindow(of::Scene& scene, py::object py_scene, py::object console
 }
 
 MainWindow::~MainWindow() {
+    set_python_ran_listener({});
     LogFeed::instance().detach();
     jobs_->cancel_all();
     jobs_->wait_all(30);
@@ -172,6 +181,7 @@ void MainWindow::build_menus() {
     file->addSeparator();
     file->addAction("Snapshot of the view...", this, &MainWindow::snapshot_view_dialog);
     file->addAction("Snapshot of the window...", this, &MainWindow::snapshot_window_dialog);
+    file->addAction("Save high-resolution snapshot...", this, &MainWindow::snapshot_high_res_dialog);
     file->addSeparator();
     file->addAction("Open script...", this, [this] {
         QString p = QFileDialog::getOpenFileName(this, "Open script", QString(), "Python (*.py)");
@@ -206,7 +216,12 @@ void MainWindow::build_menus() {
     view->addSeparator();
     view->addAction("View all (A)", [this] { viewports_->view_all(viewports_->active()); });
     view->addAction("View all in every viewport", [this] { viewports_->view_all(-1); });
+    QAction* pointer = view->addAction("3D pointer follows the mouse", [this](bool on) { viewports_->set_pointer_follows(on); });
+    pointer->setCheckable(true);
+    pointer->setObjectName("pointer_follows");
+    view->addSeparator();
     projection_menu_ = view->addMenu("Projection");
+    stereo_menu_ = view->addMenu("Stereo");
     renderer_menu_ = view->addMenu("Renderer");
     draw_mode_menu_ = view->addMenu("Draw modes");
     post_menu_ = view->addMenu("Post-processors");
@@ -228,6 +243,8 @@ void MainWindow::rebuild_view_menus() {
     draw_mode_menu_->setTitle("Draw modes" + which);
     post_menu_->setTitle("Post-processors" + which);
     projection_menu_->setTitle("Projection" + which);
+    stereo_menu_->setTitle("Stereo" + which);
+    if (auto* a = findChild<QAction*>("pointer_follows")) a->setChecked(viewports_->pointer_follows());  // of.app.window.pointer too
 
     clear_later(renderer_menu_);
     auto* group = new QActionGroup(renderer_menu_);
@@ -290,6 +307,18 @@ void MainWindow::rebuild_view_menus() {
         proj->addAction(a);
     }
     (ortho ? orth : persp)->setChecked(true);
+    clear_later(stereo_menu_);
+    auto* stereo = new QActionGroup(stereo_menu_);
+    for (of::StereoMode m : {of::StereoMode::Off, of::StereoMode::Anaglyph, of::StereoMode::AnaglyphDubois, of::StereoMode::SideBySide,
+                             of::StereoMode::TopBottom}) {
+        QAction* a = stereo_menu_->addAction(of::stereo_mode_name(m), [this, m] {
+            viewports_->viewport(size_t(viewports_->active())).stereo = m;
+            viewports_->update();
+        });
+        a->setCheckable(true);
+        a->setChecked(vp.stereo == m);
+        stereo->addAction(a);
+    }
 }
 
 void MainWindow::set_layout(of::Layout layout) {
@@ -416,6 +445,39 @@ void MainWindow::snapshot_window_dialog() {
     try {
         write_png(p, grab_widget(*this));
         of::log().info("app", "wrote " + p.toStdString());
+    } catch (const std::exception& e) {
+        of::log().error("app", std::string("snapshot: ") + e.what());
+    }
+}
+
+void MainWindow::snapshot_high_res_dialog() {
+    QDialog ask(this);
+    ask.setWindowTitle("High-resolution snapshot");
+    auto* form = new QFormLayout(&ask);
+    auto side = [&](int value) {
+        auto* b = new QSpinBox(&ask);
+        b->setRange(1, 65536);
+        b->setValue(std::max(1, value));
+        return b;
+    };
+    const of::View& v = viewports_->view();
+    QSpinBox *w = side(4 * v.width()), *h = side(4 * v.height()), *tile = side(0);
+    tile->setRange(0, 65536);
+    tile->setValue(0);
+    tile->setSpecialValueText("the GL limit");
+    form->addRow("Width", w);
+    form->addRow("Height", h);
+    form->addRow("Largest tile", tile);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &ask);
+    connect(buttons, &QDialogButtonBox::accepted, &ask, &QDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, &ask, &QDialog::reject);
+    form->addRow(buttons);
+    if (ask.exec() != QDialog::Accepted) return;
+    QString p = QFileDialog::getSaveFileName(this, "High-resolution snapshot", "view_large.png", "PNG (*.png)");
+    if (p.isEmpty()) return;
+    try {
+        write_png(p, grab_view_tiled(*viewports_, w->value(), h->value(), tile->value()));
+        of::log().info("app", "wrote " + p.toStdString() + " (" + std::to_string(w->value()) + "x" + std::to_string(h->value()) + ")");
     } catch (const std::exception& e) {
         of::log().error("app", std::string("snapshot: ") + e.what());
     }

@@ -3,8 +3,9 @@
 // generated toolboxes, the log, the Python console and the script editor;
 // the selection toolbar; the timeline (timeline.h) below the viewports; what scripts
 // add at run time (script_ui.h); menus for files (open, recent, save, save as,
-// snapshots), the layout and each viewport's renderer, draw modes,
-// post-processors and projection. Files dropped on the window are loaded.
+// snapshots, tiled high-resolution ones included), the layout, the 3D
+// pointer and each viewport's renderer, draw modes, post-processors,
+// projection and stereo mode. Files dropped on the window are loaded.
 #include <QMainWindow>
 #include <QStringList>
 #include <pybind11/pybind11.h>
@@ -81,6 +82,7 @@ private:
     void open_dialog();
     void snapshot_view_dialog();
     void snapshot_window_dialog();
+    void snapshot_high_res_dialog();  // asks for the size, then the file
 
     of::Scene& scene_;
     py::object py_scene_;
@@ -102,6 +104,7 @@ private:
     QMenu* draw_mode_menu_ = nullptr;
     QMenu* post_menu_ = nullptr;
     QMenu* projection_menu_ = nullptr;
+    QMenu* stereo_menu_ = nullptr;
     bool had_objects_ = false;
 };
 

@@ -3,6 +3,9 @@
 #include <QHeaderView>
 #include <QKeyEvent>
 #include <QMenu>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -17,15 +20,18 @@ constexpr int kRoleId = Qt::UserRole;
 
 ObjectList::ObjectList(of::Scene& scene, py::object py_scene, QWidget* parent)
     : QTreeWidget(parent), scene_(scene), py_scene_(std::move(py_scene)) {
-    setColumnCount(5);
-    setHeaderLabels({"Object", "Type", "Vis", "Tgt", "Src"});
+    setColumnCount(6);
+    setHeaderLabels({"Object", "Type", "Vis", "Tgt", "Src", "Opacity"});
     headerItem()->setToolTip(kVisible, "visible");
     headerItem()->setToolTip(kTarget, "target: selections and algorithms act on it");
     headerItem()->setToolTip(kSource, "source: the input of two-object algorithms");
+    headerItem()->setToolTip(kOpacity, "opacity: below 100% the object is translucent");
     header()->setStretchLastSection(false);
     header()->setSectionResizeMode(kName, QHeaderView::Stretch);
     header()->setSectionResizeMode(kType, QHeaderView::ResizeToContents);
     for (int c = kVisible; c <= kSource; ++c) header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    header()->setSectionResizeMode(kOpacity, QHeaderView::Fixed);
+    header()->resizeSection(kOpacity, 90);
     setSelectionMode(QAbstractItemView::ExtendedSelection);
     setContextMenuPolicy(Qt::CustomContextMenu);
     setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
@@ -76,6 +82,17 @@ void ObjectList::refresh(bool force) {
         if (parent != of::kNoObject && items.count(parent)) items[parent]->addChild(items[id]);
         else addTopLevelItem(items[id]);
     }
+    for (of::ObjectId id : ids) {  // in the tree now: a widget per row
+        const of::DataObject& o = scene_.object(id);
+        if (o.type_name() == "Group") continue;  // a group has no opacity of its own
+        auto* slider = new QSlider(Qt::Horizontal);
+        slider->setRange(0, 100);
+        slider->setValue(int(std::lround(o.appearance().opacity * 100)));
+        slider->setTracking(false);  // one recorded change when the handle is let go, not one per pixel of a drag
+        slider->setToolTip("opacity of " + QString::fromStdString(o.name()));
+        connect(slider, &QSlider::valueChanged, this, [this, id](int v) { set_opacity(id, v / 100.0); });
+        setItemWidget(items[id], kOpacity, slider);
+    }
     expandAll();
     for (int id : keep)
         if (items.count(id)) items[id]->setSelected(true);
@@ -109,6 +126,23 @@ void ObjectList::set_flag(int id, Column column, bool on) {
         refresh();
         Q_EMIT changed_by_user();
     }, Qt::QueuedConnection);
+}
+
+void ObjectList::set_opacity(int id, double opacity) {
+    with_python("set opacity", [&] { py_scene_.attr("object")(id).attr("opacity") = opacity; });
+    Q_EMIT changed_by_user();
+}
+
+QSlider* ObjectList::opacity_slider(int id) const {
+    QTreeWidgetItem* item = item_of(id);
+    return item ? qobject_cast<QSlider*>(itemWidget(item, kOpacity)) : nullptr;
+}
+
+void ObjectList::object_updated(int id) {
+    QSlider* s = scene_.contains(id) ? opacity_slider(id) : nullptr;
+    if (!s || s->isSliderDown()) return;
+    QSignalBlocker quiet(s);  // showing the value is no new change
+    s->setValue(int(std::lround(scene_.object(id).appearance().opacity * 100)));
 }
 
 void ObjectList::remove_selected() {

@@ -1,9 +1,14 @@
 #pragma once
 // ObjectList: the scene's objects as a tree (groups hold their children)
 // with their type names (any registered type, C++ or Python), check boxes
-// for visible / target / source, inline rename, delete, group and ungroup. Every change goes through the Python Scene API, so it
-// lands in the script log exactly as a script would have done it.
+// for visible / target / source, an opacity slider per object (its
+// transparency; translucent objects blend under every renderer, exactly
+// under dual_depth_peeling), inline rename, delete, group and ungroup.
+// Every change goes through the Python Scene API, so it lands in the script
+// log exactly as a script would have done it.
 #include <QTreeWidget>
+
+class QSlider;
 #include <functional>
 #include <pybind11/pybind11.h>
 #include <string>
@@ -17,7 +22,7 @@ namespace py = pybind11;
 class ObjectList : public QTreeWidget {
     Q_OBJECT
 public:
-    enum Column { kName, kType, kVisible, kTarget, kSource };
+    enum Column { kName, kType, kVisible, kTarget, kSource, kOpacity };
     ObjectList(of::Scene& scene, py::object py_scene, QWidget* parent = nullptr);
     ~ObjectList() override;
 
@@ -30,6 +35,9 @@ public:
     // The actions (menu, keys, tests): through the Python Scene API.
     void rename(int id, const QString& name);              // the list catches up on the next event-loop turn
     void set_flag(int id, Column column, bool on);
+    void set_opacity(int id, double opacity);  // 0..1, as `obj.opacity = opacity`
+    QSlider* opacity_slider(int id) const;     // nullptr for a group (or an unknown id); 0..100 percent
+    void object_updated(int id);               // from SceneEvents: the slider follows an opacity set elsewhere
     void remove_selected();
     void group_selected(const QString& name = "group");
     void ungroup_selected();

@@ -14,7 +14,23 @@ std::string format_exception(py::error_already_set& e) {
     }
 }
 
+namespace {
+std::function<void()>& python_ran_listener() {
+    static std::function<void()> fn;
+    return fn;
+}
+}  // namespace
+
+void set_python_ran_listener(std::function<void()> fn) { python_ran_listener() = std::move(fn); }
+
+void python_ran() {
+    if (python_ran_listener()) python_ran_listener()();
+}
+
 bool with_python(const std::string& what, const std::function<void()>& fn, bool brief) {
+    struct Ran {
+        ~Ran() { python_ran(); }
+    } ran;  // also after an exception: it may have changed the view before raising
     py::gil_scoped_acquire gil;
     try {
         fn();

@@ -17,6 +17,12 @@ namespace py = pybind11;
 // expected failures such as a file that does not load); returns false then.
 bool with_python(const std::string& what, const std::function<void()>& fn, bool brief = false);
 
+// Called on the GUI thread whenever Python has run there (with_python, the
+// event pump's subscribers, of.app.process_events): Python may have moved a
+// camera, which publishes no event (viewport_widget.h). One listener, the window's.
+void set_python_ran_listener(std::function<void()> fn);
+void python_ran();
+
 // "Traceback ...\nValueError: ..." of a caught Python exception.
 std::string format_exception(py::error_already_set& e);
 

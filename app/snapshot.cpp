@@ -5,6 +5,8 @@
 #include <QScreen>
 #include <QWidget>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "viewport_widget.h"
 
@@ -27,6 +29,17 @@ of::Image grab_viewport(ViewportWidget& v, size_t i) {
     of::Image out;
     out.channels = 4;
     out.pixels = v.read_color(i, out.width, out.height);
+    return out;
+}
+
+of::Image grab_view_tiled(ViewportWidget& v, int width, int height, int tile) {
+    if (width <= 0 || height <= 0) throw std::invalid_argument("snapshot size must be positive, got " + std::to_string(width) + "x" + std::to_string(height));
+    of::Image out;
+    out.width = width;
+    out.height = height;
+    out.channels = 4;
+    out.pixels.resize(size_t(width) * size_t(height) * 4);
+    v.render_tiled(width, height, tile, of::Eye::Center, out.pixels.data(), nullptr);
     return out;
 }
 

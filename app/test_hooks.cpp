@@ -7,10 +7,12 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
+#include <QSlider>
 #include <QSpinBox>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMimeData>
+#include <QMouseEvent>
 #include <QUrl>
 #include <QPushButton>
 #include <QToolBar>
@@ -152,6 +154,13 @@ void bind_test_hooks(py::module_& m) {
             QTest::mouseClick(&w, button(b), modifiers(mods), to_widget(w, view, x, y));
             t.app->process_events(0);
         }, py::arg("view"), py::arg("x"), py::arg("y"), py::arg("button") = "left", py::arg("modifiers") = "")
+        .def("hover", [](const TestHooks& t, size_t view, double x, double y) {
+            ViewportWidget& w = t.app->window().viewports();
+            QPoint p = to_widget(w, view, x, y);
+            QMouseEvent e(QEvent::MouseMove, QPointF(p), QPointF(w.mapToGlobal(p)), Qt::NoButton, Qt::NoButton, Qt::NoModifier);
+            QApplication::sendEvent(&w, &e);
+            t.app->process_events(0);
+        }, py::arg("view"), py::arg("x"), py::arg("y"), "The mouse moved over viewport pixel (x, y), no button pressed.")
         .def("wheel", [](const TestHooks& t, size_t view, double x, double y, double steps) {
             ViewportWidget& w = t.app->window().viewports();
             QPoint p = to_widget(w, view, x, y);
@@ -354,6 +363,22 @@ void bind_test_hooks(py::module_& m) {
             item->setCheckState(col, on ? Qt::Checked : Qt::Unchecked);  // as a click on the box does
             t.app->process_events(0);
         })
+        .def("object_list_opacity", [](const TestHooks& t, int id, int percent) {
+            ObjectList& l = t.app->window().objects();
+            l.refresh();
+            QSlider* s = l.opacity_slider(id);
+            if (!s) throw py::value_error("object " + std::to_string(id) + " has no opacity slider in the list (a group, or not listed)");
+            if (percent < s->minimum() || percent > s->maximum()) throw py::value_error("percent must lie in 0..100, got " + std::to_string(percent));
+            s->setSliderDown(true);  // as a drag of the handle: pressed, moved, let go
+            s->setSliderPosition(percent);
+            s->setSliderDown(false);
+            t.app->process_events(0);
+        }, py::arg("id"), py::arg("percent"), "Drags object id's opacity slider in the object list to percent and lets it go.")
+        .def("object_list_opacity_shown", [](const TestHooks& t, int id) {
+            QSlider* s = t.app->window().objects().opacity_slider(id);
+            if (!s) throw py::value_error("object " + std::to_string(id) + " has no opacity slider in the list");
+            return s->value();
+        }, py::arg("id"), "The percent object id's opacity slider shows.")
         .def("object_list_rename", [](const TestHooks& t, int id, const std::string& name) {
             ObjectList& l = t.app->window().objects();
             QTreeWidgetItem* item = l.item_of(id);

@@ -17,6 +17,7 @@
 #include "openflipper/core/logger.h"
 #include "openflipper/render/context.h"
 #include "openflipper/core/errors.h"
+#include "python_env.h"
 #include "selection_tool.h"
 #include "viewport_pane.h"
 
@@ -31,9 +32,6 @@ ViewportWidget::ViewportWidget(of::Scene& scene, of::Layout layout, QWidget* par
     lay->setContentsMargins(0, 0, 0, 0);
     init_gl();
     rebuild_panes();
-    // Python may move cameras or switch renderers at any time: repaint when the state changes.
-    connect(&watch_timer_, &QTimer::timeout, this, &ViewportWidget::watch);
-    watch_timer_.start(40);
 }
 
 ViewportWidget::~ViewportWidget() {
@@ -159,13 +157,52 @@ void ViewportWidget::render_frame() {
     view_->render();
     gl_->functions()->glFinish();  // the panes read the result from their own contexts
     have_frame_ = true;
+    ++frames_rendered_;
     painted_signature_ = state_signature();
 }
 
+namespace {
+std::runtime_error no_context(const std::string& why) {
+    return std::runtime_error("the window has no GL context" + (why.empty() ? "" : ": " + why));
+}
+}  // namespace
+
 void ViewportWidget::render_now() {
-    if (!gl_ready_) throw std::runtime_error("the window has no GL context" + (gl_error_.empty() ? "" : ": " + gl_error_));
+    if (!gl_ready_) throw no_context(gl_error_);
     render_frame();
     update();  // show it
+}
+
+void ViewportWidget::render_eye(of::Eye eye) {
+    if (!gl_ready_) throw no_context(gl_error_);
+    gl_->makeCurrent(surface_);
+    refresh_bounds();
+    sync_rects();
+    view_->render(eye);
+    gl_->functions()->glFinish();
+    have_frame_ = true;
+    painted_signature_.clear();  // the panes show the usual frame again at their next paint
+    update();
+}
+
+void ViewportWidget::render_tiled(int width, int height, int tile, of::Eye eye, uint8_t* color, float* depth) {
+    if (!gl_ready_) throw no_context(gl_error_);
+    gl_->makeCurrent(surface_);
+    refresh_bounds();
+    try {
+        view_->render_tiled(width, height, tile, eye, color, depth);
+    } catch (...) {
+        render_frame();
+        throw;
+    }
+    render_frame();  // the tiles took the view's target: the window's frame again
+    update();
+}
+
+int ViewportWidget::max_image_size() {
+    if (!gl_ready_) throw no_context(gl_error_);
+    gl_->makeCurrent(surface_);
+    return of::render_context().backend.max_viewport_dim();
 }
 
 unsigned ViewportWidget::frame_texture() {
@@ -258,13 +295,32 @@ std::string ViewportWidget::state_signature() const {
         s << vp.renderer << '|' << uint32_t(vp.draw_mode) << '|';
         for (auto& pp : vp.post_processors) s << pp << ';';
         for (float c : vp.background) s << c << ',';
+        s << int(vp.stereo) << '|';
+        for (auto& [k, v] : vp.renderer_options) s << k << '=' << v << ';';
     }
     s << view_->samples();
     return s.str();
 }
 
-void ViewportWidget::watch() {
+void ViewportWidget::repaint_if_view_changed() {
     if (gl_ready_ && state_signature() != painted_signature_) update();
+}
+
+void ViewportWidget::set_pointer_follows(bool on) {
+    pointer_follows_ = on;
+    if (!on && gl_ready_) {
+        view_->clear_pointer();
+        update();
+    }
+}
+
+void ViewportWidget::move_pointer() {
+    pointer_pending_ = false;
+    if (!pointer_follows_ || !gl_ready_ || (paused_ && paused_())) return;
+    QPointF px = pointer_pos_ * devicePixelRatioF();
+    // One implementation of the pointer's placement (depth and normal under the pixel): openflipper.View.pointer_at.
+    with_python("3D pointer", [&] { py::module_::import("openflipper.app").attr("view").attr("pointer_at")(px.x(), px.y()); });
+    update();
 }
 
 void ViewportWidget::set_active(int i) {
@@ -367,6 +423,13 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* e) {
     if (tool_ && vp >= 0) {
         tool_->hover(vp, to_viewport(size_t(vp), e->position()));
         update();
+    }
+    if (pointer_follows_ && vp >= 0) {
+        pointer_pos_ = e->position();
+        if (!pointer_pending_) {  // moves that arrive in one turn of the event loop place it once
+            pointer_pending_ = true;
+            QTimer::singleShot(0, this, &ViewportWidget::move_pointer);
+        }
     }
 }
 

@@ -62,6 +62,23 @@ public:
     void paint_overlay(QPainter& p, int i, QRectF pane);
     // Renders now (makes the context current): for snapshots from Python.
     void render_now();
+    // Renders every viewport in mono as `eye` sees it (the window's frame then holds that render).
+    void render_eye(of::Eye eye);
+    // A width x height image of the view (the layout's equal split, the viewports' cameras) in tiles of
+    // at most `tile` pixels a side (0: the context's limit), as of::View::render_tiled; the window's
+    // frame is rendered again after it. Throws when the window has no GL context.
+    void render_tiled(int width, int height, int tile, of::Eye eye, uint8_t* color, float* depth);
+    int max_image_size();
+    // Frames rendered since the window opened (each paint of the panes that needed a new frame).
+    uint64_t frames_rendered() const { return frames_rendered_; }
+    // Repaints if a camera, renderer, draw mode, post-processor, background or stereo mode changed
+    // since the last frame. Cameras publish no event, so the window calls this when Python has run
+    // on the GUI thread (the console, a script, a callback, queued event subscribers): the one place
+    // they change outside this widget's own input.
+    void repaint_if_view_changed();
+    // The 3D pointer follows the mouse over the viewports (of.app.window.pointer).
+    void set_pointer_follows(bool on);
+    bool pointer_follows() const { return pointer_follows_; }
     // The last rendered pixels of viewport i: (h, w, 4) rows top first.
     std::vector<uint8_t> read_color(size_t i, int& w, int& h);
 
@@ -94,7 +111,7 @@ private:
     void refresh_bounds();
     bool intercepted(const of::InputEvent& e) const;  // an interceptor consumed it (openflipper/core/input_event.h)
     std::string state_signature() const;  // cameras, renderers, modes: repaint when it changes
-    void watch();
+    void move_pointer();  // to the last hover position (one update per turn of the event loop)
 
     of::Scene& scene_;
     std::unique_ptr<of::View> view_;
@@ -109,7 +126,9 @@ private:
     bool gl_ready_ = false, have_frame_ = false;
     std::string gl_error_, render_error_;
     std::string painted_signature_;
-    QTimer watch_timer_;
+    uint64_t frames_rendered_ = 0;
+    bool pointer_follows_ = false, pointer_pending_ = false;
+    QPointF pointer_pos_;  // widget coordinates
     QOpenGLContext* gl_ = nullptr;  // the render context
     QOffscreenSurface* surface_ = nullptr;
     QWidget* split_root_ = nullptr;

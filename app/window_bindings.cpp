@@ -53,6 +53,20 @@ void bind_window(py::module_& m) {
             if (!path.is_none()) write_png(QString::fromStdString(py::str(path)), img);
             return to_numpy(img);
         }, py::arg("view") = 0, py::arg("path") = py::none(), "Viewport i as rendered, (H, W, 4) uint8; PNG when path is given.")
+        .def("snapshot_large", [](const WindowHandle& h, int width, int height, int tile_size, py::object path) {
+            if (tile_size < 0) throw py::value_error("tile_size must be >= 0 (0: the GL limit), got " + std::to_string(tile_size));
+            of::Image img = grab_view_tiled(win(h).viewports(), width, height, tile_size);
+            if (!path.is_none()) write_png(QString::fromStdString(py::str(path)), img);
+            return to_numpy(img);
+        }, py::arg("width"), py::arg("height"), py::arg("tile_size") = 0, py::arg("path") = py::none(),
+           "File > Save high-resolution snapshot: the view as a width x height image of any size, put together from "
+           "tiles of at most tile_size pixels a side (0: the GL limit), (H, W, 4) uint8; PNG when path is given. "
+           "The same as of.app.view.snapshot(width, height, tile_size=...).")
+        .def_property_readonly("frames_rendered", [](const WindowHandle& h) { return win(h).viewports().frames_rendered(); },
+                               "Frames the viewports rendered since the window opened (repaints follow events; an idle window renders none).")
+        .def_property("pointer", [](const WindowHandle& h) { return win(h).viewports().pointer_follows(); },
+                      [](const WindowHandle& h, bool on) { win(h).viewports().set_pointer_follows(on); },
+                      "View > 3D pointer follows the mouse: the pointer sits on the surface under the cursor (View.pointer_at).")
         .def_property("layout", [](const WindowHandle& h) { return std::string(of::layout_name(win(h).viewports().view().layout())); },
                       [](const WindowHandle& h, const std::string& l) { win(h).set_layout(of::parse_layout(l)); },
                       "'single', 'horizontal', 'vertical' or 'quad'.")

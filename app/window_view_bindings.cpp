@@ -11,6 +11,8 @@
 #include "openflipper/bindings/frame_stats_dict.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/render/renderer.h"
+#include "openflipper/render/stereo.h"
+#include "openflipper/scenegraph/camera.h"
 #include "openflipper/scenegraph/draw_mode.h"
 #include "viewport_widget.h"
 #include "window_view.h"
@@ -106,6 +108,56 @@ void bind_window_view(py::module_& m) {
             auto& v = widget(c).view();
             return image(v.read_depth(), v.height(), v.width(), 1);
         }, "(H, W) float32 window depth of the last render, 1 = background.")
+        .def("render_eye", [](const WindowView& c, const std::string& eye) { widget(c).render_eye(of::parse_eye(eye)); }, py::arg("eye"),
+             "Renders every viewport in mono as the eye ('left', 'right', 'center') sees it.")
+        .def("render_tiled", [](const WindowView& c, int w, int h, int tile, const std::string& eye, bool depth) -> py::tuple {
+            if (w <= 0 || h <= 0) throw py::value_error("snapshot size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
+            of::Eye e = of::parse_eye(eye);
+            py::array_t<uint8_t> color({h, w, 4});
+            py::object depth_out = py::none();
+            float* d = nullptr;
+            if (depth) {
+                py::array_t<float> a({h, w});
+                d = a.mutable_data();
+                depth_out = a;
+            }
+            widget(c).render_tiled(w, h, tile, e, color.mutable_data(), d);
+            return py::make_tuple(color, depth_out);
+        }, py::arg("width"), py::arg("height"), py::arg("tile") = 0, py::arg("eye") = "center", py::arg("depth") = false,
+           "Renders the window's view as a width x height image in tiles of at most `tile` pixels a side (0: the GL limit).")
+        .def("max_image_size", [](const WindowView& c) { return widget(c).max_image_size(); },
+             "The window's GL context's largest viewport / texture side in pixels.")
+        .def("stereo", [](const WindowView& c, size_t i) { return std::string(of::stereo_mode_name(vp(c, i).stereo)); }, py::arg("viewport") = 0)
+        .def("set_stereo", [](const WindowView& c, size_t i, const std::string& mode) {
+            vp(c, i).stereo = of::parse_stereo_mode(mode);
+            changed(c);
+        })
+        .def("renderer_options", [](const WindowView& c, size_t i) { return vp(c, i).renderer_options; }, py::arg("viewport") = 0)
+        .def("set_renderer_options", [](const WindowView& c, size_t i, const std::map<std::string, double>& o) {
+            of::Viewport& v = vp(c, i);
+            auto renderer = of::create_renderer(v.renderer);
+            of::check_renderer_options(*renderer, o);
+            v.renderer_options = o;
+            changed(c);
+        })
+        .def("set_pointer", [](const WindowView& c, std::array<double, 3> p, std::array<double, 3> n, double size, std::array<float, 4> color) {
+            widget(c).view().set_pointer(p, n, size, color);
+            changed(c);
+        }, py::arg("position"), py::arg("normal"), py::arg("size"), py::arg("color") = std::array<float, 4>{1, 0.5f, 0, 1})
+        .def("clear_pointer", [](const WindowView& c) {
+            widget(c).view().clear_pointer();
+            changed(c);
+        })
+        .def("has_pointer", [](const WindowView& c) { return widget(c).view().has_pointer(); })
+        .def("set_frustum", [](const WindowView& c, const std::string& name, const of::Camera& cam, std::array<float, 4> color) {
+            widget(c).view().set_frustum(name, cam, color);
+            changed(c);
+        }, py::arg("name"), py::arg("camera"), py::arg("color") = std::array<float, 4>{0, 1, 1, 1})
+        .def("remove_overlay", [](const WindowView& c, const std::string& name) {
+            widget(c).view().remove_overlay(name);
+            changed(c);
+        }, py::arg("name"))
+        .def("overlay_names", [](const WindowView& c) { return widget(c).view().overlay_names(); })
         .def("stats", [](const WindowView& c) { return of::py_bind::frame_stats_dict(widget(c).view().last_stats()); },
              "Counters of the window's last render (all its viewports).")
         .def("send_input", [](const WindowView& c, const of::InputEvent& e) { deliver_input(*c.app, e); }, py::arg("event"),

@@ -1,6 +1,7 @@
 """Edit > Undo and Redo in the desktop app (under Xvfb, as tests_py/test_app.py): over two
 objects changed in turn, Undo reverts the latest change of either, newest first, and Redo
-re-applies them; both are recorded. Points are compared with the file as loaded and with the
+re-applies them; both are recorded; an undo or redo typed in the console is followed (Redo
+re-applies a console undo). Points are compared with the file as loaded and with the
 same smoothing done headless here."""
 from __future__ import annotations
 
@@ -106,3 +107,45 @@ out["recent"] = app.window.recent_files
     assert second["recent"] == [os.path.abspath(str(of.sample_path()))]
     third = run_app_script(display, tmp_path, [], 'out["layout"] = app.window.layout', "--layout", "vertical")
     assert third["layout"] == "vertical"  # asked for on the command line: the preference gives way
+
+
+CONSOLE_UNDO = r"""
+a = app.scene.load(SAMPLE)
+b = app.scene.load(SAMPLE)
+app.process_events(0.1)
+app.scene.plugins.smoother.smooth(a, iterations=2)
+app.scene.plugins.smoother.smooth(b, iterations=5)
+app.process_events(0.1)
+snap = lambda tag: (np.save(f"{OUT_DIR}/{tag}_a.npy", np.asarray(a.points)), np.save(f"{OUT_DIR}/{tag}_b.npy", np.asarray(b.points)))
+app.test.console_type("scene.undo(scene.objects[0])")  # a's change, the older one, undone by hand
+app.process_events(0.1)
+snap("console_undo")
+out["labels"] = [app.window.edit_actions()]
+app.test.menu("Edit/Redo")
+snap("menu_redo")
+out["labels"].append(app.window.edit_actions())
+app.test.menu("Edit/Undo")  # the newest change again: a's redone one
+snap("menu_undo")
+app.test.console_type("scene.redo(scene.objects[0])")  # a redo typed in the console leaves nothing for the menu
+app.process_events(0.1)
+out["labels"].append(app.window.edit_actions())
+out["log"] = app.scene.script_log()[-4:]
+"""
+
+
+def test_an_undo_typed_in_the_console_is_redone_by_the_edit_menu(display, tmp_path):  # noqa: F811
+    body = f"SAMPLE = {str(of.sample_path())!r}\nOUT_DIR = {str(tmp_path)!r}\n" + CONSOLE_UNDO
+    r = run_app_script(display, tmp_path, [], body)
+    original, two, five = headless(0), headless(2), headless(5)
+    load = lambda tag, o: np.load(tmp_path / f"{tag}_{o}.npy")
+    np.testing.assert_array_equal(load("console_undo", "a"), original)
+    np.testing.assert_array_equal(load("console_undo", "b"), five)
+    after_console_undo, after_menu_redo, after_console_redo = r["labels"]
+    assert after_console_undo["redo"]["enabled"]  # the menu offers the console's undo back
+    np.testing.assert_array_equal(load("menu_redo", "a"), two)  # Redo re-applied the console's undo
+    np.testing.assert_array_equal(load("menu_redo", "b"), five)
+    assert not after_menu_redo["redo"]["enabled"]
+    np.testing.assert_array_equal(load("menu_undo", "a"), original)  # the redone step is the newest
+    np.testing.assert_array_equal(load("menu_undo", "b"), five)
+    assert not after_console_redo["redo"]["enabled"] and after_console_redo["undo"]["enabled"]
+    assert [line.split("(")[0] for line in r["log"]] == ["scene.undo", "scene.redo", "scene.undo", "scene.redo"]

@@ -56,6 +56,8 @@ void bind_scenegraph(py::module_& m) {
         .def_property_readonly("width", &Camera::width)
         .def_property_readonly("height", &Camera::height)
         .def_property_readonly("is_orthographic", [](const Camera& c) { return c.projection() == Camera::Projection::Orthographic; })
+        .def_property_readonly("ortho_half_height", &Camera::ortho_half_height,
+                               "Half the visible height at any depth of an orthographic projection, world units (zoom divides it).")
         .def("off_axis", [](Camera& c, py::object ll, py::object lr, py::object ul, py::object nominal_eye) {
             c.off_axis(screen(ll, lr, ul), vec3(nominal_eye));
         }, py::arg("lower_left"), py::arg("lower_right"), py::arg("upper_left"), py::arg("nominal_eye"),

@@ -165,6 +165,8 @@ class Camera:
     near = property(lambda self: self._cam.near)
     far = property(lambda self: self._cam.far)
     is_orthographic = property(lambda self: self._cam.is_orthographic)
+    ortho_half_height = property(lambda self: self._cam.ortho_half_height,
+                                 doc="Half the visible height of an orthographic projection, world units (zoom divides it).")
     width = property(lambda self: self._cam.width, doc="Its viewport's width, pixels.")
     height = property(lambda self: self._cam.height, doc="Its viewport's height, pixels.")
 
