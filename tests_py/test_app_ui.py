@@ -35,6 +35,8 @@ class UiPlug(of.Plugin):
 
 DRIVE = r"""
 import logging
+# the UI this test makes (the shipped plug-ins' own, e.g. cut_plane_tool's Tools menu action, apart)
+tested_ui = lambda: [e for e in app.window.script_ui() if e["owner"] != "cut_plane_tool"]
 mesh = app.scene.load(SAMPLE)
 other = app.scene.load(SAMPLE)
 
@@ -97,7 +99,7 @@ def broken():
 tool.button("Run").clicked(broken)
 app.test.ui_click(tool, "Run")
 out["errors"] = [r[2] for r in app.window.log_records(40)]
-out["script_ui"] = app.window.script_ui()
+out["script_ui"] = tested_ui()
 
 # -- a toolbar action, and a Designer file as a dialog
 tool_fired = []
@@ -121,7 +123,7 @@ tool.remove()
 action.remove()
 app.process_events(0.1)
 out["docks_after_remove"] = app.window.docks
-out["script_ui_after_remove"] = app.window.script_ui()
+out["script_ui_after_remove"] = tested_ui()
 out["removed"] = [panel.removed, tool.removed, action.removed]
 try:
     app.test.menu("Scripted/Sub menu/Fire")
@@ -136,13 +138,13 @@ except ValueError as exc:
 with open(PLUGIN_FILE, "w") as f:
     f.write("TITLE = 'Plug-in panel v1'\n" + PLUGIN)
 of.plugins.load(PLUGIN_FILE)
-out["plugin_ui"] = app.window.script_ui()
+out["plugin_ui"] = tested_ui()
 app.test.menu("Plug-in menu/Go")
 with open(PLUGIN_FILE, "w") as f:
     f.write("TITLE = 'Plug-in panel v2'\n" + PLUGIN)
 of.plugins.reload("uiplug")
 app.process_events(0.1)
-out["plugin_ui_reloaded"] = app.window.script_ui()
+out["plugin_ui_reloaded"] = tested_ui()
 out["docks_reloaded"] = app.window.docks
 app.test.menu("Plug-in menu/Go")
 out["ui_log"] = [r[2] for r in app.window.log_records(20) if r[1] == "ui"]
