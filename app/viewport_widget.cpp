@@ -319,7 +319,11 @@ void ViewportWidget::move_pointer() {
     if (!pointer_follows_ || !gl_ready_ || (paused_ && paused_())) return;
     QPointF px = pointer_pos_ * devicePixelRatioF();
     // One implementation of the pointer's placement (depth and normal under the pixel): openflipper.View.pointer_at.
-    with_python("3D pointer", [&] { py::module_::import("openflipper.app").attr("view").attr("pointer_at")(px.x(), px.y()); });
+    bool ok = with_python("3D pointer", [&] { py::module_::import("openflipper.app").attr("view").attr("pointer_at")(px.x(), px.y()); });
+    if (!ok) {  // logged once: a failing placement would fail again at every move
+        of::log().warning("app", "the 3D pointer no longer follows the mouse (View > 3D pointer follows the mouse turns it on again)");
+        pointer_follows_ = false;
+    }
     update();
 }
 

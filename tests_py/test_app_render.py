@@ -1,6 +1,7 @@
 """Rendering in the desktop app (under Xvfb, as tests_py/test_app.py): the tiled high-resolution
 snapshot of the window's view, the 3D pointer following the mouse, the opacity slider of the
-object list, and a renderer and stereo mode per viewport from the View menu.
+object list, vertex and edge selections drawn, and a renderer and stereo mode per viewport from
+the View menu.
 
 References: the window's own direct render (tiles put together give the same image, as
 tests_py/test_render_tiles.py asks of headless views) and headless EGL renders of the same
@@ -54,6 +55,15 @@ app.test.console_type("scene.objects[0].opacity = 0.7")
 app.process_events(0.05)
 out["slider_after_console"] = app.test.object_list_opacity_shown(mesh.id)
 mesh.opacity = 1.0
+
+# selections of vertices and edges drawn (the selection draw mode, from the View menu, with the shading)
+vmask, emask = np.arange(mesh.n_vertices) % 5 == 0, np.arange(mesh.n_edges) % 7 == 0
+mesh.selection.vertices, mesh.selection.edges = vmask, emask
+app.test.menu("View/Draw modes/selection")
+out["selection_mode"] = app.view.viewports[0].draw_mode
+save("selection", app.window.snapshot_view(0))
+app.test.menu("View/Draw modes/selection")
+mesh.selection.vertices, mesh.selection.edges = np.zeros_like(vmask), np.zeros_like(emask)
 
 # a renderer and a stereo mode per viewport: the View menu acts on the active one
 app.window.layout = "horizontal"
@@ -154,3 +164,23 @@ def test_each_viewport_keeps_its_own_renderer_and_stereo_mode(render_run):
         assert differing(shot, v.snapshot()) <= 0.002 * w * h, i
     left = np.load(tmp / "split_1.npy")
     assert (left[..., 0].astype(int) - left[..., 2].astype(int) != 0).any()  # red and blue differ: two eyes
+
+
+def test_vertex_and_edge_selections_are_drawn_as_headless(render_run):
+    tmp, r = render_run
+    assert r["selection_mode"] == "smooth+selection"
+    mesh, v = headless(W, H, draw_mode="smooth+selection")
+    mesh.selection.vertices = np.arange(mesh.n_vertices) % 5 == 0
+    mesh.selection.edges = np.arange(mesh.n_edges) % 7 == 0
+    shot, reference = np.load(tmp / "selection.npy"), v.snapshot()
+    red = lambda img: (img[..., 0] > 230) & (img[..., 1] < 60) & (img[..., 2] < 60)  # the selection colour
+    shown, expected = red(shot), red(reference)
+    near = expected.copy()  # the headless selection pixels and their 4-neighbours
+    near[1:] |= expected[:-1]
+    near[:-1] |= expected[1:]
+    near[:, 1:] |= expected[:, :-1]
+    near[:, :-1] |= expected[:, 1:]
+    assert expected.sum() > 1000 and not (shown & ~near).any()  # nothing selected where headless shows nothing
+    # The window's context leaves the centre pixel of some vertex markers to the surface (a depth tie the
+    # headless EGL context resolves the other way; 372 of 5783 pixels here): most of it shows.
+    assert (shown & expected).sum() >= 0.9 * expected.sum()
