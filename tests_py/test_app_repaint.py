@@ -37,6 +37,14 @@ out["after_console_algorithm"] = frames() - before
 start = frames()
 app.process_events(1.0)
 out["idle_again"] = frames() - start
+
+# Docks whose timers run Python every second (each run compares the view's state once): still no frame.
+app.window.show_dock("Network")
+app.window.show_dock("Devices")
+app.process_events(0.2)
+start = frames()
+app.process_events(2.5)
+out["idle_with_python_timers"] = frames() - start
 np.save(f"{OUT_DIR}/frame.npy", app.view.snapshot())
 cam = app.view.viewports[0].camera
 out["camera"] = {"eye": cam.eye, "center": cam.center, "up": cam.up}
@@ -52,7 +60,7 @@ def repaint_run(display, tmp_path_factory):  # noqa: F811
 
 def test_an_idle_window_renders_nothing(repaint_run):
     _, r = repaint_run
-    assert r["idle"] == 0 and r["idle_again"] == 0
+    assert r["idle"] == 0 and r["idle_again"] == 0 and r["idle_with_python_timers"] == 0
 
 
 def test_a_camera_moved_from_the_console_repaints_the_window(repaint_run):

@@ -13,7 +13,8 @@ applies the cut when the button is let go: one recorded, undoable
 move. Cells on the side the normal points to are removed (``flip`` turns the
 normal around). ``open_panel()`` (Tools > Cut plane of a volume mesh, from the
 ``cut_plane_tool`` plug-in in plugins_py/) adds the same controls as a toolbox
-tab; its position slider moves in 20 steps, each a recorded cut.
+tab; its position slider moves in 20 steps, each a recorded cut. The ring is
+the view's one 3D pointer: View > 3D pointer follows the mouse takes it over.
 """
 from __future__ import annotations
 
