@@ -38,6 +38,9 @@ Application::Application(py::object scene, py::object console, py::object attach
     fmt.setProfile(QSurfaceFormat::CoreProfile);
     fmt.setVersion(4, 3);
     fmt.setDepthBufferSize(24);
+    // Not forward-compatible (Qt's default otherwise), as the headless EGL context: there glLineWidth > 1
+    // is an error, and selected edges and thick lines would be drawn 1 px wide.
+    fmt.setOption(QSurfaceFormat::DeprecatedFunctions);
     QSurfaceFormat::setDefaultFormat(fmt);
     QCoreApplication::setOrganizationName("openflipper");
     QCoreApplication::setApplicationName("openflipper-app");

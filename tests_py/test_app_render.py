@@ -174,13 +174,7 @@ def test_vertex_and_edge_selections_are_drawn_as_headless(render_run):
     mesh.selection.edges = np.arange(mesh.n_edges) % 7 == 0
     shot, reference = np.load(tmp / "selection.npy"), v.snapshot()
     red = lambda img: (img[..., 0] > 230) & (img[..., 1] < 60) & (img[..., 2] < 60)  # the selection colour
-    shown, expected = red(shot), red(reference)
-    near = expected.copy()  # the headless selection pixels and their 4-neighbours
-    near[1:] |= expected[:-1]
-    near[:-1] |= expected[1:]
-    near[:, 1:] |= expected[:, :-1]
-    near[:, :-1] |= expected[:, 1:]
-    assert expected.sum() > 1000 and not (shown & ~near).any()  # nothing selected where headless shows nothing
-    # The window's context leaves the centre pixel of some vertex markers to the surface (a depth tie the
-    # headless EGL context resolves the other way; 372 of 5783 pixels here): most of it shows.
-    assert (shown & expected).sum() >= 0.9 * expected.sum()
+    assert red(reference).sum() > 1000
+    # The window's context is not forward-compatible, as headless: its selected edges are 3 px wide too.
+    np.testing.assert_array_equal(red(shot), red(reference))
+    assert differing(shot, reference) <= 0.002 * W * H
