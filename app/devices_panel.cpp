@@ -2,7 +2,6 @@
 
 #include <QFileDialog>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -16,6 +15,7 @@
 #include <vector>
 
 #include "python_env.h"
+#include "text_table.h"
 
 namespace ofapp {
 
@@ -31,12 +31,7 @@ DevicesPanel::DevicesPanel(QWidget* parent) : QWidget(parent) {
     devices_->setRootIsDecorated(true);
     layout->addWidget(devices_, 2);
 
-    bindings_ = new QTableWidget(0, 5, this);
-    bindings_->setObjectName("device_bindings");
-    bindings_->setHorizontalHeaderLabels({"device", "kind", "id", "action", "parameters"});
-    bindings_->horizontalHeader()->setStretchLastSection(true);
-    bindings_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    bindings_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    bindings_ = make_text_table(this, "device_bindings", {"device", "kind", "id", "action", "parameters"});
     layout->addWidget(bindings_, 2);
 
     new_binding_ = new QLineEdit(this);
@@ -122,10 +117,7 @@ void DevicesPanel::refresh_bindings() {
         auto rows = panel().attr("binding_rows")().cast<std::vector<std::vector<std::string>>>();
         if (rows == shown_bindings_) return;  // unchanged: keep the selection
         shown_bindings_ = rows;
-        bindings_->setRowCount(int(rows.size()));
-        for (int r = 0; r < int(rows.size()); ++r)
-            for (int c = 0; c < 5 && c < int(rows[size_t(r)].size()); ++c)
-                bindings_->setItem(r, c, new QTableWidgetItem(QString::fromStdString(rows[size_t(r)][size_t(c)])));
+        fill_text_table(bindings_, rows);
     }, true);
 }
 

@@ -4,7 +4,6 @@
 #include <QComboBox>
 #include <QFormLayout>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
@@ -15,29 +14,13 @@
 #include <vector>
 
 #include "python_env.h"
+#include "text_table.h"
 
 namespace ofapp {
 
 namespace {
 
 py::object panel() { return py::module_::import("openflipper.net.app_panel"); }
-
-QTableWidget* table(QWidget* parent, const char* name, const QStringList& headers) {
-    auto* t = new QTableWidget(0, int(headers.size()), parent);
-    t->setObjectName(name);
-    t->setHorizontalHeaderLabels(headers);
-    t->horizontalHeader()->setStretchLastSection(true);
-    t->setSelectionBehavior(QAbstractItemView::SelectRows);
-    t->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    return t;
-}
-
-void fill(QTableWidget* t, const std::vector<std::vector<std::string>>& rows) {
-    t->setRowCount(int(rows.size()));
-    for (int r = 0; r < int(rows.size()); ++r)
-        for (int c = 0; c < t->columnCount() && c < int(rows[size_t(r)].size()); ++c)
-            t->setItem(r, c, new QTableWidgetItem(QString::fromStdString(rows[size_t(r)][size_t(c)])));
-}
 
 // Python tuples of mixed fields as text rows.
 std::vector<std::vector<std::string>> rows_of(const py::object& rows) {
@@ -100,10 +83,10 @@ NetworkPanel::NetworkPanel(QWidget* parent) : QWidget(parent) {
         if (panel().attr("running")().cast<bool>()) call("network: accept work", [on] { panel().attr("set_accept_work")(on); });
     });
 
-    peers_ = table(this, "net_peers", {"peer", "role", "direction", "endpoint", "key", "filter"});
+    peers_ = make_text_table(this, "net_peers", {"peer", "role", "direction", "endpoint", "key", "filter"});
     layout->addWidget(peers_, 2);
 
-    filters_ = table(this, "net_filters", {"peer", "send", "take"});
+    filters_ = make_text_table(this, "net_filters", {"peer", "send", "take"});
     layout->addWidget(filters_, 1);
     auto* filter_row = new QHBoxLayout;
     filter_peer_ = new QLineEdit("*", this);
@@ -127,7 +110,7 @@ NetworkPanel::NetworkPanel(QWidget* parent) : QWidget(parent) {
     });
     layout->addLayout(filter_row);
 
-    heard_ = table(this, "net_heard", {"heard", "endpoint", "key", "connected"});
+    heard_ = make_text_table(this, "net_heard", {"heard", "endpoint", "key", "connected"});
     layout->addWidget(heard_, 1);
     auto* heard_row = new QHBoxLayout;
     button(heard_row, "Connect to heard", [this] {
@@ -155,9 +138,9 @@ bool NetworkPanel::call(const std::string& what, const std::function<void()>& fn
 void NetworkPanel::refresh() {
     with_python("network: listing", [this] {
         py::object p = panel();
-        fill(peers_, rows_of(p.attr("peer_rows")()));
-        fill(filters_, rows_of(p.attr("filter_rows")()));
-        fill(heard_, rows_of(p.attr("heard_rows")()));
+        fill_text_table(peers_, rows_of(p.attr("peer_rows")()));
+        fill_text_table(filters_, rows_of(p.attr("filter_rows")()));
+        fill_text_table(heard_, rows_of(p.attr("heard_rows")()));
         std::string role = p.attr("role")().cast<std::string>();
         if (!role.empty()) role_->setCurrentText(QString::fromStdString(role));
         status_->setText(QString::fromStdString(p.attr("status")().cast<std::string>()));
