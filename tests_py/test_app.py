@@ -24,6 +24,7 @@ import pytest
 
 import openflipper as of
 from openflipper.testing import assert_image_matches
+from gl_qt_loaded import DEFINE_GL_OR_QT_LOADED
 
 REFERENCES = Path(__file__).parent / "references" / "app"
 VIEW_SIZE = (480, 360)
@@ -803,9 +804,9 @@ def test_bad_file_and_failing_script_are_reported(display, tmp_path, data_dir):
 
 
 def test_app_module_outside_the_app_loads_no_qt_and_says_where_it_works():
-    code = ("import openflipper as of, openflipper.app, sys\n"
-            "maps = open('/proc/self/maps').read()\n"
-            "assert not any(n in maps for n in ('libQt6', 'libGL', 'libEGL')), 'Qt or GL loaded'\n"
+    code = DEFINE_GL_OR_QT_LOADED + (
+            "import openflipper as of, openflipper.app\n"
+            "assert not gl_or_qt_loaded(), gl_or_qt_loaded()\n"
             "assert not of.app.running()\n"
             "try:\n    of.app.scene\nexcept RuntimeError as e:\n    print(e)\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)

@@ -9,16 +9,14 @@ import numpy as np
 import pytest
 
 import openflipper as of
+from gl_qt_loaded import DEFINE_GL_OR_QT_LOADED
 
 
 def test_import_loads_neither_gl_nor_qt():
-    code = (
-        "import openflipper, sys\n"
-        "maps = open('/proc/self/maps').read()\n"
-        "bad = [n for n in ('libGL', 'libEGL', 'libepoxy', 'libQt6', 'libOpenGL') if n in maps]\n"
-        "mods = [m for m in sys.modules if m.startswith(('PyQt', 'PySide', 'moderngl'))]\n"
-        "print(bad, mods)\n"
-        "sys.exit(1 if bad or mods else 0)\n"
+    code = DEFINE_GL_OR_QT_LOADED + (
+        "import openflipper\n"
+        "print(gl_or_qt_loaded())\n"
+        "sys.exit(1 if gl_or_qt_loaded() else 0)\n"
     )
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stdout + r.stderr

@@ -9,6 +9,7 @@ import pytest
 
 import openflipper as of
 from openflipper import _core
+from gl_qt_loaded import DEFINE_GL_OR_QT_LOADED
 
 BG = 255
 
@@ -39,7 +40,7 @@ def ortho_view(scene, w=64, h=48):
 
 
 def test_import_loads_no_gl():
-    code = "import openflipper, sys; m = open('/proc/self/maps').read(); sys.exit(any(x in m for x in ('libGL', 'libEGL', 'libepoxy', 'Qt')))"
+    code = DEFINE_GL_OR_QT_LOADED + "import openflipper\nsys.exit(1 if gl_or_qt_loaded() else 0)\n"
     assert subprocess.run([sys.executable, "-c", code]).returncode == 0
 
 

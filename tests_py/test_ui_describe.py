@@ -9,13 +9,14 @@ import sys
 import pytest
 
 import openflipper as of
+from gl_qt_loaded import DEFINE_GL_OR_QT_LOADED
 
 
 def test_of_ui_loads_no_qt():
-    code = ("import openflipper as of\n"
+    code = DEFINE_GL_OR_QT_LOADED + (
+            "import openflipper as of\n"
             "w = [of.ui.Slider('s', 0.0, 1.0), of.ui.Button('Run', on_click=print), of.ui.Choice('c', ['a', 'b'])]\n"
-            "maps = open('/proc/self/maps').read()\n"
-            "assert not any(n in maps for n in ('libQt6', 'libGL', 'libEGL')), 'Qt or GL loaded'\n"
+            "assert not gl_or_qt_loaded(), gl_or_qt_loaded()\n"
             "print([x.kind for x in w])\n")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr

@@ -17,16 +17,18 @@ from pathlib import Path
 
 import pytest
 
+from gl_qt_loaded import DEFINE_GL_OR_QT_LOADED
+
 ROOT = Path(__file__).resolve().parents[1]
 
 pytestmark = pytest.mark.skipif(not (os.environ.get("OPENFLIPPER_TEST_WHEEL") or os.environ.get("OPENFLIPPER_WHEEL")),
                                 reason="needs the wheel: OPENFLIPPER_WHEEL=<wheel> (scripts/run_tests.sh sets it) or OPENFLIPPER_TEST_WHEEL=1")
 
-SMOKE = """
-import json, sys
+SMOKE = DEFINE_GL_OR_QT_LOADED + """
+import json
 import numpy as np
 import openflipper as of
-gl_before = sorted(m for m in sys.modules if m.split('.')[0] in ('moderngl', 'PySide6', 'PyQt6'))
+gl_before = gl_or_qt_loaded(libraries=False)
 scene = of.Scene()
 mesh = scene.load(of.sample_path())
 img = scene.snapshot(160, 120, draw_mode="flat")
