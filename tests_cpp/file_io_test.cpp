@@ -176,7 +176,7 @@ TEST_F(FileIO, PointClouds) {
         auto* pc = as_point_cloud(obj.get());
         ASSERT_NE(pc, nullptr);
         EXPECT_EQ(pc->size(), n);
-        EXPECT_EQ(pc->selection.size(), n);
+        EXPECT_EQ(pc->selection().size(), n);
     }
     auto building = load(kData / "pointclouds" / "building.ply");
     EXPECT_TRUE(as_point_cloud(building.get())->has_normals());
@@ -189,8 +189,8 @@ TEST_F(FileIO, PointClouds) {
         double xyz[3];
         std::memcpy(xyz, bytes.data() + body, sizeof xyz);
         const auto* b9pc = as_point_cloud(b9.get());
-        for (size_t k = 0; k < 3; ++k) EXPECT_EQ(b9pc->positions[k], xyz[k]) << k;
-        EXPECT_FLOAT_EQ(b9pc->colors[0], float(uint8_t(bytes[body + 24])) / 255.0f);
+        for (size_t k = 0; k < 3; ++k) EXPECT_EQ(b9pc->positions()[k], xyz[k]) << k;
+        EXPECT_FLOAT_EQ(b9pc->colors()[0], float(uint8_t(bytes[body + 24])) / 255.0f);
     }
     auto kitten = load(kData / "pointclouds" / "kitten.xyz");
     EXPECT_TRUE(as_point_cloud(kitten.get())->has_normals());
@@ -199,8 +199,8 @@ TEST_F(FileIO, PointClouds) {
     auto* ag = as_point_cloud(agisoft.get());
     EXPECT_TRUE(ag->has_colors());
     EXPECT_FALSE(ag->has_normals());
-    EXPECT_NEAR(ag->colors[0], 117.0 / 255.0, 1e-6);
-    EXPECT_DOUBLE_EQ(ag->positions[0], 665187.522077);
+    EXPECT_NEAR(ag->colors()[0], 117.0 / 255.0, 1e-6);
+    EXPECT_DOUBLE_EQ(ag->positions()[0], 665187.522077);
 }
 
 TEST_F(FileIO, PointCloudsAdoptTheReadersPoints) {
@@ -210,12 +210,12 @@ TEST_F(FileIO, PointCloudsAdoptTheReadersPoints) {
     const double* points = a.points.data();
     const double* normals = a.vertex_normals.data();
     auto pc = io::point_cloud_from_arrays(std::move(a));
-    EXPECT_EQ(pc->positions.data(), points);  // moved, not copied
-    EXPECT_EQ(pc->normals.data(), normals);
-    EXPECT_EQ(pc->selection, std::vector<uint8_t>(2, 0));
+    EXPECT_EQ(pc->positions().data(), points);  // moved, not copied
+    EXPECT_EQ(pc->normals().data(), normals);
+    EXPECT_EQ(pc->selection(), std::vector<uint8_t>(2, 0));
     pc->resize(3);  // grown: the new point at the origin
-    EXPECT_EQ(pc->positions, (PointBuffer{1, 2, 3, 4, 5, 6, 0, 0, 0}));
-    EXPECT_EQ(pc->normals.size(), 9u);
+    EXPECT_EQ(pc->positions(), (PointBuffer{1, 2, 3, 4, 5, 6, 0, 0, 0}));
+    EXPECT_EQ(pc->normals().size(), 9u);
 }
 
 TEST_F(FileIO, AttributesAreRead) {
@@ -305,10 +305,10 @@ TEST_F(FileIO, PointCloudRoundTrips) {
         auto* a = as_point_cloud(obj);
         auto* b = as_point_cloud(back.get());
         ASSERT_NE(b, nullptr);
-        EXPECT_EQ(b->positions, a->positions);
-        EXPECT_EQ(b->normals, a->normals);
-        ASSERT_EQ(b->colors.size(), a->colors.size());
-        for (size_t i = 0; i < a->colors.size(); ++i) EXPECT_NEAR(b->colors[i], a->colors[i], 0.5 / 255 + 1e-6);
+        EXPECT_EQ(b->positions(), a->positions());
+        EXPECT_EQ(b->normals(), a->normals());
+        ASSERT_EQ(b->colors().size(), a->colors().size());
+        for (size_t i = 0; i < a->colors().size(); ++i) EXPECT_NEAR(b->colors()[i], a->colors()[i], 0.5 / 255 + 1e-6);
     }
     EXPECT_THROW(save(*building, tmp_ / "p.obj"), InvalidInput);
     auto mesh = load(kData / "meshes" / "bunny.off");

@@ -20,13 +20,20 @@ def grid_mesh(n: int, bump: float = 0.1) -> of.TriangleMesh:
 
 
 def arrays_of(obj) -> dict[str, bytes | None]:
-    """The arrays of a mesh or point cloud as bytes, by name."""
+    """The arrays of a mesh or point cloud as bytes, by name; of any other type, its whole encoded data (its
+    type's encode hook: arrays as dtype, shape and bytes, and the attributes)."""
+    if not isinstance(obj, (of.PointCloud, of.TriangleMesh, of.PolyMesh)):
+        encoded = of._core._type_encode(obj)
+        out = {n: (str(a.dtype), a.shape, np.ascontiguousarray(a).tobytes()) for n, a in encoded["arrays"].items()}
+        out["attributes"] = repr(sorted(encoded["attributes"].items()))
+        return out
     if isinstance(obj, of.PointCloud):
         names = ["points", "normals", "colors", "radii"]
         out = {n: None if getattr(obj, n) is None else np.asarray(getattr(obj, n)).tobytes() for n in names}
         out["selection.vertices"] = np.asarray(obj.selection.vertices).tobytes()
         return out
-    names = ["points", "faces", "vertex_normals", "face_normals", "vertex_colors", "face_colors"]
+    faces = ["faces"] if isinstance(obj, of.TriangleMesh) else ["face_offsets", "face_indices"]
+    names = ["points", *faces, "vertex_normals", "face_normals", "vertex_colors", "face_colors"]
     out = {n: None if getattr(obj, n) is None else np.asarray(getattr(obj, n)).tobytes() for n in names}
     for part in ("vertices", "edges", "halfedges", "faces"):
         out["selection." + part] = np.asarray(getattr(obj.selection, part)).tobytes()

@@ -1,7 +1,9 @@
-"""Property test over every registered function (issue 18): each is called on small meshes (and point clouds)
-with random valid and invalid arguments. A failed call leaves the object and the log as they were; a successful call that added
-an undo step is undone bit for bit; the recorded log replays to the live scene. Arguments come from each
-function's own spec (types, ranges, choices), so a new function is covered when it is registered."""
+"""Property test over every registered function (issue 18): each is called on small objects of every type it
+may take (meshes, point clouds, tetrahedral and hexahedral meshes, skeletons, B-spline curves and surfaces and the
+primitive objects) with random valid and invalid arguments. A failed call leaves the object and the log as they
+were; a successful call that added an undo step is undone bit for bit; the recorded log replays to the live scene.
+Arguments come from each function's own spec (types, ranges, choices), so a new function is covered when it is
+registered; a function for any type meets every type here and must work on it or refuse it cleanly."""
 from __future__ import annotations
 
 import math
@@ -13,17 +15,17 @@ import pytest
 import openflipper as of
 from integrity_meshes import arrays_of, assert_replay_matches, grid_mesh
 
-# Covered: every function whose one object parameter takes a TriangleMesh (or any type). Skipped: functions
-# that leave the scene (files, windows) or need input the spec cannot describe.
+# Covered: every function with one object parameter, of any type made below or of any type at all. Skipped:
+# functions that leave the scene (files, windows) or need input the spec cannot describe.
 SKIP_PARAMS = {"path", "filename", "directory", "folder", "file", "url", "address"}
 ERRORS = (ValueError, TypeError, IndexError, KeyError, RuntimeError)  # of.* errors derive from these
 
 
-def mesh_functions() -> list[dict]:
+def object_functions() -> list[dict]:
     out = []
     for f in of.plugins.functions():
         objects = [p for p in f["params"] if p["type"] == "object"]
-        if len(objects) != 1 or objects[0]["object_type"] not in ("", "TriangleMesh") or not objects[0]["required"]:
+        if len(objects) != 1 or objects[0]["object_type"] not in ("", *MAKERS) or not objects[0]["required"]:
             continue
         if any(p["name"] in SKIP_PARAMS for p in f["params"]) or f["plugin"].startswith(("integrity_", "test")):
             continue
@@ -83,10 +85,78 @@ def a_point_cloud(scene, rng):
     return pc
 
 
-@pytest.mark.parametrize("make", [a_mesh, a_point_cloud], ids=["mesh", "point_cloud"])
-@pytest.mark.parametrize("spec", mesh_functions(), ids=lambda f: f"{f['plugin']}.{f['name']}")
-def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, make):
-    """Functions for meshes only get the point cloud too: they must refuse it cleanly."""
+def a_tet_mesh(scene, rng):
+    """The unit cube split into 5 tets, its corners jittered (each tet stays positive)."""
+    cube = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1)], float) + 0.05 * rng.random((8, 3))
+    tets = np.array([[0, 1, 2, 4], [1, 3, 2, 7], [1, 2, 4, 7], [1, 5, 4, 7], [2, 4, 7, 6]])
+    p = cube[tets]
+    flip = np.linalg.det(np.stack([p[:, 1] - p[:, 0], p[:, 2] - p[:, 0], p[:, 3] - p[:, 0]], axis=1)) < 0
+    tets[flip] = tets[flip][:, [0, 1, 3, 2]]
+    vm = scene.add(of.TetrahedralMesh.from_arrays(cube, tets))
+    scene.plugins.selection.select_elements(vm, "cell", sorted(set(rng.integers(0, 5, size=2).tolist())))
+    return vm
+
+
+def a_hex_mesh(scene, rng):
+    """Two hexes side by side."""
+    g = np.array([[x, y, z] for z in (0, 1) for y in (0, 1) for x in (0, 1, 2)], float) + 0.05 * rng.random((12, 3))
+    cells = np.array([[0, 1, 4, 3, 6, 7, 10, 9], [1, 2, 5, 4, 7, 8, 11, 10]])
+    vm = scene.add(of.HexahedralMesh.from_arrays(g, cells))
+    scene.plugins.selection.select_vertices(vm, sorted(set(rng.integers(0, 12, size=3).tolist())))
+    return vm
+
+
+def a_skeleton(scene, rng):
+    n = 4
+    offsets = np.zeros((n, 3))
+    offsets[1:] = rng.random((n - 1, 3)) + (0, 1, 0)
+    ends = np.full((n, 3), np.nan)
+    ends[-1] = (0, 1, 0)
+    sk = scene.add(of.Skeleton.from_joints([f"j{i}" for i in range(n)], np.arange(n) - 1, offsets, end_sites=ends))
+    scene.plugins.skeleton.add_animation(sk, "wave", rng.random((5, 3 + 3 * n)) * 10, frame_time=0.1)
+    return sk
+
+
+def a_curve(scene, rng):
+    c = scene.add(of.BSplineCurve(degree=3, control_points=rng.random((6, 3)), weights=0.5 + rng.random(6)))
+    scene.plugins.selection.select_elements(c, "control_point", [1, 4])
+    return c
+
+
+def a_surface(scene, rng):
+    return scene.add(of.BSplineSurface(degree=(2, 3), control_points=rng.random((4, 5, 3))))
+
+
+MAKERS = {
+    "TriangleMesh": a_mesh,
+    "PointCloud": a_point_cloud,
+    "TetrahedralMesh": a_tet_mesh,
+    "HexahedralMesh": a_hex_mesh,
+    "Skeleton": a_skeleton,
+    "BSplineCurve": a_curve,
+    "BSplineSurface": a_surface,
+    "Plane": lambda scene, rng: scene.add(of.Plane(point=tuple(rng.random(3)), normal=(0, 0, 1), width=2.0)),
+    "Sphere": lambda scene, rng: scene.add(of.Sphere(center=tuple(rng.random(3)), radius=0.5)),
+    "Light": lambda scene, rng: scene.add(of.Light(kind="spot", direction=(0, -1, -1))),
+    "Camera": lambda scene, rng: scene.add(of.Camera(position=(0, 0, 5), fovy=50)),
+    "Coordsys": lambda scene, rng: scene.add(of.Coordsys(size=0.5)),
+}
+
+
+def cases() -> list:
+    """(function, type) pairs: a function for any type meets every type; one for a TriangleMesh also the point
+    cloud (which it must refuse cleanly); one for another type that type."""
+    out = []
+    for f in object_functions():
+        wanted = next(p for p in f["params"] if p["type"] == "object")["object_type"]
+        types = list(MAKERS) if not wanted else ["TriangleMesh", "PointCloud"] if wanted == "TriangleMesh" else [wanted]
+        out += [pytest.param(f, t, id=f"{f['plugin']}.{f['name']}-{t}") for t in types]
+    return out
+
+
+@pytest.mark.parametrize("spec,type_name", cases())
+def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, type_name):
+    make = MAKERS[type_name]
     rng = np.random.default_rng(zlib.crc32(f"{spec['plugin']}.{spec['name']}".encode()))  # the same each run
     s = of.Scene()
     fn = s.plugins[spec["plugin"]][spec["name"]]

@@ -33,6 +33,131 @@ def test_a_view_taken_before_a_topology_change_reaches_neither_the_mesh_nor_its_
     assert_replay_matches(s)
 
 
+def a_cloud(scene, n=40, seed=11):
+    rng = np.random.default_rng(seed)
+    return scene.add(of.PointCloud.from_arrays(rng.random((n, 3)), normals=rng.random((n, 3)), colors=rng.random((n, 4)),
+                                               radii=rng.random(n)))
+
+
+def test_a_point_cloud_view_taken_before_its_size_changes_reaches_neither_the_cloud_nor_its_undo():
+    s = of.Scene()
+    pc = a_cloud(s)
+    s.plugins.selection.select_vertices(pc, [0, 5, 39])
+    selected = arrays_of(pc)
+    original_points = np.array(pc.points)
+    views = [pc.points, pc.normals, pc.colors, pc.radii, pc.selection.vertices]
+    s.plugins.selection.delete_selection(pc, "vertex")
+    deleted = arrays_of(pc)
+    np.testing.assert_array_equal(views[0], original_points)  # still the old arrays: safe to read
+    for v in views:
+        v[:] = True if v.dtype == bool else 0
+    assert arrays_of(pc) == deleted
+    s.undo(pc)
+    assert arrays_of(pc) == selected
+    stale = pc.points  # of the restored cloud, stale after the redo
+    s.redo(pc)
+    stale[:] = -1
+    assert arrays_of(pc) == deleted
+    s.undo(pc)
+    assert arrays_of(pc) == selected
+    assert_replay_matches(s)
+
+
+def test_a_point_cloud_view_follows_an_undo_that_keeps_the_point_count():
+    s = of.Scene()
+    pc = a_cloud(s)
+    P = pc.points
+    before = P.copy()
+    s.backup(pc, "before the edit")
+    pc.points[:] = 0
+    pc.update(of.Update.GEOMETRY)
+    s.undo(pc)
+    np.testing.assert_array_equal(P, before)  # the same storage, restored in place
+    P[0] = (5.0, 6.0, 7.0)
+    assert pc.points[0].tolist() == [5.0, 6.0, 7.0]
+    assert_replay_matches(s)
+
+
+# -- selection functions are undo steps ------------------------------------------------------------------------
+SELECTION_CALLS = [
+    ("select_vertices", lambda f, o: f.select_vertices(o, [1, 2, 3])),
+    ("deselect_vertices", lambda f, o: f.deselect_vertices(o, [0, 1])),
+    ("toggle_vertices", lambda f, o: f.toggle_vertices(o, [0, 4, 9])),
+    ("select_elements", lambda f, o: f.select_elements(o, "vertex", [7, 8])),
+    ("select_all", lambda f, o: f.select_all(o, "vertex")),
+    ("clear_selection", lambda f, o: f.clear_selection(o)),
+    ("invert_selection", lambda f, o: f.invert_selection(o, "vertex")),
+    ("invert_vertex_selection", lambda f, o: f.invert_vertex_selection(o)),
+]
+MESH_ONLY_CALLS = [
+    ("select_faces", lambda f, o: f.select_faces(o, [0, 3])),
+    ("grow_face_selection", lambda f, o: f.grow_face_selection(o)),
+    ("shrink_vertex_selection", lambda f, o: f.shrink_vertex_selection(o)),
+    ("convert_selection", lambda f, o: f.convert_selection(o, "vertex", "face")),
+]
+
+
+def selected(scene, obj):
+    scene.plugins.selection.select_vertices(obj, [0, 1, 2, 10, 11, 12])
+    if not isinstance(obj, of.PointCloud):
+        scene.plugins.selection.select_faces(obj, [5, 6])
+
+
+SELECTION_CASES = [("mesh", n, c) for n, c in SELECTION_CALLS + MESH_ONLY_CALLS] + [("point_cloud", n, c) for n, c in SELECTION_CALLS]
+
+
+@pytest.mark.parametrize("kind,name,call", SELECTION_CASES, ids=[f"{k}-{n}" for k, n, _ in SELECTION_CASES])
+def test_a_selection_function_is_one_undo_step_restored_bit_for_bit(kind, name, call):
+    s = of.Scene()
+    obj = s.add(grid_mesh(8)) if kind == "mesh" else a_cloud(s)
+    selected(s, obj)
+    before, steps = arrays_of(obj), s.undo_count(obj)
+    mask = obj.selection.vertices  # a view: same size before and after, so it follows undo and redo
+    mask_before = mask.copy()
+    call(s.plugins.selection, obj)
+    after = arrays_of(obj)
+    assert after != before  # each call above changes the selection
+    assert s.undo_count(obj) == steps + 1 and name in s.undo_description(obj)
+    s.undo(obj)
+    assert arrays_of(obj) == before
+    np.testing.assert_array_equal(mask, mask_before)
+    s.redo(obj)
+    assert arrays_of(obj) == after
+    s.undo(obj)
+    assert_replay_matches(s)
+
+
+def test_a_refused_selection_call_adds_no_undo_step_and_changes_nothing():
+    s = of.Scene()
+    m = s.add(grid_mesh(6))
+    selected(s, m)
+    before, steps = arrays_of(m), s.undo_count(m)
+    with pytest.raises(IndexError):
+        s.plugins.selection.select_vertices(m, [3, 10**6])
+    with pytest.raises(ValueError):
+        s.plugins.selection.grow_selection(m, "no such primitive")
+    assert arrays_of(m) == before and s.undo_count(m) == steps
+
+
+def test_selection_steps_and_a_deletion_undo_in_order():
+    s = of.Scene()
+    m = s.add(grid_mesh(8))
+    states = [arrays_of(m)]
+    s.plugins.selection.select_faces(m, [0, 1, 2])
+    states.append(arrays_of(m))
+    s.plugins.selection.delete_selection(m, "face")
+    states.append(arrays_of(m))
+    s.plugins.selection.select_vertices(m, [4, 5])
+    states.append(arrays_of(m))
+    for state in reversed(states[:-1]):
+        s.undo(m)
+        assert arrays_of(m) == state
+    for state in states[1:]:
+        s.redo(m)
+        assert arrays_of(m) == state
+    assert_replay_matches(s)
+
+
 # -- jobs -------------------------------------------------------------------------------------------------
 def working(job) -> bool:
     """Waits until the job reports progress: it has taken its copy of the object and works on it (an edit

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import openflipper as of
-from test_python_type import project  # window coordinates from the view's matrices (numpy)
+from test_python_type import project, segment_distance  # window coordinates from the view's matrices (numpy)
 
 W, H = 160, 120
 BG = 255
@@ -175,6 +175,29 @@ def test_selected_cells_show_in_the_selection_color(grid):
     win = project(view, np.array([[0.5, 0.5, 1], [1, 1, 1]]))
     assert xs.min() >= win[:, 0].min() - 1 and xs.max() <= win[:, 0].max() + 1
     assert ys.min() >= win[:, 1].min() - 1 and ys.max() <= win[:, 1].max() + 1
+
+
+@pytest.mark.parametrize("mode", ["flat", "wireframe", "cells_shrunk"])
+def test_selected_edges_show_as_wide_lines_in_the_selection_color(grid, mode):
+    scene, vm, view = grid
+    view.draw_mode = mode
+    edges = np.asarray(vm.edges)
+    p = vm.points
+    top = np.flatnonzero((p[edges[:, 0], 2] == 1) & (p[edges[:, 1], 2] == 1))  # edges on the top face, seen from above
+    chosen = top[:2]
+    red_of = lambda img: (img[..., 0] > 150) & (img[..., 1] < 80) & (img[..., 2] < 80)  # noqa: E731
+    assert not red_of(view.snapshot()[..., :3].astype(int)).any()
+    scene.plugins.selection.select_elements(vm, "edge", chosen.tolist())
+    red = red_of(view.snapshot()[..., :3].astype(int))
+    ys, xs = np.nonzero(red)
+    q = np.stack([xs + 0.5, ys + 0.5], axis=1)
+    ends = [project(view, p[edges[e]]) for e in chosen]
+    near = np.min([segment_distance(q, a, b) for a, b in ends], axis=0)
+    assert near.max() <= 2.5  # every red pixel lies on a selected edge (3 px wide lines)
+    for a, b in ends:  # and each selected edge is drawn along its length
+        assert (segment_distance(q, a, b) <= 1.0).sum() >= 0.8 * np.linalg.norm(b - a)
+    scene.undo(vm)  # the selection is an undo step: the highlight goes with it
+    assert not red_of(view.snapshot()[..., :3].astype(int)).any()
 
 
 @pytest.fixture

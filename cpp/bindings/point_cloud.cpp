@@ -43,8 +43,8 @@ void bind_point_cloud(py::module_& m) {
             "vertices",
             [](PointCloudSelection& s) {
                 auto& o = alive(*s.obj);
-                o.selection.resize(o.size());
-                return bool_view(o.selection.data(), py::ssize_t(o.size()), watched_owner(s.obj, "selection.vertices", s.obj));
+                o.selection().resize(o.size());
+                return bool_view(o.selection().data(), py::ssize_t(o.size()), watched_owner(s.obj, "selection.vertices", o.storage()));
             },
             [](PointCloudSelection& s, py::array values) {
                 auto& o = alive(*s.obj);
@@ -63,12 +63,12 @@ void bind_point_cloud(py::module_& m) {
                 FloatArray p = P;
                 if (const std::string problem = positions_problem(p.data(), size_t(p.shape(0))); !problem.empty())
                     throw py::value_error("PointCloud.from_arrays: " + problem + "; positions must be finite");
-                pc->positions.assign(p.data(), p.data() + p.size());
+                pc->positions().assign(p.data(), p.data() + p.size());
                 size_t n = pc->size();
-                pc->selection.assign(n, 0);
-                if (!normals.is_none()) assign_rows(pc->normals, normals, n, 3, {3}, "normals");
-                if (!colors.is_none()) assign_rows(pc->colors, color_values(colors, "colors"), n, 4, {3, 4}, "colors");
-                if (!radii.is_none()) assign_rows(pc->radii, radii, n, 1, {1}, "radii");
+                pc->selection().assign(n, 0);
+                if (!normals.is_none()) assign_rows(pc->normals(), normals, n, 3, {3}, "normals");
+                if (!colors.is_none()) assign_rows(pc->colors(), color_values(colors, "colors"), n, 4, {3, 4}, "colors");
+                if (!radii.is_none()) assign_rows(pc->radii(), radii, n, 1, {1}, "radii");
                 return pc;
             },
             py::arg("points"), py::arg("normals") = py::none(), py::arg("colors") = py::none(), py::arg("radii") = py::none(),
@@ -76,22 +76,22 @@ void bind_point_cloud(py::module_& m) {
         .def_property_readonly("n_vertices", [](PC& o) { return alive(o).size(); }, "Number of vertices (points).")
         .def_property_readonly("points", [](std::shared_ptr<PC> s) {
             auto& o = alive(*s);
-            return view(o.positions.data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "points", s));
+            return view(o.positions().data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "points", o.storage()));
         }, "Writable (n, 3) float64 view (no copy).")
         .def_property_readonly("normals", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_normals()) return py::none();
-            return view(o.normals.data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "normals", s));
+            return view(o.normals().data(), {py::ssize_t(o.size()), 3}, watched_owner(s, "normals", o.storage()));
         }, "Writable (n, 3) view or None.")
         .def_property_readonly("colors", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_colors()) return py::none();
-            return view(o.colors.data(), {py::ssize_t(o.size()), 4}, watched_owner(s, "colors", s));
+            return view(o.colors().data(), {py::ssize_t(o.size()), 4}, watched_owner(s, "colors", o.storage()));
         }, "Writable (n, 4) float32 RGBA view or None.")
         .def_property_readonly("radii", [](std::shared_ptr<PC> s) -> py::object {
             auto& o = alive(*s);
             if (!o.has_radii()) return py::none();
-            return view(o.radii.data(), {py::ssize_t(o.size())}, watched_owner(s, "radii", s));
+            return view(o.radii().data(), {py::ssize_t(o.size())}, watched_owner(s, "radii", o.storage()));
         }, "Writable (n,) float32 view or None.")
         .def_property_readonly("selection", [](std::shared_ptr<PC> self) { alive(*self); return PointCloudSelection{self}; },
                                "The vertex selection mask (pc.selection.vertices), as meshes have theirs.")
@@ -119,7 +119,7 @@ void bind_point_cloud(py::module_& m) {
             std::vector<float> r;
             {
                 py::gil_scoped_release release;
-                r = estimate_point_radii(o.positions.data(), o.size(), k);
+                r = estimate_point_radii(o.positions().data(), o.size(), k);
             }
             return py::array_t<float>(py::ssize_t(r.size()), r.data());
         }, py::arg("k") = 8,

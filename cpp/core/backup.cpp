@@ -4,6 +4,7 @@
 #include <shared_mutex>
 
 #include "openflipper/core/array_slot_hash.h"
+#include "openflipper/core/arrays_part.h"
 #include "openflipper/core/concurrent_change_error.h"
 #include "openflipper/core/data_lock.h"
 #include "openflipper/core/errors.h"
@@ -40,6 +41,26 @@ Fingerprint fingerprint(DataObject& obj) {
     if (!arrays) return f;
     for (const ArraySlot& s : arrays(obj)) f.arrays = f.arrays * 0x100000001b3u ^ slot_hash(s);  // in slot order
     return f;
+}
+
+// The part of obj a change of kind `update` alters: the type's own
+// (save_part), else for a selection change the selection arrays of its
+// type (arrays_part.h), so a selection step of any type keeps its masks
+// only and restores them in place.
+std::unique_ptr<DataPart> save_changed_part(DataObject& obj, UpdateType update) {
+    if (auto part = obj.save_part(update)) return part;
+    if (update == UpdateType::Selection) return save_arrays_part(obj, update);
+    return nullptr;
+}
+
+bool assign_changed_part(DataObject& obj, const DataPart& part, const DataObject& src, UpdateType update) {
+    if (dynamic_cast<const ArraysPart*>(&part)) return assign_arrays(obj, src, update);
+    return obj.assign_part(src, update);
+}
+
+void swap_saved_part(DataObject& obj, DataPart& part) {
+    if (auto* arrays = dynamic_cast<ArraysPart*>(&part)) swap_arrays_part(obj, *arrays);
+    else obj.swap_part(part);
 }
 
 }  // namespace
@@ -92,8 +113,8 @@ void BackupStore::apply(DataObject& obj, const std::string& description, UpdateT
                                         "') was changed while this ran (through a view, a setter, update() or another "
                                         "function); its result was not applied and the object keeps those changes: "
                                         "run it again on the current state");
-        std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : obj.save_part(update);
-        if (part && obj.assign_part(*work, update)) {
+        std::unique_ptr<DataPart> part = obj.id() == kNoObject ? nullptr : save_changed_part(obj, update);
+        if (part && assign_changed_part(obj, *part, *work, update)) {
             e.bytes = part->bytes();
             e.part = std::move(part);
             e.changed = update;
@@ -134,7 +155,7 @@ void BackupStore::restore(DataObject& obj, bool is_undo) {
     try {
         std::unique_lock exchanging(*data_lock(obj));
         if (target.part) {
-            obj.swap_part(*target.part);
+            swap_saved_part(obj, *target.part);
         } else {
             obj.swap_data(*target.state);
             target.bytes = target.state->data_bytes();

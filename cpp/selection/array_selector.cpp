@@ -138,9 +138,11 @@ Nearest nearest(const Elements& e, const Projected& p, double x, double y) {
             for (size_t c = 1; c + 1 < k; ++c) {
                 uint32_t b = e.corner(i, c), d = e.corner(i, c + 1);
                 if (!inside_triangle(xy(a), xy(b), xy(d), x, y, bary)) continue;
+                // Window barycentrics made perspective-correct (divided by clip w): the point on the triangle itself.
+                const double pw[3] = {bary[0] / p.w[a], bary[1] / p.w[b], bary[2] / p.w[d]}, sum = pw[0] + pw[1] + pw[2];
                 Vec3 pa = e.point(a), pb = e.point(b), pd = e.point(d), q;
-                for (int j = 0; j < 3; ++j) q[size_t(j)] = bary[0] * pa[size_t(j)] + bary[1] * pb[size_t(j)] + bary[2] * pd[size_t(j)];
-                consider(best, int64_t(i), 0.0, bary[0] * p.w[a] + bary[1] * p.w[b] + bary[2] * p.w[d], q);
+                for (int j = 0; j < 3; ++j) q[size_t(j)] = (pw[0] * pa[size_t(j)] + pw[1] * pb[size_t(j)] + pw[2] * pd[size_t(j)]) / sum;
+                consider(best, int64_t(i), 0.0, 1.0 / sum, q);
                 break;
             }
         }
@@ -154,6 +156,22 @@ Nearest nearest(const Elements& e, const Projected& p, double x, double y) {
     }
     return best;
 }
+
+}  // namespace
+
+DrawnHit nearest_drawn(const double* points, size_t n_points, const uint32_t* rows, size_t width, size_t count, const Mat4& mvp,
+                       const ViewParams& view, double x, double y) {
+    Elements e;
+    e.points = points;
+    e.n_points = n_points;
+    e.width = width;
+    e.count = width ? count : n_points;
+    if (width) e.rows.assign(rows, rows + count * width);
+    Nearest n = nearest(e, project(e, mvp, view), x, y);
+    return {n.index, n.d2, n.w, n.point};
+}
+
+namespace {
 
 double ray_parameter(const Ray& ray, const Vec3& p) {
     const Vec3& o = ray.origin;

@@ -37,4 +37,19 @@ struct ArrayPrimitive {
 // name, or an occluder that is not one of the primitives.
 std::shared_ptr<const Selector> array_selector(std::vector<ArrayPrimitive> primitives, std::string occluder = "");
 
+// The kernel of the toggle pick above, for any drawn elements: of `count`
+// rows of `width` indices into `points` (n_points * 3 doubles; width 0: the
+// points themselves; 2: segments; 3 or more: polygons), the one drawn
+// nearest window point (x, y) under mvp (projection * view * model),
+// within kArrayPickRadiusPx pixels, front-most on ties. Precondition: every
+// index < n_points.
+struct DrawnHit {
+    int64_t index = -1;  // the row, -1 for none
+    double d2 = 0;       // squared pixels from (x, y)
+    double w = 0;        // clip w there
+    Vec3 point{0, 0, 0}; // object space
+};
+DrawnHit nearest_drawn(const double* points, size_t n_points, const uint32_t* rows, size_t width, size_t count, const Mat4& mvp,
+                       const ViewParams& view, double x, double y);
+
 }  // namespace of::sel

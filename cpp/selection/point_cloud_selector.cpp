@@ -28,8 +28,8 @@ public:
 
     std::span<uint8_t> mask(DataObject& obj, const std::string&) const override {
         auto& pc = cast(obj);
-        pc.selection.resize(pc.size(), 0);
-        return {pc.selection.data(), pc.selection.size()};
+        pc.selection().resize(pc.size(), 0);
+        return {pc.selection().data(), pc.selection().size()};
     }
 
     std::optional<PickHit> pick(const DataObject& obj, const Ray& ray, const ViewParams& view, double x,
@@ -39,7 +39,7 @@ public:
         if (n == 0) return std::nullopt;
         Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
         std::vector<double> xy(2 * n), w(n);
-        project_points(xy.data(), w.data(), pc.positions.data(), n, 3, mvp, view.width, view.height);
+        project_points(xy.data(), w.data(), pc.positions().data(), n, 3, mvp, view.width, view.height);
         int64_t best = -1;
         double bd = kPickRadiusPx * kPickRadiusPx, bz = 1e300;
         for (size_t i = 0; i < n; ++i) {
@@ -51,7 +51,7 @@ public:
         if (best < 0) return std::nullopt;
         PickHit h;
         h.vertex = best;
-        const double* p = &pc.positions[3 * size_t(best)];
+        const double* p = &pc.positions()[3 * size_t(best)];
         h.point = {p[0], p[1], p[2]};
         // Ray parameter of the point's projection onto the ray, for depth order across objects.
         const Vec3& o = ray.origin;
@@ -70,7 +70,7 @@ public:
         if (r.metaphor == "volume_lasso") {
             Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
             std::vector<uint8_t> in(n);
-            volume_lasso(in.data(), pc.positions.data(), n, 3, mvp, view.width, view.height, r.polygon.data(),
+            volume_lasso(in.data(), pc.positions().data(), n, 3, mvp, view.width, view.height, r.polygon.data(),
                          r.polygon.size() / 2);
             for (size_t i = 0; i < n; ++i)
                 if (in[i]) out.push_back(int64_t(i));
@@ -82,7 +82,7 @@ public:
         if (r.metaphor == "toggle") return {hit->vertex};
         double r2 = *r.radius * *r.radius;
         for (size_t i = 0; i < n; ++i) {
-            const double* p = &pc.positions[3 * i];
+            const double* p = &pc.positions()[3 * i];
             double dx = p[0] - hit->point[0], dy = p[1] - hit->point[1], dz = p[2] - hit->point[2];
             if (dx * dx + dy * dy + dz * dz <= r2) out.push_back(int64_t(i));
         }
@@ -96,13 +96,13 @@ public:
         size_t n = pc.size(), j = 0;
         for (size_t i = 0; i < n; ++i) {
             if (keep[i]) continue;
-            for (int k = 0; k < 3; ++k) pc.positions[3 * j + size_t(k)] = pc.positions[3 * i + size_t(k)];
+            for (int k = 0; k < 3; ++k) pc.positions()[3 * j + size_t(k)] = pc.positions()[3 * i + size_t(k)];
             if (pc.has_normals())
-                for (int k = 0; k < 3; ++k) pc.normals[3 * j + size_t(k)] = pc.normals[3 * i + size_t(k)];
+                for (int k = 0; k < 3; ++k) pc.normals()[3 * j + size_t(k)] = pc.normals()[3 * i + size_t(k)];
             if (pc.has_colors())
-                for (int k = 0; k < 4; ++k) pc.colors[4 * j + size_t(k)] = pc.colors[4 * i + size_t(k)];
-            if (pc.has_radii()) pc.radii[j] = pc.radii[i];
-            pc.selection[j] = 0;
+                for (int k = 0; k < 4; ++k) pc.colors()[4 * j + size_t(k)] = pc.colors()[4 * i + size_t(k)];
+            if (pc.has_radii()) pc.radii()[j] = pc.radii()[i];
+            pc.selection()[j] = 0;
             ++j;
         }
         if (j == n) return UpdateType::None;
@@ -116,7 +116,7 @@ public:
         auto sel = mask(pc, primitive);
         for (auto& b : sel) b = !b;  // delete the complement
         delete_selected(pc, primitive);
-        std::fill(pc.selection.begin(), pc.selection.end(), uint8_t(1));
+        std::fill(pc.selection().begin(), pc.selection().end(), uint8_t(1));
         copy->set_name(obj.name() + " (selection)");
         return copy;
     }

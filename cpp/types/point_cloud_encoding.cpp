@@ -15,13 +15,13 @@ const char* const kNames[] = {"points", "normals", "colors", "radii", "selection
 
 std::optional<ArraySlot> slot_of(PointCloudObject& pc, const std::string& name) {
     const auto n = int64_t(pc.size());
-    if (name == "points") return ArraySlot{name, pc.positions.data(), DType::Float64, {n, 3}, UpdateType::Geometry};
-    if (name == "normals" && pc.has_normals()) return ArraySlot{name, pc.normals.data(), DType::Float64, {n, 3}, UpdateType::Normals};
-    if (name == "colors" && pc.has_colors()) return ArraySlot{name, pc.colors.data(), DType::Float32, {n, 4}, UpdateType::Color};
-    if (name == "radii" && pc.has_radii()) return ArraySlot{name, pc.radii.data(), DType::Float32, {n}, UpdateType::Geometry};
+    if (name == "points") return ArraySlot{name, pc.positions().data(), DType::Float64, {n, 3}, UpdateType::Geometry};
+    if (name == "normals" && pc.has_normals()) return ArraySlot{name, pc.normals().data(), DType::Float64, {n, 3}, UpdateType::Normals};
+    if (name == "colors" && pc.has_colors()) return ArraySlot{name, pc.colors().data(), DType::Float32, {n, 4}, UpdateType::Color};
+    if (name == "radii" && pc.has_radii()) return ArraySlot{name, pc.radii().data(), DType::Float32, {n}, UpdateType::Geometry};
     if (name == "selection.vertices") {
-        pc.selection.resize(pc.size());
-        return ArraySlot{name, pc.selection.data(), DType::Bool, {n}, UpdateType::Selection};
+        pc.selection().resize(pc.size());
+        return ArraySlot{name, pc.selection().data(), DType::Bool, {n}, UpdateType::Selection};
     }
     return std::nullopt;
 }
@@ -49,9 +49,9 @@ void assign(PointCloudObject& pc, const std::string& name, const NdArray& a) {
     if (a.dtype == DType::Bool)
         for (size_t i = 0; i < a.nbytes(); ++i)
             if (unsigned(a.data()[i]) > 1) throw InvalidInput(name + ": a bool mask holds a byte other than 0 and 1");
-    if (name == "normals") pc.normals.resize(size_t(n) * 3);
-    if (name == "colors") pc.colors.resize(size_t(n) * 4);
-    if (name == "radii") pc.radii.resize(size_t(n));
+    if (name == "normals") pc.normals().resize(size_t(n) * 3);
+    if (name == "colors") pc.colors().resize(size_t(n) * 4);
+    if (name == "radii") pc.radii().resize(size_t(n));
     auto s = slot_of(pc, name);
     if (a.nbytes()) std::memcpy(s->data, a.data(), a.nbytes());
 }
@@ -78,8 +78,8 @@ std::unique_ptr<DataObject> decode(const EncodedObject& e) {
     if (p.dtype != DType::Float64 || p.shape.size() != 2 || p.shape[1] != 3)
         throw InvalidInput("PointCloud: points must be float64 (n, 3), got " + p.describe());
     auto pc = std::make_unique<PointCloudObject>();
-    pc->positions.assign(p.values<double>().begin(), p.values<double>().end());
-    pc->selection.assign(pc->size(), 0);
+    pc->positions().assign(p.values<double>().begin(), p.values<double>().end());
+    pc->selection().assign(pc->size(), 0);
     for (auto& [name, a] : e.arrays)
         if (name != "points") assign(*pc, name, a);
     return pc;

@@ -9,10 +9,10 @@ namespace of::io {
 
 std::unique_ptr<PointCloudObject> point_cloud_from_arrays(MeshArrays&& a) {
     auto pc = std::make_unique<PointCloudObject>();
-    pc->positions = std::move(a.points);
-    pc->normals = std::move(a.vertex_normals);
-    pc->colors = std::move(a.vertex_colors);
-    pc->selection.assign(pc->size(), 0);
+    pc->positions() = std::move(a.points);
+    pc->normals() = std::move(a.vertex_normals);
+    pc->colors() = std::move(a.vertex_colors);
+    pc->selection().assign(pc->size(), 0);
     return pc;
 }
 

@@ -54,7 +54,7 @@ std::unique_ptr<DataObject> read_ply(const std::string& path, const FileOptions&
         return make_mesh_object(std::move(data.mesh), opts, path, "file_ply", data.face_facts, repairs);
     }
     auto pc = point_cloud_from_arrays(std::move(data.mesh));
-    pc->radii = std::move(data.radii);
+    pc->radii() = std::move(data.radii);
     return pc;
 }
 

@@ -117,10 +117,10 @@ private:
 void write_ply(const DataObject& obj, const std::string& path, const FileOptions& opts) {
     PlyContent c;
     if (auto* pc = as_point_cloud(&obj)) {
-        c.a.points = pc->positions;
-        c.a.vertex_normals = pc->normals;
-        c.a.vertex_colors = pc->colors;
-        c.radii = pc->radii;
+        c.a.points = pc->positions();
+        c.a.vertex_normals = pc->normals();
+        c.a.vertex_colors = pc->colors();
+        c.radii = pc->radii();
     } else {
         c.a = export_mesh_arrays(obj);
         c.faces = true;

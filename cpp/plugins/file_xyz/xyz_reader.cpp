@@ -60,7 +60,7 @@ public:
         }
         if (pc->size() == 0) fail_file(path_, "no points");
         if (layout_.extra >= 0) decide_extra(*pc);
-        pc->selection.assign(pc->size(), 0);
+        pc->selection().assign(pc->size(), 0);
         return pc;
     }
 
@@ -81,18 +81,18 @@ private:
     }
 
     void store(PointCloudObject& pc, const double* v, bool integers) {
-        pc.positions.insert(pc.positions.end(), v, v + 3);
+        pc.positions().insert(pc.positions().end(), v, v + 3);
         if (layout_.extra >= 0) {
             extra_.insert(extra_.end(), v + layout_.extra, v + layout_.extra + 3);
             extra_integers_ &= integers;
         }
-        if (layout_.normals >= 0) pc.normals.insert(pc.normals.end(), v + layout_.normals, v + layout_.normals + 3);
+        if (layout_.normals >= 0) pc.normals().insert(pc.normals().end(), v + layout_.normals, v + layout_.normals + 3);
         if (layout_.colors >= 0) {
             for (int k = 0; k < 3; ++k) {
                 const double c = v[layout_.colors + k];
-                pc.colors.push_back(std::isfinite(c) ? float(c / 255.0) : 0.0f);
+                pc.colors().push_back(std::isfinite(c) ? float(c / 255.0) : 0.0f);
             }
-            pc.colors.push_back(1.0f);
+            pc.colors().push_back(1.0f);
         }
     }
 
@@ -102,13 +102,13 @@ private:
         double max = 0;
         for (double e : extra_) max = std::max(max, e);
         if (extra_integers_ && max > 1.0) {
-            pc.colors.resize(4 * pc.size());
+            pc.colors().resize(4 * pc.size());
             for (size_t i = 0; i < pc.size(); ++i) {
-                for (int k = 0; k < 3; ++k) pc.colors[4 * i + size_t(k)] = float(extra_[3 * i + size_t(k)] / 255.0);
-                pc.colors[4 * i + 3] = 1.0f;
+                for (int k = 0; k < 3; ++k) pc.colors()[4 * i + size_t(k)] = float(extra_[3 * i + size_t(k)] / 255.0);
+                pc.colors()[4 * i + 3] = 1.0f;
             }
         } else {
-            pc.normals = std::move(extra_);
+            pc.normals() = std::move(extra_);
         }
     }
 

@@ -19,13 +19,13 @@ const PointCloudObject& cloud(const DataObject& obj, const char* format) {
 void put_xyz(OutputFile& out, const PointCloudObject& pc, size_t i) {
     for (int k = 0; k < 3; ++k) {
         if (k) out.put(' ');
-        out.put_real(pc.positions[3 * i + size_t(k)]);
+        out.put_real(pc.positions()[3 * i + size_t(k)]);
     }
 }
 
 void put_color(OutputFile& out, const PointCloudObject& pc, size_t i) {
     for (int k = 0; k < 3; ++k) {
-        const float c = pc.colors[4 * i + size_t(k)];
+        const float c = pc.colors()[4 * i + size_t(k)];
         out.put(' ');
         out.put_int(std::lround(std::clamp(std::isfinite(c) ? c : 0.0f, 0.0f, 1.0f) * 255.0f));
     }
@@ -41,7 +41,7 @@ void write_xyz(const DataObject& obj, const std::string& path, const FileOptions
         if (pc.has_normals()) {
             for (int k = 0; k < 3; ++k) {
                 out.put(' ');
-                out.put_real(pc.normals[3 * i + size_t(k)]);
+                out.put_real(pc.normals()[3 * i + size_t(k)]);
             }
         } else if (pc.has_colors()) {
             put_color(out, pc, i);

@@ -125,9 +125,9 @@ bool is_splat(const RenderObject& ro) {
 // The cloud's radii, or its k-nearest-neighbour estimate.
 std::vector<float> radii_of(const DataObject& obj, int k) {
     const PointCloudObject& pc = *as_point_cloud(&obj);
-    if (pc.has_radii()) return pc.radii;
+    if (pc.has_radii()) return pc.radii();
     if (pc.size() < 2) return std::vector<float>(pc.size(), 0.0f);
-    return estimate_point_radii(pc.positions.data(), pc.size(), k);
+    return estimate_point_radii(pc.positions().data(), pc.size(), k);
 }
 
 }  // namespace

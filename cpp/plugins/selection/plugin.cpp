@@ -3,7 +3,8 @@
 // grow_face_selection(obj), select_elements(obj, "segment", indices), ...)
 // over the selectors the types put in their TypeHooks::selector slot.
 // Interfaces: Script. Batch: yes. Every call is recorded, so interactive
-// selections (scene.select) replay as the explicit indices (an encoded array).
+// selections (scene.select) replay as the explicit indices (an encoded array),
+// and is one undo step that keeps only the selection masks.
 #include <algorithm>
 #include <span>
 #include <string>
@@ -28,17 +29,26 @@ ParamSpec prim_param(const std::string& def) {
                  Value{def});
 }
 
-// Selection changes are recorded (the log replays them) but are not undo steps: each says so.
-const char* const kNotUndoable = " Not an undo step (selections are recorded in the log and replay from it).";
+const char* const kUndoable = " Undoable (scene.undo restores the selection before).";
 
 FunctionSpec spec(std::string name, std::string doc, std::vector<ParamSpec> params, std::function<Value(FunctionCall&)> fn,
-                  const char* undo_note = kNotUndoable) {
+                  const char* undo_note = kUndoable) {
     FunctionSpec s;
     s.name = std::move(name);
     s.doc = std::move(doc) + undo_note;
     s.params = std::move(params);
     s.fn = std::move(fn);
     return s;
+}
+
+// A selection change of the call's "obj", as one undo step that keeps only
+// the selection (BackupStore::apply with UpdateType::Selection); change
+// works on the copy apply hands it and returns the call's result.
+Value change_selection(FunctionCall& c, const std::string& name, const std::function<Value(DataObject&)>& change) {
+    Value result;
+    c.scene.backups().apply(c.get_object("obj"), "selection." + name, UpdateType::Selection,
+                            [&](DataObject& work) { result = change(work); });
+    return result;
 }
 
 std::shared_ptr<const sel::Selector> selector_of(DataObject& o) {
@@ -71,10 +81,11 @@ void init(PluginContext& ctx) {
                                       " the " + plural + " with the given indices (all checked first: an out-of-range index raises IndexError and changes nothing).",
                                   {obj_param(), required_param("indices", ValueType::Array, std::string(p) + " indices (an int array or list)")},
                                   [p, md, name = std::string(verb) + "_" + plural](FunctionCall& c) -> Value {
-                                      DataObject& o = c.get_object("obj");
                                       std::vector<int64_t> scratch;
                                       auto idx = index_span("selection." + name, std::get<NdArray>(c.args.at("indices")), scratch);
-                                      return int64_t(sel::apply_selection(o, p, idx, md));
+                                      return change_selection(c, name, [&](DataObject& o) -> Value {
+                                          return int64_t(sel::apply_selection(o, p, idx, md));
+                                      });
                                   }));
         }
 
@@ -88,68 +99,81 @@ void init(PluginContext& ctx) {
                               [md, name = std::string(verb) + "_elements"](FunctionCall& c) -> Value {
                                   std::vector<int64_t> scratch;
                                   auto idx = index_span("selection." + name, std::get<NdArray>(c.args.at("indices")), scratch);
-                                  return int64_t(sel::apply_selection(c.get_object("obj"), c.get_string("primitive"), idx, md));
+                                  return change_selection(c, name, [&](DataObject& o) -> Value {
+                                      return int64_t(sel::apply_selection(o, c.get_string("primitive"), idx, md));
+                                  });
                               }));
     }
 
     ctx.add_function(spec("select_all", "Selects every element of a primitive type.", {obj_param(), prim_param("vertex")},
                           [](FunctionCall& c) -> Value {
-                              sel::set_all(c.get_object("obj"), c.get_string("primitive"), true);
-                              return {};
+                              return change_selection(c, "select_all", [&](DataObject& o) -> Value {
+                                  sel::set_all(o, c.get_string("primitive"), true);
+                                  return {};
+                              });
                           }));
     ctx.add_function(spec("clear_selection", "Deselects every element of a primitive type (all types when primitive is empty).",
                           {obj_param(), param("primitive", ValueType::String, "primitive type, or empty for all", Value{std::string()})},
                           [](FunctionCall& c) -> Value {
-                              DataObject& o = c.get_object("obj");
-                              const std::string& p = c.get_string("primitive");
-                              if (!p.empty()) {
-                                  sel::set_all(o, p, false);
-                              } else {
-                                  for (auto& q : selector_of(o)->primitives()) sel::set_all(o, q, false);
-                              }
-                              return {};
+                              return change_selection(c, "clear_selection", [&](DataObject& o) -> Value {
+                                  const std::string& p = c.get_string("primitive");
+                                  if (!p.empty()) {
+                                      sel::set_all(o, p, false);
+                                  } else {
+                                      for (auto& q : selector_of(o)->primitives()) sel::set_all(o, q, false);
+                                  }
+                                  return {};
+                              });
                           }));
     ctx.add_function(spec("invert_selection", "Inverts the selection of a primitive type.", {obj_param(), prim_param("vertex")},
                           [](FunctionCall& c) -> Value {
-                              sel::invert(c.get_object("obj"), c.get_string("primitive"));
-                              return {};
+                              return change_selection(c, "invert_selection", [&](DataObject& o) -> Value {
+                                  sel::invert(o, c.get_string("primitive"));
+                                  return {};
+                              });
                           }));
     for (const char* prim : {"vertex", "edge", "face"}) {
         std::string p = prim;
         ctx.add_function(spec("invert_" + p + "_selection", "Inverts the " + p + " selection.", {obj_param()},
                               [p](FunctionCall& c) -> Value {
-                                  sel::invert(c.get_object("obj"), p);
-                                  return {};
+                                  return change_selection(c, "invert_" + p + "_selection", [&](DataObject& o) -> Value {
+                                      sel::invert(o, p);
+                                      return {};
+                                  });
                               }));
         ctx.add_function(spec("grow_" + p + "_selection", "Grows the " + p + " selection by one ring (elements sharing a vertex).",
                               {obj_param()}, [p](FunctionCall& c) -> Value {
-                                  DataObject& o = c.get_object("obj");
-                                  sel::check_primitive(*selector_of(o), o, p);
-                                  selector_of(o)->grow(o, p);
-                                  return {};
+                                  return change_selection(c, "grow_" + p + "_selection", [&](DataObject& o) -> Value {
+                                      sel::check_primitive(*selector_of(o), o, p);
+                                      selector_of(o)->grow(o, p);
+                                      return {};
+                                  });
                               }));
         ctx.add_function(spec("shrink_" + p + "_selection",
                               "Shrinks the " + p + " selection by one ring (the complement grown, complemented).",
                               {obj_param()}, [p](FunctionCall& c) -> Value {
-                                  DataObject& o = c.get_object("obj");
-                                  sel::check_primitive(*selector_of(o), o, p);
-                                  selector_of(o)->shrink(o, p);
-                                  return {};
+                                  return change_selection(c, "shrink_" + p + "_selection", [&](DataObject& o) -> Value {
+                                      sel::check_primitive(*selector_of(o), o, p);
+                                      selector_of(o)->shrink(o, p);
+                                      return {};
+                                  });
                               }));
     }
     ctx.add_function(spec("grow_selection", "Grows a selection by one ring.", {obj_param(), prim_param("face")},
                           [](FunctionCall& c) -> Value {
-                              DataObject& o = c.get_object("obj");
-                              sel::check_primitive(*selector_of(o), o, c.get_string("primitive"));
-                              selector_of(o)->grow(o, c.get_string("primitive"));
-                              return {};
+                              return change_selection(c, "grow_selection", [&](DataObject& o) -> Value {
+                                  sel::check_primitive(*selector_of(o), o, c.get_string("primitive"));
+                                  selector_of(o)->grow(o, c.get_string("primitive"));
+                                  return {};
+                              });
                           }));
     ctx.add_function(spec("shrink_selection", "Shrinks a selection by one ring.", {obj_param(), prim_param("face")},
                           [](FunctionCall& c) -> Value {
-                              DataObject& o = c.get_object("obj");
-                              sel::check_primitive(*selector_of(o), o, c.get_string("primitive"));
-                              selector_of(o)->shrink(o, c.get_string("primitive"));
-                              return {};
+                              return change_selection(c, "shrink_selection", [&](DataObject& o) -> Value {
+                                  sel::check_primitive(*selector_of(o), o, c.get_string("primitive"));
+                                  selector_of(o)->shrink(o, c.get_string("primitive"));
+                                  return {};
+                              });
                           }));
     ctx.add_function(spec("convert_selection",
                           "Replaces the to_type selection by the from_type selection converted: vertex->edge/face needs all "
@@ -158,12 +182,13 @@ void init(PluginContext& ctx) {
                            required_param("from_type", ValueType::String, "source primitive type").one_of(kPrimitives),
                            required_param("to_type", ValueType::String, "target primitive type").one_of(kPrimitives)},
                           [](FunctionCall& c) -> Value {
-                              DataObject& o = c.get_object("obj");
-                              auto s = selector_of(o);
-                              sel::check_primitive(*s, o, c.get_string("from_type"));
-                              sel::check_primitive(*s, o, c.get_string("to_type"));
-                              s->convert(o, c.get_string("from_type"), c.get_string("to_type"));
-                              return {};
+                              return change_selection(c, "convert_selection", [&](DataObject& o) -> Value {
+                                  auto s = selector_of(o);
+                                  sel::check_primitive(*s, o, c.get_string("from_type"));
+                                  sel::check_primitive(*s, o, c.get_string("to_type"));
+                                  s->convert(o, c.get_string("from_type"), c.get_string("to_type"));
+                                  return {};
+                              });
                           }));
     ctx.add_function(spec("delete_selection",
                           "Deletes the selected elements (meshes: with their faces) and compacts; undoable (scene.undo). "

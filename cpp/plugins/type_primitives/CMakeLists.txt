@@ -1,1 +1,1 @@
-openflipper_add_plugin(type_primitives SOURCES plugin.cpp primitive_drawing.cpp LIBS of_types of_scenegraph of_render)
+openflipper_add_plugin(type_primitives SOURCES plugin.cpp primitive_drawing.cpp primitive_selector.cpp LIBS of_types of_scenegraph of_render of_selection)

@@ -165,4 +165,14 @@ std::vector<uint32_t> draw_colors(const VolumeMeshObject& vm, const DrawParts& d
     return out;
 }
 
+std::vector<uint32_t> selected_edge_pairs(const VolumeMeshObject& vm) {
+    const auto& se = vm.selection_mask(Entity::Edge);
+    std::vector<uint32_t> out;
+    if (std::find(se.begin(), se.end(), uint8_t(1)) == se.end()) return out;
+    const Edges& edges = *vm.edges();
+    for (size_t e = 0; e < se.size() && e < edges.n_edges(); ++e)
+        if (se[e]) out.insert(out.end(), {uint32_t(edges.edges[2 * e]), uint32_t(edges.edges[2 * e + 1])});
+    return out;
+}
+
 }  // namespace of::volume

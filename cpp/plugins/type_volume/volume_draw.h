@@ -35,4 +35,9 @@ DrawParts build_draw_parts(const VolumeMeshObject& vm, double shrink = kCellShri
 // face or cell is selected. Empty when nothing is colored or selected.
 std::vector<uint32_t> draw_colors(const VolumeMeshObject& vm, const DrawParts& parts);
 
+// The selected edges as pairs of drawn vertices of the points part (which
+// are the mesh's vertices in order), drawn as wide lines in the selection
+// color over every mode, as a surface mesh's selected edges are.
+std::vector<uint32_t> selected_edge_pairs(const VolumeMeshObject& vm);
+
 }  // namespace of::volume

@@ -27,6 +27,7 @@ const VolumeMeshObject& volume_of(const DataObject& o) {
 // The soup's vertex -> (mesh vertex, face, cell) maps, kept so colors are redone alone.
 struct VolumeGpuState final : GpuBuilderState {
     DrawParts parts;
+    size_t selected_edges = 0;  // pairs appended to the uploaded edge buffer
 };
 
 class VolumeGpu final : public GpuGeometryBuilder {
@@ -58,6 +59,16 @@ public:
         std::vector<uint32_t> colors = draw_colors(vm, state->parts);
         b.upload(b.geometry.colors, colors);
         b.geometry.has_vertex_colors = !colors.empty();
+        // Selected edges: their pairs after the soup's edges, uploaded again when they change.
+        const std::vector<uint32_t> selected = selected_edge_pairs(vm);
+        if (rebuild || !selected.empty() || state->selected_edges != 0) {
+            std::vector<uint32_t> edges = state->parts.edges;
+            edges.insert(edges.end(), selected.begin(), selected.end());
+            b.upload(b.geometry.edges, edges);
+            b.geometry.n_edge_indices = uint32_t(edges.size());
+            b.geometry.edge_ranges["selected_edges"] = {uint32_t(state->parts.edges.size()), uint32_t(selected.size())};
+            state->selected_edges = selected.size() / 2;
+        }
     }
 };
 
@@ -93,7 +104,7 @@ protected:
                 ro.attribs.push_back({2, g.colors, 4, true});
                 ro.shader.vertex_colors = true;
             }
-            set_fill_pass_state(ro, fill, lines);
+            set_fill_pass_state(ro, fill, lines || range(g.edge_ranges, "selected_edges").count);  // pushed back under selected edges too
             if (r.count) sink.add(std::move(ro));
         }
         if (lines) {
@@ -103,6 +114,16 @@ protected:
             ro.count = r.count;
             ro.material.base_color = fill || has(modes, DrawMode::HiddenLine) ? st.material.line_color : st.material.base_color;
             if (r.count) sink.add(std::move(ro));
+        }
+        if (const IndexRange r = range(g.edge_ranges, "selected_edges"); r.count) {
+            RenderObject ro = edges_object(g, st);
+            ro.debug_name = object().name() + ":selected_edges";
+            ro.first = r.first;
+            ro.count = r.count;
+            ro.material.base_color = st.material.selection_color;
+            ro.state.line_width = 3.0f;
+            ro.priority = 2;
+            sink.add(std::move(ro));
         }
     }
 
