@@ -106,3 +106,30 @@ def test_gpu_pick_of_a_point_cloud_gives_the_drawn_point():
     assert [p.vertex if p is not None and p.object is pc else None for p in picks] == list(range(len(P)))
     assert all(p.face == -1 and p.edge == -1 for p in picks)
     assert view.pick_gpu(0.5, 0.5) is None
+
+
+def test_volume_meshes_are_picked_on_the_gpu_as_the_ray_cast_picks_them(scene):
+    """The id buffers give the object (front-most of a volume mesh and a surface mesh); the volume mesh's own
+    selector the face, cell, vertex and edge under the point, so both picks agree away from silhouettes."""
+    g = np.arange(3) / 2
+    z, y, x = np.meshgrid(g, g, g, indexing="ij")
+    points = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
+    idx = lambda i, j, k: i + 3 * (j + 3 * k)  # noqa: E731
+    cells = [[idx(i, j, k), idx(i + 1, j, k), idx(i + 1, j + 1, k), idx(i, j + 1, k),
+              idx(i, j, k + 1), idx(i + 1, j, k + 1), idx(i + 1, j + 1, k + 1), idx(i, j + 1, k + 1)]
+             for k in range(2) for j in range(2) for i in range(2)]
+    vm = scene.add(of.HexahedralMesh.from_arrays(points, np.array(cells)))
+    mesh = scene.add(of.TriangleMesh.from_arrays(np.array([[1.2, 0, 0], [2.2, 0, 0], [1.2, 1, 0.0]]), np.array([[0, 1, 2]])))
+    view = scene.view(W, H)
+    view.camera.look_at((2.5, 2.0, 3.0), (0.8, 0.5, 0.5))
+    view.snapshot()
+    compared = 0
+    for (px, py), gpu in zip(GRID, pick_gpu_many(view, GRID)):
+        cpu = view.pick(px, py)
+        if cpu is None or gpu is None or _near_silhouette(view, px, py):
+            continue
+        assert gpu.object is cpu.object, (px, py)
+        if cpu.object is vm:
+            assert (gpu.face, gpu.elements["cell"], gpu.vertex, gpu.edge) == (cpu.face, cpu.elements["cell"], cpu.vertex, cpu.edge)
+            compared += 1
+    assert compared > 200 and mesh is not None

@@ -102,6 +102,21 @@ void bind_selection(py::module_& m) {
         py::arg("x"), py::arg("y"), "Closest hit under window point (x, y) over the scene's visible objects, or None.");
 
     m.def(
+        "_pick_object",
+        [](DataObject& obj, py::object view, py::object proj, int width, int height, double x, double y) -> py::object {
+            alive(obj);
+            auto v = make_view(view, proj, width, height);
+            std::optional<sel::PickHit> hit;
+            {
+                py::gil_scoped_release release;
+                hit = sel::pick_object(obj, v, x, y);
+            }
+            return hit ? hit_dict(*hit) : py::none();
+        },
+        py::arg("obj"), py::arg("view_matrix"), py::arg("projection_matrix"), py::arg("width"), py::arg("height"),
+        py::arg("x"), py::arg("y"), "The hit on one object under window point (x, y) (its selector's pick), or None.");
+
+    m.def(
         "_compute_selection",
         [](DataObject& obj, const std::string& metaphor, const std::string& primitive, py::object view, py::object proj,
            int width, int height, py::object polygon, py::object point, py::object radius, py::object max_angle) {

@@ -4,16 +4,20 @@ Two renders of the view with the "pick_objects" and "pick_faces" renderers
 (plug-in render_picking) write object id + 1 and drawn primitive + 1 as
 RGBA8 colors; the drawn triangle maps back to its face through the GPU
 cache. The hit point comes from the depth buffer, the nearest vertex and
-edge and the barycentrics from that point in the hit triangle. Only
-triangles and points are drawn into the id buffers: types drawn as lines
-(a Python Polyline) are picked by the CPU ray cast (``view.pick``).
+edge and the barycentrics from that point in the hit triangle. Other types
+(volume meshes, B-spline surfaces, primitives) get their object from the id
+buffers and their elements from their type's selector at that point, as
+``view.pick`` gives them (a volume mesh's face, vertex, edge and
+``elements["cell"]``). Only triangles and points are drawn into the id
+buffers: types drawn as lines (a Python Polyline) are picked by the CPU ray
+cast (``view.pick``).
 """
 from __future__ import annotations
 
 import numpy as np
 
 from . import _core
-from .picking import PickResult, single_viewport
+from .picking import PickResult, single_viewport, view_args
 
 
 def _decode(img: np.ndarray) -> np.ndarray:
@@ -67,6 +71,9 @@ def pick_gpu_many(viewport, points) -> list[PickResult | None]:
             continue
         obj = viewport.scene.object(int(objects[i, j]))
         point = _unproject(viewport, x, y, float(depth[i, j]))
+        if not isinstance(obj, _RESOLVED_HERE):
+            out.append(_type_result(viewport, obj, x, y, point))
+            continue
         if obj.id not in faces_of:
             faces_of[obj.id] = _core.gpu_triangle_faces(obj)
         if len(faces_of[obj.id]) == 0:  # drawn as points (a point cloud): the primitive is the vertex
@@ -74,6 +81,19 @@ def pick_gpu_many(viewport, points) -> list[PickResult | None]:
             continue
         out.append(_mesh_result(obj, int(faces_of[obj.id][primitives[i, j]]), point))
     return out
+
+
+# Types whose drawn primitives map back to their faces or points here; the id buffers give the others'
+# object, and their type's selector the elements under the point (as view.pick does).
+_RESOLVED_HERE = (_core.TriangleMesh, _core.PolyMesh, _core.PointCloud)
+
+
+def _type_result(viewport, obj, x: float, y: float, point: np.ndarray) -> PickResult:
+    hit = _core._pick_object(obj, *view_args(viewport), x, y)
+    if hit is None:  # seen at the pixel's centre, missed by the ray through (x, y) on its rim
+        return PickResult(obj, -1, -1, -1, tuple(point), (1.0, 0.0, 0.0))
+    return PickResult(obj, hit["face"], hit["vertex"], hit["edge"], hit["point"], hit["barycentric"], hit["halfedge"],
+                      hit["t"], hit["elements"])
 
 
 def _unproject(view, x: float, y: float, d: float) -> np.ndarray:
