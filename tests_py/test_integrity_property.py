@@ -192,3 +192,37 @@ def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, type_
             else:
                 assert not changed, ("changed the object without an undo step", changed, args)
     assert_replay_matches(s)
+
+
+def creating_functions() -> list[dict]:
+    """Functions without object parameters (they make objects: primitives, fitted curves, polylines)."""
+    out = [f for f in of.plugins.functions()
+           if not any(p["type"] == "object" for p in f["params"]) and f["changes_scene"]
+           and not any(p["name"] in SKIP_PARAMS for p in f["params"]) and not f["plugin"].startswith(("integrity_", "test"))]
+    return sorted(out, key=lambda f: (f["plugin"], f["name"]))
+
+
+@pytest.mark.parametrize("spec", creating_functions(), ids=lambda f: f"{f['plugin']}.{f['name']}")
+def test_every_creating_function_fails_cleanly_and_replays(spec):
+    rng = np.random.default_rng(zlib.crc32(f"{spec['plugin']}.{spec['name']}".encode()))
+    s = of.Scene()
+    fn = s.plugins[spec["plugin"]][spec["name"]]
+    made = 0
+    for trial in range(6):
+        args = {p["name"]: valid_value(p, None, rng) for p in spec["params"]}
+        if spec["name"] == "fit_curve":  # points the spec cannot describe: a random polyline of 12 points
+            args["points"] = np.cumsum(rng.random((12, 3)), axis=0)
+        args = {k: v for k, v in args.items() if v is not None}
+        if trial % 2 and spec["params"]:
+            victim = spec["params"][int(rng.integers(len(spec["params"])))]
+            args[victim["name"]] = invalid_value(victim, rng)
+        ids, log = s.ids(), [c.to_json_text() for c in s.commands()]
+        try:
+            fn(**args)
+        except ERRORS:
+            assert s.ids() == ids, ("a failed call left an object", args)
+            assert [c.to_json_text() for c in s.commands()] == log, ("a failed call was recorded", args)
+            continue
+        made += len(s.ids()) > len(ids)
+    assert made > 0  # at least the valid calls made something
+    assert_replay_matches(s)
