@@ -10,6 +10,7 @@
 #include <cstring>
 #include <limits>
 
+#include "openflipper/core/arrays_part.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
 #include "openflipper/core/scene.h"
@@ -179,6 +180,50 @@ TEST(ArrayObject, SwapAndAssignKeepStorageWhenShapesMatch) {
     EXPECT_EQ(a.values<double>("points")[3], 6.0);
     ArrayObject other("Other", std::make_shared<const std::vector<ArraySpec>>(polyline_schema()));
     EXPECT_THROW(a.swap_data(other), InvalidInput);
+}
+
+// The undo part of a selection change (arrays_part.h): only the selection arrays, restored in place.
+TEST(ArraysPart, KeepsOnlyTheArraysOfTheChangeAndSwapsThemBackInPlace) {
+    TypeInfo t;
+    t.name = "TestSelectionPart";
+    t.hooks = array_object_hooks(t.name, polyline_schema());
+    ScopedType scoped(t);
+    auto make = [&](double x) {
+        auto o = t.hooks.create();
+        auto& a = dynamic_cast<ArrayObject&>(*o);
+        const std::vector<double> p = {x, 0, 0, 1, 0, 0, 2, 0, 0};
+        a.set_array("points", NdArray::copy_of(p.data(), {3, 3}));
+        a.resize("selection.vertices", 3);
+        return o;
+    };
+    auto obj = make(0.0);
+    auto& a = dynamic_cast<ArrayObject&>(*obj);
+    auto part = save_arrays_part(a, UpdateType::Selection);
+    ASSERT_NE(part, nullptr);
+    ASSERT_EQ(part->arrays.size(), 2u);  // selection.vertices and selection.segments, not points or segments
+    EXPECT_EQ(part->arrays[0].first, "selection.vertices");
+    EXPECT_EQ(part->arrays[1].first, "selection.segments");
+    const std::byte* storage = a.data("selection.vertices");
+    a.values<bool>("selection.vertices")[1] = true;
+    a.values<double>("points")[0] = 9.0;  // not part of the step
+    swap_arrays_part(a, *part);           // undo
+    EXPECT_EQ(a.data("selection.vertices"), storage);
+    EXPECT_FALSE(a.values<bool>("selection.vertices")[1]);
+    EXPECT_EQ(a.values<double>("points")[0], 9.0);
+    swap_arrays_part(a, *part);           // redo
+    EXPECT_TRUE(a.values<bool>("selection.vertices")[1]);
+
+    auto src = make(5.0);
+    dynamic_cast<ArrayObject&>(*src).values<bool>("selection.vertices")[2] = true;
+    EXPECT_TRUE(assign_arrays(a, *src, UpdateType::Selection));  // the selection only, in place
+    EXPECT_EQ(a.data("selection.vertices"), storage);
+    EXPECT_TRUE(a.values<bool>("selection.vertices")[2] && !a.values<bool>("selection.vertices")[1]);
+    EXPECT_EQ(a.values<double>("points")[0], 9.0);
+    auto longer = make(0.0);
+    dynamic_cast<ArrayObject&>(*longer).resize("selection.vertices", 4);
+    EXPECT_FALSE(assign_arrays(a, *longer, UpdateType::Selection));  // another shape: refused, nothing changed
+    EXPECT_TRUE(a.values<bool>("selection.vertices")[2]);
+    EXPECT_EQ(save_arrays_part(a, UpdateType::Color), nullptr);  // the type has no color arrays
 }
 
 TEST(ArrayObject, EncodeDecodeRoundTripIsBitExact) {

@@ -139,6 +139,22 @@ def test_a_refused_selection_call_adds_no_undo_step_and_changes_nothing():
     assert arrays_of(m) == before and s.undo_count(m) == steps
 
 
+def test_picked_parameters_of_a_spline_are_an_undo_step():
+    s = of.Scene()
+    c = s.add(of.BSplineCurve(degree=3, control_points=[[0, 0, 0], [1, 2, 0], [2, -1, 1], [3, 1, 0], [4, 0, 2]]))
+    s.plugins.bspline.select_parameters(c, np.array([0.25, 0.5]))
+    s.plugins.bspline.select_parameters(c, np.array([0.5]), mode="deselect")
+    assert np.asarray(c.selection.parameters).tolist() == [0.25]
+    s.undo(c)
+    assert np.asarray(c.selection.parameters).tolist() == [0.25, 0.5]
+    s.undo(c)
+    assert len(c.selection.parameters) == 0
+    s.redo(c)
+    assert np.asarray(c.selection.parameters).tolist() == [0.25, 0.5]
+    assert "select_parameters" in s.undo_description(c)
+    assert_replay_matches(s)
+
+
 def test_selection_steps_and_a_deletion_undo_in_order():
     s = of.Scene()
     m = s.add(grid_mesh(8))

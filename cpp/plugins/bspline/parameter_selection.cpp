@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "openflipper/core/backup.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/types/bspline_codec.h"
@@ -37,9 +38,12 @@ Value select_parameters(FunctionCall& c) {
         else if (at >= 0 && mode != "select") now.erase(now.begin() + at, now.begin() + at + std::ptrdiff_t(width));
     }
     const int64_t rows = int64_t(now.size() / width);
-    // Checks the domain (InvalidInput naming the value, nothing changed) and replaces the list.
-    assign_bspline_array(o, "selection.parameters", curve ? NdArray::copy_of(now.data(), {rows}) : NdArray::copy_of(now.data(), {rows, 2}));
-    c.scene.updated(o.id(), UpdateType::Selection);
+    // Checks the domain (InvalidInput naming the value, nothing changed) and replaces the list, as one undo step
+    // of the whole spline (the parameters are no array slot an undo of the selection arrays alone would keep;
+    // Topology: the picked points are drawn vertices).
+    const NdArray list = curve ? NdArray::copy_of(now.data(), {rows}) : NdArray::copy_of(now.data(), {rows, 2});
+    c.scene.backups().apply(o, "bspline.select_parameters", UpdateType::Selection | UpdateType::Topology,
+                            [&](DataObject& work) { assign_bspline_array(work, "selection.parameters", list); });
     return int64_t(given.size() / width);
 }
 

@@ -232,7 +232,7 @@ void init(PluginContext& ctx) {
                           fit_fn));
     ctx.add_function(spec("select_parameters",
                           "Selects, deselects or toggles points on a curve or surface by parameter (selection.parameters; "
-                          "curves: (k,) values, surfaces: (k, 2) (u, v) pairs, inside the domain). Returns the count given.",
+                          "curves: (k,) values, surfaces: (k, 2) (u, v) pairs, inside the domain). Returns the count given. Undoable.",
                           {required_param("obj", ValueType::Object, "curve or surface"),
                            required_param("values", ValueType::Array, "parameters: (k,) or (k, 2) float64"),
                            param("mode", ValueType::String, "select, deselect or toggle", std::string("select"))
