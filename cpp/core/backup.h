@@ -37,8 +37,9 @@ public:
     // are swapped (the clone, now holding the state before, is the undo
     // step) and `update` is announced on the scene. If fn throws (bad
     // input, Cancelled...), obj is left exactly as it was. Where obj's type
-    // can save the part `update` alters (DataObject::save_part), only that
-    // part is saved and copied in, in place. Changes of one object run one
+    // can save the part `update` alters (DataObject::save_part; for a change
+    // of kind Selection of any type, its selection arrays: arrays_part.h),
+    // only that part is saved and copied in, in place. Changes of one object run one
     // at a time: two background jobs on it apply in turn, the second to the
     // first's result; undo and redo wait for a running change.
     void apply(DataObject& obj, const std::string& description, UpdateType update,
