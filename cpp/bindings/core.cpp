@@ -235,6 +235,41 @@ void bind_core(py::module_& m) {
             [](DataObject& o, double value) { set_property(o, "line_width", Value(value)); },
             "Width of the object's wireframe and hidden-line lines in pixels, (0, 64] (default 1).")
         .def_property(
+            "point_size", [](DataObject& o) { return from_value(get_object_property(alive(o), "point_size"), nullptr); },
+            [](DataObject& o, const py::object& v) { set_property(o, "point_size", to_value(v)); },
+            "Size in pixels, (0, 256], of the points drawn for this object and, on a Group, its children that set "
+            "none (a state node for the subtree); None: inherited (default 4).")
+        .def_property(
+            "depth_test", [](DataObject& o) { return from_value(get_object_property(alive(o), "depth_test"), nullptr); },
+            [](DataObject& o, const py::object& v) { set_property(o, "depth_test", to_value(v)); },
+            "False: the object (a Group: its subtree) draws over whatever lies in front of it; None: inherited (default True).")
+        .def_property(
+            "backface_culling", [](DataObject& o) { return from_value(get_object_property(alive(o), "backface_culling"), nullptr); },
+            [](DataObject& o, const py::object& v) { set_property(o, "backface_culling", to_value(v)); },
+            "True: faces turned away from the camera are not drawn, for the object (a Group: its subtree); None: inherited "
+            "(default False).")
+        .def_property(
+            "show_bounding_box", [](DataObject& o) { return alive(o).appearance().show_bounding_box; },
+            [](DataObject& o, bool v) { set_property(o, "show_bounding_box", v); },
+            "Draws the object's bounding box (a Group's: its subtree's) in its own coordinates, as yellow lines.")
+        .def_property(
+            "show_coordsys", [](DataObject& o) { return alive(o).appearance().show_coordsys; },
+            [](DataObject& o, bool v) { set_property(o, "show_coordsys", v); },
+            "Draws the object's coordinate axes at its origin: x red, y green, z blue, as long as half its box's "
+            "largest side (1 when it is empty).")
+        .def_property_readonly(
+            "world_transform",
+            [](DataObject& o) {
+                auto to_world = world_transform(alive(o));
+                py::array_t<double> out({4, 4});
+                auto r = out.mutable_unchecked<2>();
+                for (int row = 0; row < 4; ++row)
+                    for (int c = 0; c < 4; ++c) r(row, c) = to_world[size_t(c * 4 + row)];
+                return out;
+            },
+            "4x4 matrix from object to world coordinates: its groups' transforms, outermost first, times its own "
+            "(row-major numpy copy).")
+        .def_property(
             "texture",
             [](DataObject& o) -> py::object {
                 auto& t = alive(o).appearance().texture;

@@ -45,7 +45,8 @@ Value texture_value(const TextureImage& t) {
 
 const std::vector<std::string>& object_property_names() {
     static const std::vector<std::string> names = {"name", "visible", "target", "source", "base_color", "opacity", "line_color", "line_width",
-                                                         "transform", "texture"};
+                                                         "transform", "texture", "point_size", "depth_test", "backface_culling",
+                                                         "show_bounding_box", "show_coordsys"};
     return names;
 }
 
@@ -82,6 +83,16 @@ Value get_object_property(const DataObject& o, const std::string& name) {
         auto& t = o.appearance().texture;
         return t ? texture_value(*t) : Value{};
     }
+    if (name == "point_size") {
+        auto& p = o.appearance().point_size;
+        return p ? Value(double(*p)) : Value{};
+    }
+    if (name == "depth_test" || name == "backface_culling") {
+        auto& b = name == "depth_test" ? o.appearance().depth_test : o.appearance().backface_culling;
+        return b ? Value(*b) : Value{};
+    }
+    if (name == "show_bounding_box") return o.appearance().show_bounding_box;
+    if (name == "show_coordsys") return o.appearance().show_coordsys;
     throw InvalidInput("objects have no property '" + to_utf8(name) + "'");
 }
 
@@ -120,6 +131,21 @@ Value canonical_property(const std::string& name, const Value& v) {
         if (!(x > 0.0 && x <= 64.0)) throw InvalidInput("line_width must lie in (0, 64] pixels, got " + python_literal(Value(x)));
         return double(float(x));
     }
+    if (name == "point_size") {
+        if (std::holds_alternative<std::monostate>(v)) return v;
+        double x;
+        if (auto* d = std::get_if<double>(&v)) x = *d;
+        else if (auto* i = std::get_if<int64_t>(&v)) x = double(*i);
+        else throw InvalidInput("point_size must be a number of pixels in (0, 256] or None, got " + std::string(value_type_name(type_of(v))));
+        if (!(x > 0.0 && x <= 256.0)) throw InvalidInput("point_size must lie in (0, 256] pixels, got " + python_literal(Value(x)));
+        return double(float(x));
+    }
+    if (name == "depth_test" || name == "backface_culling") {
+        if (std::holds_alternative<std::monostate>(v)) return v;
+        if (auto* b = std::get_if<bool>(&v)) return *b;
+        throw InvalidInput(name + " must be True, False or None (inherited), got " + value_type_name(type_of(v)));
+    }
+    if (name == "show_bounding_box" || name == "show_coordsys") return need_bool(name, v);
     if (name == "transform") {
         auto* a = std::get_if<NdArray>(&v);
         if (a && a->shape != std::vector<int64_t>{4, 4}) throw InvalidInput("transform must be a 4x4 matrix, got " + a->describe());
@@ -146,7 +172,8 @@ Value canonical_property(const std::string& name, const Value& v) {
         return NdArray::from_bytes(DType::UInt8, {a->shape[0], a->shape[1], 4}, std::move(rgba));
     }
     throw InvalidInput("objects have no property '" + to_utf8(name) + "' (properties: name, visible, target, source, base_color, "
-                       "opacity, line_color, line_width, transform, texture)");
+                       "opacity, line_color, line_width, transform, texture, point_size, depth_test, backface_culling, "
+                       "show_bounding_box, show_coordsys)");
 }
 
 UpdateType set_object_property(DataObject& o, const std::string& name, const Value& v) {
@@ -186,6 +213,17 @@ UpdateType set_object_property(DataObject& o, const std::string& name, const Val
     if (name == "line_width") {
         Appearance look = o.appearance();
         look.line_width = float(std::get<double>(v));
+        o.set_appearance(std::move(look));
+        return UpdateType::Color;
+    }
+    if (name == "point_size" || name == "depth_test" || name == "backface_culling" || name == "show_bounding_box" ||
+        name == "show_coordsys") {
+        Appearance look = o.appearance();
+        if (name == "point_size") look.point_size = std::holds_alternative<std::monostate>(v) ? std::nullopt : std::optional<float>(float(std::get<double>(v)));
+        if (name == "depth_test") look.depth_test = std::holds_alternative<std::monostate>(v) ? std::nullopt : std::optional<bool>(std::get<bool>(v));
+        if (name == "backface_culling") look.backface_culling = std::holds_alternative<std::monostate>(v) ? std::nullopt : std::optional<bool>(std::get<bool>(v));
+        if (name == "show_bounding_box") look.show_bounding_box = std::get<bool>(v);
+        if (name == "show_coordsys") look.show_coordsys = std::get<bool>(v);
         o.set_appearance(std::move(look));
         return UpdateType::Color;
     }

@@ -1,6 +1,7 @@
 #pragma once
 // The properties every DataObject has, by name: name, visible, target,
-// source, base_color, transform, texture. One table for the bindings'
+// source, base_color, opacity, line_color, line_width,
+// transform, texture, the render state and the helper nodes shown. One table for the bindings'
 // setters, the recorder's "set" commands and their replay, so a value is
 // checked the same way wherever it comes from.
 //
@@ -9,6 +10,9 @@
 //   base_color  list[float] of 4 in 0..1 (r, g, b, a), or None
 //   transform   float64 array (4, 4), row-major, finite
 //   texture     uint8 array (H, W, 4), row 0 at the top, or None
+//   point_size  float in (0, 256] pixels, or None (inherited)
+//   depth_test, backface_culling   bool, or None (inherited)
+//   show_bounding_box, show_coordsys   bool
 #include <string>
 #include <vector>
 

@@ -47,6 +47,12 @@ Args added_properties(const DataObject& o) {
     if (o.appearance().line_width != 1.0f) p["line_width"] = get_object_property(o, "line_width");
     if (o.transform() != identity) p["transform"] = get_object_property(o, "transform");
     if (o.appearance().texture) p["texture"] = get_object_property(o, "texture");
+    const Appearance& look = o.appearance();
+    if (look.point_size) p["point_size"] = get_object_property(o, "point_size");
+    if (look.depth_test) p["depth_test"] = *look.depth_test;
+    if (look.backface_culling) p["backface_culling"] = *look.backface_culling;
+    if (look.show_bounding_box) p["show_bounding_box"] = true;
+    if (look.show_coordsys) p["show_coordsys"] = true;
     return p;
 }
 
@@ -303,12 +309,43 @@ static BoundingBox transformed(const BoundingBox& b, const std::array<double, 16
     return out;
 }
 
+static std::array<double, 16> multiplied(const std::array<double, 16>& a, const std::array<double, 16>& b) {
+    std::array<double, 16> r{};
+    for (int c = 0; c < 4; ++c)
+        for (int row = 0; row < 4; ++row)
+            for (int k = 0; k < 4; ++k) r[size_t(c * 4 + row)] += a[size_t(k * 4 + row)] * b[size_t(c * 4 + k)];
+    return r;
+}
+
+std::array<double, 16> Scene::world_transform(ObjectId id) const {
+    std::lock_guard lock(mutex_);
+    const DataObject* o = &object(id);
+    std::array<double, 16> m = o->transform();
+    for (ObjectId p = o->parent_; p != kNoObject; p = o->parent_) {  // set_parent refuses cycles
+        o = &object(p);
+        m = multiplied(o->transform(), m);
+    }
+    return m;
+}
+
+bool Scene::shown(ObjectId id) const {
+    std::lock_guard lock(mutex_);
+    for (ObjectId p = id; p != kNoObject; p = object(p).parent_)
+        if (!object(p).visible()) return false;
+    return true;
+}
+
 BoundingBox Scene::bounding_box() const {
     std::lock_guard lock(mutex_);
     BoundingBox b;
-    for (auto& [_, o] : objects_)
-        if (o->visible()) b.extend(transformed(o->bounding_box(), o->transform()));
+    for (auto& [id, o] : objects_)
+        if (shown(id)) b.extend(transformed(o->bounding_box(), world_transform(id)));
     return b;
+}
+
+std::array<double, 16> world_transform(const DataObject& obj) {
+    Scene* scene = obj.scene();
+    return scene && !obj.deleted() ? scene->world_transform(obj.id()) : obj.transform();
 }
 
 }  // namespace of

@@ -73,7 +73,13 @@ public:
     // Announces a change: bumps the object's versions, publishes ObjectUpdated. Not recorded.
     void updated(ObjectId id, UpdateType type);
 
-    // Bounding box of all visible objects, transforms applied.
+    // The transform from an object's coordinates to the world's: its groups'
+    // transforms, outermost first, times its own (groups' transforms are inherited).
+    std::array<double, 16> world_transform(ObjectId id) const;
+    // True when the object and every group above it are visible (a hidden group hides its subtree).
+    bool shown(ObjectId id) const;
+
+    // Bounding box of all shown objects, world transforms applied.
     BoundingBox bounding_box() const;
 
     EventBus& events() { return events_; }
@@ -94,5 +100,8 @@ private:
     BackupStore backups_;
     Recorder recorder_{*this};
 };
+
+// obj's world transform: its scene's world_transform, or its own transform outside a scene.
+std::array<double, 16> world_transform(const DataObject& obj);
 
 }  // namespace of

@@ -57,6 +57,12 @@ BoundingBox BaseNode::bounding_box() const {
 
 void TransformNode::enter(TraversalState& st) const { st.model = multiply(st.model, matrix_); }
 
+void StateNode::enter(TraversalState& st) const {
+    if (changes_.point_size) st.state.point_size = *changes_.point_size;
+    if (changes_.depth_test) st.state.depth_test = *changes_.depth_test;
+    if (changes_.cull_back) st.state.cull_back = *changes_.cull_back;
+}
+
 namespace {
 
 Mat4f to_float(const Mat4& m) {
@@ -144,19 +150,9 @@ std::vector<float> frustum_lines(const Camera& cam) {
             if (!(i & bit)) seg(i, i | bit);
     return v;
 }
-std::vector<float> cross_lines(const Vec3& p, double s) {
-    std::vector<float> v;
-    for (int axis = 0; axis < 3; ++axis)
-        for (int sign = -1; sign <= 1; sign += 2)
-            for (int k = 0; k < 3; ++k) v.push_back(float(p[k] + (k == axis ? sign * s : 0.0)));
-    return v;
-}
 }  // namespace
 
 FrustumNode::FrustumNode(const Camera& cam, Vec4f color, std::string name) : LinesNode(frustum_lines(cam), color, std::move(name)) {}
-
-PointerNode::PointerNode(const Vec3& p, double size, Vec4f color) : LinesNode(cross_lines(p, size), color, "pointer"), size_(size) {}
-void PointerNode::set_position(const Vec3& p) { set_lines(cross_lines(p, size_)); }
 
 namespace {
 
@@ -179,25 +175,50 @@ NodeMaker node_maker(const std::string& type) {
     return {hooks.node, TypeDrawModes::parse(hooks.draw_modes)};
 }
 
-}  // namespace
+// Builds the subtrees of a group's children (kNoObject: the scene's top level) under parent.
+class GraphBuilder {
+public:
+    explicit GraphBuilder(const Scene& scene) {
+        for (ObjectId id : scene.ids()) {
+            auto obj = scene.shared(id);
+            ObjectId group = obj->parent();
+            children_[group != kNoObject && scene.contains(group) ? group : kNoObject].push_back(std::move(obj));
+        }
+    }
 
-std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
-    auto root = std::make_unique<BaseNode>("root");
-    std::map<std::string, NodeMaker> makers;
-    for (ObjectId id : scene.ids()) {
-        auto obj = scene.shared(id);
-        if (!obj || !obj->visible() || obj->type_name() == "Group") continue;
-        auto maker = makers.find(obj->type_name());
-        if (maker == makers.end()) maker = makers.emplace(obj->type_name(), node_maker(obj->type_name())).first;
-        const NodeMaker& make = maker->second;
-        if (!make.factory) continue;
-        // Hidden groups hide their children.
-        bool hidden = false;
-        for (ObjectId p = obj->parent(); p != kNoObject && scene.contains(p); p = scene.object(p).parent())
-            if (!scene.object(p).visible()) hidden = true;
-        if (hidden) continue;
-        auto& t = root->add_child<TransformNode>(obj->transform(), obj->name() + ":transform");
+    void add_children(BaseNode& parent, ObjectId group) {
+        auto it = children_.find(group);
+        if (it == children_.end()) return;
+        for (const auto& obj : it->second)
+            if (obj->visible()) add_object(parent, obj);
+    }
+
+private:
+    void add_object(BaseNode& parent, const std::shared_ptr<DataObject>& obj) {
+        const bool group = obj->type_name() == "Group";
+        const NodeMaker* make = group ? nullptr : &maker(obj->type_name());
+        if (make && !make->factory) return;
+        auto& t = parent.add_child<TransformNode>(obj->transform(), obj->name() + ":transform");
         const Appearance& look = obj->appearance();
+        BaseNode* below = &t;
+        StateChanges changes{look.point_size, look.depth_test, look.backface_culling};
+        if (!changes.empty()) below = &below->add_child<StateNode>(changes, obj->name() + ":state");
+        BaseNode* content = below;
+        if (group) {
+            add_children(*below, obj->id());
+        } else {
+            content = &below->add_child<MaterialNode>(material_of(look), obj->name() + ":material");
+            BaseNode* textured = content;
+            if (look.texture) textured = &content->add_child<TextureNode>(look.texture, obj->name() + ":texture");
+            textured->adopt_child(make->factory->make_node(std::shared_ptr<const DataObject>(obj), make->modes));
+        }
+        BoundingBox box;  // of the content, in the object's coordinates
+        for (auto& c : content->children()) box.extend(c->bounding_box());
+        if (look.show_bounding_box && box.valid) below->add_child<BoundingBoxNode>(box);
+        if (look.show_coordsys) below->add_child<CoordsysNode>(axes_length(box));
+    }
+
+    static Material material_of(const Appearance& look) {
         Material material;
         if (look.base_color) material.base_color = *look.base_color;
         material.opacity = look.opacity;
@@ -206,10 +227,30 @@ std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
             material.line_color_set = true;
         }
         material.line_width = look.line_width;
-        BaseNode* parent = &t.add_child<MaterialNode>(material, obj->name() + ":material");
-        if (look.texture) parent = &parent->add_child<TextureNode>(look.texture, obj->name() + ":texture");
-        parent->adopt_child(make.factory->make_node(std::shared_ptr<const DataObject>(obj), make.modes));
+        return material;
     }
+
+    static double axes_length(const BoundingBox& b) {
+        if (!b.valid) return 1.0;
+        double side = std::max({b.max[0] - b.min[0], b.max[1] - b.min[1], b.max[2] - b.min[2]});
+        return side > 0 ? 0.5 * side : 1.0;
+    }
+
+    const NodeMaker& maker(const std::string& type) {
+        auto it = makers_.find(type);
+        if (it == makers_.end()) it = makers_.emplace(type, node_maker(type)).first;
+        return it->second;
+    }
+
+    std::map<ObjectId, std::vector<std::shared_ptr<DataObject>>> children_;  // by group, in id order
+    std::map<std::string, NodeMaker> makers_;
+};
+
+}  // namespace
+
+std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene) {
+    auto root = std::make_unique<BaseNode>("root");
+    GraphBuilder(scene).add_children(*root, kNoObject);
     return root;
 }
 

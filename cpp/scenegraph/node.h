@@ -6,6 +6,7 @@
 // Both go through a GeometrySink the renderer implements (GPU buffers).
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -133,13 +134,22 @@ private:
     Material material_;
 };
 
-class StateNode : public BaseNode {  // blending, polygon offset, line width, point size...
+// The parts of the render state a StateNode sets for its subtree; the others stay as inherited.
+struct StateChanges {
+    std::optional<float> point_size;
+    std::optional<bool> depth_test;
+    std::optional<bool> cull_back;
+    bool empty() const { return !point_size && !depth_test && !cull_back; }
+};
+
+class StateNode : public BaseNode {  // render state for its subtree: point size, depth test, back-face culling
 public:
-    explicit StateNode(const RenderState& s, std::string name = "state") : BaseNode(std::move(name)), state_(s) {}
-    void enter(TraversalState& st) const override { st.state = state_; }
+    explicit StateNode(const StateChanges& s, std::string name = "state") : BaseNode(std::move(name)), changes_(s) {}
+    void enter(TraversalState& st) const override;
+    const StateChanges& changes() const { return changes_; }
 
 private:
-    RenderState state_;
+    StateChanges changes_;
 };
 
 class TextureNode : public BaseNode {  // its image textures the subtree in the "textured" draw mode
@@ -185,19 +195,13 @@ public:
     explicit FrustumNode(const Camera& cam, Vec4f color = {0, 1, 1, 1}, std::string name = "frustum");
 };
 
-class PointerNode : public LinesNode {  // a 3D cross drawn at a surface point
-public:
-    PointerNode(const Vec3& position, double size, Vec4f color = {1, 0.5f, 0, 1});
-    void set_position(const Vec3& p);
-
-private:
-    double size_;
-};
-
-// A graph mirroring a Scene: per visible object a transform node (its
-// transform), a material node and the node its type's NodeFactory makes
-// (TypeHooks::node). Objects of a type without one are left out, with one
-// warning naming the type.
+// A graph mirroring a Scene and its groups: per visible object a transform
+// node (its transform) under its group's, a state node when it sets render
+// state, and for a Group its children's subtrees, else a material node and
+// the node its type's NodeFactory makes (TypeHooks::node); its bounding-box
+// and coordinate-system nodes when shown. A hidden group hides its subtree.
+// Objects of a type without a node factory are left out, with one warning
+// naming the type.
 class Scene;
 std::unique_ptr<BaseNode> build_scene_graph(const Scene& scene);
 

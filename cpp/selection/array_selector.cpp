@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/scene.h"
 #include "openflipper/selection/lasso.h"
 #include "openflipper/selection/mesh_bvh.h"
 #include "openflipper/selection/selectors.h"
@@ -195,7 +196,7 @@ public:
 
     std::optional<PickHit> pick(const DataObject& obj, const Ray& ray, const ViewParams& view, double x, double y) const override {
         const ArrayObject& o = cast(obj);
-        Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
+        Mat4 mvp = mul(view.projection, mul(view.view, world_transform(obj)));
         std::optional<PickHit> hit;
         Nearest overall;
         for (const ArrayPrimitive& p : prims_) {
@@ -222,7 +223,7 @@ public:
         const ArrayPrimitive& p = find(r.primitive);
         const ViewParams& view = *r.view;
         Elements e = elements_of(o, p);
-        Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
+        Mat4 mvp = mul(view.projection, mul(view.view, world_transform(obj)));
         if (r.metaphor == "toggle") {
             Nearest n = nearest(e, project(e, mvp, view), (*r.point)[0], (*r.point)[1]);
             return n.index < 0 ? std::vector<int64_t>{} : std::vector<int64_t>{n.index};
@@ -236,7 +237,7 @@ public:
             return set_indices(in);
         }
         if (r.metaphor == "sphere") {
-            Ray ray = to_object(window_ray(view, (*r.point)[0], (*r.point)[1]), obj.transform());
+            Ray ray = to_object(window_ray(view, (*r.point)[0], (*r.point)[1]), world_transform(obj));
             auto hit = pick(obj, ray, view, (*r.point)[0], (*r.point)[1]);
             if (!hit) return {};
             const double r2 = *r.radius * *r.radius;

@@ -136,7 +136,7 @@ public:
         const ViewParams& view = *r.view;
         if (r.metaphor == "volume_lasso" || r.metaphor == "surface_lasso")
             return lasso(o, prim, view, r.polygon, r.metaphor == "surface_lasso");
-        Ray ray = to_object(window_ray(view, (*r.point)[0], (*r.point)[1]), o.transform());
+        Ray ray = to_object(window_ray(view, (*r.point)[0], (*r.point)[1]), world_transform(o));
         auto hit = pick(o, ray, view, 0, 0);
         if (!hit) return {};
         const Mesh& m = o.mesh();
@@ -157,7 +157,7 @@ public:
     std::vector<int64_t> lasso(Obj& o, Prim prim, const ViewParams& view, const std::vector<double>& polygon,
                                bool visible_only) const {
         const Mesh& m = o.mesh();
-        Mat4 mvp = mul(view.projection, mul(view.view, o.transform()));
+        Mat4 mvp = mul(view.projection, mul(view.view, world_transform(o)));
         std::vector<double> reps;
         const double* pts = m.n_vertices() ? m.points()[0].data() : nullptr;
         size_t n = 0;

@@ -37,7 +37,7 @@ public:
         const auto& pc = static_cast<const PointCloudObject&>(obj);
         size_t n = pc.size();
         if (n == 0) return std::nullopt;
-        Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
+        Mat4 mvp = mul(view.projection, mul(view.view, world_transform(obj)));
         std::vector<double> xy(2 * n), w(n);
         project_points(xy.data(), w.data(), pc.positions.data(), n, 3, mvp, view.width, view.height);
         int64_t best = -1;
@@ -68,7 +68,7 @@ public:
         const ViewParams& view = *r.view;
         std::vector<int64_t> out;
         if (r.metaphor == "volume_lasso") {
-            Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
+            Mat4 mvp = mul(view.projection, mul(view.view, world_transform(obj)));
             std::vector<uint8_t> in(n);
             volume_lasso(in.data(), pc.positions.data(), n, 3, mvp, view.width, view.height, r.polygon.data(),
                          r.polygon.size() / 2);
@@ -76,7 +76,7 @@ public:
                 if (in[i]) out.push_back(int64_t(i));
             return out;
         }
-        Ray ray = to_object(window_ray(view, (*r.point)[0], (*r.point)[1]), obj.transform());
+        Ray ray = to_object(window_ray(view, (*r.point)[0], (*r.point)[1]), world_transform(obj));
         auto hit = pick(obj, ray, view, (*r.point)[0], (*r.point)[1]);
         if (!hit) return out;
         if (r.metaphor == "toggle") return {hit->vertex};

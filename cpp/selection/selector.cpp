@@ -172,14 +172,15 @@ void invert(DataObject& obj, const std::string& primitive) {
 std::optional<PickHit> pick_object(const DataObject& obj, const ViewParams& view, double x, double y) {
     check_view(view);
     auto s = SelectorRegistry::instance().get(obj.type_name());
-    Ray ray = to_object(window_ray(view, x, y), obj.transform());
+    const Mat4 to_world = world_transform(obj);  // its groups' transforms and its own
+    Ray ray = to_object(window_ray(view, x, y), to_world);
     const auto object_lock = data_lock(obj);
     std::shared_lock reading(*object_lock);  // a job may swap its result in meanwhile
     auto hit = s->pick(obj, ray, view, x, y);
     if (hit) {
         hit->object = obj.id();
         Vec3 local = hit->point;
-        hit->point = transform_point(obj.transform(), local);
+        hit->point = transform_point(to_world, local);
     }
     return hit;
 }
@@ -190,7 +191,7 @@ std::optional<PickHit> pick(const Scene& scene, const ViewParams& view, double x
     std::optional<PickHit> best;
     for (ObjectId id : scene.ids()) {
         const DataObject& obj = scene.object(id);
-        if (!obj.visible() || !reg.has(obj.type_name())) continue;
+        if (!scene.shown(id) || !reg.has(obj.type_name())) continue;
         auto hit = pick_object(obj, view, x, y);
         if (hit && (!best || hit->t < best->t)) best = hit;
     }

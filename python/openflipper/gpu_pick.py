@@ -83,11 +83,15 @@ def _unproject(view, x: float, y: float, d: float) -> np.ndarray:
 
 
 def _mesh_result(obj, face: int, point: np.ndarray) -> PickResult:
-    corners = _triangle_of(obj, face, point)
+    """The hit of a world point on a face: vertex, edge and barycentrics found in the object's own
+    coordinates (its world transform undone), the point given back in the world's."""
+    local = np.linalg.solve(obj.world_transform, np.append(point, 1.0))
+    local = local[:3] / local[3]
+    corners = _triangle_of(obj, face, local)
     P = np.asarray(obj.points)[corners]
-    bary = _barycentric(P, point)
+    bary = _barycentric(P, local)
     vertex = int(corners[int(np.argmax(bary))])
-    edge = _nearest_edge(obj, face, point)
+    edge = _nearest_edge(obj, face, local)
     return PickResult(obj, face, vertex, edge, tuple(point), tuple(float(b) for b in bary))
 
 

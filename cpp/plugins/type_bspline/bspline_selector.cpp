@@ -5,6 +5,7 @@
 
 #include "bspline_drawing.h"
 #include "openflipper/core/errors.h"
+#include "openflipper/core/scene.h"
 #include "openflipper/selection/lasso.h"
 #include "openflipper/types/bspline_objects.h"
 #include "openflipper/types/bspline_tessellate.h"
@@ -103,11 +104,11 @@ struct Pick {
 std::optional<Pick> pick_parameter(const DataObject& obj, const Samples& s, const ViewParams& view, double x, double y) {
     const size_t n = s.size();
     if (n == 0) return std::nullopt;
-    Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
+    Mat4 mvp = mul(view.projection, mul(view.view, world_transform(obj)));
     std::vector<double> xy(2 * n), w(n);
     project_points(xy.data(), w.data(), s.points.data(), n, 3, mvp, view.width, view.height);
     const double r2 = kBSplinePickRadiusPx * kBSplinePickRadiusPx;
-    Ray ray = to_object(window_ray(view, x, y), obj.transform());
+    Ray ray = to_object(window_ray(view, x, y), world_transform(obj));
     int64_t best = -1;
     double bd = 1e300, bz = 1e300;
     for (size_t i = 0; i < n; ++i) {
@@ -135,7 +136,7 @@ std::optional<Pick> pick_parameter(const DataObject& obj, const Samples& s, cons
 
 // The nearest of count points (3 each) drawn within the pick radius of (x, y), front-most on ties.
 int64_t nearest_drawn(const DataObject& obj, const double* pts, size_t count, const ViewParams& view, double x, double y) {
-    Mat4 mvp = mul(view.projection, mul(view.view, obj.transform()));
+    Mat4 mvp = mul(view.projection, mul(view.view, world_transform(obj)));
     std::vector<double> xy(2 * count), w(count);
     project_points(xy.data(), w.data(), pts, count, 3, mvp, view.width, view.height);
     int64_t best = -1;
@@ -151,7 +152,7 @@ int64_t nearest_drawn(const DataObject& obj, const double* pts, size_t count, co
 
 std::vector<uint8_t> lasso(const DataObject& obj, const double* pts, size_t count, const SelectionRequest& r) {
     const ViewParams& v = *r.view;
-    Mat4 mvp = mul(v.projection, mul(v.view, obj.transform()));
+    Mat4 mvp = mul(v.projection, mul(v.view, world_transform(obj)));
     std::vector<uint8_t> in(count);
     if (count) volume_lasso(in.data(), pts, count, 3, mvp, v.width, v.height, r.polygon.data(), r.polygon.size() / 2);
     return in;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/scene.h"
 #include "openflipper/selection/lasso.h"
 #include "skeleton_shape.h"
 
@@ -161,7 +162,7 @@ private:
         const Mat4 m = mvp(obj, view);
         std::vector<uint8_t> in(joints ? s.n_joints() : s.n_bones(), 0);
         if (r.metaphor == "toggle") {
-            const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), obj.transform());
+            const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), world_transform(obj));
             const Projected p = project(shape.joints, m, view);
             const double x = (*r.point)[0], y = (*r.point)[1];
             const Found f = joints ? pick_joint(shape, ray, p, x, y) : pick_bone(shape, s, ray, p, x, y);
@@ -176,7 +177,7 @@ private:
             return in;
         }
         if (r.metaphor == "sphere") {
-            const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), obj.transform());
+            const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), world_transform(obj));
             auto hit = pick(obj, ray, view, (*r.point)[0], (*r.point)[1]);
             if (!hit) return in;
             for (size_t i = 0; i < reps.size(); ++i) in[i] = dist2(reps[i], hit->point) <= *r.radius * *r.radius;
@@ -185,7 +186,7 @@ private:
         throw InvalidInput("Skeleton " + r.primitive + " selection has no metaphor '" + r.metaphor + "'");
     }
 
-    static Mat4 mvp(const DataObject& obj, const ViewParams& v) { return sel::mul(v.projection, sel::mul(v.view, obj.transform())); }
+    static Mat4 mvp(const DataObject& obj, const ViewParams& v) { return sel::mul(v.projection, sel::mul(v.view, world_transform(obj))); }
     static std::vector<int64_t> indices(const std::vector<uint8_t>& in) {
         std::vector<int64_t> out;
         for (size_t i = 0; i < in.size(); ++i)

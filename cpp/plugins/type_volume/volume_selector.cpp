@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/core/scene.h"
 #include "openflipper/selection/lasso.h"
 #include "openflipper/selection/mesh_bvh.h"
 #include "openflipper/selection/selectors.h"
@@ -164,7 +165,7 @@ public:
         const VolumeMeshObject& vm = volume_of(obj);
         const Entity e = entity_of(r.primitive);
         const ViewParams& view = *r.view;
-        const Mat4 mvp = sel::mul(view.projection, sel::mul(view.view, obj.transform()));
+        const Mat4 mvp = sel::mul(view.projection, sel::mul(view.view, world_transform(obj)));
         std::vector<int64_t> out;
         if (r.metaphor == "volume_lasso" || r.metaphor == "surface_lasso") {
             const bool surface = r.metaphor == "surface_lasso";
@@ -179,7 +180,7 @@ public:
                 if (in[i]) out.push_back(int64_t(i));
             return out;
         }
-        const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), obj.transform());
+        const Ray ray = sel::to_object(sel::window_ray(view, (*r.point)[0], (*r.point)[1]), world_transform(obj));
         const auto hit = pick(obj, ray, view, (*r.point)[0], (*r.point)[1]);
         if (!hit) return out;
         if (r.metaphor == "toggle") {
