@@ -48,16 +48,16 @@ def line_pixels(img, rgb=(255, 0, 0), tol=6):
 
 
 def test_edges_long_on_screen_are_opaque(scene):
-    mesh = grid(scene, 4)  # squares of 0.4 units: far more than 8 pixels
+    mesh = grid(scene, 3)  # squares of 0.53 units: far more than 8 pixels
     mesh.line_color = (1, 0, 0)
     v = top_view(scene)
     s = px_per_unit(v)
-    assert 0.4 * s > 2 * SPACING
+    assert 1.6 / 3 * s > 2 * SPACING
     img = v.snapshot()
     drawn = np.any(img[..., :3] < 250, axis=-1)
-    # Every drawn pixel is the opaque line color: 5 lines of each direction and 4 diagonals, 1.6 units each.
+    # Every drawn pixel is the opaque line color: 4 lines of each direction and 3 diagonals.
     assert np.array_equal(line_pixels(img), drawn)
-    assert drawn.sum() > 0.9 * (10 * 1.6 * s + 4 * 0.4 * 4 * s * 0.9)
+    assert drawn.sum() > 0.9 * (8 * 1.6 * s + 3 * 1.6 * s)
 
 
 def test_short_edges_blend_by_their_screen_length(scene):

@@ -191,6 +191,7 @@ public:
         if (l < 0) return;
         switch (comps) {
             case 1: glUniform1fv(l, count, v); break;
+            case 2: glUniform2fv(l, count, v); break;
             case 3: glUniform3fv(l, count, v); break;
             case 4: glUniform4fv(l, count, v); break;
             case 9: glUniformMatrix3fv(l, count, GL_FALSE, v); break;

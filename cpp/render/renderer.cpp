@@ -174,6 +174,8 @@ void Renderer::submit(Frame& f, const std::vector<RenderObject>& objects) {
             current = ro.program.id;
             b.set_uniform("u_view", ro.view.data(), 16);
             b.set_uniform("u_projection", ro.projection.data(), 16);
+            float viewport[2] = {float(f.width > 0 ? f.width : f.camera.width()), float(f.height > 0 ? f.height : f.camera.height())};
+            b.set_uniform("u_viewport_px", viewport, 2);
             int n = int(std::min<size_t>(f.lights.size(), kMaxLights));
             std::vector<float> dirs, cols;
             for (int i = 0; i < n; ++i) {

@@ -25,6 +25,7 @@ uniform mat4 u_projection;
 uniform mat3 u_normal_matrix;
 uniform vec4 u_base_color;
 uniform float u_point_size;
+uniform vec2 u_viewport_px;
 out vec3 v_pos_eye;
 out vec3 v_normal_eye;
 #if HAVE_VERTEX_COLORS
@@ -139,8 +140,21 @@ std::mutex& registry_mutex() {
     static std::mutex m;
     return m;
 }
+// Lines' alpha times their edges' screen length over u_line_fade.y pixels: the edge length (u_line_fade.x,
+// object units, scaled by the model-view's mean axis length) in pixels at this vertex's depth (w).
+const char* kLineFadeVertexDeclarations = "uniform vec4 u_line_fade;\nout float v_line_fade;\n";
+const char* kLineFadeVertexEnd = R"(
+    float eye_length = u_line_fade.x * (length(u_modelview[0].xyz) + length(u_modelview[1].xyz) + length(u_modelview[2].xyz)) / 3.0;
+    float pixels = eye_length * u_projection[1][1] * 0.5 * u_viewport_px.y / max(gl_Position.w, 1e-6);
+    v_line_fade = clamp(pixels / u_line_fade.y, 1.0 / 64.0, 1.0);
+)";
+const char* kLineFadeFragmentDeclarations = "in float v_line_fade;\n";
+const char* kLineFadeFragmentEnd = "    frag_color.a *= v_line_fade;\n";
+
 std::map<std::string, ShaderModifier>& registry() {
-    static auto* r = new std::map<std::string, ShaderModifier>;  // leaked: used until the last plug-in unloads
+    static auto* r = new std::map<std::string, ShaderModifier>{  // leaked: used until the last plug-in unloads
+        {"line_fade", {"line_fade", kLineFadeVertexDeclarations, "", kLineFadeVertexEnd, kLineFadeFragmentDeclarations, "",
+                       kLineFadeFragmentEnd, ""}}};
     return *r;
 }
 

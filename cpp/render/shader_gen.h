@@ -9,7 +9,10 @@
 //   u_model u_view u_modelview u_projection u_normal_matrix, u_base_color u_specular
 //   u_line_color u_selection_color u_ambient u_shininess u_point_size,
 //   u_transparency (1 - Material::opacity: multiplies the color's alpha),
-//   u_num_lights u_light_dir[8] u_light_color[8] (eye space, towards the light).
+//   u_num_lights u_light_dir[8] u_light_color[8] (eye space, towards the light),
+//   u_viewport_px (vec2: the drawn viewport's size in pixels).
+// Built-in modifiers: "line_fade" (ObjectNode::fade_lines; uniform vec4
+// u_line_fade: edge length in object units, pixels at which lines are opaque).
 // NUM_LIGHTS (a #define, ShaderDesc::lights) is the loop bound the lighting
 // code uses: llvmpipe runs a constant-bound loop much faster than a uniform one.
 #include <string>

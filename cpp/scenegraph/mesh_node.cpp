@@ -1,6 +1,12 @@
 #include "openflipper/scenegraph/mesh_node.h"
 
+#include <algorithm>
+#include <shared_mutex>
+#include <vector>
+
+#include "openflipper/core/data_lock.h"
 #include "openflipper/scenegraph/fill_pass.h"
+#include "openflipper/types/mesh_object.h"
 
 namespace of {
 
@@ -62,9 +68,41 @@ void MeshNode::emit_object(GeometrySink& sink, const TraversalState& st, DrawMod
     if (lines && g.n_edge_indices) {
         RenderObject ro = edges_object(g, st);
         set_line_color(ro, st, fill || has(modes, DrawMode::HiddenLine));
+        fade_lines(ro, median_edge_length());
         sink.add(std::move(ro));
     }
     emit_selected(sink, st, g);
+}
+
+namespace {
+template <class Mesh>
+double median_of_sampled_edges(const Mesh& mesh) {
+    const size_t n = mesh.n_edges();
+    if (n == 0) return 0.0;
+    constexpr size_t kSamples = 1024;  // a median of this many is stable to a few percent, at no cost per frame
+    const size_t step = std::max<size_t>(n / kSamples, 1);
+    std::vector<double> lengths;
+    for (size_t e = 0; e < n; e += step) lengths.push_back(double(mesh.calc_edge_length(typename Mesh::EdgeHandle(int(e)))));
+    auto mid = lengths.begin() + std::ptrdiff_t(lengths.size() / 2);
+    std::nth_element(lengths.begin(), mid, lengths.end());
+    return *mid;
+}
+}  // namespace
+
+void MeshNode::fade_lines(RenderObject& ro, double edge_length) {
+    if (!(edge_length > 0)) return;
+    ro.shader.modifiers.push_back("line_fade");
+    ro.uniforms["u_line_fade"] = {float(edge_length), kLineFadeWidths * ro.state.line_width, 0, 0};
+    ro.state.blend = true;
+    ro.state.depth_write = false;
+}
+
+double MeshNode::median_edge_length() const {
+    const auto object_lock = data_lock(object());
+    std::shared_lock reading(*object_lock);  // a job may swap its result in meanwhile
+    if (auto* tri = dynamic_cast<const TriangleMeshObject*>(&object())) return median_of_sampled_edges(tri->mesh());
+    if (auto* poly = dynamic_cast<const PolyMeshObject*>(&object())) return median_of_sampled_edges(poly->mesh());
+    return 0.0;
 }
 
 bool MeshNode::has_selected_elements(const GpuGeometry& g) {
