@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "openflipper/scenegraph/camera.h"
 #include "openflipper/core/errors.h"
@@ -153,6 +154,29 @@ TEST(Nodes, BoundingBoxesPropagateWithTransforms) {
     EXPECT_DOUBLE_EQ(r.min[0], 10);
     EXPECT_DOUBLE_EQ(r.max[0], 12);
     EXPECT_DOUBLE_EQ(r.max[2], 2);
+}
+
+// A state node sets the parts of the render state it has and keeps the rest as its parent left them.
+TEST(Nodes, StateNodeSetsOnlyItsPartsForItsSubtree) {
+    BaseNode root;
+    StateChanges outer;
+    outer.point_size = 12.0f;
+    outer.cull_back = true;
+    auto& a = root.add_child<StateNode>(outer);
+    StateChanges inner;
+    inner.cull_back = false;
+    auto& b = a.add_child<StateNode>(inner);
+    auto& leaf = b.add_child<BaseNode>("leaf");
+    auto& sibling = root.add_child<BaseNode>("sibling");
+    TraversalState start;
+    start.state.depth_test = false;
+    std::map<const BaseNode*, RenderState> seen;
+    root.traverse(start, [&](const BaseNode& n, const TraversalState& st) { seen[&n] = st.state; });
+    EXPECT_FLOAT_EQ(seen[&leaf].point_size, 12.0f);  // from the outer node
+    EXPECT_FALSE(seen[&leaf].cull_back);              // the inner node's own wins
+    EXPECT_FALSE(seen[&leaf].depth_test);             // neither sets it: as inherited
+    EXPECT_TRUE(seen[&a].cull_back);
+    EXPECT_FLOAT_EQ(seen[&sibling].point_size, RenderState{}.point_size);  // outside the subtree: untouched
 }
 
 // A 2 x 1 screen in the z = 0 plane; an eye right in front of its center sees
