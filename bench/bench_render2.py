@@ -7,7 +7,8 @@
     weighted blended OIT on the same frame;
 (2) an anaglyph frame against two mono frames of the same scene;
 (3) splats of a --points cloud (a sampled sphere with normals and radii) against the same cloud as round
-    point sprites ("shaded"), and the one-time k-nearest-neighbour radius estimate of it.
+    point sprites ("shaded"), and the one-time k-nearest-neighbour radius estimate of it;
+(4) the --tris frame in flat+wireframe (lines faded by density) against flat alone.
 Each time is the median of --repeat frames after one warm-up frame (shaders compiled, buffers uploaded).
 """
 from __future__ import annotations
@@ -89,6 +90,13 @@ def main() -> None:
     t_anaglyph = timed(view, args.repeat)
     print(f"(2) mono frame {t_mono * 1e3:.1f} ms; anaglyph {t_anaglyph * 1e3:.1f} ms = {t_anaglyph / t_mono:.2f}x one mono frame "
           f"({t_anaglyph / (2 * t_mono):.2f}x two)")
+    view.stereo = "off"
+    for o in translucent:
+        o.opacity = 1.0
+    view.draw_mode = "flat"
+    t_flat = timed(view, args.repeat)
+    view.draw_mode = "flat+wireframe"
+    t_wire = timed(view, args.repeat)
 
     clouds = of.Scene()
     rng = np.random.default_rng(0)
@@ -108,6 +116,8 @@ def main() -> None:
     t_splats = timed(sv, args.repeat)
     print(f"(3) {len(with_radii.points)} points: round point sprites {t_sprites * 1e3:.1f} ms; splats (3 passes) "
           f"{t_splats * 1e3:.1f} ms = {t_splats / t_sprites:.2f}x; kNN radii (k = 8, once per cloud) {t_knn * 1e3:.0f} ms")
+    print(f"(4) flat frame {t_flat * 1e3:.1f} ms; flat+wireframe, lines faded by density, {t_wire * 1e3:.1f} ms = "
+          f"{t_wire / t_flat:.2f}x")
 
 
 if __name__ == "__main__":
