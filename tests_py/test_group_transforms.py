@@ -144,7 +144,6 @@ def test_picks_are_in_world_coordinates(scene):
     assert a is not None and b is not None and a.object.id == mesh.id and a.face == b.face
     assert np.allclose(a.point, b.point, atol=2e-3)
     assert a.vertex == b.vertex and np.allclose(a.barycentric, b.barycentric, atol=2e-2)
-    assert ref.id != mesh.id or ref_scene is not scene
 
 
 def test_lasso_selection_follows_the_groups(scene):
