@@ -72,7 +72,7 @@ def fixed_view(scene):
 
 
 def test_world_transform_composes_the_groups(scene):
-    g1, g2, mesh = nested(scene)
+    _, g2, mesh = nested(scene)
     assert np.allclose(mesh.world_transform, OUTER @ INNER @ OWN)
     assert np.allclose(g2.world_transform, OUTER @ INNER)
     scene.set_parent(g2, None)  # out of the outer group: the outer transform no longer applies
@@ -125,7 +125,7 @@ def test_picks_are_in_world_coordinates(scene):
     _, _, mesh = nested(scene)
     v = fixed_view(scene)
     ref_scene = of.Scene()
-    ref = baked(ref_scene, OUTER @ INNER @ OWN)
+    baked(ref_scene, OUTER @ INNER @ OWN)
     rv = fixed_view(ref_scene)
     hits = 0
     for x in range(10, W, 14):
