@@ -179,6 +179,15 @@ void bind_render(py::module_& m) {
         c.buffers.geometry(obj);
         return c.buffers.last_upload_bytes(obj);
     }, py::arg("obj"), "Brings obj's GPU buffers up to date; returns the bytes uploaded.");
+    m.def("gpu_background_optimize", [](bool on) { render_context().buffers.set_background_optimize(on); }, py::arg("on"),
+          "The overdraw step of index optimization in the background (default False): the first frames draw the "
+          "vertex-cache order, a later frame the final one; False: each upload makes the final order before drawing.");
+    m.def("gpu_finish", [](DataObject& obj) {
+        auto& c = render_context();
+        c.backend.make_current();
+        py::gil_scoped_release unlocked;
+        c.buffers.finish_background(obj);
+    }, py::arg("obj"), "Waits for obj's background GPU work (index optimization) and takes it in: its buffers are final.");
     m.def("gl_state", []() {
         auto s = render_context().backend.query_state();
         py::dict d;

@@ -7,7 +7,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 
 openflipper_add_library(of_render
-  SOURCES mock_backend.cpp sort_key.cpp shader_gen.cpp shader_cache.cpp gpu_cache.cpp mesh_gpu.cpp point_cloud_gpu.cpp array_gpu.cpp seam_split.cpp
+  SOURCES mock_backend.cpp sort_key.cpp shader_gen.cpp shader_cache.cpp gpu_cache.cpp mesh_gpu.cpp index_order.cpp point_cloud_gpu.cpp array_gpu.cpp seam_split.cpp
           renderer.cpp basic_renderer.cpp context.cpp view.cpp png_io.cpp pass_targets.cpp stereo.cpp
   LIBS of_scenegraph
   PRIVATE_LIBS meshoptimizer::meshoptimizer PNG::PNG ${CMAKE_DL_LIBS})

@@ -85,7 +85,7 @@ GpuGeometry GpuCache::geometry(const DataObject& obj) {
              col = obj.version(UpdateType::Color) + obj.version(UpdateType::Visibility);
     bool t = topo != e.topo || e.id != obj.id(), gm = t || geom != e.geom, s = t || sel != e.sel, c = t || col != e.color;
     e.last_bytes = 0;
-    if (!(t || gm || s || c)) return e.g;
+    if (!(t || gm || s || c || (e.state && e.state->background_done()))) return e.g;
     auto builder = builder_of(obj);
     if (!builder) return e.g;
     GpuBuild b{backend_, e.g, e.tri_face, e.stats, e.state};
@@ -94,6 +94,7 @@ GpuGeometry GpuCache::geometry(const DataObject& obj) {
     b.selection = s;
     b.color = c;
     b.optimize = optimize_;
+    b.background = background_;
     builder->update(obj, b);
     e.last_bytes = b.bytes;
     e.topo = topo;
@@ -132,6 +133,13 @@ BufferHandle GpuCache::derived(const DataObject& obj, const std::string& name, u
     d.geom = geom;
     d.tag = tag;
     return d.buffer;
+}
+
+void GpuCache::finish_background(const DataObject& obj) {
+    auto it = entries_.find(&obj);
+    if (it == entries_.end() || !it->second->state) return;
+    it->second->state->wait_background();
+    geometry(obj);
 }
 
 uint64_t GpuCache::last_upload_bytes(const DataObject& obj) const {

@@ -40,6 +40,12 @@ public:
     void forget(const DataObject& obj) { forget(static_cast<const void*>(&obj)); }
     void forget(const void* key);  // an object's or a set of lines' buffers
     void set_optimize(bool on) { optimize_ = on; }  // meshoptimizer index reordering (default on)
+    // The overdraw step of the index reordering in the background (default off): the first frames
+    // draw the vertex-cache order, a later geometry() swaps the final one in; off, geometry() makes
+    // the final order before it returns. On 2 busy cores the background step slowed the first frame.
+    void set_background_optimize(bool on) { background_ = on; }
+    // Waits for obj's background work and takes it in (the buffers are then final).
+    void finish_background(const DataObject& obj);
 
 private:
     struct Entry;
@@ -53,6 +59,7 @@ private:
     std::map<uint64_t, CachedTexture> textures_;  // by image serial
     uint64_t texture_uses_ = 0;
     bool optimize_ = true;
+    bool background_ = false;
 };
 
 }  // namespace of

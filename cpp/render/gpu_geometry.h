@@ -26,8 +26,12 @@ struct IndexStats {
 };
 
 // A builder's own state kept with an object's entry between updates (a mesh's texture seams).
+// Work a builder left running in the background (a mesh's index optimization) is taken in by
+// the first update after it finished: the cache then calls update with nothing stale.
 struct GpuBuilderState {
     virtual ~GpuBuilderState() = default;
+    virtual bool background_done() const { return false; }  // finished work waits to be taken in
+    virtual void wait_background() const {}                 // blocks until running work is done
 };
 
 struct GpuBuild {
@@ -38,6 +42,7 @@ struct GpuBuild {
     std::unique_ptr<GpuBuilderState>& state;     // null on the first build
     bool topology = false, geometry_changed = false, selection = false, color = false;  // what is stale
     bool optimize = true;                        // reorder indices for the vertex cache (meshoptimizer)
+    bool background = false;                     // its overdraw step on a worker thread, the cache order drawn until done
     uint64_t bytes = 0;                          // bytes uploaded, counted by upload()
 
     // Replaces buffer h's contents by v (creating h on first use); an empty

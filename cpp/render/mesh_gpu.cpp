@@ -2,11 +2,15 @@
 
 #include <meshoptimizer.h>
 
+#include <chrono>
 #include <cmath>
-#include <unordered_map>
+#include <future>
+#include <thread>
 
 #include "openflipper/core/errors.h"
+#include "openflipper/render/index_order.h"
 #include "openflipper/render/seam_split.h"
+#include "openflipper/scenegraph/object_node.h"
 #include "openflipper/types/mesh_object.h"
 
 namespace of {
@@ -14,10 +18,38 @@ namespace of {
 namespace {
 
 struct MeshGpuState : GpuBuilderState {
-    std::vector<uint32_t> tris;  // triangle corners in the uploaded (optimized) order
+    std::vector<uint32_t> tris;  // triangle corners in the uploaded order (cache order, then overdraw order once reorder is taken in)
     SeamSplit seams;             // meshes with halfedge texcoords
     std::vector<uint32_t> selected_elements;  // the selected edges' pairs, then vertices, last uploaded
+    // The overdraw step of tris running on a detached thread (b.background): its own copies of the
+    // triangles and positions, so a later topology change just drops it.
+    std::future<IndexOrder> reorder;
+    bool background_done() const override {
+        return reorder.valid() && reorder.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    }
+    void wait_background() const override {
+        if (reorder.valid()) reorder.wait();
+    }
 };
+
+// Every triangle of mesh in face order (polygons as fans from their first halfedge): f(face, h0, h1, h2).
+template <class Mesh, class F>
+void for_each_fan_triangle(const Mesh& mesh, F&& f) {
+    for (auto fh : mesh.faces()) {
+        auto h0 = mesh.halfedge_handle(fh);
+        auto h = mesh.next_halfedge_handle(h0);
+        for (auto hn = mesh.next_halfedge_handle(h); hn != h0; h = hn, hn = mesh.next_halfedge_handle(hn)) f(fh, h0, h, hn);
+    }
+}
+
+// The optimized order replaces st.tris; the drawn triangle -> face map follows it.
+void take_order(IndexOrder&& r, MeshGpuState& st, std::vector<uint32_t>& tri_face, IndexStats& stats) {
+    std::vector<uint32_t> faces(r.source.size());
+    for (size_t t = 0; t < faces.size(); ++t) faces[t] = tri_face[r.source[t]];
+    tri_face.swap(faces);
+    st.tris.swap(r.triangles);
+    stats.acmr_after = r.acmr;
+}
 
 uint32_t pack(const OpenMesh::Vec4f& c) { return pack_rgba8(c[0], c[1], c[2], c[3]); }
 
@@ -34,8 +66,19 @@ void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
     std::vector<uint32_t>& tris = st.tris;
     std::vector<uint32_t>& tri_face = b.triangle_primitive;
     SeamSplit& seams = st.seams;
-    const bool topo = b.topology, geom = b.geometry_changed, sel = b.selection, color = b.color, optimize = b.optimize;
+    const bool topo = b.topology, geom = b.geometry_changed, optimize = b.optimize;
     const auto& mesh = obj.mesh();
+    // Background optimization done: its order is drawn from now on, with the per-triangle data in it.
+    bool reordered = false;
+    if (!topo && st.background_done()) {
+        try {
+            take_order(st.reorder.get(), st, tri_face, b.stats);
+            reordered = true;
+        } catch (const std::exception& e) {  // the unoptimized order stays: a valid picture
+            warn_once("gpu reorder", std::string("index optimization failed, drawing the unoptimized order: ") + e.what());
+        }
+    }
+    const bool sel = b.selection || reordered, color = b.color || reordered;
     const size_t n_mesh_vertices = mesh.n_vertices();
     const bool corner_uv = has_corner_texcoords(mesh);
     // Float positions per render vertex, made once per update: the index
@@ -51,50 +94,39 @@ void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
         return pos;
     };
     if (topo) {
+        st.reorder = {};  // an optimization of the old triangles is dropped (its thread ends on its own)
         tris.clear();
         tri_face.clear();
+        tris.reserve(mesh.n_faces() * 3);
+        tri_face.reserve(mesh.n_faces());
         std::vector<float> uv;  // per corner, with corner_uv
         auto corner = [&](auto h) {
             tris.push_back(uint32_t(mesh.to_vertex_handle(h).idx()));
             if (corner_uv) uv.insert(uv.end(), mesh.texcoord2D(h).data(), mesh.texcoord2D(h).data() + 2);
         };
-        for (auto f : mesh.faces()) {
-            auto h0 = mesh.halfedge_handle(f);
-            auto h = mesh.next_halfedge_handle(h0);
-            for (auto hn = mesh.next_halfedge_handle(h); hn != h0; h = hn, hn = mesh.next_halfedge_handle(hn)) {
-                corner(h0), corner(h), corner(hn);
-                tri_face.push_back(uint32_t(f.idx()));
-            }
-        }
+        for_each_fan_triangle(mesh, [&](auto f, auto h0, auto h1, auto h2) {
+            corner(h0), corner(h1), corner(h2);
+            tri_face.push_back(uint32_t(f.idx()));
+        });
         seams = corner_uv ? split_seams(tris, uv, n_mesh_vertices) : SeamSplit{};
         const size_t nv = seams.render_vertices(n_mesh_vertices);  // more than the mesh's at texture seams
         b.stats.acmr_before = b.stats.acmr_after = tris.empty() ? 0 : meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         if (optimize && !tris.empty() && nv > 0) {
-            std::vector<uint32_t> opt(tris.size());
-            meshopt_optimizeVertexCache(opt.data(), tris.data(), tris.size(), nv);
-            std::vector<uint32_t> od(tris.size());
-            meshopt_optimizeOverdraw(od.data(), opt.data(), opt.size(), positions().data(), nv, 12, 1.05f);
-            // Recover triangle -> face for the new order (triangles keep their vertex order).
-            std::unordered_map<uint64_t, uint32_t> face_of;
-            face_of.reserve(tri_face.size() * 2);
-            auto key = [&](uint32_t a, uint32_t c, uint32_t d) { return (uint64_t(a) * nv + c) * nv + d; };
-            for (size_t t = 0; t < tri_face.size(); ++t) face_of.emplace(key(tris[3 * t], tris[3 * t + 1], tris[3 * t + 2]), tri_face[t]);
-            for (size_t t = 0; t < tri_face.size(); ++t) {
-                // meshoptimizer may rotate a triangle's vertices; try the three rotations.
-                uint32_t a = od[3 * t], c = od[3 * t + 1], d = od[3 * t + 2];
-                auto it = face_of.find(key(a, c, d));
-                if (it == face_of.end()) it = face_of.find(key(c, d, a));
-                if (it == face_of.end()) it = face_of.find(key(d, a, c));
-                tri_face[t] = it == face_of.end() ? 0 : it->second;
+            if (b.background) {
+                take_order(cache_order(tris, nv), st, tri_face, b.stats);
+                std::packaged_task<IndexOrder()> task([t = tris, p = positions(), nv] { return overdraw_order(t, p, nv); });
+                st.reorder = task.get_future();
+                std::thread(std::move(task)).detach();
+            } else {
+                take_order(full_order(tris, positions(), nv), st, tri_face, b.stats);
             }
-            tris.swap(od);
-            b.stats.acmr_after = meshopt_analyzeVertexCache(tris.data(), tris.size(), nv, 32, 0, 0).acmr;
         }
         b.upload(g.triangles, tris);
         g.n_triangle_indices = uint32_t(tris.size());
         g.n_edge_indices = uint32_t(mesh.n_edges() * 2);
         g.n_vertices = uint32_t(n_mesh_vertices);  // points and edges: the mesh's own vertices
     }
+    if (reordered) b.upload(g.triangles, tris);
     if (topo || sel) {
         // The edge index buffer: every edge, then the selected edges' pairs ("selected_edges") and the
         // selected vertices ("selected_vertices", drawn as points), rebuilt when the selection changes.
@@ -128,20 +160,17 @@ void update_mesh(GpuBuild& b, MeshGpuState& st, const MO& obj) {
         }
     }
     const size_t nv = seams.render_vertices(n_mesh_vertices);
-    // A render vertex's mesh vertex (copies at seams share their original's position and normal).
-    auto mesh_vertex = [&](uint32_t r) { return r < n_mesh_vertices ? r : seams.source[r - n_mesh_vertices]; };
     if (geom) {
         std::vector<float> nrm(n_mesh_vertices * 3, 0.f);
         std::vector<double> acc(n_mesh_vertices * 3, 0.0);
-        for (size_t t = 0; t + 2 < tris.size(); t += 3) {
-            const uint32_t c[3] = {mesh_vertex(tris[t]), mesh_vertex(tris[t + 1]), mesh_vertex(tris[t + 2])};
-            const auto& p0 = mesh.point(typename MO::Mesh::VertexHandle(int(c[0])));
-            const auto& p1 = mesh.point(typename MO::Mesh::VertexHandle(int(c[1])));
-            const auto& p2 = mesh.point(typename MO::Mesh::VertexHandle(int(c[2])));
-            auto n = OpenMesh::cross(p1 - p0, p2 - p0);  // area weighted
+        // Summed in face order, whatever order the triangles are drawn in: the same normals before and after a reorder.
+        for_each_fan_triangle(mesh, [&](auto, auto h0, auto h1, auto h2) {
+            const typename MO::Mesh::VertexHandle c[3] = {mesh.to_vertex_handle(h0), mesh.to_vertex_handle(h1), mesh.to_vertex_handle(h2)};
+            const auto& p0 = mesh.point(c[0]);
+            auto n = OpenMesh::cross(mesh.point(c[1]) - p0, mesh.point(c[2]) - p0);  // area weighted
             for (int i = 0; i < 3; ++i)
-                for (int k = 0; k < 3; ++k) acc[size_t(c[i]) * 3 + k] += n[k];
-        }
+                for (int k = 0; k < 3; ++k) acc[size_t(c[i].idx()) * 3 + k] += n[k];
+        });
         for (size_t v = 0; v < n_mesh_vertices; ++v) {
             double l = std::sqrt(acc[3 * v] * acc[3 * v] + acc[3 * v + 1] * acc[3 * v + 1] + acc[3 * v + 2] * acc[3 * v + 2]);
             if (l > 0)
