@@ -113,8 +113,9 @@ def make_meshes(workdir: Path, levels: int) -> list[Path]:
     return files
 
 
-def run(script: str, *args: str) -> dict | None:
-    r = subprocess.run([sys.executable, "-c", script, *args], capture_output=True, text=True)
+def run(script: str, *args: str, cwd: Path | None = None) -> dict | None:
+    """The script's last stdout line as JSON; cwd: where Polyscope writes its imgui.ini."""
+    r = subprocess.run([sys.executable, "-c", script, *args], capture_output=True, text=True, cwd=cwd)
     if r.returncode != 0:
         print(f"note: a run failed: {r.stderr.strip()[-400:]}")
         return None
@@ -141,7 +142,7 @@ def main() -> int:
     workdir = args.dir or Path(tempfile.mkdtemp(prefix="of_bench_large_"))
     workdir.mkdir(parents=True, exist_ok=True)
     files = make_meshes(workdir, args.levels)
-    have_polyscope = run("import polyscope, trimesh; print('{}')") is not None
+    have_polyscope = run("import polyscope, trimesh; print('{}')", cwd=workdir) is not None
     if not have_polyscope:
         print("note: polyscope/trimesh cannot be imported (pip install -r scripts/requirements-bench.txt): ours only")
     print(f"load average before: {load_average()}")
@@ -152,7 +153,7 @@ def main() -> int:
         for _ in range(args.repeat):
             ours.append(run(OURS, str(path), "0"))
             if have_polyscope:
-                peer.append(run(POLYSCOPE, str(path)))
+                peer.append(run(POLYSCOPE, str(path), cwd=workdir))
             if not args.no_stages:
                 stages.append(run(OURS, str(path), "1"))
         rows.append((path, best(ours), best(peer), best(stages)))

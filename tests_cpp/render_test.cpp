@@ -1,9 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <numeric>
+#include <random>
 
 #include "openflipper/core/errors.h"
 #include "openflipper/core/logger.h"
+#include "openflipper/render/index_order.h"
 #include "openflipper/render/mock_backend.h"
 #include "openflipper/render/renderer.h"
 #include "openflipper/render/shader_cache.h"
@@ -258,4 +262,87 @@ TEST(Stereo, ModesEyeRectanglesAndAnaglyphMatrices) {
     AnaglyphMatrices rc = anaglyph_matrices(StereoMode::Anaglyph);
     EXPECT_EQ(rc.left[0], 1.0f);  // red from the left eye
     EXPECT_EQ(rc.right[4] + rc.right[8], 2.0f);  // green and blue from the right
+}
+
+namespace {
+
+// An n x n grid of quads as triangles, in a shuffled order (a bad order for the vertex cache),
+// with its last triangle repeated (duplicates must map one to one), and its float positions.
+void shuffled_grid(int n, std::vector<uint32_t>& tris, std::vector<float>& pos) {
+    for (int y = 0; y <= n; ++y)
+        for (int x = 0; x <= n; ++x) pos.insert(pos.end(), {float(x), float(y), 0.f});
+    std::vector<std::array<uint32_t, 3>> t;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const uint32_t a = uint32_t(y * (n + 1) + x), b = a + 1, c = a + uint32_t(n + 1), d = c + 1;
+            t.push_back({a, b, d});
+            t.push_back({a, d, c});
+        }
+    t.push_back(t.back());
+    std::mt19937 rng(7);
+    std::shuffle(t.begin(), t.end(), rng);
+    for (auto& tri : t) tris.insert(tris.end(), tri.begin(), tri.end());
+}
+
+bool same_cycle(const uint32_t* a, const uint32_t* b) {
+    for (int r = 0; r < 3; ++r)
+        if (a[0] == b[r] && a[1] == b[(r + 1) % 3] && a[2] == b[(r + 2) % 3]) return true;
+    return false;
+}
+
+// Brute force: out's triangle t is in's triangle source[t], and source is a permutation.
+void expect_sources(const std::vector<uint32_t>& in, const of::IndexOrder& r) {
+    ASSERT_EQ(r.triangles.size(), in.size());
+    ASSERT_EQ(r.source.size(), in.size() / 3);
+    for (size_t t = 0; t < r.source.size(); ++t) ASSERT_TRUE(same_cycle(&r.triangles[3 * t], &in[3 * size_t(r.source[t])])) << t;
+    std::vector<uint32_t> sorted = r.source;
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<uint32_t> all(sorted.size());
+    std::iota(all.begin(), all.end(), 0u);
+    EXPECT_EQ(sorted, all);
+}
+
+double fifo_acmr(const std::vector<uint32_t>& tris) {
+    // Misses of a 32-entry FIFO per triangle, counted here (the reference for the optimizer's own statistics).
+    std::vector<uint32_t> fifo;
+    size_t misses = 0;
+    for (uint32_t v : tris)
+        if (std::find(fifo.begin(), fifo.end(), v) == fifo.end()) {
+            ++misses;
+            fifo.push_back(v);
+            if (fifo.size() > 32) fifo.erase(fifo.begin());
+        }
+    return double(misses) / double(tris.size() / 3);
+}
+
+}  // namespace
+
+TEST(IndexOrder, EveryOutputTriangleIsItsSourceAndTheCacheMissesDrop) {
+    std::vector<uint32_t> tris;
+    std::vector<float> pos;
+    shuffled_grid(40, tris, pos);
+    const size_t nv = pos.size() / 3;
+    const of::IndexOrder cache = of::cache_order(tris, nv), full = of::full_order(tris, pos, nv);
+    expect_sources(tris, cache);
+    expect_sources(tris, full);
+    EXPECT_LT(fifo_acmr(cache.triangles), 0.6 * fifo_acmr(tris));
+    EXPECT_NEAR(full.acmr, fifo_acmr(full.triangles), 1e-3);
+}
+
+TEST(IndexOrder, TheTwoStepsGiveTheOrderOfTheSynchronousPath) {
+    std::vector<uint32_t> tris;
+    std::vector<float> pos;
+    shuffled_grid(25, tris, pos);
+    const size_t nv = pos.size() / 3;
+    const of::IndexOrder cache = of::cache_order(tris, nv);
+    const of::IndexOrder over = of::overdraw_order(cache.triangles, pos, nv);
+    const of::IndexOrder full = of::full_order(tris, pos, nv);
+    EXPECT_EQ(over.triangles, full.triangles);
+    expect_sources(cache.triangles, over);
+}
+
+TEST(IndexOrder, EmptyInputGivesEmptyOrder) {
+    const of::IndexOrder r = of::full_order({}, {}, 0);
+    EXPECT_TRUE(r.triangles.empty());
+    EXPECT_TRUE(r.source.empty());
 }
