@@ -99,17 +99,23 @@ print(json.dumps({"context": context, "load": load, "first_picture": first, "lat
 """ % (W, H)
 
 
+# python -c MAKE igea.ply out1.ply [out2.ply ...]: one Loop step per file (in a process of its own,
+# so the benchmark's own process does not keep the largest mesh's memory).
+MAKE = r"""
+import sys
+import openflipper as of
+scene = of.Scene()
+mesh = scene.load(sys.argv[1], force_triangles=True)
+for p in sys.argv[2:]:
+    scene.plugins.subdivider.subdivide(mesh, algorithm="loop", steps=1)
+    scene.save(mesh, p)
+"""
+
+
 def make_meshes(workdir: Path, levels: int) -> list[Path]:
     files = [workdir / f"igea_loop{k}.ply" for k in range(1, levels + 1)]
-    if all(p.exists() for p in files):
-        return files
-    import openflipper as of
-
-    scene = of.Scene()
-    mesh = scene.load(str(DATA / "igea.ply"), force_triangles=True)
-    for p in files:
-        scene.plugins.subdivider.subdivide(mesh, algorithm="loop", steps=1)
-        scene.save(mesh, str(p))
+    if not all(p.exists() for p in files):
+        subprocess.run([sys.executable, "-c", MAKE, str(DATA / "igea.ply"), *map(str, files)], check=True)
     return files
 
 
