@@ -6,6 +6,7 @@
 #include <QSurfaceFormat>
 #include <QThread>
 #include <QTimer>
+#include <cstdlib>
 
 #include "job_tracker.h"
 #include "main_window.h"
@@ -41,9 +42,13 @@ Application::Application(py::object scene, py::object console, py::object attach
     // Not forward-compatible (Qt's default otherwise), as the headless EGL context: there glLineWidth > 1
     // is an error, and selected edges and thick lines would be drawn 1 px wide.
     fmt.setOption(QSurfaceFormat::DeprecatedFunctions);
-    QSurfaceFormat::setDefaultFormat(fmt);
     QCoreApplication::setOrganizationName("openflipper");
     QCoreApplication::setApplicationName("openflipper-app");
+    // Stereo buffers (quad_buffer stereo) only when asked: some drivers have no stereo visual, and Qt then
+    // falls back to the nearest format (the context's format().stereo() says what was granted).
+    const char* env = std::getenv("OPENFLIPPER_STEREO_BUFFERS");
+    if (env ? std::string(env) == "1" : QSettings().value("view/stereo_buffers", false).toBool()) fmt.setStereo(true);
+    QSurfaceFormat::setDefaultFormat(fmt);
     QCoreApplication::setAttribute(Qt::AA_ShareOpenGLContexts);  // the viewport panes and the render context: one group
     qapp_ = std::make_unique<QApplication>(g_argc, g_argv);
     if (layout_.empty()) {  // not asked for: the one the last session ended with (QSettings)

@@ -312,13 +312,27 @@ void MainWindow::rebuild_view_menus() {
     for (of::StereoMode m : {of::StereoMode::Off, of::StereoMode::Anaglyph, of::StereoMode::AnaglyphDubois, of::StereoMode::SideBySide,
                              of::StereoMode::TopBottom}) {
         QAction* a = stereo_menu_->addAction(of::stereo_mode_name(m), [this, m] {
+            viewports_->set_quad_buffer(size_t(viewports_->active()), false);
             viewports_->viewport(size_t(viewports_->active())).stereo = m;
             viewports_->update();
         });
         a->setCheckable(true);
-        a->setChecked(vp.stereo == m);
+        a->setChecked(vp.stereo == m && !viewports_->quad_buffer(i));
         stereo->addAction(a);
     }
+    std::string why = viewports_->quad_buffer_unavailable();
+    QAction* quad = stereo_menu_->addAction(why.empty() ? "quad_buffer" : "quad_buffer (unavailable)", [this] {
+        try {
+            viewports_->set_quad_buffer(size_t(viewports_->active()), true);
+        } catch (const std::exception&) {  // logged with its reason
+        }
+    });
+    quad->setObjectName("stereo_quad_buffer");
+    quad->setCheckable(true);
+    quad->setChecked(viewports_->quad_buffer(i));
+    quad->setEnabled(why.empty());
+    quad->setToolTip(QString::fromStdString(why));
+    stereo->addAction(quad);
 }
 
 void MainWindow::set_layout(of::Layout layout) {

@@ -117,7 +117,7 @@ QString plain(QString title) {
     return (paren > 0 ? title.left(paren) : title).trimmed();
 }
 
-void trigger_menu(MainWindow& w, const QString& path) {
+QAction* find_menu_action(MainWindow& w, const QString& path) {
     QStringList parts = path.split('/');
     QList<QAction*> actions = w.menuBar()->actions();
     for (int i = 0; i < parts.size(); ++i) {
@@ -125,16 +125,16 @@ void trigger_menu(MainWindow& w, const QString& path) {
         for (QAction* a : actions)
             if (plain(a->text()) == parts[i]) found = a;
         if (!found) throw py::value_error("no menu entry '" + parts[i].toStdString() + "' in '" + path.toStdString() + "'");
-        if (i + 1 == parts.size()) {
-            found->trigger();
-            return;
-        }
+        if (i + 1 == parts.size()) return found;
         QMenu* menu = found->menu();
         if (!menu) throw py::value_error("'" + parts[i].toStdString() + "' is not a menu");
         Q_EMIT menu->aboutToShow();  // menus fill themselves when they open
         actions = menu->actions();
     }
+    throw py::value_error("empty menu path");
 }
+
+void trigger_menu(MainWindow& w, const QString& path) { find_menu_action(w, path)->trigger(); }
 
 }  // namespace
 
@@ -324,6 +324,15 @@ void bind_test_hooks(py::module_& m) {
             trigger_menu(t.app->window(), QString::fromStdString(path));
             t.app->process_events(0);
         }, "Triggers a menu action by its path, e.g. 'View/Draw modes/wireframe' (menu titles without their suffix).")
+        .def("menu_entry", [](const TestHooks& t, const std::string& path) {
+            QAction* a = find_menu_action(t.app->window(), QString::fromStdString(path));
+            py::dict d;
+            d["text"] = a->text().toStdString();
+            d["enabled"] = a->isEnabled();
+            d["checked"] = a->isChecked();
+            d["tooltip"] = a->toolTip().toStdString();
+            return d;
+        }, "A menu action's text, enabled and checked state and tooltip, by its path as for menu().")
         .def("drop_files", [](const TestHooks& t, std::vector<std::string> paths) {
             MainWindow& w = t.app->window();
             auto* mime = new QMimeData;

@@ -30,7 +30,14 @@ void ViewportPane::initializeGL() {
 void ViewportPane::resizeGL(int, int) { owner_.pane_resized(); }
 
 void ViewportPane::paintGL() {
+#if QT_VERSION >= QT_VERSION_CHECK(6, 5, 0)
+    // A stereo format: Qt calls paintGL once per buffer and presents them in GL_BACK_LEFT / GL_BACK_RIGHT.
+    unsigned texture = owner_.quad_buffer(size_t(index_))
+                           ? owner_.eye_texture(currentTargetBuffer() == LeftBuffer ? of::Eye::Left : of::Eye::Right)
+                           : owner_.frame_texture();
+#else
     unsigned texture = owner_.frame_texture();  // renders the view first if this frame has not been rendered yet
+#endif
     makeCurrent();                              // rendering made the render context current
     GLuint target = defaultFramebufferObject();
     of::ViewportRect r = owner_.view().viewport(size_t(index_)).rect;

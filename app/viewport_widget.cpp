@@ -7,6 +7,7 @@
 #include <QOpenGLFunctions>
 #include <QPainter>
 #include <QSplitter>
+#include <QSurfaceFormat>
 #include <QThread>
 #include <QVBoxLayout>
 #include <QWheelEvent>
@@ -205,6 +206,55 @@ int ViewportWidget::max_image_size() {
     return of::render_context().backend.max_viewport_dim();
 }
 
+std::string ViewportWidget::quad_buffer_unavailable() const {
+    const char* what = "quad_buffer stereo needs a GL context with stereo buffers: ";
+    if (!gl_ready_) return what + std::string("the window has no GL context") + (gl_error_.empty() ? "" : " (" + gl_error_ + ")");
+    if (!QSurfaceFormat::defaultFormat().stereo())
+        return what + std::string("none were asked for (set OPENFLIPPER_STEREO_BUFFERS=1 or the view/stereo_buffers setting, then restart)");
+    // Qt gives the nearest format when a stereo one is refused; the context then reports stereo() false.
+    QOpenGLContext* shown = panes_.empty() ? nullptr : panes_[0]->context();
+    if (!(shown ? shown->format() : gl_->format()).stereo())
+        return what + std::string("the driver did not grant the stereo buffers asked for");
+#if QT_VERSION < QT_VERSION_CHECK(6, 5, 0)
+    return what + std::string("Qt ") + qVersion() + "'s QOpenGLWidget shows one buffer (stereo widgets need Qt 6.5)";
+#else
+    return "";
+#endif
+}
+
+void ViewportWidget::set_quad_buffer(size_t i, bool on) {
+    of::Viewport& v = viewport(i);  // throws IndexOutOfRange
+    if (on) {
+        std::string why = quad_buffer_unavailable();
+        if (!why.empty()) {
+            of::log().warning("app", "viewport " + std::to_string(i) + ": " + why);
+            throw std::runtime_error(why);
+        }
+        v.stereo = of::StereoMode::Off;  // each eye goes to its own buffer in mono
+    }
+    quad_buffer_.resize(std::max(quad_buffer_.size(), count()), false);
+    quad_buffer_[i] = on;
+    update();
+}
+
+unsigned ViewportWidget::eye_texture(of::Eye eye) {
+    if (!gl_ready_ || (paused_ && paused_())) return frame_texture();
+    try {
+        gl_->makeCurrent(surface_);
+        refresh_bounds();
+        sync_rects();
+        view_->render(eye);
+        gl_->functions()->glFinish();
+        have_frame_ = true;
+    } catch (const std::exception& e) {
+        of::log().error("render", e.what());
+        return 0;
+    }
+    frame_fresh_ = false;  // the other panes want the usual frame (no update(): this runs inside a paint)
+    auto& backend = of::render_context().backend;
+    return backend.gl_name(backend.target_color(view_->target()));
+}
+
 unsigned ViewportWidget::frame_texture() {
     if (!gl_ready_) return 0;
     bool paused = paused_ && paused_();
@@ -296,6 +346,7 @@ std::string ViewportWidget::state_signature() const {
         for (auto& pp : vp.post_processors) s << pp << ';';
         for (float c : vp.background) s << c << ',';
         s << int(vp.stereo) << '|';
+        s << quad_buffer(size_t(&vp - view_->viewports().data())) << '|';
         for (auto& [k, v] : vp.renderer_options) s << k << '=' << v << ';';
     }
     s << view_->samples();
@@ -336,6 +387,7 @@ void ViewportWidget::set_active(int i) {
 
 void ViewportWidget::set_layout(of::Layout layout) {
     view_->set_layout(layout);
+    quad_buffer_.clear();  // the viewports are new
     rebuild_panes();
     if (size_t(active_) >= count()) active_ = 0;
     refresh_bounds();

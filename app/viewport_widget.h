@@ -58,6 +58,9 @@ public:
     // For the panes: the color texture of the current frame (rendered now if this turn of the event loop
     // has none yet), 0 when there is none; its place in each pane's viewport; what each paints on top.
     unsigned frame_texture();
+    // The same for one eye (quad-buffered panes): every viewport rendered in mono as `eye` sees it; the
+    // next frame_texture() renders the usual frame again.
+    unsigned eye_texture(of::Eye eye);
     void pane_resized();
     void paint_overlay(QPainter& p, int i, QRectF pane);
     // Renders now (makes the context current): for snapshots from Python.
@@ -76,6 +79,14 @@ public:
     // on the GUI thread (the console, a script, a callback, queued event subscribers): the one place
     // they change outside this widget's own input.
     void repaint_if_view_changed();
+    // Quad-buffered stereo ("quad_buffer"): the viewport's left eye in GL_BACK_LEFT, its right in
+    // GL_BACK_RIGHT. Only a window whose GL context has stereo buffers can show it (asked for with
+    // OPENFLIPPER_STEREO_BUFFERS=1 or the view/stereo_buffers setting, see application.cpp).
+    // quad_buffer_unavailable() says why it cannot ("" when it can); set_quad_buffer(i, true) then
+    // logs that reason and throws, leaving the viewport's mode as it was.
+    std::string quad_buffer_unavailable() const;
+    bool quad_buffer(size_t i) const { return i < quad_buffer_.size() && quad_buffer_[i]; }
+    void set_quad_buffer(size_t i, bool on);
     // The 3D pointer follows the mouse over the viewports (of.app.window.pointer).
     void set_pointer_follows(bool on);
     bool pointer_follows() const { return pointer_follows_; }
@@ -136,6 +147,7 @@ private:
     std::vector<QSplitter*> splitters_;    // outer first
     int maximized_ = -1;
     bool frame_fresh_ = false;  // rendered in this turn of the event loop
+    std::vector<bool> quad_buffer_;  // by viewport index: shown quad-buffered (the view's own mode is then off)
 };
 
 }  // namespace ofapp

@@ -127,11 +127,21 @@ void bind_window_view(py::module_& m) {
            "Renders the window's view as a width x height image in tiles of at most `tile` pixels a side (0: the GL limit).")
         .def("max_image_size", [](const WindowView& c) { return widget(c).max_image_size(); },
              "The window's GL context's largest viewport / texture side in pixels.")
-        .def("stereo", [](const WindowView& c, size_t i) { return std::string(of::stereo_mode_name(vp(c, i).stereo)); }, py::arg("viewport") = 0)
+        .def("stereo", [](const WindowView& c, size_t i) {
+            return widget(c).quad_buffer(i) ? std::string("quad_buffer") : std::string(of::stereo_mode_name(vp(c, i).stereo));
+        }, py::arg("viewport") = 0)
         .def("set_stereo", [](const WindowView& c, size_t i, const std::string& mode) {
-            vp(c, i).stereo = of::parse_stereo_mode(mode);
+            if (mode == "quad_buffer") {
+                widget(c).set_quad_buffer(i, true);  // logs and throws when the context has no stereo buffers
+            } else {
+                of::StereoMode parsed = of::parse_stereo_mode(mode);  // a bad name fails before anything changes
+                widget(c).set_quad_buffer(i, false);
+                vp(c, i).stereo = parsed;
+            }
             changed(c);
         })
+        .def("quad_buffer_unavailable", [](const WindowView& c) { return widget(c).quad_buffer_unavailable(); },
+             "Why the window cannot show quad_buffer stereo ('' when it can).")
         .def("renderer_options", [](const WindowView& c, size_t i) { return vp(c, i).renderer_options; }, py::arg("viewport") = 0)
         .def("set_renderer_options", [](const WindowView& c, size_t i, const std::map<std::string, double>& o) {
             of::Viewport& v = vp(c, i);
