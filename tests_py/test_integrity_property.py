@@ -1,9 +1,10 @@
 """Property test over every registered function (issue 18): each is called on small objects of every type it
-may take (meshes, point clouds, tetrahedral and hexahedral meshes, skeletons, B-spline curves and surfaces and the
-primitive objects) with random valid and invalid arguments. A failed call leaves the object and the log as they
-were; a successful call that added an undo step is undone bit for bit; the recorded log replays to the live scene.
-Arguments come from each function's own spec (types, ranges, choices), so a new function is covered when it is
-registered; a function for any type meets every type here and must work on it or refuse it cleanly."""
+may take (meshes, point clouds, tetrahedral and hexahedral meshes, skeletons, B-spline curves and surfaces, the
+primitive objects and the Python-defined Polyline) with random valid and invalid arguments; a second object argument
+(meshcompare.*, skeleton.attach/detach/retarget) is drawn from the scene. A failed call leaves every object and the
+log as they were; a successful call that added undo steps is undone bit for bit; the recorded log replays to the
+live scene. Arguments come from each function's own spec (types, ranges, choices), so a new function is covered
+when it is registered, and test_every_registered_function_is_covered fails, naming it, where it is not."""
 from __future__ import annotations
 
 import math
@@ -15,22 +16,18 @@ import pytest
 import openflipper as of
 from integrity_meshes import arrays_of, assert_replay_matches, grid_mesh
 
-# Covered: every function with one object parameter, of any type made below or of any type at all. Skipped:
-# functions that leave the scene (files, windows) or need input the spec cannot describe.
-SKIP_PARAMS = {"path", "filename", "directory", "folder", "file", "url", "address"}
 ERRORS = (ValueError, TypeError, IndexError, KeyError, RuntimeError)  # of.* errors derive from these
+# Taken before any test runs, so plug-ins that other tests register for a while are not part of it.
+REGISTERED = sorted(of.plugins.functions(), key=lambda f: (f["plugin"], f["name"]))
+
+
+def object_params(spec: dict) -> list[dict]:
+    return [p for p in spec["params"] if p["type"] == "object"]
 
 
 def object_functions() -> list[dict]:
-    out = []
-    for f in of.plugins.functions():
-        objects = [p for p in f["params"] if p["type"] == "object"]
-        if len(objects) != 1 or objects[0]["object_type"] not in ("", *MAKERS) or not objects[0]["required"]:
-            continue
-        if any(p["name"] in SKIP_PARAMS for p in f["params"]) or f["plugin"].startswith(("integrity_", "test")):
-            continue
-        out.append(f)
-    return sorted(out, key=lambda f: (f["plugin"], f["name"]))
+    """Every function with an object parameter; the first is the subject, met with every type it may take."""
+    return [f for f in REGISTERED if object_params(f)]
 
 
 def valid_value(p: dict, mesh, rng: np.random.Generator):
@@ -127,6 +124,15 @@ def a_surface(scene, rng):
     return scene.add(of.BSplineSurface(degree=(2, 3), control_points=rng.random((4, 5, 3))))
 
 
+def a_polyline(scene, rng):
+    """The Polyline type of plugins_py/polyline.py (registered in Python): an open chain of 7 points."""
+    n = 7
+    segments = np.stack([np.arange(n - 1), np.arange(1, n)], axis=1).astype(np.int32)
+    line = scene.add(of.object_type("Polyline")(points=rng.random((n, 3)), segments=segments))
+    scene.plugins.selection.select_vertices(line, sorted(set(rng.integers(0, n, size=2).tolist())))
+    return line
+
+
 MAKERS = {
     "TriangleMesh": a_mesh,
     "PointCloud": a_point_cloud,
@@ -140,7 +146,33 @@ MAKERS = {
     "Light": lambda scene, rng: scene.add(of.Light(kind="spot", direction=(0, -1, -1))),
     "Camera": lambda scene, rng: scene.add(of.Camera(position=(0, 0, 5), fovy=50)),
     "Coordsys": lambda scene, rng: scene.add(of.Coordsys(size=0.5)),
+    "Polyline": a_polyline,
 }
+
+
+def other_object(p: dict, scene: of.Scene, subject, rng: np.random.Generator):
+    """A further object argument, drawn from the scene: for a typed parameter an object of that type (a new one
+    half the time); for any type a new object of the subject's type, one of a random type, or any object there."""
+    wanted = p["object_type"]
+    if wanted:
+        pool = [o for o in scene.objects if o.type_name == wanted and o is not subject]
+        if not pool or rng.random() < 0.5:
+            return MAKERS[wanted](scene, rng)
+        return pool[int(rng.integers(len(pool)))]
+    pick = int(rng.integers(3))
+    if pick == 0:
+        return MAKERS[subject.type_name](scene, rng)
+    if pick == 1:
+        return MAKERS[list(MAKERS)[int(rng.integers(len(MAKERS)))]](scene, rng)
+    return scene.objects[int(rng.integers(len(scene.objects)))]
+
+
+def wrong_object(p: dict, scene: of.Scene, rng: np.random.Generator):
+    """An invalid object argument: for a typed parameter an object of another type, else a value that is no object."""
+    others = [t for t in MAKERS if t != p["object_type"]]
+    if p["object_type"] and rng.random() < 0.5:
+        return MAKERS[others[int(rng.integers(len(others)))]](scene, rng)
+    return invalid_value(p, rng)
 
 
 def cases() -> list:
@@ -148,62 +180,99 @@ def cases() -> list:
     cloud (which it must refuse cleanly); one for another type that type."""
     out = []
     for f in object_functions():
-        wanted = next(p for p in f["params"] if p["type"] == "object")["object_type"]
+        wanted = object_params(f)[0]["object_type"]
+        if wanted and wanted not in MAKERS:
+            continue  # no maker for its type: test_every_registered_function_is_covered names it
         types = list(MAKERS) if not wanted else ["TriangleMesh", "PointCloud"] if wanted == "TriangleMesh" else [wanted]
         out += [pytest.param(f, t, id=f"{f['plugin']}.{f['name']}-{t}") for t in types]
     return out
 
 
+def shaped_arguments(spec: dict, scene: of.Scene, args: dict, rng: np.random.Generator) -> None:
+    """Valid arguments the spec cannot describe (array shapes tied to the objects), and the state a function
+    needs: skin weights for skeleton.attach; for skeleton.detach, a mesh bound to the skeleton first (recorded
+    before the call, so it is part of the replayed log, not of the call's change)."""
+    key = (spec["plugin"], spec["name"])
+    mesh, skeleton = args.get("mesh"), args.get("skeleton")
+    if key not in {("skeleton", "attach"), ("skeleton", "detach")} or not isinstance(mesh, of.TriangleMesh) \
+            or not isinstance(skeleton, of.Skeleton):
+        return
+    n, joints = len(mesh.points), skeleton.n_joints
+    if key == ("skeleton", "detach"):
+        if rng.random() < 0.75:
+            scene.plugins.skeleton.attach(mesh, skeleton)
+        return
+    for name in ("weights", "joints"):
+        args.pop(name, None)
+    pick = int(rng.integers(3))  # computed by the plug-in, dense (n, joints), or k = 2 joints per vertex
+    if pick == 1:
+        w = rng.random((n, joints))
+        args["weights"] = w / w.sum(axis=1, keepdims=True)
+    elif pick == 2:
+        w = rng.random((n, 2))
+        args["weights"], args["joints"] = w / w.sum(axis=1, keepdims=True), rng.integers(0, joints, size=(n, 2))
+
+
+def state_of(scene: of.Scene) -> dict:
+    """Every object's arrays and undo count, by id."""
+    return {o.id: (arrays_of(o), scene.undo_count(o)) for o in scene.objects}
+
+
 @pytest.mark.parametrize("spec,type_name", cases())
-def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, type_name):
+def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, type_name, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # whatever a function writes with a relative name lands here
     make = MAKERS[type_name]
     rng = np.random.default_rng(zlib.crc32(f"{spec['plugin']}.{spec['name']}".encode()))  # the same each run
     s = of.Scene()
     fn = s.plugins[spec["plugin"]][spec["name"]]
+    subject, *others = object_params(spec)
     for trial in range(6):
         m = make(s, rng)
         args = {p["name"]: valid_value(p, m, rng) for p in spec["params"]}
+        args.update({p["name"]: other_object(p, s, m, rng) for p in others})
         args = {k: v for k, v in args.items() if v is not None}
-        if trial % 2:  # one argument made invalid
-            p = [p for p in spec["params"] if p["type"] != "object"]
+        shaped_arguments(spec, s, args, rng)
+        if trial % 2:  # one argument other than the subject made invalid
+            p = [p for p in spec["params"] if p is not subject]
             if p:
                 victim = p[int(rng.integers(len(p)))]
-                args[victim["name"]] = invalid_value(victim, rng)
-        before, log, undo = arrays_of(m), [c.to_json_text() for c in s.commands()], s.undo_count(m)
+                args[victim["name"]] = wrong_object(victim, s, rng) if victim["type"] == "object" else invalid_value(victim, rng)
+        before, log = state_of(s), [c.to_json_text() for c in s.commands()]
         try:
             fn(**args)
         except ERRORS:
-            assert arrays_of(m) == before, ("a failed call changed the object", args)
+            assert state_of(s) == before, ("a failed call changed an object or its undo steps", args)
             assert [c.to_json_text() for c in s.commands()] == log, ("a failed call was recorded", args)
-            assert s.undo_count(m) == undo
             continue
-        if m.deleted:
+        if not set(before) <= set(s.ids()) or any(s.object(i).deleted for i in before):
             continue
-        if s.undo_count(m) > undo:
-            after = arrays_of(m)
-            s.undo(m)
-            assert arrays_of(m) == before, ("undo did not restore the arrays", args)
-            s.redo(m)
-            assert arrays_of(m) == after, ("redo did not re-apply the change", args)
-        else:  # a change without an undo step: only where the function says so, and only of the selection
-            changed = {k for k, v in arrays_of(m).items() if before[k] != v}
+        after = state_of(s)
+        stepped = [i for i in before if after[i][1] > before[i][1]]
+        for i in stepped:  # undo each object's new steps: every object as before, then redo: as after
+            for _ in range(after[i][1] - before[i][1]):
+                s.undo(s.object(i))
+        assert {i: state_of(s)[i][0] for i in before} == {i: v[0] for i, v in before.items()}, ("undo did not restore the arrays", args)
+        for i in reversed(stepped):
+            for _ in range(after[i][1] - before[i][1]):
+                s.redo(s.object(i))
+        assert {i: state_of(s)[i][0] for i in before} == {i: after[i][0] for i in before}, ("redo did not re-apply the change", args)
+        for i in set(before) - set(stepped):  # a change without an undo step: only where the function says so, and only of the selection
+            changed = {k for k, v in after[i][0].items() if before[i][0][k] != v}
             if "not an undo step" in spec["doc"].lower():
                 assert all(k.startswith("selection.") for k in changed), (changed, args)
             else:
-                assert not changed, ("changed the object without an undo step", changed, args)
+                assert not changed, ("changed an object without an undo step", i, changed, args)
     assert_replay_matches(s)
 
 
 def creating_functions() -> list[dict]:
     """Functions without object parameters (they make objects: primitives, fitted curves, polylines)."""
-    out = [f for f in of.plugins.functions()
-           if not any(p["type"] == "object" for p in f["params"]) and f["changes_scene"]
-           and not any(p["name"] in SKIP_PARAMS for p in f["params"]) and not f["plugin"].startswith(("integrity_", "test"))]
-    return sorted(out, key=lambda f: (f["plugin"], f["name"]))
+    return [f for f in REGISTERED if not object_params(f) and f["changes_scene"]]
 
 
 @pytest.mark.parametrize("spec", creating_functions(), ids=lambda f: f"{f['plugin']}.{f['name']}")
-def test_every_creating_function_fails_cleanly_and_replays(spec):
+def test_every_creating_function_fails_cleanly_and_replays(spec, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     rng = np.random.default_rng(zlib.crc32(f"{spec['plugin']}.{spec['name']}".encode()))
     s = of.Scene()
     fn = s.plugins[spec["plugin"]][spec["name"]]
@@ -226,3 +295,13 @@ def test_every_creating_function_fails_cleanly_and_replays(spec):
         made += len(s.ids()) > len(ids)
     assert made > 0  # at least the valid calls made something
     assert_replay_matches(s)
+
+
+def test_every_registered_function_is_covered():
+    """The cases above meet every registered function: one that none of them covers (a type without a maker, no
+    object parameter and no change to the scene) fails here by name."""
+    covered = {(f["plugin"], f["name"]) for f in creating_functions()}
+    covered |= {(c.values[0]["plugin"], c.values[0]["name"]) for c in cases()}
+    missing = sorted(f"{f['plugin']}.{f['name']}" for f in REGISTERED if (f["plugin"], f["name"]) not in covered)
+    assert not missing, f"registered functions the property test does not cover: {missing}"
+    assert len(covered) == len(REGISTERED)

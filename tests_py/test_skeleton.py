@@ -334,6 +334,33 @@ def test_lbs_matches_numpy_on_a_small_mesh(scene):
     assert other.object(skel.id).joint_names == skel.joint_names
 
 
+def test_undo_and_redo_of_attach_and_detach_are_bit_for_bit(scene):
+    """Issue 18: at the bind pose the mesh is where it was bound, exactly: undo and redo of attach/detach re-pose
+    the bound mesh, and the linear blend's rounding (1 ulp in points and normals) must not show there."""
+    skel = scene.add(chain_skeleton(3))
+    frames = np.zeros((1, skel.n_channels))
+    frames[0, 3:12] = (30, -20, 10, 45, 10, -5, -60, 25, 15)
+    scene.plugins.skeleton.add_animation(skel, "bent", frames, frame_time=0.1)
+    scene.animation.set_frame(skel, 0, animation="bent")  # bound away from the rest pose
+    rng = np.random.default_rng(5)
+    mesh = scene.add(of.TriangleMesh.from_arrays(rng.random((40, 3)) * (1, 2.5, 1), rng.integers(0, 40, (30, 3))))
+
+    def arrays():
+        return [np.array(a).tobytes() for a in (mesh.points, mesh.vertex_normals, mesh.face_normals)]
+
+    unbound = arrays()
+    scene.plugins.skeleton.attach(mesh, skel, method="linear")
+    bound = arrays()
+    assert bound == unbound  # attach keeps the points
+    scene.undo(skel)
+    assert arrays() == unbound
+    scene.redo(skel)
+    assert arrays() == bound
+    scene.plugins.skeleton.detach(mesh, skel)
+    scene.undo(skel)
+    assert arrays() == bound
+
+
 def capped_cylinder(radius=0.25, length=2.0, rings=81, segments=48):
     """A closed cylinder along y from 0 to length (rings of vertices, fan caps)."""
     ys = np.linspace(0, length, rings)

@@ -1,5 +1,7 @@
 #include "openflipper/types/skeleton_binding.h"
 
+#include <algorithm>
+
 #include "openflipper/core/errors.h"
 #include "openflipper/types/mesh_normals.h"
 #include "openflipper/types/mesh_object.h"
@@ -86,7 +88,13 @@ void pose_bound_meshes(Scene& scene, const SkeletonObject& s) {
                 auto& om = m.mesh();
                 if (om.n_vertices() == 0) return;
                 double* out = const_cast<double*>(om.points()[0].data());
-                if (b.method == SkinningMethod::Linear)
+                // At the bind pose the skin is the identity: the rest points exactly, not the blend's rounding, and
+                // a mesh already there keeps its normals (undo and redo of attach/detach must be bit for bit).
+                const bool at_bind = pose == *b.bind;
+                if (at_bind && std::equal(b.rest_points->begin(), b.rest_points->end(), out)) return;
+                if (at_bind)
+                    std::copy(b.rest_points->begin(), b.rest_points->end(), out);
+                else if (b.method == SkinningMethod::Linear)
                     linear_blend_skinning(b.rest_points->data(), b.n_vertices(), b.joints->data(), b.weights->data(),
                                           b.influences, skin.data(), out);
                 else
