@@ -1,10 +1,11 @@
 """Property test over every registered function (issue 18): each is called on small objects of every type it
-may take (meshes, point clouds, tetrahedral and hexahedral meshes, skeletons, B-spline curves and surfaces, the
-primitive objects and the Python-defined Polyline) with random valid and invalid arguments; a second object argument
-(meshcompare.*, skeleton.attach/detach/retarget) is drawn from the scene. A failed call leaves every object and the
-log as they were; a successful call that added undo steps is undone bit for bit; the recorded log replays to the
-live scene. Arguments come from each function's own spec (types, ranges, choices), so a new function is covered
-when it is registered, and test_every_registered_function_is_covered fails, naming it, where it is not."""
+may take (triangle and polygon meshes, point clouds, tetrahedral and hexahedral meshes, skeletons, B-spline curves
+and surfaces, the primitive objects and the Python-defined Polyline) with random valid and invalid arguments; a second
+object argument (meshcompare.*, skeleton.attach/detach/retarget) is drawn from the scene. A failed call leaves
+every object and the log as they were; a successful call that added undo steps is undone bit for bit; the recorded
+log replays to the live scene. Arguments come from each function's own spec (types, ranges, choices), so a new
+function is covered when it is registered, and test_every_registered_function_is_covered fails, naming it, where
+it is not."""
 from __future__ import annotations
 
 import math
@@ -133,8 +134,20 @@ def a_polyline(scene, rng):
     return line
 
 
+def a_poly_mesh(scene, rng):
+    """A 4 x 4 grid of quads, its points curved by a random bump."""
+    x, y = np.meshgrid(np.linspace(0, 1, 5), np.linspace(0, 1, 5))
+    pts = np.c_[x.ravel(), y.ravel(), 0.2 * rng.random() * np.sin(3 * x.ravel())]
+    i = np.arange(25).reshape(5, 5)
+    quads = np.c_[i[:-1, :-1].ravel(), i[:-1, 1:].ravel(), i[1:, 1:].ravel(), i[1:, :-1].ravel()]
+    pm = scene.add(of.PolyMesh.from_arrays(pts, quads))
+    scene.plugins.selection.select_vertices(pm, sorted(set(rng.integers(0, 25, size=5).tolist())))
+    return pm
+
+
 MAKERS = {
     "TriangleMesh": a_mesh,
+    "PolyMesh": a_poly_mesh,
     "PointCloud": a_point_cloud,
     "TetrahedralMesh": a_tet_mesh,
     "HexahedralMesh": a_hex_mesh,
@@ -194,8 +207,8 @@ def shaped_arguments(spec: dict, scene: of.Scene, args: dict, rng: np.random.Gen
     before the call, so it is part of the replayed log, not of the call's change)."""
     key = (spec["plugin"], spec["name"])
     mesh, skeleton = args.get("mesh"), args.get("skeleton")
-    if key not in {("skeleton", "attach"), ("skeleton", "detach")} or not isinstance(mesh, of.TriangleMesh) \
-            or not isinstance(skeleton, of.Skeleton):
+    if key not in {("skeleton", "attach"), ("skeleton", "detach")} or not isinstance(skeleton, of.Skeleton) \
+            or not isinstance(mesh, (of.TriangleMesh, of.PolyMesh)):
         return
     n, joints = len(mesh.points), skeleton.n_joints
     if key == ("skeleton", "detach"):
@@ -236,7 +249,8 @@ def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, type_
             p = [p for p in spec["params"] if p is not subject]
             if p:
                 victim = p[int(rng.integers(len(p)))]
-                args[victim["name"]] = wrong_object(victim, s, rng) if victim["type"] == "object" else invalid_value(victim, rng)
+                wrong = wrong_object(victim, s, rng) if victim["type"] == "object" else invalid_value(victim, rng)
+                args[victim["name"]] = wrong
         before, log = state_of(s), [c.to_json_text() for c in s.commands()]
         try:
             fn(**args)
@@ -251,12 +265,15 @@ def test_every_function_fails_cleanly_undoes_bit_for_bit_and_replays(spec, type_
         for i in stepped:  # undo each object's new steps: every object as before, then redo: as after
             for _ in range(after[i][1] - before[i][1]):
                 s.undo(s.object(i))
-        assert {i: state_of(s)[i][0] for i in before} == {i: v[0] for i, v in before.items()}, ("undo did not restore the arrays", args)
+        now = state_of(s)
+        assert {i: now[i][0] for i in before} == {i: v[0] for i, v in before.items()}, ("undo did not restore the arrays", args)
         for i in reversed(stepped):
             for _ in range(after[i][1] - before[i][1]):
                 s.redo(s.object(i))
-        assert {i: state_of(s)[i][0] for i in before} == {i: after[i][0] for i in before}, ("redo did not re-apply the change", args)
-        for i in set(before) - set(stepped):  # a change without an undo step: only where the function says so, and only of the selection
+        now = state_of(s)
+        assert {i: now[i][0] for i in before} == {i: after[i][0] for i in before}, ("redo did not re-apply the change", args)
+        # A change without an undo step: only where the function says so, and only of the selection.
+        for i in set(before) - set(stepped):
             changed = {k for k, v in after[i][0].items() if before[i][0][k] != v}
             if "not an undo step" in spec["doc"].lower():
                 assert all(k.startswith("selection.") for k in changed), (changed, args)
