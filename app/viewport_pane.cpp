@@ -51,6 +51,14 @@ void ViewportPane::paintGL() {
                           GL_NEAREST);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
         glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, 0, 0);
+        // The render's colours are final, but blended lines leave its alpha below 1, and Qt composes
+        // the pane over the window with that alpha: the pane is opaque.
+        glBindFramebuffer(GL_FRAMEBUFFER, target);
+        glDisable(GL_SCISSOR_TEST);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+        glClearColor(0.f, 0.f, 0.f, 1.f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     } else {
         glBindFramebuffer(GL_FRAMEBUFFER, target);
         glClearColor(0.3f, 0.3f, 0.3f, 1.f);

@@ -238,9 +238,9 @@ public:
         }
         glEnable(GL_BLEND);
         switch (f) {
-            case BlendFunc::Alpha:
+            case BlendFunc::Alpha:  // "over": an opaque background stays opaque
                 glBlendEquation(GL_FUNC_ADD);
-                glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+                glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
                 break;
             case BlendFunc::Max:
                 glBlendEquation(GL_MAX);
