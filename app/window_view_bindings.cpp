@@ -9,6 +9,7 @@
 #include "device_input.h"
 #include "main_window.h"
 #include "openflipper/bindings/frame_stats_dict.h"
+#include "openflipper/bindings/tiled_snapshot.h"
 #include "openflipper/core/errors.h"
 #include "openflipper/render/renderer.h"
 #include "openflipper/render/stereo.h"
@@ -111,18 +112,8 @@ void bind_window_view(py::module_& m) {
         .def("render_eye", [](const WindowView& c, const std::string& eye) { widget(c).render_eye(of::parse_eye(eye)); }, py::arg("eye"),
              "Renders every viewport in mono as the eye ('left', 'right', 'center') sees it.")
         .def("render_tiled", [](const WindowView& c, int w, int h, int tile, const std::string& eye, bool depth) -> py::tuple {
-            if (w <= 0 || h <= 0) throw py::value_error("snapshot size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
-            of::Eye e = of::parse_eye(eye);
-            py::array_t<uint8_t> color({h, w, 4});
-            py::object depth_out = py::none();
-            float* d = nullptr;
-            if (depth) {
-                py::array_t<float> a({h, w});
-                d = a.mutable_data();
-                depth_out = a;
-            }
-            widget(c).render_tiled(w, h, tile, e, color.mutable_data(), d);
-            return py::make_tuple(color, depth_out);
+            const of::Eye e = of::parse_eye(eye);
+            return of::py_bind::tiled_snapshot(w, h, depth, [&](uint8_t* color, float* d) { widget(c).render_tiled(w, h, tile, e, color, d); });
         }, py::arg("width"), py::arg("height"), py::arg("tile") = 0, py::arg("eye") = "center", py::arg("depth") = false,
            "Renders the window's view as a width x height image in tiles of at most `tile` pixels a side (0: the GL limit).")
         .def("max_image_size", [](const WindowView& c) { return widget(c).max_image_size(); },

@@ -3,6 +3,7 @@
 // nothing; the GL context is created on the first render.
 #include "openflipper/bindings/bindings.h"
 #include "openflipper/bindings/frame_stats_dict.h"
+#include "openflipper/bindings/tiled_snapshot.h"
 #include "openflipper/core/scene.h"
 #include "openflipper/render/context.h"
 #include "openflipper/render/view.h"
@@ -92,18 +93,8 @@ void bind_render(py::module_& m) {
         .def("render_eye", [](PyView& v, const std::string& eye) { v.view->render(parse_eye(eye)); }, py::arg("eye"),
              "Renders every viewport in mono as the eye ('left', 'right', 'center') sees it.")
         .def("render_tiled", [](PyView& v, int w, int h, int tile, const std::string& eye, bool depth) -> py::tuple {
-            if (w <= 0 || h <= 0) throw py::value_error("snapshot size must be positive, got " + std::to_string(w) + "x" + std::to_string(h));
-            Eye e = parse_eye(eye);
-            py::array_t<uint8_t> color({h, w, 4});
-            py::object depth_out = py::none();
-            float* d = nullptr;
-            if (depth) {
-                py::array_t<float> a({h, w});
-                d = a.mutable_data();
-                depth_out = a;
-            }
-            v.view->render_tiled(w, h, tile, e, color.mutable_data(), d);
-            return py::make_tuple(color, depth_out);
+            const Eye e = parse_eye(eye);
+            return py_bind::tiled_snapshot(w, h, depth, [&](uint8_t* color, float* d) { v.view->render_tiled(w, h, tile, e, color, d); });
         }, py::arg("width"), py::arg("height"), py::arg("tile") = 0, py::arg("eye") = "center", py::arg("depth") = false,
            "Renders the view as a width x height image in tiles of at most `tile` pixels a side (0: the GL limit): (color, depth or None).")
         .def("max_image_size", [](PyView&) { return render_context().backend.max_viewport_dim(); },
