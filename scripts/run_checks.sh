@@ -54,12 +54,13 @@ fi
 if has_step build; then
   t=$(stamp)
   echo "== clang + ASan + UBSan build in $build"
-  # -O0 with line tables and assertions on: the optimizer and full debug
-  # info were three quarters of the compile time (the longest step of CI);
-  # reports still name file:line, and every assert (ours and OpenMesh's
-  # headers') is armed for the tests and fuzzers.
+  # -O1 with line tables and assertions on: reports name file:line, every
+  # assert (ours and OpenMesh's headers') is armed for the tests and
+  # fuzzers, and full debug info is not built (the longest step of CI).
+  # -O0 halves the compile but runs the smoother and file-reader tests
+  # over 3x slower, more than it saves.
   CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O0 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O0 -gline-tables-only" \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
     -DOF_BUILD_TESTS=ON -DOF_BUILD_FUZZERS=ON -DOF_BUILD_PYTHON=ON "-DPython_EXECUTABLE=$(command -v python3)" -DOF_BUILD_APP=OFF -DOF_WERROR=ON >/dev/null
   cmake --build "$build" -j "$jobs"
   echo "build: $(($(stamp) - t)) s"
