@@ -174,14 +174,18 @@ void ViewportWidget::render_now() {
     update();  // show it
 }
 
-void ViewportWidget::render_eye(of::Eye eye) {
-    if (!gl_ready_) throw no_context(gl_error_);
+void ViewportWidget::render_view(of::Eye eye) {
     gl_->makeCurrent(surface_);
     refresh_bounds();
     sync_rects();
     view_->render(eye);
     gl_->functions()->glFinish();
     have_frame_ = true;
+}
+
+void ViewportWidget::render_eye(of::Eye eye) {
+    if (!gl_ready_) throw no_context(gl_error_);
+    render_view(eye);
     painted_signature_.clear();  // the panes show the usual frame again at their next paint
     update();
 }
@@ -240,12 +244,7 @@ void ViewportWidget::set_quad_buffer(size_t i, bool on) {
 unsigned ViewportWidget::eye_texture(of::Eye eye) {
     if (!gl_ready_ || (paused_ && paused_())) return frame_texture();
     try {
-        gl_->makeCurrent(surface_);
-        refresh_bounds();
-        sync_rects();
-        view_->render(eye);
-        gl_->functions()->glFinish();
-        have_frame_ = true;
+        render_view(eye);
     } catch (const std::exception& e) {
         of::log().error("render", e.what());
         return 0;

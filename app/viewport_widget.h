@@ -119,6 +119,7 @@ private:
     void rebuild_panes();  // for the layout
     void sync_rects();     // the view's viewport rects from the panes' places
     void render_frame();
+    void render_view(of::Eye eye);  // renders the view as the eye sees it, current on the render surface
     void refresh_bounds();
     bool intercepted(const of::InputEvent& e) const;  // an interceptor consumed it (openflipper/core/input_event.h)
     std::string state_signature() const;  // cameras, renderers, modes: repaint when it changes

@@ -42,14 +42,19 @@ std::vector<uint32_t> source_triangles(const std::vector<uint32_t>& in, const st
     return source;
 }
 
+// r.triangles's sources in tris and its cache-miss ratio.
+void describe_order(const std::vector<uint32_t>& tris, IndexOrder& r, size_t nv) {
+    r.source = source_triangles(tris, r.triangles, nv);
+    r.acmr = tris.empty() ? 0 : meshopt_analyzeVertexCache(r.triangles.data(), r.triangles.size(), nv, 32, 0, 0).acmr;
+}
+
 }  // namespace
 
 IndexOrder cache_order(const std::vector<uint32_t>& tris, size_t nv) {
     IndexOrder r;
     r.triangles.resize(tris.size());
     if (!tris.empty()) meshopt_optimizeVertexCacheFifo(r.triangles.data(), tris.data(), tris.size(), nv, 16);
-    r.source = source_triangles(tris, r.triangles, nv);
-    r.acmr = tris.empty() ? 0 : meshopt_analyzeVertexCache(r.triangles.data(), r.triangles.size(), nv, 32, 0, 0).acmr;
+    describe_order(tris, r, nv);
     return r;
 }
 
@@ -57,8 +62,7 @@ IndexOrder overdraw_order(const std::vector<uint32_t>& tris, const std::vector<f
     IndexOrder r;
     r.triangles.resize(tris.size());
     if (!tris.empty()) meshopt_optimizeOverdraw(r.triangles.data(), tris.data(), tris.size(), positions.data(), nv, 12, 1.05f);
-    r.source = source_triangles(tris, r.triangles, nv);
-    r.acmr = tris.empty() ? 0 : meshopt_analyzeVertexCache(r.triangles.data(), r.triangles.size(), nv, 32, 0, 0).acmr;
+    describe_order(tris, r, nv);
     return r;
 }
 
@@ -70,8 +74,7 @@ IndexOrder full_order(const std::vector<uint32_t>& tris, const std::vector<float
         meshopt_optimizeVertexCacheFifo(cached.data(), tris.data(), tris.size(), nv, 16);
         meshopt_optimizeOverdraw(r.triangles.data(), cached.data(), cached.size(), positions.data(), nv, 12, 1.05f);
     }
-    r.source = source_triangles(tris, r.triangles, nv);
-    r.acmr = tris.empty() ? 0 : meshopt_analyzeVertexCache(r.triangles.data(), r.triangles.size(), nv, 32, 0, 0).acmr;
+    describe_order(tris, r, nv);
     return r;
 }
 
